@@ -1,0 +1,26 @@
+//! Impedance controllers τ(q): maps from the configuration q = (θ, φ) to the
+//! generalized torques (τ_θ, τ_φ) of eq. 12 (thesis Section 2).
+
+/// An impedance controller: torques depend on the configuration only.
+pub trait Controller {
+    /// Generalized torques (τ_θ, τ_φ) in N·m at q = (θ, φ) in rad.
+    fn torque(&self, q: [f64; 2]) -> [f64; 2];
+}
+
+/// No actuation: the passive walker.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Passive;
+
+impl Controller for Passive {
+    #[inline(always)]
+    fn torque(&self, _q: [f64; 2]) -> [f64; 2] {
+        [0.0, 0.0]
+    }
+}
+
+impl<C: Controller + ?Sized> Controller for &C {
+    #[inline(always)]
+    fn torque(&self, q: [f64; 2]) -> [f64; 2] {
+        (**self).torque(q)
+    }
+}

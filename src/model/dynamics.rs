@@ -1,0 +1,99 @@
+//! Stance-phase dynamics of the SWM: the reduced EOM eq. 12/14 (B-9 to B-11)
+//! with the stance foot pinned, inverse dynamics eq. 15, and the stance normal
+//! force Q_yc from the 4-DOF equations.
+//!
+//! With x_c = y_c = 0 the EOM in (θ, φ) is M(φ) q̈ = h(q, q̇) + τ, with
+//! M = L²·[[m_h + 2m_f(1 − cos φ), m_f(cos φ − 1)], [m_f(cos φ − 1), m_f]],
+//! the lower-right block of F_qᵀ M F_q (checked against it in the tests).
+
+use crate::math;
+use crate::model::Swm;
+
+/// Model constants and trigonometry shared by the terms of one evaluation.
+#[derive(Clone, Copy, Debug)]
+pub struct StanceTerms {
+    /// Reduced mass matrix M (2×2, symmetric), kg·m².
+    pub mass: [[f64; 2]; 2],
+    /// Bias h = −∂V/∂q − Ṁ q̇ + ∂T/∂q, N·m: everything in eq. 14 except τ.
+    pub bias: [f64; 2],
+    sin_theta: f64,
+    cos_theta: f64,
+    sin_psi: f64,
+    cos_psi: f64,
+}
+
+/// Evaluates M and h at (θ, φ, θ̇, φ̇) with two sine/cosine pairs.
+#[inline]
+pub fn stance_terms(model: &Swm, x: [f64; 4]) -> StanceTerms {
+    let [theta, phi, theta_dot, phi_dot] = x;
+    let p = model.params();
+    let (mh, mf, l, g) = (p.hip_mass, p.foot_mass, p.leg_length, p.gravity);
+    let (sg, cg) = (model.sin_slope(), model.cos_slope());
+    let (s1, c1) = math::sin_cos(theta);
+    let (sp, cp) = math::sin_cos(phi);
+    // ψ = φ − θ, the swing-leg angle.
+    let s2 = sp * c1 - cp * s1;
+    let c2 = cp * c1 + sp * s1;
+    let sin_theta_minus_gamma = s1 * cg - c1 * sg;
+    let sin_psi_plus_gamma = s2 * cg + c2 * sg;
+    let l2 = l * l;
+    let m11 = l2 * (mh + 2.0 * mf * (1.0 - cp));
+    let m12 = l2 * mf * (cp - 1.0);
+    let m22 = l2 * mf;
+    let h_theta = g * l * ((mh + mf) * sin_theta_minus_gamma + mf * sin_psi_plus_gamma)
+        - mf * l2 * sp * phi_dot * (2.0 * theta_dot - phi_dot);
+    let h_phi = -mf * g * l * sin_psi_plus_gamma + mf * l2 * sp * theta_dot * theta_dot;
+    StanceTerms {
+        mass: [[m11, m12], [m12, m22]],
+        bias: [h_theta, h_phi],
+        sin_theta: s1,
+        cos_theta: c1,
+        sin_psi: s2,
+        cos_psi: c2,
+    }
+}
+
+impl StanceTerms {
+    /// Forward dynamics, eq. 14: q̈ = M⁻¹ (h + τ), in rad/s².
+    #[inline]
+    pub fn accelerations(&self, tau: [f64; 2]) -> [f64; 2] {
+        let [[m11, m12], [_, m22]] = self.mass;
+        let r0 = self.bias[0] + tau[0];
+        let r1 = self.bias[1] + tau[1];
+        let det = m11 * m22 - m12 * m12;
+        [(m22 * r0 - m12 * r1) / det, (m11 * r1 - m12 * r0) / det]
+    }
+
+    /// Inverse dynamics, eq. 15: the torques τ = M q̈ − h (N·m) that produce q̈.
+    pub fn inverse_dynamics(&self, qdd: [f64; 2]) -> [f64; 2] {
+        let [[m11, m12], [_, m22]] = self.mass;
+        [
+            m11 * qdd[0] + m12 * qdd[1] - self.bias[0],
+            m12 * qdd[0] + m22 * qdd[1] - self.bias[1],
+        ]
+    }
+
+    /// Contact force (Q_xc, Q_yc) in N on the stance foot, from the x_c and y_c
+    /// rows of the 4-DOF equations (B-9): Σ m_k p̈_k − Σ m_k g_vec.
+    /// Q_yc is the normal force; ≤ 0 means the stance foot lifts off.
+    pub fn contact_force(&self, model: &Swm, x: [f64; 4], qdd: [f64; 2]) -> [f64; 2] {
+        let p = model.params();
+        let l = p.leg_length;
+        let (s1, c1, s2, c2) = (self.sin_theta, self.cos_theta, self.sin_psi, self.cos_psi);
+        let (td, tdd) = (x[2], qdd[0]);
+        let psid = x[3] - x[2];
+        let psidd = qdd[1] - qdd[0];
+        let hip_acc = [l * (s1 * td * td - c1 * tdd), -l * (c1 * td * td + s1 * tdd)];
+        let swing_acc = [
+            hip_acc[0] + l * (s2 * psid * psid - c2 * psidd),
+            hip_acc[1] + l * (c2 * psid * psid + s2 * psidd),
+        ];
+        let (sg, cg) = (model.sin_slope(), model.cos_slope());
+        let (mh, mf) = (p.hip_mass, p.foot_mass);
+        let weight = p.total_mass() * p.gravity;
+        [
+            mh * hip_acc[0] + mf * swing_acc[0] - weight * sg,
+            mh * hip_acc[1] + mf * swing_acc[1] + weight * cg,
+        ]
+    }
+}

@@ -1,0 +1,11 @@
+//! Simulation of single steps and walks of the SWM: stance phase by the
+//! Dormand–Prince integrator, heel-strike detection, impact and leg swap, and
+//! the fall conditions of NOTES.md.
+
+mod outcome;
+mod step;
+mod walk;
+
+pub use outcome::{Fall, FallReason, HeelStrike, Sample, SimError, StepOutcome};
+pub use step::{StepOptions, step};
+pub use walk::{Walk, apply_disturbance, walk};

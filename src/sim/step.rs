@@ -1,0 +1,222 @@
+//! One step of the SWM: integrate the stance phase (eq. 14) until a valid heel
+//! strike, then apply the impact B-18 and the leg swap. Work and ∫τ² ride along
+//! as quadrature components of the integrated state, so they are integrated on
+//! the accepted steps to the integrator's order and cut exactly at the event.
+
+use std::ops::ControlFlow;
+
+use crate::control::Controller;
+use crate::integrate::{self, DenseStep, Outcome, Stats, Tolerances, events};
+use crate::model::{State, Swm, dynamics, energy, impact};
+use crate::sim::{Fall, FallReason, HeelStrike, Sample, SimError, StepOutcome};
+
+/// Integrated state: θ, φ, θ̇, φ̇, then the quadratures W, ∫τ_θ², ∫τ_φ².
+const N: usize = 7;
+/// Components under error control.
+const N_CONTROLLED: usize = 4;
+
+/// Settings of one step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepOptions {
+    /// Integrator tolerances.
+    pub tolerances: Tolerances,
+    /// A step without heel strike for this long is a fall (`par.dt_I` = 1.6 s).
+    pub max_step_time: f64,
+    /// Sample the trajectory every this many seconds (for drawing); `None` = no samples.
+    pub sample_dt: Option<f64>,
+    /// Energy is checked at this many evenly spaced points per accepted
+    /// integrator step (like `ode45`'s `Refine` = 4 in the listing).
+    pub energy_refine: usize,
+}
+
+impl Default for StepOptions {
+    /// Thesis tolerances, 1.6 s limit, no samples, `Refine` = 4.
+    fn default() -> Self {
+        Self {
+            tolerances: Tolerances::THESIS,
+            max_step_time: 1.6,
+            sample_dt: None,
+            energy_refine: 4,
+        }
+    }
+}
+
+impl StepOptions {
+    /// Default options with the given tolerances.
+    pub fn with_tolerances(tolerances: Tolerances) -> Self {
+        Self {
+            tolerances,
+            ..Self::default()
+        }
+    }
+}
+
+/// Why the observer stopped the integration.
+enum Stop {
+    HeelStrike { t: f64, x: [f64; N] },
+    Fall { reason: FallReason, t: f64, x: [f64; N] },
+}
+
+/// Simulates one step from `start` (time 0 at the step start).
+pub fn step<C: Controller + ?Sized>(
+    model: &Swm,
+    controller: &C,
+    start: State,
+    options: &StepOptions,
+) -> Result<StepOutcome, SimError> {
+    if !start.is_finite() {
+        return Err(SimError::NonFiniteState);
+    }
+    if let Some(dt) = options.sample_dt
+        && !(dt.is_finite() && dt > 0.0)
+    {
+        return Err(SimError::InvalidOptions("sample_dt must be positive"));
+    }
+    if !(options.max_step_time.is_finite() && options.max_step_time > 0.0) {
+        return Err(SimError::InvalidOptions("max_step_time must be positive"));
+    }
+    let rhs = |_t: f64, y: &[f64; N]| -> [f64; N] {
+        let x = [y[0], y[1], y[2], y[3]];
+        let tau = controller.torque([y[0], y[1]]);
+        let qdd = dynamics::stance_terms(model, x).accelerations(tau);
+        [
+            y[2],
+            y[3],
+            qdd[0],
+            qdd[1],
+            energy::actuator_power(tau, x),
+            tau[0] * tau[0],
+            tau[1] * tau[1],
+        ]
+    };
+    let x0 = start.to_array();
+    let energy_start = energy::total(model, x0);
+    let mut energy_max = energy_start;
+    let mut energy_min = energy_start;
+    let mut trajectory = options.sample_dt.map(|_| {
+        let mut v = Vec::with_capacity(64);
+        v.push(sample_at(model, controller, 0.0, x0));
+        v
+    });
+    let mut next_sample = options.sample_dt.unwrap_or(0.0);
+    let mut last = (0.0, [0.0; N]);
+    let refine = options.energy_refine.max(1);
+    let mut stats = Stats::default();
+    let y0 = [x0[0], x0[1], x0[2], x0[3], 0.0, 0.0, 0.0];
+
+    let observer = |d: &DenseStep<N>| -> ControlFlow<Stop> {
+        let stop = heel_strike_in(d);
+        let t_stop = stop.map_or(d.t1(), |(t, _)| t);
+        // Energy over the accepted step up to the stop, at `refine` points.
+        for j in 1..=refine {
+            let t = if j == refine { t_stop } else { d.t0 + (t_stop - d.t0) * (j as f64 / refine as f64) };
+            let y = if j == refine { stop.map_or(d.y1, |(_, y)| y) } else { d.eval(t) };
+            let e = energy::total(model, [y[0], y[1], y[2], y[3]]);
+            energy_max = energy_max.max(e);
+            energy_min = energy_min.min(e);
+        }
+        if let (Some(traj), Some(dt)) = (trajectory.as_mut(), options.sample_dt) {
+            while next_sample <= t_stop {
+                let y = d.eval(next_sample);
+                traj.push(sample_at(model, controller, next_sample, [y[0], y[1], y[2], y[3]]));
+                next_sample = (traj.len() as f64) * dt;
+            }
+        }
+        if let Some((t, x)) = stop {
+            return ControlFlow::Break(Stop::HeelStrike { t, x });
+        }
+        let y = d.y1;
+        last = (d.t1(), y);
+        if y[0].abs() >= std::f64::consts::FRAC_PI_2 {
+            return ControlFlow::Break(Stop::Fall { reason: FallReason::Angle, t: d.t1(), x: y });
+        }
+        let x = [y[0], y[1], y[2], y[3]];
+        let terms = dynamics::stance_terms(model, x);
+        let normal = terms.contact_force(model, x, [d.f1[2], d.f1[3]])[1];
+        if normal <= 0.0 {
+            return ControlFlow::Break(Stop::Fall { reason: FallReason::Liftoff, t: d.t1(), x: y });
+        }
+        ControlFlow::Continue(())
+    };
+
+    let result = integrate::integrate(
+        rhs,
+        0.0,
+        y0,
+        options.max_step_time,
+        &options.tolerances,
+        N_CONTROLLED,
+        &mut stats,
+        observer,
+    );
+    let fall = |reason: FallReason, t: f64, y: [f64; N], trajectory: Option<Vec<Sample>>| {
+        StepOutcome::Fall(Fall {
+            reason,
+            start,
+            state: State::from_array([y[0], y[1], y[2], y[3]]),
+            time: t,
+            energy_start,
+            energy_max,
+            work: y[4],
+            trajectory,
+            stats,
+        })
+    };
+    Ok(match result {
+        Ok(Outcome::Stopped(Stop::HeelStrike { t, x })) => {
+            let end = State::from_array([x[0], x[1], x[2], x[3]]);
+            match impact::heel_strike(model, end) {
+                Some(imp) => StepOutcome::HeelStrike(HeelStrike {
+                    start,
+                    end,
+                    next: imp.next,
+                    step_time: t,
+                    energy_start,
+                    energy_max,
+                    energy_min,
+                    impact_loss: imp.loss(),
+                    work: x[4],
+                    torque_sq_integral: [x[5], x[6]],
+                    trajectory,
+                    stats,
+                }),
+                None => fall(FallReason::Integrator, t, x, trajectory),
+            }
+        }
+        Ok(Outcome::Stopped(Stop::Fall { reason, t, x })) => fall(reason, t, x, trajectory),
+        Ok(Outcome::ReachedEnd(y)) => fall(FallReason::Timeout, options.max_step_time, y, trajectory),
+        Err(_) => fall(FallReason::Integrator, last.0, last.1, trajectory),
+    })
+}
+
+/// A valid heel strike inside the accepted step `d`, if any: the guard θ − φ/2
+/// crosses from + to − with θ < 0 and θ̇ < 0 (NOTES.md). Crossings at double
+/// support (θ > 0) and mid-stance scuffing fail these conditions and are skipped.
+fn heel_strike_in(d: &DenseStep<N>) -> Option<(f64, [f64; N])> {
+    let guard = |y: &[f64; N]| y[0] - 0.5 * y[1];
+    let (g0, g1) = (guard(&d.y0), guard(&d.y1));
+    if !(g0 > 0.0 && g1 <= 0.0) {
+        return None;
+    }
+    let tol = 4.0 * f64::EPSILON * d.t1().abs().max(1.0);
+    let t = events::locate(
+        |t| d.component(0, t) - 0.5 * d.component(1, t),
+        d.t0,
+        d.t1(),
+        g0,
+        g1,
+        tol,
+    );
+    let y = if t >= d.t1() { d.y1 } else { d.eval(t) };
+    (y[0] < 0.0 && y[2] < 0.0).then_some((t, y))
+}
+
+fn sample_at<C: Controller + ?Sized>(model: &Swm, controller: &C, t: f64, x: [f64; 4]) -> Sample {
+    Sample {
+        t,
+        state: State::from_array(x),
+        torque: controller.torque([x[0], x[1]]),
+        potential: energy::potential(model, x[0], x[1]),
+        kinetic: energy::kinetic(model, x),
+    }
+}
