@@ -4,6 +4,7 @@
 
 /// Solves `a · x = b`. Returns `None` when `a` is singular to working precision
 /// or the result is not finite.
+#[allow(clippy::needless_range_loop)] // row operations index two rows of `a` at once
 pub fn solve<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Option<[f64; N]> {
     let scale = a
         .iter()

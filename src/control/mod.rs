@@ -1,5 +1,18 @@
 //! Impedance controllers τ(q): maps from the configuration q = (θ, φ) to the
-//! generalized torques (τ_θ, τ_φ) of eq. 12 (thesis Section 2).
+//! generalized torques (τ_θ, τ_φ) of eq. 12 (thesis Section 2), built from
+//! normalized compactly supported RBFs and fitted by least squares (Appendix C).
+
+pub mod cases;
+pub mod centers;
+pub mod fit;
+pub mod initial;
+pub mod policy;
+pub mod policy_file;
+pub mod rbf;
+pub mod training;
+
+pub use cases::Case;
+pub use policy::{Param, Policy};
 
 /// An impedance controller: torques depend on the configuration only.
 pub trait Controller {

@@ -11,7 +11,12 @@ const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0]
 const A2: [f64; 1] = [1.0 / 5.0];
 const A3: [f64; 2] = [3.0 / 40.0, 9.0 / 40.0];
 const A4: [f64; 3] = [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0];
-const A5: [f64; 4] = [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0];
+const A5: [f64; 4] = [
+    19372.0 / 6561.0,
+    -25360.0 / 2187.0,
+    64448.0 / 6561.0,
+    -212.0 / 729.0,
+];
 const A6: [f64; 5] = [
     9017.0 / 3168.0,
     -355.0 / 33.0,
@@ -146,7 +151,8 @@ pub fn integrate<const N: usize, B>(
     stats: &mut Stats,
     mut observer: impl FnMut(&DenseStep<N>) -> ControlFlow<B>,
 ) -> Result<Outcome<B, N>, IntegrationError> {
-    let valid_tol = tol.rtol > 0.0 && tol.atol > 0.0 && tol.initial_step > 0.0 && tol.max_step > 0.0;
+    let valid_tol =
+        tol.rtol > 0.0 && tol.atol > 0.0 && tol.initial_step > 0.0 && tol.max_step > 0.0;
     if !(valid_tol && t0.is_finite() && t_end > t0 && y0.iter().all(|v| v.is_finite())) {
         return Err(IntegrationError::InvalidInput);
     }
@@ -199,7 +205,7 @@ pub fn integrate<const N: usize, B>(
             }
             h_abs = if no_failed && err.is_finite() {
                 no_failed = false;
-                h_min.max(h_abs * 0.1_f64.max(0.8 * math::powf(tol.rtol / err, 0.2)))
+                h_min.max(h_abs * 0.1_f64.max(0.8 * math::fifth_root(tol.rtol / err)))
             } else {
                 h_min.max(0.5 * h_abs)
             };
@@ -214,8 +220,12 @@ pub fn integrate<const N: usize, B>(
             return Ok(Outcome::ReachedEnd(y_new));
         }
         if no_failed {
-            let grow = 1.25 * math::powf(err / tol.rtol, 0.2);
-            h_abs = if grow > 0.2 { h_abs / grow } else { 5.0 * h_abs };
+            let grow = 1.25 * math::fifth_root(err / tol.rtol);
+            h_abs = if grow > 0.2 {
+                h_abs / grow
+            } else {
+                5.0 * h_abs
+            };
         }
         t = t_new;
         y = y_new;
@@ -250,7 +260,12 @@ fn stages<const N: usize>(
 
 /// y + h Σ_j a_j k_j over the first `a.len()` stages.
 #[inline(always)]
-fn combine<const N: usize, const M: usize>(y: &[f64; N], h: f64, k: &[[f64; N]; 6], a: &[f64; M]) -> [f64; N] {
+fn combine<const N: usize, const M: usize>(
+    y: &[f64; N],
+    h: f64,
+    k: &[[f64; N]; 6],
+    a: &[f64; M],
+) -> [f64; N] {
     std::array::from_fn(|i| {
         let mut s = 0.0;
         for (j, aj) in a.iter().enumerate() {

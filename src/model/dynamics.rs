@@ -20,10 +20,13 @@ pub struct StanceTerms {
     cos_theta: f64,
     sin_psi: f64,
     cos_psi: f64,
+    /// cos(θ − γ) and cos(ψ + γ), for the potential energy.
+    cos_theta_minus_gamma: f64,
+    cos_psi_plus_gamma: f64,
 }
 
 /// Evaluates M and h at (θ, φ, θ̇, φ̇) with two sine/cosine pairs.
-#[inline]
+#[inline(always)]
 pub fn stance_terms(model: &Swm, x: [f64; 4]) -> StanceTerms {
     let [theta, phi, theta_dot, phi_dot] = x;
     let p = model.params();
@@ -50,12 +53,33 @@ pub fn stance_terms(model: &Swm, x: [f64; 4]) -> StanceTerms {
         cos_theta: c1,
         sin_psi: s2,
         cos_psi: c2,
+        cos_theta_minus_gamma: c1 * cg + s1 * sg,
+        cos_psi_plus_gamma: c2 * cg - s2 * sg,
     }
 }
 
 impl StanceTerms {
-    /// Forward dynamics, eq. 14: q̈ = M⁻¹ (h + τ), in rad/s².
+    /// Potential energy V in J, zero at the stance foot (Appendix B-3, derived from B-5):
+    /// V = g L [(m_h + m_f) cos(θ − γ) − m_f cos(φ − θ + γ)].
     #[inline]
+    pub fn potential(&self, model: &Swm) -> f64 {
+        let p = model.params();
+        p.gravity
+            * p.leg_length
+            * ((p.hip_mass + p.foot_mass) * self.cos_theta_minus_gamma
+                - p.foot_mass * self.cos_psi_plus_gamma)
+    }
+
+    /// Kinetic energy T = ½ q̇ᵀ M q̇ in J (B-23), stance foot at rest.
+    #[inline]
+    pub fn kinetic(&self, x: [f64; 4]) -> f64 {
+        let [[m11, m12], [_, m22]] = self.mass;
+        let (td, pd) = (x[2], x[3]);
+        0.5 * (m11 * td * td + 2.0 * m12 * td * pd + m22 * pd * pd)
+    }
+
+    /// Forward dynamics, eq. 14: q̈ = M⁻¹ (h + τ), in rad/s².
+    #[inline(always)]
     pub fn accelerations(&self, tau: [f64; 2]) -> [f64; 2] {
         let [[m11, m12], [_, m22]] = self.mass;
         let r0 = self.bias[0] + tau[0];
@@ -83,7 +107,10 @@ impl StanceTerms {
         let (td, tdd) = (x[2], qdd[0]);
         let psid = x[3] - x[2];
         let psidd = qdd[1] - qdd[0];
-        let hip_acc = [l * (s1 * td * td - c1 * tdd), -l * (c1 * td * td + s1 * tdd)];
+        let hip_acc = [
+            l * (s1 * td * td - c1 * tdd),
+            -l * (c1 * td * td + s1 * tdd),
+        ];
         let swing_acc = [
             hip_acc[0] + l * (s2 * psid * psid - c2 * psidd),
             hip_acc[1] + l * (c2 * psid * psid + s2 * psidd),

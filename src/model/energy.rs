@@ -1,37 +1,27 @@
 //! Mechanical energy of the SWM, Appendix B-3, and actuator power.
 //!
 //! V is zero at the current stance foot and counts both masses (NOTES.md; eq.
-//! B-22 as printed has typos, so V is derived from the positions B-5):
-//! V = g L [(m_h + m_f) cos(θ − γ) − m_f cos(φ − θ + γ)].
+//! B-22 as printed has typos, so V is derived from the positions B-5).
 //! T = ½ q̇ᵀ M(φ) q̇ with the reduced mass matrix of eq. 12 (B-23 to B-27).
+//! The formulas live in [`StanceTerms`](crate::model::dynamics::StanceTerms),
+//! which shares its trigonometry with the equations of motion.
 
-use crate::math;
-use crate::model::Swm;
+use crate::model::{Swm, dynamics};
 
 /// Potential energy V in J, relative to the stance foot.
 pub fn potential(model: &Swm, theta: f64, phi: f64) -> f64 {
-    let p = model.params();
-    p.gravity
-        * p.leg_length
-        * ((p.hip_mass + p.foot_mass) * math::cos(theta - p.slope)
-            - p.foot_mass * math::cos(phi - theta + p.slope))
+    dynamics::stance_terms(model, [theta, phi, 0.0, 0.0]).potential(model)
 }
 
 /// Kinetic energy T in J with the stance foot at rest.
 pub fn kinetic(model: &Swm, x: [f64; 4]) -> f64 {
-    let p = model.params();
-    let [_, phi, td, pd] = x;
-    let one_minus_cos = 1.0 - math::cos(phi);
-    let mf = p.foot_mass;
-    0.5 * p.leg_length
-        * p.leg_length
-        * ((p.hip_mass + 2.0 * mf * one_minus_cos) * td * td - 2.0 * mf * one_minus_cos * td * pd
-            + mf * pd * pd)
+    dynamics::stance_terms(model, x).kinetic(x)
 }
 
 /// Total energy E = V + T in J (eq. B-20).
 pub fn total(model: &Swm, x: [f64; 4]) -> f64 {
-    potential(model, x[0], x[1]) + kinetic(model, x)
+    let terms = dynamics::stance_terms(model, x);
+    terms.potential(model) + terms.kinetic(x)
 }
 
 /// Actuator power τ_θ θ̇ + τ_φ φ̇ in W; its integral over a step is the work of eq. 18.

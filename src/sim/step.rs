@@ -53,8 +53,15 @@ impl StepOptions {
 
 /// Why the observer stopped the integration.
 enum Stop {
-    HeelStrike { t: f64, x: [f64; N] },
-    Fall { reason: FallReason, t: f64, x: [f64; N] },
+    HeelStrike {
+        t: f64,
+        x: [f64; N],
+    },
+    Fall {
+        reason: FallReason,
+        t: f64,
+        x: [f64; N],
+    },
 }
 
 /// Simulates one step from `start` (time 0 at the step start).
@@ -104,21 +111,32 @@ pub fn step<C: Controller + ?Sized>(
     let mut stats = Stats::default();
     let y0 = [x0[0], x0[1], x0[2], x0[3], 0.0, 0.0, 0.0];
 
+    let mut track_energy = |e: f64| {
+        energy_max = energy_max.max(e);
+        energy_min = energy_min.min(e);
+    };
     let observer = |d: &DenseStep<N>| -> ControlFlow<Stop> {
         let stop = heel_strike_in(d);
         let t_stop = stop.map_or(d.t1(), |(t, _)| t);
-        // Energy over the accepted step up to the stop, at `refine` points.
-        for j in 1..=refine {
-            let t = if j == refine { t_stop } else { d.t0 + (t_stop - d.t0) * (j as f64 / refine as f64) };
-            let y = if j == refine { stop.map_or(d.y1, |(_, y)| y) } else { d.eval(t) };
-            let e = energy::total(model, [y[0], y[1], y[2], y[3]]);
-            energy_max = energy_max.max(e);
-            energy_min = energy_min.min(e);
+        // Energy over the accepted step up to the stop, at `refine` points; the
+        // last point (step end) shares its trigonometry with the lift-off check.
+        for j in 1..refine {
+            let y = d.eval(d.t0 + (t_stop - d.t0) * (j as f64 / refine as f64));
+            track_energy(energy::total(model, [y[0], y[1], y[2], y[3]]));
         }
+        let y_stop = stop.map_or(d.y1, |(_, y)| y);
+        let x_stop = [y_stop[0], y_stop[1], y_stop[2], y_stop[3]];
+        let terms = dynamics::stance_terms(model, x_stop);
+        track_energy(terms.potential(model) + terms.kinetic(x_stop));
         if let (Some(traj), Some(dt)) = (trajectory.as_mut(), options.sample_dt) {
             while next_sample <= t_stop {
                 let y = d.eval(next_sample);
-                traj.push(sample_at(model, controller, next_sample, [y[0], y[1], y[2], y[3]]));
+                traj.push(sample_at(
+                    model,
+                    controller,
+                    next_sample,
+                    [y[0], y[1], y[2], y[3]],
+                ));
                 next_sample = (traj.len() as f64) * dt;
             }
         }
@@ -128,13 +146,19 @@ pub fn step<C: Controller + ?Sized>(
         let y = d.y1;
         last = (d.t1(), y);
         if y[0].abs() >= std::f64::consts::FRAC_PI_2 {
-            return ControlFlow::Break(Stop::Fall { reason: FallReason::Angle, t: d.t1(), x: y });
+            return ControlFlow::Break(Stop::Fall {
+                reason: FallReason::Angle,
+                t: d.t1(),
+                x: y,
+            });
         }
-        let x = [y[0], y[1], y[2], y[3]];
-        let terms = dynamics::stance_terms(model, x);
-        let normal = terms.contact_force(model, x, [d.f1[2], d.f1[3]])[1];
+        let normal = terms.contact_force(model, x_stop, [d.f1[2], d.f1[3]])[1];
         if normal <= 0.0 {
-            return ControlFlow::Break(Stop::Fall { reason: FallReason::Liftoff, t: d.t1(), x: y });
+            return ControlFlow::Break(Stop::Fall {
+                reason: FallReason::Liftoff,
+                t: d.t1(),
+                x: y,
+            });
         }
         ControlFlow::Continue(())
     };
@@ -184,7 +208,9 @@ pub fn step<C: Controller + ?Sized>(
             }
         }
         Ok(Outcome::Stopped(Stop::Fall { reason, t, x })) => fall(reason, t, x, trajectory),
-        Ok(Outcome::ReachedEnd(y)) => fall(FallReason::Timeout, options.max_step_time, y, trajectory),
+        Ok(Outcome::ReachedEnd(y)) => {
+            fall(FallReason::Timeout, options.max_step_time, y, trajectory)
+        }
         Err(_) => fall(FallReason::Integrator, last.0, last.1, trajectory),
     })
 }

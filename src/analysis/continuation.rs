@@ -1,0 +1,127 @@
+//! Continuation of the passive long-period gait (Garcia et al. 1998) in foot
+//! mass and slope. Newton starts from the converged state of a passive walk on
+//! the reference slope γ = 0.004 from x0; other slopes are reached in steps of at
+//! most 0.001 rad from the nearest solved slope, so Newton never jumps to the
+//! unstable short-period branch (NOTES.md "Which gait").
+
+use crate::analysis::{FixedPoint, GaitError, find_fixed_point};
+use crate::control::Passive;
+use crate::model::{State, Swm, SwmParams};
+use crate::sim::{StepOptions, walk};
+
+/// Slope where continuation starts, rad.
+pub const BASE_SLOPE: f64 = 0.004;
+/// Foot mass where continuation starts, kg.
+pub const BASE_FOOT_MASS: f64 = 0.001;
+/// Largest slope increment between solved gaits, rad.
+pub const MAX_SLOPE_STEP: f64 = 0.001;
+/// Largest foot-mass ratio between solved gaits.
+const MAX_MASS_RATIO: f64 = 1.25;
+/// Passive steps from x0 before Newton starts.
+const SETTLE_STEPS: usize = 60;
+
+/// Solved passive gaits at one foot mass, keyed by slope.
+#[derive(Clone, Debug)]
+pub struct GaitTracker {
+    params: SwmParams,
+    options: StepOptions,
+    solved: Vec<(f64, FixedPoint)>,
+}
+
+impl GaitTracker {
+    /// Solves the gait at γ = 0.004 for `params.foot_mass` (other parameters as given; the slope is ignored).
+    pub fn new(params: SwmParams, options: StepOptions) -> Result<Self, GaitError> {
+        let base = SwmParams {
+            slope: BASE_SLOPE,
+            foot_mass: BASE_FOOT_MASS,
+            ..params
+        };
+        let model = Swm::new(base).map_err(|e| GaitError::Invalid(e.to_string()))?;
+        let settle = walk(
+            &model,
+            &Passive,
+            State::THESIS_X0,
+            SETTLE_STEPS,
+            0.0,
+            &options,
+        )
+        .map_err(|e| GaitError::Invalid(e.to_string()))?;
+        if let Some(f) = settle.fall {
+            return Err(GaitError::Falls {
+                slope: BASE_SLOPE,
+                reason: f.reason.as_str(),
+            });
+        }
+        let guess = settle.final_state().unwrap_or(State::THESIS_X0);
+        let mut fp = find_fixed_point(&model, &Passive, guess, &options)?;
+        // Foot-mass continuation in log steps at the base slope.
+        let target = params.foot_mass;
+        if !(target.is_finite() && target > 0.0) {
+            return Err(GaitError::Invalid("foot mass must be positive".into()));
+        }
+        let n = ((target / BASE_FOOT_MASS).ln().abs() / MAX_MASS_RATIO.ln() - 1e-9)
+            .ceil()
+            .max(0.0) as usize;
+        for i in 1..=n {
+            let foot_mass = BASE_FOOT_MASS * (target / BASE_FOOT_MASS).powf(i as f64 / n as f64);
+            let model = Swm::new(SwmParams { foot_mass, ..base })
+                .map_err(|e| GaitError::Invalid(e.to_string()))?;
+            fp = find_fixed_point(&model, &Passive, fp.state, &options)?;
+        }
+        Ok(Self {
+            params: SwmParams {
+                slope: BASE_SLOPE,
+                ..params
+            },
+            options,
+            solved: vec![(BASE_SLOPE, fp)],
+        })
+    }
+
+    /// The model parameters (foot mass etc.) this tracker follows.
+    pub fn params(&self) -> &SwmParams {
+        &self.params
+    }
+
+    /// The long-period gait at `slope`, continued from the nearest solved slope.
+    pub fn solve(&mut self, slope: f64) -> Result<FixedPoint, GaitError> {
+        let model = Swm::new(SwmParams {
+            slope,
+            ..self.params
+        })
+        .map_err(|e| GaitError::Invalid(e.to_string()))?;
+        let (from_slope, from) = self
+            .solved
+            .iter()
+            .min_by(|a, b| (a.0 - slope).abs().total_cmp(&(b.0 - slope).abs()))
+            .map(|(s, fp)| (*s, fp.clone()))
+            .ok_or_else(|| GaitError::Invalid("no solved gait to continue from".into()))?;
+        let span = slope - from_slope;
+        let n = ((span.abs() / MAX_SLOPE_STEP) - 1e-9).ceil().max(0.0) as usize;
+        let mut fp = from;
+        for i in 1..=n {
+            let s = from_slope + span * (i as f64 / n as f64);
+            let m = if i == n {
+                model
+            } else {
+                Swm::new(SwmParams {
+                    slope: s,
+                    ..self.params
+                })
+                .map_err(|e| GaitError::Invalid(e.to_string()))?
+            };
+            fp = find_fixed_point(&m, &Passive, fp.state, &self.options)?;
+            self.solved.push((s, fp.clone()));
+        }
+        if n == 0 {
+            fp = find_fixed_point(&model, &Passive, fp.state, &self.options)?;
+        }
+        Ok(fp)
+    }
+}
+
+/// The passive long-period gait for `params` (slope and foot mass), by continuation.
+pub fn passive_gait(params: SwmParams, options: StepOptions) -> Result<FixedPoint, GaitError> {
+    let mut tracker = GaitTracker::new(params, options)?;
+    tracker.solve(params.slope)
+}

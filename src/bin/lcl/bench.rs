@@ -1,0 +1,134 @@
+//! `lcl bench`: timings of the core on this machine (single thread). Medians of
+//! repeated batches; the figures are measurements, never goals checked in tests.
+
+#![allow(clippy::disallowed_methods)] // the CLI, unlike the core, may read the clock
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use clap::Args;
+use limit_cycle_lab::analysis::passive_gait;
+use limit_cycle_lab::control::Passive;
+use limit_cycle_lab::integrate::Tolerances;
+use limit_cycle_lab::model::{State, Swm, SwmParams};
+use limit_cycle_lab::sim::{StepOptions, StepOutcome, step};
+use serde_json::json;
+
+use crate::args::print_json;
+
+/// Arguments of `lcl bench`.
+#[derive(Args, Debug)]
+pub struct BenchArgs {
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Strides per timed batch.
+    #[arg(long, default_value_t = 1000)]
+    pub batch: usize,
+    /// Timed batches (the median is reported); batch × batches ≥ 10000 strides.
+    #[arg(long, default_value_t = 15)]
+    pub batches: usize,
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n == 0 {
+        f64::NAN
+    } else if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
+/// Median µs per stride and RHS evaluations per stride, chaining strides from `start`.
+fn time_strides(
+    model: &Swm,
+    start: State,
+    options: &StepOptions,
+    batch: usize,
+    batches: usize,
+) -> Result<(f64, f64), String> {
+    let mut per_stride = Vec::with_capacity(batches);
+    let mut evals = 0usize;
+    let mut strides = 0usize;
+    for _ in 0..batches {
+        let mut state = start;
+        let t0 = Instant::now();
+        for _ in 0..batch {
+            match step(model, &Passive, black_box(state), options).map_err(|e| e.to_string())? {
+                StepOutcome::HeelStrike(hs) => {
+                    evals += hs.stats.rhs_evals;
+                    strides += 1;
+                    state = hs.next;
+                }
+                StepOutcome::Fall(f) => {
+                    return Err(format!("benchmark walker fell: {}", f.reason.as_str()));
+                }
+            }
+        }
+        per_stride.push(t0.elapsed().as_secs_f64() * 1e6 / batch as f64);
+    }
+    Ok((median(per_stride), evals as f64 / strides.max(1) as f64))
+}
+
+/// Median ns per call of a sin+cos pair over a spread of angles.
+fn time_sincos(f: impl Fn(f64) -> (f64, f64)) -> f64 {
+    let xs: Vec<f64> = (0..1024).map(|i| -0.8 + 1.6 * i as f64 / 1023.0).collect();
+    let mut runs = Vec::new();
+    for _ in 0..11 {
+        let t0 = Instant::now();
+        let mut acc = 0.0;
+        for _ in 0..200 {
+            for &x in &xs {
+                let (s, c) = f(black_box(x));
+                acc += s + c;
+            }
+        }
+        black_box(acc);
+        runs.push(t0.elapsed().as_secs_f64() * 1e9 / (200.0 * xs.len() as f64));
+    }
+    median(runs)
+}
+
+/// Runs `lcl bench`.
+pub fn run(a: &BenchArgs) -> Result<(), String> {
+    if a.batch == 0 || a.batches == 0 {
+        return Err("--batch and --batches must be positive".into());
+    }
+    let thesis = StepOptions::with_tolerances(Tolerances::THESIS);
+    let tight = StepOptions::with_tolerances(Tolerances::TIGHT);
+    let model = Swm::reference();
+    let gait = passive_gait(SwmParams::default(), thesis).map_err(|e| e.to_string())?;
+    let (passive_us, evals) = time_strides(&model, gait.state, &thesis, a.batch, a.batches)?;
+    let (tight_us, tight_evals) =
+        time_strides(&model, gait.state, &tight, (a.batch / 20).max(1), a.batches)?;
+    let libm_ns = time_sincos(libm::sincos);
+    let std_ns = time_sincos(f64::sin_cos);
+    // Two sin/cos pairs per RHS evaluation (see model::dynamics).
+    let libm_extra_us = 2.0 * evals * (libm_ns - std_ns) * 1e-3;
+    if a.json {
+        return print_json(&json!({
+            "passive_stride_us": passive_us,
+            "rhs_evals_per_stride": evals,
+            "strides_timed": a.batch * a.batches,
+            "tight_stride_us": tight_us,
+            "tight_rhs_evals_per_stride": tight_evals,
+            "libm_sincos_ns": libm_ns,
+            "std_sincos_ns": std_ns,
+            "libm_cost_per_stride_us": libm_extra_us,
+        }));
+    }
+    println!(
+        "passive stride, thesis tolerances: {passive_us:.3} µs ({evals:.0} RHS evaluations), median of {} batches × {}",
+        a.batches, a.batch
+    );
+    println!(
+        "passive stride, tight tolerances:  {tight_us:.3} µs ({tight_evals:.0} RHS evaluations)"
+    );
+    println!(
+        "sin+cos pair: libm {libm_ns:.2} ns, std {std_ns:.2} ns → libm costs {libm_extra_us:+.3} µs per thesis stride"
+    );
+    Ok(())
+}

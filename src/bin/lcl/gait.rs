@@ -1,0 +1,118 @@
+//! `lcl gait`: the passive long-period gait by continuation, or a sweep over slopes.
+
+use clap::Args;
+use limit_cycle_lab::analysis::{FixedPoint, GaitTracker};
+use serde_json::{Value, json};
+
+use crate::args::{ModelArgs, fmt_state, print_json};
+
+/// Arguments of `lcl gait`.
+#[derive(Args, Debug)]
+pub struct GaitArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Sweep START:END:STEP in rad instead of one slope (continuation from slope to slope).
+    #[arg(long, allow_hyphen_values = true)]
+    pub sweep: Option<String>,
+}
+
+/// JSON object of one gait (the CLI contract).
+pub fn gait_json(slope: f64, foot_mass: f64, fp: &FixedPoint) -> Value {
+    json!({
+        "slope": slope,
+        "foot_mass": foot_mass,
+        "fixed_point": fp.state.to_array(),
+        "step_time": fp.step_time,
+        "eigenvalues": fp.eigenvalues.iter().map(|z| [z.re, z.im]).collect::<Vec<_>>(),
+        "spectral_radius": fp.spectral_radius,
+        "stable": fp.stable(),
+        "energy": fp.energy,
+        "impact_loss": fp.impact_loss,
+    })
+}
+
+fn parse_sweep(s: &str) -> Result<Vec<f64>, String> {
+    let parts: Vec<&str> = s.split(':').collect();
+    let bad = || format!("--sweep expects START:END:STEP (rad), got {s:?}");
+    let [a, b, c] = parts.as_slice() else {
+        return Err(bad());
+    };
+    let num = |x: &str| {
+        x.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(bad)
+    };
+    let (start, end, step) = (num(a)?, num(b)?, num(c)?);
+    if step <= 0.0 {
+        return Err("--sweep STEP must be positive".into());
+    }
+    let n = ((end - start) / step + 1e-9).floor();
+    if n < 0.0 {
+        return Err("--sweep END must not be below START".into());
+    }
+    if n > 10_000.0 {
+        return Err("--sweep has more than 10000 points".into());
+    }
+    Ok((0..=n as usize).map(|i| start + step * i as f64).collect())
+}
+
+/// Runs `lcl gait`.
+pub fn run(a: &GaitArgs) -> Result<(), String> {
+    a.model.model()?;
+    let slopes = match &a.sweep {
+        Some(s) => parse_sweep(s)?,
+        None => vec![a.model.slope],
+    };
+    let mut tracker =
+        GaitTracker::new(a.model.params(), a.model.options()).map_err(|e| e.to_string())?;
+    let mut rows = Vec::new();
+    for &slope in &slopes {
+        // Keep a sweep going past a slope without a gait; report it.
+        match tracker.solve(slope) {
+            Ok(fp) => rows.push((slope, Ok(fp))),
+            Err(e) if a.sweep.is_some() => rows.push((slope, Err(e.to_string()))),
+            Err(e) => return Err(e.to_string()),
+        }
+    }
+    if a.model.json {
+        let items: Vec<Value> = rows
+            .iter()
+            .map(|(s, r)| match r {
+                Ok(fp) => gait_json(*s, a.model.foot_mass, fp),
+                Err(e) => json!({"slope": s, "foot_mass": a.model.foot_mass, "error": e}),
+            })
+            .collect();
+        return print_json(&if a.sweep.is_some() {
+            Value::Array(items)
+        } else {
+            items[0].clone()
+        });
+    }
+    println!(
+        "{:>8} {:>46} {:>9} {:>8} {:>6} {:>10} {:>8}  eigenvalues",
+        "slope", "fixed point [θ, φ, θ̇, φ̇]", "step (s)", "|λ|max", "stable", "E (J)", "loss (J)"
+    );
+    for (slope, r) in &rows {
+        match r {
+            Ok(fp) => println!(
+                "{:>8.4} {:>46} {:>9.5} {:>8.5} {:>6} {:>10.6} {:>8.6}  {}",
+                slope,
+                fmt_state(&fp.state),
+                fp.step_time,
+                fp.spectral_radius,
+                if fp.stable() { "yes" } else { "no" },
+                fp.energy,
+                fp.impact_loss,
+                fp.eigenvalues
+                    .iter()
+                    .map(|z| format!("{:.4}{:+.4}i", z.re, z.im))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            Err(e) => println!("{slope:>8.4} {e}"),
+        }
+    }
+    Ok(())
+}

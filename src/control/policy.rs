@@ -1,0 +1,179 @@
+//! The two impedance-controller forms of Section 2, as policies for learning:
+//! unconstrained, τ_i = gᵀ w_i with 2N weights (eq. 4), and potential-field
+//! constrained, ψ = gᵀ w and τ = −∇ψ = −(∂g/∂q)ᵀ w with N weights (eq. 7–9).
+
+use serde::{Deserialize, Serialize};
+
+use crate::control::Controller;
+use crate::control::rbf::RbfBasis;
+
+/// Which parameterization.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Param {
+    /// Potential-field constrained: τ = −∇ψ.
+    #[serde(rename = "pf")]
+    Pf,
+    /// Unconstrained: one weight vector per joint.
+    #[serde(rename = "unconstrained")]
+    Unconstrained,
+}
+
+impl Param {
+    /// "pf" or "unconstrained".
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Self::Pf => "pf",
+            Self::Unconstrained => "unconstrained",
+        }
+    }
+
+    /// Parses "pf" or "unconstrained".
+    pub fn parse(s: &str) -> Result<Self, String> {
+        match s {
+            "pf" => Ok(Self::Pf),
+            "unconstrained" => Ok(Self::Unconstrained),
+            other => Err(format!("unknown parameterization {other:?}: expected \"pf\" or \"unconstrained\"")),
+        }
+    }
+
+    /// Weights for N basis functions: N (PF) or 2N (unconstrained).
+    pub fn n_weights(&self, n_basis: usize) -> usize {
+        match self {
+            Self::Pf => n_basis,
+            Self::Unconstrained => 2 * n_basis,
+        }
+    }
+}
+
+/// An RBF impedance controller τ(q).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Policy {
+    param: Param,
+    basis: RbfBasis,
+    /// PF: N weights of ψ. Unconstrained: 2N, ankle (τ_θ) first, then hip (τ_φ).
+    weights: Vec<f64>,
+}
+
+impl Policy {
+    /// Checks that the weight count fits the form and every weight is finite.
+    pub fn new(param: Param, basis: RbfBasis, weights: Vec<f64>) -> Result<Self, String> {
+        let expected = param.n_weights(basis.len());
+        if weights.len() != expected {
+            return Err(format!(
+                "{} policy with {} centres needs {expected} weights, got {}",
+                param.as_str(),
+                basis.len(),
+                weights.len()
+            ));
+        }
+        if let Some(i) = weights.iter().position(|w| !w.is_finite()) {
+            return Err(format!("weight {i} is not finite"));
+        }
+        Ok(Self { param, basis, weights })
+    }
+
+    /// The form.
+    pub fn param(&self) -> Param {
+        self.param
+    }
+
+    /// The basis.
+    pub fn basis(&self) -> &RbfBasis {
+        &self.basis
+    }
+
+    /// The weights.
+    pub fn weights(&self) -> &[f64] {
+        &self.weights
+    }
+
+    /// The same policy with other weights (e.g. a PoWER perturbation).
+    pub fn with_weights(&self, weights: Vec<f64>) -> Result<Self, String> {
+        Self::new(self.param, self.basis.clone(), weights)
+    }
+
+    /// ψ(q) in J for the PF form (eq. 8); `None` for the unconstrained form or outside all supports.
+    pub fn potential(&self, q: [f64; 2]) -> Option<f64> {
+        if self.param != Param::Pf {
+            return None;
+        }
+        let (mut sum_f, mut sum_wf) = (0.0, 0.0);
+        self.basis.for_each_active(q, |a| {
+            sum_f += a.f;
+            sum_wf += self.weights[a.index] * a.f;
+        });
+        sum_f.is_normal().then(|| sum_wf / sum_f)
+    }
+
+    /// PF energy budget max ψ − min ψ over the region the supports cover, in J, and
+    /// ψ(q_start) − min ψ. The most work the field can do along any path.
+    /// Sampled on a grid of spacing radius/`resolution` plus the centres.
+    pub fn pf_budget(&self, q_start: [f64; 2], resolution: usize) -> Option<(f64, f64)> {
+        if self.param != Param::Pf {
+            return None;
+        }
+        let r = self.basis.radius();
+        let c = self.basis.centers();
+        let lo = [0, 1].map(|k| c.iter().map(|p| p[k]).fold(f64::INFINITY, f64::min) - r);
+        let hi = [0, 1].map(|k| c.iter().map(|p| p[k]).fold(f64::NEG_INFINITY, f64::max) + r);
+        let h = r / resolution.max(1) as f64;
+        let n = [0, 1].map(|k| ((hi[k] - lo[k]) / h).ceil() as usize);
+        let (mut min, mut max) = (f64::INFINITY, f64::NEG_INFINITY);
+        let mut visit = |q: [f64; 2]| {
+            if let Some(psi) = self.potential(q) {
+                min = min.min(psi);
+                max = max.max(psi);
+            }
+        };
+        for i in 0..=n[0] {
+            for j in 0..=n[1] {
+                visit([lo[0] + i as f64 * h, lo[1] + j as f64 * h]);
+            }
+        }
+        c.iter().for_each(|&q| visit(q));
+        let start = self.potential(q_start).unwrap_or(min);
+        (max >= min).then(|| (max - min, start - min))
+    }
+}
+
+impl Controller for Policy {
+    #[inline]
+    fn torque(&self, q: [f64; 2]) -> [f64; 2] {
+        let w = &self.weights;
+        let mut sum_f = 0.0;
+        match self.param {
+            Param::Pf => {
+                let (mut sum_wf, mut c, mut d) = (0.0, [0.0; 2], [0.0; 2]);
+                self.basis.for_each_active(q, |a| {
+                    let wj = w[a.index];
+                    sum_f += a.f;
+                    sum_wf += wj * a.f;
+                    for k in 0..2 {
+                        c[k] += a.grad_part[k];
+                        d[k] += wj * a.grad_part[k];
+                    }
+                });
+                if !sum_f.is_normal() {
+                    return [0.0, 0.0];
+                }
+                // Eq. C-18 summed over j: −∇ψ = 20 s² (D − C ψ) / Σf.
+                let k20 = 20.0 * self.basis.scale() * self.basis.scale() / sum_f;
+                let psi = sum_wf / sum_f;
+                [k20 * (d[0] - c[0] * psi), k20 * (d[1] - c[1] * psi)]
+            }
+            Param::Unconstrained => {
+                let n = self.basis.len();
+                let mut t = [0.0; 2];
+                self.basis.for_each_active(q, |a| {
+                    sum_f += a.f;
+                    t[0] += w[a.index] * a.f;
+                    t[1] += w[n + a.index] * a.f;
+                });
+                if !sum_f.is_normal() {
+                    return [0.0, 0.0];
+                }
+                [t[0] / sum_f, t[1] / sum_f]
+            }
+        }
+    }
+}

@@ -1,0 +1,165 @@
+//! Benchmark of one passive stride (thesis tolerances, no sampling) on the
+//! limit cycle, run in wasm32 (Node, via wasm-bindgen-test-runner) and, for the
+//! ratio, natively with the same loop. `#[ignore]`d, so normal test runs skip
+//! it; `scripts/bench_wasm.sh` runs both and prints the figures.
+//!
+//! wasm32: `cargo test --release --target wasm32-unknown-unknown --no-default-features \
+//!          --test wasm_bench -- --ignored --nocapture`
+//! native: `cargo test --release --no-default-features --test wasm_bench -- --ignored --nocapture`
+//!
+//! Prints `wasm_passive_stride_us=<median µs>` on wasm32 and
+//! `native_passive_stride_us=<median µs>` natively (one line each, machine-readable).
+
+mod common;
+
+use std::hint::black_box;
+
+use limit_cycle_lab::control::Passive;
+use limit_cycle_lab::model::{State, Swm};
+use limit_cycle_lab::sim::{StepOptions, StepOutcome, step, walk};
+
+/// Strides walked from THESIS_X0 before timing, to sit on the limit cycle.
+const CONVERGE_STRIDES: usize = 50;
+/// Strides per timed repetition.
+const STRIDES: usize = 10_000;
+/// Timed repetitions (the median is reported), after one untimed warm-up.
+const REPETITIONS: usize = 11;
+
+#[cfg(target_arch = "wasm32")]
+const TARGET: &str = "wasm";
+#[cfg(not(target_arch = "wasm32"))]
+const TARGET: &str = "native";
+
+/// A millisecond clock: `performance.now()` in JS (sub-ms resolution in Node),
+/// falling back to `Date.now()`; `Instant` natively.
+struct Clock {
+    #[cfg(target_arch = "wasm32")]
+    perf_now: Option<(wasm_bindgen::JsValue, js_sys::Function)>,
+    #[cfg(not(target_arch = "wasm32"))]
+    origin: std::time::Instant,
+}
+
+impl Clock {
+    #[cfg(target_arch = "wasm32")]
+    fn new() -> Self {
+        use wasm_bindgen::{JsCast, JsValue};
+        let perf = js_sys::Reflect::get(&js_sys::global(), &JsValue::from_str("performance"))
+            .ok()
+            .filter(|p| p.is_object());
+        let perf_now = perf.and_then(|p| {
+            let now = js_sys::Reflect::get(&p, &JsValue::from_str("now")).ok()?;
+            Some((p, now.dyn_into::<js_sys::Function>().ok()?))
+        });
+        Self { perf_now }
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn name(&self) -> &'static str {
+        if self.perf_now.is_some() {
+            "performance.now()"
+        } else {
+            "Date.now()"
+        }
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn now_ms(&self) -> f64 {
+        self.perf_now
+            .as_ref()
+            .and_then(|(p, now)| now.call0(p).ok()?.as_f64())
+            .unwrap_or_else(js_sys::Date::now)
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    #[allow(clippy::disallowed_methods)] // a benchmark, not the core: it needs a clock
+    fn new() -> Self {
+        Self {
+            origin: std::time::Instant::now(),
+        }
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    fn name(&self) -> &'static str {
+        "std::time::Instant"
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    fn now_ms(&self) -> f64 {
+        self.origin.elapsed().as_secs_f64() * 1e3
+    }
+}
+
+/// `n` chained passive strides from `start`; returns a checksum of the step
+/// times (so the work cannot be optimized away) and the RHS evaluations.
+fn strides(model: &Swm, start: State, n: usize, options: &StepOptions) -> (f64, usize) {
+    let mut state = start;
+    let mut sum = 0.0;
+    let mut evals = 0;
+    for i in 0..n {
+        match step(model, &Passive, black_box(state), options).expect("valid input") {
+            StepOutcome::HeelStrike(hs) => {
+                sum += hs.step_time;
+                evals += hs.stats.rhs_evals;
+                state = hs.next;
+            }
+            StepOutcome::Fall(f) => panic!("benchmark walker fell at stride {i}: {:?}", f.reason),
+        }
+    }
+    (black_box(sum), evals)
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[ignore = "benchmark: run with --ignored --nocapture (scripts/bench_wasm.sh)"]
+fn bench_passive_stride() {
+    let model = Swm::reference();
+    let options = StepOptions::default(); // thesis tolerances, no sampling
+    let settle = walk(
+        &model,
+        &Passive,
+        State::THESIS_X0,
+        CONVERGE_STRIDES,
+        0.0,
+        &options,
+    )
+    .expect("valid input");
+    assert!(settle.walked(), "the passive walker fell while converging");
+    let start = settle.final_state().expect("walked at least one stride");
+
+    let clock = Clock::new();
+    let (checksum, evals) = strides(&model, start, STRIDES, &options); // warm-up
+    let mut per_stride_us = Vec::with_capacity(REPETITIONS);
+    for _ in 0..REPETITIONS {
+        let t0 = clock.now_ms();
+        let (sum, _) = strides(&model, start, STRIDES, &options);
+        let t1 = clock.now_ms();
+        assert_eq!(
+            sum.to_bits(),
+            checksum.to_bits(),
+            "repetitions must be identical"
+        );
+        per_stride_us.push((t1 - t0) * 1e3 / STRIDES as f64);
+    }
+    let reps: Vec<String> = per_stride_us.iter().map(|v| format!("{v:.3}")).collect();
+    let min = per_stride_us.iter().copied().fold(f64::INFINITY, f64::min);
+    let us = median(per_stride_us);
+    out!(
+        "{TARGET}: {REPETITIONS} repetitions x {STRIDES} strides ({}), {:.1} RHS evaluations/stride, \
+         mean step time {:.6} s; µs/stride per repetition: [{}], min {min:.3}",
+        clock.name(),
+        evals as f64 / STRIDES as f64,
+        checksum / STRIDES as f64,
+        reps.join(", ")
+    );
+    out!("{TARGET}_passive_stride_us={us:.3}");
+}
