@@ -10,10 +10,7 @@ source scripts/lib/ensure_tools.sh
 step() { printf '\n==> %s\n' "$*"; }
 
 step "tools"
-ensure_rust_components
-ensure_wasm_target
-ensure_wasm_bindgen
-ensure_node
+ensure_test_tools
 
 step "cargo fmt --check"
 cargo fmt --all -- --check

@@ -7,6 +7,7 @@
 pub mod analysis;
 pub mod control;
 pub mod integrate;
+pub mod learn;
 pub mod linalg;
 pub mod math;
 pub mod model;

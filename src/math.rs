@@ -28,14 +28,16 @@ pub fn cos(x: f64) -> f64 {
 #[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     let high = ((x.to_bits() >> 32) as u32) & 0x7fff_ffff;
-    if high <= 0x3fe9_21fb && high >= 0x3e46_a09e {
+    if (0x3e46_a09e..=0x3fe9_21fb).contains(&high) {
         (kernel_sin(x), kernel_cos(x))
     } else {
         libm::sincos(x)
     }
 }
 
-/// musl/FreeBSD `__sin(x, 0, 0)` on [−π/4, π/4] (as in `libm` 0.2).
+/// musl/FreeBSD `__sin(x, 0, 0)` on [−π/4, π/4] (as in `libm` 0.2); the
+/// constants are the kernel's own, digit for digit.
+#[allow(clippy::excessive_precision)]
 #[inline(always)]
 fn kernel_sin(x: f64) -> f64 {
     const S1: f64 = -1.66666666666666324348e-01;
@@ -51,6 +53,7 @@ fn kernel_sin(x: f64) -> f64 {
     x + v * (S1 + z * r)
 }
 
+#[allow(clippy::excessive_precision)]
 /// musl/FreeBSD `__cos(x, 0)` on [−π/4, π/4] (as in `libm` 0.2).
 #[inline(always)]
 fn kernel_cos(x: f64) -> f64 {
@@ -118,10 +121,14 @@ mod tests {
     fn sin_cos_is_bit_identical_to_libm() {
         // A deterministic sweep plus edge values around the fast-path bounds.
         let mut x = 0.0_f64;
-        let mut check = |v: f64| {
+        let check = |v: f64| {
             let (s, c) = sin_cos(v);
             let (ls, lc) = libm::sincos(v);
-            assert_eq!((s.to_bits(), c.to_bits()), (ls.to_bits(), lc.to_bits()), "x = {v:e}");
+            assert_eq!(
+                (s.to_bits(), c.to_bits()),
+                (ls.to_bits(), lc.to_bits()),
+                "x = {v:e}"
+            );
         };
         for i in 0..200_000u64 {
             // Weyl sequence over (−2, 2) and its tiny-scale image.
@@ -131,7 +138,17 @@ mod tests {
             check(v * 1e-9);
             check(f64::from_bits(0x3fe9_21fb_0000_0000 + (i % 0x1_0000_0000)));
         }
-        for v in [0.0, -0.0, f64::MIN_POSITIVE, 1e-300, std::f64::consts::FRAC_PI_4, 3.0, -1e6, f64::NAN, f64::INFINITY] {
+        for v in [
+            0.0,
+            -0.0,
+            f64::MIN_POSITIVE,
+            1e-300,
+            std::f64::consts::FRAC_PI_4,
+            3.0,
+            -1e6,
+            f64::NAN,
+            f64::INFINITY,
+        ] {
             let (s, c) = sin_cos(v);
             let (ls, lc) = libm::sincos(v);
             assert!(s.to_bits() == ls.to_bits() || (s.is_nan() && ls.is_nan()));

@@ -61,6 +61,7 @@ impl Case {
 
     /// The case's model with the reference L, m_h, g.
     pub fn params(&self) -> Option<SwmParams> {
-        self.slope_and_foot_mass().map(|(s, m)| SwmParams::with_slope_and_foot_mass(s, m))
+        self.slope_and_foot_mass()
+            .map(|(s, m)| SwmParams::with_slope_and_foot_mass(s, m))
     }
 }

@@ -22,7 +22,10 @@ pub struct BasisSettings {
 
 impl Default for BasisSettings {
     fn default() -> Self {
-        Self { n_centers: 50, support_radius: SUPPORT_RADIUS_10_DEG }
+        Self {
+            n_centers: 50,
+            support_radius: SUPPORT_RADIUS_10_DEG,
+        }
     }
 }
 
@@ -55,7 +58,11 @@ pub fn select_centers(path: &[[f64; 2]], n: usize) -> Vec<[f64; 2]> {
             scored.push((distance_to_path(c, path), c));
         }
     }
-    scored.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1[0].total_cmp(&b.1[0])).then(a.1[1].total_cmp(&b.1[1])));
+    scored.sort_by(|a, b| {
+        a.0.total_cmp(&b.0)
+            .then(a.1[0].total_cmp(&b.1[0]))
+            .then(a.1[1].total_cmp(&b.1[1]))
+    });
     scored.into_iter().take(n).map(|(_, c)| c).collect()
 }
 
@@ -63,12 +70,18 @@ fn distance_to_path(c: [f64; 2], path: &[[f64; 2]]) -> f64 {
     let seg = |a: [f64; 2], b: [f64; 2]| {
         let ab = [b[0] - a[0], b[1] - a[1]];
         let len2 = ab[0] * ab[0] + ab[1] * ab[1];
-        let t = if len2 > 0.0 { (((c[0] - a[0]) * ab[0] + (c[1] - a[1]) * ab[1]) / len2).clamp(0.0, 1.0) } else { 0.0 };
+        let t = if len2 > 0.0 {
+            (((c[0] - a[0]) * ab[0] + (c[1] - a[1]) * ab[1]) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         let p = [a[0] + t * ab[0] - c[0], a[1] + t * ab[1] - c[1]];
         (p[0] * p[0] + p[1] * p[1]).sqrt()
     };
     if path.len() == 1 {
         return seg(path[0], path[0]);
     }
-    path.windows(2).map(|w| seg(w[0], w[1])).fold(f64::INFINITY, f64::min)
+    path.windows(2)
+        .map(|w| seg(w[0], w[1]))
+        .fold(f64::INFINITY, f64::min)
 }

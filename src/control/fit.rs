@@ -37,7 +37,11 @@ pub struct Weighting {
 impl Default for Weighting {
     /// Our choice where `RBF_parameters.m` is missing: equal joints, λ_w = 0.5.
     fn default() -> Self {
-        Self { ankle: 1.0, hip: 1.0, torque: 0.5 }
+        Self {
+            ankle: 1.0,
+            hip: 1.0,
+            torque: 0.5,
+        }
     }
 }
 
@@ -65,7 +69,8 @@ pub fn rls(n: usize, rows: &[Row], lambda: f64, packet: usize) -> Result<Vec<f64
                 }
             }
         }
-        let delta = cholesky_solve(&info, &rhs).ok_or("the information matrix is not positive definite")?;
+        let delta =
+            cholesky_solve(&info, &rhs).ok_or("the information matrix is not positive definite")?;
         for (wi, d) in w.iter_mut().zip(delta) {
             *wi += d;
         }
@@ -83,7 +88,9 @@ pub fn rls_per_sample(n: usize, rows: &[Row], lambda: f64) -> Vec<f64> {
     let mut w = vec![0.0; n];
     for row in rows {
         // Π gᵀ (Π symmetric).
-        let pg: Vec<f64> = (0..n).map(|i| row.entries.iter().map(|&(j, v)| pi[i][j] * v).sum()).collect();
+        let pg: Vec<f64> = (0..n)
+            .map(|i| row.entries.iter().map(|&(j, v)| pi[i][j] * v).sum())
+            .collect();
         let gpg: f64 = row.entries.iter().map(|&(j, v)| v * pg[j]).sum();
         let denom = gpg + 1.0 / row.weight;
         let predicted: f64 = row.entries.iter().map(|&(j, v)| v * w[j]).sum();
@@ -112,7 +119,9 @@ pub fn batch(n: usize, rows: &[Row], lambda: f64) -> Result<Vec<f64>, String> {
             }
         }
     }
-    let chol = a.cholesky().ok_or("the normal equations are not positive definite")?;
+    let chol = a
+        .cholesky()
+        .ok_or("the normal equations are not positive definite")?;
     Ok(chol.solve(&b).iter().copied().collect())
 }
 
@@ -125,7 +134,7 @@ fn cholesky_solve(s: &[Vec<f64>], b: &[f64]) -> Option<Vec<f64>> {
             let dot: f64 = (0..j).map(|k| l[i][k] * l[j][k]).sum();
             if i == j {
                 let d = s[i][i] - dot;
-                if !(d > 0.0) {
+                if d.is_nan() || d <= 0.0 {
                     return None;
                 }
                 l[i][i] = d.sqrt();

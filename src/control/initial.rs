@@ -4,12 +4,12 @@
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::passive_gait;
+use crate::control::Controller;
 use crate::control::centers::{BasisSettings, select_centers};
 use crate::control::fit::{self, Row, Weighting};
 use crate::control::policy::{Param, Policy};
 use crate::control::rbf::RbfBasis;
 use crate::control::training::{BasinPoint, BasinScan, Sample, ScanGrid, inverse_dynamics_torques};
-use crate::control::Controller;
 use crate::integrate::Tolerances;
 use crate::model::{State, Swm, SwmParams};
 use crate::sim::{StepOptions, StepOutcome, step};
@@ -18,18 +18,12 @@ use crate::sim::{StepOptions, StepOutcome, step};
 pub const PACKET_ROWS: usize = 1024;
 
 /// Everything the fit depends on besides the target model.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct FitSettings {
     /// Centres and support.
     pub basis: BasisSettings,
     /// `None`: unit weights, as the listing runs (`par.weightings = 0`).
     pub weighting: Option<Weighting>,
-}
-
-impl Default for FitSettings {
-    fn default() -> Self {
-        Self { basis: BasisSettings::default(), weighting: None }
-    }
 }
 
 /// Training data shared by every case and form: the scanned basin and its samples.
@@ -48,7 +42,11 @@ impl TrainingData {
     pub fn generate() -> Result<Self, String> {
         let (job, path) = Self::start()?;
         let (points, samples) = job.finish();
-        Ok(Self { points, samples, reference_path: path })
+        Ok(Self {
+            points,
+            samples,
+            reference_path: path,
+        })
     }
 
     /// A resumable scan plus the reference path, for callers that show progress.
@@ -57,17 +55,31 @@ impl TrainingData {
         let options = StepOptions::with_tolerances(Tolerances::THESIS);
         let gait = passive_gait(*reference.params(), options).map_err(|e| e.to_string())?;
         let path = reference_path(&reference, gait.state)?;
-        Ok((BasinScan::new(reference, gait.state, ScanGrid::default(), Tolerances::THESIS), path))
+        Ok((
+            BasinScan::new(
+                reference,
+                gait.state,
+                ScanGrid::default(),
+                Tolerances::THESIS,
+            ),
+            path,
+        ))
     }
 
     /// Number of converged runs.
     pub fn n_converged(&self) -> usize {
-        self.points.iter().filter(|p| p.outcome == crate::control::training::BasinOutcome::Converged).count()
+        self.points
+            .iter()
+            .filter(|p| p.outcome == crate::control::training::BasinOutcome::Converged)
+            .count()
     }
 }
 
 fn reference_path(reference: &Swm, start: State) -> Result<Vec<[f64; 2]>, String> {
-    let options = StepOptions { sample_dt: Some(0.005), ..StepOptions::with_tolerances(Tolerances::THESIS) };
+    let options = StepOptions {
+        sample_dt: Some(0.005),
+        ..StepOptions::with_tolerances(Tolerances::THESIS)
+    };
     match step(reference, &crate::control::Passive, start, &options).map_err(|e| e.to_string())? {
         StepOutcome::HeelStrike(hs) => Ok(hs
             .trajectory
@@ -93,17 +105,32 @@ pub struct FitReport {
 
 /// Builds the RBF basis from the reference path.
 pub fn basis_for(data: &TrainingData, settings: &BasisSettings) -> Result<RbfBasis, String> {
-    RbfBasis::new(select_centers(&data.reference_path, settings.n_centers), settings.scale())
+    RbfBasis::new(
+        select_centers(&data.reference_path, settings.n_centers),
+        settings.scale(),
+    )
 }
 
 /// The design rows of one form, for torques `tau` at the training samples.
-pub fn design_rows(param: Param, basis: &RbfBasis, samples: &[Sample], tau: &[[f64; 2]], weighting: Option<Weighting>) -> Vec<Vec<Row>> {
+pub fn design_rows(
+    param: Param,
+    basis: &RbfBasis,
+    samples: &[Sample],
+    tau: &[[f64; 2]],
+    weighting: Option<Weighting>,
+) -> Vec<Vec<Row>> {
     let max = [0, 1].map(|k| tau.iter().map(|t| t[k].abs()).fold(0.0, f64::max));
     let weight = |k: usize, t: f64| match weighting {
         None => 1.0,
         Some(w) => {
             let joint = if k == 0 { w.ankle } else { w.hip };
-            joint * (1.0 - if max[k] > 0.0 { w.torque * t.abs() / max[k] } else { 0.0 })
+            joint
+                * (1.0
+                    - if max[k] > 0.0 {
+                        w.torque * t.abs() / max[k]
+                    } else {
+                        0.0
+                    })
         }
     };
     match param {
@@ -112,7 +139,11 @@ pub fn design_rows(param: Param, basis: &RbfBasis, samples: &[Sample], tau: &[[f
                 samples
                     .iter()
                     .zip(tau)
-                    .map(|(s, t)| Row { entries: basis.normalized(s.q), target: t[k], weight: weight(k, t[k]) })
+                    .map(|(s, t)| Row {
+                        entries: basis.normalized(s.q),
+                        target: t[k],
+                        weight: weight(k, t[k]),
+                    })
                     .filter(|r| !r.entries.is_empty())
                     .collect()
             })
@@ -125,19 +156,32 @@ pub fn design_rows(param: Param, basis: &RbfBasis, samples: &[Sample], tau: &[[f
                     continue;
                 }
                 for k in 0..2 {
-                    rows.push(Row { entries: g.iter().map(|&(j, v)| (j, v[k])).collect(), target: t[k], weight: weight(k, t[k]) });
+                    rows.push(Row {
+                        entries: g.iter().map(|&(j, v)| (j, v[k])).collect(),
+                        target: t[k],
+                        weight: weight(k, t[k]),
+                    });
                 }
             }
             // ψ is defined up to a constant (Σg = 1): fix it with Σw = N (listing line 40).
             let n = basis.len();
-            rows.push(Row { entries: (0..n).map(|j| (j, 1.0)).collect(), target: n as f64, weight: 1.0 });
+            rows.push(Row {
+                entries: (0..n).map(|j| (j, 1.0)).collect(),
+                target: n as f64,
+                weight: 1.0,
+            });
             vec![rows]
         }
     }
 }
 
 /// Fits `param` so that `target` follows the reference trajectories.
-pub fn fit_policy(data: &TrainingData, target: &SwmParams, param: Param, settings: &FitSettings) -> Result<FitReport, String> {
+pub fn fit_policy(
+    data: &TrainingData,
+    target: &SwmParams,
+    param: Param,
+    settings: &FitSettings,
+) -> Result<FitReport, String> {
     let model = Swm::new(*target).map_err(|e| e.to_string())?;
     if data.samples.is_empty() {
         return Err("no training samples: no scanned run converged".into());
@@ -145,7 +189,12 @@ pub fn fit_policy(data: &TrainingData, target: &SwmParams, param: Param, setting
     let basis = basis_for(data, &settings.basis)?;
     let tau = inverse_dynamics_torques(&model, &data.samples);
     let problems = design_rows(param, &basis, &data.samples, &tau, settings.weighting);
-    let lambda = problems.iter().flatten().map(|r| r.weight).fold(1.0, f64::min) * 0.1;
+    let lambda = problems
+        .iter()
+        .flatten()
+        .map(|r| r.weight)
+        .fold(1.0, f64::min)
+        * 0.1;
     let mut weights = Vec::new();
     for rows in &problems {
         weights.extend(fit::rls(basis.len(), rows, lambda, PACKET_ROWS)?);
@@ -159,5 +208,9 @@ pub fn fit_policy(data: &TrainingData, target: &SwmParams, param: Param, setting
         }
     }
     let n = data.samples.len() as f64;
-    Ok(FitReport { policy, n_samples: data.samples.len(), rms_error: sq.map(|v| (v / n).sqrt()) })
+    Ok(FitReport {
+        policy,
+        n_samples: data.samples.len(),
+        rms_error: sq.map(|v| (v / n).sqrt()),
+    })
 }

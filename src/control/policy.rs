@@ -32,7 +32,9 @@ impl Param {
         match s {
             "pf" => Ok(Self::Pf),
             "unconstrained" => Ok(Self::Unconstrained),
-            other => Err(format!("unknown parameterization {other:?}: expected \"pf\" or \"unconstrained\"")),
+            other => Err(format!(
+                "unknown parameterization {other:?}: expected \"pf\" or \"unconstrained\""
+            )),
         }
     }
 
@@ -52,6 +54,8 @@ pub struct Policy {
     basis: RbfBasis,
     /// PF: N weights of ψ. Unconstrained: 2N, ankle (τ_θ) first, then hip (τ_φ).
     weights: Vec<f64>,
+    /// The weights laid out per lookup candidate (see `RbfBasis::sums`).
+    packed: Vec<[f64; 2]>,
 }
 
 impl Policy {
@@ -69,7 +73,17 @@ impl Policy {
         if let Some(i) = weights.iter().position(|w| !w.is_finite()) {
             return Err(format!("weight {i} is not finite"));
         }
-        Ok(Self { param, basis, weights })
+        let n = basis.len();
+        let packed = match param {
+            Param::Pf => basis.pack_weights(|j| [weights[j], 0.0]),
+            Param::Unconstrained => basis.pack_weights(|j| [weights[j], weights[n + j]]),
+        };
+        Ok(Self {
+            param,
+            basis,
+            weights,
+            packed,
+        })
     }
 
     /// The form.
@@ -97,12 +111,8 @@ impl Policy {
         if self.param != Param::Pf {
             return None;
         }
-        let (mut sum_f, mut sum_wf) = (0.0, 0.0);
-        self.basis.for_each_active(q, |a| {
-            sum_f += a.f;
-            sum_wf += self.weights[a.index] * a.f;
-        });
-        sum_f.is_normal().then(|| sum_wf / sum_f)
+        let sums = self.basis.sums(q, &self.packed);
+        sums.f.is_normal().then(|| sums.wf[0] / sums.f)
     }
 
     /// PF energy budget max ψ − min ψ over the region the supports cover, in J, and
@@ -132,48 +142,28 @@ impl Policy {
         }
         c.iter().for_each(|&q| visit(q));
         let start = self.potential(q_start).unwrap_or(min);
-        (max >= min).then(|| (max - min, start - min))
+        (max >= min).then_some((max - min, start - min))
     }
 }
 
 impl Controller for Policy {
     #[inline]
     fn torque(&self, q: [f64; 2]) -> [f64; 2] {
-        let w = &self.weights;
-        let mut sum_f = 0.0;
+        let sums = self.basis.sums(q, &self.packed);
+        if !sums.f.is_normal() {
+            return [0.0, 0.0];
+        }
         match self.param {
             Param::Pf => {
-                let (mut sum_wf, mut c, mut d) = (0.0, [0.0; 2], [0.0; 2]);
-                self.basis.for_each_active(q, |a| {
-                    let wj = w[a.index];
-                    sum_f += a.f;
-                    sum_wf += wj * a.f;
-                    for k in 0..2 {
-                        c[k] += a.grad_part[k];
-                        d[k] += wj * a.grad_part[k];
-                    }
-                });
-                if !sum_f.is_normal() {
-                    return [0.0, 0.0];
-                }
                 // Eq. C-18 summed over j: −∇ψ = 20 s² (D − C ψ) / Σf.
-                let k20 = 20.0 * self.basis.scale() * self.basis.scale() / sum_f;
-                let psi = sum_wf / sum_f;
-                [k20 * (d[0] - c[0] * psi), k20 * (d[1] - c[1] * psi)]
+                let k20 = 20.0 * self.basis.scale() * self.basis.scale() / sums.f;
+                let psi = sums.wf[0] / sums.f;
+                [
+                    k20 * (sums.d[0] - sums.c[0] * psi),
+                    k20 * (sums.d[1] - sums.c[1] * psi),
+                ]
             }
-            Param::Unconstrained => {
-                let n = self.basis.len();
-                let mut t = [0.0; 2];
-                self.basis.for_each_active(q, |a| {
-                    sum_f += a.f;
-                    t[0] += w[a.index] * a.f;
-                    t[1] += w[n + a.index] * a.f;
-                });
-                if !sum_f.is_normal() {
-                    return [0.0, 0.0];
-                }
-                [t[0] / sum_f, t[1] / sum_f]
-            }
+            Param::Unconstrained => [sums.wf[0] / sums.f, sums.wf[1] / sums.f],
         }
     }
 }

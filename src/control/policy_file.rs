@@ -46,7 +46,10 @@ pub struct PolicyFile {
 impl PolicyFile {
     /// Wraps a policy with its model and provenance (the crate version is added).
     pub fn new(policy: &Policy, model: SwmParams, mut provenance: Map<String, Value>) -> Self {
-        provenance.insert("crate_version".into(), Value::from(env!("CARGO_PKG_VERSION")));
+        provenance.insert(
+            "crate_version".into(),
+            Value::from(env!("CARGO_PKG_VERSION")),
+        );
         Self {
             format: FORMAT.into(),
             version: VERSION,
@@ -66,14 +69,23 @@ impl PolicyFile {
 
     /// Parses and validates a policy file; the error names the offending field.
     pub fn from_json(text: &str) -> Result<Self, String> {
-        let file: PolicyFile = serde_json::from_str(text).map_err(|e| format!("not a valid policy file: {e}"))?;
+        let file: PolicyFile =
+            serde_json::from_str(text).map_err(|e| format!("not a valid policy file: {e}"))?;
         if file.format != FORMAT {
-            return Err(format!("field \"format\" is {:?}, expected {FORMAT:?}", file.format));
+            return Err(format!(
+                "field \"format\" is {:?}, expected {FORMAT:?}",
+                file.format
+            ));
         }
         if file.version != VERSION {
-            return Err(format!("field \"version\" is {}, this program reads version {VERSION}", file.version));
+            return Err(format!(
+                "field \"version\" is {}, this program reads version {VERSION}",
+                file.version
+            ));
         }
-        file.model.validate().map_err(|e| format!("field \"model\": {e}"))?;
+        file.model
+            .validate()
+            .map_err(|e| format!("field \"model\": {e}"))?;
         file.policy()?;
         Ok(file)
     }
@@ -81,9 +93,14 @@ impl PolicyFile {
     /// The policy, validated.
     pub fn policy(&self) -> Result<Policy, String> {
         let basis = RbfBasis::new(self.centers.clone(), self.radius_scale).map_err(|e| {
-            let field = if e.contains("scale") { "radius_scale" } else { "centers" };
+            let field = if e.contains("scale") {
+                "radius_scale"
+            } else {
+                "centers"
+            };
             format!("field \"{field}\": {e}")
         })?;
-        Policy::new(self.param, basis, self.weights.clone()).map_err(|e| format!("field \"weights\": {e}"))
+        Policy::new(self.param, basis, self.weights.clone())
+            .map_err(|e| format!("field \"weights\": {e}"))
     }
 }

@@ -9,7 +9,7 @@
 //! −∇ψ = 20 s² (Σ w(1−r)³δ / Σf − (Σ(1−r)³δ)(Σ w f) / (Σf)²).
 
 /// Cell side of the lookup grid, in units of the support radius 1/s.
-const CELLS_PER_RADIUS: f64 = 2.0;
+const CELLS_PER_RADIUS: f64 = 6.0;
 
 /// A set of RBF centres with a common scale s and a cell index for lookups.
 #[derive(Clone, Debug, PartialEq)]
@@ -19,8 +19,31 @@ pub struct RbfBasis {
     origin: [f64; 2],
     cell: f64,
     dims: [usize; 2],
-    /// Per cell, the centres whose support intersects the cell.
-    cells: Vec<Vec<u16>>,
+    /// Per cell, the centres whose support intersects the cell, stored flat
+    /// (structure of arrays, padded to a multiple of [`LANES`] with far-away dummies).
+    cell_start: Vec<u32>,
+    cand_x: Vec<f64>,
+    cand_y: Vec<f64>,
+    /// Centre index of each candidate; `u16::MAX` marks padding.
+    cand_j: Vec<u16>,
+}
+
+/// Block width of the candidate loop.
+pub const LANES: usize = 4;
+/// Position of padding candidates: outside every support.
+const FAR: f64 = 1e9;
+
+/// Sums over the centres at q, from [`RbfBasis::sums`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Sums {
+    /// Σ f_j.
+    pub f: f64,
+    /// Σ w_j f_j for the two weight lanes.
+    pub wf: [f64; 2],
+    /// Σ (1 − r_j)³ δ_j.
+    pub c: [f64; 2],
+    /// Σ w_j (1 − r_j)³ δ_j for weight lane 0.
+    pub d: [f64; 2],
 }
 
 /// One basis function's contribution at q.
@@ -38,10 +61,16 @@ impl RbfBasis {
     /// Builds the basis; `scale` is s in 1/rad (support radius 1/s).
     pub fn new(centers: Vec<[f64; 2]>, scale: f64) -> Result<Self, String> {
         if centers.is_empty() || centers.len() > u16::MAX as usize {
-            return Err(format!("need 1 to {} centres, got {}", u16::MAX, centers.len()));
+            return Err(format!(
+                "need 1 to {} centres, got {}",
+                u16::MAX,
+                centers.len()
+            ));
         }
         if !(scale.is_finite() && scale > 0.0) {
-            return Err(format!("radius scale must be positive and finite, got {scale}"));
+            return Err(format!(
+                "radius scale must be positive and finite, got {scale}"
+            ));
         }
         if centers.iter().flatten().any(|v| !v.is_finite()) {
             return Err("centres must be finite".into());
@@ -49,10 +78,16 @@ impl RbfBasis {
         let radius = 1.0 / scale;
         let cell = radius / CELLS_PER_RADIUS;
         let lo = |k: usize| centers.iter().map(|c| c[k]).fold(f64::INFINITY, f64::min) - radius;
-        let hi = |k: usize| centers.iter().map(|c| c[k]).fold(f64::NEG_INFINITY, f64::max) + radius;
+        let hi = |k: usize| {
+            centers
+                .iter()
+                .map(|c| c[k])
+                .fold(f64::NEG_INFINITY, f64::max)
+                + radius
+        };
         let origin = [lo(0), lo(1)];
         let dims = [0, 1].map(|k| (((hi(k) - origin[k]) / cell).ceil() as usize).max(1));
-        let mut cells = vec![Vec::new(); dims[0] * dims[1]];
+        let mut cells: Vec<Vec<u16>> = vec![Vec::new(); dims[0] * dims[1]];
         for (j, c) in centers.iter().enumerate() {
             for ix in 0..dims[0] {
                 for iy in 0..dims[1] {
@@ -67,7 +102,111 @@ impl RbfBasis {
                 }
             }
         }
-        Ok(Self { centers, scale, origin, cell, dims, cells })
+        let mut cell_start = Vec::with_capacity(cells.len() + 1);
+        let (mut cand_x, mut cand_y, mut cand_j) = (Vec::new(), Vec::new(), Vec::new());
+        for list in &cells {
+            cell_start.push(cand_j.len() as u32);
+            for &j in list {
+                cand_x.push(centers[j as usize][0]);
+                cand_y.push(centers[j as usize][1]);
+                cand_j.push(j);
+            }
+            while cand_j.len() % LANES != 0 {
+                cand_x.push(FAR);
+                cand_y.push(FAR);
+                cand_j.push(u16::MAX);
+            }
+        }
+        cell_start.push(cand_j.len() as u32);
+        Ok(Self {
+            centers,
+            scale,
+            origin,
+            cell,
+            dims,
+            cell_start,
+            cand_x,
+            cand_y,
+            cand_j,
+        })
+    }
+
+    /// Candidate range of the cell containing q, if q is inside the index.
+    #[inline(always)]
+    fn cell_range(&self, q: [f64; 2]) -> Option<std::ops::Range<usize>> {
+        let fx = (q[0] - self.origin[0]) / self.cell;
+        let fy = (q[1] - self.origin[1]) / self.cell;
+        if !(fx >= 0.0 && fy >= 0.0 && fx < self.dims[0] as f64 && fy < self.dims[1] as f64) {
+            return None;
+        }
+        let c = fx as usize * self.dims[1] + fy as usize;
+        Some(self.cell_start[c] as usize..self.cell_start[c + 1] as usize)
+    }
+
+    /// Per-candidate copies of `weights` for [`sums`](Self::sums): `lane(j)`
+    /// gives the two weight lanes of centre j; padding gets zeros.
+    pub fn pack_weights(&self, lane: impl Fn(usize) -> [f64; 2]) -> Vec<[f64; 2]> {
+        self.cand_j
+            .iter()
+            .map(|&j| {
+                if j == u16::MAX {
+                    [0.0; 2]
+                } else {
+                    lane(j as usize)
+                }
+            })
+            .collect()
+    }
+
+    /// The sums of eq. 4/8/C-18 at q in one pass over q's cell.
+    /// `packed` comes from [`pack_weights`](Self::pack_weights).
+    #[inline]
+    pub fn sums(&self, q: [f64; 2], packed: &[[f64; 2]]) -> Sums {
+        let Some(range) = self.cell_range(q) else {
+            return Sums::default();
+        };
+        let s2 = self.scale * self.scale;
+        let (xs, ys, ws) = (
+            &self.cand_x[range.clone()],
+            &self.cand_y[range.clone()],
+            &packed[range],
+        );
+        // Branch-free blocks of LANES candidates with one accumulator per lane
+        // (padding contributes exact zeros); the lanes are summed in a fixed
+        // order, so the result is the same with or without SIMD.
+        let mut acc = [[0.0f64; LANES]; 7];
+        for ((bx, by), bw) in xs
+            .chunks_exact(LANES)
+            .zip(ys.chunks_exact(LANES))
+            .zip(ws.chunks_exact(LANES))
+        {
+            let mut r = [0.0; LANES];
+            for l in 0..LANES {
+                let (dx, dy) = (q[0] - bx[l], q[1] - by[l]);
+                r[l] = (s2 * (dx * dx + dy * dy)).sqrt();
+            }
+            for l in 0..LANES {
+                let (dx, dy) = (q[0] - bx[l], q[1] - by[l]);
+                let u = if r[l] < 1.0 { 1.0 - r[l] } else { 0.0 };
+                let u3 = u * u * u;
+                let f = u3 * u * (4.0 * r[l] + 1.0);
+                let (gx, gy) = (u3 * dx, u3 * dy);
+                acc[0][l] += f;
+                acc[1][l] += bw[l][0] * f;
+                acc[2][l] += bw[l][1] * f;
+                acc[3][l] += gx;
+                acc[4][l] += gy;
+                acc[5][l] += bw[l][0] * gx;
+                acc[6][l] += bw[l][0] * gy;
+            }
+        }
+        let total = |a: &[f64; LANES]| a.iter().fold(0.0, |s, v| s + v);
+        Sums {
+            f: total(&acc[0]),
+            wf: [total(&acc[1]), total(&acc[2])],
+            c: [total(&acc[3]), total(&acc[4])],
+            d: [total(&acc[5]), total(&acc[6])],
+        }
     }
 
     /// The centres (θ, φ) in rad.
@@ -98,20 +237,27 @@ impl RbfBasis {
     /// Calls `visit` for every centre whose support contains q (r < 1).
     #[inline]
     pub fn for_each_active(&self, q: [f64; 2], mut visit: impl FnMut(Active)) {
-        let fx = (q[0] - self.origin[0]) / self.cell;
-        let fy = (q[1] - self.origin[1]) / self.cell;
-        if !(fx >= 0.0 && fy >= 0.0 && fx < self.dims[0] as f64 && fy < self.dims[1] as f64) {
+        let Some(range) = self.cell_range(q) else {
             return;
-        }
-        let s = self.scale;
-        for &j in &self.cells[fx as usize * self.dims[1] + fy as usize] {
+        };
+        let s2 = self.scale * self.scale;
+        for k in range {
+            let j = self.cand_j[k];
+            if j == u16::MAX {
+                continue;
+            }
             let c = self.centers[j as usize];
             let d = [q[0] - c[0], q[1] - c[1]];
-            let r = s * (d[0] * d[0] + d[1] * d[1]).sqrt();
-            if r < 1.0 {
+            let r2 = s2 * (d[0] * d[0] + d[1] * d[1]);
+            if r2 < 1.0 {
+                let r = r2.sqrt();
                 let u = 1.0 - r;
                 let u3 = u * u * u;
-                visit(Active { index: j as usize, f: u3 * u * (4.0 * r + 1.0), grad_part: [u3 * d[0], u3 * d[1]] });
+                visit(Active {
+                    index: j as usize,
+                    f: u3 * u * (4.0 * r + 1.0),
+                    grad_part: [u3 * d[0], u3 * d[1]],
+                });
             }
         }
     }
@@ -140,7 +286,10 @@ impl RbfBasis {
         act.iter()
             .map(|a| {
                 let g = a.f / sum;
-                (a.index, [0, 1].map(|k| k20 * (a.grad_part[k] / sum - g * c[k])))
+                (
+                    a.index,
+                    [0, 1].map(|k| k20 * (a.grad_part[k] / sum - g * c[k])),
+                )
             })
             .collect()
     }

@@ -112,9 +112,25 @@ pub struct BasinScan {
 
 impl BasinScan {
     /// A scan of `grid` on the `reference` model, judged against its passive `fixed_point`.
-    pub fn new(reference: Swm, fixed_point: State, grid: ScanGrid, tolerances: crate::integrate::Tolerances) -> Self {
-        let options = StepOptions { sample_dt: Some(grid.sample_dt), ..StepOptions::with_tolerances(tolerances) };
-        Self { reference, fixed_point, grid, options, next: 0, points: Vec::new(), samples: Vec::new() }
+    pub fn new(
+        reference: Swm,
+        fixed_point: State,
+        grid: ScanGrid,
+        tolerances: crate::integrate::Tolerances,
+    ) -> Self {
+        let options = StepOptions {
+            sample_dt: Some(grid.sample_dt),
+            ..StepOptions::with_tolerances(tolerances)
+        };
+        Self {
+            reference,
+            fixed_point,
+            grid,
+            options,
+            next: 0,
+            points: Vec::new(),
+            samples: Vec::new(),
+        }
     }
 
     /// Scans up to `budget` more initial conditions; returns (done, total).
@@ -123,16 +139,35 @@ impl BasinScan {
         let end = (self.next + budget).min(total);
         for i in self.next..end {
             let start = self.grid.initial_condition(i);
-            let outcome = match walk(&self.reference, &Passive, start, self.grid.steps, 0.0, &self.options) {
+            let outcome = match walk(
+                &self.reference,
+                &Passive,
+                start,
+                self.grid.steps,
+                0.0,
+                &self.options,
+            ) {
                 Ok(w) if w.walked() => {
                     let last = w.final_state().unwrap_or(start);
-                    let near = (last.theta - self.fixed_point.theta).abs() <= self.grid.tolerance[0]
-                        && (last.theta_dot - self.fixed_point.theta_dot).abs() <= self.grid.tolerance[1];
+                    let near = (last.theta - self.fixed_point.theta).abs()
+                        <= self.grid.tolerance[0]
+                        && (last.theta_dot - self.fixed_point.theta_dot).abs()
+                            <= self.grid.tolerance[1];
                     if near {
-                        for s in w.steps.iter().filter_map(|s| s.trajectory.as_ref()).flatten() {
+                        for s in w
+                            .steps
+                            .iter()
+                            .filter_map(|s| s.trajectory.as_ref())
+                            .flatten()
+                        {
                             let x = s.state.to_array();
-                            let qdd = dynamics::stance_terms(&self.reference, x).accelerations([0.0, 0.0]);
-                            self.samples.push(Sample { q: [x[0], x[1]], qd: [x[2], x[3]], qdd });
+                            let qdd = dynamics::stance_terms(&self.reference, x)
+                                .accelerations([0.0, 0.0]);
+                            self.samples.push(Sample {
+                                q: [x[0], x[1]],
+                                qd: [x[2], x[3]],
+                                qdd,
+                            });
                         }
                         BasinOutcome::Converged
                     } else {
@@ -141,7 +176,11 @@ impl BasinScan {
                 }
                 _ => BasinOutcome::Fell,
             };
-            self.points.push(BasinPoint { theta: start.theta, theta_dot: start.theta_dot, outcome });
+            self.points.push(BasinPoint {
+                theta: start.theta,
+                theta_dot: start.theta_dot,
+                outcome,
+            });
         }
         self.next = end;
         (end, total)
@@ -173,6 +212,9 @@ impl BasinScan {
 pub fn inverse_dynamics_torques(modified: &Swm, samples: &[Sample]) -> Vec<[f64; 2]> {
     samples
         .iter()
-        .map(|s| dynamics::stance_terms(modified, [s.q[0], s.q[1], s.qd[0], s.qd[1]]).inverse_dynamics(s.qdd))
+        .map(|s| {
+            dynamics::stance_terms(modified, [s.q[0], s.q[1], s.qd[0], s.qd[1]])
+                .inverse_dynamics(s.qdd)
+        })
         .collect()
 }

@@ -1,6 +1,8 @@
 //! Arguments shared by the subcommands, and their validation.
 
 use clap::Args;
+use limit_cycle_lab::control::Policy;
+use limit_cycle_lab::control::policy_file::PolicyFile;
 use limit_cycle_lab::integrate::Tolerances;
 use limit_cycle_lab::model::{State, Swm, SwmParams};
 use limit_cycle_lab::sim::StepOptions;
@@ -8,16 +10,12 @@ use limit_cycle_lab::sim::StepOptions;
 /// Model parameters and integration mode.
 #[derive(Args, Clone, Debug)]
 pub struct ModelArgs {
-    /// Slope γ in rad.
-    #[arg(long, default_value_t = 0.004, allow_negative_numbers = true)]
-    pub slope: f64,
-    /// Foot mass m_f in kg.
-    #[arg(
-        long = "foot-mass",
-        default_value_t = 0.001,
-        allow_negative_numbers = true
-    )]
-    pub foot_mass: f64,
+    /// Slope γ in rad [default: 0.004, or the policy's].
+    #[arg(long, allow_negative_numbers = true)]
+    pub slope: Option<f64>,
+    /// Foot mass m_f in kg [default: 0.001, or the policy's].
+    #[arg(long = "foot-mass", allow_negative_numbers = true)]
+    pub foot_mass: Option<f64>,
     /// Tight tolerances (rtol 1e-10, atol 1e-12) instead of the thesis' (rtol 1e-3, atol 1e-6).
     #[arg(long)]
     pub tight: bool,
@@ -27,14 +25,28 @@ pub struct ModelArgs {
 }
 
 impl ModelArgs {
-    /// Parameters with the reference L, m_h, g.
-    pub fn params(&self) -> SwmParams {
-        SwmParams::with_slope_and_foot_mass(self.slope, self.foot_mass)
+    /// `base` (the reference model, or a policy's) with the slope and foot mass flags applied.
+    pub fn params_over(&self, base: SwmParams) -> SwmParams {
+        SwmParams {
+            slope: self.slope.unwrap_or(base.slope),
+            foot_mass: self.foot_mass.unwrap_or(base.foot_mass),
+            ..base
+        }
     }
 
-    /// A validated model, or a message naming the bad value.
+    /// Parameters over the reference model.
+    pub fn params(&self) -> SwmParams {
+        self.params_over(SwmParams::default())
+    }
+
+    /// A validated model over `base`, or a message naming the bad value.
+    pub fn model_over(&self, base: SwmParams) -> Result<Swm, String> {
+        Swm::new(self.params_over(base)).map_err(|e| format!("invalid model: {e}"))
+    }
+
+    /// A validated model over the reference, or a message naming the bad value.
     pub fn model(&self) -> Result<Swm, String> {
-        Swm::new(self.params()).map_err(|e| format!("invalid model: {e}"))
+        self.model_over(SwmParams::default())
     }
 
     /// Step options for the chosen tolerances.
@@ -91,4 +103,12 @@ pub fn print_json(value: &serde_json::Value) -> Result<(), String> {
     let text = serde_json::to_string_pretty(value).map_err(|e| e.to_string())?;
     println!("{text}");
     Ok(())
+}
+
+/// Reads a policy file: the policy and the model it was made for.
+pub fn load_policy(path: &std::path::Path) -> Result<(Policy, SwmParams), String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let file = PolicyFile::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok((file.policy()?, file.model))
 }

@@ -7,8 +7,9 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use clap::Args;
-use limit_cycle_lab::analysis::passive_gait;
-use limit_cycle_lab::control::Passive;
+use limit_cycle_lab::analysis::{find_fixed_point, passive_gait};
+use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
+use limit_cycle_lab::control::{Case, Controller, Param, Passive};
 use limit_cycle_lab::integrate::Tolerances;
 use limit_cycle_lab::model::{State, Swm, SwmParams};
 use limit_cycle_lab::sim::{StepOptions, StepOutcome, step};
@@ -43,8 +44,9 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 /// Median µs per stride and RHS evaluations per stride, chaining strides from `start`.
-fn time_strides(
+fn time_strides<C: Controller + ?Sized>(
     model: &Swm,
+    controller: &C,
     start: State,
     options: &StepOptions,
     batch: usize,
@@ -57,7 +59,7 @@ fn time_strides(
         let mut state = start;
         let t0 = Instant::now();
         for _ in 0..batch {
-            match step(model, &Passive, black_box(state), options).map_err(|e| e.to_string())? {
+            match step(model, controller, black_box(state), options).map_err(|e| e.to_string())? {
                 StepOutcome::HeelStrike(hs) => {
                     evals += hs.stats.rhs_evals;
                     strides += 1;
@@ -101,9 +103,35 @@ pub fn run(a: &BenchArgs) -> Result<(), String> {
     let tight = StepOptions::with_tolerances(Tolerances::TIGHT);
     let model = Swm::reference();
     let gait = passive_gait(SwmParams::default(), thesis).map_err(|e| e.to_string())?;
-    let (passive_us, evals) = time_strides(&model, gait.state, &thesis, a.batch, a.batches)?;
-    let (tight_us, tight_evals) =
-        time_strides(&model, gait.state, &tight, (a.batch / 20).max(1), a.batches)?;
+    let (passive_us, evals) =
+        time_strides(&model, &Passive, gait.state, &thesis, a.batch, a.batches)?;
+    let (tight_us, tight_evals) = time_strides(
+        &model,
+        &Passive,
+        gait.state,
+        &tight,
+        (a.batch / 20).max(1),
+        a.batches,
+    )?;
+    // Basin scan plus fit, and the slope-modified PF policy on its own limit cycle.
+    let mut fit_runs = Vec::new();
+    let mut last = None;
+    for _ in 0..5 {
+        let t0 = Instant::now();
+        let data = TrainingData::generate()?;
+        let target = Case::SlopeModified.params().ok_or("no case model")?;
+        let report = fit_policy(&data, &target, Param::Pf, &FitSettings::default())?;
+        fit_runs.push(t0.elapsed().as_secs_f64());
+        last = Some((report.policy, target));
+    }
+    let (policy, target) = last.ok_or("no fit")?;
+    let flat = Swm::new(target).map_err(|e| e.to_string())?;
+    // The limit cycle is found at tight tolerances (at thesis tolerances the
+    // controlled stride map jitters by ~1e-3 rad, too rough for Newton).
+    let cycle =
+        find_fixed_point(&flat, &policy, State::THESIS_X0, &tight).map_err(|e| e.to_string())?;
+    let (controlled_us, controlled_evals) =
+        time_strides(&flat, &policy, cycle.state, &thesis, a.batch, a.batches)?;
     let libm_ns = time_sincos(libm::sincos);
     let std_ns = time_sincos(f64::sin_cos);
     // Two sin/cos pairs per RHS evaluation (see model::dynamics).
@@ -114,6 +142,9 @@ pub fn run(a: &BenchArgs) -> Result<(), String> {
             "rhs_evals_per_stride": evals,
             "strides_timed": a.batch * a.batches,
             "tight_stride_us": tight_us,
+            "controlled_stride_us": controlled_us,
+            "controlled_rhs_evals_per_stride": controlled_evals,
+            "basin_scan_and_fit_s": median(fit_runs.clone()),
             "tight_rhs_evals_per_stride": tight_evals,
             "libm_sincos_ns": libm_ns,
             "std_sincos_ns": std_ns,
@@ -126,6 +157,13 @@ pub fn run(a: &BenchArgs) -> Result<(), String> {
     );
     println!(
         "passive stride, tight tolerances:  {tight_us:.3} µs ({tight_evals:.0} RHS evaluations)"
+    );
+    println!(
+        "controlled stride (slope-modified PF, own limit cycle): {controlled_us:.3} µs ({controlled_evals:.0} RHS evaluations)"
+    );
+    println!(
+        "basin scan + PF fit: {:.3} s (median of 5)",
+        median(fit_runs)
     );
     println!(
         "sin+cos pair: libm {libm_ns:.2} ns, std {std_ns:.2} ns → libm costs {libm_extra_us:+.3} µs per thesis stride"

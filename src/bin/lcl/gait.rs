@@ -63,7 +63,7 @@ pub fn run(a: &GaitArgs) -> Result<(), String> {
     a.model.model()?;
     let slopes = match &a.sweep {
         Some(s) => parse_sweep(s)?,
-        None => vec![a.model.slope],
+        None => vec![a.model.params().slope],
     };
     let mut tracker =
         GaitTracker::new(a.model.params(), a.model.options()).map_err(|e| e.to_string())?;
@@ -80,8 +80,8 @@ pub fn run(a: &GaitArgs) -> Result<(), String> {
         let items: Vec<Value> = rows
             .iter()
             .map(|(s, r)| match r {
-                Ok(fp) => gait_json(*s, a.model.foot_mass, fp),
-                Err(e) => json!({"slope": s, "foot_mass": a.model.foot_mass, "error": e}),
+                Ok(fp) => gait_json(*s, a.model.params().foot_mass, fp),
+                Err(e) => json!({"slope": s, "foot_mass": a.model.params().foot_mass, "error": e}),
             })
             .collect();
         return print_json(&if a.sweep.is_some() {

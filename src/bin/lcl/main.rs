@@ -2,14 +2,28 @@
 //! experiments on the same core the browser app uses, prints tables for people
 //! and JSON (`--json`) for scripts, and runs the benchmarks.
 
+// Native only. Trunk builds every target of the crate for wasm32, so there the
+// binary is an empty `main`.
+#[cfg(not(target_arch = "wasm32"))]
 mod args;
+#[cfg(not(target_arch = "wasm32"))]
 mod bench;
+#[cfg(not(target_arch = "wasm32"))]
+mod fit;
+#[cfg(not(target_arch = "wasm32"))]
 mod gait;
+#[cfg(not(target_arch = "wasm32"))]
 mod robustness;
+#[cfg(not(target_arch = "wasm32"))]
 mod walk;
 
+#[cfg(not(target_arch = "wasm32"))]
 use clap::{Parser, Subcommand};
 
+#[cfg(target_arch = "wasm32")]
+fn main() {}
+
+#[cfg(not(target_arch = "wasm32"))]
 /// Limit Cycle Lab: the Simplest Walking Model, its limit cycle, and learned walking.
 #[derive(Parser)]
 #[command(name = "lcl", version, about, long_about = None)]
@@ -18,6 +32,7 @@ struct Cli {
     command: Command,
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 #[derive(Subcommand)]
 enum Command {
     /// Find the passive period-one (long-period) gait: fixed point, eigenvalues, stability.
@@ -26,16 +41,20 @@ enum Command {
     Walk(walk::WalkArgs),
     /// Velocity-disturbance robustness: the range of θ̇ disturbances that still walk.
     Robustness(robustness::RobustnessArgs),
+    /// Fit an initial policy (unconstrained or potential field) for a case.
+    Fit(fit::FitArgs),
     /// Benchmarks of the core (median over repetitions).
     Bench(bench::BenchArgs),
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Gait(a) => gait::run(&a),
         Command::Walk(a) => walk::run(&a),
         Command::Robustness(a) => robustness::run(&a),
+        Command::Fit(a) => fit::run(&a),
         Command::Bench(a) => bench::run(&a),
     };
     if let Err(message) = result {

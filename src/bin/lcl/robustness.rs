@@ -2,12 +2,12 @@
 
 use clap::Args;
 use limit_cycle_lab::analysis::robustness;
-use limit_cycle_lab::control::Passive;
+use limit_cycle_lab::control::{Controller, Passive};
 use limit_cycle_lab::model::State;
 use limit_cycle_lab::sim::StepOptions;
 use serde_json::json;
 
-use crate::args::{ModelArgs, parse_state, print_json};
+use crate::args::{ModelArgs, load_policy, parse_state, print_json};
 
 /// Arguments of `lcl robustness`.
 #[derive(Args, Debug)]
@@ -20,17 +20,31 @@ pub struct RobustnessArgs {
     /// Steps the walker must complete.
     #[arg(long, default_value_t = 10)]
     pub steps: usize,
+    /// A policy file (from `lcl fit` or `lcl learn`); its model is the default model.
+    #[arg(long)]
+    pub policy: Option<std::path::PathBuf>,
 }
 
 /// Runs `lcl robustness` (always at thesis tolerances unless --tight).
 pub fn run(a: &RobustnessArgs) -> Result<(), String> {
-    let model = a.model.model()?;
+    let (policy, base) = match &a.policy {
+        Some(path) => {
+            let (p, m) = load_policy(path)?;
+            (Some(p), m)
+        }
+        None => (None, limit_cycle_lab::model::SwmParams::default()),
+    };
+    let model = a.model.model_over(base)?;
+    let controller: &dyn Controller = match &policy {
+        Some(p) => p,
+        None => &Passive,
+    };
     if a.steps == 0 || a.steps > 1000 {
         return Err("--steps must be between 1 and 1000".into());
     }
     let options: StepOptions = a.model.options();
     let start = a.state.unwrap_or(State::THESIS_X0);
-    let r = robustness(&model, &Passive, start, a.steps, &options).map_err(|e| e.to_string())?;
+    let r = robustness(&model, controller, start, a.steps, &options).map_err(|e| e.to_string())?;
     if a.model.json {
         return print_json(&json!({
             "negative": r.negative,

@@ -1,12 +1,12 @@
 //! `lcl walk`: N steps from a start state, optionally disturbed at step 1.
 
 use clap::Args;
-use limit_cycle_lab::control::Passive;
+use limit_cycle_lab::control::{Controller, Passive};
 use limit_cycle_lab::model::State;
 use limit_cycle_lab::sim::walk;
 use serde_json::json;
 
-use crate::args::{ModelArgs, fmt_state, parse_finite, parse_state, print_json};
+use crate::args::{ModelArgs, fmt_state, load_policy, parse_finite, parse_state, print_json};
 
 /// Arguments of `lcl walk`.
 #[derive(Args, Debug)]
@@ -19,6 +19,9 @@ pub struct WalkArgs {
     /// Number of steps.
     #[arg(long, default_value_t = 10)]
     pub steps: usize,
+    /// A policy file (from `lcl fit` or `lcl learn`); its model is the default model.
+    #[arg(long)]
+    pub policy: Option<std::path::PathBuf>,
     /// Velocity disturbance at step 1: θ̇ ← θ̇(1 − MAG), a fraction; negative is faster.
     #[arg(long, default_value_t = 0.0, value_parser = parse_finite, allow_hyphen_values = true)]
     pub disturbance: f64,
@@ -26,14 +29,25 @@ pub struct WalkArgs {
 
 /// Runs `lcl walk`.
 pub fn run(a: &WalkArgs) -> Result<(), String> {
-    let model = a.model.model()?;
+    let (policy, base) = match &a.policy {
+        Some(path) => {
+            let (p, m) = load_policy(path)?;
+            (Some(p), m)
+        }
+        None => (None, limit_cycle_lab::model::SwmParams::default()),
+    };
+    let model = a.model.model_over(base)?;
+    let controller: &dyn Controller = match &policy {
+        Some(p) => p,
+        None => &Passive,
+    };
     if a.steps > 100_000 {
         return Err("--steps must be at most 100000".into());
     }
     let start = a.state.unwrap_or(State::THESIS_X0);
     let w = walk(
         &model,
-        &Passive,
+        controller,
         start,
         a.steps,
         a.disturbance,

@@ -1,0 +1,94 @@
+//! The web entry point: finds the canvas, starts eframe on it, and shows any
+//! panic in the page. Element ids match `web/index.html`.
+
+use wasm_bindgen::JsCast as _;
+use wasm_bindgen::prelude::*;
+
+use super::App;
+
+/// The canvas eframe draws on.
+pub const CANVAS_ID: &str = "the_canvas_id";
+/// The "Loading…" text, removed once the app runs.
+pub const LOADING_ID: &str = "lcl_loading";
+/// A hidden box that shows a panic or start-up error.
+pub const PANIC_ID: &str = "lcl_panic";
+
+/// Runs when the wasm module is instantiated (Trunk's loader does that).
+///
+/// Does nothing if the page has no canvas `the_canvas_id`, so that a page or
+/// test that loads the module for its exports is left alone.
+/// (`wasm-bindgen-test-runner` does not call start functions at all.)
+#[wasm_bindgen(start)]
+pub fn start() {
+    let Some(canvas) = find_canvas() else {
+        return;
+    };
+    // Ignore the error if some other code set a logger already.
+    let _ = eframe::WebLogger::init(log::LevelFilter::Info);
+
+    // `WebRunner::new` installs eframe's panic handler; ours goes on top and
+    // calls eframe's after writing the message into the page.
+    let runner = eframe::WebRunner::new();
+    install_panic_hook();
+
+    wasm_bindgen_futures::spawn_local(async move {
+        let started = runner
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(|cc| Ok(Box::new(App::new(cc)))),
+            )
+            .await;
+        match started {
+            Ok(()) => remove_element(LOADING_ID),
+            Err(err) => {
+                let msg = err.as_string().unwrap_or_else(|| format!("{err:?}"));
+                log::error!("the app failed to start: {msg}");
+                remove_element(LOADING_ID);
+                show_error(&format!("The app failed to start: {msg}"));
+            }
+        }
+    });
+}
+
+/// Status for browser tests and later hooks, as a JSON string.
+#[wasm_bindgen]
+pub fn lcl_status() -> String {
+    r#"{"ready":true}"#.to_owned()
+}
+
+fn document() -> Option<web_sys::Document> {
+    web_sys::window()?.document()
+}
+
+fn find_canvas() -> Option<web_sys::HtmlCanvasElement> {
+    document()?
+        .get_element_by_id(CANVAS_ID)?
+        .dyn_into::<web_sys::HtmlCanvasElement>()
+        .ok()
+}
+
+fn remove_element(id: &str) {
+    if let Some(el) = document().and_then(|d| d.get_element_by_id(id)) {
+        el.remove();
+    }
+}
+
+/// Writes `text` into the hidden error box and makes it visible.
+fn show_error(text: &str) {
+    if let Some(el) = document().and_then(|d| d.get_element_by_id(PANIC_ID)) {
+        el.set_text_content(Some(text));
+        // Ignore failures: there is nothing better to do inside a panic hook.
+        let _ = el.remove_attribute("hidden");
+    }
+}
+
+fn install_panic_hook() {
+    let previous = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        show_error(&format!(
+            "Limit Cycle Lab crashed; reload the page to start again.\n\n{info}"
+        ));
+        previous(info);
+    }));
+}

@@ -1,0 +1,141 @@
+//! `lcl fit`: the initial policy of a case by inverse dynamics and recursive least squares.
+
+#![allow(clippy::disallowed_methods)] // the CLI may read the clock to report seconds
+
+use std::time::Instant;
+
+use clap::Args;
+use limit_cycle_lab::control::initial::{FitReport, FitSettings, TrainingData, fit_policy};
+use limit_cycle_lab::control::policy_file::PolicyFile;
+use limit_cycle_lab::control::{Case, Param};
+use limit_cycle_lab::model::{State, SwmParams};
+use serde_json::{Map, Value, json};
+
+use crate::args::{parse_finite, print_json};
+
+/// Arguments of `lcl fit`.
+#[derive(Args, Debug)]
+pub struct FitArgs {
+    /// reference | slope-modified | mass-modified | custom (custom needs --slope and --foot-mass).
+    #[arg(long, value_parser = Case::parse)]
+    pub case: Case,
+    /// Override the case's slope γ (rad); the case becomes "custom".
+    #[arg(long, value_parser = parse_finite, allow_hyphen_values = true)]
+    pub slope: Option<f64>,
+    /// Override the case's foot mass m_f (kg); the case becomes "custom".
+    #[arg(long = "foot-mass", value_parser = parse_finite, allow_hyphen_values = true)]
+    pub foot_mass: Option<f64>,
+    /// pf | unconstrained.
+    #[arg(long, value_parser = Param::parse)]
+    pub param: Param,
+    /// Use the listing's joint and torque-magnitude weights instead of unit weights.
+    #[arg(long)]
+    pub weighted: bool,
+    /// Write the policy file here.
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The target model and the case name to record.
+pub fn target_model(
+    case: Case,
+    slope: Option<f64>,
+    foot_mass: Option<f64>,
+) -> Result<(Case, SwmParams), String> {
+    let base = case.params();
+    let (s, m) = match (base, slope, foot_mass) {
+        (None, Some(s), Some(m)) => (s, m),
+        (None, _, _) => return Err("--case custom needs both --slope and --foot-mass".into()),
+        (Some(p), s, m) => (s.unwrap_or(p.slope), m.unwrap_or(p.foot_mass)),
+    };
+    let params = SwmParams::with_slope_and_foot_mass(s, m);
+    params
+        .validate()
+        .map_err(|e| format!("invalid model: {e}"))?;
+    let recorded = if base == Some(params) {
+        case
+    } else {
+        Case::Custom
+    };
+    Ok((recorded, params))
+}
+
+/// Provenance of an initial fit.
+pub fn provenance(case: Case, settings: &FitSettings, data: &TrainingData) -> Map<String, Value> {
+    let mut m = Map::new();
+    m.insert("case".into(), json!(case.as_str()));
+    m.insert("tolerance".into(), json!("thesis"));
+    m.insert(
+        "training".into(),
+        json!(format!(
+            "basin scan of {} initial conditions on the reference model (γ = 0.004, m_f = 0.001), {} converged, sampled every 0.01 s; torques by inverse dynamics on the case's model",
+            data.points.len(),
+            data.n_converged()
+        )),
+    );
+    m.insert("rbf".into(), json!({"function": "wendland-c2", "normalized": true, "support_radius_rad": settings.basis.support_radius, "n_centers": settings.basis.n_centers, "grid": [0.05, 0.1]}));
+    m.insert("fit".into(), json!({"method": "recursive least squares", "lambda": 0.1, "weighting": settings.weighting}));
+    m
+}
+
+/// Runs `lcl fit`.
+pub fn run(a: &FitArgs) -> Result<(), String> {
+    let (case, params) = target_model(a.case, a.slope, a.foot_mass)?;
+    let settings = FitSettings {
+        weighting: a.weighted.then(Default::default),
+        ..FitSettings::default()
+    };
+    let t0 = Instant::now();
+    let data = TrainingData::generate()?;
+    let report: FitReport = fit_policy(&data, &params, a.param, &settings)?;
+    let seconds = t0.elapsed().as_secs_f64();
+    let q0 = [State::THESIS_X0.theta, State::THESIS_X0.phi];
+    let budget = report.policy.pf_budget(q0, 40);
+    if let Some(path) = &a.out {
+        let file = PolicyFile::new(&report.policy, params, provenance(case, &settings, &data));
+        std::fs::write(path, file.to_json())
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    if a.json {
+        return print_json(&json!({
+            "case": case.as_str(),
+            "param": a.param.as_str(),
+            "n_centers": report.policy.basis().len(),
+            "n_initial_conditions": data.points.len(),
+            "n_converged": data.n_converged(),
+            "n_samples": report.n_samples,
+            "rms_error": report.rms_error,
+            "pf_budget": budget.map(|b| b.0),
+            "seconds": seconds,
+        }));
+    }
+    println!(
+        "case {} (γ = {} rad, m_f = {} kg), {} form, {} centres",
+        case.as_str(),
+        params.slope,
+        params.foot_mass,
+        a.param.as_str(),
+        report.policy.basis().len()
+    );
+    println!(
+        "basin scan: {} initial conditions, {} converged, {} samples",
+        data.points.len(),
+        data.n_converged(),
+        report.n_samples
+    );
+    println!(
+        "RMS fit error: ankle {:.3e} N·m, hip {:.3e} N·m",
+        report.rms_error[0], report.rms_error[1]
+    );
+    if let Some((b, start)) = budget {
+        println!("PF energy budget max ψ − min ψ = {b:.6} J; ψ(q0) − min ψ = {start:.6} J");
+    }
+    println!("took {seconds:.3} s");
+    if let Some(path) = &a.out {
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}

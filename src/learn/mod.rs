@@ -1,0 +1,13 @@
+//! Policy search: PoWER (Kober & Peters 2011) as in the thesis' Section 3 and
+//! listing D-3, over the weights of an RBF impedance policy, with the episode
+//! reward of `Policy_Eval.m` (NOTES.md "Learning").
+
+pub mod episode;
+pub mod noise;
+pub mod power;
+pub mod reward;
+pub mod trials;
+
+pub use episode::{Episode, EpisodeSettings, rollout};
+pub use power::{IterReport, Power, PowerSettings};
+pub use reward::{RewardSet, RewardWeights};

@@ -1,0 +1,311 @@
+//! PoWER as a step-able state machine (thesis Algorithm 2, listings D-3-1 to D-3-3).
+//!
+//! Each iteration i = 1..I draws a batch of perturbations ε ~ N(0, σ_i² I) with
+//! σ_i² = σ²_start + (σ²_end − σ²_start)·i/I, runs one episode per perturbed
+//! policy, keeps the k best, updates w ← w + Σ ε J / (Σ J + 1e-10), and runs a
+//! noise-free episode. [`Power::advance`] does at most a budget of episodes, so a
+//! UI frame can do a slice; [`Power::next_iter`] finishes an iteration.
+
+use serde::{Deserialize, Serialize};
+
+use crate::control::Policy;
+use crate::learn::episode::{EpisodeSettings, rollout};
+use crate::learn::noise::Gaussian;
+use crate::math;
+use crate::model::Swm;
+
+/// Every setting of a learning run.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PowerSettings {
+    /// Perturbed episodes per iteration (100).
+    pub batch: usize,
+    /// Best episodes kept for the update (10).
+    pub elite: usize,
+    /// Iterations I.
+    pub iterations: usize,
+    /// σ² at iteration 0.
+    pub variance_start: f64,
+    /// σ² at iteration I.
+    pub variance_end: f64,
+    /// Episode length, start, reward and tolerances.
+    pub episode: EpisodeSettings,
+}
+
+impl Default for PowerSettings {
+    /// The paper's slope-modified settings: 100 × 10 elite, 1e-6 → 1e-11, H = 10.
+    fn default() -> Self {
+        Self {
+            batch: 100,
+            elite: 10,
+            iterations: 30,
+            variance_start: 1e-6,
+            variance_end: 1e-11,
+            episode: EpisodeSettings::default(),
+        }
+    }
+}
+
+impl PowerSettings {
+    /// σ² of iteration i (1-based), linear from start to end.
+    pub fn variance(&self, i: usize) -> f64 {
+        let n = self.iterations.max(1) as f64;
+        self.variance_start + (self.variance_end - self.variance_start) * (i as f64 / n)
+    }
+
+    /// Checks the settings, naming the bad one.
+    pub fn validate(&self) -> Result<(), String> {
+        if self.batch == 0 || self.elite == 0 || self.elite > self.batch {
+            return Err(format!(
+                "need 1 ≤ elite ({}) ≤ batch ({})",
+                self.elite, self.batch
+            ));
+        }
+        if self.episode.horizon == 0 {
+            return Err("horizon must be at least 1".into());
+        }
+        for (name, v) in [
+            ("variance_start", self.variance_start),
+            ("variance_end", self.variance_end),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(format!(
+                    "{name} must be a finite non-negative number, got {v}"
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What one iteration produced.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct IterReport {
+    /// Iteration number (1-based).
+    pub iteration: usize,
+    /// σ² used.
+    pub variance: f64,
+    /// Noise-free return after the update.
+    pub noise_free_return: f64,
+    /// Mean of the batch returns.
+    pub batch_mean: f64,
+    /// Best batch return.
+    pub batch_best: f64,
+    /// Best noise-free return so far (the initial policy included).
+    pub best_return: f64,
+}
+
+/// The learner's state.
+#[derive(Debug)]
+pub struct Power {
+    settings: PowerSettings,
+    model: Swm,
+    policy: Policy,
+    noise: Gaussian,
+    iteration: usize,
+    perturbations: Vec<Vec<f64>>,
+    batch_returns: Vec<f64>,
+    noise_free_return: f64,
+    best: Policy,
+    best_return: f64,
+    returns: Vec<f64>,
+}
+
+impl Power {
+    /// Starts from `initial` on `model`, with the random stream of `seed`; runs the noise-free initial episode.
+    pub fn new(
+        model: Swm,
+        initial: Policy,
+        settings: PowerSettings,
+        seed: u64,
+    ) -> Result<Self, String> {
+        settings.validate()?;
+        let j0 = rollout(&model, &initial, &settings.episode).ret;
+        Ok(Self {
+            settings,
+            model,
+            best: initial.clone(),
+            policy: initial,
+            noise: Gaussian::new(seed),
+            iteration: 0,
+            perturbations: Vec::new(),
+            batch_returns: Vec::new(),
+            noise_free_return: j0,
+            best_return: j0,
+            returns: vec![j0],
+        })
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &PowerSettings {
+        &self.settings
+    }
+
+    /// Completed iterations.
+    pub fn iteration(&self) -> usize {
+        self.iteration
+    }
+
+    /// True when all iterations are done.
+    pub fn is_finished(&self) -> bool {
+        self.iteration >= self.settings.iterations
+    }
+
+    /// The current (mean) policy.
+    pub fn policy(&self) -> &Policy {
+        &self.policy
+    }
+
+    /// The policy with the best noise-free return so far, and that return.
+    pub fn best(&self) -> (&Policy, f64) {
+        (&self.best, self.best_return)
+    }
+
+    /// Noise-free returns: `[J0, J1, …]`, J0 for the initial policy.
+    pub fn returns(&self) -> &[f64] {
+        &self.returns
+    }
+
+    /// Noise-free return of the current policy.
+    pub fn noise_free_return(&self) -> f64 {
+        self.noise_free_return
+    }
+
+    /// Returns of the batch in progress (or the last batch).
+    pub fn batch_returns(&self) -> &[f64] {
+        &self.batch_returns
+    }
+
+    /// σ² of the iteration in progress.
+    pub fn variance(&self) -> f64 {
+        self.settings.variance(self.iteration + 1)
+    }
+
+    /// Episodes left in the current iteration (batch + the noise-free one).
+    pub fn episodes_left_in_iteration(&self) -> usize {
+        if self.perturbations.is_empty() {
+            self.settings.batch + 1
+        } else {
+            self.settings.batch - self.batch_returns.len() + 1
+        }
+    }
+
+    /// Draws the batch: perturbation k, weight j, in that order.
+    fn draw_batch(&mut self) {
+        let sigma = math::sqrt(self.variance().max(0.0));
+        let n = self.policy.weights().len();
+        self.perturbations = (0..self.settings.batch)
+            .map(|_| (0..n).map(|_| sigma * self.noise.sample()).collect())
+            .collect();
+        self.batch_returns.clear();
+    }
+
+    /// The perturbed weights of the batch in progress that still need an episode.
+    pub fn pending(&mut self) -> Vec<Vec<f64>> {
+        if self.is_finished() {
+            return Vec::new();
+        }
+        if self.perturbations.is_empty() {
+            self.draw_batch();
+        }
+        let w = self.policy.weights();
+        self.perturbations[self.batch_returns.len()..]
+            .iter()
+            .map(|eps| w.iter().zip(eps).map(|(a, b)| a + b).collect())
+            .collect()
+    }
+
+    /// Records returns of pending episodes (in order), e.g. evaluated in parallel.
+    /// Completes the iteration when the batch is full.
+    pub fn submit(&mut self, returns: &[f64]) -> Option<IterReport> {
+        let room = self.settings.batch.saturating_sub(self.batch_returns.len());
+        self.batch_returns.extend(
+            returns
+                .iter()
+                .take(room)
+                .map(|&j| if j.is_finite() { j.max(0.0) } else { 0.0 }),
+        );
+        (self.batch_returns.len() == self.settings.batch && !self.perturbations.is_empty())
+            .then(|| self.finish_iteration())
+    }
+
+    /// Runs at most `budget` episodes; returns a report when an iteration completes.
+    pub fn advance(&mut self, budget: usize) -> Option<IterReport> {
+        if self.is_finished() || budget == 0 {
+            return None;
+        }
+        let pending = self.pending();
+        let returns: Vec<f64> = pending
+            .into_iter()
+            .take(budget)
+            .map(|w| match self.policy.with_weights(w) {
+                Ok(p) => rollout(&self.model, &p, &self.settings.episode).ret,
+                Err(_) => 0.0,
+            })
+            .collect();
+        self.submit(&returns)
+    }
+
+    /// Finishes the current iteration and returns its report.
+    pub fn next_iter(&mut self) -> Option<IterReport> {
+        while !self.is_finished() {
+            if let Some(r) = self.advance(usize::MAX) {
+                return Some(r);
+            }
+        }
+        None
+    }
+
+    fn finish_iteration(&mut self) -> IterReport {
+        let variance = self.variance();
+        let delta = power_update(
+            &self.perturbations,
+            &self.batch_returns,
+            self.settings.elite,
+        );
+        let w: Vec<f64> = self
+            .policy
+            .weights()
+            .iter()
+            .zip(&delta)
+            .map(|(a, d)| a + d)
+            .collect();
+        if let Ok(p) = self.policy.with_weights(w) {
+            self.policy = p;
+        }
+        self.iteration += 1;
+        self.noise_free_return = rollout(&self.model, &self.policy, &self.settings.episode).ret;
+        if self.noise_free_return > self.best_return {
+            self.best_return = self.noise_free_return;
+            self.best = self.policy.clone();
+        }
+        self.returns.push(self.noise_free_return);
+        let n = self.batch_returns.len().max(1) as f64;
+        let report = IterReport {
+            iteration: self.iteration,
+            variance,
+            noise_free_return: self.noise_free_return,
+            batch_mean: self.batch_returns.iter().sum::<f64>() / n,
+            batch_best: self.batch_returns.iter().copied().fold(0.0, f64::max),
+            best_return: self.best_return,
+        };
+        self.perturbations.clear();
+        report
+    }
+}
+
+/// The PoWER step Σ εᵢ Jᵢ / (Σ Jᵢ + 1e-10) over the `elite` highest returns
+/// (ties broken by lower index), listing D-3-3.
+pub fn power_update(perturbations: &[Vec<f64>], returns: &[f64], elite: usize) -> Vec<f64> {
+    let n = perturbations.first().map_or(0, Vec::len);
+    let mut order: Vec<usize> = (0..returns.len().min(perturbations.len())).collect();
+    order.sort_by(|&a, &b| returns[b].total_cmp(&returns[a]).then(a.cmp(&b)));
+    let mut num = vec![0.0; n];
+    let mut den = 0.0;
+    for &i in order.iter().take(elite) {
+        for (acc, e) in num.iter_mut().zip(&perturbations[i]) {
+            *acc += e * returns[i];
+        }
+        den += returns[i];
+    }
+    num.iter().map(|v| v / (den + 1e-10)).collect()
+}

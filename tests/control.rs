@@ -1,0 +1,263 @@
+//! RBF controllers against truth: gradients by finite differences, partition of
+//! unity, zero work of a potential field around a loop, and the thesis' fits.
+
+use limit_cycle_lab::control::centers::{BasisSettings, select_centers};
+use limit_cycle_lab::control::fit::{self, Row};
+use limit_cycle_lab::control::initial::{FitSettings, TrainingData, design_rows, fit_policy};
+use limit_cycle_lab::control::policy_file::PolicyFile;
+use limit_cycle_lab::control::rbf::RbfBasis;
+use limit_cycle_lab::control::training::inverse_dynamics_torques;
+use limit_cycle_lab::control::{Case, Controller, Param, Policy};
+use limit_cycle_lab::model::{State, Swm};
+use limit_cycle_lab::sim::{StepOptions, walk};
+use std::sync::OnceLock;
+
+fn data() -> &'static TrainingData {
+    static DATA: OnceLock<TrainingData> = OnceLock::new();
+    DATA.get_or_init(|| TrainingData::generate().expect("training data"))
+}
+
+/// A basis like the thesis' and smooth pseudo-random weights.
+fn sample_policy(param: Param) -> Policy {
+    let path: Vec<[f64; 2]> = (0..=40)
+        .map(|i| {
+            let t = i as f64 / 40.0;
+            [0.15 - 0.3 * t, 0.3 - 0.9 * t + 0.6 * t * t]
+        })
+        .collect();
+    let basis =
+        RbfBasis::new(select_centers(&path, 50), BasisSettings::default().scale()).expect("basis");
+    let n = param.n_weights(basis.len());
+    let weights = (0..n)
+        .map(|i| ((i as f64 * 1.7).sin() + 0.3 * (i as f64 * 0.37).cos()) * 0.05)
+        .collect();
+    Policy::new(param, basis, weights).expect("policy")
+}
+
+#[test]
+fn partition_of_unity_inside_and_zero_outside() {
+    let p = sample_policy(Param::Unconstrained);
+    let mut inside = 0;
+    for i in 0..60 {
+        for j in 0..60 {
+            let q = [-0.5 + i as f64 / 59.0, -1.2 + 2.4 * j as f64 / 59.0];
+            let g = p.basis().normalized(q);
+            let tau = p.torque(q);
+            assert!(tau.iter().all(|v| v.is_finite()), "NaN torque at {q:?}");
+            if g.is_empty() {
+                assert_eq!(tau, [0.0, 0.0]);
+                assert_eq!(sample_policy(Param::Pf).torque(q), [0.0, 0.0]);
+            } else {
+                inside += 1;
+                let sum: f64 = g.iter().map(|(_, v)| v).sum();
+                assert!((sum - 1.0).abs() < 1e-14, "Σg = {sum} at {q:?}");
+            }
+        }
+    }
+    assert!(inside > 100 && inside < 3600, "{inside} grid points inside");
+    // Far away: nothing, not NaN.
+    assert_eq!(sample_policy(Param::Pf).torque([10.0, -10.0]), [0.0, 0.0]);
+    assert_eq!(sample_policy(Param::Pf).potential([10.0, -10.0]), None);
+}
+
+/// Work of τ along a closed polygon by 10-point Gauss–Legendre on fine pieces.
+fn loop_work(p: &Policy, centre: [f64; 2], radius: f64) -> f64 {
+    const X: [f64; 5] = [
+        0.1488743389816312,
+        0.4333953941292472,
+        0.6794095682990244,
+        0.8650633666889845,
+        0.9739065285171717,
+    ];
+    const W: [f64; 5] = [
+        0.2955242247147529,
+        0.2692667193099963,
+        0.219086362515982,
+        0.1494513491505806,
+        0.0666713443086881,
+    ];
+    let pieces = 20_000;
+    let at = |s: f64| {
+        let a = std::f64::consts::TAU * s;
+        [
+            centre[0] + radius * a.cos(),
+            centre[1] + 0.5 * radius * a.sin(),
+        ]
+    };
+    let mut work = 0.0;
+    for k in 0..pieces {
+        let (a, b) = (
+            at(k as f64 / pieces as f64),
+            at((k + 1) as f64 / pieces as f64),
+        );
+        let d = [b[0] - a[0], b[1] - a[1]];
+        for (x, w) in X
+            .iter()
+            .flat_map(|&x| [x, -x])
+            .zip(W.iter().flat_map(|&w| [w, w]))
+        {
+            let t = 0.5 * (1.0 + x);
+            let tau = p.torque([a[0] + t * d[0], a[1] + t * d[1]]);
+            work += 0.5 * w * (tau[0] * d[0] + tau[1] * d[1]);
+        }
+    }
+    work
+}
+
+#[test]
+fn potential_field_does_no_work_around_a_loop_unconstrained_does() {
+    let pf = sample_policy(Param::Pf);
+    let un = sample_policy(Param::Unconstrained);
+    for (centre, radius) in [([0.0, -0.05], 0.12), ([0.1, 0.1], 0.05)] {
+        let w_pf = loop_work(&pf, centre, radius);
+        let w_un = loop_work(&un, centre, radius);
+        assert!(w_pf.abs() < 1e-12, "PF loop work {w_pf:e}");
+        assert!(
+            w_un.abs() > 1e-5,
+            "unconstrained loop work {w_un:e} should not vanish"
+        );
+    }
+}
+
+#[test]
+fn rls_equals_batch_and_the_per_sample_recursion() {
+    let d = data();
+    let basis = RbfBasis::new(
+        select_centers(&d.reference_path, 50),
+        BasisSettings::default().scale(),
+    )
+    .expect("basis");
+    let model = Swm::new(Case::SlopeModified.params().expect("thesis case")).expect("model");
+    let tau = inverse_dynamics_torques(&model, &d.samples);
+    for param in [Param::Pf, Param::Unconstrained] {
+        let rows: Vec<Row> = design_rows(param, &basis, &d.samples, &tau, None).remove(0);
+        let n = basis.len();
+        let rls = fit::rls(n, &rows, 0.1, 1024).expect("rls");
+        let batch = fit::batch(n, &rows, 0.1).expect("batch");
+        let scale = batch.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let worst = rls
+            .iter()
+            .zip(&batch)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            worst < 1e-9 * scale.max(1.0),
+            "{param:?}: RLS vs batch {worst:e} (scale {scale})"
+        );
+        // The literal C-2..C-4 recursion on a subset equals batch on that subset.
+        let sub: Vec<Row> = rows.iter().step_by(37).cloned().collect();
+        let literal = fit::rls_per_sample(n, &sub, 0.1);
+        let sub_batch = fit::batch(n, &sub, 0.1).expect("batch");
+        let worst = literal
+            .iter()
+            .zip(&sub_batch)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-7, "{param:?}: per-sample RLS vs batch {worst:e}");
+    }
+}
+
+#[test]
+fn reference_fit_needs_no_torque_and_keeps_the_passive_cycle() {
+    let reference = Case::Reference.params().expect("case");
+    for param in [Param::Pf, Param::Unconstrained] {
+        let r = fit_policy(data(), &reference, param, &FitSettings::default()).expect("fit");
+        assert!(
+            r.rms_error[0] < 1e-10 && r.rms_error[1] < 1e-10,
+            "{param:?} {:?}",
+            r.rms_error
+        );
+        let model = Swm::new(reference).expect("model");
+        let controlled = walk(
+            &model,
+            &r.policy,
+            State::THESIS_X0,
+            20,
+            0.0,
+            &StepOptions::default(),
+        )
+        .expect("valid");
+        let passive = walk(
+            &model,
+            &limit_cycle_lab::control::Passive,
+            State::THESIS_X0,
+            20,
+            0.0,
+            &StepOptions::default(),
+        )
+        .expect("valid");
+        assert!(controlled.walked());
+        let (a, b) = (controlled.steps[19].next, passive.steps[19].next);
+        assert!(
+            (a.theta - b.theta).abs() < 1e-9 && (a.theta_dot - b.theta_dot).abs() < 1e-9,
+            "{a:?} vs {b:?}"
+        );
+        assert!(controlled.steps.iter().all(|s| s.work.abs() < 1e-9));
+    }
+}
+
+#[test]
+fn slope_modified_fits_walk_on_flat_ground() {
+    let target = Case::SlopeModified.params().expect("case");
+    let model = Swm::new(target).expect("model");
+    for param in [Param::Pf, Param::Unconstrained] {
+        let r = fit_policy(data(), &target, param, &FitSettings::default()).expect("fit");
+        let w = walk(
+            &model,
+            &r.policy,
+            State::THESIS_X0,
+            10,
+            0.0,
+            &StepOptions::default(),
+        )
+        .expect("valid");
+        assert!(w.walked(), "{param:?} fell: {:?}", w.fall.map(|f| f.reason));
+        // On flat ground the actuators must replace the impact loss.
+        let s = &w.steps[9];
+        assert!(
+            s.work > 0.5 * s.impact_loss && s.work < 2.0 * s.impact_loss,
+            "work {} vs loss {}",
+            s.work,
+            s.impact_loss
+        );
+        // The controlled gait keeps its stride; the passive walker on flat ground runs down.
+        let passive = walk(
+            &model,
+            &limit_cycle_lab::control::Passive,
+            State::THESIS_X0,
+            10,
+            0.0,
+            &StepOptions::default(),
+        )
+        .expect("valid");
+        let x0 = State::THESIS_X0.theta;
+        assert!(
+            (w.steps[9].next.theta - x0).abs() < 0.05 * x0,
+            "{:?}",
+            w.steps[9].next
+        );
+        assert!(passive.steps.last().is_none_or(|s| s.next.theta < 0.8 * x0));
+    }
+}
+
+#[test]
+fn policy_file_round_trip_and_clear_errors() {
+    let policy = sample_policy(Param::Unconstrained);
+    let model = Case::MassModified.params().expect("case");
+    let file = PolicyFile::new(&policy, model, Default::default());
+    let text = file.to_json();
+    let back = PolicyFile::from_json(&text).expect("round trip");
+    assert_eq!(back, file);
+    assert_eq!(back.policy().expect("valid"), policy);
+    assert!(text.contains("\"format\": \"limit-cycle-lab/policy\""));
+
+    let err = |t: &str| PolicyFile::from_json(t).expect_err("must fail");
+    assert!(err(&text[..text.len() / 2]).contains("EOF"));
+    assert!(err(&text.replace("\"version\": 1", "\"version\": 7")).contains("version"));
+    assert!(
+        err(&text.replace("\"param\": \"unconstrained\"", "\"param\": \"pf\"")).contains("weights")
+    );
+    assert!(err(&text.replace("\"foot_mass\": 0.01", "\"foot_mass\": -0.01")).contains("model"));
+    assert!(err(&text.replace("\"radius_scale\"", "\"radius\"")).contains("radius"));
+    assert!(err("{}").contains("missing field"));
+}
