@@ -5,6 +5,7 @@
 #   wasm_passive_stride_us=<µs>
 #   native_passive_stride_us=<µs>
 #   wasm_native_ratio=<ratio>
+#   and the same for one PoWER iteration (wasm_power_iteration_ms, ...)
 # The benchmark is tests/wasm_bench.rs (`#[ignore]`d, so normal test runs skip it).
 #
 # Usage: scripts/bench_wasm.sh [--wasm-only]
@@ -24,6 +25,7 @@ case "${1:-}" in
 esac
 
 test_args=(-- --include-ignored --nocapture bench_passive_stride)
+power_args=(-- --include-ignored --nocapture bench_power_iteration)
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 
@@ -50,6 +52,9 @@ echo "building and running the wasm32 benchmark (release, Node)..." >&2
 wasm_us=$(run wasm_passive_stride_us \
     cargo test --release --target wasm32-unknown-unknown --no-default-features --test wasm_bench "${test_args[@]}")
 echo "wasm_passive_stride_us=$wasm_us"
+wasm_ms=$(run wasm_power_iteration_ms \
+    cargo test --release --target wasm32-unknown-unknown --no-default-features --test wasm_bench "${power_args[@]}")
+echo "wasm_power_iteration_ms=$wasm_ms"
 
 if [[ $native -eq 1 ]]; then
     echo "building and running the native benchmark (release)..." >&2
@@ -57,4 +62,8 @@ if [[ $native -eq 1 ]]; then
         cargo test --release --no-default-features --test wasm_bench "${test_args[@]}")
     echo "native_passive_stride_us=$native_us"
     awk -v w="$wasm_us" -v n="$native_us" 'BEGIN { printf "wasm_native_ratio=%.3f\n", w / n }'
+    native_ms=$(run native_power_iteration_ms \
+        cargo test --release --no-default-features --test wasm_bench "${power_args[@]}")
+    echo "native_power_iteration_ms=$native_ms"
+    awk -v w="$wasm_ms" -v n="$native_ms" 'BEGIN { printf "wasm_native_power_ratio=%.3f\n", w / n }'
 fi

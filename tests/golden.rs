@@ -155,3 +155,53 @@ fn golden_tight_summary_walk() {
         "tight/summary hash 0x{hash:016x} != pinned 0x{GOLDEN_TIGHT_SUMMARY:016x}"
     );
 }
+
+/// A short learning run on the slope-modified case: the whole curve (J0..J3),
+/// the fitted weights and the learned weights. Pins the fit (basin scan, RLS)
+/// and PoWER (ChaCha noise, Box–Muller, update) on both targets.
+const GOLDEN_LEARNING: u64 = 0xc303_7909_6f3f_6692;
+
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+fn golden_learning_curve() {
+    use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
+    use limit_cycle_lab::control::{Case, Param};
+    use limit_cycle_lab::learn::{EpisodeSettings, Power, PowerSettings};
+
+    let data = TrainingData::generate().expect("training data");
+    let target = Case::SlopeModified.params().expect("case");
+    let initial = fit_policy(&data, &target, Param::Pf, &FitSettings::default())
+        .expect("fit")
+        .policy;
+    let settings = PowerSettings {
+        batch: 12,
+        elite: 4,
+        iterations: 3,
+        variance_start: 1e-8,
+        variance_end: 1e-13,
+        episode: EpisodeSettings {
+            horizon: 4,
+            ..EpisodeSettings::default()
+        },
+    };
+    let model = Swm::new(target).expect("model");
+    let mut power = Power::new(model, initial.clone(), settings, 42).expect("settings");
+    while power.next_iter().is_some() {}
+    assert_eq!(power.returns().len(), 4);
+    assert!(power.returns().iter().all(|j| j.is_finite() && *j >= 0.0));
+    let mut h = Fnv1a64::new();
+    for v in initial
+        .weights()
+        .iter()
+        .chain(power.returns())
+        .chain(power.policy().weights())
+    {
+        h.f64(*v);
+    }
+    let hash = h.finish();
+    out!("golden_learning=0x{hash:016x} ({})", std::env::consts::ARCH);
+    assert_eq!(
+        hash, GOLDEN_LEARNING,
+        "learning hash 0x{hash:016x} != pinned 0x{GOLDEN_LEARNING:016x}"
+    );
+}

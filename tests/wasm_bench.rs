@@ -163,3 +163,39 @@ fn bench_passive_stride() {
     );
     out!("{TARGET}_passive_stride_us={us:.3}");
 }
+
+/// One PoWER iteration (100 episodes × 10 strides + the noise-free one) of the
+/// slope-modified unconstrained policy at thesis tolerances, single-threaded.
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[ignore = "benchmark: run with --ignored --nocapture (scripts/bench_wasm.sh)"]
+fn bench_power_iteration() {
+    use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
+    use limit_cycle_lab::control::{Case, Param};
+    use limit_cycle_lab::learn::{Power, PowerSettings};
+
+    let data = TrainingData::generate().expect("training data");
+    let target = Case::SlopeModified.params().expect("case");
+    let initial = fit_policy(
+        &data,
+        &target,
+        Param::Unconstrained,
+        &FitSettings::default(),
+    )
+    .expect("fit")
+    .policy;
+    let settings = PowerSettings {
+        iterations: 7,
+        ..PowerSettings::default()
+    };
+    let mut power =
+        Power::new(Swm::new(target).expect("model"), initial, settings, 1).expect("settings");
+    let clock = Clock::new();
+    let mut ms = Vec::new();
+    while !power.is_finished() {
+        let t0 = clock.now_ms();
+        power.next_iter();
+        ms.push(clock.now_ms() - t0);
+    }
+    out!("{TARGET}_power_iteration_ms={:.3}", median(ms));
+}

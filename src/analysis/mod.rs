@@ -4,12 +4,14 @@
 //! (thesis Section 5.3; NOTES.md "Analysis").
 
 mod continuation;
+mod criteria;
 mod eigen;
 mod fixed_point;
 mod robustness;
 mod stride_map;
 
 pub use continuation::{GaitTracker, passive_gait};
+pub use criteria::{Criteria, criteria};
 pub use eigen::{Complex, eigenvalues_3x3};
 pub use fixed_point::{FixedPoint, GaitError, find_fixed_point};
 pub use robustness::{Robustness, RobustnessError, robustness};

@@ -46,10 +46,23 @@ impl Default for PowerSettings {
 }
 
 impl PowerSettings {
+    /// The app's defaults, chosen from `lcl sweep` (assets/sweep.json): σ² from
+    /// 1e-8 to 1e-13 is within the best two sweep points for both forms on the
+    /// slope-modified case and clearly improves the mass-modified policies,
+    /// whereas the paper's 1e-6 degrades the slope-modified PF policy.
+    pub fn app_default() -> Self {
+        Self {
+            variance_start: 1e-8,
+            variance_end: 1e-13,
+            ..Self::default()
+        }
+    }
+
     /// σ² of iteration i (1-based), linear from start to end.
     pub fn variance(&self, i: usize) -> f64 {
-        let n = self.iterations.max(1) as f64;
-        self.variance_start + (self.variance_end - self.variance_start) * (i as f64 / n)
+        let f = (i as f64 / self.iterations.max(1) as f64).min(1.0);
+        // Same line as σ²_s + (σ²_e − σ²_s)·f, written to hit both endpoints exactly.
+        self.variance_start * (1.0 - f) + self.variance_end * f
     }
 
     /// Checks the settings, naming the bad one.

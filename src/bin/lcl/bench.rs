@@ -11,6 +11,7 @@ use limit_cycle_lab::analysis::{find_fixed_point, passive_gait};
 use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
 use limit_cycle_lab::control::{Case, Controller, Param, Passive};
 use limit_cycle_lab::integrate::Tolerances;
+use limit_cycle_lab::learn::{Power, PowerSettings};
 use limit_cycle_lab::model::{State, Swm, SwmParams};
 use limit_cycle_lab::sim::{StepOptions, StepOutcome, step};
 use serde_json::json;
@@ -132,6 +133,27 @@ pub fn run(a: &BenchArgs) -> Result<(), String> {
         find_fixed_point(&flat, &policy, State::THESIS_X0, &tight).map_err(|e| e.to_string())?;
     let (controlled_us, controlled_evals) =
         time_strides(&flat, &policy, cycle.state, &thesis, a.batch, a.batches)?;
+    // One PoWER iteration: 100 episodes × 10 strides + the noise-free one, single-threaded.
+    let data = TrainingData::generate()?;
+    let unconstrained = fit_policy(
+        &data,
+        &target,
+        Param::Unconstrained,
+        &FitSettings::default(),
+    )?
+    .policy;
+    let settings = PowerSettings {
+        iterations: 7,
+        ..PowerSettings::default()
+    };
+    let mut power = Power::new(flat, unconstrained, settings, 1)?;
+    let mut iteration_ms = Vec::new();
+    while !power.is_finished() {
+        let t0 = Instant::now();
+        power.next_iter();
+        iteration_ms.push(t0.elapsed().as_secs_f64() * 1e3);
+    }
+    let power_iteration_ms = median(iteration_ms);
     let libm_ns = time_sincos(libm::sincos);
     let std_ns = time_sincos(f64::sin_cos);
     // Two sin/cos pairs per RHS evaluation (see model::dynamics).
@@ -145,6 +167,7 @@ pub fn run(a: &BenchArgs) -> Result<(), String> {
             "controlled_stride_us": controlled_us,
             "controlled_rhs_evals_per_stride": controlled_evals,
             "basin_scan_and_fit_s": median(fit_runs.clone()),
+            "power_iteration_ms": power_iteration_ms,
             "tight_rhs_evals_per_stride": tight_evals,
             "libm_sincos_ns": libm_ns,
             "std_sincos_ns": std_ns,

@@ -13,7 +13,15 @@ mod fit;
 #[cfg(not(target_arch = "wasm32"))]
 mod gait;
 #[cfg(not(target_arch = "wasm32"))]
+mod learn;
+#[cfg(not(target_arch = "wasm32"))]
+mod learning;
+#[cfg(not(target_arch = "wasm32"))]
+mod reproduce;
+#[cfg(not(target_arch = "wasm32"))]
 mod robustness;
+#[cfg(not(target_arch = "wasm32"))]
+mod sweep;
 #[cfg(not(target_arch = "wasm32"))]
 mod walk;
 
@@ -43,6 +51,14 @@ enum Command {
     Robustness(robustness::RobustnessArgs),
     /// Fit an initial policy (unconstrained or potential field) for a case.
     Fit(fit::FitArgs),
+    /// Improve a fitted policy by PoWER policy search, over seeded trials.
+    Learn(learn::LearnArgs),
+    /// Reproduce the thesis' Table 1 (12 rows), ours beside the thesis' values.
+    Reproduce(reproduce::ReproduceArgs),
+    /// The exploration-variance sweep (both reward sets, both cases, both forms).
+    Sweep(sweep::SweepArgs),
+    /// Which fitted policies fail on heavier feet and slopes, and whether learning rescues them.
+    Rescue(sweep::RescueArgs),
     /// Benchmarks of the core (median over repetitions).
     Bench(bench::BenchArgs),
 }
@@ -55,6 +71,10 @@ fn main() {
         Command::Walk(a) => walk::run(&a),
         Command::Robustness(a) => robustness::run(&a),
         Command::Fit(a) => fit::run(&a),
+        Command::Learn(a) => learn::run(&a),
+        Command::Reproduce(a) => reproduce::run(&a),
+        Command::Sweep(a) => sweep::run(&a),
+        Command::Rescue(a) => sweep::run_rescue(&a),
         Command::Bench(a) => bench::run(&a),
     };
     if let Err(message) = result {

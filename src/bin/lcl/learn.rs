@@ -1,0 +1,165 @@
+//! `lcl learn`: PoWER from the fitted policy of a case, over seeded trials.
+
+#![allow(clippy::disallowed_methods)] // the CLI may read the clock to report seconds
+
+use std::time::Instant;
+
+use clap::Args;
+use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
+use limit_cycle_lab::control::policy_file::PolicyFile;
+use limit_cycle_lab::control::{Case, Param};
+use limit_cycle_lab::learn::reward::{RewardSet, RewardWeights};
+use limit_cycle_lab::learn::trials::mean_std;
+use limit_cycle_lab::learn::{EpisodeSettings, PowerSettings};
+use limit_cycle_lab::model::Swm;
+use serde_json::{Value, json};
+
+use crate::args::print_json;
+use crate::fit::{provenance, target_model};
+use crate::learning::{paper_variances, progress, run_trials};
+
+/// Arguments of `lcl learn`.
+#[derive(Args, Debug)]
+pub struct LearnArgs {
+    /// reference | slope-modified | mass-modified | custom.
+    #[arg(long, value_parser = Case::parse)]
+    pub case: Case,
+    /// Override the case's slope (rad).
+    #[arg(long, allow_hyphen_values = true)]
+    pub slope: Option<f64>,
+    /// Override the case's foot mass (kg).
+    #[arg(long = "foot-mass")]
+    pub foot_mass: Option<f64>,
+    /// pf | unconstrained.
+    #[arg(long, value_parser = Param::parse)]
+    pub param: Param,
+    /// PoWER iterations per trial.
+    #[arg(long, default_value_t = 30)]
+    pub iterations: usize,
+    /// Number of trials; trial t uses seed S + t.
+    #[arg(long, default_value_t = 1)]
+    pub trials: usize,
+    /// Seed S.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Perturbed episodes per iteration.
+    #[arg(long, default_value_t = 100)]
+    pub batch: usize,
+    /// Best episodes kept per update.
+    #[arg(long, default_value_t = 10)]
+    pub elite: usize,
+    /// Steps per episode.
+    #[arg(long, default_value_t = 10)]
+    pub horizon: usize,
+    /// σ² at the start [default: the paper's for the case and form].
+    #[arg(long = "variance-start")]
+    pub variance_start: Option<f64>,
+    /// σ² at the end [default: the paper's].
+    #[arg(long = "variance-end")]
+    pub variance_end: Option<f64>,
+    /// Reward weights: listing (default, Policy_Eval.m) or paper (eq. 17).
+    #[arg(long, default_value = "listing", value_parser = parse_reward)]
+    pub reward: RewardSet,
+    /// Write the best policy of the best trial here.
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
+    /// Print JSON instead of a summary (no progress bar).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Parses "listing" or "paper".
+pub fn parse_reward(s: &str) -> Result<RewardSet, String> {
+    match s {
+        "listing" => Ok(RewardSet::Listing),
+        "paper" => Ok(RewardSet::Paper),
+        other => Err(format!(
+            "unknown reward set {other:?}: expected listing or paper"
+        )),
+    }
+}
+
+/// Runs `lcl learn`.
+pub fn run(a: &LearnArgs) -> Result<(), String> {
+    let (case, params) = target_model(a.case, a.slope, a.foot_mass)?;
+    let (vs, ve) = paper_variances(case, a.param);
+    let settings = PowerSettings {
+        batch: a.batch,
+        elite: a.elite,
+        iterations: a.iterations,
+        variance_start: a.variance_start.unwrap_or(vs),
+        variance_end: a.variance_end.unwrap_or(ve),
+        episode: EpisodeSettings {
+            horizon: a.horizon,
+            reward: RewardWeights::of(a.reward),
+            ..EpisodeSettings::default()
+        },
+    };
+    settings.validate()?;
+    if a.trials == 0 {
+        return Err("--trials must be at least 1".into());
+    }
+    let t0 = Instant::now();
+    let data = TrainingData::generate()?;
+    let fit_settings = FitSettings::default();
+    let initial = fit_policy(&data, &params, a.param, &fit_settings)?.policy;
+    let model = Swm::new(params).map_err(|e| e.to_string())?;
+    let bar = progress(
+        (a.trials * a.iterations) as u64,
+        a.json,
+        &format!("{} {}", case.as_str(), a.param.as_str()),
+    );
+    let trials = run_trials(&model, &initial, &settings, a.seed, a.trials, &bar)?;
+    bar.finish_and_clear();
+    let (mean, std) = mean_std(&trials.iter().map(|t| t.returns.clone()).collect::<Vec<_>>());
+    let seconds = t0.elapsed().as_secs_f64();
+    let file_of = |t: &crate::learning::Trial| {
+        let mut prov = provenance(case, &fit_settings, &data);
+        prov.insert("learning".into(), json!({"algorithm": "PoWER", "seed": t.seed, "settings": settings, "best_return": t.best_return}));
+        PolicyFile::new(&t.best_policy, params, prov)
+    };
+    let best = trials
+        .iter()
+        .max_by(|x, y| x.best_return.total_cmp(&y.best_return))
+        .ok_or("no trial")?;
+    if let Some(path) = &a.out {
+        std::fs::write(path, file_of(best).to_json())
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    if a.json {
+        let trials_json: Vec<Value> = trials
+            .iter()
+            .map(|t| {
+                json!({"seed": t.seed, "returns": t.returns, "best_return": t.best_return,
+                       "best_policy": serde_json::to_value(file_of(t)).unwrap_or(Value::Null)})
+            })
+            .collect();
+        return print_json(&json!({
+            "case": case.as_str(), "param": a.param.as_str(), "iterations": a.iterations,
+            "settings": settings, "trials": trials_json, "mean": mean, "std": std, "seconds": seconds,
+        }));
+    }
+    println!(
+        "{} {}: {} trial(s) × {} iterations, σ² {:.1e} → {:.1e}, {:?} reward",
+        case.as_str(),
+        a.param.as_str(),
+        a.trials,
+        a.iterations,
+        settings.variance_start,
+        settings.variance_end,
+        a.reward
+    );
+    for (i, (m, s)) in mean.iter().zip(&std).enumerate() {
+        if i == 0 || i == mean.len() - 1 || i % 5 == 0 {
+            println!("  iteration {i:>3}: noise-free return {m:.4} ± {s:.4}");
+        }
+    }
+    println!(
+        "best return {:.4} (trial seed {}), {seconds:.1} s",
+        best.best_return, best.seed
+    );
+    if let Some(path) = &a.out {
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,84 @@
+//! Shared learning driver of `learn`, `reproduce` and `sweep`: seeded trials of
+//! PoWER with each batch's episodes evaluated in parallel (rayon). The perturbations
+//! are drawn by the core in a fixed order before evaluation, so results do not
+//! depend on the number of threads.
+
+use indicatif::{ProgressBar, ProgressStyle};
+use limit_cycle_lab::control::{Case, Param, Policy};
+use limit_cycle_lab::learn::{Power, PowerSettings, rollout};
+use limit_cycle_lab::model::Swm;
+use rayon::prelude::*;
+
+/// The outcome of one trial.
+pub struct Trial {
+    /// Seed of the trial's random stream.
+    pub seed: u64,
+    /// Noise-free returns J0..JN.
+    pub returns: Vec<f64>,
+    /// Best noise-free return.
+    pub best_return: f64,
+    /// The policy that earned it.
+    pub best_policy: Policy,
+}
+
+/// The paper's exploration variances (σ²_start, σ²_end) for a case and form.
+pub fn paper_variances(case: Case, param: Param) -> (f64, f64) {
+    match (case, param) {
+        (Case::MassModified, Param::Unconstrained) => (1e-5, 1e-10),
+        (Case::MassModified, Param::Pf) => (1e-6, 1e-10),
+        _ => (1e-6, 1e-11),
+    }
+}
+
+/// A progress bar on stderr, hidden when `hidden` (e.g. with --json) or not a terminal.
+pub fn progress(total: u64, hidden: bool, what: &str) -> ProgressBar {
+    if hidden {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(total);
+    if let Ok(style) =
+        ProgressStyle::with_template("{msg:>24} [{bar:40}] {pos}/{len} iterations, ETA {eta}")
+    {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message(what.to_string());
+    bar
+}
+
+/// Runs trial t with seed `seed + t` for each t in 0..trials.
+pub fn run_trials(
+    model: &Swm,
+    initial: &Policy,
+    settings: &PowerSettings,
+    seed: u64,
+    trials: usize,
+    bar: &ProgressBar,
+) -> Result<Vec<Trial>, String> {
+    let mut out = Vec::with_capacity(trials);
+    for t in 0..trials as u64 {
+        let mut power = Power::new(*model, initial.clone(), *settings, seed + t)?;
+        while !power.is_finished() {
+            let pending = power.pending();
+            let episode = settings.episode;
+            let returns: Vec<f64> = pending
+                .par_iter()
+                .map(|w| {
+                    initial
+                        .with_weights(w.clone())
+                        .map_or(0.0, |p| rollout(model, &p, &episode).ret)
+                })
+                .collect();
+            if power.submit(&returns).is_some() {
+                bar.inc(1);
+            }
+        }
+        let (best, best_return) = power.best();
+        out.push(Trial {
+            seed: seed + t,
+            returns: power.returns().to_vec(),
+            best_return,
+            best_policy: best.clone(),
+        });
+    }
+    Ok(out)
+}

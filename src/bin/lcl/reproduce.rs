@@ -1,0 +1,153 @@
+//! `lcl reproduce`: the thesis' Table 1, ours beside the thesis' values. For each
+//! case and form: the fitted (initial) policy and the learned one (the best
+//! noise-free policy of the best of the trials, with the paper's variances).
+
+#![allow(clippy::disallowed_methods)] // the CLI may read the clock to report seconds
+
+use std::time::Instant;
+
+use clap::Args;
+use limit_cycle_lab::analysis::{Criteria, criteria};
+use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
+use limit_cycle_lab::control::{Case, Param};
+use limit_cycle_lab::learn::PowerSettings;
+use limit_cycle_lab::model::Swm;
+use limit_cycle_lab::sim::StepOptions;
+use serde_json::{Value, json};
+
+use crate::args::print_json;
+use crate::learning::{paper_variances, progress, run_trials};
+
+/// Arguments of `lcl reproduce`.
+#[derive(Args, Debug)]
+pub struct ReproduceArgs {
+    /// A quick run (2 trials × 5 iterations) instead of the paper's 10 trials × 30 iterations.
+    #[arg(long)]
+    pub quick: bool,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// A Table 1 cell group as printed: (walks, energy bound J, work J, max velocity disturbance).
+type ThesisRow = (bool, Option<f64>, Option<f64>, Option<f64>);
+
+/// Table 1 as printed; `None` = no row in the thesis.
+fn thesis(case: Case, param: Param, learned: bool) -> Option<ThesisRow> {
+    use Case::*;
+    use Param::*;
+    let row = |e, w, d| Some((true, Some(e), Some(w), Some(d)));
+    match (case, param, learned) {
+        (Reference, _, true) => None,
+        (Reference, Unconstrained, false) => row(10.0107, 0.0, -0.05),
+        (Reference, Pf, false) => row(10.0107, 5e-14, -0.05),
+        (SlopeModified, Unconstrained, false) => row(10.0169, 1.5074, -0.05),
+        (SlopeModified, Unconstrained, true) => row(10.0258, 1.4877, -0.03),
+        // The extracted table prints 10.0169 and 10.0108 for this cell; we show the first.
+        (SlopeModified, Pf, false) => row(10.0169, 1.4948, -0.06),
+        (SlopeModified, Pf, true) => row(10.0185, 1.3321, 0.0),
+        (MassModified, _, false) => Some((false, None, None, None)),
+        (MassModified, Unconstrained, true) => row(10.2146, 1.3110, -0.05),
+        (MassModified, Pf, true) => row(10.0618, 1.4811, -0.02),
+        (Custom, _, _) => None,
+    }
+}
+
+fn cell(v: Option<f64>, digits: usize) -> String {
+    v.map_or("–".into(), |x| {
+        if x != 0.0 && x.abs() < 1e-3 {
+            format!("{x:.1e}")
+        } else {
+            format!("{x:.digits$}")
+        }
+    })
+}
+
+/// Runs `lcl reproduce`.
+pub fn run(a: &ReproduceArgs) -> Result<(), String> {
+    let (trials, iterations) = if a.quick { (2, 5) } else { (10, 30) };
+    let t0 = Instant::now();
+    let data = TrainingData::generate()?;
+    let options = StepOptions::default();
+    let bar = progress(
+        (Case::THESIS.len() * 2 * trials * iterations) as u64,
+        a.json,
+        "Table 1",
+    );
+    let mut rows = Vec::new();
+    for case in Case::THESIS {
+        let target = case.params().ok_or("case without model")?;
+        let model = Swm::new(target).map_err(|e| e.to_string())?;
+        for param in [Param::Unconstrained, Param::Pf] {
+            let initial = fit_policy(&data, &target, param, &FitSettings::default())?.policy;
+            let (vs, ve) = paper_variances(case, param);
+            let settings = PowerSettings {
+                iterations,
+                variance_start: vs,
+                variance_end: ve,
+                ..PowerSettings::default()
+            };
+            let runs = run_trials(&model, &initial, &settings, 0, trials, &bar)?;
+            let best = runs
+                .iter()
+                .max_by(|x, y| x.best_return.total_cmp(&y.best_return))
+                .ok_or("no trial")?;
+            for (name, policy) in [("initial", &initial), ("learned", &best.best_policy)] {
+                let c: Criteria = criteria(&model, Some(policy), 10, &options);
+                let th = thesis(case, param, name == "learned");
+                rows.push((case, param, name, c, th));
+            }
+        }
+    }
+    bar.finish_and_clear();
+    let seconds = t0.elapsed().as_secs_f64();
+    if a.json {
+        let items: Vec<Value> = rows
+            .iter()
+            .map(|(case, param, name, c, th)| {
+                json!({
+                    "case": case.as_str(), "param": param.as_str(), "policy": name,
+                    "walks": c.walks, "energy_bound": c.energy_bound, "pf_budget": c.pf_budget,
+                    "work": c.work, "max_velocity_disturbance": c.max_velocity_disturbance,
+                    "thesis": th.map(|(w, e, k, d)| json!({"walks": w, "energy_bound": e, "work": k, "max_velocity_disturbance": d})),
+                })
+            })
+            .collect();
+        return print_json(
+            &json!({"quick": a.quick, "trials": trials, "iterations": iterations, "rows": items, "seconds": seconds}),
+        );
+    }
+    if a.quick {
+        println!(
+            "Quick run: {trials} trials × {iterations} iterations per learned row (the full run uses 10 × 30).\n"
+        );
+    }
+    println!(
+        "| case | form | policy | walks (thesis) | energy bound J (thesis) | PF budget J | work J (thesis) | max vel. disturbance (thesis) |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
+    for (case, param, name, c, th) in &rows {
+        let t = |f: fn(&ThesisRow) -> Option<f64>, d: usize| {
+            th.as_ref().map_or("–".into(), |r| cell(f(r), d))
+        };
+        println!(
+            "| {} | {} | {} | {} ({}) | {} ({}) | {} | {} ({}) | {} ({}) |",
+            case.as_str(),
+            param.as_str(),
+            name,
+            if c.walks { "yes" } else { "no" },
+            th.as_ref().map_or("–", |r| if r.0 { "yes" } else { "no" }),
+            cell(c.energy_bound, 4),
+            t(|r| r.1, 4),
+            cell(c.pf_budget, 4),
+            cell(c.work, 4),
+            t(|r| r.2, 4),
+            cell(c.max_velocity_disturbance, 2),
+            t(|r| r.3, 2),
+        );
+    }
+    println!(
+        "\n{seconds:.1} s. Work is the physical ∫(τ_θ θ̇ + τ_φ φ̇) dt over step 1; disturbance is the fraction in θ̇ ← θ̇(1 − mag)."
+    );
+    Ok(())
+}
