@@ -23,9 +23,9 @@ use limit_cycle_lab::sim::{StepOptions, Walk, walk};
 
 /// 20 passive strides from THESIS_X0, thesis tolerances, `sample_dt` = 0.01 s:
 /// every sample and every step summary.
-const GOLDEN_THESIS_SAMPLED: u64 = 0xabd4_e3f8_4bc6_3ee4;
+const GOLDEN_THESIS_SAMPLED: u64 = 0xa331_727c_0617_0df0;
 /// 20 passive strides from THESIS_X0, TIGHT tolerances, no samples: step summaries.
-const GOLDEN_TIGHT_SUMMARY: u64 = 0xdca3_fb6d_ee38_cadb;
+const GOLDEN_TIGHT_SUMMARY: u64 = 0xb4f8_f9ae_8e0c_24a3;
 
 const STRIDES: usize = 20;
 const SAMPLE_DT: f64 = 0.01;

@@ -2,6 +2,7 @@
 //! Dormand–Prince integrator, heel-strike detection, impact and leg swap, and
 //! the fall conditions of NOTES.md.
 
+mod energy_range;
 mod outcome;
 mod step;
 mod walk;

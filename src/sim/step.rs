@@ -8,6 +8,7 @@ use std::ops::ControlFlow;
 use crate::control::Controller;
 use crate::integrate::{self, DenseStep, Outcome, Stats, Tolerances, events};
 use crate::model::{State, Swm, dynamics, energy, impact};
+use crate::sim::energy_range::EnergyRange;
 use crate::sim::{Fall, FallReason, HeelStrike, Sample, SimError, StepOutcome};
 
 /// Integrated state: θ, φ, θ̇, φ̇, then the quadratures W, ∫τ_θ², ∫τ_φ².
@@ -24,19 +25,15 @@ pub struct StepOptions {
     pub max_step_time: f64,
     /// Sample the trajectory every this many seconds (for drawing); `None` = no samples.
     pub sample_dt: Option<f64>,
-    /// Energy is checked at this many evenly spaced points per accepted
-    /// integrator step (like `ode45`'s `Refine` = 4 in the listing).
-    pub energy_refine: usize,
 }
 
 impl Default for StepOptions {
-    /// Thesis tolerances, 1.6 s limit, no samples, `Refine` = 4.
+    /// Thesis tolerances, 1.6 s limit, no samples.
     fn default() -> Self {
         Self {
             tolerances: Tolerances::THESIS,
             max_step_time: 1.6,
             sample_dt: None,
-            energy_refine: 4,
         }
     }
 }
@@ -98,8 +95,8 @@ pub fn step<C: Controller + ?Sized>(
     };
     let x0 = start.to_array();
     let energy_start = energy::total(model, x0);
-    let mut energy_max = energy_start;
-    let mut energy_min = energy_start;
+    let power_at = |x: [f64; 4]| energy::actuator_power(controller.torque([x[0], x[1]]), x);
+    let mut range = EnergyRange::new(energy_start, power_at(x0));
     let mut trajectory = options.sample_dt.map(|_| {
         let mut v = Vec::with_capacity(64);
         v.push(sample_at(model, controller, 0.0, x0));
@@ -107,27 +104,27 @@ pub fn step<C: Controller + ?Sized>(
     });
     let mut next_sample = options.sample_dt.unwrap_or(0.0);
     let mut last = (0.0, [0.0; N]);
-    let refine = options.energy_refine.max(1);
     let mut stats = Stats::default();
     let y0 = [x0[0], x0[1], x0[2], x0[3], 0.0, 0.0, 0.0];
 
-    let mut track_energy = |e: f64| {
-        energy_max = energy_max.max(e);
-        energy_min = energy_min.min(e);
-    };
     let observer = |d: &DenseStep<N>| -> ControlFlow<Stop> {
         let stop = heel_strike_in(d);
         let t_stop = stop.map_or(d.t1(), |(t, _)| t);
-        // Energy over the accepted step up to the stop, at `refine` points; the
-        // last point (step end) shares its trigonometry with the lift-off check.
-        for j in 1..refine {
-            let y = d.eval(d.t0 + (t_stop - d.t0) * (j as f64 / refine as f64));
-            track_energy(energy::total(model, [y[0], y[1], y[2], y[3]]));
-        }
+        // Energy over the accepted step up to the stop; the end point shares its
+        // trigonometry with the lift-off check, its rate is the FSAL stage's power.
         let y_stop = stop.map_or(d.y1, |(_, y)| y);
         let x_stop = [y_stop[0], y_stop[1], y_stop[2], y_stop[3]];
         let terms = dynamics::stance_terms(model, x_stop);
-        track_energy(terms.potential(model) + terms.kinetic(x_stop));
+        let p_stop = if stop.is_some() {
+            power_at(x_stop)
+        } else {
+            d.f1[4]
+        };
+        range.extend(
+            t_stop - d.t0,
+            terms.potential(model) + terms.kinetic(x_stop),
+            p_stop,
+        );
         if let (Some(traj), Some(dt)) = (trajectory.as_mut(), options.sample_dt) {
             while next_sample <= t_stop {
                 let y = d.eval(next_sample);
@@ -180,7 +177,7 @@ pub fn step<C: Controller + ?Sized>(
             state: State::from_array([y[0], y[1], y[2], y[3]]),
             time: t,
             energy_start,
-            energy_max,
+            energy_max: range.max,
             work: y[4],
             trajectory,
             stats,
@@ -196,8 +193,8 @@ pub fn step<C: Controller + ?Sized>(
                     next: imp.next,
                     step_time: t,
                     energy_start,
-                    energy_max,
-                    energy_min,
+                    energy_max: range.max,
+                    energy_min: range.min,
                     impact_loss: imp.loss(),
                     work: x[4],
                     torque_sq_integral: [x[5], x[6]],
