@@ -1,8 +1,8 @@
 //! Arguments shared by the subcommands, and their validation.
 
 use clap::Args;
-use limit_cycle_lab::control::Policy;
 use limit_cycle_lab::control::policy_file::PolicyFile;
+use limit_cycle_lab::control::{Controller, Passive, Policy};
 use limit_cycle_lab::integrate::Tolerances;
 use limit_cycle_lab::model::{State, Swm, SwmParams};
 use limit_cycle_lab::sim::StepOptions;
@@ -111,4 +111,27 @@ pub fn load_policy(path: &std::path::Path) -> Result<(Policy, SwmParams), String
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let file = PolicyFile::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok((file.policy()?, file.model))
+}
+
+/// The model (the policy's, or the reference, with the flags applied) and the policy, if a file is given.
+pub fn model_and_policy(
+    args: &ModelArgs,
+    policy: Option<&std::path::Path>,
+) -> Result<(Swm, Option<Policy>), String> {
+    let (policy, base) = match policy {
+        Some(path) => {
+            let (p, m) = load_policy(path)?;
+            (Some(p), m)
+        }
+        None => (None, SwmParams::default()),
+    };
+    Ok((args.model_over(base)?, policy))
+}
+
+/// The policy as a controller, or the passive walker.
+pub fn controller_of(policy: Option<&Policy>) -> &dyn Controller {
+    match policy {
+        Some(p) => p,
+        None => &Passive,
+    }
 }

@@ -58,7 +58,7 @@ enum Command {
     /// The exploration-variance sweep (both reward sets, both cases, both forms).
     Sweep(sweep::SweepArgs),
     /// Which fitted policies fail on heavier feet and slopes, and whether learning rescues them.
-    Rescue(sweep::RescueArgs),
+    Rescue(sweep::SweepArgs),
     /// Benchmarks of the core (median over repetitions).
     Bench(bench::BenchArgs),
 }

@@ -2,12 +2,11 @@
 
 use clap::Args;
 use limit_cycle_lab::analysis::robustness;
-use limit_cycle_lab::control::{Controller, Passive};
 use limit_cycle_lab::model::State;
 use limit_cycle_lab::sim::StepOptions;
 use serde_json::json;
 
-use crate::args::{ModelArgs, load_policy, parse_state, print_json};
+use crate::args::{ModelArgs, controller_of, model_and_policy, parse_state, print_json};
 
 /// Arguments of `lcl robustness`.
 #[derive(Args, Debug)]
@@ -27,18 +26,8 @@ pub struct RobustnessArgs {
 
 /// Runs `lcl robustness` (always at thesis tolerances unless --tight).
 pub fn run(a: &RobustnessArgs) -> Result<(), String> {
-    let (policy, base) = match &a.policy {
-        Some(path) => {
-            let (p, m) = load_policy(path)?;
-            (Some(p), m)
-        }
-        None => (None, limit_cycle_lab::model::SwmParams::default()),
-    };
-    let model = a.model.model_over(base)?;
-    let controller: &dyn Controller = match &policy {
-        Some(p) => p,
-        None => &Passive,
-    };
+    let (model, policy) = model_and_policy(&a.model, a.policy.as_deref())?;
+    let controller = controller_of(policy.as_ref());
     if a.steps == 0 || a.steps > 1000 {
         return Err("--steps must be between 1 and 1000".into());
     }

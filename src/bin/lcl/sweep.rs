@@ -18,10 +18,10 @@ use serde_json::{Value, json};
 use crate::args::print_json;
 use crate::learning::{paper_variances, progress, run_trials};
 
-/// Arguments of `lcl sweep`.
+/// Arguments of `lcl sweep` and `lcl rescue`.
 #[derive(Args, Debug)]
 pub struct SweepArgs {
-    /// Trials per point.
+    /// Trials per point (per failing policy for `rescue`).
     #[arg(long, default_value_t = 5)]
     pub trials: usize,
     /// Iterations per trial.
@@ -127,30 +127,13 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
     write_or_print(&value, &a.out, a.json)
 }
 
-/// Arguments of `lcl rescue`.
-#[derive(Args, Debug)]
-pub struct RescueArgs {
-    /// Trials of learning for each policy that does not walk.
-    #[arg(long, default_value_t = 5)]
-    pub trials: usize,
-    /// Iterations per trial.
-    #[arg(long, default_value_t = 30)]
-    pub iterations: usize,
-    /// Write the JSON here.
-    #[arg(long)]
-    pub out: Option<std::path::PathBuf>,
-    /// Print JSON.
-    #[arg(long)]
-    pub json: bool,
-}
-
 /// Foot masses (kg) and slopes (rad) of the rescue search.
 pub const RESCUE_FOOT_MASSES: [f64; 5] = [0.01, 0.02, 0.05, 0.1, 0.2];
 /// Slopes of the rescue search, rad.
 pub const RESCUE_SLOPES: [f64; 3] = [-0.002, 0.0, 0.002];
 
 /// Runs `lcl rescue`.
-pub fn run_rescue(a: &RescueArgs) -> Result<(), String> {
+pub fn run_rescue(a: &SweepArgs) -> Result<(), String> {
     let data = TrainingData::generate()?;
     let options = StepOptions::default();
     let mut rows = Vec::new();

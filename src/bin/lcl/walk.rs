@@ -1,12 +1,13 @@
 //! `lcl walk`: N steps from a start state, optionally disturbed at step 1.
 
 use clap::Args;
-use limit_cycle_lab::control::{Controller, Passive};
 use limit_cycle_lab::model::State;
 use limit_cycle_lab::sim::walk;
 use serde_json::json;
 
-use crate::args::{ModelArgs, fmt_state, load_policy, parse_finite, parse_state, print_json};
+use crate::args::{
+    ModelArgs, controller_of, fmt_state, model_and_policy, parse_finite, parse_state, print_json,
+};
 
 /// Arguments of `lcl walk`.
 #[derive(Args, Debug)]
@@ -29,18 +30,8 @@ pub struct WalkArgs {
 
 /// Runs `lcl walk`.
 pub fn run(a: &WalkArgs) -> Result<(), String> {
-    let (policy, base) = match &a.policy {
-        Some(path) => {
-            let (p, m) = load_policy(path)?;
-            (Some(p), m)
-        }
-        None => (None, limit_cycle_lab::model::SwmParams::default()),
-    };
-    let model = a.model.model_over(base)?;
-    let controller: &dyn Controller = match &policy {
-        Some(p) => p,
-        None => &Passive,
-    };
+    let (model, policy) = model_and_policy(&a.model, a.policy.as_deref())?;
+    let controller = controller_of(policy.as_ref());
     if a.steps > 100_000 {
         return Err("--steps must be at most 100000".into());
     }
