@@ -23,9 +23,9 @@ use limit_cycle_lab::sim::{StepOptions, Walk, walk};
 
 /// 20 passive strides from THESIS_X0, thesis tolerances, `sample_dt` = 0.01 s:
 /// every sample and every step summary.
-const GOLDEN_THESIS_SAMPLED: u64 = 0xa331_727c_0617_0df0;
+const GOLDEN_THESIS_SAMPLED: u64 = 0x6c12_617b_fdbf_b05d;
 /// 20 passive strides from THESIS_X0, TIGHT tolerances, no samples: step summaries.
-const GOLDEN_TIGHT_SUMMARY: u64 = 0xb4f8_f9ae_8e0c_24a3;
+const GOLDEN_TIGHT_SUMMARY: u64 = 0xba14_a01d_c832_587c;
 
 const STRIDES: usize = 20;
 const SAMPLE_DT: f64 = 0.01;
@@ -159,7 +159,7 @@ fn golden_tight_summary_walk() {
 /// A short learning run on the slope-modified case: the whole curve (J0..J3),
 /// the fitted weights and the learned weights. Pins the fit (basin scan, RLS)
 /// and PoWER (ChaCha noise, Box–Muller, update) on both targets.
-const GOLDEN_LEARNING: u64 = 0xc303_7909_6f3f_6692;
+const GOLDEN_LEARNING: u64 = 0x3571_b80a_3ced_6696;
 
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 #[cfg_attr(not(target_arch = "wasm32"), test)]

@@ -1,6 +1,6 @@
 //! Bracketing root finder for event location on the dense output: the
 //! Illinois variant of regula falsi (Dowell & Jarratt 1971), superlinear and
-//! never leaving its bracket, with a bisection step whenever two iterations
+//! never leaving its bracket, with a bisection step whenever three iterations
 //! fail to halve the bracket (flat or multiple roots).
 
 /// Finds t in [a, b] with f(t) = 0, given f(a) = fa and f(b) = fb of opposite
@@ -17,14 +17,14 @@ pub fn locate(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, fa: f64, fb: f64, t
         return a;
     }
     let mut side = 0i8;
-    let mut widths = [f64::INFINITY; 2];
+    let mut widths = [f64::INFINITY; 3];
     for _ in 0..200 {
         let width = (b - a).abs();
         if width <= t_tol {
             break;
         }
-        let stalled = width > 0.5 * widths[1];
-        widths = [width, widths[0]];
+        let stalled = width > 0.5 * widths[2];
+        widths = [width, widths[0], widths[1]];
         let mut t = (a * fb - b * fa) / (fb - fa);
         if stalled || !(t > a.min(b) && t < a.max(b)) {
             t = 0.5 * (a + b);

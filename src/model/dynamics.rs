@@ -29,8 +29,7 @@ pub struct StanceTerms {
 #[inline(always)]
 pub fn stance_terms(model: &Swm, x: [f64; 4]) -> StanceTerms {
     let [theta, phi, theta_dot, phi_dot] = x;
-    let p = model.params();
-    let (mh, mf, l, g) = (p.hip_mass, p.foot_mass, p.leg_length, p.gravity);
+    let k = model.consts();
     let (sg, cg) = (model.sin_slope(), model.cos_slope());
     let (s1, c1) = math::sin_cos(theta);
     let (sp, cp) = math::sin_cos(phi);
@@ -39,13 +38,12 @@ pub fn stance_terms(model: &Swm, x: [f64; 4]) -> StanceTerms {
     let c2 = cp * c1 + sp * s1;
     let sin_theta_minus_gamma = s1 * cg - c1 * sg;
     let sin_psi_plus_gamma = s2 * cg + c2 * sg;
-    let l2 = l * l;
-    let m11 = l2 * (mh + 2.0 * mf * (1.0 - cp));
-    let m12 = l2 * mf * (cp - 1.0);
-    let m22 = l2 * mf;
-    let h_theta = g * l * ((mh + mf) * sin_theta_minus_gamma + mf * sin_psi_plus_gamma)
-        - mf * l2 * sp * phi_dot * (2.0 * theta_dot - phi_dot);
-    let h_phi = -mf * g * l * sin_psi_plus_gamma + mf * l2 * sp * theta_dot * theta_dot;
+    let m11 = k.hip_l2 + 2.0 * k.foot_l2 * (1.0 - cp);
+    let m12 = k.foot_l2 * (cp - 1.0);
+    let m22 = k.foot_l2;
+    let h_theta = k.gl_hip_foot * sin_theta_minus_gamma + k.gl_foot * sin_psi_plus_gamma
+        - k.foot_l2 * sp * phi_dot * (2.0 * theta_dot - phi_dot);
+    let h_phi = -k.gl_foot * sin_psi_plus_gamma + k.foot_l2 * sp * theta_dot * theta_dot;
     StanceTerms {
         mass: [[m11, m12], [m12, m22]],
         bias: [h_theta, h_phi],
@@ -84,8 +82,11 @@ impl StanceTerms {
         let [[m11, m12], [_, m22]] = self.mass;
         let r0 = self.bias[0] + tau[0];
         let r1 = self.bias[1] + tau[1];
-        let det = m11 * m22 - m12 * m12;
-        [(m22 * r0 - m12 * r1) / det, (m11 * r1 - m12 * r0) / det]
+        let inv_det = 1.0 / (m11 * m22 - m12 * m12);
+        [
+            (m22 * r0 - m12 * r1) * inv_det,
+            (m11 * r1 - m12 * r0) * inv_det,
+        ]
     }
 
     /// Inverse dynamics, eq. 15: the torques τ = M q̈ − h (N·m) that produce q̈.

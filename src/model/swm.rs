@@ -10,6 +10,20 @@ pub struct Swm {
     params: SwmParams,
     sin_slope: f64,
     cos_slope: f64,
+    consts: Constants,
+}
+
+/// Products of parameters that appear in every evaluation of eq. 14.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Constants {
+    /// m_h L², kg·m².
+    pub hip_l2: f64,
+    /// m_f L², kg·m².
+    pub foot_l2: f64,
+    /// g L (m_h + m_f), J.
+    pub gl_hip_foot: f64,
+    /// g L m_f, J.
+    pub gl_foot: f64,
 }
 
 impl Swm {
@@ -17,10 +31,23 @@ impl Swm {
     pub fn new(params: SwmParams) -> Result<Self, ModelError> {
         params.validate()?;
         let (sin_slope, cos_slope) = math::sin_cos(params.slope);
+        let (mh, mf, l, g) = (
+            params.hip_mass,
+            params.foot_mass,
+            params.leg_length,
+            params.gravity,
+        );
+        let consts = Constants {
+            hip_l2: mh * l * l,
+            foot_l2: mf * l * l,
+            gl_hip_foot: g * l * (mh + mf),
+            gl_foot: g * l * mf,
+        };
         Ok(Self {
             params,
             sin_slope,
             cos_slope,
+            consts,
         })
     }
 
@@ -32,6 +59,12 @@ impl Swm {
     /// The parameters.
     pub fn params(&self) -> &SwmParams {
         &self.params
+    }
+
+    /// Parameter products for the equations of motion.
+    #[inline(always)]
+    pub fn consts(&self) -> &Constants {
+        &self.consts
     }
 
     /// sin γ.

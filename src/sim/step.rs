@@ -11,8 +11,11 @@ use crate::model::{State, Swm, dynamics, energy, impact};
 use crate::sim::energy_range::EnergyRange;
 use crate::sim::{Fall, FallReason, HeelStrike, Sample, SimError, StepOutcome};
 
-/// Integrated state: θ, φ, θ̇, φ̇, then the quadratures W, ∫τ_θ², ∫τ_φ².
-const N: usize = 7;
+/// Integrated state of an actuated step: θ, φ, θ̇, φ̇, then the quadratures W,
+/// ∫τ_θ², ∫τ_φ². A passive step integrates only the first four.
+const N_ACTUATED: usize = 7;
+/// The stance state alone.
+const N_PASSIVE: usize = 4;
 /// Components under error control.
 const N_CONTROLLED: usize = 4;
 
@@ -48,8 +51,14 @@ impl StepOptions {
     }
 }
 
+/// Component `i` of an integrated state, 0 where a passive state has none.
+#[inline(always)]
+fn part<const N: usize>(y: &[f64; N], i: usize) -> f64 {
+    y.get(i).copied().unwrap_or(0.0)
+}
+
 /// Why the observer stopped the integration.
-enum Stop {
+enum Stop<const N: usize> {
     HeelStrike {
         t: f64,
         x: [f64; N],
@@ -63,6 +72,19 @@ enum Stop {
 
 /// Simulates one step from `start` (time 0 at the step start).
 pub fn step<C: Controller + ?Sized>(
+    model: &Swm,
+    controller: &C,
+    start: State,
+    options: &StepOptions,
+) -> Result<StepOutcome, SimError> {
+    if controller.is_passive() {
+        step_with::<N_PASSIVE, C>(model, controller, start, options)
+    } else {
+        step_with::<N_ACTUATED, C>(model, controller, start, options)
+    }
+}
+
+fn step_with<const N: usize, C: Controller + ?Sized>(
     model: &Swm,
     controller: &C,
     start: State,
@@ -83,15 +105,18 @@ pub fn step<C: Controller + ?Sized>(
         let x = [y[0], y[1], y[2], y[3]];
         let tau = controller.torque([y[0], y[1]]);
         let qdd = dynamics::stance_terms(model, x).accelerations(tau);
-        [
-            y[2],
-            y[3],
-            qdd[0],
-            qdd[1],
-            energy::actuator_power(tau, x),
-            tau[0] * tau[0],
-            tau[1] * tau[1],
-        ]
+        let mut out = [0.0; N];
+        out[..4].copy_from_slice(&[y[2], y[3], qdd[0], qdd[1]]);
+        if let Some(q) = out.get_mut(4..) {
+            q.copy_from_slice(
+                &[
+                    energy::actuator_power(tau, x),
+                    tau[0] * tau[0],
+                    tau[1] * tau[1],
+                ][..q.len()],
+            );
+        }
+        out
     };
     let x0 = start.to_array();
     let energy_start = energy::total(model, x0);
@@ -105,9 +130,10 @@ pub fn step<C: Controller + ?Sized>(
     let mut next_sample = options.sample_dt.unwrap_or(0.0);
     let mut last = (0.0, [0.0; N]);
     let mut stats = Stats::default();
-    let y0 = [x0[0], x0[1], x0[2], x0[3], 0.0, 0.0, 0.0];
+    let mut y0 = [0.0; N];
+    y0[..4].copy_from_slice(&x0);
 
-    let observer = |d: &DenseStep<N>| -> ControlFlow<Stop> {
+    let observer = |d: &DenseStep<N>| -> ControlFlow<Stop<N>> {
         let stop = heel_strike_in(d);
         let t_stop = stop.map_or(d.t1(), |(t, _)| t);
         // Energy over the accepted step up to the stop; the end point shares its
@@ -118,7 +144,7 @@ pub fn step<C: Controller + ?Sized>(
         let p_stop = if stop.is_some() {
             power_at(x_stop)
         } else {
-            d.f1[4]
+            part(&d.f1, 4)
         };
         range.extend(
             t_stop - d.t0,
@@ -178,7 +204,7 @@ pub fn step<C: Controller + ?Sized>(
             time: t,
             energy_start,
             energy_max: range.max,
-            work: y[4],
+            work: part(&y, 4),
             trajectory,
             stats,
         })
@@ -196,8 +222,8 @@ pub fn step<C: Controller + ?Sized>(
                     energy_max: range.max,
                     energy_min: range.min,
                     impact_loss: imp.loss(),
-                    work: x[4],
-                    torque_sq_integral: [x[5], x[6]],
+                    work: part(&x, 4),
+                    torque_sq_integral: [part(&x, 5), part(&x, 6)],
                     trajectory,
                     stats,
                 }),
@@ -215,7 +241,7 @@ pub fn step<C: Controller + ?Sized>(
 /// A valid heel strike inside the accepted step `d`, if any: the guard θ − φ/2
 /// crosses from + to − with θ < 0 and θ̇ < 0 (NOTES.md). Crossings at double
 /// support (θ > 0) and mid-stance scuffing fail these conditions and are skipped.
-fn heel_strike_in(d: &DenseStep<N>) -> Option<(f64, [f64; N])> {
+fn heel_strike_in<const N: usize>(d: &DenseStep<N>) -> Option<(f64, [f64; N])> {
     let guard = |y: &[f64; N]| y[0] - 0.5 * y[1];
     let (g0, g1) = (guard(&d.y0), guard(&d.y1));
     if !(g0 > 0.0 && g1 <= 0.0) {
