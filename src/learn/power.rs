@@ -46,10 +46,9 @@ impl Default for PowerSettings {
 }
 
 impl PowerSettings {
-    /// The app's defaults, chosen from `lcl sweep` (assets/sweep.json): σ² from
-    /// 1e-8 to 1e-13 is within the best two sweep points for both forms on the
-    /// slope-modified case and clearly improves the mass-modified policies,
-    /// whereas the paper's 1e-6 degrades the slope-modified PF policy.
+    /// The app's defaults, chosen from `lcl sweep` (assets/sweep.json, RESULTS.md):
+    /// σ² from 1e-8 to 1e-13 improves the fitted policy in all four
+    /// case/form rows, whereas the paper's 1e-6 makes both slope-modified rows worse.
     pub fn app_default() -> Self {
         Self {
             variance_start: 1e-8,
