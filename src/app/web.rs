@@ -51,10 +51,18 @@ pub fn start() {
     });
 }
 
-/// Status for browser tests and later hooks, as a JSON string.
+/// Status for browser tests and later hooks, as a JSON string: see
+/// [`super::status::Status`] (`{"ready":false,…}` before the first frame).
 #[wasm_bindgen]
 pub fn lcl_status() -> String {
-    r#"{"ready":true}"#.to_owned()
+    super::status::to_json()
+}
+
+/// A millisecond clock (`performance.now()`), 0 where there is none.
+pub fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
 }
 
 fn document() -> Option<web_sys::Document> {

@@ -136,7 +136,7 @@ impl BasinScan {
     /// Scans up to `budget` more initial conditions; returns (done, total).
     pub fn advance(&mut self, budget: usize) -> (usize, usize) {
         let total = self.grid.len();
-        let end = (self.next + budget).min(total);
+        let end = self.next.saturating_add(budget).min(total);
         for i in self.next..end {
             let start = self.grid.initial_condition(i);
             let outcome = match walk(

@@ -1,0 +1,281 @@
+//! The controls side panel: model sliders and presets, playback, push, fit and
+//! learn. It only reads state and returns [`Action`]s; the app applies them.
+
+use egui::{ProgressBar, RichText, Slider, Ui};
+
+use super::help;
+use super::playback::{MAX_SPEED, MIN_SPEED, Playback};
+use crate::control::{Case, Param};
+use crate::model::SwmParams;
+
+/// Slope slider range, rad.
+pub const SLOPE_RANGE: std::ops::RangeInclusive<f64> = -0.01..=0.02;
+/// Foot-mass slider range, kg.
+pub const FOOT_MASS_RANGE: std::ops::RangeInclusive<f64> = 1e-4..=0.2;
+/// Push slider range (fraction of θ̇).
+pub const PUSH_RANGE: std::ops::RangeInclusive<f64> = -0.3..=0.3;
+
+/// What the user asked for this frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Action {
+    /// New slope and foot mass (applies from the next stride).
+    SetParams(SwmParams),
+    /// A thesis case: its parameters, walker reset.
+    Preset(Case),
+    /// Skip to the next stride.
+    OneStride,
+    /// Back to x0.
+    Reset,
+    /// Disturb the next stride by this fraction.
+    Push(f64),
+    /// Fit the initial policy of this form.
+    Fit(Param),
+    /// Drop the controller.
+    Passive,
+    /// Start or pause learning.
+    ToggleLearn,
+    /// Finish one PoWER iteration now.
+    OneIteration,
+}
+
+/// Settings that live only in the panel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PanelSettings {
+    /// Push magnitude, fraction of θ̇.
+    pub push: f64,
+    /// Form for the next fit.
+    pub param: Param,
+}
+
+impl Default for PanelSettings {
+    fn default() -> Self {
+        Self {
+            push: -0.05,
+            param: Param::Pf,
+        }
+    }
+}
+
+/// What the learning run shows in the panel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LearnView {
+    /// Learning frame by frame.
+    pub running: bool,
+    /// All iterations done.
+    pub finished: bool,
+    /// Completed and planned iterations.
+    pub iteration: (usize, usize),
+    /// Fraction of the current iteration done.
+    pub progress: f32,
+    /// Noise-free return now and the best so far.
+    pub returns: (f64, f64),
+    /// σ² of the current iteration.
+    pub variance: f64,
+    /// Episodes per frame and the last frame's learning time, ms.
+    pub load: (usize, f64),
+}
+
+/// Everything the panel reads.
+#[derive(Debug)]
+pub struct PanelView<'a> {
+    /// The walker's model.
+    pub params: SwmParams,
+    /// Which controller the walker uses, for display.
+    pub controller: &'a str,
+    /// Scan progress while a fit runs.
+    pub fitting: Option<(usize, usize)>,
+    /// The last fit's result line.
+    pub fit_note: Option<&'a str>,
+    /// The learning run, if one exists.
+    pub learn: Option<LearnView>,
+    /// The last error.
+    pub error: Option<&'a str>,
+}
+
+/// Draws the panel; returns the actions to apply.
+pub fn controls_ui(
+    ui: &mut Ui,
+    view: &PanelView<'_>,
+    playback: &mut Playback,
+    settings: &mut PanelSettings,
+) -> Vec<Action> {
+    let mut actions = Vec::new();
+    ui.heading("Limit Cycle Lab");
+    ui.label(RichText::new("Simplest Walking Model, RBF impedance control, PoWER").small());
+    ui.separator();
+    model_ui(ui, view.params, &mut actions);
+    ui.separator();
+    playback_ui(ui, playback, settings, &mut actions);
+    ui.separator();
+    fit_ui(ui, view, settings, &mut actions);
+    ui.separator();
+    learn_ui(ui, view, &mut actions);
+    if let Some(err) = view.error {
+        ui.separator();
+        ui.colored_label(egui::Color32::from_rgb(255, 110, 110), err);
+    }
+    actions
+}
+
+fn model_ui(ui: &mut Ui, params: SwmParams, actions: &mut Vec<Action>) {
+    ui.label(RichText::new("Model").strong());
+    let (mut slope, mut mass) = (params.slope, params.foot_mass);
+    let s = ui
+        .add(
+            Slider::new(&mut slope, SLOPE_RANGE)
+                .text("slope γ (rad)")
+                .max_decimals(4),
+        )
+        .on_hover_text(help::SLOPE);
+    let m = ui
+        .add(
+            Slider::new(&mut mass, FOOT_MASS_RANGE)
+                .logarithmic(true)
+                .text("foot mass m_f (kg)")
+                .max_decimals(5),
+        )
+        .on_hover_text(help::FOOT_MASS);
+    if s.changed() || m.changed() {
+        let slope = slope.clamp(*SLOPE_RANGE.start(), *SLOPE_RANGE.end());
+        let mass = mass.clamp(*FOOT_MASS_RANGE.start(), *FOOT_MASS_RANGE.end());
+        actions.push(Action::SetParams(SwmParams::with_slope_and_foot_mass(
+            slope, mass,
+        )));
+    }
+    ui.horizontal_wrapped(|ui| {
+        for case in Case::THESIS {
+            if ui
+                .button(case.as_str())
+                .on_hover_text(help::PRESETS)
+                .clicked()
+            {
+                actions.push(Action::Preset(case));
+            }
+        }
+    });
+}
+
+fn playback_ui(
+    ui: &mut Ui,
+    playback: &mut Playback,
+    settings: &mut PanelSettings,
+    actions: &mut Vec<Action>,
+) {
+    ui.label(RichText::new("Walker").strong());
+    ui.add(
+        Slider::new(&mut playback.speed, MIN_SPEED..=MAX_SPEED)
+            .logarithmic(true)
+            .text("speed (×)")
+            .max_decimals(2),
+    )
+    .on_hover_text(help::SPEED);
+    ui.horizontal(|ui| {
+        let label = if playback.playing { "pause" } else { "play" };
+        if ui.button(label).on_hover_text(help::PLAY).clicked() {
+            playback.toggle();
+        }
+        if ui
+            .button("one stride")
+            .on_hover_text(help::ONE_STRIDE)
+            .clicked()
+        {
+            actions.push(Action::OneStride);
+        }
+        if ui
+            .button("reset walker")
+            .on_hover_text(help::RESET)
+            .clicked()
+        {
+            actions.push(Action::Reset);
+        }
+    });
+    ui.horizontal(|ui| {
+        if ui.button("push").on_hover_text(help::PUSH).clicked() {
+            actions.push(Action::Push(settings.push));
+        }
+        ui.add(Slider::new(&mut settings.push, PUSH_RANGE).max_decimals(3))
+            .on_hover_text(help::PUSH);
+    });
+    ui.label(RichText::new("push: θ̇ ← θ̇(1 − mag), negative = faster").small());
+}
+
+fn fit_ui(
+    ui: &mut Ui,
+    view: &PanelView<'_>,
+    settings: &mut PanelSettings,
+    actions: &mut Vec<Action>,
+) {
+    ui.label(RichText::new("Controller").strong());
+    ui.label(format!("walker uses: {}", view.controller));
+    ui.horizontal(|ui| {
+        ui.radio_value(&mut settings.param, Param::Pf, "potential field")
+            .on_hover_text(help::FORM_PF);
+        ui.radio_value(&mut settings.param, Param::Unconstrained, "unconstrained")
+            .on_hover_text(help::FORM_UNCONSTRAINED);
+    });
+    ui.horizontal(|ui| {
+        let busy = view.fitting.is_some();
+        if ui
+            .add_enabled(!busy, egui::Button::new("Fit"))
+            .on_hover_text(help::FIT)
+            .clicked()
+        {
+            actions.push(Action::Fit(settings.param));
+        }
+        if ui.button("passive").on_hover_text(help::PASSIVE).clicked() {
+            actions.push(Action::Passive);
+        }
+    });
+    if let Some((done, total)) = view.fitting {
+        let f = if total > 0 {
+            done as f32 / total as f32
+        } else {
+            0.0
+        };
+        ui.add(ProgressBar::new(f).text(format!("basin scan {done}/{total}")));
+    }
+    if let Some(note) = view.fit_note {
+        ui.label(RichText::new(note).small());
+    }
+}
+
+fn learn_ui(ui: &mut Ui, view: &PanelView<'_>, actions: &mut Vec<Action>) {
+    ui.label(RichText::new("Learning (PoWER)").strong());
+    let can_learn = view.learn.is_some() || view.controller != "passive";
+    let finished = view.learn.is_some_and(|l| l.finished);
+    ui.horizontal(|ui| {
+        let label = if view.learn.is_some_and(|l| l.running) {
+            "pause learning"
+        } else {
+            "learn"
+        };
+        if ui
+            .add_enabled(can_learn && !finished, egui::Button::new(label))
+            .on_hover_text(help::LEARN)
+            .clicked()
+        {
+            actions.push(Action::ToggleLearn);
+        }
+        if ui
+            .add_enabled(can_learn && !finished, egui::Button::new("one iteration"))
+            .on_hover_text(help::ONE_ITERATION)
+            .clicked()
+        {
+            actions.push(Action::OneIteration);
+        }
+    });
+    match view.learn {
+        None if !can_learn => {
+            ui.label(RichText::new("fit a policy first").small());
+        }
+        None => {}
+        Some(l) => {
+            let (i, n) = l.iteration;
+            ui.add(ProgressBar::new(l.progress).text(format!("iteration {i}/{n}")));
+            ui.label(format!(
+                "return {:.4}   best {:.4}\nσ² = {:.1e}   {} episodes/frame ({:.1} ms)",
+                l.returns.0, l.returns.1, l.variance, l.load.0, l.load.1
+            ));
+        }
+    }
+}

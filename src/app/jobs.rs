@@ -1,0 +1,106 @@
+//! The app's background jobs: starting a fit or a learning run, and the
+//! per-frame slice of each, handing every new policy to the walker.
+
+use super::controls::LearnView;
+use super::fit_job::{FitJob, FitStep};
+use super::learn_job::LearnJob;
+use super::{App, web};
+use crate::control::Param;
+
+impl App {
+    pub(super) fn start_fit(&mut self, param: Param) {
+        self.learn = None;
+        match FitJob::start(*self.sim.params(), param, self.training.is_some()) {
+            Ok(job) => {
+                self.fit = Some(job);
+                self.fit_note = None;
+            }
+            Err(e) => self.error = Some(format!("fit: {e}")),
+        }
+    }
+
+    /// Creates the learner from the walker's policy if there is none; false without a policy.
+    pub(super) fn ensure_learner(&mut self) -> bool {
+        if self.learn.is_some() {
+            return true;
+        }
+        let Some(policy) = self.sim.policy().cloned() else {
+            return false;
+        };
+        match LearnJob::new(*self.sim.model(), policy) {
+            Ok(job) => {
+                self.learn = Some(job);
+                true
+            }
+            Err(e) => {
+                self.error = Some(format!("learning: {e}"));
+                false
+            }
+        }
+    }
+
+    pub(super) fn toggle_learn(&mut self) {
+        if self.ensure_learner()
+            && let Some(job) = &mut self.learn
+        {
+            let running = job.is_running();
+            job.set_running(!running);
+        }
+    }
+
+    /// One frame of background work: a fit slice or a learning slice.
+    pub(super) fn work(&mut self) {
+        if let Some(job) = &mut self.fit {
+            match job.step(self.training.as_ref()) {
+                FitStep::Scanning => {}
+                FitStep::Done(result, data) => {
+                    if data.is_some() {
+                        self.training = data;
+                    }
+                    match result {
+                        Ok(report) => {
+                            self.fit_note = Some(format!(
+                                "fitted {} on {} samples, rms error {:.2e} / {:.2e} N·m",
+                                report.policy.param().as_str(),
+                                report.n_samples,
+                                report.rms_error[0],
+                                report.rms_error[1]
+                            ));
+                            self.sim.set_policy(Some(report.policy));
+                            self.sim.reset();
+                        }
+                        Err(e) => self.error = Some(format!("fit: {e}")),
+                    }
+                    self.fit = None;
+                }
+            }
+        }
+        if let Some(job) = &mut self.learn
+            && job.frame(web::now_ms).is_some()
+        {
+            self.sim.set_policy(Some(job.policy().clone()));
+        }
+    }
+
+    pub(super) fn learn_view(&self) -> Option<LearnView> {
+        self.learn.as_ref().map(|l| LearnView {
+            running: l.is_running(),
+            finished: l.is_finished(),
+            iteration: l.iteration(),
+            progress: l.iteration_progress(),
+            returns: l.returns(),
+            variance: l.variance(),
+            load: l.load(),
+        })
+    }
+
+    /// Finishes one PoWER iteration now.
+    pub(super) fn one_iteration(&mut self) {
+        if self.ensure_learner()
+            && let Some(job) = &mut self.learn
+            && job.one_iteration().is_some()
+        {
+            self.sim.set_policy(Some(job.policy().clone()));
+        }
+    }
+}

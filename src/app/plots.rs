@@ -1,0 +1,131 @@
+//! Plots (egui_plot): the phase portrait (θ, φ) with the passive reference
+//! cycle, the current stride's energies and torques, and the learning curve.
+
+use egui::{Color32, Ui};
+use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
+
+use super::help;
+use super::learn_job::CurvePoint;
+use super::walker_sim::WalkerSim;
+
+const REFERENCE: Color32 = Color32::from_gray(140);
+const WALKER: Color32 = Color32::from_rgb(120, 180, 255);
+const CURSOR: Color32 = Color32::from_rgb(255, 190, 80);
+
+fn small_plot(id: &str, height: f32) -> Plot<'static> {
+    Plot::new(id.to_owned())
+        .height(height)
+        .legend(Legend::default())
+        .allow_scroll(false)
+        .allow_zoom(false)
+        .allow_drag(false)
+        .allow_boxed_zoom(false)
+}
+
+/// The phase portrait: (θ, φ) of the last strides over the reference cycle.
+pub fn phase_plot_ui(ui: &mut Ui, sim: &WalkerSim, reference: &[[f64; 2]], height: f32) {
+    ui.label("phase (θ, φ)").on_hover_text(help::PHASE);
+    let strides: Vec<Vec<[f64; 2]>> = sim.phase_history().map(<[_]>::to_vec).collect();
+    let reference = reference.to_vec();
+    let n = strides.len();
+    small_plot("phase", height)
+        .x_axis_label("θ (rad)")
+        .y_axis_label("φ (rad)")
+        .show(ui, move |plot| {
+            if !reference.is_empty() {
+                plot.line(
+                    Line::new("passive reference", PlotPoints::from(reference))
+                        .color(REFERENCE)
+                        .width(3.0),
+                );
+            }
+            // Newest first, so the legend takes its full colour.
+            for (i, s) in strides.into_iter().enumerate().rev() {
+                let alpha = 60 + (195 * (i + 1) / n.max(1)) as u8;
+                let c = Color32::from_rgba_unmultiplied(WALKER.r(), WALKER.g(), WALKER.b(), alpha);
+                plot.line(Line::new("walker", PlotPoints::from(s)).color(c).width(1.5));
+            }
+        });
+}
+
+/// Columns of the current stride's samples: time and one value per sample.
+fn series(sim: &WalkerSim, value: impl Fn(&crate::sim::Sample) -> f64) -> Vec<[f64; 2]> {
+    sim.stride()
+        .map(|s| s.samples.iter().map(|p| [p.t, value(p)]).collect())
+        .unwrap_or_default()
+}
+
+/// V, T and E = V + T over the current stride.
+pub fn energy_plot_ui(ui: &mut Ui, sim: &WalkerSim, height: f32) {
+    // V ≈ m_h g L dwarfs T, so V and E are drawn relative to the stride's start E₀.
+    let e0 = sim
+        .stride()
+        .and_then(|s| s.samples.first())
+        .map_or(0.0, |p| p.potential + p.kinetic);
+    ui.label(format!("energy of this stride (J), E₀ = {e0:.4}"))
+        .on_hover_text(help::ENERGY);
+    let v = series(sim, |p| p.potential - e0);
+    let t = series(sim, |p| p.kinetic);
+    let e = series(sim, |p| p.potential + p.kinetic - e0);
+    let now = sim.clock();
+    small_plot("energy", height)
+        .x_axis_label("t (s)")
+        .show(ui, move |plot| {
+            plot.line(Line::new("V − E₀", PlotPoints::from(v)));
+            plot.line(Line::new("T", PlotPoints::from(t)));
+            plot.line(Line::new("E − E₀", PlotPoints::from(e)).width(2.0));
+            plot.vline(
+                VLine::new("", now)
+                    .color(CURSOR)
+                    .style(LineStyle::dashed_loose()),
+            );
+        });
+}
+
+/// τ_θ and τ_φ over the current stride.
+pub fn torque_plot_ui(ui: &mut Ui, sim: &WalkerSim, height: f32) {
+    ui.label("torques of this stride (N·m)")
+        .on_hover_text(help::TORQUE);
+    let ankle = series(sim, |p| p.torque[0]);
+    let hip = series(sim, |p| p.torque[1]);
+    let now = sim.clock();
+    small_plot("torque", height)
+        .x_axis_label("t (s)")
+        .include_y(0.0)
+        .show(ui, move |plot| {
+            plot.line(Line::new("τ_θ", PlotPoints::from(ankle)));
+            plot.line(Line::new("τ_φ", PlotPoints::from(hip)));
+            plot.vline(
+                VLine::new("", now)
+                    .color(CURSOR)
+                    .style(LineStyle::dashed_loose()),
+            );
+        });
+}
+
+/// The learning curve: noise-free return, batch mean and best per iteration.
+pub fn learning_plot_ui(ui: &mut Ui, curve: &[CurvePoint], height: f32) {
+    ui.label("learning curve (return J)")
+        .on_hover_text(help::CURVE);
+    let nf: Vec<[f64; 2]> = curve
+        .iter()
+        .map(|c| [c.iteration as f64, c.noise_free_return])
+        .collect();
+    let mean: Vec<[f64; 2]> = curve
+        .iter()
+        .filter_map(|c| c.batch_mean.map(|m| [c.iteration as f64, m]))
+        .collect();
+    let best: Vec<[f64; 2]> = curve
+        .iter()
+        .map(|c| [c.iteration as f64, c.best_return])
+        .collect();
+    small_plot("learning", height)
+        .x_axis_label("iteration")
+        .include_x(0.0)
+        .include_y(0.0)
+        .show(ui, move |plot| {
+            plot.line(Line::new("noise-free", PlotPoints::from(nf)).width(2.0));
+            plot.line(Line::new("batch mean", PlotPoints::from(mean)));
+            plot.line(Line::new("best", PlotPoints::from(best)).style(LineStyle::dashed_dense()));
+        });
+}

@@ -1,0 +1,73 @@
+//! One stride for playback: the core's step with its sampled trajectory,
+//! closed by an exact end sample (heel strike or fall).
+
+use crate::control::Controller;
+use crate::model::{State, Swm, energy};
+use crate::sim::{self, Sample, SimError, StepOptions, StepOutcome};
+
+/// Sample interval of the drawn trajectory, s (one sample per 60 Hz frame at 1×).
+pub const SAMPLE_DT: f64 = 1.0 / 60.0;
+
+/// One simulated stride, ready to play back.
+#[derive(Clone, Debug)]
+pub struct Stride {
+    /// Samples from the stride start; the last one is the end state.
+    pub samples: Vec<Sample>,
+    /// Stride duration (step time, or time to the fall), s.
+    pub duration: f64,
+    /// Stance-foot position along the slope during this stride, m.
+    pub stance_x: f64,
+    /// Why the walker fell during this stride, if it did.
+    pub fall: Option<&'static str>,
+}
+
+impl Stride {
+    /// Simulates one stride from `start` with the stance foot at `stance_x`;
+    /// also returns the next stride's start state after a heel strike.
+    pub fn simulate(
+        model: &Swm,
+        controller: &dyn Controller,
+        start: State,
+        stance_x: f64,
+    ) -> Result<(Self, Option<State>), SimError> {
+        let options = StepOptions {
+            sample_dt: Some(SAMPLE_DT),
+            ..Default::default()
+        };
+        Ok(match sim::step(model, controller, start, &options)? {
+            StepOutcome::HeelStrike(hs) => {
+                let mut samples = hs.trajectory.unwrap_or_default();
+                samples.push(end_sample(model, controller, hs.step_time, hs.end));
+                let stride = Self {
+                    samples,
+                    duration: hs.step_time,
+                    stance_x,
+                    fall: None,
+                };
+                (stride, Some(hs.next))
+            }
+            StepOutcome::Fall(f) => {
+                let mut samples = f.trajectory.unwrap_or_default();
+                samples.push(end_sample(model, controller, f.time, f.state));
+                let stride = Self {
+                    samples,
+                    duration: f.time,
+                    stance_x,
+                    fall: Some(f.reason.as_str()),
+                };
+                (stride, None)
+            }
+        })
+    }
+}
+
+/// A sample at the exact end of a stride (energies and torque from the core).
+fn end_sample(model: &Swm, controller: &dyn Controller, t: f64, state: State) -> Sample {
+    Sample {
+        t,
+        state,
+        torque: controller.torque([state.theta, state.phi]),
+        potential: energy::potential(model, state.theta, state.phi),
+        kinetic: energy::kinetic(model, state.to_array()),
+    }
+}
