@@ -78,8 +78,8 @@ pub fn powf(x: f64, y: f64) -> f64 {
 }
 
 /// x^(1/5) for x ≥ 0, the step-size controller's exponent. Newton's method from
-/// a bit-level first guess: pure arithmetic, so deterministic on every target,
-/// and about 5× cheaper than `pow`. Relative error below 1e-13.
+/// a bit-level first guess and four iterations: pure arithmetic, so deterministic
+/// on every target, and several times cheaper than `pow`. Relative error below 1e-13.
 #[inline]
 pub fn fifth_root(x: f64) -> f64 {
     if x <= 0.0 || !x.is_finite() {
@@ -94,7 +94,7 @@ pub fn fifth_root(x: f64) -> f64 {
         BIAS - (BIAS - bits) / 5
     };
     let mut y = f64::from_bits(guess_bits);
-    for _ in 0..5 {
+    for _ in 0..4 {
         let y2 = y * y;
         y = 0.8 * y + 0.2 * x / (y2 * y2);
     }

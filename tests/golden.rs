@@ -23,9 +23,9 @@ use limit_cycle_lab::sim::{StepOptions, Walk, walk};
 
 /// 20 passive strides from THESIS_X0, thesis tolerances, `sample_dt` = 0.01 s:
 /// every sample and every step summary.
-const GOLDEN_THESIS_SAMPLED: u64 = 0x6c12_617b_fdbf_b05d;
+const GOLDEN_THESIS_SAMPLED: u64 = 0x9d06_7122_e16e_12fc;
 /// 20 passive strides from THESIS_X0, TIGHT tolerances, no samples: step summaries.
-const GOLDEN_TIGHT_SUMMARY: u64 = 0xba14_a01d_c832_587c;
+const GOLDEN_TIGHT_SUMMARY: u64 = 0xb9ef_81e6_462f_1f07;
 
 const STRIDES: usize = 20;
 const SAMPLE_DT: f64 = 0.01;
@@ -159,7 +159,7 @@ fn golden_tight_summary_walk() {
 /// A short learning run on the slope-modified case: the whole curve (J0..J3),
 /// the fitted weights and the learned weights. Pins the fit (basin scan, RLS)
 /// and PoWER (ChaCha noise, Box–Muller, update) on both targets.
-const GOLDEN_LEARNING: u64 = 0x3571_b80a_3ced_6696;
+const GOLDEN_LEARNING: u64 = 0x92bf_7a3b_e3a7_8845;
 
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 #[cfg_attr(not(target_arch = "wasm32"), test)]

@@ -29,26 +29,38 @@ impl Impact {
 
 /// Solves B-18 for the state `pre` at heel strike (stance foot at rest) and swaps legs.
 /// Returns `None` if the impact system is singular (a degenerate configuration).
+///
+/// B-18 is solved on the null space of the new contact's constraint: with
+/// C_q = [I₂ | J_s], every q̇⁺ with C_q q̇⁺ = 0 is q̇⁺ = N u, N = [−J_s; I₂],
+/// u = (θ̇⁺, φ̇⁺), so the 6×6 system reduces exactly to (Nᵀ M̄ N) u = Nᵀ M̄ q̇⁻,
+/// and the impulse is ρ = (M̄ (q̇⁻ − q̇⁺))₀..₂ (the rows where C_qᵀ = I₂).
 pub fn heel_strike(model: &Swm, pre: State) -> Option<Impact> {
     let p = model.params();
-    let mass = kinematics::mass_matrix_4dof(p, pre.theta, pre.phi);
-    let c_q = kinematics::jacobians(p, pre.theta, pre.phi)[kinematics::SWING_FOOT];
+    let jac = kinematics::jacobians(p, pre.theta, pre.phi);
+    let mass = kinematics::mass_matrix_from_jacobians(p, &jac);
+    let c_q = jac[kinematics::SWING_FOOT];
+    // N (4×2): rows 0–1 are −J_s (columns θ, φ of C_q), rows 2–3 the identity.
+    let n = [
+        [-c_q[0][2], -c_q[0][3]],
+        [-c_q[1][2], -c_q[1][3]],
+        [1.0, 0.0],
+        [0.0, 1.0],
+    ];
     let rates_before = [0.0, 0.0, pre.theta_dot, pre.phi_dot];
     let momentum = linalg::mat_vec(&mass, &rates_before);
-    // [M̄ C_qᵀ; C_q 0] [q̇⁺; ρ] = [M̄ q̇⁻; −e C_q q̇⁻] with e = 0.
-    let mut a = [[0.0; 6]; 6];
-    let mut b = [0.0; 6];
-    for i in 0..4 {
-        a[i][..4].copy_from_slice(&mass[i]);
-        a[i][4] = c_q[0][i];
-        a[i][5] = c_q[1][i];
-        a[4][i] = c_q[0][i];
-        a[5][i] = c_q[1][i];
-        b[i] = momentum[i];
-    }
-    let solution = linalg::solve(a, b)?;
-    let rates_after = [solution[0], solution[1], solution[2], solution[3]];
-    let kinetic = |qd: &[f64; 4]| 0.5 * dot(qd, &linalg::mat_vec(&mass, qd));
+    let mn: [[f64; 2]; 4] = std::array::from_fn(|i| {
+        std::array::from_fn(|c| (0..4).map(|k| mass[i][k] * n[k][c]).sum())
+    });
+    let reduced: [[f64; 2]; 2] =
+        std::array::from_fn(|a| std::array::from_fn(|b| (0..4).map(|k| n[k][a] * mn[k][b]).sum()));
+    let rhs: [f64; 2] = std::array::from_fn(|a| (0..4).map(|k| n[k][a] * momentum[k]).sum());
+    let u = linalg::solve(reduced, rhs)?;
+    let rates_after: [f64; 4] = std::array::from_fn(|i| n[i][0] * u[0] + n[i][1] * u[1]);
+    let after_momentum = linalg::mat_vec(&mass, &rates_after);
+    let impulse = [
+        momentum[0] - after_momentum[0],
+        momentum[1] - after_momentum[1],
+    ];
     let next = State {
         theta: pre.theta - pre.phi,
         phi: -pre.phi,
@@ -57,10 +69,10 @@ pub fn heel_strike(model: &Swm, pre: State) -> Option<Impact> {
     };
     Some(Impact {
         rates_after,
-        impulse: [solution[4], solution[5]],
+        impulse,
         next,
-        kinetic_before: kinetic(&rates_before),
-        kinetic_after: kinetic(&rates_after),
+        kinetic_before: 0.5 * dot(&rates_before, &momentum),
+        kinetic_after: 0.5 * dot(&rates_after, &after_momentum),
     })
 }
 

@@ -57,7 +57,11 @@ pub fn velocities(p: &SwmParams, theta: f64, phi: f64, qd: [f64; 4]) -> [[f64; 2
 
 /// The full reduced mass matrix M̄ = F_qᵀ M F_q (4×4), eq. B-10.
 pub fn mass_matrix_4dof(p: &SwmParams, theta: f64, phi: f64) -> [[f64; 4]; 4] {
-    let j = jacobians(p, theta, phi);
+    mass_matrix_from_jacobians(p, &jacobians(p, theta, phi))
+}
+
+/// M̄ = Σ m_k J_kᵀ J_k from the mass Jacobians of [`jacobians`].
+pub fn mass_matrix_from_jacobians(p: &SwmParams, j: &[[[f64; 4]; 2]; 3]) -> [[f64; 4]; 4] {
     let m = masses(p);
     let mut out = [[0.0; 4]; 4];
     for (jk, mk) in j.iter().zip(m) {

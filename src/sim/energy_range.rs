@@ -42,6 +42,12 @@ impl EnergyRange {
             }
         };
         visit(e1);
+        if c == 0.0 && p1 == 0.0 {
+            // No power at either end (a passive step): the cubic is monotone.
+            self.energy = e1;
+            self.power = p1;
+            return;
+        }
         // Interior extremes: roots of 3a s² + 2b s + c in (0, 1).
         let cubic = |s: f64| ((a * s + b) * s + c) * s + d;
         let (qa, qb, qc) = (3.0 * a, 2.0 * b, c);
