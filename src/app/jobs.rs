@@ -27,7 +27,8 @@ impl App {
         let Some(policy) = self.sim.policy().cloned() else {
             return false;
         };
-        match LearnJob::new(*self.sim.model(), policy) {
+        let s = self.learn_settings;
+        match LearnJob::new(*self.sim.model(), policy, s.power, s.seed) {
             Ok(job) => {
                 self.learn = Some(job);
                 true

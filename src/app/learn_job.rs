@@ -11,8 +11,6 @@ pub const FRAME_BUDGET_MS: f64 = 8.0;
 const START_EPISODES: usize = 5;
 /// Most episodes per frame.
 const MAX_EPISODES: usize = 200;
-/// The seed of the exploration noise (fixed: a run is reproducible).
-pub const SEED: u64 = 1;
 
 /// One point of the learning curve.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -38,9 +36,15 @@ pub struct LearnJob {
 }
 
 impl LearnJob {
-    /// Starts PoWER on `model` from `initial` (runs the noise-free initial episode).
-    pub fn new(model: Swm, initial: Policy) -> Result<Self, String> {
-        let power = Power::new(model, initial, PowerSettings::app_default(), SEED)?;
+    /// Starts PoWER on `model` from `initial` with `settings` and the noise
+    /// `seed` (runs the noise-free initial episode).
+    pub fn new(
+        model: Swm,
+        initial: Policy,
+        settings: PowerSettings,
+        seed: u64,
+    ) -> Result<Self, String> {
+        let power = Power::new(model, initial, settings, seed)?;
         let j0 = power.noise_free_return();
         Ok(Self {
             power,

@@ -7,24 +7,37 @@
 //! hook, exported functions) is in [`web`]; [`status`] feeds `lcl_status()`.
 //! The app holds no physics: every number comes from the core.
 
+mod checks;
+mod command;
+mod contour;
 mod controls;
 mod fit_job;
+mod frame_stats;
 mod help;
 mod jobs;
 mod learn_job;
+mod learn_settings;
+mod overlay;
+mod phase_plot;
 mod playback;
 mod plots;
+mod publish;
+mod remote;
+mod share;
 mod status;
 mod stride;
 mod walker_sim;
 mod walker_view;
 mod web;
 
-pub use web::{lcl_status, start};
+pub use web::{lcl_command, lcl_status, start};
 
 use controls::{Action, PanelSettings, PanelView};
 use fit_job::FitJob;
+use frame_stats::FrameStats;
 use learn_job::LearnJob;
+use learn_settings::LearnSettings;
+use overlay::OverlayCache;
 use playback::Playback;
 use walker_sim::WalkerSim;
 
@@ -43,6 +56,7 @@ pub struct App {
     sim: WalkerSim,
     playback: Playback,
     settings: PanelSettings,
+    learn_settings: LearnSettings,
     /// The passive reference step in (θ, φ), for the phase plot.
     reference_path: Vec<[f64; 2]>,
     training: Option<TrainingData>,
@@ -50,27 +64,52 @@ pub struct App {
     fit_note: Option<String>,
     learn: Option<LearnJob>,
     error: Option<String>,
+    /// The phase plot's box and the policy overlay cached over it.
+    phase_range: ([f64; 2], [f64; 2]),
+    overlay: OverlayCache,
+    show_basis: bool,
+    frames: FrameStats,
+    drawn: status::Drawn,
+    /// Why some URL settings were ignored, until dismissed.
+    notice: Option<String>,
+    /// The last share link shown.
+    share_link: Option<String>,
+    /// `autostart=learn`: learn once the first fit is done.
+    autostart_learn: bool,
 }
 
 impl App {
     /// Called once by eframe before the first frame.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         cc.egui_ctx.set_theme(egui::Theme::Dark);
-        let (reference_path, error) = match TrainingData::start() {
+        command::set_context(cc.egui_ctx.clone());
+        let (reference_path, error): (Vec<[f64; 2]>, _) = match TrainingData::start() {
             Ok((_, path)) => (path, None),
             Err(e) => (Vec::new(), Some(format!("reference gait: {e}"))),
         };
-        Self {
+        let phase_range = phase_plot::phase_range(&reference_path);
+        let mut app = Self {
             sim: WalkerSim::new(Swm::reference(), State::THESIS_X0),
             playback: Playback::default(),
             settings: PanelSettings::default(),
+            learn_settings: LearnSettings::default(),
             reference_path,
             training: None,
             fit: None,
             fit_note: None,
             learn: None,
             error,
-        }
+            phase_range,
+            overlay: OverlayCache::default(),
+            show_basis: false,
+            frames: FrameStats::default(),
+            drawn: status::Drawn::default(),
+            notice: None,
+            share_link: None,
+            autostart_learn: false,
+        };
+        app.apply_query(&web::location_search());
+        app
     }
 
     /// The walker (for browser tests).
@@ -78,7 +117,7 @@ impl App {
         &self.sim
     }
 
-    fn case(&self) -> Case {
+    pub(super) fn case(&self) -> Case {
         let p = self.sim.params();
         Case::THESIS
             .into_iter()
@@ -86,7 +125,7 @@ impl App {
             .unwrap_or(Case::Custom)
     }
 
-    fn controller_name(&self) -> &'static str {
+    pub(super) fn controller_name(&self) -> &'static str {
         self.sim.policy().map_or("passive", |p| p.param().as_str())
     }
 
@@ -123,8 +162,16 @@ impl App {
         if ctx.egui_wants_keyboard_input() {
             return;
         }
-        let (space, s) =
-            ctx.input(|i| (i.key_pressed(egui::Key::Space), i.key_pressed(egui::Key::S)));
+        let (space, s, l) = ctx.input(|i| {
+            (
+                i.key_pressed(egui::Key::Space),
+                i.key_pressed(egui::Key::S),
+                i.key_pressed(egui::Key::L),
+            )
+        });
+        if l {
+            self.toggle_learn();
+        }
         if space {
             self.playback.toggle();
         }
@@ -132,44 +179,27 @@ impl App {
             self.sim.one_stride();
         }
     }
-
-    fn publish_status(&self) {
-        let p = self.sim.params();
-        let learn = self.learn.as_ref();
-        status::publish(status::Status {
-            ready: true,
-            case: self.case().as_str().to_owned(),
-            param: self.controller_name().to_owned(),
-            slope: p.slope,
-            foot_mass: p.foot_mass,
-            playing: self.playback.playing,
-            learning: learn.is_some_and(LearnJob::is_running),
-            iteration: learn.map_or(0, |l| l.iteration().0),
-            last_return: learn.map(|l| l.returns().0),
-            best_return: learn.map(|l| l.returns().1),
-            fitting: self.fit.as_ref().map(FitJob::progress),
-            walker: status::WalkerStatus {
-                steps: self.sim.steps(),
-                fallen: self.sim.is_fallen(),
-                fall_reason: self.sim.fallen().map(str::to_owned),
-                time: self.sim.time(),
-            },
-            error: self
-                .error
-                .clone()
-                .or_else(|| self.sim.error().map(str::to_owned)),
-        });
-    }
 }
 
 impl eframe::App for App {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        self.frames.tick(web::now_ms());
+        self.drain_commands();
         self.keyboard(&ctx);
         let dt = f64::from(ctx.input(|i| i.stable_dt));
         self.sim.advance(self.playback.sim_dt(dt));
         self.work();
+        // A learn request made during a fit (URL autostart, `lcl_command`): now,
+        // if the fit gave a policy.
+        if self.autostart_learn && self.fit.is_none() {
+            self.autostart_learn = false;
+            if self.sim.policy().is_some() {
+                self.start_learning();
+            }
+        }
 
+        let drawn_line = self.drawn_line();
         let view = PanelView {
             params: *self.sim.params(),
             controller: self.controller_name(),
@@ -178,6 +208,14 @@ impl eframe::App for App {
             learn: self.learn_view(),
             error: self.error.as_deref(),
         };
+        let share_now = self.share_url();
+        if let Some(notice) = &self.notice {
+            let mut keep = true;
+            egui::Panel::top("notice").show(ui, |ui| keep = share::notice_ui(ui, notice));
+            if !keep {
+                self.notice = None;
+            }
+        }
         let mut actions = Vec::new();
         egui::Panel::left("controls")
             .resizable(false)
@@ -186,24 +224,39 @@ impl eframe::App for App {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     actions =
                         controls::controls_ui(ui, &view, &mut self.playback, &mut self.settings);
+                    learn_settings::learn_settings_ui(ui, &mut self.learn_settings);
+                    ui.separator();
+                    share::share_ui(ui, move || share_now, &mut self.share_link);
+                    ui.separator();
+                    frame_stats::diagnostics_ui(ui, &self.frames, &drawn_line);
                 });
             });
         egui::Panel::bottom("plots")
             .resizable(false)
             .exact_size(PLOT_HEIGHT + 40.0)
             .show(ui, |ui| {
+                let (lo, hi) = self.phase_range;
+                let overlay = self.overlay.get(self.sim.policy(), lo, hi);
+                let mut drawn = status::Drawn::default();
                 ui.columns(4, |cols| {
-                    plots::phase_plot_ui(
-                        &mut cols[0],
-                        &self.sim,
-                        &self.reference_path,
-                        PLOT_HEIGHT,
-                    );
+                    let input = phase_plot::PhaseInputs {
+                        sim: &self.sim,
+                        reference: &self.reference_path,
+                        overlay,
+                        range: (lo, hi),
+                        height: PLOT_HEIGHT,
+                    };
+                    let phase =
+                        phase_plot::phase_plot_ui(&mut cols[0], input, &mut self.show_basis);
+                    drawn.phase_arrows = phase.arrows;
+                    drawn.contour_lines = phase.contour_segments;
+                    drawn.trail_points = phase.trail_points;
                     plots::energy_plot_ui(&mut cols[1], &self.sim, PLOT_HEIGHT);
                     plots::torque_plot_ui(&mut cols[2], &self.sim, PLOT_HEIGHT);
                     let curve = self.learn.as_ref().map_or(&[][..], LearnJob::curve);
-                    plots::learning_plot_ui(&mut cols[3], curve, PLOT_HEIGHT);
+                    drawn.curve_points = plots::learning_plot_ui(&mut cols[3], curve, PLOT_HEIGHT);
                 });
+                self.drawn = drawn;
             });
         egui::CentralPanel::default().show(ui, |ui| {
             walker_view::walker_ui(ui, &self.sim, self.controller_name());

@@ -1,5 +1,5 @@
-//! Plots (egui_plot): the phase portrait (θ, φ) with the passive reference
-//! cycle, the current stride's energies and torques, and the learning curve.
+//! Plots (egui_plot): the current stride's energies and torques and the
+//! learning curve; the phase portrait is in [`super::phase_plot`].
 
 use egui::{Color32, Ui};
 use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
@@ -8,11 +8,9 @@ use super::help;
 use super::learn_job::CurvePoint;
 use super::walker_sim::WalkerSim;
 
-const REFERENCE: Color32 = Color32::from_gray(140);
-const WALKER: Color32 = Color32::from_rgb(120, 180, 255);
 const CURSOR: Color32 = Color32::from_rgb(255, 190, 80);
 
-fn small_plot(id: &str, height: f32) -> Plot<'static> {
+pub(super) fn small_plot(id: &str, height: f32) -> Plot<'static> {
     Plot::new(id.to_owned())
         .height(height)
         .legend(Legend::default())
@@ -20,32 +18,6 @@ fn small_plot(id: &str, height: f32) -> Plot<'static> {
         .allow_zoom(false)
         .allow_drag(false)
         .allow_boxed_zoom(false)
-}
-
-/// The phase portrait: (θ, φ) of the last strides over the reference cycle.
-pub fn phase_plot_ui(ui: &mut Ui, sim: &WalkerSim, reference: &[[f64; 2]], height: f32) {
-    ui.label("phase (θ, φ)").on_hover_text(help::PHASE);
-    let strides: Vec<Vec<[f64; 2]>> = sim.phase_history().map(<[_]>::to_vec).collect();
-    let reference = reference.to_vec();
-    let n = strides.len();
-    small_plot("phase", height)
-        .x_axis_label("θ (rad)")
-        .y_axis_label("φ (rad)")
-        .show(ui, move |plot| {
-            if !reference.is_empty() {
-                plot.line(
-                    Line::new("passive reference", PlotPoints::from(reference))
-                        .color(REFERENCE)
-                        .width(3.0),
-                );
-            }
-            // Newest first, so the legend takes its full colour.
-            for (i, s) in strides.into_iter().enumerate().rev() {
-                let alpha = 60 + (195 * (i + 1) / n.max(1)) as u8;
-                let c = Color32::from_rgba_unmultiplied(WALKER.r(), WALKER.g(), WALKER.b(), alpha);
-                plot.line(Line::new("walker", PlotPoints::from(s)).color(c).width(1.5));
-            }
-        });
 }
 
 /// Columns of the current stride's samples: time and one value per sample.
@@ -104,7 +76,8 @@ pub fn torque_plot_ui(ui: &mut Ui, sim: &WalkerSim, height: f32) {
 }
 
 /// The learning curve: noise-free return, batch mean and best per iteration.
-pub fn learning_plot_ui(ui: &mut Ui, curve: &[CurvePoint], height: f32) {
+/// Returns the number of points drawn.
+pub fn learning_plot_ui(ui: &mut Ui, curve: &[CurvePoint], height: f32) -> usize {
     ui.label("learning curve (return J)")
         .on_hover_text(help::CURVE);
     let nf: Vec<[f64; 2]> = curve
@@ -119,6 +92,7 @@ pub fn learning_plot_ui(ui: &mut Ui, curve: &[CurvePoint], height: f32) {
         .iter()
         .map(|c| [c.iteration as f64, c.best_return])
         .collect();
+    let drawn = nf.len() + mean.len() + best.len();
     small_plot("learning", height)
         .x_axis_label("iteration")
         .include_x(0.0)
@@ -128,4 +102,5 @@ pub fn learning_plot_ui(ui: &mut Ui, curve: &[CurvePoint], height: f32) {
             plot.line(Line::new("batch mean", PlotPoints::from(mean)));
             plot.line(Line::new("best", PlotPoints::from(best)).style(LineStyle::dashed_dense()));
         });
+    drawn
 }

@@ -21,6 +21,19 @@ pub struct WalkerStatus {
     pub time: f64,
 }
 
+/// What the plots drew in the last frame.
+#[derive(Clone, Copy, Debug, Default, Serialize)]
+pub struct Drawn {
+    /// τ(q) arrows in the phase plot.
+    pub phase_arrows: usize,
+    /// ψ contour line segments in the phase plot.
+    pub contour_lines: usize,
+    /// Points of the learning curve (all three series).
+    pub curve_points: usize,
+    /// Points of the walker's trail in the phase plot.
+    pub trail_points: usize,
+}
+
 /// Everything `lcl_status()` reports.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct Status {
@@ -50,6 +63,10 @@ pub struct Status {
     pub walker: WalkerStatus,
     /// The last error message, if any.
     pub error: Option<String>,
+    /// 95th percentile of the last 120 frame intervals, ms.
+    pub frame_ms_p95: Option<f64>,
+    /// What the plots drew.
+    pub drawn: Drawn,
 }
 
 thread_local! {

@@ -58,11 +58,38 @@ pub fn lcl_status() -> String {
     super::status::to_json()
 }
 
+/// Queues a command for the app, as JSON: `{"action":"learn"|"pause"|
+/// "iterate"|"fit"|"reset"|"push"|"stride"}` or `{"set":{"slope":…,
+/// "foot_mass":…,"variance":…,"param":"pf"|"unconstrained","case":…}}`.
+/// Returns "ok", or why the command was refused (bad JSON, unknown keys,
+/// values outside the slider ranges). The app applies it on its next frame.
+#[wasm_bindgen]
+pub fn lcl_command(json: &str) -> String {
+    super::command::submit(json)
+}
+
 /// A millisecond clock (`performance.now()`), 0 where there is none.
 pub fn now_ms() -> f64 {
     web_sys::window()
         .and_then(|w| w.performance())
         .map_or(0.0, |p| p.now())
+}
+
+/// The page URL's query string (`?…`), empty where there is none.
+pub fn location_search() -> String {
+    web_sys::window()
+        .and_then(|w| w.location().search().ok())
+        .unwrap_or_default()
+}
+
+/// The page URL without query and fragment.
+pub fn location_base() -> String {
+    let Some(loc) = web_sys::window().map(|w| w.location()) else {
+        return String::new();
+    };
+    let origin = loc.origin().unwrap_or_default();
+    let path = loc.pathname().unwrap_or_default();
+    format!("{origin}{path}")
 }
 
 fn document() -> Option<web_sys::Document> {

@@ -1,0 +1,158 @@
+//! The settings of the next learning run (thesis Section 3, PoWER): the
+//! exploration variance and, in a collapsible "advanced" section, batch,
+//! elite, iterations, horizon, seed and reward weights.
+
+use egui::{DragValue, Slider, Ui};
+
+use crate::learn::PowerSettings;
+
+/// Exploration-variance slider range σ².
+pub const VARIANCE_RANGE: std::ops::RangeInclusive<f64> = 1e-13..=1e-3;
+/// σ²_end = σ²_start × this.
+pub const VARIANCE_DROP: f64 = 1e-5;
+/// The default seed of the exploration noise (a run is reproducible).
+pub const DEFAULT_SEED: u64 = 1;
+
+/// What the next learning run uses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LearnSettings {
+    /// PoWER settings (σ² schedule, batch, elite, episode).
+    pub power: PowerSettings,
+    /// Seed of the exploration noise.
+    pub seed: u64,
+}
+
+impl Default for LearnSettings {
+    fn default() -> Self {
+        let mut s = Self {
+            power: PowerSettings::app_default(),
+            seed: DEFAULT_SEED,
+        };
+        s.set_variance(s.power.variance_start);
+        s
+    }
+}
+
+impl LearnSettings {
+    /// σ²_start.
+    pub fn variance(&self) -> f64 {
+        self.power.variance_start
+    }
+
+    /// Sets σ²_start and σ²_end = σ²_start × [`VARIANCE_DROP`].
+    pub fn set_variance(&mut self, v: f64) {
+        self.power.variance_start = v;
+        self.power.variance_end = v * VARIANCE_DROP;
+    }
+}
+
+/// The variance slider and the "advanced" section.
+pub fn learn_settings_ui(ui: &mut Ui, s: &mut LearnSettings) {
+    let mut v = s.variance();
+    ui.horizontal(|ui| {
+        let r = ui
+            .add(
+                Slider::new(&mut v, VARIANCE_RANGE)
+                    .logarithmic(true)
+                    .text("σ²")
+                    .custom_formatter(|x, _| format!("{x:.1e}"))
+                    .custom_parser(|t| t.trim().parse::<f64>().ok()),
+            )
+            .on_hover_text(
+                "Exploration variance σ² at the first iteration of the next learning run; it \
+                 falls linearly to σ² × 1e-5 at the last (PoWER, thesis Section 3).",
+            );
+        if r.changed() {
+            s.set_variance(v.clamp(*VARIANCE_RANGE.start(), *VARIANCE_RANGE.end()));
+        }
+    });
+    ui.label(format!(
+        "σ = {:.2e} (weight noise std)",
+        s.variance().sqrt()
+    ))
+    .on_hover_text("σ = √σ², the standard deviation of the Gaussian noise added to each weight.");
+    egui::CollapsingHeader::new("advanced")
+        .default_open(false)
+        .show(ui, |ui| advanced_ui(ui, s))
+        .header_response
+        .on_hover_text(
+            "PoWER settings of the next learning run: batch, elite, iterations, horizon, seed \
+             and reward weights (thesis Section 3).",
+        );
+}
+
+fn row_ui(ui: &mut Ui, label: &str, tip: &str, add: impl FnOnce(&mut Ui) -> egui::Response) {
+    ui.horizontal(|ui| {
+        add(ui).on_hover_text(tip);
+        ui.label(label).on_hover_text(tip);
+    });
+}
+
+fn advanced_ui(ui: &mut Ui, s: &mut LearnSettings) {
+    ui.label(egui::RichText::new("applies to the next learning run").small());
+    let p = &mut s.power;
+    row_ui(
+        ui,
+        "batch",
+        "Perturbed episodes per PoWER iteration (thesis Section 3: 100).",
+        |ui| ui.add(DragValue::new(&mut p.batch).range(1..=1000)),
+    );
+    let batch = p.batch;
+    row_ui(
+        ui,
+        "elite",
+        "Best episodes of a batch that form the weighted update (thesis Section 3: 10); at most the batch.",
+        |ui| ui.add(DragValue::new(&mut p.elite).range(1..=batch)),
+    );
+    p.elite = p.elite.clamp(1, p.batch.max(1));
+    row_ui(
+        ui,
+        "iterations",
+        "PoWER iterations of the run; σ² falls linearly over them.",
+        |ui| ui.add(DragValue::new(&mut p.iterations).range(1..=500)),
+    );
+    row_ui(
+        ui,
+        "horizon (steps)",
+        "Steps H per episode (Algorithm 1); a fall ends the episode with zero reward.",
+        |ui| ui.add(DragValue::new(&mut p.episode.horizon).range(1..=100)),
+    );
+    row_ui(
+        ui,
+        "seed",
+        "Seed of the exploration noise: the same seed and settings give the same run.",
+        |ui| ui.add(DragValue::new(&mut s.seed).range(0..=u32::MAX as u64)),
+    );
+    let w = &mut s.power.episode.reward;
+    ui.label("reward weights").on_hover_text(
+        "Weights of the per-step reward (thesis Section 3, eq. 17; listing Policy_Eval.m).",
+    );
+    let weights: [(&str, &str, &mut f64); 5] = [
+        ("R_step", "Reward per completed step.", &mut w.step),
+        (
+            "R_Δ",
+            "Weight of the penalty on the change of the step from the reference.",
+            &mut w.change,
+        ),
+        (
+            "R_t",
+            "Weight of the step-time deviation from t₀, per second.",
+            &mut w.time,
+        ),
+        (
+            "R_τ,ank",
+            "Weight of the ankle-torque penalty, per N·m.",
+            &mut w.torque_ankle,
+        ),
+        (
+            "R_τ,hip",
+            "Weight of the hip-torque penalty, per N·m (listing reward only).",
+            &mut w.torque_hip,
+        ),
+    ];
+    for (label, tip, value) in weights {
+        row_ui(ui, label, tip, |ui| {
+            ui.add(DragValue::new(value).range(0.0..=1000.0).speed(0.1))
+        });
+    }
+}

@@ -1,0 +1,122 @@
+//! What the phase plot draws for a policy: τ(q) arrows on a grid, ψ contour
+//! segments (PF form) and the RBF centres. Computed once per policy from the
+//! core ([`Controller::torque`], [`Policy::potential`]) and cached: a frame
+//! only compares the policy with the cached one.
+
+use super::contour::{self, Grid, Segment};
+use crate::control::{Controller, Param, Policy};
+
+/// Arrow grid nodes per axis.
+const ARROW_NODES: usize = 15;
+/// ψ sampling nodes per axis.
+const CONTOUR_NODES: usize = 48;
+/// ψ contour levels.
+const CONTOUR_LEVELS: usize = 12;
+/// Longest arrow as a fraction of the grid spacing.
+const ARROW_FILL: f64 = 0.9;
+
+/// The cached drawing data of one policy over one plot range.
+#[derive(Clone, Debug, Default)]
+pub struct Overlay {
+    /// Arrow origins (θ, φ).
+    pub origins: Vec<[f64; 2]>,
+    /// Arrow tips.
+    pub tips: Vec<[f64; 2]>,
+    /// ψ contour segments (empty for the unconstrained form).
+    pub contours: Vec<Segment>,
+    /// RBF centres.
+    pub centers: Vec<[f64; 2]>,
+    /// RBF support radius, rad.
+    pub radius: f64,
+    /// Largest |τ| on the arrow grid, N·m.
+    pub max_torque: f64,
+}
+
+impl Overlay {
+    /// Computes the overlay of `policy` over the box `lo`..`hi`.
+    pub fn compute(policy: &Policy, lo: [f64; 2], hi: [f64; 2]) -> Self {
+        let n = ARROW_NODES;
+        let h = [(hi[0] - lo[0]) / n as f64, (hi[1] - lo[1]) / n as f64];
+        let mut origins = Vec::with_capacity(n * n);
+        let mut torques = Vec::with_capacity(n * n);
+        for j in 0..n {
+            for i in 0..n {
+                // Cell centres, so that no arrow starts on the plot border.
+                let q = [
+                    lo[0] + (i as f64 + 0.5) * h[0],
+                    lo[1] + (j as f64 + 0.5) * h[1],
+                ];
+                let t = policy.torque(q);
+                if t.iter().all(|x| x.is_finite()) {
+                    origins.push(q);
+                    torques.push(t);
+                }
+            }
+        }
+        let max_torque = torques
+            .iter()
+            .map(|t| t[0].hypot(t[1]))
+            .fold(0.0_f64, f64::max);
+        // Each axis is scaled to its own spacing: the longest arrow spans
+        // ARROW_FILL of a cell whatever the aspect ratio of the plot.
+        let scale = if max_torque > 0.0 {
+            ARROW_FILL / max_torque
+        } else {
+            0.0
+        };
+        let tips = origins
+            .iter()
+            .zip(&torques)
+            .map(|(q, t)| [q[0] + t[0] * scale * h[0], q[1] + t[1] * scale * h[1]])
+            .collect();
+        let contours = if policy.param() == Param::Pf {
+            let grid = Grid::sample(lo, hi, CONTOUR_NODES, CONTOUR_NODES, |q| {
+                policy.potential(q)
+            });
+            match grid.range() {
+                Some((a, b)) if b > a => contour::levels(a, b, CONTOUR_LEVELS)
+                    .into_iter()
+                    .flat_map(|level| contour::marching_squares(&grid, level))
+                    .collect(),
+                _ => Vec::new(),
+            }
+        } else {
+            Vec::new()
+        };
+        Self {
+            origins,
+            tips,
+            contours,
+            centers: policy.basis().centers().to_vec(),
+            radius: policy.basis().radius(),
+            max_torque,
+        }
+    }
+}
+
+/// The overlay of the last policy seen, recomputed only when the policy changes.
+#[derive(Debug, Default)]
+pub struct OverlayCache {
+    key: Option<(Policy, [f64; 2], [f64; 2])>,
+    overlay: Option<Overlay>,
+}
+
+impl OverlayCache {
+    /// The overlay of `policy` over `lo`..`hi` (`None` without a policy).
+    pub fn get(&mut self, policy: Option<&Policy>, lo: [f64; 2], hi: [f64; 2]) -> Option<&Overlay> {
+        let Some(policy) = policy else {
+            self.key = None;
+            self.overlay = None;
+            return None;
+        };
+        let fresh = self
+            .key
+            .as_ref()
+            .is_some_and(|(p, a, b)| p == policy && *a == lo && *b == hi);
+        if !fresh {
+            self.overlay = Some(Overlay::compute(policy, lo, hi));
+            self.key = Some((policy.clone(), lo, hi));
+        }
+        self.overlay.as_ref()
+    }
+}

@@ -1,0 +1,46 @@
+//! What the app reports about itself: the `lcl_status()` snapshot written
+//! at the end of every frame, and the "drawn" line of the diagnostics.
+
+use super::fit_job::FitJob;
+use super::learn_job::LearnJob;
+use super::{App, status};
+
+impl App {
+    pub(super) fn drawn_line(&self) -> String {
+        let d = &self.drawn;
+        format!(
+            "drawn: {} arrows, {} contour segments, {} trail points, {} curve points",
+            d.phase_arrows, d.contour_lines, d.trail_points, d.curve_points
+        )
+    }
+
+    pub(super) fn publish_status(&self) {
+        let p = self.sim.params();
+        let learn = self.learn.as_ref();
+        status::publish(status::Status {
+            ready: true,
+            case: self.case().as_str().to_owned(),
+            param: self.controller_name().to_owned(),
+            slope: p.slope,
+            foot_mass: p.foot_mass,
+            playing: self.playback.playing,
+            learning: learn.is_some_and(LearnJob::is_running),
+            iteration: learn.map_or(0, |l| l.iteration().0),
+            last_return: learn.map(|l| l.returns().0),
+            best_return: learn.map(|l| l.returns().1),
+            fitting: self.fit.as_ref().map(FitJob::progress),
+            walker: status::WalkerStatus {
+                steps: self.sim.steps(),
+                fallen: self.sim.is_fallen(),
+                fall_reason: self.sim.fallen().map(str::to_owned),
+                time: self.sim.time(),
+            },
+            error: self
+                .error
+                .clone()
+                .or_else(|| self.sim.error().map(str::to_owned)),
+            frame_ms_p95: self.frames.p95(),
+            drawn: self.drawn,
+        });
+    }
+}
