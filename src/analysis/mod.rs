@@ -4,6 +4,7 @@
 //! (thesis Section 5.3; NOTES.md "Analysis").
 
 mod continuation;
+pub mod contour;
 mod criteria;
 mod eigen;
 mod fixed_point;

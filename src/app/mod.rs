@@ -9,7 +9,6 @@
 
 mod checks;
 mod command;
-mod contour;
 mod controls;
 mod fit_job;
 mod frame_stats;

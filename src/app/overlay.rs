@@ -3,7 +3,7 @@
 //! core ([`Controller::torque`], [`Policy::potential`]) and cached: a frame
 //! only compares the policy with the cached one.
 
-use super::contour::{self, Grid, Segment};
+use crate::analysis::contour::{self, Grid, Segment};
 use crate::control::{Controller, Param, Policy};
 
 /// Arrow grid nodes per axis.
