@@ -111,7 +111,7 @@ impl Policy {
         if self.param != Param::Pf {
             return None;
         }
-        let sums = self.basis.sums(q, &self.packed);
+        let sums = self.basis.sums::<false>(q, &self.packed);
         sums.f.is_normal().then(|| sums.wf[0] / sums.f)
     }
 
@@ -149,7 +149,10 @@ impl Policy {
 impl Controller for Policy {
     #[inline]
     fn torque(&self, q: [f64; 2]) -> [f64; 2] {
-        let sums = self.basis.sums(q, &self.packed);
+        let sums = match self.param {
+            Param::Pf => self.basis.sums::<true>(q, &self.packed),
+            Param::Unconstrained => self.basis.sums::<false>(q, &self.packed),
+        };
         if !sums.f.is_normal() {
             return [0.0, 0.0];
         }

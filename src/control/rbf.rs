@@ -159,9 +159,11 @@ impl RbfBasis {
     }
 
     /// The sums of eq. 4/8/C-18 at q in one pass over q's cell.
-    /// `packed` comes from [`pack_weights`](Self::pack_weights).
+    /// `packed` comes from [`pack_weights`](Self::pack_weights). With
+    /// `GRADIENT = false` the gradient sums `c` and `d` are left at zero (the
+    /// unconstrained form and ψ need only Σf and Σwf).
     #[inline]
-    pub fn sums(&self, q: [f64; 2], packed: &[[f64; 2]]) -> Sums {
+    pub fn sums<const GRADIENT: bool>(&self, q: [f64; 2], packed: &[[f64; 2]]) -> Sums {
         let Some(range) = self.cell_range(q) else {
             return Sums::default();
         };
@@ -190,14 +192,16 @@ impl RbfBasis {
                 let u = if r[l] < 1.0 { 1.0 - r[l] } else { 0.0 };
                 let u3 = u * u * u;
                 let f = u3 * u * (4.0 * r[l] + 1.0);
-                let (gx, gy) = (u3 * dx, u3 * dy);
                 acc[0][l] += f;
                 acc[1][l] += bw[l][0] * f;
                 acc[2][l] += bw[l][1] * f;
-                acc[3][l] += gx;
-                acc[4][l] += gy;
-                acc[5][l] += bw[l][0] * gx;
-                acc[6][l] += bw[l][0] * gy;
+                if GRADIENT {
+                    let (gx, gy) = (u3 * dx, u3 * dy);
+                    acc[3][l] += gx;
+                    acc[4][l] += gy;
+                    acc[5][l] += bw[l][0] * gx;
+                    acc[6][l] += bw[l][0] * gy;
+                }
             }
         }
         let total = |a: &[f64; LANES]| a.iter().fold(0.0, |s, v| s + v);
