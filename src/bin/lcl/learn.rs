@@ -30,9 +30,9 @@ pub struct LearnArgs {
     /// Override the case's foot mass (kg).
     #[arg(long = "foot-mass")]
     pub foot_mass: Option<f64>,
-    /// pf | unconstrained.
-    #[arg(long, value_parser = Param::parse)]
-    pub param: Param,
+    /// pf | unconstrained | both (both forms, their curves side by side).
+    #[arg(long, value_parser = parse_params)]
+    pub param: Forms,
     /// PoWER iterations per trial.
     #[arg(long, default_value_t = 30)]
     pub iterations: usize,
@@ -68,6 +68,20 @@ pub struct LearnArgs {
     pub json: bool,
 }
 
+/// The forms to learn.
+#[derive(Clone, Debug)]
+pub struct Forms(pub Vec<Param>);
+
+/// Parses "pf", "unconstrained" or "both".
+pub fn parse_params(s: &str) -> Result<Forms, String> {
+    match s {
+        "both" => Ok(Forms(vec![Param::Unconstrained, Param::Pf])),
+        other => Param::parse(other)
+            .map(|p| Forms(vec![p]))
+            .map_err(|e| format!("{e}, or \"both\"")),
+    }
+}
+
 /// Parses "listing" or "paper".
 pub fn parse_reward(s: &str) -> Result<RewardSet, String> {
     match s {
@@ -79,10 +93,90 @@ pub fn parse_reward(s: &str) -> Result<RewardSet, String> {
     }
 }
 
+/// One form's learning run.
+struct Run {
+    param: Param,
+    json: Value,
+    mean: Vec<f64>,
+    std: Vec<f64>,
+    best_return: f64,
+    best_seed: u64,
+    settings: PowerSettings,
+}
+
 /// Runs `lcl learn`.
 pub fn run(a: &LearnArgs) -> Result<(), String> {
     let (case, params) = target_model(a.case, a.slope, a.foot_mass)?;
-    let (vs, ve) = paper_variances(case, a.param);
+    if a.trials == 0 {
+        return Err("--trials must be at least 1".into());
+    }
+    if a.out.is_some() && a.param.0.len() > 1 {
+        return Err("--out needs a single --param (pf or unconstrained)".into());
+    }
+    let t0 = Instant::now();
+    let data = TrainingData::generate()?;
+    let mut runs = Vec::new();
+    for &param in &a.param.0 {
+        runs.push(learn_one(a, case, params, param, &data)?);
+    }
+    let seconds = t0.elapsed().as_secs_f64();
+    if a.json {
+        let mut items: Vec<Value> = runs.into_iter().map(|r| r.json).collect();
+        for item in &mut items {
+            item["seconds"] = json!(seconds);
+        }
+        return print_json(&if items.len() == 1 {
+            items.remove(0)
+        } else {
+            Value::Array(items)
+        });
+    }
+    let s = &runs[0].settings;
+    println!(
+        "{}: {} trial(s) × {} iterations, σ² {:.1e} → {:.1e}, {:?} reward; noise-free return mean ± std",
+        case.as_str(),
+        a.trials,
+        a.iterations,
+        s.variance_start,
+        s.variance_end,
+        a.reward
+    );
+    print!("{:>10}", "iteration");
+    for r in &runs {
+        print!(" {:>22}", r.param.as_str());
+    }
+    println!();
+    let len = runs.iter().map(|r| r.mean.len()).min().unwrap_or(0);
+    for i in (0..len).filter(|i| *i == 0 || *i == len - 1 || i % 5 == 0) {
+        print!("{i:>10}");
+        for r in &runs {
+            print!(" {:>13.4} ± {:<6.4}", r.mean[i], r.std[i]);
+        }
+        println!();
+    }
+    for r in &runs {
+        println!(
+            "{}: best return {:.4} (trial seed {})",
+            r.param.as_str(),
+            r.best_return,
+            r.best_seed
+        );
+    }
+    println!("{seconds:.1} s");
+    if let Some(path) = &a.out {
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}
+
+fn learn_one(
+    a: &LearnArgs,
+    case: Case,
+    params: limit_cycle_lab::model::SwmParams,
+    param: Param,
+    data: &TrainingData,
+) -> Result<Run, String> {
+    let (vs, ve) = paper_variances(case, param);
     let settings = PowerSettings {
         batch: a.batch,
         elite: a.elite,
@@ -96,25 +190,19 @@ pub fn run(a: &LearnArgs) -> Result<(), String> {
         },
     };
     settings.validate()?;
-    if a.trials == 0 {
-        return Err("--trials must be at least 1".into());
-    }
-    let t0 = Instant::now();
-    let data = TrainingData::generate()?;
     let fit_settings = FitSettings::default();
-    let initial = fit_policy(&data, &params, a.param, &fit_settings)?.policy;
+    let initial = fit_policy(data, &params, param, &fit_settings)?.policy;
     let model = Swm::new(params).map_err(|e| e.to_string())?;
     let bar = progress(
         (a.trials * a.iterations) as u64,
         a.json,
-        &format!("{} {}", case.as_str(), a.param.as_str()),
+        &format!("{} {}", case.as_str(), param.as_str()),
     );
     let trials = run_trials(&model, &initial, &settings, a.seed, a.trials, &bar)?;
     bar.finish_and_clear();
     let (mean, std) = mean_std(&trials.iter().map(|t| t.returns.clone()).collect::<Vec<_>>());
-    let seconds = t0.elapsed().as_secs_f64();
     let file_of = |t: &crate::learning::Trial| {
-        let mut prov = provenance(case, &fit_settings, &data);
+        let mut prov = provenance(case, &fit_settings, data);
         prov.insert("learning".into(), json!({"algorithm": "PoWER", "seed": t.seed, "settings": settings, "best_return": t.best_return}));
         PolicyFile::new(&t.best_policy, params, prov)
     };
@@ -126,40 +214,24 @@ pub fn run(a: &LearnArgs) -> Result<(), String> {
         std::fs::write(path, file_of(best).to_json())
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
-    if a.json {
-        let trials_json: Vec<Value> = trials
-            .iter()
-            .map(|t| {
-                json!({"seed": t.seed, "returns": t.returns, "best_return": t.best_return,
-                       "best_policy": serde_json::to_value(file_of(t)).unwrap_or(Value::Null)})
-            })
-            .collect();
-        return print_json(&json!({
-            "case": case.as_str(), "param": a.param.as_str(), "iterations": a.iterations,
-            "settings": settings, "trials": trials_json, "mean": mean, "std": std, "seconds": seconds,
-        }));
-    }
-    println!(
-        "{} {}: {} trial(s) × {} iterations, σ² {:.1e} → {:.1e}, {:?} reward",
-        case.as_str(),
-        a.param.as_str(),
-        a.trials,
-        a.iterations,
-        settings.variance_start,
-        settings.variance_end,
-        a.reward
-    );
-    for (i, (m, s)) in mean.iter().zip(&std).enumerate() {
-        if i == 0 || i == mean.len() - 1 || i % 5 == 0 {
-            println!("  iteration {i:>3}: noise-free return {m:.4} ± {s:.4}");
-        }
-    }
-    println!(
-        "best return {:.4} (trial seed {}), {seconds:.1} s",
-        best.best_return, best.seed
-    );
-    if let Some(path) = &a.out {
-        println!("wrote {}", path.display());
-    }
-    Ok(())
+    let trials_json: Vec<Value> = trials
+        .iter()
+        .map(|t| {
+            json!({"seed": t.seed, "returns": t.returns, "best_return": t.best_return,
+                   "best_policy": serde_json::to_value(file_of(t)).unwrap_or(Value::Null)})
+        })
+        .collect();
+    let json = json!({
+        "case": case.as_str(), "param": param.as_str(), "iterations": a.iterations,
+        "settings": settings, "trials": trials_json, "mean": mean, "std": std,
+    });
+    Ok(Run {
+        param,
+        json,
+        mean,
+        std,
+        best_return: best.best_return,
+        best_seed: best.seed,
+        settings,
+    })
 }
