@@ -17,6 +17,7 @@ mod jobs;
 mod learn_job;
 mod learn_settings;
 mod overlay;
+mod persist;
 mod phase_plot;
 mod playback;
 mod plots;
@@ -107,6 +108,10 @@ impl App {
             share_link: None,
             autostart_learn: false,
         };
+        if let Some(saved) = persist::load(cc.storage) {
+            app.restore(saved);
+        }
+        // The share link's query overrides what was stored.
         app.apply_query(&web::location_search());
         app
     }
@@ -181,6 +186,10 @@ impl App {
 }
 
 impl eframe::App for App {
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        persist::store(storage, &self.saved());
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         self.frames.tick(web::now_ms());
