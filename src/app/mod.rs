@@ -12,6 +12,7 @@ mod command;
 mod controls;
 mod fit_job;
 mod frame_stats;
+mod gait_panel;
 mod help;
 mod jobs;
 mod learn_job;
@@ -76,6 +77,8 @@ pub struct App {
     share_link: Option<String>,
     /// `autostart=learn`: learn once the first fit is done.
     autostart_learn: bool,
+    /// Gait analysis and the bifurcation diagram.
+    gait: gait_panel::GaitPanel,
 }
 
 impl App {
@@ -107,6 +110,7 @@ impl App {
             notice: None,
             share_link: None,
             autostart_learn: false,
+            gait: gait_panel::GaitPanel::default(),
         };
         if let Some(saved) = persist::load(cc.storage) {
             app.restore(saved);
@@ -234,6 +238,8 @@ impl eframe::App for App {
                         controls::controls_ui(ui, &view, &mut self.playback, &mut self.settings);
                     learn_settings::learn_settings_ui(ui, &mut self.learn_settings);
                     ui.separator();
+                    gait_panel::gait_panel_ui(ui, &mut self.gait, *self.sim.params());
+                    ui.separator();
                     share::share_ui(ui, move || share_now, &mut self.share_link);
                     ui.separator();
                     frame_stats::diagnostics_ui(ui, &self.frames, &drawn_line);
@@ -274,7 +280,10 @@ impl eframe::App for App {
         }
 
         self.publish_status();
-        let busy = self.fit.is_some() || self.learn.as_ref().is_some_and(LearnJob::is_running);
+        let gait_busy = self.gait.work();
+        let busy = gait_busy
+            || self.fit.is_some()
+            || self.learn.as_ref().is_some_and(LearnJob::is_running);
         if self.playback.playing || busy {
             ctx.request_repaint();
         }
