@@ -47,6 +47,11 @@ impl FitJob {
         })
     }
 
+    /// The initial conditions scanned so far, while the scan runs.
+    pub fn scanned(&self) -> Option<&[crate::control::training::BasinPoint]> {
+        self.scan.as_ref().map(|(scan, _)| scan.points())
+    }
+
     /// Scan progress (done, total); (0, 0) before the first slice.
     pub fn progress(&self) -> (usize, usize) {
         self.progress

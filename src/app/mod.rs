@@ -7,6 +7,7 @@
 //! hook, exported functions) is in [`web`]; [`status`] feeds `lcl_status()`.
 //! The app holds no physics: every number comes from the core.
 
+mod basin_panel;
 mod checks;
 mod command;
 mod controls;
@@ -238,6 +239,9 @@ impl eframe::App for App {
                         controls::controls_ui(ui, &view, &mut self.playback, &mut self.settings);
                     learn_settings::learn_settings_ui(ui, &mut self.learn_settings);
                     ui.separator();
+                    let scanned = self.fit.as_ref().and_then(FitJob::scanned);
+                    let points = scanned.or(self.training.as_ref().map(|t| t.points.as_slice()));
+                    basin_panel::basin_panel_ui(ui, points.unwrap_or(&[]), scanned.is_some());
                     gait_panel::gait_panel_ui(ui, &mut self.gait, *self.sim.params());
                     ui.separator();
                     share::share_ui(ui, move || share_now, &mut self.share_link);
