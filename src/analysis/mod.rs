@@ -10,6 +10,7 @@ mod eigen;
 mod fixed_point;
 mod robustness;
 mod stride_map;
+pub mod thesis_table;
 
 pub use continuation::{GaitTracker, passive_gait};
 pub use criteria::{Criteria, criteria};

@@ -7,6 +7,7 @@
 //! hook, exported functions) is in [`web`]; [`status`] feeds `lcl_status()`.
 //! The app holds no physics: every number comes from the core.
 
+mod analysis_sections;
 mod basin_panel;
 mod checks;
 mod command;
@@ -28,6 +29,7 @@ mod remote;
 mod share;
 mod status;
 mod stride;
+mod table_panel;
 mod walker_sim;
 mod walker_view;
 mod web;
@@ -80,6 +82,8 @@ pub struct App {
     autostart_learn: bool,
     /// Gait analysis and the bifurcation diagram.
     gait: gait_panel::GaitPanel,
+    /// Table 1 rows measured so far.
+    table: table_panel::TablePanel,
 }
 
 impl App {
@@ -112,6 +116,7 @@ impl App {
             share_link: None,
             autostart_learn: false,
             gait: gait_panel::GaitPanel::default(),
+            table: table_panel::TablePanel::default(),
         };
         if let Some(saved) = persist::load(cc.storage) {
             app.restore(saved);
@@ -213,6 +218,7 @@ impl eframe::App for App {
         }
 
         let drawn_line = self.drawn_line();
+        let (case, learned) = (self.case(), self.learn.is_some());
         let view = PanelView {
             params: *self.sim.params(),
             controller: self.controller_name(),
@@ -239,10 +245,18 @@ impl eframe::App for App {
                         controls::controls_ui(ui, &view, &mut self.playback, &mut self.settings);
                     learn_settings::learn_settings_ui(ui, &mut self.learn_settings);
                     ui.separator();
-                    let scanned = self.fit.as_ref().and_then(FitJob::scanned);
-                    let points = scanned.or(self.training.as_ref().map(|t| t.points.as_slice()));
-                    basin_panel::basin_panel_ui(ui, points.unwrap_or(&[]), scanned.is_some());
-                    gait_panel::gait_panel_ui(ui, &mut self.gait, *self.sim.params());
+                    analysis_sections::analysis_sections_ui(
+                        ui,
+                        analysis_sections::Sections {
+                            fit: self.fit.as_ref(),
+                            training: self.training.as_ref(),
+                            gait: &mut self.gait,
+                            table: &mut self.table,
+                            sim: &self.sim,
+                            case,
+                            learned,
+                        },
+                    );
                     ui.separator();
                     share::share_ui(ui, move || share_now, &mut self.share_link);
                     ui.separator();

@@ -7,6 +7,7 @@
 use std::time::Instant;
 
 use clap::Args;
+use limit_cycle_lab::analysis::thesis_table::{ThesisRow, thesis_row};
 use limit_cycle_lab::analysis::{Criteria, criteria};
 use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
 use limit_cycle_lab::control::{Case, Param};
@@ -27,30 +28,6 @@ pub struct ReproduceArgs {
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
-}
-
-/// A Table 1 cell group as printed: (walks, energy bound J, work J, max velocity disturbance).
-type ThesisRow = (bool, Option<f64>, Option<f64>, Option<f64>);
-
-/// Table 1 as printed; `None` = no row in the thesis.
-fn thesis(case: Case, param: Param, learned: bool) -> Option<ThesisRow> {
-    use Case::*;
-    use Param::*;
-    let row = |e, w, d| Some((true, Some(e), Some(w), Some(d)));
-    match (case, param, learned) {
-        (Reference, _, true) => None,
-        (Reference, Unconstrained, false) => row(10.0107, 0.0, -0.05),
-        (Reference, Pf, false) => row(10.0107, 5e-14, -0.05),
-        (SlopeModified, Unconstrained, false) => row(10.0169, 1.5074, -0.05),
-        (SlopeModified, Unconstrained, true) => row(10.0258, 1.4877, -0.03),
-        // The extracted table prints 10.0169 and 10.0108 for this cell; we show the first.
-        (SlopeModified, Pf, false) => row(10.0169, 1.4948, -0.06),
-        (SlopeModified, Pf, true) => row(10.0185, 1.3321, 0.0),
-        (MassModified, _, false) => Some((false, None, None, None)),
-        (MassModified, Unconstrained, true) => row(10.2146, 1.3110, -0.05),
-        (MassModified, Pf, true) => row(10.0618, 1.4811, -0.02),
-        (Custom, _, _) => None,
-    }
 }
 
 fn cell(v: Option<f64>, digits: usize) -> String {
@@ -94,7 +71,7 @@ pub fn run(a: &ReproduceArgs) -> Result<(), String> {
                 .ok_or("no trial")?;
             for (name, policy) in [("initial", &initial), ("learned", &best.best_policy)] {
                 let c: Criteria = criteria(&model, Some(policy), 10, &options);
-                let th = thesis(case, param, name == "learned");
+                let th = thesis_row(case, param, name == "learned");
                 rows.push((case, param, name, c, th));
             }
         }
@@ -109,7 +86,7 @@ pub fn run(a: &ReproduceArgs) -> Result<(), String> {
                     "case": case.as_str(), "param": param.as_str(), "policy": name,
                     "walks": c.walks, "energy_bound": c.energy_bound, "pf_budget": c.pf_budget,
                     "work": c.work, "max_velocity_disturbance": c.max_velocity_disturbance,
-                    "thesis": th.map(|(w, e, k, d)| json!({"walks": w, "energy_bound": e, "work": k, "max_velocity_disturbance": d})),
+                    "thesis": th.map(|r| json!({"walks": r.walks, "energy_bound": r.energy_bound, "work": r.work, "max_velocity_disturbance": r.max_velocity_disturbance})),
                 })
             })
             .collect();
@@ -136,14 +113,15 @@ pub fn run(a: &ReproduceArgs) -> Result<(), String> {
             param.as_str(),
             name,
             if c.walks { "yes" } else { "no" },
-            th.as_ref().map_or("–", |r| if r.0 { "yes" } else { "no" }),
+            th.as_ref()
+                .map_or("–", |r| if r.walks { "yes" } else { "no" }),
             cell(c.energy_bound, 4),
-            t(|r| r.1, 4),
+            t(|r| r.energy_bound, 4),
             cell(c.pf_budget, 4),
             cell(c.work, 4),
-            t(|r| r.2, 4),
+            t(|r| r.work, 4),
             cell(c.max_velocity_disturbance, 2),
-            t(|r| r.3, 2),
+            t(|r| r.max_velocity_disturbance, 2),
         );
     }
     println!(
