@@ -48,3 +48,14 @@ pub fn thesis_row(case: Case, param: Param, learned: bool) -> Option<ThesisRow> 
         (Custom, _, _) => None,
     }
 }
+
+/// A table cell: "–" for none, tiny non-zero values in scientific notation.
+pub fn cell(v: Option<f64>, digits: usize) -> String {
+    v.map_or("–".into(), |x| {
+        if x != 0.0 && x.abs() < 1e-3 {
+            format!("{x:.1e}")
+        } else {
+            format!("{x:.digits$}")
+        }
+    })
+}

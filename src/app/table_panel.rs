@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use egui::Ui;
 
-use crate::analysis::thesis_table::thesis_row;
+use crate::analysis::thesis_table::{cell, thesis_row};
 use crate::analysis::{Criteria, criteria};
 use crate::control::{Case, Param, Policy};
 use crate::model::Swm;
@@ -22,16 +22,6 @@ type Row = (Case, Param, bool, Criteria);
 pub struct TablePanel {
     rows: BTreeMap<RowKey, Row>,
     note: Option<String>,
-}
-
-fn cell(v: Option<f64>, digits: usize) -> String {
-    v.map_or("–".into(), |x| {
-        if x != 0.0 && x.abs() < 1e-3 {
-            format!("{x:.1e}")
-        } else {
-            format!("{x:.digits$}")
-        }
-    })
 }
 
 /// The "Table 1" section. `policy` is the walker's, `learned` whether it came from learning.

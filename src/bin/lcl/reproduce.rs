@@ -7,7 +7,7 @@
 use std::time::Instant;
 
 use clap::Args;
-use limit_cycle_lab::analysis::thesis_table::{ThesisRow, thesis_row};
+use limit_cycle_lab::analysis::thesis_table::{ThesisRow, cell, thesis_row};
 use limit_cycle_lab::analysis::{Criteria, criteria};
 use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
 use limit_cycle_lab::control::{Case, Param};
@@ -28,16 +28,6 @@ pub struct ReproduceArgs {
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
-}
-
-fn cell(v: Option<f64>, digits: usize) -> String {
-    v.map_or("–".into(), |x| {
-        if x != 0.0 && x.abs() < 1e-3 {
-            format!("{x:.1e}")
-        } else {
-            format!("{x:.digits$}")
-        }
-    })
 }
 
 /// Runs `lcl reproduce`.
