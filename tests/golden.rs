@@ -23,7 +23,7 @@ use limit_cycle_lab::sim::{StepOptions, Walk, walk};
 
 /// 20 passive strides from THESIS_X0, thesis tolerances, `sample_dt` = 0.01 s:
 /// every sample and every step summary.
-const GOLDEN_THESIS_SAMPLED: u64 = 0x9d06_7122_e16e_12fc;
+const GOLDEN_THESIS_SAMPLED: u64 = 0x062e_b2b4_a49a_eb3b;
 /// 20 passive strides from THESIS_X0, TIGHT tolerances, no samples: step summaries.
 const GOLDEN_TIGHT_SUMMARY: u64 = 0xb9ef_81e6_462f_1f07;
 
@@ -84,7 +84,7 @@ fn sanity(w: &Walk, sampled: bool) {
         }
         match (&h.trajectory, sampled) {
             (Some(traj), true) => {
-                let expected = (h.step_time / SAMPLE_DT).floor() as usize + 1;
+                let expected = (h.step_time / SAMPLE_DT).floor() as usize + 2;
                 assert!(
                     traj.len().abs_diff(expected) <= 1,
                     "stride {i}: {} samples, expected about {expected}",
@@ -92,15 +92,19 @@ fn sanity(w: &Walk, sampled: bool) {
                 );
                 assert_eq!(traj[0].t, 0.0);
                 assert_eq!(traj[0].state, h.start);
-                for (k, s) in traj.iter().enumerate() {
+                let (last, grid) = traj.split_last().expect("samples");
+                for (k, s) in grid.iter().enumerate() {
                     assert!(
                         (s.t - k as f64 * SAMPLE_DT).abs() < 1e-12,
                         "stride {i} sample {k} at t = {}",
                         s.t
                     );
-                    assert!(s.t <= h.step_time);
+                    assert!(s.t < h.step_time);
                     assert_eq!(s.torque, [0.0, 0.0]);
                 }
+                // The trajectory closes exactly at the heel strike.
+                assert_eq!(last.t, h.step_time, "stride {i}: last sample time");
+                assert_eq!(last.state, h.end, "stride {i}: last sample state");
             }
             (None, false) => {}
             (t, _) => panic!(

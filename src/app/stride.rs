@@ -1,8 +1,8 @@
 //! One stride for playback: the core's step with its sampled trajectory,
-//! closed by an exact end sample (heel strike or fall).
+//! which the core closes with the exact end state (heel strike or fall).
 
 use crate::control::Controller;
-use crate::model::{State, Swm, energy};
+use crate::model::{State, Swm};
 use crate::sim::{self, Sample, SimError, StepOptions, StepOutcome};
 
 /// Sample interval of the drawn trajectory, s (one sample per 60 Hz frame at 1×).
@@ -36,8 +36,7 @@ impl Stride {
         };
         Ok(match sim::step(model, controller, start, &options)? {
             StepOutcome::HeelStrike(hs) => {
-                let mut samples = hs.trajectory.unwrap_or_default();
-                samples.push(end_sample(model, controller, hs.step_time, hs.end));
+                let samples = hs.trajectory.unwrap_or_default();
                 let stride = Self {
                     samples,
                     duration: hs.step_time,
@@ -47,8 +46,7 @@ impl Stride {
                 (stride, Some(hs.next))
             }
             StepOutcome::Fall(f) => {
-                let mut samples = f.trajectory.unwrap_or_default();
-                samples.push(end_sample(model, controller, f.time, f.state));
+                let samples = f.trajectory.unwrap_or_default();
                 let stride = Self {
                     samples,
                     duration: f.time,
@@ -58,16 +56,5 @@ impl Stride {
                 (stride, None)
             }
         })
-    }
-}
-
-/// A sample at the exact end of a stride (energies and torque from the core).
-fn end_sample(model: &Swm, controller: &dyn Controller, t: f64, state: State) -> Sample {
-    Sample {
-        t,
-        state,
-        torque: controller.torque([state.theta, state.phi]),
-        potential: energy::potential(model, state.theta, state.phi),
-        kinetic: energy::kinetic(model, state.to_array()),
     }
 }

@@ -157,8 +157,10 @@ impl BasinScan {
                         for s in w
                             .steps
                             .iter()
-                            .filter_map(|s| s.trajectory.as_ref())
-                            .flatten()
+                            // The 0.01 s grid of Section 4.2, without the
+                            // trajectory's closing heel-strike sample.
+                            .filter_map(|h| Some((h.trajectory.as_ref()?, h.step_time)))
+                            .flat_map(|(traj, t_end)| traj.iter().filter(move |s| s.t < t_end))
                         {
                             let x = s.state.to_array();
                             let qdd = dynamics::stance_terms(&self.reference, x)

@@ -196,6 +196,24 @@ fn step_with<const N: usize, C: Controller + ?Sized>(
         &mut stats,
         observer,
     );
+    // Close the sampled trajectory with the exact end point (heel strike or fall),
+    // so a drawing ends where the step does.
+    let (t_end, y_end) = match &result {
+        Ok(Outcome::Stopped(Stop::HeelStrike { t, x } | Stop::Fall { t, x, .. })) => (*t, *x),
+        Ok(Outcome::ReachedEnd(y)) => (options.max_step_time, *y),
+        Err(_) => last,
+    };
+    if let Some(traj) = trajectory.as_mut()
+        && traj.last().is_none_or(|s| s.t < t_end)
+        && y_end.iter().all(|v| v.is_finite())
+    {
+        traj.push(sample_at(
+            model,
+            controller,
+            t_end,
+            [y_end[0], y_end[1], y_end[2], y_end[3]],
+        ));
+    }
     let fall = |reason: FallReason, t: f64, y: [f64; N], trajectory: Option<Vec<Sample>>| {
         StepOutcome::Fall(Fall {
             reason,

@@ -55,6 +55,30 @@ impl ModelArgs {
     }
 }
 
+/// A walker to simulate: model, start state, steps and an optional policy
+/// (shared by `lcl walk` and `lcl robustness`).
+#[derive(Args, Clone, Debug)]
+pub struct WalkerArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Start state θ,φ,θ̇,φ̇ (rad, rad/s); default the thesis' x0.
+    #[arg(long, value_parser = parse_state, allow_hyphen_values = true)]
+    pub state: Option<State>,
+    /// Number of steps (robustness: steps the walker must complete).
+    #[arg(long, default_value_t = 10)]
+    pub steps: usize,
+    /// A policy file (from `lcl fit` or `lcl learn`); its model is the default model.
+    #[arg(long)]
+    pub policy: Option<std::path::PathBuf>,
+}
+
+impl WalkerArgs {
+    /// The start state (x0 unless --state).
+    pub fn start(&self) -> State {
+        self.state.unwrap_or(State::THESIS_X0)
+    }
+}
+
 /// Parses `θ,φ,θ̇,φ̇` (rad, rad/s).
 pub fn parse_state(s: &str) -> Result<State, String> {
     let parts: Vec<&str> = s.split(',').map(str::trim).collect();

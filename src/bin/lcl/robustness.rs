@@ -2,39 +2,30 @@
 
 use clap::Args;
 use limit_cycle_lab::analysis::robustness;
-use limit_cycle_lab::model::State;
 use limit_cycle_lab::sim::StepOptions;
 use serde_json::json;
 
-use crate::args::{ModelArgs, controller_of, model_and_policy, parse_state, print_json};
+use crate::args::{WalkerArgs, controller_of, model_and_policy, print_json};
 
 /// Arguments of `lcl robustness`.
 #[derive(Args, Debug)]
 pub struct RobustnessArgs {
     #[command(flatten)]
-    pub model: ModelArgs,
-    /// Start state θ,φ,θ̇,φ̇; default the thesis' x0.
-    #[arg(long, value_parser = parse_state, allow_hyphen_values = true)]
-    pub state: Option<State>,
-    /// Steps the walker must complete.
-    #[arg(long, default_value_t = 10)]
-    pub steps: usize,
-    /// A policy file (from `lcl fit` or `lcl learn`); its model is the default model.
-    #[arg(long)]
-    pub policy: Option<std::path::PathBuf>,
+    pub walker: WalkerArgs,
 }
 
 /// Runs `lcl robustness` (always at thesis tolerances unless --tight).
 pub fn run(a: &RobustnessArgs) -> Result<(), String> {
-    let (model, policy) = model_and_policy(&a.model, a.policy.as_deref())?;
+    let (model, policy) = model_and_policy(&a.walker.model, a.walker.policy.as_deref())?;
     let controller = controller_of(policy.as_ref());
-    if a.steps == 0 || a.steps > 1000 {
+    if a.walker.steps == 0 || a.walker.steps > 1000 {
         return Err("--steps must be between 1 and 1000".into());
     }
-    let options: StepOptions = a.model.options();
-    let start = a.state.unwrap_or(State::THESIS_X0);
-    let r = robustness(&model, controller, start, a.steps, &options).map_err(|e| e.to_string())?;
-    if a.model.json {
+    let options: StepOptions = a.walker.model.options();
+    let start = a.walker.start();
+    let r = robustness(&model, controller, start, a.walker.steps, &options)
+        .map_err(|e| e.to_string())?;
+    if a.walker.model.json {
         return print_json(&json!({
             "negative": r.negative,
             "positive": r.positive,
@@ -44,7 +35,7 @@ pub fn run(a: &RobustnessArgs) -> Result<(), String> {
     }
     println!(
         "velocity disturbance at step 1, θ̇ ← θ̇(1 − mag), {} steps:",
-        a.steps
+        a.walker.steps
     );
     println!(
         "  most negative (faster) on the 0.01 grid: {:+.2}   boundary {:+.6}",

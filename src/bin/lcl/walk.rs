@@ -1,28 +1,18 @@
 //! `lcl walk`: N steps from a start state, optionally disturbed at step 1.
 
 use clap::Args;
-use limit_cycle_lab::model::State;
 use limit_cycle_lab::sim::walk;
 use serde_json::json;
 
 use crate::args::{
-    ModelArgs, controller_of, fmt_state, model_and_policy, parse_finite, parse_state, print_json,
+    WalkerArgs, controller_of, fmt_state, model_and_policy, parse_finite, print_json,
 };
 
 /// Arguments of `lcl walk`.
 #[derive(Args, Debug)]
 pub struct WalkArgs {
     #[command(flatten)]
-    pub model: ModelArgs,
-    /// Start state θ,φ,θ̇,φ̇ (rad, rad/s); default the thesis' x0.
-    #[arg(long, value_parser = parse_state, allow_hyphen_values = true)]
-    pub state: Option<State>,
-    /// Number of steps.
-    #[arg(long, default_value_t = 10)]
-    pub steps: usize,
-    /// A policy file (from `lcl fit` or `lcl learn`); its model is the default model.
-    #[arg(long)]
-    pub policy: Option<std::path::PathBuf>,
+    pub walker: WalkerArgs,
     /// Velocity disturbance at step 1: θ̇ ← θ̇(1 − MAG), a fraction; negative is faster.
     #[arg(long, default_value_t = 0.0, value_parser = parse_finite, allow_hyphen_values = true)]
     pub disturbance: f64,
@@ -30,22 +20,22 @@ pub struct WalkArgs {
 
 /// Runs `lcl walk`.
 pub fn run(a: &WalkArgs) -> Result<(), String> {
-    let (model, policy) = model_and_policy(&a.model, a.policy.as_deref())?;
+    let (model, policy) = model_and_policy(&a.walker.model, a.walker.policy.as_deref())?;
     let controller = controller_of(policy.as_ref());
-    if a.steps > 100_000 {
+    if a.walker.steps > 100_000 {
         return Err("--steps must be at most 100000".into());
     }
-    let start = a.state.unwrap_or(State::THESIS_X0);
+    let start = a.walker.start();
     let w = walk(
         &model,
         controller,
         start,
-        a.steps,
+        a.walker.steps,
         a.disturbance,
-        &a.model.options(),
+        &a.walker.model.options(),
     )
     .map_err(|e| e.to_string())?;
-    if a.model.json {
+    if a.walker.model.json {
         let steps: Vec<_> = w
             .steps
             .iter()
