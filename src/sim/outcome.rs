@@ -70,7 +70,8 @@ pub struct HeelStrike {
     /// ∫τ_θ² dt and ∫τ_φ² dt over the step, N²·m²·s.
     pub torque_sq_integral: [f64; 2],
     /// The sampled trajectory, if requested: every `sample_dt` from 0, then the
-    /// exact pre-impact state at `step_time`.
+    /// exact pre-impact state at `step_time` (a fall by angle or lift-off ends
+    /// the same way at its detection).
     pub trajectory: Option<Vec<Sample>>,
     /// Integrator work for this step.
     pub stats: Stats,

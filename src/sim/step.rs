@@ -151,6 +151,23 @@ fn step_with<const N: usize, C: Controller + ?Sized>(
             terms.potential(model) + terms.kinetic(x_stop),
             p_stop,
         );
+        // The step ends in this accepted step at a heel strike or a detected fall.
+        let end = match stop {
+            Some((t, x)) => Some(Stop::HeelStrike { t, x }),
+            None if d.y1[0].abs() >= std::f64::consts::FRAC_PI_2 => Some(Stop::Fall {
+                reason: FallReason::Angle,
+                t: d.t1(),
+                x: d.y1,
+            }),
+            None if terms.contact_force(model, x_stop, [d.f1[2], d.f1[3]])[1] <= 0.0 => {
+                Some(Stop::Fall {
+                    reason: FallReason::Liftoff,
+                    t: d.t1(),
+                    x: d.y1,
+                })
+            }
+            None => None,
+        };
         if let (Some(traj), Some(dt)) = (trajectory.as_mut(), options.sample_dt) {
             while next_sample <= t_stop {
                 let y = d.eval(next_sample);
@@ -162,27 +179,15 @@ fn step_with<const N: usize, C: Controller + ?Sized>(
                 ));
                 next_sample = (traj.len() as f64) * dt;
             }
+            // Close the drawing exactly where the step ends.
+            if end.is_some() && traj.last().is_some_and(|s| s.t < t_stop) {
+                traj.push(sample_at(model, controller, t_stop, x_stop));
+            }
         }
-        if let Some((t, x)) = stop {
-            return ControlFlow::Break(Stop::HeelStrike { t, x });
+        if let Some(end) = end {
+            return ControlFlow::Break(end);
         }
-        let y = d.y1;
-        last = (d.t1(), y);
-        if y[0].abs() >= std::f64::consts::FRAC_PI_2 {
-            return ControlFlow::Break(Stop::Fall {
-                reason: FallReason::Angle,
-                t: d.t1(),
-                x: y,
-            });
-        }
-        let normal = terms.contact_force(model, x_stop, [d.f1[2], d.f1[3]])[1];
-        if normal <= 0.0 {
-            return ControlFlow::Break(Stop::Fall {
-                reason: FallReason::Liftoff,
-                t: d.t1(),
-                x: y,
-            });
-        }
+        last = (d.t1(), d.y1);
         ControlFlow::Continue(())
     };
 
@@ -196,24 +201,6 @@ fn step_with<const N: usize, C: Controller + ?Sized>(
         &mut stats,
         observer,
     );
-    // Close the sampled trajectory with the exact end point (heel strike or fall),
-    // so a drawing ends where the step does.
-    let (t_end, y_end) = match &result {
-        Ok(Outcome::Stopped(Stop::HeelStrike { t, x } | Stop::Fall { t, x, .. })) => (*t, *x),
-        Ok(Outcome::ReachedEnd(y)) => (options.max_step_time, *y),
-        Err(_) => last,
-    };
-    if let Some(traj) = trajectory.as_mut()
-        && traj.last().is_none_or(|s| s.t < t_end)
-        && y_end.iter().all(|v| v.is_finite())
-    {
-        traj.push(sample_at(
-            model,
-            controller,
-            t_end,
-            [y_end[0], y_end[1], y_end[2], y_end[3]],
-        ));
-    }
     let fall = |reason: FallReason, t: f64, y: [f64; N], trajectory: Option<Vec<Sample>>| {
         StepOutcome::Fall(Fall {
             reason,
