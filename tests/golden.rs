@@ -13,6 +13,7 @@
 //! A hash that changes without an intended change of the numerics, or that
 //! differs between the two targets, is a bug.
 
+#[macro_use]
 mod common;
 
 use common::{Fnv1a64, walk_hash};

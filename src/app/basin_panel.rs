@@ -12,51 +12,50 @@ use crate::control::training::{BasinOutcome, BasinPoint};
 /// Returns the number of points drawn.
 pub fn basin_panel_ui(ui: &mut Ui, points: &[BasinPoint], scanning: bool) -> usize {
     let mut drawn = 0;
-    egui::CollapsingHeader::new("basin of attraction")
-        .show(ui, |ui| {
-            if points.is_empty() {
-                ui.label("Press Fit to scan the 1281 initial conditions of Section 4.2.");
-                return;
-            }
-            let series = |o: BasinOutcome| -> Vec<[f64; 2]> {
-                points
-                    .iter()
-                    .filter(|p| p.outcome == o)
-                    .map(|p| [p.theta, p.theta_dot])
-                    .collect()
-            };
-            let (conv, walked, fell) = (
-                series(BasinOutcome::Converged),
-                series(BasinOutcome::Walked),
-                series(BasinOutcome::Fell),
-            );
-            ui.label(format!(
-                "{} scanned{}: {} converged, {} walked, {} fell",
-                points.len(),
-                if scanning { " so far" } else { "" },
-                conv.len(),
-                walked.len(),
-                fell.len()
-            ));
-            drawn = points.len();
-            small_plot("basin", 160.0)
-                .x_axis_label("θ₀ (rad)")
-                .y_axis_label("θ̇₀ (rad/s)")
-                .show(ui, move |plot| {
-                    let dot = |name: &str, pts: Vec<[f64; 2]>, color: Color32| {
-                        Points::new(name.to_owned(), PlotPoints::from(pts))
-                            .radius(2.0)
-                            .color(color)
-                    };
-                    plot.points(dot("fell", fell, Color32::from_rgb(200, 80, 70)));
-                    plot.points(dot("walked", walked, Color32::from_rgb(230, 190, 80)));
-                    plot.points(dot("converged", conv, Color32::from_rgb(90, 200, 120)));
-                });
-        })
-        .header_response
-        .on_hover_text(
-            "Which start states the passive walker turns into its limit cycle: the converged runs \
-             are the training data of the fit (thesis Section 4.2, Figure 2).",
+    let shown = egui::CollapsingHeader::new("basin of attraction").show(ui, |ui| {
+        if points.is_empty() {
+            ui.label("Press Fit to scan the 1281 initial conditions of Section 4.2.");
+            return;
+        }
+        let series = |o: BasinOutcome| -> Vec<[f64; 2]> {
+            points
+                .iter()
+                .filter(|p| p.outcome == o)
+                .map(|p| [p.theta, p.theta_dot])
+                .collect()
+        };
+        let (conv, walked, fell) = (
+            series(BasinOutcome::Converged),
+            series(BasinOutcome::Walked),
+            series(BasinOutcome::Fell),
         );
+        ui.label(format!(
+            "{} scanned{}: {} converged, {} walked, {} fell",
+            points.len(),
+            if scanning { " so far" } else { "" },
+            conv.len(),
+            walked.len(),
+            fell.len()
+        ));
+        drawn = points.len();
+        small_plot("basin", 160.0)
+            .x_axis_label("θ₀ (rad)")
+            .y_axis_label("θ̇₀ (rad/s)")
+            .show(ui, move |plot| {
+                let dot = |name: &str, pts: Vec<[f64; 2]>, color: Color32| {
+                    Points::new(name.to_owned(), PlotPoints::from(pts))
+                        .radius(2.0)
+                        .color(color)
+                };
+                plot.points(dot("fell", fell, Color32::from_rgb(200, 80, 70)));
+                plot.points(dot("walked", walked, Color32::from_rgb(230, 190, 80)));
+                plot.points(dot("converged", conv, Color32::from_rgb(90, 200, 120)));
+            });
+    });
+    super::status::record_section("basin", &shown);
+    shown.header_response.on_hover_text(
+        "Which start states the passive walker turns into its limit cycle: the converged runs \
+             are the training data of the fit (thesis Section 4.2, Figure 2).",
+    );
     drawn
 }

@@ -241,7 +241,8 @@ fn fit_ui(
 
 fn learn_ui(ui: &mut Ui, view: &PanelView<'_>, actions: &mut Vec<Action>) {
     ui.label(RichText::new("Learning (PoWER)").strong());
-    let can_learn = view.learn.is_some() || view.controller != "passive";
+    // Without a policy, "learn" fits one of the selected form first.
+    let can_learn = view.fitting.is_none();
     let finished = view.learn.is_some_and(|l| l.finished);
     ui.horizontal(|ui| {
         let label = if view.learn.is_some_and(|l| l.running) {
@@ -249,15 +250,18 @@ fn learn_ui(ui: &mut Ui, view: &PanelView<'_>, actions: &mut Vec<Action>) {
         } else {
             "learn"
         };
-        if ui
+        let learn = ui
             .add_enabled(can_learn && !finished, egui::Button::new(label))
-            .on_hover_text(help::LEARN)
-            .clicked()
-        {
+            .on_hover_text(help::LEARN);
+        super::status::record_rect("learn_button", learn.rect);
+        if learn.clicked() {
             actions.push(Action::ToggleLearn);
         }
         if ui
-            .add_enabled(can_learn && !finished, egui::Button::new("one iteration"))
+            .add_enabled(
+                can_learn && !finished && (view.learn.is_some() || view.controller != "passive"),
+                egui::Button::new("one iteration"),
+            )
             .on_hover_text(help::ONE_ITERATION)
             .clicked()
         {
@@ -265,8 +269,8 @@ fn learn_ui(ui: &mut Ui, view: &PanelView<'_>, actions: &mut Vec<Action>) {
         }
     });
     match view.learn {
-        None if !can_learn => {
-            ui.label(RichText::new("fit a policy first").small());
+        None if view.controller == "passive" => {
+            ui.label(RichText::new("learn fits a policy first").small());
         }
         None => {}
         Some(l) => {

@@ -53,7 +53,7 @@ impl FrameStats {
 
 /// The collapsible "diagnostics" section.
 pub fn diagnostics_ui(ui: &mut egui::Ui, stats: &FrameStats, drawn: &str) {
-    egui::CollapsingHeader::new("diagnostics")
+    let shown = egui::CollapsingHeader::new("diagnostics")
         .default_open(false)
         .show(ui, |ui| {
             let fmt = |x: Option<f64>| x.map_or("–".to_owned(), |v| format!("{v:.1} ms"));
@@ -68,7 +68,9 @@ pub fn diagnostics_ui(ui: &mut egui::Ui, stats: &FrameStats, drawn: &str) {
                  the display rate (16.7 ms at 60 Hz), so larger values mean dropped frames.",
             );
             ui.label(egui::RichText::new(drawn).small());
-        })
+        });
+    super::status::record_section("diagnostics", &shown);
+    shown
         .header_response
         .on_hover_text("Frame timing and what the plots drew (also in lcl_status()).");
 }

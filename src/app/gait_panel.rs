@@ -100,7 +100,7 @@ fn analyse(params: SwmParams) -> Analysis {
 
 /// The "gait analysis" section for the passive walker on `params`.
 pub fn gait_panel_ui(ui: &mut Ui, panel: &mut GaitPanel, params: SwmParams) {
-    egui::CollapsingHeader::new("gait analysis")
+    let shown = egui::CollapsingHeader::new("gait analysis")
         .show(ui, |ui| {
             if ui
                 .button("analyse passive gait")
@@ -134,9 +134,11 @@ pub fn gait_panel_ui(ui: &mut Ui, panel: &mut GaitPanel, params: SwmParams) {
             if let Some(b) = &panel.bifurcation {
                 bifurcation_ui(ui, b);
             }
-        })
-        .header_response
-        .on_hover_text("Fixed point, eigenvalues and robustness of the passive gait, and a bifurcation diagram.");
+        });
+    super::status::record_section("gait", &shown);
+    shown.header_response.on_hover_text(
+        "Fixed point, eigenvalues and robustness of the passive gait, and a bifurcation diagram.",
+    );
 }
 
 fn analysis_ui(ui: &mut Ui, a: &Analysis) {

@@ -6,10 +6,13 @@ use super::fit_job::{FitJob, FitStep};
 use super::learn_job::LearnJob;
 use super::{App, web};
 use crate::control::Param;
+use crate::control::initial::FitSettings;
+use crate::control::provenance::fit_provenance;
 
 impl App {
     pub(super) fn start_fit(&mut self, param: Param) {
-        self.learn = None;
+        self.retire_learning();
+        self.model_change = None;
         match FitJob::start(*self.sim.params(), param, self.training.is_some()) {
             Ok(job) => {
                 self.fit = Some(job);
@@ -28,7 +31,7 @@ impl App {
             return false;
         };
         let s = self.learn_settings;
-        match LearnJob::new(*self.sim.model(), policy, s.power, s.seed) {
+        match LearnJob::new(*self.sim.model(), policy, s.power, s.seed, s.trials) {
             Ok(job) => {
                 self.learn = Some(job);
                 true
@@ -41,11 +44,9 @@ impl App {
     }
 
     pub(super) fn toggle_learn(&mut self) {
-        if self.ensure_learner()
-            && let Some(job) = &mut self.learn
-        {
-            let running = job.is_running();
-            job.set_running(!running);
+        match &mut self.learn {
+            Some(job) if job.is_running() => job.set_running(false),
+            _ => self.start_learning(),
         }
     }
 
@@ -69,12 +70,20 @@ impl App {
                             ));
                             self.sim.set_policy(Some(report.policy));
                             self.sim.reset();
+                            if let Some(data) = &self.training {
+                                self.policy_provenance =
+                                    fit_provenance(self.case(), &FitSettings::default(), data);
+                            }
                         }
                         Err(e) => self.error = Some(format!("fit: {e}")),
                     }
                     self.fit = None;
                 }
             }
+        }
+        if let Some(job) = &mut self.learn {
+            // The checkbox applies at once, also to a running job.
+            job.fast = self.learn_settings.fast;
         }
         if let Some(job) = &mut self.learn
             && job.frame(web::now_ms).is_some()
@@ -99,7 +108,7 @@ impl App {
     pub(super) fn one_iteration(&mut self) {
         if self.ensure_learner()
             && let Some(job) = &mut self.learn
-            && job.one_iteration().is_some()
+            && job.one_iteration(web::now_ms).is_some()
         {
             self.sim.set_policy(Some(job.policy().clone()));
         }

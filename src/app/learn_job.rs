@@ -1,18 +1,24 @@
-//! PoWER learning in slices (thesis Section 3): each frame runs k episodes,
-//! with k adapted so that a frame's learning work stays under a time budget.
+//! PoWER learning in slices (thesis Section 3): N seeded trials (trial t uses
+//! seed S + t, as `lcl learn`), advanced a slice per frame with the number of
+//! episodes adapted so that a frame's learning work stays under a budget.
+//! The walker shows the primary trial (t = 0).
 
 use crate::control::Policy;
-use crate::learn::{IterReport, Power, PowerSettings};
+use crate::learn::{IterReport, Power, PowerSettings, TrialCurve};
 use crate::model::Swm;
 
-/// Learning work per frame, ms.
+/// Learning work per frame, ms: leaves room for drawing at 60 fps.
 pub const FRAME_BUDGET_MS: f64 = 8.0;
+/// Learning work per frame in "learn fast, draw less" mode, ms.
+pub const FAST_BUDGET_MS: f64 = 45.0;
 /// Episodes in the first frame.
 const START_EPISODES: usize = 5;
 /// Most episodes per frame.
-const MAX_EPISODES: usize = 200;
+const MAX_EPISODES: usize = 400;
+/// Iteration times kept for the median.
+const TIMED_ITERATIONS: usize = 20;
 
-/// One point of the learning curve.
+/// One point of a learning curve.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CurvePoint {
     /// Iteration (0 = the initial policy).
@@ -25,81 +31,17 @@ pub struct CurvePoint {
     pub best_return: f64,
 }
 
-/// A learning run.
+/// One seeded trial and its curve.
 #[derive(Debug)]
-pub struct LearnJob {
+struct Trial {
+    seed: u64,
     power: Power,
-    running: bool,
-    episodes_per_frame: usize,
     curve: Vec<CurvePoint>,
-    last_frame_ms: f64,
+    /// Learning time spent on the current iteration so far, ms.
+    spent_ms: f64,
 }
 
-impl LearnJob {
-    /// Starts PoWER on `model` from `initial` with `settings` and the noise
-    /// `seed` (runs the noise-free initial episode).
-    pub fn new(
-        model: Swm,
-        initial: Policy,
-        settings: PowerSettings,
-        seed: u64,
-    ) -> Result<Self, String> {
-        let power = Power::new(model, initial, settings, seed)?;
-        let j0 = power.noise_free_return();
-        Ok(Self {
-            power,
-            running: false,
-            episodes_per_frame: START_EPISODES,
-            curve: vec![CurvePoint {
-                iteration: 0,
-                noise_free_return: j0,
-                batch_mean: None,
-                best_return: j0,
-            }],
-            last_frame_ms: 0.0,
-        })
-    }
-
-    /// True while learning runs frame by frame.
-    pub fn is_running(&self) -> bool {
-        self.running && !self.power.is_finished()
-    }
-
-    /// Starts or pauses.
-    pub fn set_running(&mut self, running: bool) {
-        self.running = running;
-    }
-
-    /// One frame's slice when running; `now_ms` is a millisecond clock.
-    pub fn frame(&mut self, now_ms: impl Fn() -> f64) -> Option<IterReport> {
-        if !self.is_running() {
-            return None;
-        }
-        let t0 = now_ms();
-        let report = self.power.advance(self.episodes_per_frame);
-        let elapsed = now_ms() - t0;
-        self.last_frame_ms = elapsed;
-        self.adapt(elapsed);
-        self.record(report)
-    }
-
-    /// Finishes the current iteration at once.
-    pub fn one_iteration(&mut self) -> Option<IterReport> {
-        let report = self.power.next_iter();
-        self.record(report)
-    }
-
-    fn adapt(&mut self, elapsed_ms: f64) {
-        let k = self.episodes_per_frame;
-        self.episodes_per_frame = if !elapsed_ms.is_finite() || elapsed_ms > FRAME_BUDGET_MS {
-            (k * 3 / 4).max(1)
-        } else if elapsed_ms < 0.5 * FRAME_BUDGET_MS {
-            (k + 1 + k / 8).min(MAX_EPISODES)
-        } else {
-            k
-        };
-    }
-
+impl Trial {
     fn record(&mut self, report: Option<IterReport>) -> Option<IterReport> {
         if let Some(r) = &report {
             self.curve.push(CurvePoint {
@@ -112,36 +54,195 @@ impl LearnJob {
         report
     }
 
-    /// The current mean policy.
+    /// Episodes done over the whole run (to keep the trials in step).
+    fn episodes_done(&self) -> usize {
+        let per_iter = self.power.settings().batch + 1;
+        self.power.iteration() * per_iter
+            + per_iter.saturating_sub(self.power.episodes_left_in_iteration())
+    }
+}
+
+/// A learning run of one or more trials.
+#[derive(Debug)]
+pub struct LearnJob {
+    trials: Vec<Trial>,
+    running: bool,
+    /// "Learn fast, draw less": a larger frame budget.
+    pub fast: bool,
+    episodes_per_frame: usize,
+    last_frame_ms: f64,
+    /// Recent iteration times, ms (all trials).
+    iteration_ms: Vec<f64>,
+}
+
+impl LearnJob {
+    /// Starts `trials` PoWER trials on `model` from `initial` with `settings`,
+    /// trial t with noise seed `seed + t` (runs each noise-free initial episode).
+    pub fn new(
+        model: Swm,
+        initial: Policy,
+        settings: PowerSettings,
+        seed: u64,
+        trials: usize,
+    ) -> Result<Self, String> {
+        let trials = (0..trials.max(1) as u64)
+            .map(|t| {
+                let seed = seed.wrapping_add(t);
+                let power = Power::new(model, initial.clone(), settings, seed)?;
+                let j0 = power.noise_free_return();
+                Ok(Trial {
+                    seed,
+                    power,
+                    curve: vec![CurvePoint {
+                        iteration: 0,
+                        noise_free_return: j0,
+                        batch_mean: None,
+                        best_return: j0,
+                    }],
+                    spent_ms: 0.0,
+                })
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        Ok(Self {
+            trials,
+            running: false,
+            fast: false,
+            episodes_per_frame: START_EPISODES,
+            last_frame_ms: 0.0,
+            iteration_ms: Vec::new(),
+        })
+    }
+
+    fn primary(&self) -> &Power {
+        &self.trials[0].power
+    }
+
+    /// True while learning runs frame by frame.
+    pub fn is_running(&self) -> bool {
+        self.running && !self.is_finished()
+    }
+
+    /// Starts or pauses.
+    pub fn set_running(&mut self, running: bool) {
+        self.running = running;
+    }
+
+    /// One frame's slice when running, on the trial furthest behind; `now_ms`
+    /// is a millisecond clock. Returns the primary trial's report when it
+    /// finished an iteration.
+    pub fn frame(&mut self, now_ms: impl Fn() -> f64) -> Option<IterReport> {
+        if !self.is_running() {
+            return None;
+        }
+        let t = (0..self.trials.len())
+            .filter(|&t| !self.trials[t].power.is_finished())
+            .min_by_key(|&t| self.trials[t].episodes_done())?;
+        let t0 = now_ms();
+        let report = self.trials[t].power.advance(self.episodes_per_frame);
+        let elapsed = now_ms() - t0;
+        self.last_frame_ms = elapsed;
+        self.adapt(elapsed);
+        self.finish_slice(t, elapsed, report).filter(|_| t == 0)
+    }
+
+    /// Finishes the current iteration of every trial at once; the primary's report.
+    pub fn one_iteration(&mut self, now_ms: impl Fn() -> f64) -> Option<IterReport> {
+        let mut primary = None;
+        for t in 0..self.trials.len() {
+            let t0 = now_ms();
+            let report = self.trials[t].power.next_iter();
+            let r = self.finish_slice(t, now_ms() - t0, report);
+            if t == 0 {
+                primary = r;
+            }
+        }
+        primary
+    }
+
+    fn finish_slice(
+        &mut self,
+        t: usize,
+        elapsed_ms: f64,
+        report: Option<IterReport>,
+    ) -> Option<IterReport> {
+        let trial = &mut self.trials[t];
+        trial.spent_ms += elapsed_ms.max(0.0);
+        if report.is_some() {
+            if self.iteration_ms.len() == TIMED_ITERATIONS {
+                self.iteration_ms.remove(0);
+            }
+            self.iteration_ms.push(trial.spent_ms);
+            trial.spent_ms = 0.0;
+        }
+        trial.record(report)
+    }
+
+    fn adapt(&mut self, elapsed_ms: f64) {
+        let budget = if self.fast {
+            FAST_BUDGET_MS
+        } else {
+            FRAME_BUDGET_MS
+        };
+        let k = self.episodes_per_frame;
+        self.episodes_per_frame = if !elapsed_ms.is_finite() || elapsed_ms > budget {
+            (k * 3 / 4).max(1)
+        } else if elapsed_ms < 0.5 * budget {
+            (k + 1 + k / 8).min(MAX_EPISODES)
+        } else {
+            k
+        };
+    }
+
+    /// The primary trial's current mean policy.
     pub fn policy(&self) -> &Policy {
-        self.power.policy()
+        self.primary().policy()
     }
 
-    /// Completed iterations and the planned total.
+    /// The primary trial's best policy and its noise-free return.
+    pub fn best(&self) -> (&Policy, f64) {
+        self.primary().best()
+    }
+
+    /// The model the run learns on.
+    pub fn model(&self) -> &Swm {
+        self.primary().model()
+    }
+
+    /// The primary trial's seed (trial t has seed + t).
+    pub fn seed(&self) -> u64 {
+        self.trials[0].seed
+    }
+
+    /// The settings of the run.
+    pub fn settings(&self) -> &PowerSettings {
+        self.primary().settings()
+    }
+
+    /// The primary trial's completed iterations and the planned total.
     pub fn iteration(&self) -> (usize, usize) {
-        (self.power.iteration(), self.power.settings().iterations)
+        (self.primary().iteration(), self.settings().iterations)
     }
 
-    /// Fraction of the current iteration done, 0..1.
+    /// Fraction of the primary trial's current iteration done, 0..1.
     pub fn iteration_progress(&self) -> f32 {
-        let total = self.power.settings().batch + 1;
-        let left = self.power.episodes_left_in_iteration().min(total);
+        let total = self.settings().batch + 1;
+        let left = self.primary().episodes_left_in_iteration().min(total);
         (total - left) as f32 / total as f32
     }
 
-    /// True when all iterations are done.
+    /// True when every trial has done all its iterations.
     pub fn is_finished(&self) -> bool {
-        self.power.is_finished()
+        self.trials.iter().all(|t| t.power.is_finished())
     }
 
-    /// Noise-free return of the current policy and the best so far.
+    /// The primary trial's noise-free return and its best so far.
     pub fn returns(&self) -> (f64, f64) {
-        (self.power.noise_free_return(), self.power.best().1)
+        (self.primary().noise_free_return(), self.primary().best().1)
     }
 
-    /// Current σ² of the exploration.
+    /// Current σ² of the primary trial's exploration.
     pub fn variance(&self) -> f64 {
-        self.power.variance()
+        self.primary().variance()
     }
 
     /// Episodes per frame and the last frame's learning time, ms.
@@ -149,8 +250,36 @@ impl LearnJob {
         (self.episodes_per_frame, self.last_frame_ms)
     }
 
-    /// The learning curve, iteration 0 first.
+    /// Median learning time of one iteration in the page, ms.
+    pub fn iteration_ms(&self) -> Option<f64> {
+        let mut v = self.iteration_ms.clone();
+        if v.is_empty() {
+            return None;
+        }
+        v.sort_by(f64::total_cmp);
+        Some(v[v.len() / 2])
+    }
+
+    /// The number of trials.
+    pub fn trial_count(&self) -> usize {
+        self.trials.len()
+    }
+
+    /// The primary trial's learning curve, iteration 0 first.
     pub fn curve(&self) -> &[CurvePoint] {
-        &self.curve
+        &self.trials[0].curve
+    }
+
+    /// Every trial's curve, for export and the mean ± std band.
+    pub fn trial_curves(&self) -> Vec<TrialCurve> {
+        self.trials
+            .iter()
+            .map(|t| TrialCurve {
+                seed: t.seed,
+                returns: t.curve.iter().map(|c| c.noise_free_return).collect(),
+                batch_mean: t.curve.iter().filter_map(|c| c.batch_mean).collect(),
+                best: t.curve.iter().map(|c| c.best_return).collect(),
+            })
+            .collect()
     }
 }

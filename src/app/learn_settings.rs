@@ -18,15 +18,24 @@ pub const DEFAULT_SEED: u64 = 1;
 pub struct LearnSettings {
     /// PoWER settings (σ² schedule, batch, elite, episode).
     pub power: PowerSettings,
-    /// Seed of the exploration noise.
+    /// Seed of the exploration noise (trial t uses seed + t).
     pub seed: u64,
+    /// Seeded trials run side by side (mean ± std band).
+    pub trials: usize,
+    /// "Learn fast, draw less": most of each frame goes to rollouts.
+    pub fast: bool,
 }
+
+/// Most trials of one run in the page.
+pub const MAX_TRIALS: usize = 10;
 
 impl Default for LearnSettings {
     fn default() -> Self {
         let mut s = Self {
             power: PowerSettings::app_default(),
             seed: DEFAULT_SEED,
+            trials: 1,
+            fast: false,
         };
         s.set_variance(s.power.variance_start);
         s
@@ -71,6 +80,11 @@ pub fn learn_settings_ui(ui: &mut Ui, s: &mut LearnSettings) {
         s.variance().sqrt()
     ))
     .on_hover_text("σ = √σ², the standard deviation of the Gaussian noise added to each weight.");
+    ui.checkbox(&mut s.fast, "learn fast, draw less")
+        .on_hover_text(
+            "Spends most of each frame on rollouts (about 45 ms instead of 8 ms): learning runs \
+         several times faster while the animation and plots update less often.",
+        );
     egui::CollapsingHeader::new("advanced")
         .default_open(false)
         .show(ui, |ui| advanced_ui(ui, s))
@@ -116,6 +130,13 @@ fn advanced_ui(ui: &mut Ui, s: &mut LearnSettings) {
         "horizon (steps)",
         "Steps H per episode (Algorithm 1); a fall ends the episode with zero reward.",
         |ui| ui.add(DragValue::new(&mut p.episode.horizon).range(1..=100)),
+    );
+    row_ui(
+        ui,
+        "trials",
+        "Seeded trials run side by side (trial t uses seed + t); the learning curve shows \
+         their mean ± std, as the thesis' Figures 9 and 13. The walker shows trial 0.",
+        |ui| ui.add(DragValue::new(&mut s.trials).range(1..=MAX_TRIALS)),
     );
     row_ui(
         ui,

@@ -12,6 +12,9 @@ mod basin_panel;
 mod checks;
 mod command;
 mod controls;
+mod export;
+mod files;
+mod files_panel;
 mod fit_job;
 mod frame_stats;
 mod gait_panel;
@@ -19,13 +22,16 @@ mod help;
 mod jobs;
 mod learn_job;
 mod learn_settings;
+mod model_change;
 mod overlay;
+mod panels;
 mod persist;
 mod phase_plot;
 mod playback;
 mod plots;
 mod publish;
 mod remote;
+mod runs;
 mod share;
 mod status;
 mod stride;
@@ -36,7 +42,7 @@ mod web;
 
 pub use web::{lcl_command, lcl_status, start};
 
-use controls::{Action, PanelSettings, PanelView};
+use controls::{Action, PanelSettings};
 use fit_job::FitJob;
 use frame_stats::FrameStats;
 use learn_job::LearnJob;
@@ -51,9 +57,6 @@ use crate::model::{State, Swm, SwmParams};
 
 /// The page title, also shown as the heading.
 pub const TITLE: &str = "Limit Cycle Lab";
-
-/// Height of each plot in the bottom panel, px.
-const PLOT_HEIGHT: f32 = 190.0;
 
 /// The app.
 pub struct App {
@@ -71,7 +74,7 @@ pub struct App {
     /// The phase plot's box and the policy overlay cached over it.
     phase_range: ([f64; 2], [f64; 2]),
     overlay: OverlayCache,
-    show_basis: bool,
+    layers: phase_plot::PhaseLayers,
     frames: FrameStats,
     drawn: status::Drawn,
     /// Why some URL settings were ignored, until dismissed.
@@ -84,6 +87,16 @@ pub struct App {
     gait: gait_panel::GaitPanel,
     /// Table 1 rows measured so far.
     table: table_panel::TablePanel,
+    /// For waking the app from callbacks (file dialog).
+    ctx: egui::Context,
+    /// Where the walker's policy came from (written into exports).
+    policy_provenance: serde_json::Map<String, serde_json::Value>,
+    /// The last export/import message.
+    file_note: Option<String>,
+    /// Earlier learning runs, kept for the plot and export.
+    runs: runs::Runs,
+    /// The notice after a slope or foot-mass change.
+    model_change: Option<model_change::ModelChange>,
 }
 
 impl App {
@@ -109,7 +122,7 @@ impl App {
             error,
             phase_range,
             overlay: OverlayCache::default(),
-            show_basis: false,
+            layers: phase_plot::PhaseLayers::default(),
             frames: FrameStats::default(),
             drawn: status::Drawn::default(),
             notice: None,
@@ -117,6 +130,11 @@ impl App {
             autostart_learn: false,
             gait: gait_panel::GaitPanel::default(),
             table: table_panel::TablePanel::default(),
+            ctx: cc.egui_ctx.clone(),
+            policy_provenance: serde_json::Map::new(),
+            file_note: None,
+            runs: runs::Runs::default(),
+            model_change: None,
         };
         if let Some(saved) = persist::load(cc.storage) {
             app.restore(saved);
@@ -145,10 +163,10 @@ impl App {
 
     fn apply(&mut self, action: Action) {
         match action {
-            Action::SetParams(p) => self.set_params(p),
+            Action::SetParams(p) => self.change_model(p),
             Action::Preset(case) => {
                 if let Some(p) = case.params() {
-                    self.set_params(p);
+                    self.change_model(p);
                     self.sim.reset();
                 }
             }
@@ -157,8 +175,9 @@ impl App {
             Action::Push(mag) => self.sim.push(mag),
             Action::Fit(param) => self.start_fit(param),
             Action::Passive => {
-                self.learn = None;
+                self.retire_learning();
                 self.sim.set_policy(None);
+                self.model_change = None;
             }
             Action::ToggleLearn => self.toggle_learn(),
             Action::OneIteration => self.one_iteration(),
@@ -204,6 +223,8 @@ impl eframe::App for App {
         let ctx = ui.ctx().clone();
         self.frames.tick(web::now_ms());
         self.drain_commands();
+        self.take_picked_file();
+        self.check_model_change();
         self.keyboard(&ctx);
         let dt = f64::from(ctx.input(|i| i.stable_dt));
         self.sim.advance(self.playback.sim_dt(dt));
@@ -217,84 +238,20 @@ impl eframe::App for App {
             }
         }
 
-        let drawn_line = self.drawn_line();
-        let (case, learned) = (self.case(), self.learn.is_some());
-        let view = PanelView {
-            params: *self.sim.params(),
-            controller: self.controller_name(),
-            fitting: self.fit.as_ref().map(FitJob::progress),
-            fit_note: self.fit_note.as_deref(),
-            learn: self.learn_view(),
-            error: self.error.as_deref(),
-        };
-        let share_now = self.share_url();
-        if let Some(notice) = &self.notice {
-            let mut keep = true;
-            egui::Panel::top("notice").show(ui, |ui| keep = share::notice_ui(ui, notice));
-            if !keep {
-                self.notice = None;
-            }
-        }
-        let mut actions = Vec::new();
-        egui::Panel::left("controls")
-            .resizable(false)
-            .exact_size(300.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    actions =
-                        controls::controls_ui(ui, &view, &mut self.playback, &mut self.settings);
-                    learn_settings::learn_settings_ui(ui, &mut self.learn_settings);
-                    ui.separator();
-                    analysis_sections::analysis_sections_ui(
-                        ui,
-                        analysis_sections::Sections {
-                            fit: self.fit.as_ref(),
-                            training: self.training.as_ref(),
-                            gait: &mut self.gait,
-                            table: &mut self.table,
-                            sim: &self.sim,
-                            case,
-                            learned,
-                        },
-                    );
-                    ui.separator();
-                    share::share_ui(ui, move || share_now, &mut self.share_link);
-                    ui.separator();
-                    frame_stats::diagnostics_ui(ui, &self.frames, &drawn_line);
-                });
-            });
-        egui::Panel::bottom("plots")
-            .resizable(false)
-            .exact_size(PLOT_HEIGHT + 40.0)
-            .show(ui, |ui| {
-                let (lo, hi) = self.phase_range;
-                let overlay = self.overlay.get(self.sim.policy(), lo, hi);
-                let mut drawn = status::Drawn::default();
-                ui.columns(4, |cols| {
-                    let input = phase_plot::PhaseInputs {
-                        sim: &self.sim,
-                        reference: &self.reference_path,
-                        overlay,
-                        range: (lo, hi),
-                        height: PLOT_HEIGHT,
-                    };
-                    let phase =
-                        phase_plot::phase_plot_ui(&mut cols[0], input, &mut self.show_basis);
-                    drawn.phase_arrows = phase.arrows;
-                    drawn.contour_lines = phase.contour_segments;
-                    drawn.trail_points = phase.trail_points;
-                    plots::energy_plot_ui(&mut cols[1], &self.sim, PLOT_HEIGHT);
-                    plots::torque_plot_ui(&mut cols[2], &self.sim, PLOT_HEIGHT);
-                    let curve = self.learn.as_ref().map_or(&[][..], LearnJob::curve);
-                    drawn.curve_points = plots::learning_plot_ui(&mut cols[3], curve, PLOT_HEIGHT);
-                });
-                self.drawn = drawn;
-            });
-        egui::CentralPanel::default().show(ui, |ui| {
+        let side = self.side_panel_ui(ui);
+        self.plots_panel_ui(ui);
+        let walker = egui::CentralPanel::default().show(ui, |ui| {
             walker_view::walker_ui(ui, &self.sim, self.controller_name());
         });
-        for a in actions {
+        status::record_rect("walker", walker.response.rect);
+        for a in side.actions {
             self.apply(a);
+        }
+        for a in side.file_actions {
+            self.apply_file_action(a);
+        }
+        if let Some(c) = side.change_choice {
+            self.choose_after_model_change(c);
         }
 
         self.publish_status();

@@ -30,6 +30,8 @@ pub struct Overlay {
     pub radius: f64,
     /// Largest |τ| on the arrow grid, N·m.
     pub max_torque: f64,
+    /// ψ sampled on the contour grid, for the heatmap (PF form only), J.
+    pub psi: Option<Grid>,
 }
 
 impl Overlay {
@@ -69,19 +71,20 @@ impl Overlay {
             .zip(&torques)
             .map(|(q, t)| [q[0] + t[0] * scale * h[0], q[1] + t[1] * scale * h[1]])
             .collect();
-        let contours = if policy.param() == Param::Pf {
-            let grid = Grid::sample(lo, hi, CONTOUR_NODES, CONTOUR_NODES, |q| {
+        let psi = (policy.param() == Param::Pf).then(|| {
+            Grid::sample(lo, hi, CONTOUR_NODES, CONTOUR_NODES, |q| {
                 policy.potential(q)
-            });
-            match grid.range() {
-                Some((a, b)) if b > a => contour::levels(a, b, CONTOUR_LEVELS)
-                    .into_iter()
-                    .flat_map(|level| contour::marching_squares(&grid, level))
-                    .collect(),
-                _ => Vec::new(),
-            }
-        } else {
-            Vec::new()
+            })
+        });
+        let contours = match psi.as_ref().and_then(Grid::range) {
+            Some((a, b)) if b > a => contour::levels(a, b, CONTOUR_LEVELS)
+                .into_iter()
+                .flat_map(|level| {
+                    psi.as_ref()
+                        .map_or_else(Vec::new, |g| contour::marching_squares(g, level))
+                })
+                .collect(),
+            _ => Vec::new(),
         };
         Self {
             origins,
@@ -90,6 +93,7 @@ impl Overlay {
             centers: policy.basis().centers().to_vec(),
             radius: policy.basis().radius(),
             max_torque,
+            psi,
         }
     }
 }

@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{App, checks};
+use super::{App, checks, learn_settings};
 use crate::control::Param;
 use crate::learn::PowerSettings;
 use crate::model::SwmParams;
@@ -27,6 +27,16 @@ pub struct Saved {
     pub power: PowerSettings,
     /// Exploration seed.
     pub seed: u64,
+    /// Trials per learning run (absent in older stored settings).
+    #[serde(default = "one")]
+    pub trials: usize,
+    /// "Learn fast, draw less".
+    #[serde(default)]
+    pub fast: bool,
+}
+
+fn one() -> usize {
+    1
 }
 
 /// The stored settings, if any and readable.
@@ -58,6 +68,8 @@ impl App {
             self.learn_settings.power = saved.power;
         }
         self.learn_settings.seed = saved.seed;
+        self.learn_settings.trials = saved.trials.clamp(1, learn_settings::MAX_TRIALS);
+        self.learn_settings.fast = saved.fast;
     }
 
     pub(super) fn saved(&self) -> Saved {
@@ -69,6 +81,8 @@ impl App {
             push: self.settings.push,
             power: self.learn_settings.power,
             seed: self.learn_settings.seed,
+            trials: self.learn_settings.trials,
+            fast: self.learn_settings.fast,
         }
     }
 }

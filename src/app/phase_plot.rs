@@ -3,12 +3,13 @@
 //! and optionally the RBF centres with their supports.
 
 use egui::{Color32, Ui};
-use egui_plot::{Arrows, Legend, Line, MarkerShape, PlotPoints, Points};
+use egui_plot::{Arrows, Heatmap, Legend, Line, MarkerShape, PlotPoint, PlotPoints, Points};
 
 use super::help;
 use super::overlay::Overlay;
 use super::plots::small_plot;
 use super::walker_sim::WalkerSim;
+use crate::analysis::contour::Grid;
 
 const REFERENCE: Color32 = Color32::from_gray(140);
 const WALKER: Color32 = Color32::from_rgb(120, 180, 255);
@@ -29,6 +30,8 @@ pub struct PhaseDrawn {
     pub trail_points: usize,
     /// Points of the reference cycle.
     pub reference_points: usize,
+    /// ψ heatmap tiles.
+    pub heatmap_tiles: usize,
 }
 
 /// What the phase plot shows.
@@ -55,17 +58,59 @@ fn circle(c: [f64; 2], r: f64) -> Vec<[f64; 2]> {
         .collect()
 }
 
+/// The phase plot's optional layers.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PhaseLayers {
+    /// RBF centres and supports.
+    pub basis: bool,
+    /// ψ as a heatmap (PF form).
+    pub heatmap: bool,
+}
+
+/// ψ as heatmap tiles centred on the grid nodes (NaN drawn as the lowest value).
+fn psi_heatmap(g: &Grid) -> Option<Heatmap> {
+    let (lo, hi) = g.range()?;
+    let values = g
+        .values
+        .iter()
+        .map(|v| if v.is_finite() { *v } else { lo })
+        .collect();
+    Some(
+        Heatmap::new(values, g.nx)
+            .range(lo, hi.max(lo + f64::EPSILON))
+            .palette(&[
+                Color32::from_rgb(20, 30, 70),
+                Color32::from_rgb(150, 60, 140),
+                Color32::from_rgb(250, 200, 90),
+            ])
+            .show_labels(false)
+            .tile_size(g.step[0] as f32, g.step[1] as f32)
+            .at(PlotPoint::new(
+                g.origin[0] - 0.5 * g.step[0],
+                g.origin[1] - 0.5 * g.step[1],
+            ))
+            .name("ψ heatmap (dark low, light high)"),
+    )
+}
+
 /// Draws the phase portrait; returns what it drew.
-pub fn phase_plot_ui(ui: &mut Ui, input: PhaseInputs<'_>, show_basis: &mut bool) -> PhaseDrawn {
+pub fn phase_plot_ui(ui: &mut Ui, input: PhaseInputs<'_>, layers: &mut PhaseLayers) -> PhaseDrawn {
+    let has_psi = input.overlay.is_some_and(|o| o.psi.is_some());
     ui.horizontal(|ui| {
         ui.label("phase (θ, φ)").on_hover_text(help::PHASE);
         ui.add_enabled(
             input.overlay.is_some(),
-            egui::Checkbox::new(show_basis, "RBF"),
+            egui::Checkbox::new(&mut layers.basis, "RBF"),
         )
         .on_hover_text(
             "Show the RBF centres (crosses) and their circular supports (thesis Section 2, \
                  Fig. 3); the arrows are τ(q), the purple lines contours of ψ for the PF form.",
+        );
+        let heat = ui.add_enabled(has_psi, egui::Checkbox::new(&mut layers.heatmap, "ψ"));
+        super::status::record_rect("heatmap_checkbox", heat.rect);
+        heat.on_hover_text(
+            "Show the potential ψ(q) as a heatmap (PF form): the walker's torque −∇ψ pushes \
+                 it downhill, from light to dark (thesis Section 2.2).",
         );
     });
     let strides: Vec<Vec<[f64; 2]>> = input.sim.phase_history().map(<[_]>::to_vec).collect();
@@ -82,7 +127,21 @@ pub fn phase_plot_ui(ui: &mut Ui, input: PhaseInputs<'_>, show_basis: &mut bool)
     }
     let n = strides.len();
     let (lo, hi) = input.range;
-    let show_basis = *show_basis;
+    let show_basis = layers.basis;
+    let heat = if layers.heatmap {
+        overlay
+            .as_ref()
+            .and_then(|o| o.psi.as_ref())
+            .and_then(psi_heatmap)
+    } else {
+        None
+    };
+    if heat.is_some() {
+        drawn.heatmap_tiles = overlay
+            .as_ref()
+            .and_then(|o| o.psi.as_ref())
+            .map_or(0, |g| g.values.len());
+    }
     small_plot("phase", input.height)
         // Small and see-through: the field fills the whole plot.
         .legend(
@@ -97,6 +156,9 @@ pub fn phase_plot_ui(ui: &mut Ui, input: PhaseInputs<'_>, show_basis: &mut bool)
         .include_y(lo[1])
         .include_y(hi[1])
         .show(ui, move |plot| {
+            if let Some(h) = heat {
+                plot.heatmap(h);
+            }
             if let Some(o) = overlay {
                 if show_basis {
                     for c in &o.centers {

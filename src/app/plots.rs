@@ -2,7 +2,7 @@
 //! learning curve; the phase portrait is in [`super::phase_plot`].
 
 use egui::{Color32, Ui};
-use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
+use egui_plot::{FilledArea, Legend, Line, LineStyle, Plot, PlotPoints, VLine};
 
 use super::help;
 use super::learn_job::CurvePoint;
@@ -75,9 +75,23 @@ pub fn torque_plot_ui(ui: &mut Ui, sim: &WalkerSim, height: f32) {
         });
 }
 
-/// The learning curve: noise-free return, batch mean and best per iteration.
-/// Returns the number of points drawn.
-pub fn learning_plot_ui(ui: &mut Ui, curve: &[CurvePoint], height: f32) -> usize {
+/// What the learning plot shows besides the primary trial.
+pub struct CurveExtras<'a> {
+    /// Mean and std over the trials of the current run (with more than one trial).
+    pub band: Option<(Vec<f64>, Vec<f64>)>,
+    /// Earlier runs: label and mean curve.
+    pub earlier: Vec<(&'a str, &'a [f64])>,
+}
+
+/// The learning curve: the primary trial's noise-free return, batch mean and
+/// best; the trials' mean ± std band; earlier runs as thin lines (thesis
+/// Figures 9 and 13 overlay PF and unconstrained). Returns the points drawn.
+pub fn learning_plot_ui(
+    ui: &mut Ui,
+    curve: &[CurvePoint],
+    extras: CurveExtras<'_>,
+    height: f32,
+) -> usize {
     ui.label("learning curve (return J)")
         .on_hover_text(help::CURVE);
     let nf: Vec<[f64; 2]> = curve
@@ -92,13 +106,45 @@ pub fn learning_plot_ui(ui: &mut Ui, curve: &[CurvePoint], height: f32) -> usize
         .iter()
         .map(|c| [c.iteration as f64, c.best_return])
         .collect();
-    let drawn = nf.len() + mean.len() + best.len();
+    let indexed = |ys: &[f64]| -> Vec<[f64; 2]> {
+        ys.iter().enumerate().map(|(i, y)| [i as f64, *y]).collect()
+    };
+    let band = extras.band.map(|(m, sd)| {
+        let xs: Vec<f64> = (0..m.len()).map(|i| i as f64).collect();
+        let lo: Vec<f64> = m.iter().zip(&sd).map(|(a, b)| a - b).collect();
+        let hi: Vec<f64> = m.iter().zip(&sd).map(|(a, b)| a + b).collect();
+        (xs, lo, hi, indexed(&m))
+    });
+    let earlier: Vec<(String, Vec<[f64; 2]>)> = extras
+        .earlier
+        .iter()
+        .map(|(label, ys)| ((*label).to_owned(), indexed(ys)))
+        .collect();
+    let drawn = nf.len()
+        + mean.len()
+        + best.len()
+        + band.as_ref().map_or(0, |b| 3 * b.0.len())
+        + earlier.iter().map(|e| e.1.len()).sum::<usize>();
     small_plot("learning", height)
         .x_axis_label("iteration")
         .include_x(0.0)
         .include_y(0.0)
         .show(ui, move |plot| {
-            plot.line(Line::new("noise-free", PlotPoints::from(nf)).width(2.0));
+            for (label, pts) in earlier {
+                plot.line(Line::new(label, PlotPoints::from(pts)).width(1.0));
+            }
+            if let Some((xs, lo, hi, m)) = band {
+                plot.add(
+                    FilledArea::new("trials mean ± std", &xs, &lo, &hi)
+                        .fill_color(Color32::from_rgba_unmultiplied(120, 180, 255, 50)),
+                );
+                plot.line(
+                    Line::new("trials mean ± std", PlotPoints::from(m))
+                        .color(Color32::from_rgb(120, 180, 255))
+                        .style(LineStyle::dashed_loose()),
+                );
+            }
+            plot.line(Line::new("noise-free (trial 0)", PlotPoints::from(nf)).width(2.0));
             plot.line(Line::new("batch mean", PlotPoints::from(mean)));
             plot.line(Line::new("best", PlotPoints::from(best)).style(LineStyle::dashed_dense()));
         });

@@ -41,6 +41,16 @@ impl App {
                 .or_else(|| self.sim.error().map(str::to_owned)),
             frame_ms_p95: self.frames.p95(),
             drawn: self.drawn,
+            notice: self.notice.clone(),
+            file_note: self.file_note.clone(),
+            model_change: self
+                .model_change
+                .as_ref()
+                .map(|c| c.verdict.as_str().to_owned()),
+            earlier_runs: self.runs.list().len(),
+            trials: learn.map_or(0, LearnJob::trial_count),
+            power_iteration_ms: learn.and_then(LearnJob::iteration_ms),
+            layout: status::take_layout(),
         });
     }
 }

@@ -35,20 +35,20 @@ impl App {
         }
     }
 
-    /// Starts learning unless it runs already (needs a policy); during a fit,
-    /// once the fit is done.
+    /// Starts learning unless it runs already. Without a policy it fits one of
+    /// the selected form first; during a fit, it starts once the fit is done.
     pub(super) fn start_learning(&mut self) {
         if self.learn.as_ref().is_some_and(|l| l.is_running()) {
             return;
+        }
+        if self.fit.is_none() && self.sim.policy().is_none() && self.learn.is_none() {
+            self.start_fit(self.settings.param);
         }
         if self.fit.is_some() {
             self.autostart_learn = true;
             return;
         }
         if !self.ensure_learner() {
-            if self.error.is_none() {
-                self.error = Some("learn: fit a policy first".to_owned());
-            }
             return;
         }
         if let Some(job) = &mut self.learn {
@@ -61,12 +61,12 @@ impl App {
         if let Some(case) = r.case
             && let Some(p) = case.params()
         {
-            self.set_params(p);
+            self.change_model(p);
             self.sim.reset();
         }
         if r.slope.is_some() || r.foot_mass.is_some() {
             let p = *self.sim.params();
-            self.set_params(SwmParams::with_slope_and_foot_mass(
+            self.change_model(SwmParams::with_slope_and_foot_mass(
                 r.slope.unwrap_or(p.slope),
                 r.foot_mass.unwrap_or(p.foot_mass),
             ));

@@ -5,6 +5,7 @@
 //! cell is the one place both sides share.
 
 use std::cell::RefCell;
+use std::collections::BTreeMap;
 
 use serde::Serialize;
 
@@ -32,6 +33,8 @@ pub struct Drawn {
     pub curve_points: usize,
     /// Points of the walker's trail in the phase plot.
     pub trail_points: usize,
+    /// Tiles of the ψ heatmap (0 when it is off).
+    pub heatmap_tiles: usize,
 }
 
 /// Everything `lcl_status()` reports.
@@ -67,10 +70,51 @@ pub struct Status {
     pub frame_ms_p95: Option<f64>,
     /// What the plots drew.
     pub drawn: Drawn,
+    /// The visible notice (ignored URL settings), if any.
+    pub notice: Option<String>,
+    /// The last export/import message.
+    pub file_note: Option<String>,
+    /// After a slope/foot-mass change with a policy: "pending", "walks",
+    /// "falls" or "error"; null without such a notice.
+    pub model_change: Option<String>,
+    /// Earlier learning runs kept (replaced or imported).
+    pub earlier_runs: usize,
+    /// Trials of the current learning run (0 without one).
+    pub trials: usize,
+    /// Median time of one PoWER iteration in the page, ms (sum of its slices).
+    pub power_iteration_ms: Option<f64>,
+    /// Where panels and some controls were drawn in the last frame, as
+    /// `[x, y, width, height]` in CSS px from the canvas' top left (browser
+    /// tests click by these positions).
+    pub layout: BTreeMap<String, [f32; 4]>,
 }
 
 thread_local! {
     static STATUS: RefCell<Status> = RefCell::new(Status::default());
+    static LAYOUT: RefCell<BTreeMap<String, [f32; 4]>> = const { RefCell::new(BTreeMap::new()) };
+}
+
+/// Records where `name` was drawn this frame (for `layout`).
+pub fn record_rect(name: &str, rect: egui::Rect) {
+    LAYOUT.with(|l| {
+        l.borrow_mut().insert(
+            name.to_owned(),
+            [rect.min.x, rect.min.y, rect.width(), rect.height()],
+        );
+    });
+}
+
+/// Records a collapsible section: `NAME_header`, and `NAME` when open.
+pub fn record_section<R>(name: &str, shown: &egui::CollapsingResponse<R>) {
+    record_rect(&format!("{name}_header"), shown.header_response.rect);
+    if let Some(body) = &shown.body_response {
+        record_rect(name, body.rect);
+    }
+}
+
+/// Takes this frame's recorded rectangles.
+pub fn take_layout() -> BTreeMap<String, [f32; 4]> {
+    LAYOUT.with(|l| std::mem::take(&mut *l.borrow_mut()))
 }
 
 /// Replaces the published status.

@@ -33,7 +33,7 @@ pub fn table_panel_ui(
     policy: Option<&Policy>,
     learned: bool,
 ) {
-    egui::CollapsingHeader::new("Table 1")
+    let shown = egui::CollapsingHeader::new("Table 1")
         .show(ui, |ui| {
             let measure = ui
                 .add_enabled(policy.is_some(), egui::Button::new("measure walker's policy"))
@@ -81,7 +81,9 @@ pub fn table_panel_ui(
                 ));
             }
             ui.small("Work is the physical ∫τ·q̇ dt over step 1; the thesis' column is ≈ 120× larger (see RESULTS.md).");
-        })
-        .header_response
-        .on_hover_text("The thesis' benchmarking criteria for the policies you fit and learn, beside its Table 1.");
+        });
+    super::status::record_section("table", &shown);
+    shown.header_response.on_hover_text(
+        "The thesis' benchmarking criteria for the policies you fit and learn, beside its Table 1.",
+    );
 }

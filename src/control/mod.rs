@@ -8,6 +8,7 @@ pub mod fit;
 pub mod initial;
 pub mod policy;
 pub mod policy_file;
+pub mod provenance;
 pub mod rbf;
 pub mod training;
 

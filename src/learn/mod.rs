@@ -2,12 +2,14 @@
 //! listing D-3, over the weights of an RBF impedance policy, with the episode
 //! reward of `Policy_Eval.m` (NOTES.md "Learning").
 
+pub mod curve_file;
 pub mod episode;
 pub mod noise;
 pub mod power;
 pub mod reward;
 pub mod trials;
 
+pub use curve_file::{CurveFile, TrialCurve};
 pub use episode::{Episode, EpisodeSettings, rollout};
 pub use power::{IterReport, Power, PowerSettings};
 pub use reward::{RewardSet, RewardWeights};

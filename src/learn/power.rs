@@ -147,6 +147,11 @@ impl Power {
         })
     }
 
+    /// The model the episodes run on.
+    pub fn model(&self) -> &Swm {
+        &self.model
+    }
+
     /// The settings.
     pub fn settings(&self) -> &PowerSettings {
         &self.settings

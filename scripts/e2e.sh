@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# End-to-end browser test: builds the app with `trunk build --release` into
+# target/e2e/dist, serves it on 127.0.0.1 (a free port, python3 http.server),
+# and runs tests/e2e/app_e2e.cjs (Node + playwright-core + Debian Chromium).
+# Screenshots of every panel and the measured figures (e2e.json) go to
+# target/e2e/shots. Installs missing tools first (scripts/lib/ensure_tools.sh).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+# shellcheck source=scripts/lib/ensure_tools.sh
+source scripts/lib/ensure_tools.sh
+ensure_web_tools
+ensure_chromium
+
+out="$LCL_ROOT/target/e2e"
+mkdir -p "$out"
+lcl_log "trunk build --release (output in target/e2e/dist)"
+trunk build --release --dist "$out/dist"
+
+port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+python3 -m http.server --directory "$out/dist" --bind 127.0.0.1 "$port" >"$out/server.log" 2>&1 &
+server=$!
+trap 'kill "$server" 2>/dev/null || true' EXIT
+for _ in $(seq 1 50); do
+    if python3 -c "import urllib.request; urllib.request.urlopen('http://127.0.0.1:$port/')" 2>/dev/null; then
+        break
+    fi
+    sleep 0.1
+done
+
+gz=$(gzip -9 -c "$out"/dist/*_bg.wasm | wc -c)
+raw=$(cat "$out"/dist/*_bg.wasm | wc -c)
+lcl_log "wasm size: $raw bytes raw, $gz bytes gzip -9"
+rm -rf "$out/shots"
+node tests/e2e/app_e2e.cjs "http://127.0.0.1:$port/" "$out/shots"

@@ -1,0 +1,128 @@
+//! Headless browser tests (wasm32 in Chromium, via wasm-bindgen-test-runner
+//! and chromedriver; `scripts/test.sh` runs them):
+//! - the core's golden determinism hashes, computed in the browser, equal the
+//!   pinned native ones (the same tests as `tests/golden.rs`);
+//! - the app starts on a canvas, fits a policy and a PoWER iteration advances.
+//!
+//! `CHROMEDRIVER=/usr/bin/chromedriver WASM_BINDGEN_TEST_TIMEOUT=600 \
+//!  cargo test --release --target wasm32-unknown-unknown --test browser`
+#![cfg(all(target_arch = "wasm32", feature = "app"))]
+
+use serde_json::Value;
+use wasm_bindgen::JsCast as _;
+use wasm_bindgen_test::{wasm_bindgen_test, wasm_bindgen_test_configure};
+
+use limit_cycle_lab::app::{App, lcl_command, lcl_status};
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+/// The golden tests of `tests/golden.rs`, compiled into this browser binary.
+#[path = "golden.rs"]
+mod golden;
+
+/// Resolves after `ms` milliseconds (`setTimeout`), so the page can draw.
+async fn sleep_ms(ms: i32) {
+    let promise = js_sys::Promise::new(&mut |resolve, _| {
+        web_sys::window()
+            .expect("window")
+            .set_timeout_with_callback_and_timeout_and_arguments_0(&resolve, ms)
+            .expect("setTimeout");
+    });
+    wasm_bindgen_futures::JsFuture::from(promise)
+        .await
+        .expect("timeout promise");
+}
+
+fn status() -> Value {
+    serde_json::from_str(&lcl_status()).expect("lcl_status() is JSON")
+}
+
+fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
+}
+
+/// Polls `lcl_status()` every 50 ms until `done` holds; panics with the last
+/// status after `limit_ms`.
+async fn wait_for(what: &str, limit_ms: f64, done: impl Fn(&Value) -> bool) -> Value {
+    let start = now_ms();
+    loop {
+        let s = status();
+        if done(&s) {
+            return s;
+        }
+        assert!(
+            now_ms() - start < limit_ms,
+            "{what}: not after {limit_ms} ms; last status {s}"
+        );
+        sleep_ms(50).await;
+    }
+}
+
+/// A 1280×800 canvas in the page, as `web/index.html` has.
+fn make_canvas() -> web_sys::HtmlCanvasElement {
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .expect("document");
+    let canvas: web_sys::HtmlCanvasElement = document
+        .create_element("canvas")
+        .expect("canvas")
+        .dyn_into()
+        .expect("a canvas element");
+    canvas
+        .set_attribute("style", "width:1280px;height:800px;display:block")
+        .expect("style");
+    document
+        .body()
+        .expect("body")
+        .append_child(&canvas)
+        .expect("append");
+    canvas
+}
+
+#[wasm_bindgen_test]
+async fn app_starts_on_a_canvas_and_a_learning_iteration_advances() {
+    let runner = eframe::WebRunner::new();
+    runner
+        .start(
+            make_canvas(),
+            eframe::WebOptions::default(),
+            Box::new(|cc| Ok(Box::new(App::new(cc)))),
+        )
+        .await
+        .expect("eframe starts on the canvas");
+
+    let ready = wait_for("first frame", 10_000.0, |s| s["ready"] == true).await;
+    assert_eq!(ready["error"], Value::Null, "status {ready}");
+    let steps0 = {
+        let app = runner.app_mut::<App>().expect("the runner holds our App");
+        app.walker().steps()
+    };
+
+    // `learn` fits a policy first (there is none yet), then runs PoWER.
+    assert_eq!(lcl_command(r#"{"action":"learn"}"#), "ok");
+    let learning = wait_for("learning starts", 60_000.0, |s| s["learning"] == true).await;
+    assert_ne!(learning["param"], "passive", "status {learning}");
+    let advanced = wait_for("one PoWER iteration", 120_000.0, |s| {
+        s["iteration"].as_u64().is_some_and(|i| i >= 1)
+    })
+    .await;
+    let last = advanced["last_return"].as_f64().expect("a return");
+    assert!(last.is_finite() && last >= 0.0, "status {advanced}");
+    assert_eq!(advanced["error"], Value::Null, "status {advanced}");
+    assert!(
+        advanced["frame_ms_p95"].as_f64().is_some(),
+        "status {advanced}"
+    );
+
+    // The walker animation ran meanwhile.
+    let app = runner.app_mut::<App>().expect("the runner holds our App");
+    assert!(
+        app.walker().steps() > steps0 || app.walker().time() > 0.0,
+        "the walker did not move"
+    );
+    drop(app);
+    assert_eq!(lcl_command(r#"{"action":"pause"}"#), "ok");
+    runner.destroy();
+}

@@ -1,0 +1,262 @@
+// End-to-end test of the browser app: Node + playwright-core driving Debian's
+// Chromium against the `trunk build --release` output served on 127.0.0.1.
+//
+//   node tests/e2e/app_e2e.cjs http://127.0.0.1:PORT/ OUT_DIR
+//
+// Checks: no console errors; the panels draw (lcl_status().drawn counts > 0
+// and screenshot pixels not blank); clicking the Learn button at its layout
+// position makes `iteration` grow; keyboard L pauses; a slope change while
+// learning pauses it and checks the policy; export/import of the policy
+// through the download and the file dialog (a broken file gives a message);
+// a bad URL parameter shows the notice; frame_ms_p95 is reported.
+// Screenshots of every panel go to OUT_DIR; the figures to OUT_DIR/e2e.json.
+'use strict';
+
+const fs = require('fs');
+const path = require('path');
+const { chromium } = require(path.join(__dirname, '..', '..', 'node_modules', 'playwright-core'));
+
+const [base, outDir] = process.argv.slice(2);
+if (!base || !outDir) {
+  console.error('usage: node tests/e2e/app_e2e.cjs BASE_URL OUT_DIR');
+  process.exit(2);
+}
+fs.mkdirSync(outDir, { recursive: true });
+
+const VIEWPORT = { width: 1400, height: 1000 };
+const figures = {};
+let failures = 0;
+
+function check(ok, what, detail) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail === undefined ? '' : ': ' + detail}`);
+  if (!ok) failures += 1;
+  return ok;
+}
+
+async function status(page) {
+  return JSON.parse(await page.evaluate(() => window.wasmBindings.lcl_status()));
+}
+
+async function command(page, json) {
+  return page.evaluate((j) => window.wasmBindings.lcl_command(j), JSON.stringify(json));
+}
+
+// Polls lcl_status() until `done(s)`; returns the last status (check `ok`).
+async function waitStatus(page, what, limitMs, done) {
+  const t0 = Date.now();
+  let s = await status(page);
+  while (!done(s)) {
+    if (Date.now() - t0 > limitMs) {
+      check(false, what, `not within ${limitMs} ms; status ${JSON.stringify(s)}`);
+      return { ok: false, s };
+    }
+    await page.waitForTimeout(100);
+    s = await status(page);
+  }
+  return { ok: true, s, ms: Date.now() - t0 };
+}
+
+function center(rect) {
+  return { x: rect[0] + rect[2] / 2, y: rect[1] + rect[3] / 2 };
+}
+
+async function clickLayout(page, name) {
+  const s = await status(page);
+  const r = s.layout[name];
+  if (!check(Array.isArray(r), `layout has ${name}`, JSON.stringify(Object.keys(s.layout)))) return false;
+  const c = center(r);
+  await page.mouse.click(c.x, c.y);
+  return true;
+}
+
+// Pixel statistics of a PNG, decoded by the browser in a blank page: the
+// WebGL canvas' own toDataURL is blank (the drawing buffer is not preserved).
+async function pixelStats(browser, png) {
+  const p = await browser.newPage();
+  const stats = await p.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = 'data:image/png;base64,' + b64;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const g = c.getContext('2d');
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    const n = d.length / 4;
+    let sum = 0, sum2 = 0;
+    const colours = new Set();
+    for (let i = 0; i < d.length; i += 4) {
+      const v = (d[i] + d[i + 1] + d[i + 2]) / 3;
+      sum += v;
+      sum2 += v * v;
+      if (colours.size < 5000) colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+    }
+    const mean = sum / n;
+    return { width: c.width, height: c.height, mean, std: Math.sqrt(sum2 / n - mean * mean), colours: colours.size };
+  }, png.toString('base64'));
+  await p.close();
+  return stats;
+}
+
+async function shot(browser, page, name, rect) {
+  const clip = rect ? { x: rect[0], y: rect[1], width: Math.max(1, rect[2]), height: Math.max(1, rect[3]) } : undefined;
+  const file = path.join(outDir, `${name}.png`);
+  const png = await page.screenshot({ path: file, clip });
+  const st = await pixelStats(browser, png);
+  check(st.std > 4 && st.colours > 16, `screenshot ${name} is not blank`, `std ${st.std.toFixed(1)}, ${st.colours} colours`);
+  return st;
+}
+
+async function newPage(browser, url, errors) {
+  const context = await browser.newContext({ viewport: VIEWPORT, acceptDownloads: true });
+  const page = await context.newPage();
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  const t0 = Date.now();
+  await page.goto(url);
+  await page.waitForFunction(
+    () => window.wasmBindings && JSON.parse(window.wasmBindings.lcl_status()).ready,
+    null,
+    { timeout: 30000 },
+  );
+  return { page, context, readyMs: Date.now() - t0 };
+}
+
+async function main() {
+  const browser = await chromium.launch({
+    executablePath: '/usr/bin/chromium',
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  });
+  const errors = [];
+  const { page, readyMs } = await newPage(browser, base, errors);
+  figures.first_frame_ms = readyMs;
+  check(readyMs <= 15000, 'first frame', `${readyMs} ms`);
+  await page.waitForTimeout(1500);
+
+  let s = await status(page);
+  check(s.error === null, 'no error at start', s.error);
+  check(s.notice === null, 'no notice without URL parameters', s.notice);
+  check(s.drawn.trail_points > 0, 'the phase plot draws the walker trail', s.drawn.trail_points);
+  check(s.walker.steps > 0 || s.walker.time > 0, 'the walker moves', JSON.stringify(s.walker));
+  await shot(browser, page, 'page-passive');
+
+  // Learn: click the button where the app drew it. Without a policy it fits first.
+  await clickLayout(page, 'learn_button');
+  let w = await waitStatus(page, 'clicking Learn starts learning', 60000, (x) => x.learning);
+  if (w.ok) check(true, 'clicking Learn starts learning', `after ${w.ms} ms (fit included)`);
+  w = await waitStatus(page, 'iteration grows', 120000, (x) => x.iteration >= 2);
+  s = w.s;
+  if (w.ok) check(true, 'iteration grows', `${s.iteration} iterations`);
+  check(s.param === 'pf', 'the default form is PF', s.param);
+  check(s.drawn.phase_arrows > 0, 'τ(q) arrows drawn', s.drawn.phase_arrows);
+  check(s.drawn.contour_lines > 0, 'ψ contours drawn', s.drawn.contour_lines);
+  check(s.drawn.curve_points > 0, 'learning curve drawn', s.drawn.curve_points);
+  check(typeof s.frame_ms_p95 === 'number', 'frame_ms_p95 reported', s.frame_ms_p95);
+  check(typeof s.power_iteration_ms === 'number', 'power_iteration_ms reported', s.power_iteration_ms);
+  figures.frame_ms_p95_learning_headless = s.frame_ms_p95;
+  figures.power_iteration_ms_in_page = s.power_iteration_ms;
+  figures.iterations_after_start = s.iteration;
+
+  // Keyboard L pauses learning (the canvas has the focus after the click).
+  await page.keyboard.press('l');
+  w = await waitStatus(page, 'key L pauses learning', 5000, (x) => !x.learning);
+  if (w.ok) check(true, 'key L pauses learning');
+  await page.keyboard.press('l');
+  w = await waitStatus(page, 'key L resumes learning', 5000, (x) => x.learning);
+  if (w.ok) check(true, 'key L resumes learning');
+
+
+  // The ψ heatmap layer.
+  await clickLayout(page, 'heatmap_checkbox');
+  w = await waitStatus(page, 'ψ heatmap drawn', 5000, (x) => x.drawn.heatmap_tiles > 0);
+  if (w.ok) check(true, 'ψ heatmap drawn', `${w.s.drawn.heatmap_tiles} tiles`);
+
+  // Screenshots of every panel.
+  s = await status(page);
+  for (const name of ['walker', 'controls', 'plots', 'phase_plot', 'energy_plot', 'torque_plot', 'learning_plot']) {
+    if (check(s.layout[name] !== undefined, `layout has ${name}`)) await shot(browser, page, `panel-${name}`, s.layout[name]);
+  }
+  await shot(browser, page, 'page-learning');
+  for (const section of ['basin', 'gait', 'table', 'files', 'diagnostics']) {
+    await clickLayout(page, `${section}_header`);
+    const o = await waitStatus(page, `${section} section opens`, 5000, (x) => x.layout[section] !== undefined);
+    // Let the opening animation finish, then take the section where it is now.
+    await page.waitForTimeout(800);
+    const r = (await status(page)).layout[section];
+    if (o.ok && check(r !== undefined, `${section} section stays open`)) await shot(browser, page, `section-${section}`, r);
+    await clickLayout(page, `${section}_header`);
+    await page.waitForTimeout(300);
+  }
+
+  // Export the policy via the browser download.
+  await clickLayout(page, 'files_header');
+  await waitStatus(page, 'files section opens', 5000, (x) => x.layout.export_policy_button !== undefined);
+  const [download] = await Promise.all([
+    page.waitForEvent('download', { timeout: 10000 }),
+    clickLayout(page, 'export_policy_button'),
+  ]);
+  const policyPath = path.join(outDir, download.suggestedFilename());
+  await download.saveAs(policyPath);
+  const policy = JSON.parse(fs.readFileSync(policyPath, 'utf8'));
+  check(policy.format === 'limit-cycle-lab/policy', 'exported policy file', download.suggestedFilename());
+  check(policy.provenance && policy.provenance.crate_version && policy.provenance.learning
+    && policy.provenance.learning.seed !== undefined && policy.provenance.rbf,
+    'the export carries provenance (seed, settings, RBF, crate version)', JSON.stringify(policy.provenance).slice(0, 120));
+
+  // Import: a broken file gives a message, the exported one loads.
+  const importFile = async (name, text) => {
+    const [chooser] = await Promise.all([
+      page.waitForEvent('filechooser', { timeout: 10000 }),
+      clickLayout(page, 'import_policy_button'),
+    ]);
+    await chooser.setFiles({ name, mimeType: 'application/json', buffer: Buffer.from(text) });
+    return waitStatus(page, `import ${name} answered`, 10000, (x) => x.file_note && x.file_note.includes(name));
+  };
+  w = await importFile('broken.json', '{"format":"limit-cycle-lab/policy","version":1,');
+  if (w.ok) check(w.s.file_note.startsWith('could not load broken.json'), 'a broken file gives a clear message', w.s.file_note);
+  const wrongField = JSON.stringify({ ...policy, radius_scale: -1 });
+  w = await importFile('wrong.json', wrongField);
+  if (w.ok) check(w.s.file_note.includes('radius_scale'), 'the message names the wrong field', w.s.file_note);
+  w = await importFile('good.json', fs.readFileSync(policyPath, 'utf8'));
+  if (w.ok) check(w.s.file_note.startsWith('loaded good.json'), 'the exported policy loads back', w.s.file_note);
+  check(w.s.earlier_runs >= 1, 'the replaced learning run is kept', w.s.earlier_runs);
+
+  // A slope change while learning pauses it and checks the policy.
+  check((await command(page, { action: 'learn' })) === 'ok', 'learn command accepted');
+  await waitStatus(page, 'learning again', 20000, (x) => x.learning);
+  check((await command(page, { set: { slope: 0.002 } })) === 'ok', 'slope command accepted');
+  w = await waitStatus(page, 'model change checked', 10000, (x) => x.model_change && x.model_change !== 'pending');
+  if (w.ok) {
+    check(!w.s.learning, 'changing the slope paused learning', w.s.learning);
+    check(['walks', 'falls'].includes(w.s.model_change), 'the app says whether the policy still walks', w.s.model_change);
+  }
+  check((await command(page, { set: { slope: 5 } })).includes('slope'), 'an out-of-range command is refused with a message');
+  await shot(browser, page, 'page-model-change');
+  figures.frame_ms_p95_end_headless = (await status(page)).frame_ms_p95;
+
+  // A bad URL parameter shows the notice, and the page still runs.
+  const bad = await newPage(browser, base + '?slope=banana&case=nope&param=pf', errors);
+  await bad.page.waitForTimeout(1000);
+  s = await status(bad.page);
+  check(typeof s.notice === 'string' && s.notice.includes('slope') && s.notice.includes('case'),
+    'a bad URL parameter shows the notice', s.notice);
+  check(s.error === null, 'the page runs on defaults', s.error);
+  await shot(browser, bad.page, 'page-bad-url');
+
+  check(errors.length === 0, 'no console errors', errors.slice(0, 5).join(' | '));
+  fs.writeFileSync(path.join(outDir, 'e2e.json'), JSON.stringify(figures, null, 2) + '\n');
+  console.log(`figures: ${JSON.stringify(figures)}`);
+  await browser.close();
+  if (failures > 0) {
+    console.error(`${failures} e2e check(s) failed; screenshots in ${outDir}`);
+    process.exit(1);
+  }
+  console.log(`all e2e checks passed; screenshots in ${outDir}`);
+}
+
+main().catch((e) => {
+  console.error(e);
+  process.exit(1);
+});
