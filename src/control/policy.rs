@@ -2,6 +2,8 @@
 //! unconstrained, τ_i = gᵀ w_i with 2N weights (eq. 4), and potential-field
 //! constrained, ψ = gᵀ w and τ = −∇ψ = −(∂g/∂q)ᵀ w with N weights (eq. 7–9).
 
+use std::sync::Arc;
+
 use serde::{Deserialize, Serialize};
 
 use crate::control::Controller;
@@ -51,7 +53,8 @@ impl Param {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Policy {
     param: Param,
-    basis: RbfBasis,
+    /// Shared: perturbed copies (PoWER) only change the weights.
+    basis: Arc<RbfBasis>,
     /// PF: N weights of ψ. Unconstrained: 2N, ankle (τ_θ) first, then hip (τ_φ).
     weights: Vec<f64>,
     /// The weights laid out per lookup candidate (see `RbfBasis::sums`).
@@ -61,6 +64,10 @@ pub struct Policy {
 impl Policy {
     /// Checks that the weight count fits the form and every weight is finite.
     pub fn new(param: Param, basis: RbfBasis, weights: Vec<f64>) -> Result<Self, String> {
+        Self::with_basis(param, Arc::new(basis), weights)
+    }
+
+    fn with_basis(param: Param, basis: Arc<RbfBasis>, weights: Vec<f64>) -> Result<Self, String> {
         let expected = param.n_weights(basis.len());
         if weights.len() != expected {
             return Err(format!(
@@ -103,7 +110,7 @@ impl Policy {
 
     /// The same policy with other weights (e.g. a PoWER perturbation).
     pub fn with_weights(&self, weights: Vec<f64>) -> Result<Self, String> {
-        Self::new(self.param, self.basis.clone(), weights)
+        Self::with_basis(self.param, Arc::clone(&self.basis), weights)
     }
 
     /// ψ(q) in J for the PF form (eq. 8); `None` for the unconstrained form or outside all supports.

@@ -24,7 +24,7 @@ pub struct RbfBasis {
     cell_start: Vec<u32>,
     cand_x: Vec<f64>,
     cand_y: Vec<f64>,
-    /// Centre index of each candidate; `u16::MAX` marks padding.
+    /// Centre index of each candidate; N (one past the last centre) marks padding.
     cand_j: Vec<u16>,
 }
 
@@ -60,10 +60,11 @@ pub struct Active {
 impl RbfBasis {
     /// Builds the basis; `scale` is s in 1/rad (support radius 1/s).
     pub fn new(centers: Vec<[f64; 2]>, scale: f64) -> Result<Self, String> {
-        if centers.is_empty() || centers.len() > u16::MAX as usize {
+        // Index N marks padding, so N < u16::MAX.
+        if centers.is_empty() || centers.len() >= u16::MAX as usize {
             return Err(format!(
                 "need 1 to {} centres, got {}",
-                u16::MAX,
+                u16::MAX - 1,
                 centers.len()
             ));
         }
@@ -114,7 +115,7 @@ impl RbfBasis {
             while cand_j.len() % LANES != 0 {
                 cand_x.push(FAR);
                 cand_y.push(FAR);
-                cand_j.push(u16::MAX);
+                cand_j.push(centers.len() as u16);
             }
         }
         cell_start.push(cand_j.len() as u32);
@@ -143,18 +144,12 @@ impl RbfBasis {
         Some(self.cell_start[c] as usize..self.cell_start[c + 1] as usize)
     }
 
-    /// Per-candidate copies of `weights` for [`sums`](Self::sums): `lane(j)`
-    /// gives the two weight lanes of centre j; padding gets zeros.
+    /// The weights laid out for [`sums`](Self::sums): `lane(j)` gives the two
+    /// weight lanes of centre j, and one zero entry follows for the padding.
     pub fn pack_weights(&self, lane: impl Fn(usize) -> [f64; 2]) -> Vec<[f64; 2]> {
-        self.cand_j
-            .iter()
-            .map(|&j| {
-                if j == u16::MAX {
-                    [0.0; 2]
-                } else {
-                    lane(j as usize)
-                }
-            })
+        (0..self.centers.len())
+            .map(lane)
+            .chain(std::iter::once([0.0; 2]))
             .collect()
     }
 
@@ -168,20 +163,23 @@ impl RbfBasis {
             return Sums::default();
         };
         let s2 = self.scale * self.scale;
-        let (xs, ys, ws) = (
+        let (xs, ys, js) = (
             &self.cand_x[range.clone()],
             &self.cand_y[range.clone()],
-            &packed[range],
+            &self.cand_j[range],
         );
         // Branch-free blocks of LANES candidates with one accumulator per lane
         // (padding contributes exact zeros); the lanes are summed in a fixed
         // order, so the result is the same with or without SIMD.
         let mut acc = [[0.0f64; LANES]; 7];
-        for ((bx, by), bw) in xs
+        for ((bx, by), bj) in xs
             .chunks_exact(LANES)
             .zip(ys.chunks_exact(LANES))
-            .zip(ws.chunks_exact(LANES))
+            .zip(js.chunks_exact(LANES))
         {
+            // Weights by centre index (padding reads the zero entry).
+            let bw: [[f64; 2]; LANES] =
+                std::array::from_fn(|l| packed.get(bj[l] as usize).copied().unwrap_or_default());
             let mut r = [0.0; LANES];
             for l in 0..LANES {
                 let (dx, dy) = (q[0] - bx[l], q[1] - by[l]);
@@ -247,7 +245,7 @@ impl RbfBasis {
         let s2 = self.scale * self.scale;
         for k in range {
             let j = self.cand_j[k];
-            if j == u16::MAX {
+            if j as usize >= self.centers.len() {
                 continue;
             }
             let c = self.centers[j as usize];
