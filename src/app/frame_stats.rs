@@ -11,6 +11,8 @@ pub const WINDOW: usize = 120;
 pub struct FrameStats {
     last_ms: Option<f64>,
     intervals: VecDeque<f64>,
+    /// The app's own work per frame (`App::ui`, without egui's painting), ms.
+    work: VecDeque<f64>,
 }
 
 impl FrameStats {
@@ -28,6 +30,21 @@ impl FrameStats {
         self.last_ms = Some(now_ms);
     }
 
+    /// Records how long this frame's `App::ui` took, ms.
+    pub fn work_done(&mut self, ms: f64) {
+        if ms.is_finite() && ms >= 0.0 {
+            if self.work.len() == WINDOW {
+                self.work.pop_front();
+            }
+            self.work.push_back(ms);
+        }
+    }
+
+    /// 95th percentile of the app's work per frame, ms.
+    pub fn work_p95(&self) -> Option<f64> {
+        p95(&self.work)
+    }
+
     /// Intervals recorded (at most [`WINDOW`]).
     pub fn len(&self) -> usize {
         self.intervals.len()
@@ -41,14 +58,19 @@ impl FrameStats {
 
     /// 95th percentile (nearest rank), ms.
     pub fn p95(&self) -> Option<f64> {
-        let mut v: Vec<f64> = self.intervals.iter().copied().collect();
-        if v.is_empty() {
-            return None;
-        }
-        v.sort_by(f64::total_cmp);
-        let rank = (0.95 * v.len() as f64).ceil() as usize;
-        v.get(rank.clamp(1, v.len()) - 1).copied()
+        p95(&self.intervals)
     }
+}
+
+/// 95th percentile (nearest rank).
+fn p95(values: &VecDeque<f64>) -> Option<f64> {
+    let mut v: Vec<f64> = values.iter().copied().collect();
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let rank = (0.95 * v.len() as f64).ceil() as usize;
+    v.get(rank.clamp(1, v.len()) - 1).copied()
 }
 
 /// The collapsible "diagnostics" section.
@@ -66,6 +88,14 @@ pub fn diagnostics_ui(ui: &mut egui::Ui, stats: &FrameStats, drawn: &str) {
             .on_hover_text(
                 "Time between frames from performance.now(); the browser paints at most at \
                  the display rate (16.7 ms at 60 Hz), so larger values mean dropped frames.",
+            );
+            ui.label(format!(
+                "app work per frame (simulation, learning, layout): p95 {}",
+                fmt(stats.work_p95())
+            ))
+            .on_hover_text(
+                "Time spent in the app's update per frame; the rest of a frame interval is \
+                 egui's tessellation and the browser's WebGL painting (slow without a GPU).",
             );
             ui.label(egui::RichText::new(drawn).small());
         });

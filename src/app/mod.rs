@@ -33,6 +33,7 @@ mod publish;
 mod remote;
 mod runs;
 mod share;
+mod share_learn;
 mod status;
 mod stride;
 mod table_panel;
@@ -221,7 +222,8 @@ impl eframe::App for App {
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
-        self.frames.tick(web::now_ms());
+        let frame_start = web::now_ms();
+        self.frames.tick(frame_start);
         self.drain_commands();
         self.take_picked_file();
         self.check_model_change();
@@ -254,6 +256,7 @@ impl eframe::App for App {
             self.choose_after_model_change(c);
         }
 
+        self.frames.work_done(web::now_ms() - frame_start);
         self.publish_status();
         let gait_busy = self.gait.work();
         let busy = gait_busy

@@ -23,6 +23,8 @@ impl App {
             param: self.controller_name().to_owned(),
             slope: p.slope,
             foot_mass: p.foot_mass,
+            variance: self.learn_settings.variance(),
+            share_link: self.share_url(),
             playing: self.playback.playing,
             learning: learn.is_some_and(LearnJob::is_running),
             iteration: learn.map_or(0, |l| l.iteration().0),
@@ -40,6 +42,7 @@ impl App {
                 .clone()
                 .or_else(|| self.sim.error().map(str::to_owned)),
             frame_ms_p95: self.frames.p95(),
+            work_ms_p95: self.frames.work_p95(),
             drawn: self.drawn,
             notice: self.notice.clone(),
             file_note: self.file_note.clone(),

@@ -3,7 +3,7 @@
 //! the current settings.
 
 use super::command::{self, Command, SetRequest};
-use super::{App, share, web};
+use super::{App, share, share_learn, web};
 use crate::model::SwmParams;
 
 impl App {
@@ -86,12 +86,16 @@ impl App {
         if let Some(seed) = q.seed {
             self.learn_settings.seed = seed;
         }
+        let mut notices = q.notices;
+        if let Err(e) = q.learn.apply(&mut self.learn_settings) {
+            notices.push(e);
+        }
         if q.autostart_learn {
             self.autostart_learn = true;
             self.start_fit(self.settings.param);
         }
-        if !q.notices.is_empty() {
-            self.notice = Some(q.notices.join("; "));
+        if !notices.is_empty() {
+            self.notice = Some(notices.join("; "));
         }
     }
 
@@ -105,6 +109,11 @@ impl App {
             variance: self.learn_settings.variance(),
             seed: self.learn_settings.seed,
         };
-        format!("{}{}", web::location_base(), share::query(&shared))
+        format!(
+            "{}{}{}",
+            web::location_base(),
+            share::query(&shared),
+            share_learn::query(&self.learn_settings)
+        )
     }
 }

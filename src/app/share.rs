@@ -1,10 +1,12 @@
 //! The share link: settings read from the page URL's query at start-up
-//! (`?case=…&param=…&seed=…&slope=…&foot_mass=…&variance=…&autostart=learn`)
+//! (`?case=…&param=…&seed=…&slope=…&foot_mass=…&variance=…&autostart=learn`,
+//! and the learning keys of [`super::share_learn`])
 //! and the URL of the current settings. A bad value is skipped with a notice;
 //! the app starts with the default instead.
 
 use super::checks;
 use super::command::SetRequest;
+use super::share_learn::LearnPatch;
 
 /// Settings from the URL.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -15,6 +17,8 @@ pub struct Query {
     pub seed: Option<u64>,
     /// `autostart=learn`: fit, then learn.
     pub autostart_learn: bool,
+    /// σ²_end, reward, batch, elite, iterations, horizon, trials.
+    pub learn: LearnPatch,
     /// What was wrong with the query, one line per problem.
     pub notices: Vec<String>,
 }
@@ -69,7 +73,10 @@ pub fn parse(search: &str) -> Query {
                 Ok(())
             }
             "autostart" => Err(format!("autostart {v:?}: only autostart=learn is known")),
-            other => Err(format!("unknown URL setting {other:?}")),
+            other => q
+                .learn
+                .parse_pair(other, &v)
+                .unwrap_or_else(|| Err(format!("unknown URL setting {other:?}"))),
         };
         if let Err(e) = result {
             q.notices.push(e);

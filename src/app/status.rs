@@ -50,6 +50,10 @@ pub struct Status {
     pub slope: f64,
     /// Foot mass m_f, kg.
     pub foot_mass: f64,
+    /// σ²_start of the next learning run (the variance slider).
+    pub variance: f64,
+    /// The share link of the current settings.
+    pub share_link: String,
     /// True while the animation plays.
     pub playing: bool,
     /// True while PoWER runs.
@@ -68,6 +72,8 @@ pub struct Status {
     pub error: Option<String>,
     /// 95th percentile of the last 120 frame intervals, ms.
     pub frame_ms_p95: Option<f64>,
+    /// 95th percentile of the app's own work per frame (`App::ui`), ms.
+    pub work_ms_p95: Option<f64>,
     /// What the plots drew.
     pub drawn: Drawn,
     /// The visible notice (ignored URL settings), if any.

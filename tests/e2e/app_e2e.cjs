@@ -156,6 +156,7 @@ async function main() {
   check(typeof s.frame_ms_p95 === 'number', 'frame_ms_p95 reported', s.frame_ms_p95);
   check(typeof s.power_iteration_ms === 'number', 'power_iteration_ms reported', s.power_iteration_ms);
   figures.frame_ms_p95_learning_headless = s.frame_ms_p95;
+  figures.work_ms_p95_learning = s.work_ms_p95;
   figures.power_iteration_ms_in_page = s.power_iteration_ms;
   figures.iterations_after_start = s.iteration;
 
@@ -244,6 +245,20 @@ async function main() {
     'a bad URL parameter shows the notice', s.notice);
   check(s.error === null, 'the page runs on defaults', s.error);
   await shot(browser, bad.page, 'page-bad-url');
+
+  // A share link carries the whole state: opening it gives the same settings.
+  const link = base + '?case=mass-modified&param=unconstrained&seed=3&variance=1e-9&variance_end=2e-14'
+    + '&reward=paper&r_step=2&batch=20&elite=5&iterations=4&horizon=6&trials=2&autostart=learn';
+  const shared = await newPage(browser, link, errors);
+  w = await waitStatus(shared.page, 'share link with autostart learns', 90000, (x) => x.iteration >= 1);
+  s = w.s;
+  check(s.notice === null, 'a full share link gives no notice', s.notice);
+  check(s.case === 'mass-modified' && s.param === 'unconstrained' && s.variance === 1e-9 && s.trials === 2,
+    'the share link sets case, form, variance and trials', `${s.case} ${s.param} ${s.variance} ${s.trials}`);
+  for (const kv of ['seed=3', 'variance_end=2e-14', 'reward=paper', 'r_step=2', 'batch=20', 'elite=5', 'iterations=4', 'horizon=6', 'trials=2']) {
+    check(s.share_link.includes(kv), `the app's share link keeps ${kv}`, s.share_link);
+  }
+  await shot(browser, shared.page, 'page-share-link-trials');
 
   check(errors.length === 0, 'no console errors', errors.slice(0, 5).join(' | '));
   fs.writeFileSync(path.join(outDir, 'e2e.json'), JSON.stringify(figures, null, 2) + '\n');

@@ -1,0 +1,130 @@
+//! The learning part of the share link: σ²_end, the reward set and weights,
+//! batch, elite, iterations, horizon and trials (σ²_start and the seed are in
+//! [`super::share`]). Every key is written, so a link reproduces the run
+//! whatever the receiver has stored.
+
+use super::checks;
+use super::learn_settings::{LearnSettings, MAX_TRIALS, VARIANCE_RANGE};
+use crate::learn::{RewardSet, RewardWeights};
+
+/// Learning settings from the URL; applied in a fixed order by [`LearnPatch::apply`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LearnPatch {
+    pub variance_end: Option<f64>,
+    pub reward_set: Option<RewardSet>,
+    /// R_step, R_Δ, R_t, R_τ,ank, R_τ,hip.
+    pub weights: [Option<f64>; 5],
+    pub batch: Option<usize>,
+    pub elite: Option<usize>,
+    pub iterations: Option<usize>,
+    pub horizon: Option<usize>,
+    pub trials: Option<usize>,
+}
+
+const WEIGHT_KEYS: [&str; 5] = ["r_step", "r_change", "r_time", "r_ankle", "r_hip"];
+
+fn whole(name: &str, v: &str, lo: usize, hi: usize) -> Result<usize, String> {
+    match v.trim().parse::<usize>() {
+        Ok(n) if (lo..=hi).contains(&n) => Ok(n),
+        _ => Err(format!("{name} {v:?} is not a whole number in {lo}..={hi}")),
+    }
+}
+
+/// σ²_end: positive, at most the slider's largest σ² (it may lie far below
+/// the slider's range: σ²_end defaults to σ²_start × 1e-5).
+fn variance_end(x: f64) -> Result<f64, String> {
+    let hi = *VARIANCE_RANGE.end();
+    if x.is_finite() && x > 0.0 && x <= hi {
+        Ok(x)
+    } else {
+        Err(format!("variance_end {x} must be > 0 and ≤ {hi:e}"))
+    }
+}
+
+fn weight(name: &str, v: &str) -> Result<f64, String> {
+    match v.trim().parse::<f64>() {
+        Ok(x) if x.is_finite() && x >= 0.0 => Ok(x),
+        _ => Err(format!("{name} {v:?} is not a number ≥ 0")),
+    }
+}
+
+impl LearnPatch {
+    /// Reads one `key=value`; `None` when the key is not a learning key.
+    pub fn parse_pair(&mut self, k: &str, v: &str) -> Option<Result<(), String>> {
+        let r = match k {
+            "variance_end" => checks::number_text("variance_end", v, variance_end)
+                .map(|x| self.variance_end = Some(x)),
+            "reward" => match v {
+                "listing" => Ok(RewardSet::Listing),
+                "paper" => Ok(RewardSet::Paper),
+                _ => Err(format!("reward {v:?}: expected listing or paper")),
+            }
+            .map(|set| self.reward_set = Some(set)),
+            "batch" => whole(k, v, 1, 1000).map(|n| self.batch = Some(n)),
+            "elite" => whole(k, v, 1, 1000).map(|n| self.elite = Some(n)),
+            "iterations" => whole(k, v, 1, 500).map(|n| self.iterations = Some(n)),
+            "horizon" => whole(k, v, 1, 100).map(|n| self.horizon = Some(n)),
+            "trials" => whole(k, v, 1, MAX_TRIALS).map(|n| self.trials = Some(n)),
+            _ => {
+                let i = WEIGHT_KEYS.iter().position(|w| *w == k)?;
+                weight(k, v).map(|x| self.weights[i] = Some(x))
+            }
+        };
+        Some(r)
+    }
+
+    /// Applies the patch on `s` (after σ²_start); refuses a combination that
+    /// PoWER would reject (e.g. elite > batch), leaving `s` as it was.
+    pub fn apply(&self, s: &mut LearnSettings) -> Result<(), String> {
+        let mut n = *s;
+        let p = &mut n.power;
+        if let Some(set) = self.reward_set {
+            p.episode.reward = RewardWeights::of(set);
+        }
+        let w = &mut p.episode.reward;
+        let slots = [
+            &mut w.step,
+            &mut w.change,
+            &mut w.time,
+            &mut w.torque_ankle,
+            &mut w.torque_hip,
+        ];
+        for (slot, v) in slots.into_iter().zip(self.weights) {
+            if let Some(v) = v {
+                *slot = v;
+            }
+        }
+        if let Some(v) = self.variance_end {
+            p.variance_end = v;
+        }
+        p.batch = self.batch.unwrap_or(p.batch);
+        p.elite = self.elite.unwrap_or(p.elite);
+        p.iterations = self.iterations.unwrap_or(p.iterations);
+        p.episode.horizon = self.horizon.unwrap_or(p.episode.horizon);
+        n.trials = self.trials.unwrap_or(n.trials);
+        p.validate()
+            .map_err(|e| format!("learning settings from the URL ignored: {e}"))?;
+        *s = n;
+        Ok(())
+    }
+}
+
+/// The learning keys of a share link, starting with `&`.
+pub fn query(s: &LearnSettings) -> String {
+    let p = &s.power;
+    let w = &p.episode.reward;
+    let set = match w.set {
+        RewardSet::Listing => "listing",
+        RewardSet::Paper => "paper",
+    };
+    let weights = [w.step, w.change, w.time, w.torque_ankle, w.torque_hip];
+    let mut out = format!("&variance_end={:e}&reward={set}", p.variance_end);
+    for (k, v) in WEIGHT_KEYS.iter().zip(weights) {
+        out.push_str(&format!("&{k}={v}"));
+    }
+    out.push_str(&format!(
+        "&batch={}&elite={}&iterations={}&horizon={}&trials={}",
+        p.batch, p.elite, p.iterations, p.episode.horizon, s.trials
+    ));
+    out
+}
