@@ -44,6 +44,8 @@ pub struct SetRequest {
     pub param: Option<Param>,
     /// A thesis case (applied before slope and foot mass).
     pub case: Option<Case>,
+    /// "Learn fast, draw less".
+    pub fast: Option<bool>,
 }
 
 thread_local! {
@@ -144,12 +146,17 @@ fn text<'a>(set: &'a Map<String, Value>, key: &str) -> Result<Option<&'a str>, S
 }
 
 fn parse_set(set: &Map<String, Value>) -> Result<SetRequest, String> {
-    const KEYS: [&str; 5] = ["slope", "foot_mass", "variance", "param", "case"];
+    const KEYS: [&str; 6] = ["slope", "foot_mass", "variance", "param", "case", "fast"];
     if let Some(k) = set.keys().find(|k| !KEYS.contains(&k.as_str())) {
         return Err(format!(
-            "unknown setting {k:?}: expected slope, foot_mass, variance, param or case"
+            "unknown setting {k:?}: expected slope, foot_mass, variance, param, case or fast"
         ));
     }
+    let fast = match set.get("fast") {
+        None => None,
+        Some(Value::Bool(b)) => Some(*b),
+        Some(v) => return Err(format!("fast must be true or false, got {v}")),
+    };
     if set.is_empty() {
         return Err("set: nothing to set".to_owned());
     }
@@ -161,5 +168,6 @@ fn parse_set(set: &Map<String, Value>) -> Result<SetRequest, String> {
         variance: number(set, "variance")?.map(checks::variance).transpose()?,
         param: text(set, "param")?.map(checks::param).transpose()?,
         case: text(set, "case")?.map(checks::case).transpose()?,
+        fast,
     })
 }

@@ -5,6 +5,7 @@
 
 use crate::analysis::contour::{self, Grid, Segment};
 use crate::control::{Controller, Param, Policy};
+use crate::model::State;
 
 /// Arrow grid nodes per axis.
 const ARROW_NODES: usize = 15;
@@ -32,6 +33,8 @@ pub struct Overlay {
     pub max_torque: f64,
     /// ψ sampled on the contour grid, for the heatmap (PF form only), J.
     pub psi: Option<Grid>,
+    /// `pf_budget` = max ψ − min ψ over the supports (PF form only), J.
+    pub pf_budget: Option<f64>,
 }
 
 impl Overlay {
@@ -94,6 +97,9 @@ impl Overlay {
             radius: policy.basis().radius(),
             max_torque,
             psi,
+            pf_budget: policy
+                .pf_budget([State::THESIS_X0.theta, State::THESIS_X0.phi], 40)
+                .map(|(budget, _)| budget),
         }
     }
 }

@@ -121,7 +121,12 @@ impl App {
                     drawn.phase_arrows = phase.arrows;
                     drawn.contour_lines = phase.contour_segments;
                     drawn.trail_points = phase.trail_points;
-                    plots::energy_plot_ui(&mut cols[1], &self.sim, PLOT_HEIGHT);
+                    plots::energy_plot_ui(
+                        &mut cols[1],
+                        &self.sim,
+                        overlay.and_then(|o| o.pf_budget),
+                        PLOT_HEIGHT,
+                    );
                     plots::torque_plot_ui(&mut cols[2], &self.sim, PLOT_HEIGHT);
                     let curve = self.learn.as_ref().map_or(&[][..], LearnJob::curve);
                     drawn.curve_points =

@@ -2,7 +2,7 @@
 //! learning curve; the phase portrait is in [`super::phase_plot`].
 
 use egui::{Color32, Ui};
-use egui_plot::{FilledArea, Legend, Line, LineStyle, Plot, PlotPoints, VLine};
+use egui_plot::{Corner, FilledArea, Legend, Line, LineStyle, Plot, PlotPoints, VLine};
 
 use super::help;
 use super::learn_job::CurvePoint;
@@ -28,7 +28,12 @@ fn series(sim: &WalkerSim, value: impl Fn(&crate::sim::Sample) -> f64) -> Vec<[f
 }
 
 /// V, T and E = V + T over the current stride.
-pub fn energy_plot_ui(ui: &mut Ui, sim: &WalkerSim, height: f32) {
+/// Height of the two lines of named quantities under the energy plot, px.
+pub const ENERGY_FACTS_HEIGHT: f32 = 34.0;
+
+/// V, T and E over the current stride, with the stride's work and
+/// `energy_max` and the policy's `pf_budget` underneath.
+pub fn energy_plot_ui(ui: &mut Ui, sim: &WalkerSim, pf_budget: Option<f64>, height: f32) {
     // V ≈ m_h g L dwarfs T, so V and E are drawn relative to the stride's start E₀.
     let e0 = sim
         .stride()
@@ -40,7 +45,7 @@ pub fn energy_plot_ui(ui: &mut Ui, sim: &WalkerSim, height: f32) {
     let t = series(sim, |p| p.kinetic);
     let e = series(sim, |p| p.potential + p.kinetic - e0);
     let now = sim.clock();
-    small_plot("energy", height)
+    small_plot("energy", height - ENERGY_FACTS_HEIGHT)
         .x_axis_label("t (s)")
         .show(ui, move |plot| {
             plot.line(Line::new("V − E₀", PlotPoints::from(v)));
@@ -52,6 +57,30 @@ pub fn energy_plot_ui(ui: &mut Ui, sim: &WalkerSim, height: f32) {
                     .style(LineStyle::dashed_loose()),
             );
         });
+    let small = |t: String| egui::RichText::new(t).small();
+    let (work, e_max) = sim
+        .stride()
+        .map_or((None, None), |s| (Some(s.work), Some(s.energy_max)));
+    let fmt =
+        |x: Option<f64>, digits: usize| x.map_or("–".to_owned(), |v| format!("{v:.digits$}"));
+    ui.horizontal(|ui| {
+        ui.label(small(format!("work {} J", fmt(work, 4))))
+            .on_hover_text(
+                "Actuator work ∫τ·q̇ dt over this stride (eq. 18); on flat ground it replaces \
+             what the heel-strike impact dissipates.",
+            );
+        ui.label(small(format!("energy_max {} J", fmt(e_max, 4))))
+            .on_hover_text(
+                "energy_max: the largest total energy E = V + T during this stride, the \
+             energy bound of Table 1 (Section 5.3).",
+            );
+    });
+    ui.label(small(format!("pf_budget {} J", fmt(pf_budget, 4))))
+        .on_hover_text(
+            "pf_budget: max ψ − min ψ over the RBF supports, the most work the potential \
+         field can ever do along any path: the energy bound a PF promises (Section 2.2). \
+         None for the unconstrained form, which promises no bound.",
+        );
 }
 
 /// τ_θ and τ_φ over the current stride.
@@ -125,10 +154,16 @@ pub fn learning_plot_ui(
         + best.len()
         + band.as_ref().map_or(0, |b| 3 * b.0.len())
         + earlier.iter().map(|e| e.1.len()).sum::<usize>();
+    // Returns change in the third digit: scale to the data, legend out of the way.
     small_plot("learning", height)
+        .legend(
+            Legend::default()
+                .position(Corner::RightBottom)
+                .text_style(egui::TextStyle::Small)
+                .background_alpha(0.35),
+        )
         .x_axis_label("iteration")
         .include_x(0.0)
-        .include_y(0.0)
         .show(ui, move |plot| {
             for (label, pts) in earlier {
                 plot.line(Line::new(label, PlotPoints::from(pts)).width(1.0));

@@ -77,6 +77,9 @@ impl App {
         if let Some(param) = r.param {
             self.settings.param = param;
         }
+        if let Some(fast) = r.fast {
+            self.learn_settings.fast = fast;
+        }
     }
 
     /// Applies the page URL's settings; bad ones become the notice.

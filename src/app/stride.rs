@@ -19,6 +19,10 @@ pub struct Stride {
     pub stance_x: f64,
     /// Why the walker fell during this stride, if it did.
     pub fall: Option<&'static str>,
+    /// Actuator work ∫τ·q̇ dt over the stride (eq. 18), J.
+    pub work: f64,
+    /// `energy_max`: the largest total energy E = V + T during the stride, J.
+    pub energy_max: f64,
 }
 
 impl Stride {
@@ -42,6 +46,8 @@ impl Stride {
                     duration: hs.step_time,
                     stance_x,
                     fall: None,
+                    work: hs.work,
+                    energy_max: hs.energy_max,
                 };
                 (stride, Some(hs.next))
             }
@@ -52,6 +58,8 @@ impl Stride {
                     duration: f.time,
                     stance_x,
                     fall: Some(f.reason.as_str()),
+                    work: f.work,
+                    energy_max: f.energy_max,
                 };
                 (stride, None)
             }

@@ -60,7 +60,8 @@ pub fn lcl_status() -> String {
 
 /// Queues a command for the app, as JSON: `{"action":"learn"|"pause"|
 /// "iterate"|"fit"|"reset"|"push"|"stride"}` or `{"set":{"slope":…,
-/// "foot_mass":…,"variance":…,"param":"pf"|"unconstrained","case":…}}`.
+/// "foot_mass":…,"variance":…,"param":"pf"|"unconstrained","case":…,
+/// "fast":true|false}}`.
 /// Returns "ok", or why the command was refused (bad JSON, unknown keys,
 /// values outside the slider ranges). The app applies it on its next frame.
 #[wasm_bindgen]

@@ -130,7 +130,7 @@ async function main() {
       '--disable-background-networking', '--disable-component-update', '--disable-sync'],
   });
   const errors = [];
-  const { page, readyMs } = await newPage(browser, base, errors);
+  const { page, context, readyMs } = await newPage(browser, base, errors);
   figures.first_frame_ms = readyMs;
   check(readyMs <= 15000, 'first frame', `${readyMs} ms`);
   await page.waitForTimeout(1500);
@@ -236,6 +236,8 @@ async function main() {
   check((await command(page, { set: { slope: 5 } })).includes('slope'), 'an out-of-range command is refused with a message');
   await shot(browser, page, 'page-model-change');
   figures.frame_ms_p95_end_headless = (await status(page)).frame_ms_p95;
+  // One page at a time from here: background pages would share the 2 cores.
+  await context.close();
 
   // A bad URL parameter shows the notice, and the page still runs.
   const bad = await newPage(browser, base + '?slope=banana&case=nope&param=pf', errors);
@@ -245,6 +247,7 @@ async function main() {
     'a bad URL parameter shows the notice', s.notice);
   check(s.error === null, 'the page runs on defaults', s.error);
   await shot(browser, bad.page, 'page-bad-url');
+  await bad.context.close();
 
   // A share link carries the whole state: opening it gives the same settings.
   const link = base + '?case=mass-modified&param=unconstrained&seed=3&variance=1e-9&variance_end=2e-14'
@@ -259,6 +262,25 @@ async function main() {
     check(s.share_link.includes(kv), `the app's share link keeps ${kv}`, s.share_link);
   }
   await shot(browser, shared.page, 'page-share-link-trials');
+  await shared.context.close();
+
+  // In-page PoWER timing on the benchmark's case (slope-modified, unconstrained, 100 × 10 strides).
+  const timed = await newPage(browser, base + '?case=slope-modified&param=unconstrained&autostart=learn', errors);
+  w = await waitStatus(timed.page, 'benchmark-case learning', 120000, (x) => x.iteration >= 4);
+  if (check(w.ok && typeof w.s.power_iteration_ms === 'number', 'in-page PoWER iteration timed', w.s.power_iteration_ms)) {
+    figures.power_iteration_ms_in_page_slope_unconstrained = w.s.power_iteration_ms;
+    figures.frame_ms_p95_slope_unconstrained_headless = w.s.frame_ms_p95;
+    figures.work_ms_p95_slope_unconstrained = w.s.work_ms_p95;
+  }
+  // "Learn fast, draw less": fewer frames, so less SwiftShader painting competes for the CPU.
+  check((await command(timed.page, { set: { fast: true } })) === 'ok', 'fast mode command accepted');
+  const it0 = (await status(timed.page)).iteration;
+  w = await waitStatus(timed.page, 'fast-mode learning', 120000, (x) => x.iteration >= it0 + 20 || x.iteration >= 30);
+  if (check(w.ok, 'learn fast mode runs', `${w.s.iteration} iterations`)) {
+    figures.power_iteration_ms_in_page_fast_mode = w.s.power_iteration_ms;
+    figures.fast_mode_iterations_per_s = (w.s.iteration - it0) / (w.ms / 1000);
+  }
+  await timed.context.close();
 
   check(errors.length === 0, 'no console errors', errors.slice(0, 5).join(' | '));
   fs.writeFileSync(path.join(outDir, 'e2e.json'), JSON.stringify(figures, null, 2) + '\n');
