@@ -247,11 +247,13 @@ fn learn_ui(ui: &mut Ui, view: &PanelView<'_>, actions: &mut Vec<Action>) {
     ui.horizontal(|ui| {
         let label = if view.learn.is_some_and(|l| l.running) {
             "pause learning"
+        } else if finished {
+            "learn more"
         } else {
             "learn"
         };
         let learn = ui
-            .add_enabled(can_learn && !finished, egui::Button::new(label))
+            .add_enabled(can_learn, egui::Button::new(label))
             .on_hover_text(help::LEARN);
         super::status::record_rect("learn_button", learn.rect);
         if learn.clicked() {

@@ -46,7 +46,9 @@ pub const PASSIVE: &str = "Removes the controller: the walker is passive again a
 /// Learn/pause.
 pub const LEARN: &str = "Runs PoWER policy search (thesis Section 3) in slices of a few episodes per \
     frame: 100 perturbed 10-step episodes per iteration, the 10 best weighted by return, \
-    σ² from 1e-8 down to 1e-13. The walker takes the updated policy after each iteration.";
+    σ² from 1e-8 down to 1e-13. The walker takes the updated policy after each iteration. \
+    Without a policy it fits one first; after a finished run, \"learn more\" starts a new run \
+    from the learned policy (the finished one is kept under earlier runs).";
 /// One iteration.
 pub const ONE_ITERATION: &str = "Finishes the current PoWER iteration at once (thesis Section 3, \
     Algorithm 2) and gives the walker the updated policy.";

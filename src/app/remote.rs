@@ -41,6 +41,10 @@ impl App {
         if self.learn.as_ref().is_some_and(|l| l.is_running()) {
             return;
         }
+        if self.learn.as_ref().is_some_and(|l| l.is_finished()) {
+            // A finished run is kept; a new one starts from the walker's policy.
+            self.retire_learning();
+        }
         if self.fit.is_none() && self.sim.policy().is_none() && self.learn.is_none() {
             self.start_fit(self.settings.param);
         }

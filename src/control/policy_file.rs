@@ -43,6 +43,23 @@ pub struct PolicyFile {
     pub provenance: Map<String, Value>,
 }
 
+/// Checks a file's `format` and `version` fields against what this program
+/// reads (shared by the policy and the learning-curve files).
+pub fn check_header(found: (&str, u32), expected: (&str, u32)) -> Result<(), String> {
+    let ((format, version), (want_format, want_version)) = (found, expected);
+    if format != want_format {
+        return Err(format!(
+            "field \"format\" is {format:?}, expected {want_format:?}"
+        ));
+    }
+    if version != want_version {
+        return Err(format!(
+            "field \"version\" is {version}, this program reads version {want_version}"
+        ));
+    }
+    Ok(())
+}
+
 impl PolicyFile {
     /// Wraps a policy with its model and provenance (the crate version is added).
     pub fn new(policy: &Policy, model: SwmParams, mut provenance: Map<String, Value>) -> Self {
@@ -71,18 +88,7 @@ impl PolicyFile {
     pub fn from_json(text: &str) -> Result<Self, String> {
         let file: PolicyFile =
             serde_json::from_str(text).map_err(|e| format!("not a valid policy file: {e}"))?;
-        if file.format != FORMAT {
-            return Err(format!(
-                "field \"format\" is {:?}, expected {FORMAT:?}",
-                file.format
-            ));
-        }
-        if file.version != VERSION {
-            return Err(format!(
-                "field \"version\" is {}, this program reads version {VERSION}",
-                file.version
-            ));
-        }
+        check_header((&file.format, file.version), (FORMAT, VERSION))?;
         file.model
             .validate()
             .map_err(|e| format!("field \"model\": {e}"))?;

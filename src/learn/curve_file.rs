@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
 use crate::control::Param;
+use crate::control::policy_file::check_header;
 use crate::learn::PowerSettings;
 use crate::learn::trials::mean_std;
 use crate::model::SwmParams;
@@ -107,18 +108,7 @@ impl CurveFile {
     }
 
     fn validate(&self) -> Result<(), String> {
-        if self.format != FORMAT {
-            return Err(format!(
-                "field \"format\" is {:?}, expected {FORMAT:?}",
-                self.format
-            ));
-        }
-        if self.version != VERSION {
-            return Err(format!(
-                "field \"version\" is {}, this program reads version {VERSION}",
-                self.version
-            ));
-        }
+        check_header((&self.format, self.version), (FORMAT, VERSION))?;
         self.model
             .validate()
             .map_err(|e| format!("field \"model\": {e}"))?;
