@@ -145,18 +145,13 @@ impl LearnJob {
         self.finish_slice(t, elapsed, report).filter(|_| t == 0)
     }
 
-    /// Finishes the current iteration of every trial at once; the primary's report.
+    /// Finishes the primary trial's current iteration at once (one
+    /// iteration's work in this frame); the other trials catch up in
+    /// [`frame`](Self::frame), which always advances the one furthest behind.
     pub fn one_iteration(&mut self, now_ms: impl Fn() -> f64) -> Option<IterReport> {
-        let mut primary = None;
-        for t in 0..self.trials.len() {
-            let t0 = now_ms();
-            let report = self.trials[t].power.next_iter();
-            let r = self.finish_slice(t, now_ms() - t0, report);
-            if t == 0 {
-                primary = r;
-            }
-        }
-        primary
+        let t0 = now_ms();
+        let report = self.trials[0].power.next_iter();
+        self.finish_slice(0, now_ms() - t0, report)
     }
 
     fn finish_slice(
