@@ -13,6 +13,8 @@ pub struct FrameStats {
     intervals: VecDeque<f64>,
     /// The app's own work per frame (`App::ui`, without egui's painting), ms.
     work: VecDeque<f64>,
+    /// When the first frame's update ended (`performance.now()`), ms.
+    first_frame_ms: Option<f64>,
 }
 
 impl FrameStats {
@@ -30,8 +32,15 @@ impl FrameStats {
         self.last_ms = Some(now_ms);
     }
 
-    /// Records how long this frame's `App::ui` took, ms.
-    pub fn work_done(&mut self, ms: f64) {
+    /// When the first frame's update ended, ms after navigation start.
+    pub fn first_frame_ms(&self) -> Option<f64> {
+        self.first_frame_ms
+    }
+
+    /// Records that this frame's `App::ui` started at `start_ms` and ends at `now_ms`.
+    pub fn work_done(&mut self, start_ms: f64, now_ms: f64) {
+        self.first_frame_ms.get_or_insert(now_ms);
+        let ms = now_ms - start_ms;
         if ms.is_finite() && ms >= 0.0 {
             if self.work.len() == WINDOW {
                 self.work.pop_front();

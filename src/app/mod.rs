@@ -256,7 +256,7 @@ impl eframe::App for App {
             self.choose_after_model_change(c);
         }
 
-        self.frames.work_done(web::now_ms() - frame_start);
+        self.frames.work_done(frame_start, web::now_ms());
         self.publish_status();
         let gait_busy = self.gait.work();
         let busy = gait_busy

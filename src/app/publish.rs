@@ -19,6 +19,7 @@ impl App {
         let learn = self.learn.as_ref();
         status::publish(status::Status {
             ready: true,
+            first_frame_ms: self.frames.first_frame_ms(),
             case: self.case().as_str().to_owned(),
             param: self.controller_name().to_owned(),
             slope: p.slope,

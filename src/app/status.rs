@@ -42,6 +42,8 @@ pub struct Drawn {
 pub struct Status {
     /// True once the app has drawn a frame.
     pub ready: bool,
+    /// When the first frame was done, ms after navigation start (`performance.now()`).
+    pub first_frame_ms: Option<f64>,
     /// The case matching the current slope and foot mass ("custom" otherwise).
     pub case: String,
     /// The walker's controller: "passive", "pf" or "unconstrained".

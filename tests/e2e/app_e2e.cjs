@@ -131,11 +131,14 @@ async function main() {
   });
   const errors = [];
   const { page, context, readyMs } = await newPage(browser, base, errors);
-  figures.first_frame_ms = readyMs;
+  figures.ready_seen_by_playwright_ms = readyMs;
   check(readyMs <= 15000, 'first frame', `${readyMs} ms`);
   await page.waitForTimeout(1500);
 
   let s = await status(page);
+  // The app's own record: performance.now() at the end of its first frame.
+  check(typeof s.first_frame_ms === 'number', 'first_frame_ms reported', s.first_frame_ms);
+  figures.first_frame_ms = s.first_frame_ms;
   check(s.error === null, 'no error at start', s.error);
   check(s.notice === null, 'no notice without URL parameters', s.notice);
   check(s.drawn.trail_points > 0, 'the phase plot draws the walker trail', s.drawn.trail_points);
