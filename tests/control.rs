@@ -261,3 +261,12 @@ fn policy_file_round_trip_and_clear_errors() {
     assert!(err(&text.replace("\"radius_scale\"", "\"radius\"")).contains("radius"));
     assert!(err("{}").contains("missing field"));
 }
+
+#[test]
+fn a_basis_too_wide_for_its_index_is_an_error_not_an_allocation() {
+    // Two centres a million support radii apart (e.g. from a tampered policy file).
+    let err = RbfBasis::new(vec![[0.0, 0.0], [1e4, 1e4]], 100.0).expect_err("too wide");
+    assert!(err.contains("too wide"), "{err}");
+    // The thesis' basis is far from the limit.
+    assert!(RbfBasis::new(vec![[0.0, 0.0], [0.5, 1.0]], 5.73).is_ok());
+}

@@ -63,7 +63,7 @@ impl App {
     pub(super) fn curve_file(&self) -> Option<CurveFile> {
         let job = self.learn.as_ref()?;
         Some(CurveFile::new(
-            self.case().as_str(),
+            super::case_of(job.model().params()).as_str(),
             job.policy().param(),
             *job.model().params(),
             *job.settings(),
@@ -111,11 +111,13 @@ impl App {
     }
 
     /// Keeps the current learning run (if it did any iteration) among the
-    /// earlier runs, and ends it.
-    pub(super) fn retire_learning(&mut self) {
+    /// earlier runs, and ends it; true if it was kept. A walker policy that
+    /// came from the run keeps the run's learning record in its provenance.
+    pub(super) fn retire_learning(&mut self) -> bool {
         let Some(job) = &self.learn else {
-            return;
+            return false;
         };
+        let mut kept = false;
         if job.iteration().0 > 0
             && let Some(curve) = self.curve_file()
         {
@@ -125,8 +127,14 @@ impl App {
                 curve,
                 best: Some(best),
             });
+            kept = true;
+        }
+        if self.sim.policy() == Some(job.policy()) {
+            let record = self.learning_provenance(job);
+            self.policy_provenance.insert("learning".into(), record);
         }
         self.learn = None;
+        kept
     }
 
     /// Applies a picked file: a policy goes on the walker (with its model), a
@@ -205,6 +213,10 @@ impl App {
         checks::slope(file.model.slope).map_err(|e| format!("field \"model.slope\": {e}"))?;
         checks::foot_mass(file.model.foot_mass)
             .map_err(|e| format!("field \"model.foot_mass\": {e}"))?;
+        // The file replaces whatever was fitting or waiting to learn.
+        self.fit = None;
+        self.autostart_learn = false;
+        self.model_change = None;
         self.retire_learning();
         self.set_params(file.model);
         let what = format!(

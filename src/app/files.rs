@@ -37,6 +37,9 @@ fn js_error(e: &JsValue) -> String {
     e.as_string().unwrap_or_else(|| format!("{e:?}"))
 }
 
+/// How long a download's blob URL lives, ms.
+const REVOKE_AFTER_MS: i32 = 60_000;
+
 /// Offers `text` as a download named `file_name` of type `mime`.
 pub fn download(file_name: &str, mime: &str, text: &str) -> Result<(), String> {
     let document = web_sys::window()
@@ -56,8 +59,16 @@ pub fn download(file_name: &str, mime: &str, text: &str) -> Result<(), String> {
     anchor.set_href(&url);
     anchor.set_download(file_name);
     anchor.click();
-    // The browser has taken the blob; the URL can go.
-    let _ = web_sys::Url::revoke_object_url(&url);
+    // Revoke later: some browsers read the blob after click() returns.
+    let revoke = Closure::once_into_js(move || {
+        let _ = web_sys::Url::revoke_object_url(&url);
+    });
+    if let Some(w) = web_sys::window() {
+        let _ = w.set_timeout_with_callback_and_timeout_and_arguments_0(
+            revoke.unchecked_ref(),
+            REVOKE_AFTER_MS,
+        );
+    }
     Ok(())
 }
 
@@ -102,6 +113,10 @@ pub fn pick_json(purpose: Purpose, wake: impl Fn() + 'static) -> Result<(), Stri
         });
     });
     input.set_onchange(Some(on_change.unchecked_ref()));
+    // A cancelled dialog fires "cancel" (no "change"): drop the input then too.
+    let cancelled = input.clone();
+    let on_cancel = Closure::once_into_js(move || cancelled.remove());
+    let _ = input.add_event_listener_with_callback("cancel", on_cancel.unchecked_ref());
     input.click();
     Ok(())
 }

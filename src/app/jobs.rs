@@ -68,6 +68,7 @@ impl App {
                                 report.rms_error[0],
                                 report.rms_error[1]
                             ));
+                            self.retire_learning();
                             self.sim.set_policy(Some(report.policy));
                             self.sim.reset();
                             if let Some(data) = &self.training {
@@ -106,6 +107,10 @@ impl App {
 
     /// Finishes one PoWER iteration now.
     pub(super) fn one_iteration(&mut self) {
+        // During a fit the walker's policy is about to be replaced.
+        if self.fit.is_some() {
+            return;
+        }
         if self.ensure_learner()
             && let Some(job) = &mut self.learn
             && job.one_iteration(web::now_ms).is_some()

@@ -148,10 +148,19 @@ impl LearnJob {
     /// Finishes the primary trial's current iteration at once (one
     /// iteration's work in this frame); the other trials catch up in
     /// [`frame`](Self::frame), which always advances the one furthest behind.
+    /// Once the primary is done, it finishes the iteration of the trial furthest behind.
     pub fn one_iteration(&mut self, now_ms: impl Fn() -> f64) -> Option<IterReport> {
+        let t = if self.trials[0].power.is_finished() {
+            (0..self.trials.len())
+                .filter(|&t| !self.trials[t].power.is_finished())
+                .min_by_key(|&t| self.trials[t].episodes_done())?
+        } else {
+            0
+        };
         let t0 = now_ms();
-        let report = self.trials[0].power.next_iter();
-        self.finish_slice(0, now_ms() - t0, report)
+        let report = self.trials[t].power.next_iter();
+        self.finish_slice(t, now_ms() - t0, report)
+            .filter(|_| t == 0)
     }
 
     fn finish_slice(

@@ -151,11 +151,7 @@ impl App {
     }
 
     pub(super) fn case(&self) -> Case {
-        let p = self.sim.params();
-        Case::THESIS
-            .into_iter()
-            .find(|c| c.params().is_some_and(|q| q == *p))
-            .unwrap_or(Case::Custom)
+        case_of(self.sim.params())
     }
 
     pub(super) fn controller_name(&self) -> &'static str {
@@ -213,6 +209,14 @@ impl App {
             self.sim.one_stride();
         }
     }
+}
+
+/// The thesis case with exactly these parameters, else `Custom`.
+fn case_of(p: &SwmParams) -> Case {
+    Case::THESIS
+        .into_iter()
+        .find(|c| c.params().is_some_and(|q| q == *p))
+        .unwrap_or(Case::Custom)
 }
 
 impl eframe::App for App {

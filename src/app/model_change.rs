@@ -43,8 +43,10 @@ impl Verdict {
 pub struct ModelChange {
     /// The verdict on the current model.
     pub verdict: Verdict,
-    /// Whether a learning run was paused (and kept) by the change.
-    pub paused_learning: bool,
+    /// Whether a learning run was ended and kept among the earlier runs.
+    pub kept_run: bool,
+    /// Whether learning was running (it stops with the change).
+    pub stopped_learning: bool,
 }
 
 /// What the user chose in the notice.
@@ -82,8 +84,10 @@ pub fn check(model: &Swm, policy: &Policy) -> Verdict {
 pub fn model_change_ui(ui: &mut Ui, change: &ModelChange) -> Option<Choice> {
     let mut choice = None;
     ui.label(RichText::new("Model changed").strong());
-    if change.paused_learning {
+    if change.kept_run {
         ui.label("Learning paused; the run so far is kept under \"earlier runs\".");
+    } else if change.stopped_learning {
+        ui.label("Learning stopped before its first iteration finished.");
     }
     let (text, walks) = match &change.verdict {
         Verdict::Pending => ("checking the policy on the new model…".to_owned(), None),
@@ -137,22 +141,22 @@ impl super::App {
             return;
         }
         let was_learning = self.learn.as_ref().is_some_and(super::LearnJob::is_running);
+        let had_policy = self.sim.policy().is_some() || self.learn.is_some();
+        // Retire first: the kept run is labelled with the model it learned on.
+        let kept = self.retire_learning();
         self.set_params(p);
         if self.fit.is_some() {
             // A fit in progress was for the old model: fit for the new one.
             self.start_fit(self.settings.param);
         }
-        if self.sim.policy().is_some() || self.learn.is_some() {
-            let paused_learning = was_learning
-                || self
-                    .model_change
-                    .as_ref()
-                    .is_some_and(|c| c.paused_learning);
-            self.retire_learning();
+        if had_policy && self.sim.policy().is_some() {
+            let before = self.model_change.take();
             self.sim.reset();
             self.model_change = Some(ModelChange {
                 verdict: Verdict::Pending,
-                paused_learning,
+                kept_run: kept || before.as_ref().is_some_and(|c| c.kept_run),
+                stopped_learning: was_learning
+                    || before.as_ref().is_some_and(|c| c.stopped_learning),
             });
         }
     }

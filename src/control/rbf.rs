@@ -10,6 +10,8 @@
 
 /// Cell side of the lookup grid, in units of the support radius 1/s.
 const CELLS_PER_RADIUS: f64 = 6.0;
+/// Most cells of the lookup grid (the thesis' basis needs a few thousand).
+const MAX_CELLS: usize = 1 << 20;
 
 /// A set of RBF centres with a common scale s and a cell index for lookups.
 #[derive(Clone, Debug, PartialEq)]
@@ -88,6 +90,14 @@ impl RbfBasis {
         };
         let origin = [lo(0), lo(1)];
         let dims = [0, 1].map(|k| (((hi(k) - origin[k]) / cell).ceil() as usize).max(1));
+        // A file's centres far apart with a tiny radius would ask for a huge index.
+        if dims[0].saturating_mul(dims[1]) > MAX_CELLS {
+            return Err(format!(
+                "the centres span {} × {} support radii: too wide for the lookup index (at most {MAX_CELLS} cells)",
+                (hi(0) - origin[0]) / radius,
+                (hi(1) - origin[1]) / radius
+            ));
+        }
         let mut cells: Vec<Vec<u16>> = vec![Vec::new(); dims[0] * dims[1]];
         for (j, c) in centers.iter().enumerate() {
             for ix in 0..dims[0] {
