@@ -60,15 +60,18 @@ pub fn files_panel_ui(ui: &mut Ui, v: &FilesView<'_>) -> Vec<FileAction> {
             }
         });
         ui.horizontal_wrapped(|ui| {
-            for (label, csv) in [("export curve JSON", false), ("export curve CSV", true)] {
-                if ui
+            for (label, csv, name) in [
+                ("export curve JSON", false, "export_curve_json_button"),
+                ("export curve CSV", true, "export_curve_csv_button"),
+            ] {
+                let button = ui
                     .add_enabled(v.has_curve, egui::Button::new(label))
                     .on_hover_text(
                         "Saves the learning curve of every trial (noise-free, batch mean, best), \
                          their mean ± std, and the run's settings and seeds.",
-                    )
-                    .clicked()
-                {
+                    );
+                super::status::record_rect(name, button.rect);
+                if button.clicked() {
                     actions.push(FileAction::ExportCurve(csv));
                 }
             }

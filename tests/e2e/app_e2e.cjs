@@ -265,6 +265,30 @@ async function main() {
     check(s.share_link.includes(kv), `the app's share link keeps ${kv}`, s.share_link);
   }
   await shot(browser, shared.page, 'page-share-link-trials');
+
+  // The learning curve of both trials as CSV, through the download.
+  await clickLayout(shared.page, 'files_header');
+  await waitStatus(shared.page, 'files section opens', 5000, (x) => x.layout.export_curve_csv_button !== undefined);
+  const [csvDownload] = await Promise.all([
+    shared.page.waitForEvent('download', { timeout: 10000 }),
+    clickLayout(shared.page, 'export_curve_csv_button'),
+  ]);
+  const csvPath = path.join(outDir, csvDownload.suggestedFilename());
+  await csvDownload.saveAs(csvPath);
+  const csvLines = fs.readFileSync(csvPath, 'utf8').split('\n').filter((l) => l && !l.startsWith('#'));
+  const it = (await status(shared.page)).iteration;
+  check(csvLines[0] === 'iteration,trial,seed,noise_free_return,batch_mean,best_return,mean,std', 'curve CSV header', csvLines[0]);
+  check(csvLines.some((l) => l.split(',')[1] === '1' && l.split(',')[2] === '4'), 'the CSV has trial 1 with seed 3 + 1', csvLines.slice(0, 3).join(' | '));
+  check(csvLines.length - 1 >= 2 * 2, 'the CSV has rows for both trials', `${csvLines.length - 1} rows at iteration ${it}`);
+
+  // A finished run: L starts a new one from the learned policy and keeps the old one.
+  w = await waitStatus(shared.page, 'the 4-iteration run finishes', 120000, (x) => x.iteration >= 4 && !x.learning);
+  if (w.ok) {
+    await shared.page.mouse.click(800, 300);
+    await shared.page.keyboard.press('l');
+    const again = await waitStatus(shared.page, 'L after a finished run learns more', 10000, (x) => x.learning && x.earlier_runs >= 1);
+    if (again.ok) check(again.s.iteration === 0, 'the new run starts at iteration 0 and the finished one is kept', `${again.s.iteration}, ${again.s.earlier_runs} kept`);
+  }
   await shared.context.close();
 
   // In-page PoWER timing on the benchmark's case (slope-modified, unconstrained, 100 × 10 strides).
