@@ -33,7 +33,8 @@ pub fn take_picked() -> Option<Picked> {
     PICKED.with(|p| p.borrow_mut().take())
 }
 
-fn js_error(e: &JsValue) -> String {
+/// A JavaScript error as text.
+pub fn js_error(e: &JsValue) -> String {
     e.as_string().unwrap_or_else(|| format!("{e:?}"))
 }
 

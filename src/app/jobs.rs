@@ -27,6 +27,10 @@ impl App {
         if self.learn.is_some() {
             return true;
         }
+        // A fit ends any run (`start_fit`) and is about to replace the policy.
+        if self.fit.is_some() {
+            return false;
+        }
         let Some(policy) = self.sim.policy().cloned() else {
             return false;
         };
@@ -68,7 +72,6 @@ impl App {
                                 report.rms_error[0],
                                 report.rms_error[1]
                             ));
-                            self.retire_learning();
                             self.sim.set_policy(Some(report.policy));
                             self.sim.reset();
                             if let Some(data) = &self.training {
@@ -107,10 +110,6 @@ impl App {
 
     /// Finishes one PoWER iteration now.
     pub(super) fn one_iteration(&mut self) {
-        // During a fit the walker's policy is about to be replaced.
-        if self.fit.is_some() {
-            return;
-        }
         if self.ensure_learner()
             && let Some(job) = &mut self.learn
             && job.one_iteration(web::now_ms).is_some()

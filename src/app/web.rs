@@ -42,7 +42,7 @@ pub fn start() {
         match started {
             Ok(()) => remove_element(LOADING_ID),
             Err(err) => {
-                let msg = err.as_string().unwrap_or_else(|| format!("{err:?}"));
+                let msg = super::files::js_error(&err);
                 log::error!("the app failed to start: {msg}");
                 remove_element(LOADING_ID);
                 show_error(&format!("The app failed to start: {msg}"));

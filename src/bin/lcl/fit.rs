@@ -7,9 +7,10 @@ use std::time::Instant;
 use clap::Args;
 use limit_cycle_lab::control::initial::{FitReport, FitSettings, TrainingData, fit_policy};
 use limit_cycle_lab::control::policy_file::PolicyFile;
+use limit_cycle_lab::control::provenance::fit_provenance;
 use limit_cycle_lab::control::{Case, Param};
 use limit_cycle_lab::model::{State, SwmParams};
-use serde_json::{Map, Value, json};
+use serde_json::json;
 
 use crate::args::{parse_finite, print_json};
 
@@ -63,11 +64,6 @@ pub fn target_model(
     Ok((recorded, params))
 }
 
-/// The provenance of a fitted policy (shared with the app).
-pub fn provenance(case: Case, settings: &FitSettings, data: &TrainingData) -> Map<String, Value> {
-    limit_cycle_lab::control::provenance::fit_provenance(case, settings, data)
-}
-
 /// Runs `lcl fit`.
 pub fn run(a: &FitArgs) -> Result<(), String> {
     let (case, params) = target_model(a.case, a.slope, a.foot_mass)?;
@@ -82,7 +78,11 @@ pub fn run(a: &FitArgs) -> Result<(), String> {
     let q0 = [State::THESIS_X0.theta, State::THESIS_X0.phi];
     let budget = report.policy.pf_budget(q0, 40);
     if let Some(path) = &a.out {
-        let file = PolicyFile::new(&report.policy, params, provenance(case, &settings, &data));
+        let file = PolicyFile::new(
+            &report.policy,
+            params,
+            fit_provenance(case, &settings, &data),
+        );
         std::fs::write(path, file.to_json())
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }

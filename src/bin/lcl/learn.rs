@@ -7,6 +7,7 @@ use std::time::Instant;
 use clap::Args;
 use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
 use limit_cycle_lab::control::policy_file::PolicyFile;
+use limit_cycle_lab::control::provenance::fit_provenance;
 use limit_cycle_lab::control::{Case, Param};
 use limit_cycle_lab::learn::reward::{RewardSet, RewardWeights};
 use limit_cycle_lab::learn::trials::mean_std;
@@ -15,7 +16,7 @@ use limit_cycle_lab::model::Swm;
 use serde_json::{Value, json};
 
 use crate::args::print_json;
-use crate::fit::{provenance, target_model};
+use crate::fit::target_model;
 use crate::learning::{paper_variances, progress, run_trials};
 
 /// Arguments of `lcl learn`.
@@ -202,7 +203,7 @@ fn learn_one(
     bar.finish_and_clear();
     let (mean, std) = mean_std(&trials.iter().map(|t| t.returns.clone()).collect::<Vec<_>>());
     let file_of = |t: &crate::learning::Trial| {
-        let mut prov = provenance(case, &fit_settings, data);
+        let mut prov = fit_provenance(case, &fit_settings, data);
         prov.insert("learning".into(), json!({"algorithm": "PoWER", "seed": t.seed, "settings": settings, "best_return": t.best_return}));
         PolicyFile::new(&t.best_policy, params, prov)
     };
