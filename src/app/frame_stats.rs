@@ -54,6 +54,11 @@ impl FrameStats {
         p95(&self.work)
     }
 
+    /// The latest interval, ms.
+    pub fn last_interval(&self) -> Option<f64> {
+        self.intervals.back().copied()
+    }
+
     /// Intervals recorded (at most [`WINDOW`]).
     pub fn len(&self) -> usize {
         self.intervals.len()

@@ -87,10 +87,11 @@ impl App {
         }
         if let Some(job) = &mut self.learn {
             // The checkbox applies at once, also to a running job.
-            job.fast = self.learn_settings.fast;
+            job.budget.fast = self.learn_settings.fast;
         }
+        let interval = self.frames.last_interval();
         if let Some(job) = &mut self.learn
-            && job.frame(web::now_ms).is_some()
+            && job.frame(web::now_ms, interval).is_some()
         {
             self.sim.set_policy(Some(job.policy().clone()));
         }

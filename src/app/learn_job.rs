@@ -1,20 +1,14 @@
 //! PoWER learning in slices (thesis Section 3): N seeded trials (trial t uses
-//! seed S + t, as `lcl learn`), advanced a slice per frame with the number of
-//! episodes adapted so that a frame's learning work stays under a budget.
+//! seed S + t, as `lcl learn`), advanced a slice per frame; the slice's size
+//! comes from [`FrameBudget`].
 //! The walker shows the primary trial (t = 0).
 
 use crate::control::Policy;
 use crate::learn::{IterReport, Power, PowerSettings, TrialCurve};
 use crate::model::Swm;
 
-/// Learning work per frame, ms: leaves room for drawing at 60 fps.
-pub const FRAME_BUDGET_MS: f64 = 8.0;
-/// Learning work per frame in "learn fast, draw less" mode, ms.
-pub const FAST_BUDGET_MS: f64 = 45.0;
-/// Episodes in the first frame.
-const START_EPISODES: usize = 5;
-/// Most episodes per frame.
-const MAX_EPISODES: usize = 400;
+use super::frame_budget::FrameBudget;
+
 /// Iteration times kept for the median.
 const TIMED_ITERATIONS: usize = 20;
 
@@ -67,10 +61,8 @@ impl Trial {
 pub struct LearnJob {
     trials: Vec<Trial>,
     running: bool,
-    /// "Learn fast, draw less": a larger frame budget.
-    pub fast: bool,
-    episodes_per_frame: usize,
-    last_frame_ms: f64,
+    /// How much learning each frame does.
+    pub budget: FrameBudget,
     /// Recent iteration times, ms (all trials).
     iteration_ms: Vec<f64>,
 }
@@ -106,9 +98,7 @@ impl LearnJob {
         Ok(Self {
             trials,
             running: false,
-            fast: false,
-            episodes_per_frame: START_EPISODES,
-            last_frame_ms: 0.0,
+            budget: FrameBudget::default(),
             iteration_ms: Vec::new(),
         })
     }
@@ -127,22 +117,54 @@ impl LearnJob {
         self.running = running;
     }
 
-    /// One frame's slice when running, on the trial furthest behind; `now_ms`
-    /// is a millisecond clock. Returns the primary trial's report when it
+    /// One frame's slice when running: up to the frame's episode budget, each
+    /// piece on the trial furthest behind, across iteration ends (so that the
+    /// fast mode's larger budget is spent, not cut at one iteration per frame).
+    /// `now_ms` is a millisecond clock and `interval_ms` the time since the
+    /// previous frame began. Returns the primary trial's last report if it
     /// finished an iteration.
-    pub fn frame(&mut self, now_ms: impl Fn() -> f64) -> Option<IterReport> {
+    pub fn frame(
+        &mut self,
+        now_ms: impl Fn() -> f64,
+        interval_ms: Option<f64>,
+    ) -> Option<IterReport> {
         if !self.is_running() {
             return None;
         }
-        let t = (0..self.trials.len())
+        if let Some(interval) = interval_ms {
+            self.budget.note_interval(interval);
+        }
+        let frame_start = now_ms();
+        let mut budget = self.budget.episodes();
+        let mut ran = 0;
+        let mut primary = None;
+        while budget > 0 {
+            let Some(t) = self.furthest_behind() else {
+                break;
+            };
+            let before = self.trials[t].episodes_done();
+            let t0 = now_ms();
+            let report = self.trials[t].power.advance(budget);
+            let elapsed = now_ms() - t0;
+            let done = self.trials[t].episodes_done().saturating_sub(before);
+            budget = budget.saturating_sub(done.max(1));
+            ran += done;
+            if let Some(r) = self.finish_slice(t, elapsed, report)
+                && t == 0
+            {
+                primary = Some(r);
+            }
+        }
+        let elapsed = now_ms() - frame_start;
+        self.budget.ran(elapsed, ran);
+        primary
+    }
+
+    /// The unfinished trial with the fewest episodes done (the lowest index on ties).
+    fn furthest_behind(&self) -> Option<usize> {
+        (0..self.trials.len())
             .filter(|&t| !self.trials[t].power.is_finished())
-            .min_by_key(|&t| self.trials[t].episodes_done())?;
-        let t0 = now_ms();
-        let report = self.trials[t].power.advance(self.episodes_per_frame);
-        let elapsed = now_ms() - t0;
-        self.last_frame_ms = elapsed;
-        self.adapt(elapsed);
-        self.finish_slice(t, elapsed, report).filter(|_| t == 0)
+            .min_by_key(|&t| self.trials[t].episodes_done())
     }
 
     /// Finishes the primary trial's current iteration at once (one
@@ -151,9 +173,7 @@ impl LearnJob {
     /// Once the primary is done, it finishes the iteration of the trial furthest behind.
     pub fn one_iteration(&mut self, now_ms: impl Fn() -> f64) -> Option<IterReport> {
         let t = if self.trials[0].power.is_finished() {
-            (0..self.trials.len())
-                .filter(|&t| !self.trials[t].power.is_finished())
-                .min_by_key(|&t| self.trials[t].episodes_done())?
+            self.furthest_behind()?
         } else {
             0
         };
@@ -179,22 +199,6 @@ impl LearnJob {
             trial.spent_ms = 0.0;
         }
         trial.record(report)
-    }
-
-    fn adapt(&mut self, elapsed_ms: f64) {
-        let budget = if self.fast {
-            FAST_BUDGET_MS
-        } else {
-            FRAME_BUDGET_MS
-        };
-        let k = self.episodes_per_frame;
-        self.episodes_per_frame = if !elapsed_ms.is_finite() || elapsed_ms > budget {
-            (k * 3 / 4).max(1)
-        } else if elapsed_ms < 0.5 * budget {
-            (k + 1 + k / 8).min(MAX_EPISODES)
-        } else {
-            k
-        };
     }
 
     /// The primary trial's current mean policy.
@@ -249,9 +253,9 @@ impl LearnJob {
         self.primary().variance()
     }
 
-    /// Episodes per frame and the last frame's learning time, ms.
+    /// Episodes the last frame ran and its learning time, ms.
     pub fn load(&self) -> (usize, f64) {
-        (self.episodes_per_frame, self.last_frame_ms)
+        self.budget.last_frame()
     }
 
     /// Median learning time of one iteration in the page, ms.

@@ -82,8 +82,9 @@ pub fn learn_settings_ui(ui: &mut Ui, s: &mut LearnSettings) {
     .on_hover_text("σ = √σ², the standard deviation of the Gaussian noise added to each weight.");
     ui.checkbox(&mut s.fast, "learn fast, draw less")
         .on_hover_text(
-            "Spends most of each frame on rollouts (about 45 ms instead of 8 ms): learning runs \
-         several times faster while the animation and plots update less often.",
+            "Spends most of each frame on rollouts (45 ms or more instead of 8 ms, up to 200 ms \
+         where drawing is slow): learning runs several times faster while the animation and \
+         plots update less often.",
         );
     egui::CollapsingHeader::new("advanced")
         .default_open(false)

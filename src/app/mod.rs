@@ -16,6 +16,7 @@ mod export;
 mod files;
 mod files_panel;
 mod fit_job;
+mod frame_budget;
 mod frame_stats;
 mod gait_panel;
 mod help;

@@ -54,6 +54,7 @@ impl App {
             earlier_runs: self.runs.list().len(),
             trials: learn.map_or(0, LearnJob::trial_count),
             power_iteration_ms: learn.and_then(LearnJob::iteration_ms),
+            episodes_last_frame: learn.map(|l| l.load().0),
             layout: status::take_layout(),
         });
     }

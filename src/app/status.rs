@@ -91,6 +91,9 @@ pub struct Status {
     pub trials: usize,
     /// Median time of one PoWER iteration in the page, ms (sum of its slices).
     pub power_iteration_ms: Option<f64>,
+    /// Learning episodes the last frame ran (adapted to the frame budget;
+    /// more than a batch + 1 means the frame spanned an iteration end).
+    pub episodes_last_frame: Option<usize>,
     /// Where panels and some controls were drawn in the last frame, as
     /// `[x, y, width, height]` in CSS px from the canvas' top left (browser
     /// tests click by these positions).

@@ -302,10 +302,19 @@ async function main() {
   // "Learn fast, draw less": fewer frames, so less SwiftShader painting competes for the CPU.
   check((await command(timed.page, { set: { fast: true } })) === 'ok', 'fast mode command accepted');
   const it0 = (await status(timed.page)).iteration;
-  w = await waitStatus(timed.page, 'fast-mode learning', 120000, (x) => x.iteration >= it0 + 20 || x.iteration >= 30);
+  // The fast budget (45 ms) holds more than one iteration here (about 13 ms
+  // each), so the app must carry a frame's slice across iteration ends.
+  let mostEpisodes = 0;
+  w = await waitStatus(timed.page, 'fast-mode learning', 120000, (x) => {
+    mostEpisodes = Math.max(mostEpisodes, x.episodes_last_frame || 0);
+    return x.iteration >= it0 + 20 || x.iteration >= 30;
+  });
   if (check(w.ok, 'learn fast mode runs', `${w.s.iteration} iterations`)) {
     figures.power_iteration_ms_in_page_fast_mode = w.s.power_iteration_ms;
     figures.fast_mode_iterations_per_s = (w.s.iteration - it0) / (w.ms / 1000);
+    figures.fast_mode_most_episodes_in_a_frame = mostEpisodes;
+    check(mostEpisodes > 101, 'a fast-mode frame spans more than one iteration (batch 100 + 1)',
+      `${mostEpisodes} episodes per frame`);
   }
   await timed.context.close();
 
