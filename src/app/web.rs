@@ -30,12 +30,17 @@ pub fn start() {
     // calls eframe's after writing the message into the page.
     let runner = eframe::WebRunner::new();
     install_panic_hook();
+    prepare_webgl_context(&canvas);
 
     wasm_bindgen_futures::spawn_local(async move {
         let started = runner
             .start(
                 canvas,
-                eframe::WebOptions::default(),
+                eframe::WebOptions {
+                    // Dithering adds shader work per pixel; our flat colours do not band.
+                    dithering: false,
+                    ..eframe::WebOptions::default()
+                },
                 Box::new(|cc| Ok(Box::new(App::new(cc)))),
             )
             .await;
@@ -95,6 +100,30 @@ pub fn location_base() -> String {
 
 fn document() -> Option<web_sys::Document> {
     web_sys::window()?.document()
+}
+
+/// Creates the canvas' WebGL2 context before eframe asks for it, without
+/// multisampling, alpha or depth: egui anti-aliases its own shapes (feathering)
+/// and needs neither. The browser keeps the first context's attributes, so
+/// eframe's own `getContext("webgl2")` gets this one. On software rendering
+/// (no GPU) multisampling would be most of each frame's cost. If WebGL2 is
+/// missing, eframe falls back to WebGL1 with the browser's defaults.
+fn prepare_webgl_context(canvas: &web_sys::HtmlCanvasElement) {
+    let attributes = js_sys::Object::new();
+    for (key, value) in [
+        ("antialias", false),
+        ("alpha", false),
+        ("depth", false),
+        ("stencil", false),
+        ("premultipliedAlpha", true),
+    ] {
+        let _ = js_sys::Reflect::set(
+            &attributes,
+            &JsValue::from_str(key),
+            &JsValue::from_bool(value),
+        );
+    }
+    let _ = canvas.get_context_with_context_options("webgl2", &attributes);
 }
 
 fn find_canvas() -> Option<web_sys::HtmlCanvasElement> {
