@@ -225,6 +225,12 @@ impl eframe::App for App {
         persist::store(storage, &self.saved());
     }
 
+    /// The panels' colour: the panels then paint no background of their own
+    /// (see `panels::unfilled`).
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        visuals.panel_fill.to_normalized_gamma_f32()
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         let frame_start = web::now_ms();
@@ -247,9 +253,11 @@ impl eframe::App for App {
 
         let side = self.side_panel_ui(ui);
         self.plots_panel_ui(ui);
-        let walker = egui::CentralPanel::default().show(ui, |ui| {
-            walker_view::walker_ui(ui, &self.sim, self.controller_name());
-        });
+        let walker = egui::CentralPanel::default()
+            .frame(panels::unfilled(egui::Frame::central_panel(ui.style())))
+            .show(ui, |ui| {
+                walker_view::walker_ui(ui, &self.sim, self.controller_name());
+            });
         status::record_rect("walker", walker.response.rect);
         for a in side.actions {
             self.apply(a);

@@ -11,6 +11,13 @@ use super::{
     phase_plot, plots, runs, share, status,
 };
 
+/// A panel frame without its fill. The canvas is cleared to the panel colour
+/// (`App::clear_color`), so a filled panel would paint a second full-size
+/// layer every frame: on software rendering (no GPU) a large share of the frame.
+pub(super) fn unfilled(frame: egui::Frame) -> egui::Frame {
+    frame.fill(egui::Color32::TRANSPARENT)
+}
+
 /// The bottom panel's plots, left to right (names in `lcl_status().layout`).
 const PLOT_NAMES: [&str; 4] = ["phase_plot", "energy_plot", "torque_plot", "learning_plot"];
 
@@ -40,7 +47,9 @@ impl App {
         let share_now = self.share_url();
         if let Some(notice) = &self.notice {
             let mut keep = true;
-            egui::Panel::top("notice").show(ui, |ui| keep = share::notice_ui(ui, notice));
+            egui::Panel::top("notice")
+                .frame(unfilled(egui::Frame::side_top_panel(ui.style())))
+                .show(ui, |ui| keep = share::notice_ui(ui, notice));
             if !keep {
                 self.notice = None;
             }
@@ -49,6 +58,7 @@ impl App {
         let mut file_actions = Vec::new();
         let mut change_choice = None;
         let controls = egui::Panel::left("controls")
+            .frame(unfilled(egui::Frame::side_top_panel(ui.style())))
             .resizable(false)
             .exact_size(300.0)
             .show(ui, |ui| {
@@ -101,6 +111,7 @@ impl App {
     /// The bottom panel of plots.
     pub(super) fn plots_panel_ui(&mut self, ui: &mut egui::Ui) {
         let plots_panel = egui::Panel::bottom("plots")
+            .frame(unfilled(egui::Frame::side_top_panel(ui.style())))
             .resizable(false)
             .exact_size(PLOT_HEIGHT + 40.0)
             .show(ui, |ui| {
