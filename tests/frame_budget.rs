@@ -67,7 +67,7 @@ fn fast_mode_takes_most_of_a_slow_frame() {
         "learning {learning} ms"
     );
     assert!(learning <= FAST_MAX_BUDGET_MS, "learning {learning} ms");
-    // Drawing takes 30 ms: learning gets about ¾ of the frame (3 × 30 = 90 ms budget).
+    // Drawing takes 30 ms: a 3 × 30 = 90 ms budget, of which learning takes about ¾.
     let (b, learning) = simulate(true, 0.13, 30.0, 200);
     assert!(
         (b.budget_ms() - 90.0).abs() < 1.0,
@@ -92,8 +92,45 @@ fn bad_timings_keep_the_count() {
     assert_eq!(b.episodes(), k);
     b.ran(1.0, 0);
     assert_eq!(b.episodes(), k);
-    b.note_interval(f64::INFINITY);
-    b.note_interval(-5.0);
-    assert_eq!(b.budget_ms(), FRAME_BUDGET_MS);
     assert!(b.episodes() >= 1);
+    let mut fast = FrameBudget::default();
+    fast.fast = true;
+    fast.note_interval(f64::INFINITY);
+    fast.note_interval(f64::NAN);
+    fast.note_interval(-5.0);
+    assert_eq!(
+        fast.budget_ms(),
+        FAST_BUDGET_MS,
+        "bad intervals are ignored"
+    );
+}
+
+#[test]
+fn a_long_gap_does_not_hold_the_fast_budget() {
+    // Fast mode on a quick GPU frame (4 ms besides learning), then the tab is
+    // hidden for 10 s: the budget is back at its floor within a few frames.
+    let mut b = FrameBudget::default();
+    b.fast = true;
+    let mut learning = 0.0;
+    let mut frame = |b: &mut FrameBudget, other_ms: f64| {
+        b.note_interval(learning + other_ms);
+        let k = b.episodes();
+        learning = k as f64 * 0.13;
+        b.ran(learning, k);
+    };
+    for _ in 0..100 {
+        frame(&mut b, 4.0);
+    }
+    assert_eq!(b.budget_ms(), FAST_BUDGET_MS);
+    frame(&mut b, 10_000.0);
+    let mut frames = 0;
+    while b.budget_ms() > FAST_BUDGET_MS {
+        frame(&mut b, 4.0);
+        frames += 1;
+        assert!(
+            frames <= 10,
+            "budget {} ms after {frames} frames",
+            b.budget_ms()
+        );
+    }
 }

@@ -1,8 +1,9 @@
 //! How much learning one frame does: a number of PoWER episodes, adapted from
 //! the measured time per episode so that learning takes about ¾ of a time
 //! budget. The budget is 8 ms, which leaves room for drawing at 60 fps, or in
-//! "learn fast, draw less" mode ¾ of the frame interval (at least 45 ms, at
-//! most 200 ms), so learning gets most of each frame even where drawing is slow.
+//! "learn fast, draw less" mode three times what the rest of a frame takes
+//! (at least 45 ms, at most 200 ms), so learning gets most of each frame
+//! (about 70 %) even where drawing is slow.
 
 /// Learning work per frame, ms: leaves room for drawing at 60 fps.
 pub const FRAME_BUDGET_MS: f64 = 8.0;
@@ -11,8 +12,11 @@ pub const FAST_BUDGET_MS: f64 = 45.0;
 /// Most learning work per frame in fast mode, ms (reached only where drawing
 /// is slow, e.g. software rendering; the page still answers within it).
 pub const FAST_MAX_BUDGET_MS: f64 = 200.0;
-/// Fast mode's target share of each frame interval spent on learning.
+/// Fast mode's budget as a share of the frame interval if learning used all of it.
 const FAST_SHARE: f64 = 0.75;
+/// A longer rest of a frame (a hidden tab, a stall) counts as this much, ms,
+/// so that one long gap does not hold the fast budget at its cap for seconds.
+const MAX_OTHER_SAMPLE_MS: f64 = 100.0;
 /// Episodes in the first frame.
 const START_EPISODES: usize = 5;
 /// Most episodes per frame.
@@ -59,6 +63,7 @@ impl FrameBudget {
     pub fn note_interval(&mut self, interval_ms: f64) {
         let other = interval_ms - self.last_ms;
         if other.is_finite() && other >= 0.0 {
+            let other = other.min(MAX_OTHER_SAMPLE_MS);
             self.other_ms = Some(self.other_ms.map_or(other, |o| 0.8 * o + 0.2 * other));
         }
     }
