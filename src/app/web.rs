@@ -123,7 +123,15 @@ fn prepare_webgl_context(canvas: &web_sys::HtmlCanvasElement) {
             &JsValue::from_bool(value),
         );
     }
-    let _ = canvas.get_context_with_context_options("webgl2", &attributes);
+    // An opaque canvas starts black; show the panel colour until egui's first paint.
+    let context = canvas.get_context_with_context_options("webgl2", &attributes);
+    if let Ok(Some(gl)) = context
+        && let Ok(gl) = gl.dyn_into::<web_sys::WebGl2RenderingContext>()
+    {
+        let [r, g, b, _] = egui::Visuals::dark().panel_fill.to_normalized_gamma_f32();
+        gl.clear_color(r, g, b, 1.0);
+        gl.clear(web_sys::WebGl2RenderingContext::COLOR_BUFFER_BIT);
+    }
 }
 
 fn find_canvas() -> Option<web_sys::HtmlCanvasElement> {
