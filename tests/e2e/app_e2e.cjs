@@ -302,7 +302,7 @@ async function main() {
   // "Learn fast, draw less": fewer frames, so less SwiftShader painting competes for the CPU.
   check((await command(timed.page, { set: { fast: true } })) === 'ok', 'fast mode command accepted');
   const it0 = (await status(timed.page)).iteration;
-  // The fast budget (45 ms) holds more than one iteration here (about 13 ms
+  // The fast budget (45–200 ms) holds more than one iteration here (about 13 ms
   // each), so the app must carry a frame's slice across iteration ends.
   let mostEpisodes = 0;
   w = await waitStatus(timed.page, 'fast-mode learning', 120000, (x) => {
