@@ -2,7 +2,9 @@
 //! and chromedriver; `scripts/test.sh` runs them):
 //! - the core's golden determinism hashes, computed in the browser, equal the
 //!   pinned native ones (the same tests as `tests/golden.rs`);
-//! - the app starts on a canvas, fits a policy and a PoWER iteration advances.
+//! - the app starts on a canvas, fits a policy and a PoWER iteration advances;
+//! - the learning worker's exports, called in this page as two participants,
+//!   give the same run as one `Power`.
 //!
 //! `CHROMEDRIVER=/usr/bin/chromedriver WASM_BINDGEN_TEST_TIMEOUT=600 \
 //!  cargo test --release --target wasm32-unknown-unknown --test browser`
@@ -125,4 +127,76 @@ async fn app_starts_on_a_canvas_and_a_learning_iteration_advances() {
     drop(app);
     assert_eq!(lcl_command(r#"{"action":"pause"}"#), "ok");
     runner.destroy();
+}
+
+#[wasm_bindgen_test]
+fn the_worker_exports_run_a_split_batch_like_one_power() {
+    use limit_cycle_lab::app::{
+        WorkerMessage, lcl_worker_compute, lcl_worker_receive, lcl_worker_setup, lcl_worker_target,
+    };
+    use limit_cycle_lab::control::rbf::RbfBasis;
+    use limit_cycle_lab::control::{Param, Policy};
+    use limit_cycle_lab::learn::split_setup::SplitSetup;
+    use limit_cycle_lab::learn::{Power, PowerSettings};
+    use limit_cycle_lab::model::Swm;
+
+    // A small PF policy with all-zero weights: a passive walker plus noise.
+    let centers = vec![[-0.2, -0.4], [0.0, 0.0], [0.2, 0.4]];
+    let basis = RbfBasis::new(centers, 2.0).expect("basis");
+    let policy = Policy::new(Param::Pf, basis, vec![0.0; 3]).expect("policy");
+    let model = Swm::reference();
+    let settings = PowerSettings {
+        batch: 6,
+        elite: 2,
+        iterations: 2,
+        variance_start: 1e-8,
+        variance_end: 1e-10,
+        ..PowerSettings::default()
+    };
+    let mut reference = Power::new(model, policy.clone(), settings, 21).expect("power");
+    while reference.next_iter().is_some() {}
+
+    // This page's one instance plays both participants: it holds one setup at
+    // a time, so each share is computed by a fresh participant of the right index
+    // that is first given the shares the other already sent.
+    let setup = |k: usize| SplitSetup::new(1, k, 2, &model, &policy, settings, 21, 1).to_json();
+    let mut sent: Vec<String> = Vec::new();
+    for iteration in 1..=settings.iterations {
+        for k in 0..2 {
+            assert_eq!(lcl_worker_setup(&setup(k)), "");
+            for m in &sent {
+                assert_eq!(lcl_worker_receive(m), "");
+            }
+            lcl_worker_target(2, iteration);
+            assert_eq!(
+                lcl_worker_compute(),
+                "",
+                "a target for another run is ignored"
+            );
+            lcl_worker_target(1, iteration);
+            let out = lcl_worker_compute();
+            let msg: WorkerMessage = serde_json::from_str(&out).expect("a share");
+            let share = msg.share.expect("share");
+            assert_eq!((share.iteration, share.from), (iteration, k));
+            sent.push(out);
+        }
+    }
+    assert!(lcl_worker_setup("{").starts_with("bad worker setup"));
+    assert_eq!(
+        lcl_worker_compute(),
+        "",
+        "a failed setup leaves nothing to run"
+    );
+    // The observer: the page's own copy completes both iterations from the shares.
+    let mut trials = vec![Power::new(model, policy, settings, 21).expect("power")];
+    let mut collector = limit_cycle_lab::learn::split::Collector::new(2);
+    for m in &sent {
+        let msg: WorkerMessage = serde_json::from_str(m).expect("message");
+        collector
+            .receive(&mut trials, msg.share.expect("share"), &mut Vec::new())
+            .expect("receive");
+    }
+    let bits = |p: &Power| p.returns().iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&trials[0]), bits(&reference));
+    assert_eq!(trials[0].policy().weights(), reference.policy().weights());
 }

@@ -57,7 +57,7 @@ impl Default for PanelSettings {
 }
 
 /// What the learning run shows in the panel.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct LearnView {
     /// Learning frame by frame.
     pub running: bool,
@@ -71,8 +71,10 @@ pub struct LearnView {
     pub returns: (f64, f64),
     /// σ² of the current iteration.
     pub variance: f64,
-    /// Episodes per frame and the last frame's learning time, ms.
-    pub load: (usize, f64),
+    /// Where and how fast learning runs, one line.
+    pub pace: String,
+    /// Why the web workers stopped, if they did.
+    pub note: Option<String>,
 }
 
 /// Everything the panel reads.
@@ -243,9 +245,9 @@ fn learn_ui(ui: &mut Ui, view: &PanelView<'_>, actions: &mut Vec<Action>) {
     ui.label(RichText::new("Learning (PoWER)").strong());
     // Without a policy, "learn" fits one of the selected form first.
     let can_learn = view.fitting.is_none();
-    let finished = view.learn.is_some_and(|l| l.finished);
+    let finished = view.learn.as_ref().is_some_and(|l| l.finished);
     ui.horizontal(|ui| {
-        let label = if view.learn.is_some_and(|l| l.running) {
+        let label = if view.learn.as_ref().is_some_and(|l| l.running) {
             "pause learning"
         } else if finished {
             "learn more"
@@ -270,7 +272,7 @@ fn learn_ui(ui: &mut Ui, view: &PanelView<'_>, actions: &mut Vec<Action>) {
             actions.push(Action::OneIteration);
         }
     });
-    match view.learn {
+    match &view.learn {
         None if view.controller == "passive" => {
             ui.label(RichText::new("learn fits a policy first").small());
         }
@@ -279,9 +281,16 @@ fn learn_ui(ui: &mut Ui, view: &PanelView<'_>, actions: &mut Vec<Action>) {
             let (i, n) = l.iteration;
             ui.add(ProgressBar::new(l.progress).text(format!("iteration {i}/{n}")));
             ui.label(format!(
-                "return {:.4}   best {:.4}\nσ² = {:.1e}   {} episodes/frame ({:.1} ms)",
-                l.returns.0, l.returns.1, l.variance, l.load.0, l.load.1
+                "return {:.4}   best {:.4}\nσ² = {:.1e}   {}",
+                l.returns.0, l.returns.1, l.variance, l.pace
             ));
+            if let Some(note) = &l.note {
+                ui.label(
+                    RichText::new(note)
+                        .small()
+                        .color(ui.visuals().warn_fg_color),
+                );
+            }
         }
     }
 }

@@ -10,6 +10,22 @@ use crate::control::initial::FitSettings;
 use crate::control::provenance::fit_provenance;
 
 impl App {
+    /// Starts the learning workers (`workers=0` in the URL: none). Without
+    /// them, the page learns in slices of its own frames.
+    pub(super) fn start_workers(&mut self) {
+        let count = self
+            .worker_count
+            .unwrap_or_else(super::worker_pool::default_count);
+        if count == 0 {
+            return;
+        }
+        let ctx = self.ctx.clone();
+        match super::worker_pool::WorkerPool::spawn(count, move || ctx.request_repaint()) {
+            Ok(pool) => self.workers = Some(std::rc::Rc::new(pool)),
+            Err(e) => log::info!("learning runs in the page: {e}"),
+        }
+    }
+
     pub(super) fn start_fit(&mut self, param: Param) {
         self.retire_learning();
         self.model_change = None;
@@ -35,7 +51,19 @@ impl App {
             return false;
         };
         let s = self.learn_settings;
-        match LearnJob::new(*self.sim.model(), policy, s.power, s.seed, s.trials) {
+        // A pool that failed to load stays unused; the page learns itself.
+        if self.workers.as_ref().is_some_and(|p| p.failure().is_some()) {
+            self.workers = None;
+        }
+        let workers = self.workers.clone();
+        match LearnJob::new(
+            *self.sim.model(),
+            policy,
+            s.power,
+            s.seed,
+            s.trials,
+            workers,
+        ) {
             Ok(job) => {
                 self.learn = Some(job);
                 true
@@ -105,7 +133,8 @@ impl App {
             progress: l.iteration_progress(),
             returns: l.returns(),
             variance: l.variance(),
-            load: l.load(),
+            pace: l.pace(),
+            note: l.note().map(str::to_owned),
         })
     }
 

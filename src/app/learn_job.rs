@@ -1,98 +1,62 @@
 //! PoWER learning in slices (thesis Section 3): N seeded trials (trial t uses
 //! seed S + t, as `lcl learn`), advanced a slice per frame; the slice's size
 //! comes from [`FrameBudget`].
+//! With web workers ([`super::learn_remote`]) the workers run the episodes
+//! and this job completes the same iterations from their returns; if they
+//! fail, it goes on by itself from the last complete iteration.
 //! The walker shows the primary trial (t = 0).
+
+use std::rc::Rc;
 
 use crate::control::Policy;
 use crate::learn::{IterReport, Power, PowerSettings, TrialCurve};
 use crate::model::Swm;
 
 use super::frame_budget::FrameBudget;
+use super::learn_remote::Remote;
+pub use super::learn_trial::CurvePoint;
+use super::learn_trial::Trial;
+use super::worker_pool::WorkerPool;
 
 /// Iteration times kept for the median.
 const TIMED_ITERATIONS: usize = 20;
 
-/// One point of a learning curve.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CurvePoint {
-    /// Iteration (0 = the initial policy).
-    pub iteration: usize,
-    /// Noise-free return after the update.
-    pub noise_free_return: f64,
-    /// Mean return of the perturbed batch (`None` for iteration 0).
-    pub batch_mean: Option<f64>,
-    /// Best noise-free return so far.
-    pub best_return: f64,
-}
-
-/// One seeded trial and its curve.
-#[derive(Debug)]
-struct Trial {
-    seed: u64,
-    power: Power,
-    curve: Vec<CurvePoint>,
-    /// Learning time spent on the current iteration so far, ms.
-    spent_ms: f64,
-}
-
-impl Trial {
-    fn record(&mut self, report: Option<IterReport>) -> Option<IterReport> {
-        if let Some(r) = &report {
-            self.curve.push(CurvePoint {
-                iteration: r.iteration,
-                noise_free_return: r.noise_free_return,
-                batch_mean: Some(r.batch_mean),
-                best_return: r.best_return,
-            });
-        }
-        report
-    }
-
-    /// Episodes done over the whole run (to keep the trials in step).
-    fn episodes_done(&self) -> usize {
-        let per_iter = self.power.settings().batch + 1;
-        self.power.iteration() * per_iter
-            + per_iter.saturating_sub(self.power.episodes_left_in_iteration())
-    }
-}
-
 /// A learning run of one or more trials.
 #[derive(Debug)]
 pub struct LearnJob {
-    trials: Vec<Trial>,
+    pub(super) trials: Vec<Trial>,
     running: bool,
     /// How much learning each frame does.
     pub budget: FrameBudget,
     /// Recent iteration times, ms (all trials).
     iteration_ms: Vec<f64>,
+    /// The workers running the episodes, if the page has them.
+    pub(super) remote: Option<Remote>,
+    /// Why the workers stopped, once they did.
+    pub(super) note: Option<String>,
 }
 
 impl LearnJob {
     /// Starts `trials` PoWER trials on `model` from `initial` with `settings`,
-    /// trial t with noise seed `seed + t` (runs each noise-free initial episode).
+    /// trial t with noise seed `seed + t` (runs each noise-free initial episode),
+    /// on `workers` if given.
     pub fn new(
         model: Swm,
         initial: Policy,
         settings: PowerSettings,
         seed: u64,
         trials: usize,
+        workers: Option<Rc<WorkerPool>>,
     ) -> Result<Self, String> {
+        let remote =
+            workers.map(|pool| Remote::new(pool, &model, &initial, settings, seed, trials.max(1)));
         let trials = (0..trials.max(1) as u64)
             .map(|t| {
                 let seed = seed.wrapping_add(t);
-                let power = Power::new(model, initial.clone(), settings, seed)?;
-                let j0 = power.noise_free_return();
-                Ok(Trial {
+                Ok(Trial::new(
                     seed,
-                    power,
-                    curve: vec![CurvePoint {
-                        iteration: 0,
-                        noise_free_return: j0,
-                        batch_mean: None,
-                        best_return: j0,
-                    }],
-                    spent_ms: 0.0,
-                })
+                    Power::new(model, initial.clone(), settings, seed)?,
+                ))
             })
             .collect::<Result<Vec<_>, String>>()?;
         Ok(Self {
@@ -100,10 +64,12 @@ impl LearnJob {
             running: false,
             budget: FrameBudget::default(),
             iteration_ms: Vec::new(),
+            remote,
+            note: None,
         })
     }
 
-    fn primary(&self) -> &Power {
+    pub(super) fn primary(&self) -> &Power {
         &self.trials[0].power
     }
 
@@ -115,6 +81,10 @@ impl LearnJob {
     /// Starts or pauses.
     pub fn set_running(&mut self, running: bool) {
         self.running = running;
+        let total = self.settings().iterations;
+        if let Some(r) = &mut self.remote {
+            r.set_target(if running { total } else { 0 });
+        }
     }
 
     /// One frame's slice when running: up to the frame's episode budget, each
@@ -128,6 +98,9 @@ impl LearnJob {
         now_ms: impl Fn() -> f64,
         interval_ms: Option<f64>,
     ) -> Option<IterReport> {
+        if let Some(report) = self.poll_remote(now_ms()) {
+            return report;
+        }
         if !self.is_running() {
             return None;
         }
@@ -172,6 +145,18 @@ impl LearnJob {
     /// [`frame`](Self::frame), which always advances the one furthest behind.
     /// Once the primary is done, it finishes the iteration of the trial furthest behind.
     pub fn one_iteration(&mut self, now_ms: impl Fn() -> f64) -> Option<IterReport> {
+        // With workers the iteration arrives in a later frame; a second
+        // request before it did asks for one more.
+        let (done, total) = (self.primary().iteration(), self.settings().iterations);
+        if let Some(r) = &mut self.remote {
+            let target = if r.target() > done {
+                r.target() + 1
+            } else {
+                done + 1
+            };
+            r.set_target(target.min(total));
+            return None;
+        }
         let t = if self.trials[0].power.is_finished() {
             self.furthest_behind()?
         } else {
@@ -231,8 +216,13 @@ impl LearnJob {
         (self.primary().iteration(), self.settings().iterations)
     }
 
-    /// Fraction of the primary trial's current iteration done, 0..1.
+    /// Fraction of the primary trial's current iteration done, 0..1 (with
+    /// web workers, of the whole run: the page sees only complete iterations).
     pub fn iteration_progress(&self) -> f32 {
+        if self.remote.is_some() {
+            let (i, n) = self.iteration();
+            return i as f32 / n.max(1) as f32;
+        }
         let total = self.settings().batch + 1;
         let left = self.primary().episodes_left_in_iteration().min(total);
         (total - left) as f32 / total as f32
@@ -253,13 +243,20 @@ impl LearnJob {
         self.primary().variance()
     }
 
-    /// Episodes the last frame ran and its learning time, ms.
+    /// Episodes the last frame ran (with workers: completed) and its learning time, ms.
     pub fn load(&self) -> (usize, f64) {
-        self.budget.last_frame()
+        match &self.remote {
+            Some(r) => (r.last_episodes(), 0.0),
+            None => self.budget.last_frame(),
+        }
     }
 
-    /// Median learning time of one iteration in the page, ms.
+    /// Median time of one iteration in the page, ms: the sum of its slices,
+    /// or with workers the wall time between iterations.
     pub fn iteration_ms(&self) -> Option<f64> {
+        if let Some(r) = &self.remote {
+            return r.iteration_ms();
+        }
         let mut v = self.iteration_ms.clone();
         if v.is_empty() {
             return None;

@@ -82,9 +82,10 @@ pub fn learn_settings_ui(ui: &mut Ui, s: &mut LearnSettings) {
     .on_hover_text("σ = √σ², the standard deviation of the Gaussian noise added to each weight.");
     ui.checkbox(&mut s.fast, "learn fast, draw less")
         .on_hover_text(
-            "Spends most of each frame on rollouts (45 ms or more instead of 8 ms, up to 200 ms \
-         where drawing is slow): learning runs several times faster while the animation and \
-         plots update less often.",
+            "With web workers (the default), the page draws 10 frames per second so that the \
+         workers get the CPU. Without them (workers=0 in the URL), spends most of each frame on \
+         rollouts (45 ms or more instead of 8 ms, up to 200 ms where drawing is slow). Either \
+         way learning runs faster while the animation and plots update less often.",
         );
     egui::CollapsingHeader::new("advanced")
         .default_open(false)

@@ -22,7 +22,9 @@ mod gait_panel;
 mod help;
 mod jobs;
 mod learn_job;
+mod learn_remote;
 mod learn_settings;
+mod learn_trial;
 mod model_change;
 mod overlay;
 mod panels;
@@ -41,8 +43,13 @@ mod table_panel;
 mod walker_sim;
 mod walker_view;
 mod web;
+mod worker_entry;
+mod worker_pool;
 
 pub use web::{lcl_command, lcl_status, start};
+pub use worker_entry::{
+    WorkerMessage, lcl_worker_compute, lcl_worker_receive, lcl_worker_setup, lcl_worker_target,
+};
 
 use controls::{Action, PanelSettings};
 use fit_job::FitJob;
@@ -56,6 +63,9 @@ use walker_sim::WalkerSim;
 use crate::control::Case;
 use crate::control::initial::TrainingData;
 use crate::model::{State, Swm, SwmParams};
+
+/// Frame interval of "learn fast, draw less" while web workers learn.
+const FAST_FRAME_INTERVAL: std::time::Duration = std::time::Duration::from_millis(100);
 
 /// The page title, also shown as the heading.
 pub const TITLE: &str = "Limit Cycle Lab";
@@ -99,6 +109,10 @@ pub struct App {
     runs: runs::Runs,
     /// The notice after a slope or foot-mass change.
     model_change: Option<model_change::ModelChange>,
+    /// `workers=N` from the URL (None: [`worker_pool::default_count`]).
+    worker_count: Option<usize>,
+    /// The web workers learning runs on (None: the page learns itself).
+    workers: Option<std::rc::Rc<worker_pool::WorkerPool>>,
 }
 
 impl App {
@@ -137,12 +151,15 @@ impl App {
             file_note: None,
             runs: runs::Runs::default(),
             model_change: None,
+            worker_count: None,
+            workers: None,
         };
         if let Some(saved) = persist::load(cc.storage) {
             app.restore(saved);
         }
         // The share link's query overrides what was stored.
         app.apply_query(&web::location_search());
+        app.start_workers();
         app
     }
 
@@ -272,10 +289,20 @@ impl eframe::App for App {
         self.frames.work_done(frame_start, web::now_ms());
         self.publish_status();
         let gait_busy = self.gait.work();
-        let busy = gait_busy
-            || self.fit.is_some()
-            || self.learn.as_ref().is_some_and(LearnJob::is_running);
-        if self.playback.playing || busy {
+        let busy =
+            gait_busy || self.fit.is_some() || self.learn.as_ref().is_some_and(LearnJob::is_busy);
+        // "Learn fast, draw less" with web workers: 10 frames/s leave the CPU to them.
+        let draw_less = self.learn_settings.fast
+            && self
+                .learn
+                .as_ref()
+                .is_some_and(|l| l.workers() > 0 && l.is_running());
+        if let Some(pool) = &self.workers {
+            pool.set_wake_on_share(!draw_less);
+        }
+        if draw_less {
+            ctx.request_repaint_after(FAST_FRAME_INTERVAL);
+        } else if self.playback.playing || busy {
             ctx.request_repaint();
         }
     }

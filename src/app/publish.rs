@@ -54,6 +54,8 @@ impl App {
             earlier_runs: self.runs.list().len(),
             trials: learn.map_or(0, LearnJob::trial_count),
             power_iteration_ms: learn.and_then(LearnJob::iteration_ms),
+            workers: learn.map_or(0, LearnJob::workers),
+            workers_note: learn.and_then(|l| l.note().map(str::to_owned)),
             episodes_last_frame: learn.map(|l| l.load().0),
             layout: status::take_layout(),
         });

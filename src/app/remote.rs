@@ -93,6 +93,7 @@ impl App {
         if let Some(seed) = q.seed {
             self.learn_settings.seed = seed;
         }
+        self.worker_count = q.workers;
         let mut notices = q.notices;
         if let Err(e) = q.learn.apply(&mut self.learn_settings) {
             notices.push(e);

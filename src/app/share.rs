@@ -19,6 +19,8 @@ pub struct Query {
     pub autostart_learn: bool,
     /// σ²_end, reward, batch, elite, iterations, horizon, trials.
     pub learn: LearnPatch,
+    /// `workers=N`: web workers for learning (0: learn in the page itself).
+    pub workers: Option<usize>,
     /// What was wrong with the query, one line per problem.
     pub notices: Vec<String>,
 }
@@ -73,6 +75,16 @@ pub fn parse(search: &str) -> Query {
                 Ok(())
             }
             "autostart" => Err(format!("autostart {v:?}: only autostart=learn is known")),
+            "workers" => match v.trim().parse::<usize>() {
+                Ok(n) if n <= super::worker_pool::MAX_WORKERS => {
+                    q.workers = Some(n);
+                    Ok(())
+                }
+                _ => Err(format!(
+                    "workers {v:?}: expected 0 to {} (0 learns in the page itself)",
+                    super::worker_pool::MAX_WORKERS
+                )),
+            },
             other => q
                 .learn
                 .parse_pair(other, &v)

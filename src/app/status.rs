@@ -89,10 +89,16 @@ pub struct Status {
     pub earlier_runs: usize,
     /// Trials of the current learning run (0 without one).
     pub trials: usize,
-    /// Median time of one PoWER iteration in the page, ms (sum of its slices).
+    /// Median time of one PoWER iteration in the page, ms: the sum of its
+    /// slices, or with web workers the wall time between iterations.
     pub power_iteration_ms: Option<f64>,
+    /// Web workers running the current run's episodes (0: the page itself).
+    pub workers: usize,
+    /// Why the workers stopped, if they did.
+    pub workers_note: Option<String>,
     /// Learning episodes the last frame ran (adapted to the frame budget;
-    /// more than a batch + 1 means the frame spanned an iteration end).
+    /// more than a batch + 1 means the frame spanned an iteration end); with
+    /// web workers, the episodes of the iterations it completed from their shares.
     pub episodes_last_frame: Option<usize>,
     /// Where panels and some controls were drawn in the last frame, as
     /// `[x, y, width, height]` in CSS px from the canvas' top left (browser

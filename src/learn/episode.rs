@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::control::Controller;
+use crate::control::{Controller, Policy};
 use crate::integrate::Tolerances;
 use crate::learn::reward::{RewardWeights, StepFacts, step_reward};
 use crate::model::{State, Swm};
@@ -83,5 +83,19 @@ pub fn rollout<C: Controller + ?Sized>(
         rewards,
         fell,
         work_per_step: work / n,
+    }
+}
+
+/// The return of one perturbed episode: `policy`'s basis with `weights`
+/// (0 if the weights do not fit the basis).
+pub fn episode_return(
+    model: &Swm,
+    policy: &Policy,
+    settings: &EpisodeSettings,
+    weights: Vec<f64>,
+) -> f64 {
+    match policy.with_weights(weights) {
+        Ok(p) => rollout(model, &p, settings).ret,
+        Err(_) => 0.0,
     }
 }

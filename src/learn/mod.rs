@@ -7,6 +7,8 @@ pub mod episode;
 pub mod noise;
 pub mod power;
 pub mod reward;
+pub mod split;
+pub mod split_setup;
 pub mod trials;
 
 pub use curve_file::{CurveFile, TrialCurve};

@@ -9,7 +9,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::control::Policy;
-use crate::learn::episode::{EpisodeSettings, rollout};
+use crate::learn::episode::{EpisodeSettings, episode_return, rollout};
 use crate::learn::noise::Gaussian;
 use crate::math;
 use crate::model::Swm;
@@ -254,10 +254,7 @@ impl Power {
         let returns: Vec<f64> = pending
             .into_iter()
             .take(budget)
-            .map(|w| match self.policy.with_weights(w) {
-                Ok(p) => rollout(&self.model, &p, &self.settings.episode).ret,
-                Err(_) => 0.0,
-            })
+            .map(|w| episode_return(&self.model, &self.policy, &self.settings.episode, w))
             .collect();
         self.submit(&returns)
     }
@@ -307,6 +304,12 @@ impl Power {
         };
         self.perturbations.clear();
         report
+    }
+}
+
+impl AsMut<Power> for Power {
+    fn as_mut(&mut self) -> &mut Power {
+        self
     }
 }
 

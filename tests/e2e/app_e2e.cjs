@@ -8,7 +8,8 @@
 // position makes `iteration` grow; keyboard L pauses; a slope change while
 // learning pauses it and checks the policy; export/import of the policy
 // through the download and the file dialog (a broken file gives a message);
-// a bad URL parameter shows the notice; frame_ms_p95 is reported.
+// a bad URL parameter shows the notice; frame_ms_p95 is reported; learning
+// runs in web workers by default and gives the same returns as without them.
 // Screenshots of every panel go to OUT_DIR; the figures to OUT_DIR/e2e.json.
 'use strict';
 
@@ -291,8 +292,9 @@ async function main() {
   }
   await shared.context.close();
 
-  // In-page PoWER timing on the benchmark's case (slope-modified, unconstrained, 100 × 10 strides).
-  const timed = await newPage(browser, base + '?case=slope-modified&param=unconstrained&autostart=learn', errors);
+  // In-page PoWER timing on the benchmark's case (slope-modified, unconstrained,
+  // 100 × 10 strides), learning in slices of the page's own frames (workers=0).
+  const timed = await newPage(browser, base + '?case=slope-modified&param=unconstrained&autostart=learn&workers=0', errors);
   w = await waitStatus(timed.page, 'benchmark-case learning', 120000, (x) => x.iteration >= 4);
   if (check(w.ok && typeof w.s.power_iteration_ms === 'number', 'in-page PoWER iteration timed', w.s.power_iteration_ms)) {
     figures.power_iteration_ms_in_page_slope_unconstrained = w.s.power_iteration_ms;
@@ -317,6 +319,67 @@ async function main() {
       `${mostEpisodes} episodes per frame`);
   }
   await timed.context.close();
+
+  // The same learning in web workers (the default), normal and fast mode.
+  const worked = await newPage(browser, base + '?case=slope-modified&param=unconstrained&iterations=200&autostart=learn', errors);
+  w = await waitStatus(worked.page, 'learning in web workers', 120000, (x) => x.iteration >= 10);
+  if (check(w.ok && w.s.workers >= 1 && w.s.workers_note === null, 'learning runs in web workers',
+    `${w.s.workers} workers, note ${w.s.workers_note}`)) {
+    figures.workers = w.s.workers;
+    figures.power_iteration_ms_workers = w.s.power_iteration_ms;
+    figures.frame_ms_p95_workers_headless = w.s.frame_ms_p95;
+    figures.work_ms_p95_workers = w.s.work_ms_p95;
+  }
+  check((await command(worked.page, { set: { fast: true } })) === 'ok', 'fast mode command accepted (workers)');
+  const wit0 = (await status(worked.page)).iteration;
+  w = await waitStatus(worked.page, 'fast-mode learning in web workers', 120000,
+    (x) => x.iteration >= wit0 + 40);
+  if (check(w.ok, 'fast mode with web workers runs', `${w.s.iteration} iterations`)) {
+    figures.power_iteration_ms_workers_fast_mode = w.s.power_iteration_ms;
+    figures.workers_fast_mode_iterations_per_s = (w.s.iteration - wit0) / (w.ms / 1000);
+    figures.frame_ms_p95_workers_fast_mode_headless = w.s.frame_ms_p95;
+  }
+  await worked.context.close();
+
+  // Web workers learn exactly what the page learns by itself: two trials, five
+  // iterations, with two workers and with none; the returns must agree to the bit.
+  const finals = [];
+  for (const workers of [0, 2]) {
+    const q = `?case=slope-modified&param=pf&seed=9&trials=2&iterations=5&autostart=learn&workers=${workers}`;
+    const run = await newPage(browser, base + q, errors);
+    w = await waitStatus(run.page, `5 iterations with workers=${workers}`, 120000,
+      (x) => x.iteration >= 5 && !x.learning);
+    finals.push(w.ok ? [w.s.workers, w.s.last_return, w.s.best_return, w.s.workers_note] : null);
+    await run.context.close();
+  }
+  check(finals[0] && finals[1] && finals[0][0] === 0 && finals[1][0] === 2 && finals[1][3] === null,
+    'the determinism runs used 0 and 2 workers', JSON.stringify(finals));
+  check(finals[0] && finals[1] && finals[0][1] === finals[1][1] && finals[0][2] === finals[1][2],
+    'web workers give the same returns as the page alone', JSON.stringify(finals));
+
+  // A worker that fails after three shares: the page goes on by itself from the
+  // last complete iteration, says so, and ends with the same returns.
+  const failing = {};
+  failing.context = await browser.newContext({ viewport: VIEWPORT });
+  failing.page = await failing.context.newPage();
+  failing.page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  failing.page.on('pageerror', (e) => errors.push(String(e)));
+  const script = fs.readFileSync(path.join(__dirname, '..', '..', 'web', 'learn_worker.js'), 'utf8')
+    .replace('const msg = wasm.lcl_worker_compute();',
+      "if (--sharesLeft < 0) throw new Error('e2e: the worker stops'); const msg = wasm.lcl_worker_compute();");
+  await failing.page.route('**/learn_worker.js', (route) => route.fulfill({
+    contentType: 'text/javascript', body: 'let sharesLeft = 3;\n' + script }));
+  await failing.page.goto(base + '?case=slope-modified&param=pf&seed=9&trials=2&iterations=5&autostart=learn&workers=1');
+  await failing.page.waitForFunction(
+    () => window.wasmBindings && JSON.parse(window.wasmBindings.lcl_status()).ready, null, { timeout: 30000 });
+  w = await waitStatus(failing.page, 'learning after a worker failure', 120000,
+    (x) => x.iteration >= 5 && !x.learning);
+  if (check(w.ok && typeof w.s.workers_note === 'string' && w.s.workers_note.includes('the worker stops') && w.s.workers === 0,
+    'a failed worker is reported and the page learns on', `${w.s.workers} workers, note ${w.s.workers_note}`)) {
+    check(finals[0] && w.s.last_return === finals[0][1] && w.s.best_return === finals[0][2],
+      'after the fallback the returns are the same as without workers', `${w.s.last_return} ${w.s.best_return}`);
+  }
+  await failing.context.close();
 
   check(errors.length === 0, 'no console errors', errors.slice(0, 5).join(' | '));
   fs.writeFileSync(path.join(outDir, 'e2e.json'), JSON.stringify(figures, null, 2) + '\n');

@@ -1,0 +1,265 @@
+//! A PoWER run split among participants (the page's web workers) gives the
+//! same curves and policies as one `Power` per trial, whatever the number of
+//! participants and the order in which their messages arrive; bad shares are
+//! reported as errors.
+
+use std::collections::VecDeque;
+
+use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
+use limit_cycle_lab::control::{Case, Param, Policy};
+use limit_cycle_lab::learn::split::{Collector, Share, SplitRun, new_trials, share_range};
+use limit_cycle_lab::learn::{IterReport, Power, PowerSettings};
+use limit_cycle_lab::model::Swm;
+
+fn setup() -> (Swm, Policy, PowerSettings) {
+    static DATA: std::sync::OnceLock<TrainingData> = std::sync::OnceLock::new();
+    let data = DATA.get_or_init(|| TrainingData::generate().expect("data"));
+    let target = Case::SlopeModified.params().expect("case");
+    let initial = fit_policy(data, &target, Param::Unconstrained, &FitSettings::default())
+        .expect("fit")
+        .policy;
+    let settings = PowerSettings {
+        batch: 7,
+        elite: 3,
+        iterations: 3,
+        variance_start: 1e-8,
+        variance_end: 1e-13,
+        ..PowerSettings::default()
+    };
+    (Swm::new(target).expect("model"), initial, settings)
+}
+
+/// `Collector::receive` with the completed iterations as the result.
+fn collect(
+    c: &mut Collector,
+    trials: &mut [Power],
+    share: Share,
+) -> Result<Vec<(usize, IterReport)>, String> {
+    let mut done = Vec::new();
+    c.receive(trials, share, &mut done).map(|()| done)
+}
+
+/// A trial's noise-free returns and final weights, as bits.
+type Bits = (Vec<u64>, Vec<u64>);
+
+fn bits(p: &Power) -> Bits {
+    (
+        p.returns().iter().map(|v| v.to_bits()).collect(),
+        p.policy().weights().iter().map(|v| v.to_bits()).collect(),
+    )
+}
+
+/// Runs `count` participants and an observer to the end; `pick` chooses which
+/// queued message to deliver next (a stand-in for message timing).
+fn run_split(count: usize, trials: usize, mut pick: impl FnMut(usize) -> usize) -> Vec<Vec<Bits>> {
+    let (model, initial, settings) = setup();
+    let make = || new_trials(model, &initial, settings, 11, trials).expect("trials");
+    let mut parts: Vec<SplitRun> = (0..count)
+        .map(|k| SplitRun::new(make(), k, count).expect("participant"))
+        .collect();
+    for p in &mut parts {
+        p.set_target(settings.iterations);
+    }
+    let mut observer = make();
+    let mut collector = Collector::new(count);
+    // (recipient, share); recipient == count is the observer.
+    let mut queue: VecDeque<(usize, Share)> = VecDeque::new();
+    loop {
+        let mut progressed = false;
+        for (k, p) in parts.iter_mut().enumerate() {
+            if let Some(share) = p.compute_next().expect("compute") {
+                for r in (0..=count).filter(|&r| r != k) {
+                    queue.push_back((r, share.clone()));
+                }
+                progressed = true;
+            }
+        }
+        if !queue.is_empty() {
+            let i = pick(queue.len()) % queue.len();
+            let (to, share) = queue.remove(i).expect("message");
+            if to == count {
+                collect(&mut collector, &mut observer, share).expect("observer");
+            } else {
+                parts[to].receive(share).expect("participant");
+            }
+            progressed = true;
+        }
+        if !progressed {
+            break;
+        }
+    }
+    std::iter::once(&observer[..])
+        .chain(parts.iter().map(SplitRun::trials))
+        .map(|holder| {
+            assert!(
+                holder.iter().all(Power::is_finished),
+                "{count} participants"
+            );
+            holder.iter().map(bits).collect()
+        })
+        .collect()
+}
+
+#[test]
+fn shares_cover_the_batch_in_order() {
+    for batch in [1, 7, 100] {
+        for count in 1..=5 {
+            let all: Vec<usize> = (0..count)
+                .flat_map(|k| share_range(batch, k, count))
+                .collect();
+            assert_eq!(all, (0..batch).collect::<Vec<_>>(), "{batch}/{count}");
+        }
+    }
+}
+
+#[test]
+fn a_split_run_equals_one_power_per_trial() {
+    let (model, initial, settings) = setup();
+    let reference: Vec<_> = new_trials(model, &initial, settings, 11, 2)
+        .expect("trials")
+        .into_iter()
+        .map(|mut p| {
+            while p.next_iter().is_some() {}
+            bits(&p)
+        })
+        .collect();
+    // In order, last-first, and a scrambled order; 1, 2 and 3 participants.
+    let mut seed = 7u64;
+    let mut scramble = move |n: usize| {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 33) as usize % n
+    };
+    for count in 1..=3 {
+        for order in 0..3 {
+            let holders = match order {
+                0 => run_split(count, 2, |_| 0),
+                1 => run_split(count, 2, |n| n - 1),
+                _ => run_split(count, 2, &mut scramble),
+            };
+            assert_eq!(holders.len(), count + 1);
+            for got in holders {
+                assert_eq!(got, reference, "{count} participants, order {order}");
+            }
+        }
+    }
+}
+
+#[test]
+fn a_paused_participant_holds_the_others_back() {
+    let (model, initial, settings) = setup();
+    let make = || new_trials(model, &initial, settings, 2, 1).expect("trials");
+    let mut a = SplitRun::new(make(), 0, 2).expect("a");
+    let mut b = SplitRun::new(make(), 1, 2).expect("b");
+    assert!(
+        a.compute_next().expect("paused").is_none(),
+        "target 0 pauses"
+    );
+    a.set_target(1);
+    b.set_target(1);
+    let sa = a.compute_next().expect("a").expect("a's share");
+    assert_eq!((sa.trial, sa.iteration, sa.from), (0, 1, 0));
+    assert_eq!(sa.returns.len(), share_range(settings.batch, 0, 2).len());
+    assert!(a.compute_next().expect("a").is_none(), "a waits for b");
+    let sb = b.compute_next().expect("b").expect("b's share");
+    let done_a = a.receive(sb).expect("a gets b");
+    let done_b = b.receive(sa).expect("b gets a");
+    assert_eq!(done_a.len(), 1);
+    assert_eq!(done_a, done_b);
+    assert!(a.compute_next().expect("a").is_none(), "target reached");
+}
+
+#[test]
+fn bad_shares_are_errors() {
+    let (model, initial, settings) = setup();
+    let mut trials = new_trials(model, &initial, settings, 4, 1).expect("trials");
+    let mut c = Collector::new(2);
+    let good = Share {
+        trial: 0,
+        iteration: 1,
+        from: 1,
+        returns: vec![1.0; share_range(settings.batch, 1, 2).len()],
+        prior_return: trials[0].noise_free_return(),
+    };
+    let bad = [
+        Share {
+            trial: 3,
+            ..good.clone()
+        },
+        Share {
+            from: 2,
+            ..good.clone()
+        },
+        Share {
+            returns: vec![1.0],
+            ..good.clone()
+        },
+        Share {
+            iteration: 0,
+            ..good.clone()
+        },
+    ];
+    for share in bad {
+        let e = collect(&mut c, &mut trials, share.clone()).expect_err("bad share");
+        assert!(!e.is_empty(), "{share:?}");
+    }
+    assert_eq!(
+        collect(&mut c, &mut trials, good.clone()).expect("good"),
+        vec![]
+    );
+    assert_eq!(trials[0].iteration(), 0, "half a batch completes nothing");
+    // A sender that started from another return: found when the batch is full.
+    let off = Share {
+        from: 0,
+        returns: vec![1.0; share_range(settings.batch, 0, 2).len()],
+        prior_return: good.prior_return + 1e-12,
+        ..good.clone()
+    };
+    let e = collect(&mut c, &mut trials, off).expect_err("disagreeing prior return");
+    assert!(e.contains("disagrees"), "{e}");
+    assert_eq!(trials[0].iteration(), 0);
+
+    // The same for a share that arrived early, for the iteration after next.
+    let mut trials = new_trials(model, &initial, settings, 4, 1).expect("trials");
+    let mut c = Collector::new(1);
+    let whole = |iteration: usize, prior_return: f64| Share {
+        trial: 0,
+        iteration,
+        from: 0,
+        returns: vec![1.0; settings.batch],
+        prior_return,
+    };
+    let j0 = trials[0].noise_free_return();
+    assert_eq!(
+        collect(&mut c, &mut trials, whole(2, j0)).expect("early"),
+        vec![]
+    );
+    let mut done = Vec::new();
+    let e = c
+        .receive(&mut trials, whole(1, j0), &mut done)
+        .expect_err("early share from j0");
+    assert!(e.contains("before iteration 2"), "{e}");
+    assert_eq!(trials[0].iteration(), 1, "iteration 1 itself was fine");
+    assert_eq!(done.len(), 1, "and is reported despite the error");
+    assert_eq!(done[0].1.iteration, 1);
+}
+
+#[test]
+fn a_participant_built_from_its_json_setup_runs_the_same_trials() {
+    use limit_cycle_lab::learn::split_setup::SplitSetup;
+    let (model, initial, settings) = setup();
+    let mut reference = new_trials(model, &initial, settings, 5, 1).expect("trials");
+    while reference[0].next_iter().is_some() {}
+    let json = SplitSetup::new(3, 0, 1, &model, &initial, settings, 5, 1).to_json();
+    let (parsed, mut run) = SplitSetup::build(&json).expect("setup");
+    assert_eq!((parsed.generation, parsed.index, parsed.count), (3, 0, 1));
+    run.set_target(settings.iterations);
+    while run.compute_next().expect("share").is_some() {}
+    assert_eq!(bits(&run.trials()[0]), bits(&reference[0]));
+    for bad in ["", "{}", &json.replace("\"count\":1", "\"count\":\"one\"")] {
+        assert!(SplitSetup::build(bad).is_err(), "{bad:.40}");
+    }
+    let wrong_index = json.replace("\"index\":0", "\"index\":4");
+    assert!(SplitSetup::build(&wrong_index).is_err());
+}
