@@ -24,9 +24,9 @@ use limit_cycle_lab::sim::{StepOptions, Walk, walk};
 
 /// 20 passive strides from THESIS_X0, thesis tolerances, `sample_dt` = 0.01 s:
 /// every sample and every step summary.
-const GOLDEN_THESIS_SAMPLED: u64 = 0x062e_b2b4_a49a_eb3b;
+const GOLDEN_THESIS_SAMPLED: u64 = 0x4fa0_18fa_f7f1_4127;
 /// 20 passive strides from THESIS_X0, TIGHT tolerances, no samples: step summaries.
-const GOLDEN_TIGHT_SUMMARY: u64 = 0xb9ef_81e6_462f_1f07;
+const GOLDEN_TIGHT_SUMMARY: u64 = 0x6ad9_c57a_5656_db3f;
 
 const STRIDES: usize = 20;
 const SAMPLE_DT: f64 = 0.01;

@@ -39,6 +39,32 @@ fn harmonic_oscillator_matches_closed_form_in_tight_mode() {
 }
 
 #[test]
+fn the_evaluation_count_is_the_number_of_calls() {
+    // FSAL: one evaluation at the start, then six per attempted step.
+    for tol in [Tolerances::THESIS, Tolerances::TIGHT] {
+        let mut stats = Stats::default();
+        let mut calls = 0usize;
+        let rhs = |t: f64, y: &[f64; 2]| {
+            calls += 1;
+            // A kink at t = 1 forces rejected steps.
+            let k = if t < 1.0 { 1.0 } else { 30.0 };
+            [y[1], -k * y[0]]
+        };
+        let out = integrate(rhs, 0.0, [0.0, 1.0], 3.0, &tol, 2, &mut stats, |_| {
+            ControlFlow::<()>::Continue(())
+        });
+        assert!(matches!(out, Ok(Outcome::ReachedEnd(_))), "{out:?}");
+        assert!(stats.rejected > 0, "{stats:?}");
+        assert_eq!(stats.rhs_evals, calls, "{stats:?}");
+        assert_eq!(
+            calls,
+            1 + 6 * (stats.accepted + stats.rejected),
+            "{stats:?}"
+        );
+    }
+}
+
+#[test]
 fn thesis_tolerances_are_looser_but_still_accurate() {
     let mut stats = Stats::default();
     let out = integrate(

@@ -88,7 +88,7 @@ fn p95(values: &VecDeque<f64>) -> Option<f64> {
 }
 
 /// The collapsible "diagnostics" section.
-pub fn diagnostics_ui(ui: &mut egui::Ui, stats: &FrameStats, drawn: &str) {
+pub fn diagnostics_ui(ui: &mut egui::Ui, stats: &FrameStats, drawn: &str, learning: &str) {
     let shown = egui::CollapsingHeader::new("diagnostics")
         .default_open(false)
         .show(ui, |ui| {
@@ -110,6 +110,10 @@ pub fn diagnostics_ui(ui: &mut egui::Ui, stats: &FrameStats, drawn: &str) {
             .on_hover_text(
                 "Time spent in the app's update per frame; the rest of a frame interval is \
                  egui's tessellation and the browser's WebGL painting (slow without a GPU).",
+            );
+            ui.label(learning).on_hover_text(
+                "Learning runs in web workers beside the drawing (workers=N in the URL sets \
+                 how many; workers=0 runs it in slices of the page's own frames).",
             );
             ui.label(egui::RichText::new(drawn).small());
         });

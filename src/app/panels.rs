@@ -35,6 +35,7 @@ impl App {
     /// The notice bar and the left side panel.
     pub(super) fn side_panel_ui(&mut self, ui: &mut egui::Ui) -> SideOutput {
         let drawn_line = self.drawn_line();
+        let learning_line = self.learning_line();
         let (case, learned) = (self.case(), self.learn.is_some());
         let view = PanelView {
             params: *self.sim.params(),
@@ -97,7 +98,7 @@ impl App {
                     ui.separator();
                     share::share_ui(ui, move || share_now, &mut self.share_link);
                     ui.separator();
-                    frame_stats::diagnostics_ui(ui, &self.frames, &drawn_line);
+                    frame_stats::diagnostics_ui(ui, &self.frames, &drawn_line, &learning_line);
                 });
             });
         status::record_rect("controls", controls.response.rect);

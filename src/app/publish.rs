@@ -14,6 +14,22 @@ impl App {
         )
     }
 
+    /// Where learning runs, for the diagnostics.
+    pub(super) fn learning_line(&self) -> String {
+        match (&self.learn, &self.workers) {
+            (Some(job), _) if job.workers() > 0 => format!("learning: {}", job.pace()),
+            (_, Some(pool)) if pool.failure().is_none() => {
+                let n = pool.count();
+                let ready = if pool.is_ready() { "ready" } else { "loading" };
+                format!(
+                    "learning: {n} web worker{} {ready}",
+                    if n == 1 { "" } else { "s" }
+                )
+            }
+            _ => "learning: in slices of the page's frames (no web workers)".to_owned(),
+        }
+    }
+
     pub(super) fn publish_status(&self) {
         let p = self.sim.params();
         let learn = self.learn.as_ref();

@@ -181,8 +181,9 @@ pub fn integrate<const N: usize, B>(
                 return Err(IntegrationError::StepLimit);
             }
             let h = h_abs;
+            // Stages 2–6 (stage 1 is the previous step's last, FSAL).
             let k = stages(&mut rhs, t, &y, &k1, h);
-            stats.rhs_evals += 6;
+            stats.rhs_evals += 5;
             let y_new = combine(&y, h, &k, &B);
             let k7 = rhs(t + h, &y_new);
             stats.rhs_evals += 1;
