@@ -30,7 +30,7 @@ pub struct Remote {
     target: usize,
     /// Intervals between worker 0's shares while it ran without pause, ms.
     intervals: Vec<f64>,
-    /// Summed worker time of the last shares, ms, for the CPU cost per iteration.
+    /// Worker time of each of the last shares, ms, for the CPU cost per iteration.
     busy: Vec<f64>,
     /// Episodes completed by the last poll.
     last_episodes: usize,
