@@ -136,7 +136,7 @@ fn the_worker_exports_run_a_split_batch_like_one_power() {
     };
     use limit_cycle_lab::control::rbf::RbfBasis;
     use limit_cycle_lab::control::{Param, Policy};
-    use limit_cycle_lab::learn::split_setup::SplitSetup;
+    use limit_cycle_lab::learn::split_setup::{RunStart, SplitSetup};
     use limit_cycle_lab::learn::{Power, PowerSettings};
     use limit_cycle_lab::model::Swm;
 
@@ -159,7 +159,14 @@ fn the_worker_exports_run_a_split_batch_like_one_power() {
     // This page's one instance plays both participants: it holds one setup at
     // a time, so each share is computed by a fresh participant of the right index
     // that is first given the shares the other already sent.
-    let setup = |k: usize| SplitSetup::new(1, k, 2, &model, &policy, settings, 21, 1).to_json();
+    let start = RunStart {
+        model: &model,
+        initial: &policy,
+        settings,
+        seed: 21,
+        trials: 1,
+    };
+    let setup = |k: usize| SplitSetup::new(1, k, 2, &start).to_json();
     let mut sent: Vec<String> = Vec::new();
     for iteration in 1..=settings.iterations {
         for k in 0..2 {

@@ -247,11 +247,18 @@ fn bad_shares_are_errors() {
 
 #[test]
 fn a_participant_built_from_its_json_setup_runs_the_same_trials() {
-    use limit_cycle_lab::learn::split_setup::SplitSetup;
+    use limit_cycle_lab::learn::split_setup::{RunStart, SplitSetup};
     let (model, initial, settings) = setup();
     let mut reference = new_trials(model, &initial, settings, 5, 1).expect("trials");
     while reference[0].next_iter().is_some() {}
-    let json = SplitSetup::new(3, 0, 1, &model, &initial, settings, 5, 1).to_json();
+    let start = RunStart {
+        model: &model,
+        initial: &initial,
+        settings,
+        seed: 5,
+        trials: 1,
+    };
+    let json = SplitSetup::new(3, 0, 1, &start).to_json();
     let (parsed, mut run) = SplitSetup::build(&json).expect("setup");
     assert_eq!((parsed.generation, parsed.index, parsed.count), (3, 0, 1));
     run.set_target(settings.iterations);

@@ -9,6 +9,7 @@
 use std::rc::Rc;
 
 use crate::control::Policy;
+use crate::learn::split_setup::RunStart;
 use crate::learn::{IterReport, Power, PowerSettings, TrialCurve};
 use crate::model::Swm;
 
@@ -48,8 +49,14 @@ impl LearnJob {
         trials: usize,
         workers: Option<Rc<WorkerPool>>,
     ) -> Result<Self, String> {
-        let remote =
-            workers.map(|pool| Remote::new(pool, &model, &initial, settings, seed, trials.max(1)));
+        let start = RunStart {
+            model: &model,
+            initial: &initial,
+            settings,
+            seed,
+            trials: trials.max(1),
+        };
+        let remote = workers.map(|pool| Remote::new(pool, &start));
         let trials = (0..trials.max(1) as u64)
             .map(|t| {
                 let seed = seed.wrapping_add(t);

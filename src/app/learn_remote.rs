@@ -8,11 +8,9 @@ use std::rc::Rc;
 use super::learn_job::LearnJob;
 use super::worker_entry::WorkerMessage;
 use super::worker_pool::WorkerPool;
-use crate::control::Policy;
 use crate::learn::split::Collector;
-use crate::learn::split_setup::SplitSetup;
-use crate::learn::{IterReport, Power, PowerSettings};
-use crate::model::Swm;
+use crate::learn::split_setup::{RunStart, SplitSetup};
+use crate::learn::{IterReport, Power};
 
 /// Share intervals kept for the median.
 const TIMED: usize = 20;
@@ -39,22 +37,12 @@ pub struct Remote {
 }
 
 impl Remote {
-    /// A run of `trials` trials on the pool's workers, paused.
-    pub fn new(
-        pool: Rc<WorkerPool>,
-        model: &Swm,
-        initial: &Policy,
-        settings: PowerSettings,
-        seed: u64,
-        trials: usize,
-    ) -> Self {
+    /// A run on the pool's workers, paused.
+    pub fn new(pool: Rc<WorkerPool>, start: &RunStart<'_>) -> Self {
         let generation = pool.next_generation();
         let count = pool.count();
         let setups = (0..count)
-            .map(|k| {
-                SplitSetup::new(generation, k, count, model, initial, settings, seed, trials)
-                    .to_json()
-            })
+            .map(|k| SplitSetup::new(generation, k, count, start).to_json())
             .collect();
         Self {
             pool,

@@ -30,27 +30,32 @@ pub struct SplitSetup {
     pub trials: usize,
 }
 
+/// What a run starts from, the same for every participant.
+#[derive(Clone, Copy, Debug)]
+pub struct RunStart<'a> {
+    /// The model the run learns on.
+    pub model: &'a Swm,
+    /// The initial policy.
+    pub initial: &'a Policy,
+    /// Learning settings.
+    pub settings: PowerSettings,
+    /// Trial t uses seed + t.
+    pub seed: u64,
+    /// Trials.
+    pub trials: usize,
+}
+
 impl SplitSetup {
-    /// The setup of participant `index` of `count` for a run of `trials` trials.
-    #[allow(clippy::too_many_arguments)]
-    pub fn new(
-        generation: u32,
-        index: usize,
-        count: usize,
-        model: &Swm,
-        initial: &Policy,
-        settings: PowerSettings,
-        seed: u64,
-        trials: usize,
-    ) -> Self {
+    /// The setup of participant `index` of `count` for run `generation`.
+    pub fn new(generation: u32, index: usize, count: usize, start: &RunStart<'_>) -> Self {
         Self {
             generation,
             index,
             count,
-            policy: PolicyFile::new(initial, *model.params(), serde_json::Map::new()),
-            settings,
-            seed,
-            trials,
+            policy: PolicyFile::new(start.initial, *start.model.params(), serde_json::Map::new()),
+            settings: start.settings,
+            seed: start.seed,
+            trials: start.trials,
         }
     }
 
