@@ -9,6 +9,7 @@
 use std::rc::Rc;
 
 use crate::control::Policy;
+use crate::learn::split::new_trials;
 use crate::learn::split_setup::RunStart;
 use crate::learn::{IterReport, Power, PowerSettings, TrialCurve};
 use crate::model::Swm;
@@ -57,15 +58,11 @@ impl LearnJob {
             trials: trials.max(1),
         };
         let remote = workers.map(|pool| Remote::new(pool, &start));
-        let trials = (0..trials.max(1) as u64)
-            .map(|t| {
-                let seed = seed.wrapping_add(t);
-                Ok(Trial::new(
-                    seed,
-                    Power::new(model, initial.clone(), settings, seed)?,
-                ))
-            })
-            .collect::<Result<Vec<_>, String>>()?;
+        let trials = new_trials(model, &initial, settings, seed, start.trials)?
+            .into_iter()
+            .zip(0..)
+            .map(|(power, t)| Trial::new(seed.wrapping_add(t), power))
+            .collect();
         Ok(Self {
             trials,
             running: false,

@@ -231,9 +231,16 @@ impl Power {
             .collect()
     }
 
-    /// Records returns of pending episodes (in order), e.g. evaluated in parallel.
+    /// Records returns of pending episodes (in order), e.g. evaluated in parallel
+    /// or elsewhere; draws the batch first if [`pending`](Self::pending) has not.
     /// Completes the iteration when the batch is full.
     pub fn submit(&mut self, returns: &[f64]) -> Option<IterReport> {
+        if self.is_finished() {
+            return None;
+        }
+        if self.perturbations.is_empty() {
+            self.draw_batch();
+        }
         let room = self.settings.batch.saturating_sub(self.batch_returns.len());
         self.batch_returns.extend(
             returns
@@ -241,8 +248,7 @@ impl Power {
                 .take(room)
                 .map(|&j| if j.is_finite() { j.max(0.0) } else { 0.0 }),
         );
-        (self.batch_returns.len() == self.settings.batch && !self.perturbations.is_empty())
-            .then(|| self.finish_iteration())
+        (self.batch_returns.len() == self.settings.batch).then(|| self.finish_iteration())
     }
 
     /// Runs at most `budget` episodes; returns a report when an iteration completes.

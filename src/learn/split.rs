@@ -149,8 +149,6 @@ impl Collector {
             ));
         }
         let returns: Vec<f64> = shares.into_iter().flat_map(|s| s.0).collect();
-        // Draws the batch's perturbations (the same on every participant).
-        power.pending();
         Ok(power.submit(&returns))
     }
 }
@@ -215,9 +213,11 @@ impl SplitRun {
         let range = share_range(power.settings().batch, self.index, self.collector.count());
         let weights = power.pending();
         let (model, settings, policy) = (*power.model(), power.settings().episode, power.policy());
-        let returns = weights[range]
-            .iter()
-            .map(|w| episode_return(&model, policy, &settings, w.clone()))
+        let returns = weights
+            .into_iter()
+            .skip(range.start)
+            .take(range.len())
+            .map(|w| episode_return(&model, policy, &settings, w))
             .collect();
         let share = Share {
             trial: t,

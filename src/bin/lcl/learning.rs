@@ -5,7 +5,8 @@
 
 use indicatif::{ProgressBar, ProgressStyle};
 use limit_cycle_lab::control::{Case, Param, Policy};
-use limit_cycle_lab::learn::{Power, PowerSettings, rollout};
+use limit_cycle_lab::learn::episode::episode_return;
+use limit_cycle_lab::learn::{Power, PowerSettings};
 use limit_cycle_lab::model::Swm;
 use rayon::prelude::*;
 
@@ -61,12 +62,8 @@ pub fn run_trials(
             let pending = power.pending();
             let episode = settings.episode;
             let returns: Vec<f64> = pending
-                .par_iter()
-                .map(|w| {
-                    initial
-                        .with_weights(w.clone())
-                        .map_or(0.0, |p| rollout(model, &p, &episode).ret)
-                })
+                .into_par_iter()
+                .map(|w| episode_return(model, initial, &episode, w))
                 .collect();
             if power.submit(&returns).is_some() {
                 bar.inc(1);
