@@ -104,6 +104,13 @@ fn fit_then_walk_with_the_policy_file() {
     let _ = std::fs::remove_file(&path);
 }
 
+/// `lcl learn` on the slope-modified PF case with extra arguments.
+fn learn<'a>(extra: &[&'a str]) -> Vec<&'a str> {
+    let mut v = vec!["learn", "--case", "slope-modified", "--param", "pf"];
+    v.extend_from_slice(extra);
+    v
+}
+
 #[test]
 fn bad_input_is_a_clear_error() {
     for (args, needle) in [
@@ -127,6 +134,25 @@ fn bad_input_is_a_clear_error() {
                 "200",
             ],
             "elite",
+        ),
+        // Huge counts are refused before any allocation or work.
+        (learn(&["--trials", "18446744073709551615"]), "--trials"),
+        (learn(&["--batch", "100000000000"]), "batch"),
+        (learn(&["--horizon", "18446744073709551615"]), "horizon"),
+        (
+            learn(&["--iterations", "18446744073709551615"]),
+            "iterations",
+        ),
+        (
+            learn(&["--seed", "18446744073709551615", "--trials", "2"]),
+            "seed",
+        ),
+        (learn(&["--foot-mass", "-0.1"]), "foot mass"),
+        (learn(&["--out", "/nonexistent/p.json"]), "cannot write"),
+        (vec!["sweep", "--trials", "0"], "--trials"),
+        (
+            vec!["sweep", "--out", "/nonexistent/s.json"],
+            "cannot write",
         ),
     ] {
         let (code, _, stderr) = lcl(&args);

@@ -14,6 +14,13 @@ use crate::learn::noise::Gaussian;
 use crate::math;
 use crate::model::Swm;
 
+/// Most episodes per batch [`PowerSettings::validate`] accepts (the thesis uses 100).
+pub const MAX_BATCH: usize = 100_000;
+/// Most iterations per run (the thesis uses 30).
+pub const MAX_ITERATIONS: usize = 1_000_000;
+/// Most steps per episode (the thesis uses 10).
+pub const MAX_HORIZON: usize = 10_000;
+
 /// Every setting of a learning run.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PowerSettings {
@@ -74,6 +81,15 @@ impl PowerSettings {
         }
         if self.episode.horizon == 0 {
             return Err("horizon must be at least 1".into());
+        }
+        for (name, v, max) in [
+            ("batch", self.batch, MAX_BATCH),
+            ("iterations", self.iterations, MAX_ITERATIONS),
+            ("horizon", self.episode.horizon, MAX_HORIZON),
+        ] {
+            if v > max {
+                return Err(format!("{name} must be at most {max}, got {v}"));
+            }
         }
         for (name, v) in [
             ("variance_start", self.variance_start),

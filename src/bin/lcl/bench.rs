@@ -27,7 +27,7 @@ pub struct BenchArgs {
     /// Strides per timed batch.
     #[arg(long, default_value_t = 1000)]
     pub batch: usize,
-    /// Timed batches (the median is reported); batch × batches ≥ 10000 strides.
+    /// Timed batches (the median is reported); keep batch × batches ≥ 10000 strides for stable figures.
     #[arg(long, default_value_t = 15)]
     pub batches: usize,
 }

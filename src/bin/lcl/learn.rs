@@ -17,7 +17,7 @@ use serde_json::{Value, json};
 
 use crate::args::print_json;
 use crate::fit::target_model;
-use crate::learning::{paper_variances, progress, run_trials};
+use crate::learning::{MAX_TRIALS, paper_variances, progress, run_trials};
 
 /// Arguments of `lcl learn`.
 #[derive(Args, Debug)]
@@ -29,34 +29,34 @@ pub struct LearnArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub slope: Option<f64>,
     /// Override the case's foot mass (kg).
-    #[arg(long = "foot-mass")]
+    #[arg(long = "foot-mass", allow_negative_numbers = true)]
     pub foot_mass: Option<f64>,
     /// pf | unconstrained | both (both forms, their curves side by side).
     #[arg(long, value_parser = parse_params)]
     pub param: Forms,
     /// PoWER iterations per trial.
-    #[arg(long, default_value_t = 30)]
+    #[arg(long, default_value_t = 30, allow_negative_numbers = true)]
     pub iterations: usize,
     /// Number of trials; trial t uses seed S + t.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
     pub trials: usize,
     /// Seed S.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_negative_numbers = true)]
     pub seed: u64,
     /// Perturbed episodes per iteration.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
     pub batch: usize,
     /// Best episodes kept per update.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = 10, allow_negative_numbers = true)]
     pub elite: usize,
     /// Steps per episode.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = 10, allow_negative_numbers = true)]
     pub horizon: usize,
     /// σ² at the start [default: the paper's for the case and form].
-    #[arg(long = "variance-start")]
+    #[arg(long = "variance-start", allow_negative_numbers = true)]
     pub variance_start: Option<f64>,
     /// σ² at the end [default: the paper's].
-    #[arg(long = "variance-end")]
+    #[arg(long = "variance-end", allow_negative_numbers = true)]
     pub variance_end: Option<f64>,
     /// Reward weights: listing (default, Policy_Eval.m) or paper (eq. 17).
     #[arg(long, default_value = "listing", value_parser = parse_reward)]
@@ -94,6 +94,30 @@ pub fn parse_reward(s: &str) -> Result<RewardSet, String> {
     }
 }
 
+/// Trials must number 1 to [`MAX_TRIALS`], and their seeds S..S + T − 1 must fit in u64.
+pub fn check_trials(seed: u64, trials: usize) -> Result<(), String> {
+    if !(1..=MAX_TRIALS).contains(&trials) {
+        return Err(format!("--trials must be 1 to {MAX_TRIALS}, got {trials}"));
+    }
+    if seed.checked_add(trials as u64 - 1).is_none() {
+        return Err(format!(
+            "--seed {seed} with {trials} trials: trial seeds S + t would pass 2^64 − 1"
+        ));
+    }
+    Ok(())
+}
+
+/// Creates (or truncates) `path` now, so a bad path fails before the work.
+pub fn check_writable(path: &std::path::Path) -> Result<(), String> {
+    std::fs::OpenOptions::new()
+        .write(true)
+        .create(true)
+        .truncate(false)
+        .open(path)
+        .map(|_| ())
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
 /// One form's learning run.
 struct Run {
     param: Param,
@@ -108,11 +132,13 @@ struct Run {
 /// Runs `lcl learn`.
 pub fn run(a: &LearnArgs) -> Result<(), String> {
     let (case, params) = target_model(a.case, a.slope, a.foot_mass)?;
-    if a.trials == 0 {
-        return Err("--trials must be at least 1".into());
-    }
+    check_trials(a.seed, a.trials)?;
     if a.out.is_some() && a.param.0.len() > 1 {
         return Err("--out needs a single --param (pf or unconstrained)".into());
+    }
+    // Fail before the work, not after it, if the result cannot be written.
+    if let Some(path) = &a.out {
+        check_writable(path)?;
     }
     let t0 = Instant::now();
     let data = TrainingData::generate()?;
@@ -123,7 +149,8 @@ pub fn run(a: &LearnArgs) -> Result<(), String> {
     let seconds = t0.elapsed().as_secs_f64();
     if a.json {
         let mut items: Vec<Value> = runs.into_iter().map(|r| r.json).collect();
-        for item in &mut items {
+        if let [item] = items.as_mut_slice() {
+            // One form: the whole command's time, training data included.
             item["seconds"] = json!(seconds);
         }
         return print_json(&if items.len() == 1 {
@@ -132,14 +159,24 @@ pub fn run(a: &LearnArgs) -> Result<(), String> {
             Value::Array(items)
         });
     }
-    let s = &runs[0].settings;
+    let variances: Vec<String> = runs
+        .iter()
+        .map(|r| {
+            let s = &r.settings;
+            format!(
+                "{} σ² {:.1e} → {:.1e}",
+                r.param.as_str(),
+                s.variance_start,
+                s.variance_end
+            )
+        })
+        .collect();
     println!(
-        "{}: {} trial(s) × {} iterations, σ² {:.1e} → {:.1e}, {:?} reward; noise-free return mean ± std",
+        "{}: {} trial(s) × {} iterations, {}, {:?} reward; noise-free return mean ± std",
         case.as_str(),
         a.trials,
         a.iterations,
-        s.variance_start,
-        s.variance_end,
+        variances.join(", "),
         a.reward
     );
     print!("{:>10}", "iteration");
@@ -191,6 +228,15 @@ fn learn_one(
         },
     };
     settings.validate()?;
+    if settings.variance_end > settings.variance_start {
+        eprintln!(
+            "warning: {}: σ² rises from {:e} to {:e}; the thesis lowers it over the run",
+            param.as_str(),
+            settings.variance_start,
+            settings.variance_end
+        );
+    }
+    let t0 = Instant::now();
     let fit_settings = FitSettings::default();
     let initial = fit_policy(data, &params, param, &fit_settings)?.policy;
     let model = Swm::new(params).map_err(|e| e.to_string())?;
@@ -225,6 +271,7 @@ fn learn_one(
     let json = json!({
         "case": case.as_str(), "param": param.as_str(), "iterations": a.iterations,
         "settings": settings, "trials": trials_json, "mean": mean, "std": std,
+        "seconds": t0.elapsed().as_secs_f64(),
     });
     Ok(Run {
         param,

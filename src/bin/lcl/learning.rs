@@ -10,6 +10,9 @@ use limit_cycle_lab::learn::{Power, PowerSettings};
 use limit_cycle_lab::model::Swm;
 use rayon::prelude::*;
 
+/// Most trials per run or sweep point.
+pub const MAX_TRIALS: usize = 10_000;
+
 /// The outcome of one trial.
 pub struct Trial {
     /// Seed of the trial's random stream.

@@ -16,16 +16,17 @@ use limit_cycle_lab::sim::StepOptions;
 use serde_json::{Value, json};
 
 use crate::args::print_json;
+use crate::learn::{check_trials, check_writable};
 use crate::learning::{paper_variances, progress, run_trials};
 
 /// Arguments of `lcl sweep` and `lcl rescue`.
 #[derive(Args, Debug)]
 pub struct SweepArgs {
     /// Trials per point (per failing policy for `rescue`).
-    #[arg(long, default_value_t = 5)]
+    #[arg(long, default_value_t = 5, allow_negative_numbers = true)]
     pub trials: usize,
     /// Iterations per trial.
-    #[arg(long, default_value_t = 30)]
+    #[arg(long, default_value_t = 30, allow_negative_numbers = true)]
     pub iterations: usize,
     /// Write the JSON here (it is also printed with --json).
     #[arg(long)]
@@ -35,7 +36,8 @@ pub struct SweepArgs {
     pub json: bool,
 }
 
-/// σ²_start values of the sweep; σ²_end = σ²_start × 1e-5.
+/// σ²_start values of the sweep; σ²_end = σ²_start × 1e-5 (computed as σ²_start / 1e5,
+/// which gives the round values 1e-10 … 1e-15).
 pub const VARIANCES: [f64; 6] = [1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10];
 
 fn write_or_print(
@@ -50,8 +52,18 @@ fn write_or_print(
     if json_flag { print_json(value) } else { Ok(()) }
 }
 
+/// Checks the trial count and the --out path before any work.
+fn check(a: &SweepArgs) -> Result<(), String> {
+    check_trials(0, a.trials)?;
+    if let Some(path) = &a.out {
+        check_writable(path)?;
+    }
+    Ok(())
+}
+
 /// Runs `lcl sweep`.
 pub fn run(a: &SweepArgs) -> Result<(), String> {
+    check(a)?;
     let t0 = Instant::now();
     let data = TrainingData::generate()?;
     let cases = [Case::SlopeModified, Case::MassModified];
@@ -72,7 +84,7 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
                     let settings = PowerSettings {
                         iterations: a.iterations,
                         variance_start: vs,
-                        variance_end: vs * 1e-5,
+                        variance_end: vs / 1e5,
                         episode: EpisodeSettings {
                             reward: RewardWeights::of(reward),
                             ..EpisodeSettings::default()
@@ -95,7 +107,7 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
                     let initial_return = trials.first().map_or(0.0, |t| t.returns[0]);
                     points.push(json!({
                         "case": case.as_str(), "param": param.as_str(), "reward": reward,
-                        "variance_start": vs, "variance_end": vs * 1e-5,
+                        "variance_start": vs, "variance_end": vs / 1e5,
                         "initial_return": initial_return, "mean_final_return": final_mean,
                         "mean_best_return": best_mean, "mean_work_per_step": work,
                     }));
@@ -104,7 +116,19 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
         }
     }
     bar.finish_and_clear();
-    let value = json!({"trials": a.trials, "iterations": a.iterations, "points": points, "seconds": t0.elapsed().as_secs_f64()});
+    let base = PowerSettings::default();
+    let value = json!({
+        "trials": a.trials, "iterations": a.iterations, "seed": 0,
+        "batch": base.batch, "elite": base.elite, "horizon": base.episode.horizon,
+        "tolerances": base.episode.tolerances,
+        "fields": {
+            "initial_return": "noise-free return J0 of the fitted policy",
+            "mean_final_return": "mean over trials of the noise-free return after the last iteration",
+            "mean_best_return": "mean over trials of the best noise-free return (J0 included)",
+            "mean_work_per_step": "mean over trials of the actuator work per step of the trial's best policy, J",
+        },
+        "points": points, "seconds": t0.elapsed().as_secs_f64(),
+    });
     if !a.json {
         println!(
             "{:>15} {:>13} {:>8} {:>8} {:>9} {:>10} {:>10} {:>12}",
@@ -134,6 +158,7 @@ pub const RESCUE_SLOPES: [f64; 3] = [-0.002, 0.0, 0.002];
 
 /// Runs `lcl rescue`.
 pub fn run_rescue(a: &SweepArgs) -> Result<(), String> {
+    check(a)?;
     let data = TrainingData::generate()?;
     let options = StepOptions::default();
     let mut rows = Vec::new();
