@@ -1,17 +1,32 @@
 //! Fitting the initial policy in slices (thesis Section 2, Section 4.2): the
 //! basin scan of the reference walker advances a few dozen initial conditions
-//! per frame, then the least-squares fit runs once for the target model.
+//! per frame, then the least-squares fit for the target model (inverse
+//! dynamics, design rows, RLS packets, RMS error; Appendix C) advances a few
+//! milliseconds of work per frame.
 //!
 //! The scanned training data does not depend on the case or the form, so it
 //! is kept and later fits skip the scan.
 
 use crate::control::Param;
-use crate::control::initial::{FitReport, FitSettings, TrainingData, fit_policy};
-use crate::control::training::BasinScan;
+use crate::control::fit_steps::PolicyFit;
+use crate::control::initial::{FitReport, FitSettings, TrainingData};
+use crate::control::training::{BasinPoint, BasinScan};
 use crate::model::SwmParams;
 
 /// Initial conditions scanned per frame (each is a 10-step passive walk).
 pub const SCAN_PER_FRAME: usize = 24;
+
+/// Fit work units per frame: two RLS packets, about 2 ms natively and in
+/// Node's wasm (measured; headless Chromium up to 2-4× slower), so the fit
+/// of the 99,090 training samples takes about 150 frames.
+pub const FIT_PER_FRAME: usize = 40_960;
+
+/// [`FitJob::progress`] counts to this (per mille of the whole job).
+pub const PROGRESS_TOTAL: usize = 1000;
+
+/// The scan's share of [`PROGRESS_TOTAL`] when the job scans: its 54 frames
+/// against the fit's ~150.
+const SCAN_SHARE: usize = 250;
 
 /// A fit in progress.
 #[derive(Debug)]
@@ -19,14 +34,20 @@ pub struct FitJob {
     target: SwmParams,
     param: Param,
     scan: Option<(BasinScan, Vec<[f64; 2]>)>,
+    /// The data this job scanned, handed over with the result.
+    data: Option<TrainingData>,
+    /// Started on the first frame after the scan (or the first frame).
+    fit: Option<PolicyFit>,
+    /// Where the fit's part of the progress starts.
+    fit_from: usize,
     progress: (usize, usize),
 }
 
 /// What a frame of fitting produced.
 #[derive(Debug)]
 pub enum FitStep {
-    /// Still scanning (see [`FitJob::progress`]).
-    Scanning,
+    /// Still working: scanning, then fitting (see [`FitJob::progress`]).
+    Working,
     /// Finished: the fit (or why it failed), and the training data to keep.
     Done(Result<FitReport, String>, Option<TrainingData>),
 }
@@ -42,17 +63,33 @@ impl FitJob {
         Ok(Self {
             target,
             param,
+            fit_from: if scan.is_some() { SCAN_SHARE } else { 0 },
             scan,
-            progress: (0, 0),
+            data: None,
+            fit: None,
+            progress: (0, PROGRESS_TOTAL),
         })
     }
 
-    /// The initial conditions scanned so far, while the scan runs.
-    pub fn scanned(&self) -> Option<&[crate::control::training::BasinPoint]> {
-        self.scan.as_ref().map(|(scan, _)| scan.points())
+    /// The initial conditions this job scanned so far (also while it fits).
+    pub fn scanned(&self) -> Option<&[BasinPoint]> {
+        match (&self.scan, &self.data) {
+            (Some((scan, _)), _) => Some(scan.points()),
+            (None, Some(data)) => Some(&data.points),
+            (None, None) => None,
+        }
     }
 
-    /// Scan progress (done, total); (0, 0) before the first slice.
+    /// What the job does now, for the progress bar.
+    pub fn stage(&self) -> &'static str {
+        if self.scan.is_some() {
+            "basin scan"
+        } else {
+            "least-squares fit"
+        }
+    }
+
+    /// Progress of the whole job, scan and fit: (done, [`PROGRESS_TOTAL`]).
     pub fn progress(&self) -> (usize, usize) {
         self.progress
     }
@@ -61,30 +98,49 @@ impl FitJob {
     pub fn step(&mut self, data: Option<&TrainingData>) -> FitStep {
         if let Some((scan, _)) = &mut self.scan {
             let (done, total) = scan.advance(SCAN_PER_FRAME);
-            self.progress = (done, total);
+            self.progress.0 = scaled(done, total, 0, self.fit_from);
             if done < total {
-                return FitStep::Scanning;
+                return FitStep::Working;
             }
-        }
-        match self.scan.take() {
-            Some((scan, reference_path)) => {
-                // Copies instead of `BasinScan::finish`, which advances by
-                // `usize::MAX` and overflows once the scan has been advanced.
-                let data = TrainingData {
-                    points: scan.points().to_vec(),
-                    samples: scan.samples().to_vec(),
+            if let Some((scan, reference_path)) = self.scan.take() {
+                let (points, samples) = scan.finish();
+                self.data = Some(TrainingData {
+                    points,
+                    samples,
                     reference_path,
-                };
-                let fit = fit_policy(&data, &self.target, self.param, &FitSettings::default());
-                FitStep::Done(fit, Some(data))
+                });
             }
-            None => match data {
-                Some(data) => FitStep::Done(
-                    fit_policy(data, &self.target, self.param, &FitSettings::default()),
-                    None,
-                ),
-                None => FitStep::Done(Err("no training data".into()), None),
-            },
+            // The fit starts next frame.
+            return FitStep::Working;
+        }
+        let Some(data) = self.data.as_ref().or(data) else {
+            return FitStep::Done(Err("no training data".into()), None);
+        };
+        let fit = match &mut self.fit {
+            Some(fit) => fit,
+            None => {
+                let settings = FitSettings::default();
+                match PolicyFit::new(data, &self.target, self.param, &settings) {
+                    Ok(fit) => self.fit.insert(fit),
+                    Err(e) => return FitStep::Done(Err(e), self.data.take()),
+                }
+            }
+        };
+        let result = fit.advance(data, FIT_PER_FRAME);
+        let (done, total) = fit.progress();
+        self.progress.0 = scaled(done, total, self.fit_from, PROGRESS_TOTAL);
+        match result {
+            Some(result) => FitStep::Done(result, self.data.take()),
+            None => FitStep::Working,
         }
     }
+}
+
+/// `done` of `total` mapped onto `from..to`.
+fn scaled(done: usize, total: usize, from: usize, to: usize) -> usize {
+    if total == 0 {
+        return from;
+    }
+    let f = (done as f64 / total as f64).clamp(0.0, 1.0);
+    from + (f * (to - from) as f64) as usize
 }

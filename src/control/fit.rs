@@ -5,7 +5,8 @@
 //! Three solvers, which agree to round-off (tested):
 //! - [`rls`]: recursive least squares over packets of samples, in information
 //!   form (Π⁻¹ += GᵀQG, ŵ += Π G_pᵀQ(y_p − G_p ŵ)), the same recursion as C-2 to
-//!   C-4 by the matrix-inversion lemma, at a cost that keeps the 1281-run fit fast;
+//!   C-4 by the matrix-inversion lemma, at a cost that keeps the 1281-run fit fast
+//!   (resumable packet by packet as [`Rls`]);
 //! - [`rls_per_sample`]: C-2 to C-4 literally, one row at a time;
 //! - [`batch`]: the normal equations solved once with nalgebra's Cholesky.
 
@@ -52,14 +53,44 @@ pub fn initial_lambda(rows: &[Row]) -> f64 {
 
 /// Recursive least squares in packets of `packet` rows, information form.
 pub fn rls(n: usize, rows: &[Row], lambda: f64, packet: usize) -> Result<Vec<f64>, String> {
-    let mut info = vec![vec![0.0; n]; n];
-    for (i, row) in info.iter_mut().enumerate() {
-        row[i] = lambda;
-    }
-    let mut w = vec![0.0; n];
+    let mut state = Rls::new(n, lambda);
     for chunk in rows.chunks(packet.max(1)) {
+        state.packet(chunk)?;
+    }
+    Ok(state.into_weights())
+}
+
+/// The packet RLS as a resumable state: Π₀⁻¹ = λI, ŵ₀ = 0 (Algorithm 1,
+/// Appendix C), then one [`Rls::packet`] per packet of rows, in order.
+#[derive(Clone, Debug)]
+pub struct Rls {
+    info: Vec<Vec<f64>>,
+    w: Vec<f64>,
+}
+
+impl Rls {
+    /// The initial state for `n` weights and regularisation `lambda`.
+    pub fn new(n: usize, lambda: f64) -> Self {
+        let mut info = vec![vec![0.0; n]; n];
+        for (i, row) in info.iter_mut().enumerate() {
+            row[i] = lambda;
+        }
+        Self {
+            info,
+            w: vec![0.0; n],
+        }
+    }
+
+    /// Folds in one packet: Π⁻¹ += G_pᵀQG_p, ŵ += Π G_pᵀQ(y_p − G_p ŵ).
+    /// Columns must be below `n`.
+    pub fn packet(&mut self, rows: &[Row]) -> Result<(), String> {
+        let n = self.w.len();
+        if let Some(j) = rows.iter().flat_map(|r| &r.entries).find(|e| e.0 >= n) {
+            return Err(format!("row column {} out of {n} weights", j.0));
+        }
+        let (info, w) = (&mut self.info, &mut self.w);
         let mut rhs = vec![0.0; n];
-        for row in chunk {
+        for row in rows {
             let predicted: f64 = row.entries.iter().map(|&(j, v)| v * w[j]).sum();
             let residual = row.weight * (row.target - predicted);
             for &(a, va) in &row.entries {
@@ -70,12 +101,17 @@ pub fn rls(n: usize, rows: &[Row], lambda: f64, packet: usize) -> Result<Vec<f64
             }
         }
         let delta =
-            cholesky_solve(&info, &rhs).ok_or("the information matrix is not positive definite")?;
+            cholesky_solve(info, &rhs).ok_or("the information matrix is not positive definite")?;
         for (wi, d) in w.iter_mut().zip(delta) {
             *wi += d;
         }
+        Ok(())
     }
-    Ok(w)
+
+    /// The estimate ŵ, consuming the state.
+    pub fn into_weights(self) -> Vec<f64> {
+        self.w
+    }
 }
 
 /// Appendix C, eq. C-2 to C-4, one row at a time: h = Π gᵀ/(g Π gᵀ + 1/q),

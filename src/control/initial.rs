@@ -4,12 +4,12 @@
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::passive_gait;
-use crate::control::Controller;
 use crate::control::centers::{BasisSettings, select_centers};
-use crate::control::fit::{self, Row, Weighting};
+use crate::control::fit::{Row, Weighting};
+use crate::control::fit_steps::PolicyFit;
 use crate::control::policy::{Param, Policy};
 use crate::control::rbf::RbfBasis;
-use crate::control::training::{BasinPoint, BasinScan, Sample, ScanGrid, inverse_dynamics_torques};
+use crate::control::training::{BasinPoint, BasinScan, Sample, ScanGrid};
 use crate::integrate::Tolerances;
 use crate::model::{State, Swm, SwmParams};
 use crate::sim::{StepOptions, StepOutcome, step};
@@ -120,97 +120,125 @@ pub fn design_rows(
     weighting: Option<Weighting>,
 ) -> Vec<Vec<Row>> {
     let max = [0, 1].map(|k| tau.iter().map(|t| t[k].abs()).fold(0.0, f64::max));
-    let weight = |k: usize, t: f64| match weighting {
-        None => 1.0,
-        Some(w) => {
-            let joint = if k == 0 { w.ankle } else { w.hip };
-            joint
-                * (1.0
-                    - if max[k] > 0.0 {
-                        w.torque * t.abs() / max[k]
-                    } else {
-                        0.0
-                    })
-        }
-    };
-    match param {
-        Param::Unconstrained => (0..2)
-            .map(|k| {
-                samples
-                    .iter()
-                    .zip(tau)
-                    .map(|(s, t)| Row {
-                        entries: basis.normalized(s.q),
-                        target: t[k],
-                        weight: weight(k, t[k]),
-                    })
-                    .filter(|r| !r.entries.is_empty())
-                    .collect()
-            })
-            .collect(),
-        Param::Pf => {
-            let mut rows = Vec::with_capacity(2 * samples.len() + 1);
-            for (s, t) in samples.iter().zip(tau) {
-                let g = basis.neg_gradient(s.q);
-                if g.is_empty() {
-                    continue;
-                }
-                for k in 0..2 {
-                    rows.push(Row {
-                        entries: g.iter().map(|&(j, v)| (j, v[k])).collect(),
-                        target: t[k],
-                        weight: weight(k, t[k]),
-                    });
-                }
+    let q = RowWeights { max, weighting };
+    let mut problems = empty_problems(param, samples.len());
+    for (s, t) in samples.iter().zip(tau) {
+        push_sample_rows(param, basis, s, *t, &q, &mut problems);
+    }
+    push_gauge_row(param, basis, &mut problems);
+    problems
+}
+
+/// Row weights q: unit, or the listing's weighting given max|τ| per joint.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RowWeights {
+    /// max |τ₀| over the samples, [ankle, hip].
+    pub max: [f64; 2],
+    /// `None`: unit weights.
+    pub weighting: Option<Weighting>,
+}
+
+impl RowWeights {
+    /// q of joint `k` (0 ankle, 1 hip) for torque `t`.
+    fn q(&self, k: usize, t: f64) -> f64 {
+        match self.weighting {
+            None => 1.0,
+            Some(w) => {
+                let joint = if k == 0 { w.ankle } else { w.hip };
+                let rel = if self.max[k] > 0.0 {
+                    w.torque * t.abs() / self.max[k]
+                } else {
+                    0.0
+                };
+                joint * (1.0 - rel)
             }
-            // ψ is defined up to a constant (Σg = 1): fix it with Σw = N (listing line 40).
-            let n = basis.len();
-            rows.push(Row {
-                entries: (0..n).map(|j| (j, 1.0)).collect(),
-                target: n as f64,
-                weight: 1.0,
-            });
-            vec![rows]
         }
     }
 }
 
-/// Fits `param` so that `target` follows the reference trajectories.
+/// One row list per least-squares problem: two for unconstrained (one per
+/// joint), one for PF; room for `n` samples.
+pub(crate) fn empty_problems(param: Param, n: usize) -> Vec<Vec<Row>> {
+    match param {
+        Param::Unconstrained => vec![Vec::with_capacity(n), Vec::with_capacity(n)],
+        Param::Pf => vec![Vec::with_capacity(2 * n + 1)],
+    }
+}
+
+/// Appends one sample's rows (none outside every support): G-row gᵀ per joint
+/// (eq. 4), or −∂g/∂q per joint (eq. 9).
+pub(crate) fn push_sample_rows(
+    param: Param,
+    basis: &RbfBasis,
+    s: &Sample,
+    t: [f64; 2],
+    q: &RowWeights,
+    problems: &mut [Vec<Row>],
+) {
+    match param {
+        Param::Unconstrained => {
+            let g = basis.normalized(s.q);
+            let [ankle, hip, ..] = problems else {
+                return;
+            };
+            if g.is_empty() {
+                return;
+            }
+            ankle.push(Row {
+                entries: g.clone(),
+                target: t[0],
+                weight: q.q(0, t[0]),
+            });
+            hip.push(Row {
+                entries: g,
+                target: t[1],
+                weight: q.q(1, t[1]),
+            });
+        }
+        Param::Pf => {
+            let g = basis.neg_gradient(s.q);
+            let Some(rows) = problems.first_mut() else {
+                return;
+            };
+            if g.is_empty() {
+                return;
+            }
+            for k in 0..2 {
+                rows.push(Row {
+                    entries: g.iter().map(|&(j, v)| (j, v[k])).collect(),
+                    target: t[k],
+                    weight: q.q(k, t[k]),
+                });
+            }
+        }
+    }
+}
+
+/// PF only: ψ is defined up to a constant (Σg = 1), fixed by the row Σw = N
+/// (listing line 40), last.
+pub(crate) fn push_gauge_row(param: Param, basis: &RbfBasis, problems: &mut [Vec<Row>]) {
+    if let (Param::Pf, Some(rows)) = (param, problems.first_mut()) {
+        let n = basis.len();
+        rows.push(Row {
+            entries: (0..n).map(|j| (j, 1.0)).collect(),
+            target: n as f64,
+            weight: 1.0,
+        });
+    }
+}
+
+/// Fits `param` so that `target` follows the reference trajectories: a
+/// [`PolicyFit`] run to the end in one call.
 pub fn fit_policy(
     data: &TrainingData,
     target: &SwmParams,
     param: Param,
     settings: &FitSettings,
 ) -> Result<FitReport, String> {
-    let model = Swm::new(*target).map_err(|e| e.to_string())?;
-    if data.samples.is_empty() {
-        return Err("no training samples: no scanned run converged".into());
-    }
-    let basis = basis_for(data, &settings.basis)?;
-    let tau = inverse_dynamics_torques(&model, &data.samples);
-    let problems = design_rows(param, &basis, &data.samples, &tau, settings.weighting);
-    let lambda = problems
-        .iter()
-        .flatten()
-        .map(|r| r.weight)
-        .fold(1.0, f64::min)
-        * 0.1;
-    let mut weights = Vec::new();
-    for rows in &problems {
-        weights.extend(fit::rls(basis.len(), rows, lambda, PACKET_ROWS)?);
-    }
-    let policy = Policy::new(param, basis, weights)?;
-    let mut sq = [0.0; 2];
-    for (s, t) in data.samples.iter().zip(&tau) {
-        let fit = policy.torque(s.q);
-        for k in 0..2 {
-            sq[k] += (fit[k] - t[k]).powi(2);
+    let mut fit = PolicyFit::new(data, target, param, settings)?;
+    loop {
+        if let Some(result) = fit.advance(data, usize::MAX) {
+            return result;
         }
     }
-    let n = data.samples.len() as f64;
-    Ok(FitReport {
-        policy,
-        n_samples: data.samples.len(),
-        rms_error: sq.map(|v| (v / n).sqrt()),
-    })
 }

@@ -5,6 +5,7 @@
 pub mod cases;
 pub mod centers;
 pub mod fit;
+pub mod fit_steps;
 pub mod initial;
 pub mod policy;
 pub mod policy_file;

@@ -60,6 +60,10 @@ pub fn check_header(found: (&str, u32), expected: (&str, u32)) -> Result<(), Str
     Ok(())
 }
 
+/// Largest weight magnitude a file may hold: ψ values (J) or torque
+/// weights (N·m); the thesis' policies are of order 1 and below.
+pub const MAX_WEIGHT: f64 = 1e6;
+
 impl PolicyFile {
     /// Wraps a policy with its model and provenance (the crate version is added).
     pub fn new(policy: &Policy, model: SwmParams, mut provenance: Map<String, Value>) -> Self {
@@ -92,6 +96,17 @@ impl PolicyFile {
         file.model
             .validate()
             .map_err(|e| format!("field \"model\": {e}"))?;
+        if let Some((i, w)) = file
+            .weights
+            .iter()
+            .enumerate()
+            .find(|(_, w)| w.abs() > MAX_WEIGHT)
+        {
+            return Err(format!(
+                "field \"weights\": weight {i} is {w:e}, beyond ±{MAX_WEIGHT:e} \
+                 (fitted and learned policies stay far below)"
+            ));
+        }
         file.policy()?;
         Ok(file)
     }

@@ -72,7 +72,7 @@ impl RbfBasis {
         }
         if !(scale.is_finite() && scale > 0.0) {
             return Err(format!(
-                "radius scale must be positive and finite, got {scale}"
+                "radius scale must be positive and finite, got {scale:e}"
             ));
         }
         if centers.iter().flatten().any(|v| !v.is_finite()) {
@@ -93,7 +93,7 @@ impl RbfBasis {
         // A file's centres far apart with a tiny radius would ask for a huge index.
         if dims[0].saturating_mul(dims[1]) > MAX_CELLS {
             return Err(format!(
-                "the centres span {} × {} support radii: too wide for the lookup index (at most {MAX_CELLS} cells)",
+                "the centres span {:.3e} × {:.3e} support radii: too wide for the lookup index (at most {MAX_CELLS} cells)",
                 (hi(0) - origin[0]) / radius,
                 (hi(1) - origin[1]) / radius
             ));
