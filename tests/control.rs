@@ -260,6 +260,17 @@ fn policy_file_round_trip_and_clear_errors() {
     assert!(err(&text.replace("\"foot_mass\": 0.01", "\"foot_mass\": -0.01")).contains("model"));
     assert!(err(&text.replace("\"radius_scale\"", "\"radius\"")).contains("radius"));
     assert!(err("{}").contains("missing field"));
+    // An absurd weight (finite, but no policy comes near it) is refused by name.
+    let mut huge = file.clone();
+    huge.weights[3] = 1e308;
+    let e = err(&huge.to_json());
+    assert!(e.contains("weights") && e.contains("weight 3"), "{e}");
+    // A huge radius scale is reported compactly, not as a 300-digit number.
+    let mut wide = file.clone();
+    wide.radius_scale = 1e300;
+    let e = err(&wide.to_json());
+    assert!(e.contains("radius_scale") || e.contains("centers"), "{e}");
+    assert!(e.len() < 300, "{e}");
 }
 
 #[test]

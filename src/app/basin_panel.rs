@@ -5,8 +5,12 @@
 use egui::{Color32, Ui};
 use egui_plot::{PlotPoints, Points};
 
-use super::plots::small_plot;
+use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
 use crate::control::training::{BasinOutcome, BasinPoint};
+
+const CONVERGED: Color32 = Color32::from_rgb(90, 200, 120);
+const WALKED: Color32 = Color32::from_rgb(230, 190, 80);
+const FELL: Color32 = Color32::from_rgb(200, 80, 70);
 
 /// The "basin of attraction" section; `points` are the scanned conditions so far.
 /// Returns the number of points drawn.
@@ -29,14 +33,23 @@ pub fn basin_panel_ui(ui: &mut Ui, points: &[BasinPoint], scanning: bool) -> usi
             series(BasinOutcome::Walked),
             series(BasinOutcome::Fell),
         );
-        ui.label(format!(
-            "{} scanned{}: {} converged, {} walked, {} fell",
+        let scanned = format!(
+            "{} scanned{}:",
             points.len(),
-            if scanning { " so far" } else { "" },
-            conv.len(),
-            walked.len(),
-            fell.len()
-        ));
+            if scanning { " so far" } else { "" }
+        );
+        // The counts are the key: the plot has no legend over the dots.
+        key_row_ui(
+            ui,
+            |ui| {
+                ui.label(scanned);
+            },
+            &[
+                KeyEntry::new(Mark::Dot, CONVERGED, format!("{} converged", conv.len())),
+                KeyEntry::new(Mark::Dot, WALKED, format!("{} walked", walked.len())),
+                KeyEntry::new(Mark::Dot, FELL, format!("{} fell", fell.len())),
+            ],
+        );
         drawn = points.len();
         small_plot("basin", 160.0)
             .x_axis_label("θ₀ (rad)")
@@ -47,9 +60,9 @@ pub fn basin_panel_ui(ui: &mut Ui, points: &[BasinPoint], scanning: bool) -> usi
                         .radius(2.0)
                         .color(color)
                 };
-                plot.points(dot("fell", fell, Color32::from_rgb(200, 80, 70)));
-                plot.points(dot("walked", walked, Color32::from_rgb(230, 190, 80)));
-                plot.points(dot("converged", conv, Color32::from_rgb(90, 200, 120)));
+                plot.points(dot("fell", fell, FELL));
+                plot.points(dot("walked", walked, WALKED));
+                plot.points(dot("converged", conv, CONVERGED));
             });
     });
     super::status::record_section("basin", &shown);

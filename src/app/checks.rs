@@ -8,14 +8,24 @@ use super::controls::{FOOT_MASS_RANGE, SLOPE_RANGE};
 use super::learn_settings::VARIANCE_RANGE;
 use crate::control::{Case, Param};
 
+/// `x` for a message: plain for ordinary magnitudes, else scientific (1e-13).
+pub fn readable(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-3..1e4).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 fn in_range(name: &str, unit: &str, v: f64, range: &RangeInclusive<f64>) -> Result<f64, String> {
     if v.is_finite() && range.contains(&v) {
         Ok(v)
     } else {
         Err(format!(
-            "{name} {v} is outside {}…{}{unit}",
-            range.start(),
-            range.end()
+            "{name} {} is outside {}…{}{unit}",
+            readable(v),
+            readable(*range.start()),
+            readable(*range.end())
         ))
     }
 }

@@ -23,6 +23,10 @@ pub enum Command {
     Fit,
     /// Walker back to x0.
     Reset,
+    /// The "reset policy" button.
+    ResetPolicy,
+    /// The "reset all" button (confirmed).
+    ResetAll,
     /// Push the next stride by the panel's magnitude.
     Push,
     /// Skip to the next stride.
@@ -117,10 +121,13 @@ fn parse_action(a: &Value) -> Result<Command, String> {
         Some("iterate") => Ok(Command::Iterate),
         Some("fit") => Ok(Command::Fit),
         Some("reset") => Ok(Command::Reset),
+        Some("reset_policy") => Ok(Command::ResetPolicy),
+        Some("reset_all") => Ok(Command::ResetAll),
         Some("push") => Ok(Command::Push),
         Some("stride") => Ok(Command::Stride),
         _ => Err(format!(
-            "unknown action {a}: expected learn, pause, iterate, fit, reset, push or stride"
+            "unknown action {a}: expected learn, pause, iterate, fit, reset, reset_policy, \
+             reset_all, push or stride"
         )),
     }
 }

@@ -3,8 +3,8 @@
 
 use egui::{ProgressBar, RichText, Slider, Ui};
 
-use super::help;
 use super::playback::{MAX_SPEED, MIN_SPEED, Playback};
+use super::{help, model_controls};
 use crate::control::{Case, Param};
 use crate::model::SwmParams;
 
@@ -32,6 +32,10 @@ pub enum Action {
     Fit(Param),
     /// Drop the controller.
     Passive,
+    /// Back to the policy of the last fit or import (a learning run is kept).
+    ResetPolicy,
+    /// Everything back to a fresh page's state.
+    ResetAll,
     /// Start or pause learning.
     ToggleLearn,
     /// Finish one PoWER iteration now.
@@ -75,6 +79,8 @@ pub struct LearnView {
     pub pace: String,
     /// Why the web workers stopped, if they did.
     pub note: Option<String>,
+    /// Every episode of the last batch earned 0, so the update was zero.
+    pub batch_earned_nothing: bool,
 }
 
 /// Everything the panel reads.
@@ -84,28 +90,34 @@ pub struct PanelView<'a> {
     pub params: SwmParams,
     /// Which controller the walker uses, for display.
     pub controller: &'a str,
-    /// Scan progress while a fit runs.
-    pub fitting: Option<(usize, usize)>,
+    /// A fit's stage and progress (done, total), while it runs.
+    pub fitting: Option<(&'static str, (usize, usize))>,
     /// The last fit's result line.
     pub fit_note: Option<&'a str>,
+    /// The walker's policy differs from the last fit's or import's, or a run exists.
+    pub can_reset_policy: bool,
     /// The learning run, if one exists.
     pub learn: Option<LearnView>,
     /// The last error.
     pub error: Option<&'a str>,
 }
 
-/// Draws the panel; returns the actions to apply.
+/// Draws the panel; returns the actions to apply. `after_model` draws right
+/// below the model sliders and presets (the model-change notice), so what it
+/// adds never moves the sliders while they are dragged.
 pub fn controls_ui(
     ui: &mut Ui,
     view: &PanelView<'_>,
     playback: &mut Playback,
     settings: &mut PanelSettings,
+    after_model: impl FnOnce(&mut Ui),
 ) -> Vec<Action> {
     let mut actions = Vec::new();
     ui.heading("Limit Cycle Lab");
     ui.label(RichText::new("Simplest Walking Model, RBF impedance control, PoWER").small());
     ui.separator();
-    model_ui(ui, view.params, &mut actions);
+    model_controls::model_ui(ui, view.params, &mut actions);
+    after_model(ui);
     ui.separator();
     playback_ui(ui, playback, settings, &mut actions);
     ui.separator();
@@ -117,44 +129,6 @@ pub fn controls_ui(
         ui.colored_label(egui::Color32::from_rgb(255, 110, 110), err);
     }
     actions
-}
-
-fn model_ui(ui: &mut Ui, params: SwmParams, actions: &mut Vec<Action>) {
-    ui.label(RichText::new("Model").strong());
-    let (mut slope, mut mass) = (params.slope, params.foot_mass);
-    let s = ui
-        .add(
-            Slider::new(&mut slope, SLOPE_RANGE)
-                .text("slope γ (rad)")
-                .max_decimals(4),
-        )
-        .on_hover_text(help::SLOPE);
-    let m = ui
-        .add(
-            Slider::new(&mut mass, FOOT_MASS_RANGE)
-                .logarithmic(true)
-                .text("foot mass m_f (kg)")
-                .max_decimals(5),
-        )
-        .on_hover_text(help::FOOT_MASS);
-    if s.changed() || m.changed() {
-        let slope = slope.clamp(*SLOPE_RANGE.start(), *SLOPE_RANGE.end());
-        let mass = mass.clamp(*FOOT_MASS_RANGE.start(), *FOOT_MASS_RANGE.end());
-        actions.push(Action::SetParams(SwmParams::with_slope_and_foot_mass(
-            slope, mass,
-        )));
-    }
-    ui.horizontal_wrapped(|ui| {
-        for case in Case::THESIS {
-            if ui
-                .button(case.as_str())
-                .on_hover_text(help::PRESETS)
-                .clicked()
-            {
-                actions.push(Action::Preset(case));
-            }
-        }
-    });
 }
 
 fn playback_ui(
@@ -220,6 +194,7 @@ fn fit_ui(
         if ui
             .add_enabled(!busy, egui::Button::new("Fit"))
             .on_hover_text(help::FIT)
+            .on_disabled_hover_text("A fit is running.")
             .clicked()
         {
             actions.push(Action::Fit(settings.param));
@@ -227,14 +202,22 @@ fn fit_ui(
         if ui.button("passive").on_hover_text(help::PASSIVE).clicked() {
             actions.push(Action::Passive);
         }
+        if ui
+            .add_enabled(view.can_reset_policy, egui::Button::new("reset policy"))
+            .on_hover_text(help::RESET_POLICY)
+            .on_disabled_hover_text(help::RESET_POLICY)
+            .clicked()
+        {
+            actions.push(Action::ResetPolicy);
+        }
     });
-    if let Some((done, total)) = view.fitting {
+    if let Some((stage, (done, total))) = view.fitting {
         let f = if total > 0 {
             done as f32 / total as f32
         } else {
             0.0
         };
-        ui.add(ProgressBar::new(f).text(format!("basin scan {done}/{total}")));
+        ui.add(ProgressBar::new(f).text(format!("{stage}, {:.0} %", 100.0 * f)));
     }
     if let Some(note) = view.fit_note {
         ui.label(RichText::new(note).small());
@@ -256,7 +239,8 @@ fn learn_ui(ui: &mut Ui, view: &PanelView<'_>, actions: &mut Vec<Action>) {
         };
         let learn = ui
             .add_enabled(can_learn, egui::Button::new(label))
-            .on_hover_text(help::LEARN);
+            .on_hover_text(help::LEARN)
+            .on_disabled_hover_text("Waits for the fit to finish.");
         super::status::record_rect("learn_button", learn.rect);
         if learn.clicked() {
             actions.push(Action::ToggleLearn);
@@ -267,6 +251,9 @@ fn learn_ui(ui: &mut Ui, view: &PanelView<'_>, actions: &mut Vec<Action>) {
                 egui::Button::new("one iteration"),
             )
             .on_hover_text(help::ONE_ITERATION)
+            .on_disabled_hover_text(
+                "Needs a policy (press Fit) and an unfinished run; \"learn more\" starts a new one.",
+            )
             .clicked()
         {
             actions.push(Action::OneIteration);
@@ -284,6 +271,13 @@ fn learn_ui(ui: &mut Ui, view: &PanelView<'_>, actions: &mut Vec<Action>) {
                 "return {:.4}   best {:.4}\nσ² = {:.1e}   {}",
                 l.returns.0, l.returns.1, l.variance, l.pace
             ));
+            if l.batch_earned_nothing {
+                ui.label(
+                    RichText::new(help::BATCH_EARNED_NOTHING)
+                        .small()
+                        .color(ui.visuals().warn_fg_color),
+                );
+            }
             if let Some(note) = &l.note {
                 ui.label(
                     RichText::new(note)

@@ -42,6 +42,7 @@ pub fn files_panel_ui(ui: &mut Ui, v: &FilesView<'_>) -> Vec<FileAction> {
         ui.horizontal_wrapped(|ui| {
             let policy = ui
                 .add_enabled(v.has_policy, egui::Button::new("export policy"))
+                .on_disabled_hover_text("The walker is passive: fit or import a policy first.")
                 .on_hover_text(
                     "Saves the walker's policy as JSON: RBF centres, weights, model, and where it \
                      came from (case, fit, seed, PoWER settings, tolerance, crate version).",
@@ -66,6 +67,7 @@ pub fn files_panel_ui(ui: &mut Ui, v: &FilesView<'_>) -> Vec<FileAction> {
             ] {
                 let button = ui
                     .add_enabled(v.has_curve, egui::Button::new(label))
+                    .on_disabled_hover_text("No learning run yet: press learn first.")
                     .on_hover_text(
                         "Saves the learning curve of every trial (noise-free, batch mean, best), \
                          their mean ± std, and the run's settings and seeds.",
@@ -107,14 +109,28 @@ fn runs_ui(ui: &mut Ui, runs: &Runs, actions: &mut Vec<FileAction>) {
     for (i, run) in runs.list().iter().enumerate() {
         ui.label(RichText::new(&run.label).small());
         ui.horizontal_wrapped(|ui| {
-            if ui.small_button("JSON").clicked() {
+            if ui
+                .small_button("JSON")
+                .on_hover_text(
+                    "Download this run's learning curve as JSON (with its settings and seed).",
+                )
+                .clicked()
+            {
                 actions.push(FileAction::ExportRunCurve(i, false));
             }
-            if ui.small_button("CSV").clicked() {
+            if ui
+                .small_button("CSV")
+                .on_hover_text("Download this run's learning curve as CSV, one row per iteration.")
+                .clicked()
+            {
                 actions.push(FileAction::ExportRunCurve(i, true));
             }
             if run.best.is_some() {
-                if ui.small_button("best policy").clicked() {
+                if ui
+                    .small_button("best policy")
+                    .on_hover_text("Download the run's best policy as a policy JSON file.")
+                    .clicked()
+                {
                     actions.push(FileAction::ExportRunPolicy(i));
                 }
                 if ui
@@ -125,7 +141,13 @@ fn runs_ui(ui: &mut Ui, runs: &Runs, actions: &mut Vec<FileAction>) {
                     actions.push(FileAction::UseRunPolicy(i));
                 }
             }
-            if ui.small_button("remove").clicked() {
+            if ui
+                .small_button("remove")
+                .on_hover_text(
+                    "Remove this run from the list and the plot (export it first to keep it).",
+                )
+                .clicked()
+            {
                 actions.push(FileAction::RemoveRun(i));
             }
         });

@@ -2,10 +2,10 @@
 //! stride map's fixed point, its eigenvalues on the unit circle, the max velocity
 //! disturbance, and a bifurcation diagram over the slope computed in slices.
 
-use egui::Ui;
-use egui_plot::{Line, PlotPoints, Points};
+use egui::{RichText, Ui};
+use egui_plot::{AxisHints, Line, PlotPoints, Points};
 
-use super::plots::small_plot;
+use super::plots::{BLUE, KeyEntry, Mark, RED, key_row_ui, small_plot, tick_label};
 use crate::analysis::{FixedPoint, GaitTracker, robustness};
 use crate::control::Passive;
 use crate::model::{State, Swm, SwmParams};
@@ -18,6 +18,8 @@ const TRANSIENT: usize = 100;
 const RECORDED: usize = 16;
 /// Slopes per frame.
 const SLOPES_PER_FRAME: usize = 2;
+/// Height of the bifurcation diagram, px.
+const BIFURCATION_HEIGHT: f32 = 260.0;
 
 /// The fixed point and robustness at one model.
 struct Analysis {
@@ -166,11 +168,23 @@ fn analysis_ui(ui: &mut Ui, a: &Analysis) {
                 })
                 .collect();
             let eig: Vec<[f64; 2]> = fp.eigenvalues.iter().map(|z| [z.re, z.im]).collect();
+            key_row_ui(
+                ui,
+                |_| {},
+                &[
+                    KeyEntry::new(Mark::Dot, BLUE, "eigenvalues (Re, Im)"),
+                    KeyEntry::new(Mark::Line, RED, "unit circle: stable inside"),
+                ],
+            );
             small_plot("eigenvalues", 140.0)
                 .data_aspect(1.0)
                 .show(ui, move |plot| {
-                    plot.line(Line::new("unit circle", PlotPoints::from(circle)));
-                    plot.points(Points::new("eigenvalues", PlotPoints::from(eig)).radius(4.0));
+                    plot.line(Line::new("unit circle", PlotPoints::from(circle)).color(RED));
+                    plot.points(
+                        Points::new("eigenvalues", PlotPoints::from(eig))
+                            .radius(4.0)
+                            .color(BLUE),
+                    );
                 });
         }
     }
@@ -187,11 +201,42 @@ fn bifurcation_ui(ui: &mut Ui, b: &Bifurcation) {
             egui::ProgressBar::new(b.next as f32 / n as f32).text(format!("slope {}/{n}", b.next)),
         );
     }
+    ui.label(
+        RichText::new(format!(
+            "Each dot is θ at one of the last {RECORDED} heel strikes after {TRANSIENT} strides: \
+             one row of dots is a period-one gait, two rows a period-two gait."
+        ))
+        .small(),
+    );
+    ui.label(
+        RichText::new(
+            "Drag to pan, Ctrl+scroll or right-drag a box to zoom, double-click to reset.",
+        )
+        .small(),
+    );
     let pts = b.points.clone();
-    small_plot("bifurcation", 150.0)
-        .x_axis_label("γ (rad)")
+    // Both axes auto-fit; the whole slope range stays in view until zoomed.
+    // Narrower than the panel: the right tick label and the scroll bar fit.
+    small_plot("bifurcation", BIFURCATION_HEIGHT)
+        .width((ui.available_width() - 12.0).max(100.0))
+        .allow_drag(true)
+        .allow_zoom(true)
+        .allow_boxed_zoom(true)
+        .include_x(0.0)
+        .include_x(0.02)
+        // Closer tick labels than egui_plot's 60 px, so a zoomed axis keeps them.
+        .custom_x_axes(vec![
+            AxisHints::new_x()
+                .label("slope γ (rad)")
+                .formatter(tick_label)
+                .label_spacing(40.0..=55.0),
+        ])
         .y_axis_label("θ at heel strike (rad)")
         .show(ui, move |plot| {
-            plot.points(Points::new("heel strikes", PlotPoints::from(pts)).radius(1.5));
+            plot.points(
+                Points::new("θ at heel strike", PlotPoints::from(pts))
+                    .radius(1.0)
+                    .color(RED),
+            );
         });
 }

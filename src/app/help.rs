@@ -44,11 +44,25 @@ pub const FIT: &str = "Fits the initial impedance controller: scans the passive 
 pub const PASSIVE: &str = "Removes the controller: the walker is passive again and only gravity \
     drives it (Section 1-1-1).";
 /// Learn/pause.
-pub const LEARN: &str = "Runs PoWER policy search (thesis Section 3) in slices of a few episodes per \
-    frame: 100 perturbed 10-step episodes per iteration, the 10 best weighted by return, \
+pub const LEARN: &str = "Runs PoWER policy search (thesis Section 3) in web workers beside the \
+    page (or, with ?workers=0, in slices of each frame): 100 perturbed 10-step episodes per iteration, the 10 best weighted by return, \
     σ² from 1e-8 down to 1e-13. The walker takes the updated policy after each iteration. \
     Without a policy it fits one first; after a finished run, \"learn more\" starts a new run \
     from the learned policy (the finished one is kept under earlier runs).";
+/// Shown when a whole batch earned 0.
+pub const BATCH_EARNED_NOTHING: &str = "Every episode of the last batch earned 0, so PoWER had \
+    nothing to weight and the policy did not change. An episode earns 0 when the walker falls at \
+    once, or when the torque penalty outweighs R_step on every step (heavy feet, from about \
+    m_f = 0.05 kg): try a lighter foot, or smaller torque weights under \"advanced\".";
+/// Reset policy.
+pub const RESET_POLICY: &str = "Puts the walker back on the policy of the last fit or import, \
+    before any learning (Section 2). A learning run is kept under \"earlier runs\".";
+/// Reset all.
+pub const RESET_ALL: &str = "Starts over as a fresh page: the reference model, the passive \
+    walker, default settings, and no policy, runs or analysis results.";
+/// Reset all, asked again.
+pub const RESET_ALL_CONFIRM: &str = "Reset everything? The policy, the learning runs (export \
+    them first to keep them) and the analysis results are dropped.";
 /// One iteration.
 pub const ONE_ITERATION: &str = "Finishes the current PoWER iteration at once (thesis Section 3, \
     Algorithm 2) and gives the walker the updated policy.";

@@ -86,7 +86,7 @@ impl App {
     pub(super) fn work(&mut self) {
         if let Some(job) = &mut self.fit {
             match job.step(self.training.as_ref()) {
-                FitStep::Scanning => {}
+                FitStep::Working => {}
                 FitStep::Done(result, data) => {
                     if data.is_some() {
                         self.training = data;
@@ -100,6 +100,7 @@ impl App {
                                 report.rms_error[0],
                                 report.rms_error[1]
                             ));
+                            self.base_policy = Some(report.policy.clone());
                             self.sim.set_policy(Some(report.policy));
                             self.sim.reset();
                             if let Some(data) = &self.training {
@@ -135,6 +136,7 @@ impl App {
             variance: l.variance(),
             pace: l.pace(),
             note: l.note().map(str::to_owned),
+            batch_earned_nothing: l.curve().last().and_then(|p| p.batch_mean) == Some(0.0),
         })
     }
 

@@ -8,8 +8,20 @@ use crate::learn::PowerSettings;
 
 /// Exploration-variance slider range σ².
 pub const VARIANCE_RANGE: std::ops::RangeInclusive<f64> = 1e-13..=1e-3;
-/// σ²_end = σ²_start × this.
-pub const VARIANCE_DROP: f64 = 1e-5;
+/// σ²_end = σ²_start / this (1e-5 of it; dividing keeps round values: 1e-8 → 1e-13).
+pub const VARIANCE_DROP: f64 = 1e5;
+/// Smallest σ²_end (σ²_start × 1e-5 at the slider's smallest σ²).
+pub const VARIANCE_END_MIN: f64 = 1e-18;
+/// Largest batch in the panel and the share link.
+pub const BATCH_MAX: usize = 1000;
+/// Most iterations of a run in the panel and the share link.
+pub const ITERATIONS_MAX: usize = 500;
+/// Longest horizon (steps) in the panel and the share link.
+pub const HORIZON_MAX: usize = 100;
+/// Largest seed in the panel and the share link (a drag field holds it exactly).
+pub const SEED_MAX: u64 = u32::MAX as u64;
+/// Largest reward weight in the panel and the share link.
+pub const WEIGHT_MAX: f64 = 1000.0;
 /// The default seed of the exploration noise (a run is reproducible).
 pub const DEFAULT_SEED: u64 = 1;
 
@@ -48,10 +60,10 @@ impl LearnSettings {
         self.power.variance_start
     }
 
-    /// Sets σ²_start and σ²_end = σ²_start × [`VARIANCE_DROP`].
+    /// Sets σ²_start and σ²_end = σ²_start / [`VARIANCE_DROP`].
     pub fn set_variance(&mut self, v: f64) {
         self.power.variance_start = v;
-        self.power.variance_end = v * VARIANCE_DROP;
+        self.power.variance_end = v / VARIANCE_DROP;
     }
 }
 
@@ -92,8 +104,8 @@ pub fn learn_settings_ui(ui: &mut Ui, s: &mut LearnSettings) {
         .show(ui, |ui| advanced_ui(ui, s))
         .header_response
         .on_hover_text(
-            "PoWER settings of the next learning run: batch, elite, iterations, horizon, seed \
-             and reward weights (thesis Section 3).",
+            "PoWER settings of the next learning run: σ² at the end, batch, elite, iterations, \
+             horizon, trials, seed and reward weights (thesis Section 3).",
         );
 }
 
@@ -107,11 +119,29 @@ fn row_ui(ui: &mut Ui, label: &str, tip: &str, add: impl FnOnce(&mut Ui) -> egui
 fn advanced_ui(ui: &mut Ui, s: &mut LearnSettings) {
     ui.label(egui::RichText::new("applies to the next learning run").small());
     let p = &mut s.power;
+    let start = p.variance_start;
+    row_ui(
+        ui,
+        "σ² end",
+        "Exploration variance at the last iteration; σ² falls linearly from σ² (above) to this \
+         (thesis Section 3). Moving the σ² slider sets it to σ² × 1e-5 again.",
+        |ui| {
+            ui.add(
+                Slider::new(
+                    &mut p.variance_end,
+                    VARIANCE_END_MIN..=start.max(VARIANCE_END_MIN),
+                )
+                .logarithmic(true)
+                .custom_formatter(|x, _| format!("{x:.1e}"))
+                .custom_parser(|t| t.trim().parse::<f64>().ok()),
+            )
+        },
+    );
     row_ui(
         ui,
         "batch",
         "Perturbed episodes per PoWER iteration (thesis Section 3: 100).",
-        |ui| ui.add(DragValue::new(&mut p.batch).range(1..=1000)),
+        |ui| ui.add(DragValue::new(&mut p.batch).range(1..=BATCH_MAX)),
     );
     let batch = p.batch;
     row_ui(
@@ -125,13 +155,13 @@ fn advanced_ui(ui: &mut Ui, s: &mut LearnSettings) {
         ui,
         "iterations",
         "PoWER iterations of the run; σ² falls linearly over them.",
-        |ui| ui.add(DragValue::new(&mut p.iterations).range(1..=500)),
+        |ui| ui.add(DragValue::new(&mut p.iterations).range(1..=ITERATIONS_MAX)),
     );
     row_ui(
         ui,
         "horizon (steps)",
         "Steps H per episode (Algorithm 1); a fall ends the episode with zero reward.",
-        |ui| ui.add(DragValue::new(&mut p.episode.horizon).range(1..=100)),
+        |ui| ui.add(DragValue::new(&mut p.episode.horizon).range(1..=HORIZON_MAX)),
     );
     row_ui(
         ui,
@@ -144,7 +174,7 @@ fn advanced_ui(ui: &mut Ui, s: &mut LearnSettings) {
         ui,
         "seed",
         "Seed of the exploration noise: the same seed and settings give the same run.",
-        |ui| ui.add(DragValue::new(&mut s.seed).range(0..=u32::MAX as u64)),
+        |ui| ui.add(DragValue::new(&mut s.seed).range(0..=SEED_MAX)),
     );
     let w = &mut s.power.episode.reward;
     ui.label("reward weights").on_hover_text(
@@ -175,7 +205,7 @@ fn advanced_ui(ui: &mut Ui, s: &mut LearnSettings) {
     ];
     for (label, tip, value) in weights {
         row_ui(ui, label, tip, |ui| {
-            ui.add(DragValue::new(value).range(0.0..=1000.0).speed(0.1))
+            ui.add(DragValue::new(value).range(0.0..=WEIGHT_MAX).speed(0.1))
         });
     }
 }

@@ -26,6 +26,7 @@ mod learn_remote;
 mod learn_settings;
 mod learn_trial;
 mod model_change;
+mod model_controls;
 mod overlay;
 mod panels;
 mod persist;
@@ -34,6 +35,7 @@ mod playback;
 mod plots;
 mod publish;
 mod remote;
+mod resets;
 mod runs;
 mod share;
 mod share_learn;
@@ -101,6 +103,8 @@ pub struct App {
     table: table_panel::TablePanel,
     /// For waking the app from callbacks (file dialog).
     ctx: egui::Context,
+    /// The policy of the last fit or import, for "reset policy".
+    base_policy: Option<crate::control::Policy>,
     /// Where the walker's policy came from (written into exports).
     policy_provenance: serde_json::Map<String, serde_json::Value>,
     /// The last export/import message.
@@ -147,6 +151,7 @@ impl App {
             gait: gait_panel::GaitPanel::default(),
             table: table_panel::TablePanel::default(),
             ctx: cc.egui_ctx.clone(),
+            base_policy: None,
             policy_provenance: serde_json::Map::new(),
             file_note: None,
             runs: runs::Runs::default(),
@@ -194,6 +199,8 @@ impl App {
                 self.sim.set_policy(None);
                 self.model_change = None;
             }
+            Action::ResetPolicy => self.reset_policy(),
+            Action::ResetAll => self.reset_all(),
             Action::ToggleLearn => self.toggle_learn(),
             Action::OneIteration => self.one_iteration(),
         }

@@ -96,7 +96,10 @@ pub fn model_change_ui(ui: &mut Ui, change: &ModelChange) -> Option<Choice> {
             Some(true),
         ),
         Verdict::Falls(n, why) => (
-            format!("The current policy falls on this model after {n} steps ({why})."),
+            format!(
+                "The current policy falls on this model after {n} steps: {}.",
+                super::walker_view::fall_words(why).trim_start_matches("fell: ")
+            ),
             Some(false),
         ),
         Verdict::Error(e) => (format!("The walk could not be simulated: {e}"), Some(false)),
@@ -125,7 +128,11 @@ pub fn model_change_ui(ui: &mut Ui, change: &ModelChange) -> Option<Choice> {
         {
             choice = Some(Choice::LearnHere);
         }
-        if ui.button("dismiss").clicked() {
+        if ui
+            .button("dismiss")
+            .on_hover_text("Hide this notice; the walker keeps its policy on the new model.")
+            .clicked()
+        {
             choice = Some(Choice::Dismiss);
         }
     });

@@ -4,11 +4,10 @@
 
 use super::controls::{Action, PanelView};
 use super::files_panel::FileAction;
-use super::fit_job::FitJob;
 use super::learn_job::LearnJob;
 use super::{
     App, analysis_sections, controls, files_panel, frame_stats, learn_settings, model_change,
-    phase_plot, plots, runs, share, status,
+    model_controls, phase_plot, plots, runs, share, status,
 };
 
 /// A panel frame without its fill. The canvas is cleared to the panel colour
@@ -40,8 +39,9 @@ impl App {
         let view = PanelView {
             params: *self.sim.params(),
             controller: self.controller_name(),
-            fitting: self.fit.as_ref().map(FitJob::progress),
+            fitting: self.fit.as_ref().map(|f| (f.stage(), f.progress())),
             fit_note: self.fit_note.as_deref(),
+            can_reset_policy: self.can_reset_policy(),
             learn: self.learn_view(),
             error: self.error.as_deref(),
         };
@@ -64,13 +64,21 @@ impl App {
             .exact_size(300.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
-                    if let Some(change) = &self.model_change {
-                        egui::Frame::group(ui.style()).show(ui, |ui| {
-                            change_choice = model_change::model_change_ui(ui, change);
-                        });
-                    }
-                    actions =
-                        controls::controls_ui(ui, &view, &mut self.playback, &mut self.settings);
+                    let change = self.model_change.as_ref();
+                    let after_model = |ui: &mut egui::Ui| {
+                        if let Some(change) = change {
+                            egui::Frame::group(ui.style()).show(ui, |ui| {
+                                change_choice = model_change::model_change_ui(ui, change);
+                            });
+                        }
+                    };
+                    actions = controls::controls_ui(
+                        ui,
+                        &view,
+                        &mut self.playback,
+                        &mut self.settings,
+                        after_model,
+                    );
                     learn_settings::learn_settings_ui(ui, &mut self.learn_settings);
                     ui.separator();
                     file_actions = files_panel::files_panel_ui(
@@ -97,6 +105,7 @@ impl App {
                     );
                     ui.separator();
                     share::share_ui(ui, move || share_now, &mut self.share_link);
+                    model_controls::reset_all_ui(ui, &mut actions);
                     ui.separator();
                     frame_stats::diagnostics_ui(ui, &self.frames, &drawn_line, &learning_line);
                 });

@@ -3,11 +3,11 @@
 //! and optionally the RBF centres with their supports.
 
 use egui::{Color32, Ui};
-use egui_plot::{Arrows, Heatmap, Legend, Line, MarkerShape, PlotPoint, PlotPoints, Points};
+use egui_plot::{Arrows, Heatmap, Line, MarkerShape, PlotPoint, PlotPoints, Points};
 
 use super::help;
 use super::overlay::Overlay;
-use super::plots::small_plot;
+use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
 use super::walker_sim::WalkerSim;
 use crate::analysis::contour::Grid;
 
@@ -16,6 +16,13 @@ const WALKER: Color32 = Color32::from_rgb(120, 180, 255);
 const FIELD: Color32 = Color32::from_rgb(120, 200, 120);
 const CONTOUR: Color32 = Color32::from_rgb(200, 150, 255);
 const BASIS: Color32 = Color32::from_rgba_premultiplied(90, 70, 30, 90);
+const CENTRE: Color32 = Color32::from_rgb(230, 180, 80);
+/// The ψ heatmap's palette, low to high.
+const HEAT: [Color32; 3] = [
+    Color32::from_rgb(20, 30, 70),
+    Color32::from_rgb(150, 60, 140),
+    Color32::from_rgb(250, 200, 90),
+];
 /// Polygon corners per support circle.
 const CIRCLE_CORNERS: usize = 32;
 
@@ -78,11 +85,7 @@ fn psi_heatmap(g: &Grid) -> Option<Heatmap> {
     Some(
         Heatmap::new(values, g.nx)
             .range(lo, hi.max(lo + f64::EPSILON))
-            .palette(&[
-                Color32::from_rgb(20, 30, 70),
-                Color32::from_rgb(150, 60, 140),
-                Color32::from_rgb(250, 200, 90),
-            ])
+            .palette(&HEAT)
             .show_labels(false)
             .tile_size(g.step[0] as f32, g.step[1] as f32)
             .at(PlotPoint::new(
@@ -96,7 +99,8 @@ fn psi_heatmap(g: &Grid) -> Option<Heatmap> {
 /// Draws the phase portrait; returns what it drew.
 pub fn phase_plot_ui(ui: &mut Ui, input: PhaseInputs<'_>, layers: &mut PhaseLayers) -> PhaseDrawn {
     let has_psi = input.overlay.is_some_and(|o| o.psi.is_some());
-    ui.horizontal(|ui| {
+    let key = phase_key(input.overlay, layers.basis, layers.heatmap && has_psi);
+    let header = |ui: &mut Ui| {
         ui.label("phase (θ, φ)").on_hover_text(help::PHASE);
         ui.add_enabled(
             input.overlay.is_some(),
@@ -105,14 +109,20 @@ pub fn phase_plot_ui(ui: &mut Ui, input: PhaseInputs<'_>, layers: &mut PhaseLaye
         .on_hover_text(
             "Show the RBF centres (crosses) and their circular supports (thesis Section 2, \
                  Fig. 3); the arrows are τ(q), the purple lines contours of ψ for the PF form.",
-        );
+        )
+        .on_disabled_hover_text("The walker is passive: fit or import a policy to see its RBFs.");
         let heat = ui.add_enabled(has_psi, egui::Checkbox::new(&mut layers.heatmap, "ψ"));
         super::status::record_rect("heatmap_checkbox", heat.rect);
         heat.on_hover_text(
             "Show the potential ψ(q) as a heatmap (PF form): the walker's torque −∇ψ pushes \
                  it downhill, from light to dark (thesis Section 2.2).",
+        )
+        .on_disabled_hover_text(
+            "Only a potential-field (PF) policy has a potential ψ: fit one to see it.",
         );
-    });
+    };
+    // The key follows the checkboxes, outside the plot.
+    let (key_height, _) = key_row_ui(ui, header, &key);
     let strides: Vec<Vec<[f64; 2]>> = input.sim.phase_history().map(<[_]>::to_vec).collect();
     let reference = input.reference.to_vec();
     let overlay = input.overlay.cloned();
@@ -142,13 +152,7 @@ pub fn phase_plot_ui(ui: &mut Ui, input: PhaseInputs<'_>, layers: &mut PhaseLaye
             .and_then(|o| o.psi.as_ref())
             .map_or(0, |g| g.values.len());
     }
-    small_plot("phase", input.height)
-        // Small and see-through: the field fills the whole plot.
-        .legend(
-            Legend::default()
-                .text_style(egui::TextStyle::Small)
-                .background_alpha(0.35),
-        )
+    small_plot("phase", input.height - key_height)
         .x_axis_label("θ (rad)")
         .y_axis_label("φ (rad)")
         .include_x(lo[0])
@@ -172,7 +176,7 @@ pub fn phase_plot_ui(ui: &mut Ui, input: PhaseInputs<'_>, layers: &mut PhaseLaye
                         Points::new("RBF centres", PlotPoints::from(o.centers.clone()))
                             .shape(MarkerShape::Cross)
                             .radius(2.5)
-                            .color(Color32::from_rgb(230, 180, 80)),
+                            .color(CENTRE),
                     );
                 }
                 if !o.contours.is_empty() {
@@ -199,14 +203,40 @@ pub fn phase_plot_ui(ui: &mut Ui, input: PhaseInputs<'_>, layers: &mut PhaseLaye
                         .width(3.0),
                 );
             }
-            // Newest first, so the legend takes its full colour.
-            for (i, s) in strides.into_iter().enumerate().rev() {
+            // Oldest first, so the newest stride is on top.
+            for (i, s) in strides.into_iter().enumerate() {
                 let alpha = 60 + (195 * (i + 1) / n.max(1)) as u8;
                 let c = Color32::from_rgba_unmultiplied(WALKER.r(), WALKER.g(), WALKER.b(), alpha);
                 plot.line(Line::new("walker", PlotPoints::from(s)).color(c).width(1.5));
             }
         });
     drawn
+}
+
+/// The phase plot's key: the layers drawn.
+fn phase_key(overlay: Option<&Overlay>, basis: bool, heat: bool) -> Vec<KeyEntry> {
+    let mut key = vec![
+        KeyEntry::new(Mark::Line, REFERENCE, "reference"),
+        KeyEntry::new(Mark::Line, WALKER, "walker"),
+    ];
+    if let Some(o) = overlay {
+        let tau = format!("τ(q) ≤ {:.1e} N·m", o.max_torque);
+        key.push(KeyEntry::new(Mark::Line, FIELD, tau));
+        if !o.contours.is_empty() {
+            key.push(KeyEntry::new(Mark::Line, CONTOUR, "ψ contours"));
+        }
+        if basis {
+            key.push(KeyEntry::new(Mark::Cross, CENTRE, "RBF centres, supports"));
+        }
+    }
+    if heat {
+        key.push(KeyEntry::new(
+            Mark::Band,
+            HEAT[1],
+            "ψ: dark low, light high",
+        ));
+    }
+    key
 }
 
 /// The box the overlay covers: the reference cycle's bounding box, padded by

@@ -29,6 +29,8 @@ impl App {
                 }
             }
             Command::Reset => self.sim.reset(),
+            Command::ResetPolicy => self.reset_policy(),
+            Command::ResetAll => self.reset_all(),
             Command::Push => self.sim.push(self.settings.push),
             Command::Stride => self.sim.one_stride(),
             Command::Set(r) => self.apply_set(r),
@@ -116,6 +118,7 @@ impl App {
             foot_mass: p.foot_mass,
             variance: self.learn_settings.variance(),
             seed: self.learn_settings.seed,
+            autostart_learn: self.learn.as_ref().is_some_and(|l| l.is_running()),
         };
         format!(
             "{}{}{}",

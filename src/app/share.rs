@@ -6,6 +6,7 @@
 
 use super::checks;
 use super::command::SetRequest;
+use super::learn_settings::SEED_MAX;
 use super::share_learn::LearnPatch;
 
 /// Settings from the URL.
@@ -65,11 +66,15 @@ pub fn parse(search: &str) -> Query {
                 .map(|x| q.set.foot_mass = Some(x)),
             "variance" => checks::number_text("variance", &v, checks::variance)
                 .map(|x| q.set.variance = Some(x)),
-            "seed" => v
-                .trim()
-                .parse::<u64>()
-                .map(|s| q.seed = Some(s))
-                .map_err(|_| format!("seed {v:?} is not a whole number ≥ 0")),
+            "seed" => match v.trim().parse::<u64>() {
+                Ok(s) if s <= SEED_MAX => {
+                    q.seed = Some(s);
+                    Ok(())
+                }
+                _ => Err(format!(
+                    "seed {v:?} is not a whole number in 0..={SEED_MAX}"
+                )),
+            },
             "autostart" if v == "learn" => {
                 q.autostart_learn = true;
                 Ok(())
@@ -112,6 +117,8 @@ pub struct Shared<'a> {
     pub variance: f64,
     /// Learning seed.
     pub seed: u64,
+    /// Learning runs now: the link starts learning too (`autostart=learn`).
+    pub autostart_learn: bool,
 }
 
 /// The query string for `s`, starting with `?`. Slope and foot mass always
@@ -125,6 +132,9 @@ pub fn query(s: &Shared<'_>) -> String {
         "param={}&seed={}&slope={}&foot_mass={}&variance={:e}",
         s.param, s.seed, s.slope, s.foot_mass, s.variance
     ));
+    if s.autostart_learn {
+        out.push_str("&autostart=learn");
+    }
     out
 }
 
@@ -135,7 +145,8 @@ pub fn share_ui(ui: &mut egui::Ui, url: impl FnOnce() -> String, shown: &mut Opt
         .button("copy share link")
         .on_hover_text(
             "Copies a link to this page with the current case, form, slope, foot mass, \
-             variance and seed; opening it starts the app with these settings.",
+             learning settings and seed; opening it starts the app with these settings (and \
+             starts learning if it runs now).",
         )
         .clicked()
     {

@@ -4,7 +4,10 @@
 //! whatever the receiver has stored.
 
 use super::checks;
-use super::learn_settings::{LearnSettings, MAX_TRIALS, VARIANCE_RANGE};
+use super::learn_settings::{
+    BATCH_MAX, HORIZON_MAX, ITERATIONS_MAX, LearnSettings, MAX_TRIALS, VARIANCE_END_MIN,
+    VARIANCE_RANGE, WEIGHT_MAX,
+};
 use crate::learn::{RewardSet, RewardWeights};
 
 /// Learning settings from the URL; applied in a fixed order by [`LearnPatch::apply`].
@@ -30,21 +33,24 @@ fn whole(name: &str, v: &str, lo: usize, hi: usize) -> Result<usize, String> {
     }
 }
 
-/// σ²_end: positive, at most the slider's largest σ² (it may lie far below
-/// the slider's range: σ²_end defaults to σ²_start × 1e-5).
+/// σ²_end: in the advanced field's range (it may lie far below the σ²
+/// slider's range: σ²_end defaults to σ²_start × 1e-5); at most σ²_start is
+/// checked in [`LearnPatch::apply`].
 fn variance_end(x: f64) -> Result<f64, String> {
     let hi = *VARIANCE_RANGE.end();
-    if x.is_finite() && x > 0.0 && x <= hi {
+    if x.is_finite() && (VARIANCE_END_MIN..=hi).contains(&x) {
         Ok(x)
     } else {
-        Err(format!("variance_end {x} must be > 0 and ≤ {hi:e}"))
+        Err(format!(
+            "variance_end {x:e} must be in {VARIANCE_END_MIN:e}..={hi:e}"
+        ))
     }
 }
 
 fn weight(name: &str, v: &str) -> Result<f64, String> {
     match v.trim().parse::<f64>() {
-        Ok(x) if x.is_finite() && x >= 0.0 => Ok(x),
-        _ => Err(format!("{name} {v:?} is not a number ≥ 0")),
+        Ok(x) if x.is_finite() && (0.0..=WEIGHT_MAX).contains(&x) => Ok(x),
+        _ => Err(format!("{name} {v:?} is not a number in 0..={WEIGHT_MAX}")),
     }
 }
 
@@ -60,10 +66,10 @@ impl LearnPatch {
                 _ => Err(format!("reward {v:?}: expected listing or paper")),
             }
             .map(|set| self.reward_set = Some(set)),
-            "batch" => whole(k, v, 1, 1000).map(|n| self.batch = Some(n)),
-            "elite" => whole(k, v, 1, 1000).map(|n| self.elite = Some(n)),
-            "iterations" => whole(k, v, 1, 500).map(|n| self.iterations = Some(n)),
-            "horizon" => whole(k, v, 1, 100).map(|n| self.horizon = Some(n)),
+            "batch" => whole(k, v, 1, BATCH_MAX).map(|n| self.batch = Some(n)),
+            "elite" => whole(k, v, 1, BATCH_MAX).map(|n| self.elite = Some(n)),
+            "iterations" => whole(k, v, 1, ITERATIONS_MAX).map(|n| self.iterations = Some(n)),
+            "horizon" => whole(k, v, 1, HORIZON_MAX).map(|n| self.horizon = Some(n)),
             "trials" => whole(k, v, 1, MAX_TRIALS).map(|n| self.trials = Some(n)),
             _ => {
                 let i = WEIGHT_KEYS.iter().position(|w| *w == k)?;
@@ -104,6 +110,13 @@ impl LearnPatch {
         n.trials = self.trials.unwrap_or(n.trials);
         p.validate()
             .map_err(|e| format!("learning settings from the URL ignored: {e}"))?;
+        if p.variance_end > p.variance_start {
+            return Err(format!(
+                "learning settings from the URL ignored: variance_end {:e} is above variance {:e} \
+                 (σ² falls over a run)",
+                p.variance_end, p.variance_start
+            ));
+        }
         *s = n;
         Ok(())
     }

@@ -66,7 +66,7 @@ pub struct Status {
     pub last_return: Option<f64>,
     /// Best noise-free return so far.
     pub best_return: Option<f64>,
-    /// Basin-scan progress while fitting: (done, total).
+    /// Progress of a fit (basin scan, then least squares): (done, total) per mille.
     pub fitting: Option<(usize, usize)>,
     /// The walker.
     pub walker: WalkerStatus,

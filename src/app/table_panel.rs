@@ -37,6 +37,7 @@ pub fn table_panel_ui(
         .show(ui, |ui| {
             let measure = ui
                 .add_enabled(policy.is_some(), egui::Button::new("measure walker's policy"))
+                .on_disabled_hover_text("The walker is passive: fit or import a policy first.")
                 .on_hover_text(
                     "Energy bound (max E over step 1), PF budget, actuator work and the max velocity \
                      disturbance of the current policy, beside the thesis' Table 1 (Section 6.4).",

@@ -10,6 +10,7 @@ use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Ui, vec2};
 use super::walker_sim::WalkerSim;
 use crate::math;
 use crate::model::kinematics::{self, HIP, SWING_FOOT};
+use crate::sim::{FallReason, StepOptions};
 
 /// Hip circle radius in leg lengths, for m_h.
 const HIP_RADIUS: f64 = 0.06;
@@ -102,7 +103,31 @@ pub fn walker_ui(ui: &mut Ui, sim: &WalkerSim, mode: &str) {
     painter.circle_filled(foot, foot_r, STANCE);
     painter.circle_filled(swing, foot_r, SWING);
 
+    // The walker, and the ground with its tilt across the panel: the banner avoids both.
+    let body = Rect::from_points(&[foot, hip, swing]).expand(hip_r.max(foot_r) + 4.0);
+    let ground_y = t.anchor.y + (p.slope.abs() as f32) * 0.5 * rect.width() + 6.0;
     overlay_text(&painter, rect, sim, mode);
+    banner(&painter, rect, sim, body, ground_y);
+}
+
+/// Plain words for a fall reason code from the core ([`FallReason::as_str`]).
+pub(super) fn fall_words(code: &str) -> String {
+    let all = [
+        FallReason::Timeout,
+        FallReason::Liftoff,
+        FallReason::Angle,
+        FallReason::Integrator,
+    ];
+    match all.into_iter().find(|r| r.as_str() == code) {
+        Some(FallReason::Timeout) => format!(
+            "fell: no heel strike within {:.1} s",
+            StepOptions::default().max_step_time
+        ),
+        Some(FallReason::Liftoff) => "fell: the stance foot lifted off the ground".to_owned(),
+        Some(FallReason::Angle) => "fell: the stance leg reached horizontal".to_owned(),
+        Some(FallReason::Integrator) => "fell: the simulation failed (integrator)".to_owned(),
+        None => format!("fell: {code}"),
+    }
 }
 
 fn overlay_text(painter: &egui::Painter, rect: Rect, sim: &WalkerSim, mode: &str) {
@@ -139,32 +164,43 @@ fn overlay_text(painter: &egui::Painter, rect: Rect, sim: &WalkerSim, mode: &str
             HIP_FILL,
         );
     }
-    let banner = match (sim.error(), sim.fallen()) {
-        (Some(e), _) => Some(format!("ERROR: {e}")),
-        (None, Some(reason)) => Some(format!("FELL: {reason}")),
-        (None, None) => None,
+}
+
+/// The fall or error banner: under the ground and the walker's `body` if
+/// there is room, else above the walker, else in the top right corner.
+fn banner(painter: &egui::Painter, rect: Rect, sim: &WalkerSim, body: Rect, ground_y: f32) {
+    let text = match (sim.error(), sim.fallen()) {
+        (Some(e), _) => format!("error: {e}"),
+        (None, Some(reason)) => fall_words(reason),
+        (None, None) => return,
     };
-    if let Some(banner) = banner {
-        let pos = rect.center_top() + vec2(0.0, rect.height() * 0.3);
-        let r = painter.text(
-            pos,
-            Align2::CENTER_CENTER,
-            &banner,
-            FontId::proportional(34.0),
-            FELL,
-        );
-        painter.rect_stroke(
-            r.expand(10.0),
-            4.0,
-            Stroke::new(2.0, FELL),
-            egui::StrokeKind::Outside,
-        );
-        painter.text(
-            r.center_bottom() + vec2(0.0, 22.0),
-            Align2::CENTER_TOP,
-            "press “reset walker” to start again",
-            FontId::proportional(14.0),
-            Color32::LIGHT_GRAY,
-        );
-    }
+    // Banner box and hint line, px; the top lines of text end above `text_bottom`.
+    const HEIGHT: f32 = 80.0;
+    let text_bottom = rect.top() + 56.0;
+    let below = body.bottom().max(ground_y) + 14.0;
+    let (pos, align) = if below + HEIGHT <= rect.bottom() {
+        (egui::pos2(rect.center().x, below), Align2::CENTER_TOP)
+    } else if body.top() - 10.0 - HEIGHT >= text_bottom {
+        let top = body.top() - 10.0 - HEIGHT;
+        (egui::pos2(rect.center().x, top + 8.0), Align2::CENTER_TOP)
+    } else {
+        (
+            egui::pos2(rect.right() - 20.0, text_bottom),
+            Align2::RIGHT_TOP,
+        )
+    };
+    let r = painter.text(pos, align, &text, FontId::proportional(26.0), FELL);
+    painter.rect_stroke(
+        r.expand(8.0),
+        4.0,
+        Stroke::new(2.0, FELL),
+        egui::StrokeKind::Outside,
+    );
+    painter.text(
+        r.center_bottom() + vec2(0.0, 16.0),
+        Align2::CENTER_TOP,
+        "press “reset walker” to start again",
+        FontId::proportional(14.0),
+        Color32::LIGHT_GRAY,
+    );
 }

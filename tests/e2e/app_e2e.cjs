@@ -244,11 +244,14 @@ async function main() {
   await context.close();
 
   // A bad URL parameter shows the notice, and the page still runs.
-  const bad = await newPage(browser, base + '?slope=banana&case=nope&param=pf', errors);
+  const bad = await newPage(browser, base + '?slope=banana&case=nope&param=pf&seed=99999999999&r_step=1e9', errors);
   await bad.page.waitForTimeout(1000);
   s = await status(bad.page);
   check(typeof s.notice === 'string' && s.notice.includes('slope') && s.notice.includes('case'),
     'a bad URL parameter shows the notice', s.notice);
+  // Values the panel's fields could not hold are refused too, not clamped later.
+  check(typeof s.notice === 'string' && s.notice.includes('seed') && s.notice.includes('r_step'),
+    'a seed or weight beyond the panel range is in the notice', s.notice);
   check(s.error === null, 'the page runs on defaults', s.error);
   await shot(browser, bad.page, 'page-bad-url');
   await bad.context.close();
@@ -288,8 +291,19 @@ async function main() {
     await shared.page.mouse.click(800, 300);
     await shared.page.keyboard.press('l');
     const again = await waitStatus(shared.page, 'L after a finished run learns more', 10000, (x) => x.learning && x.earlier_runs >= 1);
-    if (again.ok) check(again.s.iteration === 0, 'the new run starts at iteration 0 and the finished one is kept', `${again.s.iteration}, ${again.s.earlier_runs} kept`);
+    if (again.ok) {
+      check(again.s.iteration === 0, 'the new run starts at iteration 0 and the finished one is kept', `${again.s.iteration}, ${again.s.earlier_runs} kept`);
+      check(again.s.share_link.includes('autostart=learn'), 'while learning, the share link starts learning too', again.s.share_link);
+    }
   }
+  // Reset policy: back to the fitted policy, the run so far kept; reset all: a fresh page.
+  const kept = (await status(shared.page)).earlier_runs;
+  check((await command(shared.page, { action: 'reset_policy' })) === 'ok', 'reset_policy accepted');
+  w = await waitStatus(shared.page, 'reset policy', 10000, (x) => !x.learning && x.iteration === 0);
+  if (w.ok) check(w.s.earlier_runs >= kept && w.s.case === 'mass-modified', 'reset policy keeps the runs and the model', `${w.s.earlier_runs} runs, ${w.s.case}`);
+  check((await command(shared.page, { action: 'reset_all' })) === 'ok', 'reset_all accepted');
+  w = await waitStatus(shared.page, 'reset all', 10000, (x) => x.case === 'reference' && x.earlier_runs === 0);
+  if (w.ok) check(!w.s.learning && w.s.param === 'passive' && w.s.share_link.includes('param=pf') && w.s.share_link.includes('variance_end=1e-13') && !w.s.share_link.includes('autostart'), 'reset all gives a fresh page: passive walker, default settings', `${w.s.param} ${w.s.share_link}`);
   await shared.context.close();
 
   // In-page PoWER timing on the benchmark's case (slope-modified, unconstrained,
