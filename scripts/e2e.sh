@@ -14,7 +14,12 @@ ensure_chromium
 out="$LCL_ROOT/target/e2e"
 mkdir -p "$out"
 lcl_log "trunk build --release (output in target/e2e/dist)"
-trunk build --release --dist "$out/dist"
+# npm's wasm-opt (binaryen compiled for Node) once crashed with SIGSEGV on an
+# input it then optimized fine; one retry keeps such a crash from failing CI.
+if ! trunk build --release --dist "$out/dist"; then
+    lcl_log "trunk build failed; retrying once"
+    trunk build --release --dist "$out/dist"
+fi
 
 port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 python3 -m http.server --directory "$out/dist" --bind 127.0.0.1 "$port" >"$out/server.log" 2>&1 &

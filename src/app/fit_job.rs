@@ -16,10 +16,13 @@ use crate::model::SwmParams;
 /// Initial conditions scanned per frame (each is a 10-step passive walk).
 pub const SCAN_PER_FRAME: usize = 24;
 
-/// Fit work units per frame: two RLS packets, about 2 ms natively and in
-/// Node's wasm (measured; headless Chromium up to 2-4× slower), so the fit
-/// of the 99,090 training samples takes about 150 frames.
+/// Fit work units per slice: two RLS packets, about 2 ms natively and in
+/// Node's wasm (measured; headless Chromium up to 2-4× slower). A frame runs
+/// slices until [`FIT_FRAME_MS`] is spent (at least one).
 pub const FIT_PER_FRAME: usize = 40_960;
+
+/// Time a frame spends on the fit, ms (the learning slices' budget).
+pub const FIT_FRAME_MS: f64 = super::frame_budget::FRAME_BUDGET_MS;
 
 /// [`FitJob::progress`] counts to this (per mille of the whole job).
 pub const PROGRESS_TOTAL: usize = 1000;
@@ -94,8 +97,9 @@ impl FitJob {
         self.progress
     }
 
-    /// One frame's work. `data` is the kept training data, if any.
-    pub fn step(&mut self, data: Option<&TrainingData>) -> FitStep {
+    /// One frame's work. `data` is the kept training data, if any; `now_ms`
+    /// is a millisecond clock for the fit's time budget.
+    pub fn step(&mut self, data: Option<&TrainingData>, now_ms: impl Fn() -> f64) -> FitStep {
         if let Some((scan, _)) = &mut self.scan {
             let (done, total) = scan.advance(SCAN_PER_FRAME);
             self.progress.0 = scaled(done, total, 0, self.fit_from);
@@ -126,7 +130,17 @@ impl FitJob {
                 }
             }
         };
-        let result = fit.advance(data, FIT_PER_FRAME);
+        // Slices while another one still fits in the frame's time.
+        let t0 = now_ms();
+        let mut result = fit.advance(data, FIT_PER_FRAME);
+        let mut last = now_ms();
+        let mut slice = last - t0;
+        while result.is_none() && (last - t0) + slice <= FIT_FRAME_MS {
+            result = fit.advance(data, FIT_PER_FRAME);
+            let now = now_ms();
+            slice = now - last;
+            last = now;
+        }
         let (done, total) = fit.progress();
         self.progress.0 = scaled(done, total, self.fit_from, PROGRESS_TOTAL);
         match result {

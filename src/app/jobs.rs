@@ -85,7 +85,7 @@ impl App {
     /// One frame of background work: a fit slice or a learning slice.
     pub(super) fn work(&mut self) {
         if let Some(job) = &mut self.fit {
-            match job.step(self.training.as_ref()) {
+            match job.step(self.training.as_ref(), web::now_ms) {
                 FitStep::Working => {}
                 FitStep::Done(result, data) => {
                     if data.is_some() {
