@@ -2,13 +2,19 @@
 //! or back to a fresh page. Neither touches the kept training data (a cache).
 
 use super::{App, controls, gait_panel, learn_settings, phase_plot, playback, runs, table_panel};
+use crate::control::Policy;
 use crate::model::{State, Swm};
 
 impl App {
     /// Whether "reset policy" has something to do.
     pub(super) fn can_reset_policy(&self) -> bool {
-        self.base_policy.is_some()
-            && (self.learn.is_some() || self.sim.policy() != self.base_policy.as_ref())
+        // Runs every frame: compare form and weights, not the shared basis.
+        let same = |p: &Policy, b: &Policy| p.param() == b.param() && p.weights() == b.weights();
+        match (&self.base_policy, self.sim.policy()) {
+            (None, _) => false,
+            (Some(b), Some(p)) => self.learn.is_some() || !same(p, b),
+            (Some(_), None) => true,
+        }
     }
 
     /// The walker goes back to the last fit's or import's policy; a learning
