@@ -20,8 +20,12 @@ pub(super) fn unfilled(frame: egui::Frame) -> egui::Frame {
 /// The bottom panel's plots, left to right (names in `lcl_status().layout`).
 const PLOT_NAMES: [&str; 4] = ["phase_plot", "energy_plot", "torque_plot", "learning_plot"];
 
-/// Height of each plot in the bottom panel, px.
+/// Smallest height of each plot in the bottom panel, px.
 pub const PLOT_HEIGHT: f32 = 190.0;
+/// Largest plot height, px.
+const MAX_PLOT_HEIGHT: f32 = 400.0;
+/// Share of the window's height the plots take (the walker gets the rest).
+const PLOT_SHARE: f32 = 0.4;
 
 /// What the side panel asked for this frame.
 pub struct SideOutput {
@@ -120,10 +124,13 @@ impl App {
 
     /// The bottom panel of plots.
     pub(super) fn plots_panel_ui(&mut self, ui: &mut egui::Ui) {
+        // The phase plot is a thesis figure: on a tall window it gets room.
+        let height =
+            (PLOT_SHARE * ui.available_height() - 40.0).clamp(PLOT_HEIGHT, MAX_PLOT_HEIGHT);
         let plots_panel = egui::Panel::bottom("plots")
             .frame(unfilled(egui::Frame::side_top_panel(ui.style())))
             .resizable(false)
-            .exact_size(PLOT_HEIGHT + 40.0)
+            .exact_size(height + 40.0)
             .show(ui, |ui| {
                 let (lo, hi) = self.phase_range;
                 let extras = runs::curve_extras(self.learn.as_ref(), &self.runs);
@@ -135,7 +142,7 @@ impl App {
                         reference: &self.reference_path,
                         overlay,
                         range: (lo, hi),
-                        height: PLOT_HEIGHT,
+                        height,
                     };
                     let phase = phase_plot::phase_plot_ui(&mut cols[0], input, &mut self.layers);
                     drawn.heatmap_tiles = phase.heatmap_tiles;
@@ -146,12 +153,12 @@ impl App {
                         &mut cols[1],
                         &self.sim,
                         overlay.and_then(|o| o.pf_budget),
-                        PLOT_HEIGHT,
+                        height,
                     );
-                    plots::torque_plot_ui(&mut cols[2], &self.sim, PLOT_HEIGHT);
+                    plots::torque_plot_ui(&mut cols[2], &self.sim, height);
                     let curve = self.learn.as_ref().map_or(&[][..], LearnJob::curve);
                     drawn.curve_points =
-                        plots::learning_plot_ui(&mut cols[3], curve, extras, PLOT_HEIGHT);
+                        plots::learning_plot_ui(&mut cols[3], curve, extras, height);
                     for (name, col) in PLOT_NAMES.iter().zip(cols.iter()) {
                         status::record_rect(name, col.min_rect());
                     }
