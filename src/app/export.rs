@@ -227,10 +227,10 @@ impl App {
             file.model.foot_mass
         );
         self.settings.param = policy.param();
-        self.base_policy = Some(policy.clone());
         self.sim.set_policy(Some(policy));
         self.sim.reset();
         self.policy_provenance = file.provenance;
+        self.keep_base_policy();
         Ok(what)
     }
 

@@ -100,13 +100,13 @@ impl App {
                                 report.rms_error[0],
                                 report.rms_error[1]
                             ));
-                            self.base_policy = Some(report.policy.clone());
                             self.sim.set_policy(Some(report.policy));
                             self.sim.reset();
                             if let Some(data) = &self.training {
                                 self.policy_provenance =
                                     fit_provenance(self.case(), &FitSettings::default(), data);
                             }
+                            self.keep_base_policy();
                         }
                         Err(e) => self.error = Some(format!("fit: {e}")),
                     }

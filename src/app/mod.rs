@@ -103,8 +103,11 @@ pub struct App {
     table: table_panel::TablePanel,
     /// For waking the app from callbacks (file dialog).
     ctx: egui::Context,
-    /// The policy of the last fit or import, for "reset policy".
-    base_policy: Option<crate::control::Policy>,
+    /// The policy of the last fit or import and its provenance, for "reset policy".
+    base_policy: Option<(
+        crate::control::Policy,
+        serde_json::Map<String, serde_json::Value>,
+    )>,
     /// Where the walker's policy came from (written into exports).
     policy_provenance: serde_json::Map<String, serde_json::Value>,
     /// The last export/import message.

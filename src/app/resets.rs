@@ -6,13 +6,21 @@ use crate::control::Policy;
 use crate::model::{State, Swm};
 
 impl App {
+    /// Remembers the walker's policy and provenance (just fitted or imported).
+    pub(super) fn keep_base_policy(&mut self) {
+        self.base_policy = self
+            .sim
+            .policy()
+            .map(|p| (p.clone(), self.policy_provenance.clone()));
+    }
+
     /// Whether "reset policy" has something to do.
     pub(super) fn can_reset_policy(&self) -> bool {
         // Runs every frame: compare form and weights, not the shared basis.
         let same = |p: &Policy, b: &Policy| p.param() == b.param() && p.weights() == b.weights();
         match (&self.base_policy, self.sim.policy()) {
             (None, _) => false,
-            (Some(b), Some(p)) => self.learn.is_some() || !same(p, b),
+            (Some((b, _)), Some(p)) => self.learn.is_some() || !same(p, b),
             (Some(_), None) => true,
         }
     }
@@ -20,7 +28,7 @@ impl App {
     /// The walker goes back to the last fit's or import's policy; a learning
     /// run so far is kept among the earlier runs.
     pub(super) fn reset_policy(&mut self) {
-        let Some(base) = self.base_policy.clone() else {
+        let Some((base, provenance)) = self.base_policy.clone() else {
             return;
         };
         self.autostart_learn = false;
@@ -29,7 +37,7 @@ impl App {
         self.settings.param = base.param();
         self.sim.set_policy(Some(base));
         self.sim.reset();
-        self.policy_provenance.remove("learning");
+        self.policy_provenance = provenance;
     }
 
     /// A fresh page's state: reference model, passive walker, default
@@ -48,6 +56,7 @@ impl App {
         self.file_note = None;
         self.error = None;
         self.notice = None;
+        self.share_link = None;
         self.model_change = None;
         self.runs = runs::Runs::default();
         self.layers = phase_plot::PhaseLayers::default();

@@ -8,7 +8,7 @@
 //! [`fit_policy`](crate::control::initial::fit_policy) is this job run in one call.
 
 use crate::control::Controller;
-use crate::control::fit::{Rls, Row};
+use crate::control::fit::{Rls, Row, initial_lambda};
 use crate::control::initial::{
     FitReport, FitSettings, PACKET_ROWS, RowWeights, TrainingData, basis_for, empty_problems,
     push_gauge_row, push_sample_rows,
@@ -253,14 +253,13 @@ impl PolicyFit {
         let built: usize = self.problems.iter().map(Vec::len).sum();
         let skipped = self.row_bound.saturating_sub(built) * COST_RLS_ROW;
         self.done = self.done.saturating_add(skipped).min(self.total);
-        // λ = 0.1·min(q) (Algorithm 1).
+        // λ = 0.1·min(q) over all problems (Algorithm 1); 0.1·x is monotone in x,
+        // so the least per-problem λ is 0.1 times the least q, to the bit.
         let lambda = self
             .problems
             .iter()
-            .flatten()
-            .map(|r| r.weight)
-            .fold(1.0, f64::min)
-            * 0.1;
+            .map(|rows| initial_lambda(rows))
+            .fold(initial_lambda(&[]), f64::min);
         self.stage = Stage::Rls {
             problem: 0,
             next: 0,
