@@ -1,4 +1,5 @@
-//! Property tests of the RBF controllers: analytic −∇ψ against finite differences, never NaN.
+//! Property tests of the RBF controllers: analytic −∇ψ against finite differences,
+//! the fast SIMD sums against the per-centre basis the fits use, never NaN.
 #![cfg(not(target_arch = "wasm32"))]
 
 use limit_cycle_lab::control::centers::{BasisSettings, select_centers};
@@ -46,5 +47,55 @@ proptest! {
         let u = Policy::new(Param::Unconstrained, p.basis().clone(), [p.weights(), p.weights()].concat()).expect("policy");
         let t = u.torque([theta, phi]);
         prop_assert!(t[0].is_finite() && t[1].is_finite());
+    }
+
+    #[test]
+    fn fast_sums_match_the_per_centre_basis(theta in -0.35f64..0.4, phi in -0.9f64..0.6, seed in 0u64..20) {
+        // `torque` runs the sorted-run SIMD sums; the fits' design rows use
+        // `normalized` and `neg_gradient`, one centre at a time. Both must agree.
+        let p = pf_policy(seed);
+        let q = [theta, phi];
+        // On a support's edge the two roundings of r may disagree on r < 1
+        // (a contribution of order 1e-64 either way): not the comparison's point.
+        let s = p.basis().scale();
+        let edge = p.basis().centers().iter().map(|c| (s * (q[0] - c[0]).hypot(q[1] - c[1]) - 1.0).abs());
+        prop_assume!(edge.fold(f64::INFINITY, f64::min) > 1e-9);
+        let w = p.weights();
+        let (mut slow, mut size) = ([0.0; 2], 0.0);
+        for (j, g) in p.basis().neg_gradient(q) {
+            for k in 0..2 {
+                slow[k] += w[j] * g[k];
+                size += (w[j] * g[k]).abs();
+            }
+        }
+        // The fast form 20 s² (D − C ψ)/Σf cancels terms of this size (eq. C-18).
+        let psi = p.potential(q).unwrap_or(0.0).abs();
+        let (mut sum_f, mut terms) = (0.0, 0.0);
+        p.basis().for_each_active(q, |a| {
+            sum_f += a.f;
+            terms += (w[a.index].abs() + psi) * a.grad_part[0].abs().max(a.grad_part[1].abs());
+        });
+        if sum_f > 0.0 {
+            size += 20.0 * s * s * terms / sum_f;
+        }
+        let fast = p.torque(q);
+        prop_assert!((0..2).all(|k| (fast[k] - slow[k]).abs() <= 1e-12 * size),
+            "PF: fast {:?}, per centre {:?} at {:?}", fast, slow, q);
+        let n = w.len();
+        let u_weights: Vec<f64> = w.iter().chain(w.iter().rev()).copied().collect();
+        let u = Policy::new(Param::Unconstrained, p.basis().clone(), u_weights.clone()).expect("policy");
+        let (mut slow, mut size) = ([0.0; 2], 0.0);
+        for (j, g) in u.basis().normalized(q) {
+            for k in 0..2 {
+                slow[k] += u_weights[k * n + j] * g;
+                size += (u_weights[k * n + j] * g).abs();
+            }
+        }
+        let fast = u.torque(q);
+        prop_assert!((0..2).all(|k| (fast[k] - slow[k]).abs() <= 1e-13 * size.max(f64::MIN_POSITIVE)),
+            "unconstrained: fast {:?}, per centre {:?} at {:?}", fast, slow, q);
+        if size == 0.0 {
+            prop_assert_eq!(fast, [0.0, 0.0]);
+        }
     }
 }

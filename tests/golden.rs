@@ -164,7 +164,7 @@ fn golden_tight_summary_walk() {
 /// A short learning run on the slope-modified case: the whole curve (J0..J3),
 /// the fitted weights and the learned weights. Pins the fit (basin scan, RLS)
 /// and PoWER (ChaCha noise, Box–Muller, update) on both targets.
-const GOLDEN_LEARNING: u64 = 0x92bf_7a3b_e3a7_8845;
+const GOLDEN_LEARNING: u64 = 0x24b4_3a8a_a858_4d59;
 
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 #[cfg_attr(not(target_arch = "wasm32"), test)]

@@ -223,3 +223,44 @@ fn disturbance_scales_the_stance_velocity() {
     .expect("valid");
     assert!((w.steps[0].start.theta_dot - State::THESIS_X0.theta_dot * 1.03).abs() < 1e-15);
 }
+
+/// A smooth hand-made actuator, for steps that do work.
+struct Spring;
+impl Controller for Spring {
+    fn torque(&self, q: [f64; 2]) -> [f64; 2] {
+        [-0.01 * q[0], 0.02 * (0.1 - q[1]).sin()]
+    }
+}
+
+#[test]
+fn untracked_energy_changes_nothing_else() {
+    // PoWER's episodes skip the energy range; the step itself must not change.
+    let m = Swm::reference();
+    let tracked = StepOptions::default();
+    let untracked = StepOptions {
+        track_energy: false,
+        ..tracked
+    };
+    let key = |o: &StepOutcome| match o {
+        StepOutcome::HeelStrike(h) => (
+            h.next.to_array().map(f64::to_bits),
+            h.step_time.to_bits(),
+            h.work.to_bits(),
+            h.torque_sq_integral.map(f64::to_bits),
+            h.stats,
+        ),
+        StepOutcome::Fall(f) => panic!("fell: {f:?}"),
+    };
+    let a = step(&m, &Spring, State::THESIS_X0, &tracked).expect("valid");
+    let b = step(&m, &Spring, State::THESIS_X0, &untracked).expect("valid");
+    assert_eq!(key(&a), key(&b));
+    match (a, b) {
+        (StepOutcome::HeelStrike(a), StepOutcome::HeelStrike(b)) => {
+            assert!(
+                a.work.abs() > 1e-6 && a.energy_max.is_finite() && a.energy_max >= a.energy_start
+            );
+            assert!(b.energy_start.is_nan() && b.energy_max.is_nan() && b.energy_min.is_nan());
+        }
+        _ => unreachable!(),
+    }
+}

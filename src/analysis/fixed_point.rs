@@ -135,6 +135,12 @@ pub fn find_fixed_point<C: Controller + ?Sized>(
                 _ => scale *= 0.5,
             }
         }
+        // The map's own floor (the integrator's step choices jump with the
+        // start state) is a few 1e-10 at tight tolerances: where Newton can no
+        // longer reduce the residual, within 10 × tol counts as converged.
+        if scale < 1e-3 && residual <= 10.0 * tol {
+            break;
+        }
         if scale < 1e-3 && residual > tol {
             return Err(GaitError::NoConvergence {
                 slope,

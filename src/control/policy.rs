@@ -7,7 +7,7 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use crate::control::Controller;
-use crate::control::rbf::RbfBasis;
+use crate::control::rbf::{PackedWeights, RbfBasis};
 
 /// Which parameterization.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -58,7 +58,7 @@ pub struct Policy {
     /// PF: N weights of ψ. Unconstrained: 2N, ankle (τ_θ) first, then hip (τ_φ).
     weights: Vec<f64>,
     /// The weights laid out per lookup candidate (see `RbfBasis::sums`).
-    packed: Vec<[f64; 2]>,
+    packed: PackedWeights,
 }
 
 impl Policy {
@@ -154,7 +154,7 @@ impl Policy {
 }
 
 impl Controller for Policy {
-    #[inline]
+    #[inline(always)]
     fn torque(&self, q: [f64; 2]) -> [f64; 2] {
         let sums = match self.param {
             Param::Pf => self.basis.sums::<true>(q, &self.packed),
@@ -165,8 +165,8 @@ impl Controller for Policy {
         }
         match self.param {
             Param::Pf => {
-                // Eq. C-18 summed over j: −∇ψ = 20 s² (D − C ψ) / Σf.
-                let k20 = 20.0 * self.basis.scale() * self.basis.scale() / sums.f;
+                // Eq. C-18 summed over j: −∇ψ = 20 s (D − C ψ) / Σf (C, D carry one s).
+                let k20 = 20.0 * self.basis.scale() / sums.f;
                 let psi = sums.wf[0] / sums.f;
                 [
                     k20 * (sums.d[0] - sums.c[0] * psi),

@@ -4,9 +4,14 @@
 //! normalized as g_j = f_j / Σ f (eq. 4/8).
 //!
 //! Evaluation visits only the centres whose support can contain q, through a
-//! precomputed cell index, and accumulates in one pass the sums that give both
-//! the normalized weights and the PF gradient of eq. C-18:
-//! −∇ψ = 20 s² (Σ w(1−r)³δ / Σf − (Σ(1−r)³δ)(Σ w f) / (Σf)²).
+//! precomputed cell index. The controllers' fast path ([`sums`]) accumulates
+//! in one pass the sums that give both the normalized weights and the PF
+//! gradient of eq. C-18: −∇ψ = 20 s² (Σ w(1−r)³δ / Σf − (Σ(1−r)³δ)(Σ w f) / (Σf)²).
+
+mod sums;
+
+use sums::SortedRuns;
+pub use sums::{LANES, PackedWeights, Sums};
 
 /// Cell side of the lookup grid, in units of the support radius 1/s.
 const CELLS_PER_RADIUS: f64 = 6.0;
@@ -21,31 +26,12 @@ pub struct RbfBasis {
     origin: [f64; 2],
     cell: f64,
     dims: [usize; 2],
-    /// Per cell, the centres whose support intersects the cell, stored flat
-    /// (structure of arrays, padded to a multiple of [`LANES`] with far-away dummies).
+    /// Per cell, the centres whose support intersects the cell, stored flat:
+    /// cell c's are `cand_j[cell_start[c]..cell_start[c + 1]]`.
     cell_start: Vec<u32>,
-    cand_x: Vec<f64>,
-    cand_y: Vec<f64>,
-    /// Centre index of each candidate; N (one past the last centre) marks padding.
     cand_j: Vec<u16>,
-}
-
-/// Block width of the candidate loop.
-pub const LANES: usize = 4;
-/// Position of padding candidates: outside every support.
-const FAR: f64 = 1e9;
-
-/// Sums over the centres at q, from [`RbfBasis::sums`].
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Sums {
-    /// Σ f_j.
-    pub f: f64,
-    /// Σ w_j f_j for the two weight lanes.
-    pub wf: [f64; 2],
-    /// Σ (1 − r_j)³ δ_j.
-    pub c: [f64; 2],
-    /// Σ w_j (1 − r_j)³ δ_j for weight lane 0.
-    pub d: [f64; 2],
+    /// The same cells as runs of centres in principal-axis order, for [`sums`].
+    runs: SortedRuns,
 }
 
 /// One basis function's contribution at q.
@@ -62,7 +48,7 @@ pub struct Active {
 impl RbfBasis {
     /// Builds the basis; `scale` is s in 1/rad (support radius 1/s).
     pub fn new(centers: Vec<[f64; 2]>, scale: f64) -> Result<Self, String> {
-        // Index N marks padding, so N < u16::MAX.
+        // Centre indices are u16.
         if centers.is_empty() || centers.len() >= u16::MAX as usize {
             return Err(format!(
                 "need 1 to {} centres, got {}",
@@ -114,21 +100,13 @@ impl RbfBasis {
             }
         }
         let mut cell_start = Vec::with_capacity(cells.len() + 1);
-        let (mut cand_x, mut cand_y, mut cand_j) = (Vec::new(), Vec::new(), Vec::new());
+        let mut cand_j = Vec::new();
         for list in &cells {
             cell_start.push(cand_j.len() as u32);
-            for &j in list {
-                cand_x.push(centers[j as usize][0]);
-                cand_y.push(centers[j as usize][1]);
-                cand_j.push(j);
-            }
-            while cand_j.len() % LANES != 0 {
-                cand_x.push(FAR);
-                cand_y.push(FAR);
-                cand_j.push(centers.len() as u16);
-            }
+            cand_j.extend_from_slice(list);
         }
         cell_start.push(cand_j.len() as u32);
+        let runs = SortedRuns::new(&centers, scale, &cells);
         Ok(Self {
             centers,
             scale,
@@ -136,89 +114,27 @@ impl RbfBasis {
             cell,
             dims,
             cell_start,
-            cand_x,
-            cand_y,
             cand_j,
+            runs,
         })
     }
 
-    /// Candidate range of the cell containing q, if q is inside the index.
+    /// The cell containing q, if q is inside the index.
     #[inline(always)]
-    fn cell_range(&self, q: [f64; 2]) -> Option<std::ops::Range<usize>> {
+    fn cell_of(&self, q: [f64; 2]) -> Option<usize> {
         let fx = (q[0] - self.origin[0]) / self.cell;
         let fy = (q[1] - self.origin[1]) / self.cell;
         if !(fx >= 0.0 && fy >= 0.0 && fx < self.dims[0] as f64 && fy < self.dims[1] as f64) {
             return None;
         }
-        let c = fx as usize * self.dims[1] + fy as usize;
+        Some(fx as usize * self.dims[1] + fy as usize)
+    }
+
+    /// Candidate range of the cell containing q, if q is inside the index.
+    #[inline(always)]
+    fn cell_range(&self, q: [f64; 2]) -> Option<std::ops::Range<usize>> {
+        let c = self.cell_of(q)?;
         Some(self.cell_start[c] as usize..self.cell_start[c + 1] as usize)
-    }
-
-    /// The weights laid out for [`sums`](Self::sums): `lane(j)` gives the two
-    /// weight lanes of centre j, and one zero entry follows for the padding.
-    pub fn pack_weights(&self, lane: impl Fn(usize) -> [f64; 2]) -> Vec<[f64; 2]> {
-        (0..self.centers.len())
-            .map(lane)
-            .chain(std::iter::once([0.0; 2]))
-            .collect()
-    }
-
-    /// The sums of eq. 4/8/C-18 at q in one pass over q's cell.
-    /// `packed` comes from [`pack_weights`](Self::pack_weights). With
-    /// `GRADIENT = false` the gradient sums `c` and `d` are left at zero (the
-    /// unconstrained form and ψ need only Σf and Σwf).
-    #[inline]
-    pub fn sums<const GRADIENT: bool>(&self, q: [f64; 2], packed: &[[f64; 2]]) -> Sums {
-        let Some(range) = self.cell_range(q) else {
-            return Sums::default();
-        };
-        let s2 = self.scale * self.scale;
-        let (xs, ys, js) = (
-            &self.cand_x[range.clone()],
-            &self.cand_y[range.clone()],
-            &self.cand_j[range],
-        );
-        // Branch-free blocks of LANES candidates with one accumulator per lane
-        // (padding contributes exact zeros); the lanes are summed in a fixed
-        // order, so the result is the same with or without SIMD.
-        let mut acc = [[0.0f64; LANES]; 7];
-        for ((bx, by), bj) in xs
-            .chunks_exact(LANES)
-            .zip(ys.chunks_exact(LANES))
-            .zip(js.chunks_exact(LANES))
-        {
-            // Weights by centre index (padding reads the zero entry).
-            let bw: [[f64; 2]; LANES] =
-                std::array::from_fn(|l| packed.get(bj[l] as usize).copied().unwrap_or_default());
-            let mut r = [0.0; LANES];
-            for l in 0..LANES {
-                let (dx, dy) = (q[0] - bx[l], q[1] - by[l]);
-                r[l] = (s2 * (dx * dx + dy * dy)).sqrt();
-            }
-            for l in 0..LANES {
-                let (dx, dy) = (q[0] - bx[l], q[1] - by[l]);
-                let u = if r[l] < 1.0 { 1.0 - r[l] } else { 0.0 };
-                let u3 = u * u * u;
-                let f = u3 * u * (4.0 * r[l] + 1.0);
-                acc[0][l] += f;
-                acc[1][l] += bw[l][0] * f;
-                acc[2][l] += bw[l][1] * f;
-                if GRADIENT {
-                    let (gx, gy) = (u3 * dx, u3 * dy);
-                    acc[3][l] += gx;
-                    acc[4][l] += gy;
-                    acc[5][l] += bw[l][0] * gx;
-                    acc[6][l] += bw[l][0] * gy;
-                }
-            }
-        }
-        let total = |a: &[f64; LANES]| a.iter().fold(0.0, |s, v| s + v);
-        Sums {
-            f: total(&acc[0]),
-            wf: [total(&acc[1]), total(&acc[2])],
-            c: [total(&acc[3]), total(&acc[4])],
-            d: [total(&acc[5]), total(&acc[6])],
-        }
     }
 
     /// The centres (θ, φ) in rad.
@@ -255,9 +171,6 @@ impl RbfBasis {
         let s2 = self.scale * self.scale;
         for k in range {
             let j = self.cand_j[k];
-            if j as usize >= self.centers.len() {
-                continue;
-            }
             let c = self.centers[j as usize];
             let d = [q[0] - c[0], q[1] - c[1]];
             let r2 = s2 * (d[0] * d[0] + d[1] * d[1]);

@@ -121,8 +121,13 @@ impl<const N: usize> DenseStep<N> {
     }
 
     /// The dense output at `t` in [t0, t0 + h] (4th order).
+    #[inline]
     pub fn eval(&self, t: f64) -> [f64; N] {
-        std::array::from_fn(|i| self.component(i, t))
+        let mut y = [0.0; N];
+        for (i, v) in y.iter_mut().enumerate() {
+            *v = self.component(i, t);
+        }
+        y
     }
 }
 
@@ -267,13 +272,19 @@ fn combine<const N: usize, const M: usize>(
     k: &[[f64; N]; 6],
     a: &[f64; M],
 ) -> [f64; N] {
-    std::array::from_fn(|i| {
+    // A plain loop: `array::from_fn` is not always inlined, and this runs six times per step.
+    let mut out = [0.0; N];
+    for (i, o) in out.iter_mut().enumerate() {
         let mut s = 0.0;
-        for (j, aj) in a.iter().enumerate() {
-            s += aj * k[j][i];
+        for (j, &aj) in a.iter().enumerate() {
+            // The tableau's zeros (b2) are skipped: adding 0·k changes nothing.
+            if aj != 0.0 {
+                s += aj * k[j][i];
+            }
         }
-        y[i] + h * s
-    })
+        *o = y[i] + h * s;
+    }
+    out
 }
 
 /// `ode45`'s error: h‖Σ e_j k_j / max(|y|, |y_new|, atol/rtol)‖_∞ over the controlled components.
@@ -291,7 +302,9 @@ fn error_norm<const N: usize>(
     for i in 0..n_err {
         let mut e = E[6] * k7[i];
         for j in 0..6 {
-            e += E[j] * k[j][i];
+            if E[j] != 0.0 {
+                e += E[j] * k[j][i];
+            }
         }
         let scale = y[i].abs().max(y_new[i].abs()).max(threshold);
         err = err.max((e / scale).abs());
@@ -299,6 +312,7 @@ fn error_norm<const N: usize>(
     h.abs() * err
 }
 
+#[inline(always)]
 fn dense_step<const N: usize>(
     t: f64,
     h: f64,
@@ -317,7 +331,9 @@ fn dense_step<const N: usize>(
         rcont[2][i] = dy - h * k7[i] - bspl;
         let mut d = D[6] * k7[i];
         for j in 0..6 {
-            d += D[j] * k[j][i];
+            if D[j] != 0.0 {
+                d += D[j] * k[j][i];
+            }
         }
         rcont[3][i] = h * d;
     }

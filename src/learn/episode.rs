@@ -52,7 +52,10 @@ pub fn rollout<C: Controller + ?Sized>(
     controller: &C,
     settings: &EpisodeSettings,
 ) -> Episode {
-    let options = StepOptions::with_tolerances(settings.tolerances);
+    let options = StepOptions {
+        track_energy: false,
+        ..StepOptions::with_tolerances(settings.tolerances)
+    };
     let mut facts: Vec<StepFacts> = Vec::with_capacity(settings.horizon);
     let mut rewards = Vec::with_capacity(settings.horizon);
     let mut state = settings.start;

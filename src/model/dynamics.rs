@@ -25,14 +25,41 @@ pub struct StanceTerms {
     cos_psi_plus_gamma: f64,
 }
 
+/// The two sine/cosine pairs of [`stance_terms`] at (θ, φ).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Trig {
+    /// θ and φ, rad.
+    pub at: [f64; 2],
+    sin_cos_theta: (f64, f64),
+    sin_cos_phi: (f64, f64),
+}
+
+impl Trig {
+    /// sin and cos of θ and φ.
+    #[inline(always)]
+    pub fn of(theta: f64, phi: f64) -> Self {
+        Self {
+            at: [theta, phi],
+            sin_cos_theta: math::sin_cos(theta),
+            sin_cos_phi: math::sin_cos(phi),
+        }
+    }
+}
+
 /// Evaluates M and h at (θ, φ, θ̇, φ̇) with two sine/cosine pairs.
 #[inline(always)]
 pub fn stance_terms(model: &Swm, x: [f64; 4]) -> StanceTerms {
-    let [theta, phi, theta_dot, phi_dot] = x;
+    stance_terms_with(model, x, Trig::of(x[0], x[1]))
+}
+
+/// [`stance_terms`] from trigonometry already computed at x's (θ, φ).
+#[inline(always)]
+pub fn stance_terms_with(model: &Swm, x: [f64; 4], trig: Trig) -> StanceTerms {
+    let [_, _, theta_dot, phi_dot] = x;
     let k = model.consts();
     let (sg, cg) = (model.sin_slope(), model.cos_slope());
-    let (s1, c1) = math::sin_cos(theta);
-    let (sp, cp) = math::sin_cos(phi);
+    let (s1, c1) = trig.sin_cos_theta;
+    let (sp, cp) = trig.sin_cos_phi;
     // ψ = φ − θ, the swing-leg angle.
     let s2 = sp * c1 - cp * s1;
     let c2 = cp * c1 + sp * s1;

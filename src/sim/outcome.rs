@@ -57,11 +57,11 @@ pub struct HeelStrike {
     pub next: State,
     /// Step time, s.
     pub step_time: f64,
-    /// E = V + T at the step start, J.
+    /// E = V + T at the step start, J (NaN unless `StepOptions::track_energy`).
     pub energy_start: f64,
-    /// Largest E over the step up to impact, J.
+    /// Largest E over the step up to impact, J (NaN untracked).
     pub energy_max: f64,
-    /// Smallest E over the step up to impact, J.
+    /// Smallest E over the step up to impact, J (NaN untracked).
     pub energy_min: f64,
     /// Kinetic energy lost in the impact, T⁻ − T⁺ ≥ 0, J.
     pub impact_loss: f64,
@@ -96,9 +96,9 @@ pub struct Fall {
     pub state: State,
     /// Time since the step start, s.
     pub time: f64,
-    /// E at the step start, J.
+    /// E at the step start, J (NaN unless `StepOptions::track_energy`).
     pub energy_start: f64,
-    /// Largest E seen before the fall, J.
+    /// Largest E seen before the fall, J (NaN untracked).
     pub energy_max: f64,
     /// Work done before the fall, J.
     pub work: f64,

@@ -3,6 +3,7 @@
 //! as quadrature components of the integrated state, so they are integrated on
 //! the accepted steps to the integrator's order and cut exactly at the event.
 
+use std::cell::Cell;
 use std::ops::ControlFlow;
 
 use crate::control::Controller;
@@ -28,15 +29,20 @@ pub struct StepOptions {
     pub max_step_time: f64,
     /// Sample the trajectory every this many seconds (for drawing); `None` = no samples.
     pub sample_dt: Option<f64>,
+    /// Track E over the step (`energy_start`, `energy_max`, `energy_min`); off,
+    /// those are NaN, which saves PoWER's episodes two torque evaluations and
+    /// the energy terms of every accepted integrator step.
+    pub track_energy: bool,
 }
 
 impl Default for StepOptions {
-    /// Thesis tolerances, 1.6 s limit, no samples.
+    /// Thesis tolerances, 1.6 s limit, no samples, energy tracked.
     fn default() -> Self {
         Self {
             tolerances: Tolerances::THESIS,
             max_step_time: 1.6,
             sample_dt: None,
+            track_energy: true,
         }
     }
 }
@@ -101,10 +107,15 @@ fn step_with<const N: usize, C: Controller + ?Sized>(
     if !(options.max_step_time.is_finite() && options.max_step_time > 0.0) {
         return Err(SimError::InvalidOptions("max_step_time must be positive"));
     }
+    // The trigonometry of the latest RHS evaluation: the FSAL stage is evaluated
+    // at the accepted step's end, so the observer reuses it there.
+    let last_trig = Cell::new(dynamics::Trig::of(f64::NAN, f64::NAN));
     let rhs = |_t: f64, y: &[f64; N]| -> [f64; N] {
         let x = [y[0], y[1], y[2], y[3]];
         let tau = controller.torque([y[0], y[1]]);
-        let qdd = dynamics::stance_terms(model, x).accelerations(tau);
+        let trig = dynamics::Trig::of(y[0], y[1]);
+        last_trig.set(trig);
+        let qdd = dynamics::stance_terms_with(model, x, trig).accelerations(tau);
         let mut out = [0.0; N];
         out[..4].copy_from_slice(&[y[2], y[3], qdd[0], qdd[1]]);
         if let Some(q) = out.get_mut(4..) {
@@ -119,9 +130,14 @@ fn step_with<const N: usize, C: Controller + ?Sized>(
         out
     };
     let x0 = start.to_array();
-    let energy_start = energy::total(model, x0);
+    let track = options.track_energy;
     let power_at = |x: [f64; 4]| energy::actuator_power(controller.torque([x[0], x[1]]), x);
-    let mut range = EnergyRange::new(energy_start, power_at(x0));
+    let (energy_start, mut range) = if track {
+        let e0 = energy::total(model, x0);
+        (e0, EnergyRange::new(e0, power_at(x0)))
+    } else {
+        (f64::NAN, EnergyRange::new(f64::NAN, 0.0))
+    };
     let mut trajectory = options.sample_dt.map(|_| {
         let mut v = Vec::with_capacity(64);
         v.push(sample_at(model, controller, 0.0, x0));
@@ -140,17 +156,24 @@ fn step_with<const N: usize, C: Controller + ?Sized>(
         // trigonometry with the lift-off check, its rate is the FSAL stage's power.
         let y_stop = stop.map_or(d.y1, |(_, y)| y);
         let x_stop = [y_stop[0], y_stop[1], y_stop[2], y_stop[3]];
-        let terms = dynamics::stance_terms(model, x_stop);
-        let p_stop = if stop.is_some() {
-            power_at(x_stop)
+        let cached = last_trig.get();
+        let terms = if cached.at == [x_stop[0], x_stop[1]] {
+            dynamics::stance_terms_with(model, x_stop, cached)
         } else {
-            part(&d.f1, 4)
+            dynamics::stance_terms(model, x_stop)
         };
-        range.extend(
-            t_stop - d.t0,
-            terms.potential(model) + terms.kinetic(x_stop),
-            p_stop,
-        );
+        if track {
+            let p_stop = if stop.is_some() {
+                power_at(x_stop)
+            } else {
+                part(&d.f1, 4)
+            };
+            range.extend(
+                t_stop - d.t0,
+                terms.potential(model) + terms.kinetic(x_stop),
+                p_stop,
+            );
+        }
         // The step ends in this accepted step at a heel strike or a detected fall.
         let end = match stop {
             Some((t, x)) => Some(Stop::HeelStrike { t, x }),
@@ -246,6 +269,7 @@ fn step_with<const N: usize, C: Controller + ?Sized>(
 /// A valid heel strike inside the accepted step `d`, if any: the guard θ − φ/2
 /// crosses from + to − with θ < 0 and θ̇ < 0 (NOTES.md). Crossings at double
 /// support (θ > 0) and mid-stance scuffing fail these conditions and are skipped.
+#[inline(always)]
 fn heel_strike_in<const N: usize>(d: &DenseStep<N>) -> Option<(f64, [f64; N])> {
     let guard = |y: &[f64; N]| y[0] - 0.5 * y[1];
     let (g0, g1) = (guard(&d.y0), guard(&d.y1));

@@ -18,6 +18,9 @@ use serde_json::json;
 
 use crate::args::print_json;
 
+/// Repetitions of the timed PoWER run (7 iterations each).
+const POWER_RUNS: usize = 5;
+
 /// Arguments of `lcl bench`.
 #[derive(Args, Debug)]
 pub struct BenchArgs {
@@ -146,12 +149,16 @@ pub fn run(a: &BenchArgs) -> Result<(), String> {
         iterations: 7,
         ..PowerSettings::default()
     };
-    let mut power = Power::new(flat, unconstrained, settings, 1)?;
+    // The same seeded 7-iteration run, repeated: the median over all its
+    // iterations is steadier than over one run's seven on a busy machine.
     let mut iteration_ms = Vec::new();
-    while !power.is_finished() {
-        let t0 = Instant::now();
-        power.next_iter();
-        iteration_ms.push(t0.elapsed().as_secs_f64() * 1e3);
+    for _ in 0..POWER_RUNS {
+        let mut power = Power::new(flat, unconstrained.clone(), settings, 1)?;
+        while !power.is_finished() {
+            let t0 = Instant::now();
+            power.next_iter();
+            iteration_ms.push(t0.elapsed().as_secs_f64() * 1e3);
+        }
     }
     let power_iteration_ms = median(iteration_ms);
     let libm_ns = time_sincos(libm::sincos);
@@ -187,6 +194,10 @@ pub fn run(a: &BenchArgs) -> Result<(), String> {
     println!(
         "basin scan + PF fit: {:.3} s (median of 5)",
         median(fit_runs)
+    );
+    println!(
+        "one PoWER iteration (100 episodes × 10 strides, slope-modified unconstrained, one thread): {power_iteration_ms:.3} ms (median of {} iterations)",
+        POWER_RUNS * settings.iterations
     );
     println!(
         "sin+cos pair: libm {libm_ns:.2} ns, std {std_ns:.2} ns → libm costs {libm_extra_us:+.3} µs per thesis stride"
