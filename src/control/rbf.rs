@@ -14,7 +14,7 @@ use sums::SortedRuns;
 pub use sums::{LANES, PackedWeights, Sums};
 
 /// Cell side of the lookup grid, in units of the support radius 1/s.
-const CELLS_PER_RADIUS: f64 = 6.0;
+const CELLS_PER_RADIUS: f64 = 12.0;
 /// Most cells of the lookup grid (the thesis' basis needs a few thousand).
 const MAX_CELLS: usize = 1 << 20;
 
