@@ -4,7 +4,7 @@
 //! normalized as g_j = f_j / Σ f (eq. 4/8).
 //!
 //! Evaluation visits only the centres whose support can contain q, through a
-//! precomputed cell index. The controllers' fast path ([`sums`]) accumulates
+//! precomputed cell index. The controllers' fast path ([`RbfBasis::sums`]) accumulates
 //! in one pass the sums that give both the normalized weights and the PF
 //! gradient of eq. C-18: −∇ψ = 20 s² (Σ w(1−r)³δ / Σf − (Σ(1−r)³δ)(Σ w f) / (Σf)²).
 

@@ -133,7 +133,7 @@ impl RbfBasis {
 /// centres outside the support and the padding contribute exact zeros.
 ///
 /// Explicit SIMD (`wide`: SSE2/AVX natively, simd128 in wasm), because LLVM
-/// leaves the seven PF sums scalar. Lanes hold only IEEE add, mul, sqrt and
+/// leaves the six PF sums scalar. Lanes hold only IEEE add, mul, sqrt and
 /// max, and are summed in a fixed order, so native and wasm give the same bits.
 #[inline(always)]
 fn block_sums<const GRADIENT: bool>(
@@ -144,7 +144,7 @@ fn block_sums<const GRADIENT: bool>(
     w1: &[f64],
 ) -> Sums {
     if GRADIENT {
-        // Seven sums: two-wide vectors keep all accumulators in 16 registers.
+        // Six live sums: two-wide vectors keep every accumulator in a register.
         lane_sums::<GRADIENT, f64x2>(qs, xs, ys, w0, w1)
     } else {
         lane_sums::<GRADIENT, f64x4>(qs, xs, ys, w0, w1)
