@@ -5,7 +5,8 @@
 #   wasm_passive_stride_us=<µs>
 #   native_passive_stride_us=<µs>
 #   wasm_native_ratio=<ratio>
-#   and the same for one PoWER iteration (wasm_power_iteration_ms, ...)
+#   and the same for one PoWER iteration (wasm_power_iteration_ms, ...; the PF
+#   policy's as wasm_pf_power_iteration_ms, ...)
 # The benchmark is tests/wasm_bench.rs (`#[ignore]`d, so normal test runs skip it).
 #
 # Usage: scripts/bench_wasm.sh [--wasm-only]
@@ -48,6 +49,11 @@ run() {
     echo "$value"
 }
 
+# The value of KEY= in the last run's output.
+logged() {
+    sed -n "s/^${1}=\([0-9.eE+-]*\).*/\1/p" "$log" | tail -n 1
+}
+
 echo "building and running the wasm32 benchmark (release, Node)..." >&2
 wasm_us=$(run wasm_passive_stride_us \
     cargo test --release --target wasm32-unknown-unknown --no-default-features --test wasm_bench "${test_args[@]}")
@@ -55,6 +61,7 @@ echo "wasm_passive_stride_us=$wasm_us"
 wasm_ms=$(run wasm_power_iteration_ms \
     cargo test --release --target wasm32-unknown-unknown --no-default-features --test wasm_bench "${power_args[@]}")
 echo "wasm_power_iteration_ms=$wasm_ms"
+echo "wasm_pf_power_iteration_ms=$(logged wasm_pf_power_iteration_ms)"
 
 if [[ $native -eq 1 ]]; then
     echo "building and running the native benchmark (release)..." >&2
@@ -65,5 +72,6 @@ if [[ $native -eq 1 ]]; then
     native_ms=$(run native_power_iteration_ms \
         cargo test --release --no-default-features --test wasm_bench "${power_args[@]}")
     echo "native_power_iteration_ms=$native_ms"
+    echo "native_pf_power_iteration_ms=$(logged native_pf_power_iteration_ms)"
     awk -v w="$wasm_ms" -v n="$native_ms" 'BEGIN { printf "wasm_native_power_ratio=%.3f\n", w / n }'
 fi

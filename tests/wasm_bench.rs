@@ -165,7 +165,9 @@ fn bench_passive_stride() {
 }
 
 /// One PoWER iteration (100 episodes × 10 strides + the noise-free one) of the
-/// slope-modified unconstrained policy at thesis tolerances, single-threaded.
+/// slope-modified unconstrained policy at thesis tolerances, single-threaded;
+/// and the same with the PF policy (the page's default form). Each is the
+/// median over five runs of the same seeded 7 iterations, as `lcl bench`.
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[ignore = "benchmark: run with --ignored --nocapture (scripts/bench_wasm.sh)"]
@@ -176,26 +178,28 @@ fn bench_power_iteration() {
 
     let data = TrainingData::generate().expect("training data");
     let target = Case::SlopeModified.params().expect("case");
-    let initial = fit_policy(
-        &data,
-        &target,
-        Param::Unconstrained,
-        &FitSettings::default(),
-    )
-    .expect("fit")
-    .policy;
-    let settings = PowerSettings {
-        iterations: 7,
-        ..PowerSettings::default()
-    };
-    let mut power =
-        Power::new(Swm::new(target).expect("model"), initial, settings, 1).expect("settings");
+    let model = Swm::new(target).expect("model");
     let clock = Clock::new();
-    let mut ms = Vec::new();
-    while !power.is_finished() {
-        let t0 = clock.now_ms();
-        power.next_iter();
-        ms.push(clock.now_ms() - t0);
+    for (param, key) in [
+        (Param::Unconstrained, "power_iteration_ms"),
+        (Param::Pf, "pf_power_iteration_ms"),
+    ] {
+        let initial = fit_policy(&data, &target, param, &FitSettings::default())
+            .expect("fit")
+            .policy;
+        let settings = PowerSettings {
+            iterations: 7,
+            ..PowerSettings::default()
+        };
+        let mut ms = Vec::new();
+        for _ in 0..5 {
+            let mut power = Power::new(model, initial.clone(), settings, 1).expect("settings");
+            while !power.is_finished() {
+                let t0 = clock.now_ms();
+                power.next_iter();
+                ms.push(clock.now_ms() - t0);
+            }
+        }
+        out!("{TARGET}_{key}={:.3}", median(ms));
     }
-    out!("{TARGET}_power_iteration_ms={:.3}", median(ms));
 }
