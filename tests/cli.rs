@@ -193,3 +193,36 @@ fn learn_json_has_n_plus_one_returns() {
     assert_eq!(l["mean"].as_array().map(Vec::len), Some(3));
     assert_eq!(trials[0]["best_policy"]["format"], "limit-cycle-lab/policy");
 }
+
+#[test]
+fn a_failed_run_leaves_out_files_as_they_were() {
+    // `--out` is checked before the work; a run that fails after the check
+    // must neither leave a new empty file nor touch an existing one.
+    let dir = std::env::temp_dir().join(format!("lcl-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let fresh = dir.join("new.json");
+    let old = dir.join("old.json");
+    std::fs::write(&old, "earlier results").expect("write");
+    for path in [&fresh, &old] {
+        let p = path.to_str().expect("utf-8 path");
+        let (code, _, stderr) = lcl(&[
+            "learn",
+            "--case",
+            "reference",
+            "--param",
+            "pf",
+            "--elite",
+            "200",
+            "--out",
+            p,
+        ]);
+        assert_ne!(code, 0);
+        assert!(stderr.contains("elite"), "{stderr}");
+    }
+    assert!(!fresh.exists(), "a failed run left {}", fresh.display());
+    assert_eq!(
+        std::fs::read_to_string(&old).expect("read"),
+        "earlier results"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -176,3 +176,25 @@ fn learning_improves_the_slope_modified_pf_policy() {
         "mean return after 20 iterations {mean:.4} vs J0 {j0:.4}"
     );
 }
+
+#[test]
+fn an_episode_that_falls_at_once_returns_plus_zero() {
+    // Lying down already: the first step falls, no step earns a reward, and the
+    // return is +0 (printed "0.0000", not "-0.0000").
+    let settings = EpisodeSettings {
+        start: State {
+            theta: 1.56,
+            phi: 0.3,
+            theta_dot: -0.5,
+            phi_dot: 0.0,
+        },
+        ..EpisodeSettings::default()
+    };
+    let e = limit_cycle_lab::learn::rollout(
+        &Swm::reference(),
+        &limit_cycle_lab::control::Passive,
+        &settings,
+    );
+    assert!(e.fell && e.rewards.is_empty());
+    assert_eq!(e.ret.to_bits(), 0.0f64.to_bits(), "return {:?}", e.ret);
+}

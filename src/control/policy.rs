@@ -57,7 +57,7 @@ pub struct Policy {
     basis: Arc<RbfBasis>,
     /// PF: N weights of ψ. Unconstrained: 2N, ankle (τ_θ) first, then hip (τ_φ).
     weights: Vec<f64>,
-    /// The weights laid out per lookup candidate (see `RbfBasis::sums`).
+    /// The weights in the basis' evaluation order (see `RbfBasis::sums`).
     packed: PackedWeights,
 }
 

@@ -82,7 +82,9 @@ pub fn rollout<C: Controller + ?Sized>(
     }
     let n = facts.len().max(1) as f64;
     Episode {
-        ret: rewards.iter().sum(),
+        // From +0.0: `f64::sum` starts at −0.0, which an episode that falls
+        // on its first step would report as a return of −0.
+        ret: rewards.iter().fold(0.0, |s, r| s + r),
         rewards,
         fell,
         work_per_step: work / n,

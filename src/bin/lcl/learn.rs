@@ -107,15 +107,21 @@ pub fn check_trials(seed: u64, trials: usize) -> Result<(), String> {
     Ok(())
 }
 
-/// Creates (or truncates) `path` now, so a bad path fails before the work.
+/// Opens `path` for writing now, so a bad path fails before the work. An
+/// existing file keeps its content until the result is written; a new one is
+/// removed again, so a run that fails later leaves no empty file behind.
 pub fn check_writable(path: &std::path::Path) -> Result<(), String> {
+    let existed = path.exists();
     std::fs::OpenOptions::new()
         .write(true)
         .create(true)
         .truncate(false)
         .open(path)
-        .map(|_| ())
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    if !existed {
+        let _ = std::fs::remove_file(path);
+    }
+    Ok(())
 }
 
 /// One form's learning run.
