@@ -246,7 +246,7 @@ fn f64_eps(t: f64) -> f64 {
 }
 
 /// Stages k2..k6 (index 1..5 of the returned array; index 0 is k1).
-#[inline]
+#[inline(always)]
 fn stages<const N: usize>(
     rhs: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
     t: f64,
