@@ -274,6 +274,45 @@ fn policy_file_round_trip_and_clear_errors() {
 }
 
 #[test]
+fn fitted_limit_cycles_are_found_at_tight_tolerances() {
+    // `lcl bench` and the gait analysis need the controlled cycle's fixed point;
+    // the stride map's own round-off floor there is a few 1e-10.
+    let target = Case::SlopeModified.params().expect("case");
+    let model = Swm::new(target).expect("model");
+    let tight = StepOptions::with_tolerances(limit_cycle_lab::integrate::Tolerances::TIGHT);
+    for param in [Param::Pf, Param::Unconstrained] {
+        let policy = fit_policy(data(), &target, param, &FitSettings::default())
+            .expect("fit")
+            .policy;
+        let fp =
+            limit_cycle_lab::analysis::find_fixed_point(&model, &policy, State::THESIS_X0, &tight)
+                .unwrap_or_else(|e| panic!("{param:?}: {e}"));
+        assert!(fp.residual <= 1e-9, "{param:?}: residual {:e}", fp.residual);
+        assert!(
+            fp.spectral_radius < 1.0,
+            "{param:?}: |λ| {}",
+            fp.spectral_radius
+        );
+    }
+}
+
+#[test]
+fn centres_far_out_for_their_scale_are_an_error() {
+    // The fast sums store s·c and pad far beyond it (a tampered policy file).
+    let err = RbfBasis::new(vec![[1.0, 1.0]], 1e9).expect_err("too far out");
+    assert!(err.contains("from the origin"), "{err}");
+}
+
+#[test]
+fn a_basis_too_wide_for_the_fine_index_gets_the_coarse_one() {
+    // 152 × 152 support radii: 1824² cells at 12 per radius are too many, 912² at 6 fit.
+    let basis = RbfBasis::new(vec![[0.0, 0.0], [150.0, 150.0]], 1.0).expect("coarse index");
+    let p = Policy::new(Param::Unconstrained, basis, vec![1.0, 2.0, 3.0, 4.0]).expect("policy");
+    assert_eq!(p.torque([150.2, 149.9]), [2.0, 4.0]);
+    assert_eq!(p.torque([0.1, 0.0]), [1.0, 3.0]);
+}
+
+#[test]
 fn a_basis_too_wide_for_its_index_is_an_error_not_an_allocation() {
     // Two centres a million support radii apart (e.g. from a tampered policy file).
     let err = RbfBasis::new(vec![[0.0, 0.0], [1e4, 1e4]], 100.0).expect_err("too wide");

@@ -68,7 +68,7 @@ proptest! {
                 size += (w[j] * g[k]).abs();
             }
         }
-        // The fast form 20 s² (D − C ψ)/Σf cancels terms of this size (eq. C-18).
+        // The fast form 20 s² (D − C ψ)/Σf (eq. C-18, δ unscaled) cancels terms of this size.
         let psi = p.potential(q).unwrap_or(0.0).abs();
         let (mut sum_f, mut terms) = (0.0, 0.0);
         p.basis().for_each_active(q, |a| {

@@ -94,7 +94,7 @@ pub fn find_fixed_point<C: Controller + ?Sized>(
         slope,
         reason: f.reason.as_str(),
     };
-    // Converged well below the integration error, above the map's round-off floor.
+    // Converged well below the integration error; see below for the map's floor.
     let tol = (options.tolerances.rtol * 1e-6).max(1e-10);
     let mut x = [guess.theta, guess.theta_dot, guess.phi_dot];
     let (mut px, _) = stride_map(model, controller, x, options).map_err(falls)?;

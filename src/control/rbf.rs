@@ -3,8 +3,8 @@
 //! f(r) = (1 − r)⁴ (4r + 1) for r ≤ 1 (eq. C-10), with r_j = s ‖q − c_j‖ (eq. 5),
 //! normalized as g_j = f_j / Σ f (eq. 4/8).
 //!
-//! Evaluation visits only the centres whose support can contain q, through a
-//! precomputed cell index. The controllers' fast path ([`RbfBasis::sums`]) accumulates
+//! Evaluation visits only the centres near q, through a precomputed cell
+//! index. The controllers' fast path ([`RbfBasis::sums`]) accumulates
 //! in one pass the sums that give both the normalized weights and the PF
 //! gradient of eq. C-18: −∇ψ = 20 s² (Σ w(1−r)³δ / Σf − (Σ(1−r)³δ)(Σ w f) / (Σf)²).
 
@@ -13,8 +13,9 @@ mod sums;
 use sums::SortedRuns;
 pub use sums::{LANES, PackedWeights, Sums};
 
-/// Cell side of the lookup grid, in units of the support radius 1/s.
-const CELLS_PER_RADIUS: f64 = 12.0;
+/// Cells of the lookup grid per support radius 1/s: the finer (shorter runs
+/// of centres in [`sums`]) where the grid fits in [`MAX_CELLS`], else the coarser.
+const CELLS_PER_RADIUS: [f64; 2] = [12.0, 6.0];
 /// Most cells of the lookup grid (the thesis' basis needs a few thousand).
 const MAX_CELLS: usize = 1 << 20;
 
@@ -64,8 +65,18 @@ impl RbfBasis {
         if centers.iter().flatten().any(|v| !v.is_finite()) {
             return Err("centres must be finite".into());
         }
+        // The fast sums hold s·c and pad with centres at sums::FAR.
+        let far = centers
+            .iter()
+            .flatten()
+            .fold(0.0f64, |m, v| m.max(scale * v.abs()));
+        if far > sums::MAX_SCALED {
+            return Err(format!(
+                "the centres lie up to {far:.3e} support radii from the origin (at most {:e})",
+                sums::MAX_SCALED
+            ));
+        }
         let radius = 1.0 / scale;
-        let cell = radius / CELLS_PER_RADIUS;
         let lo = |k: usize| centers.iter().map(|c| c[k]).fold(f64::INFINITY, f64::min) - radius;
         let hi = |k: usize| {
             centers
@@ -75,9 +86,19 @@ impl RbfBasis {
                 + radius
         };
         let origin = [lo(0), lo(1)];
-        let dims = [0, 1].map(|k| (((hi(k) - origin[k]) / cell).ceil() as usize).max(1));
+        let grid = |per_radius: f64| {
+            let cell = radius / per_radius;
+            let dims = [0, 1].map(|k| (((hi(k) - origin[k]) / cell).ceil() as usize).max(1));
+            (cell, dims)
+        };
+        let fits = |dims: [usize; 2]| dims[0].saturating_mul(dims[1]) <= MAX_CELLS;
+        let (cell, dims) = CELLS_PER_RADIUS
+            .map(grid)
+            .into_iter()
+            .find(|&(_, dims)| fits(dims))
+            .unwrap_or_else(|| grid(CELLS_PER_RADIUS[1]));
         // A file's centres far apart with a tiny radius would ask for a huge index.
-        if dims[0].saturating_mul(dims[1]) > MAX_CELLS {
+        if !fits(dims) {
             return Err(format!(
                 "the centres span {:.3e} × {:.3e} support radii: too wide for the lookup index (at most {MAX_CELLS} cells)",
                 (hi(0) - origin[0]) / radius,

@@ -157,7 +157,8 @@ fn step_with<const N: usize, C: Controller + ?Sized>(
         let y_stop = stop.map_or(d.y1, |(_, y)| y);
         let x_stop = [y_stop[0], y_stop[1], y_stop[2], y_stop[3]];
         let cached = last_trig.get();
-        let terms = if cached.at == [x_stop[0], x_stop[1]] {
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        let terms = if same(cached.at[0], x_stop[0]) && same(cached.at[1], x_stop[1]) {
             dynamics::stance_terms_with(model, x_stop, cached)
         } else {
             dynamics::stance_terms(model, x_stop)

@@ -119,7 +119,9 @@ pub fn check_writable(path: &std::path::Path) -> Result<(), String> {
         .open(path)
         .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     if !existed {
-        let _ = std::fs::remove_file(path);
+        // Through a dangling symlink the new file is the link's target.
+        let created = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
+        let _ = std::fs::remove_file(created);
     }
     Ok(())
 }

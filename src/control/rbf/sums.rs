@@ -3,8 +3,9 @@
 //!
 //! The centres are sorted along their principal axis (the thesis' centres
 //! follow the reference step, a curve in (θ, φ)), so each lookup cell's
-//! candidates form one run of consecutive centres, and the centres and the
-//! weights are read contiguously, with no gather by centre index.
+//! candidates lie in one short run of consecutive centres (which may also hold
+//! centres that contribute nothing there), and the centres and the weights are
+//! read contiguously, with no gather by centre index.
 
 use wide::{f64x2, f64x4};
 
@@ -14,6 +15,9 @@ use super::RbfBasis;
 pub const LANES: usize = 4;
 /// Position of padding centres (in units of the support radius): outside every support.
 const FAR: f64 = 1e9;
+/// The largest s·|c| a basis may have ([`RbfBasis::new`] checks it), so that
+/// padding stays more than a support radius away from every q in the index.
+pub(super) const MAX_SCALED: f64 = 1e8;
 
 /// Sums over the centres at q, from [`RbfBasis::sums`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -129,8 +133,9 @@ impl RbfBasis {
 }
 
 /// The sums of [`RbfBasis::sums`] over runs of scaled centres, in branch-free
-/// blocks of [`LANES`] consecutive centres with one accumulator per lane:
-/// centres outside the support and the padding contribute exact zeros.
+/// blocks of consecutive centres (4 lanes, 2 for the PF form) with one
+/// accumulator per lane: centres outside the support and the padding
+/// contribute exact zeros.
 ///
 /// Explicit SIMD (`wide`: SSE2/AVX natively, simd128 in wasm), because LLVM
 /// leaves the six PF sums scalar. Lanes hold only IEEE add, mul, sqrt and
