@@ -173,53 +173,37 @@ trait Lanes:
     fn total(self) -> f64;
 }
 
-impl Lanes for f64x4 {
-    const N: usize = 4;
-    #[inline(always)]
-    fn splat(v: f64) -> Self {
-        f64x4::splat(v)
-    }
-    #[inline(always)]
-    fn load(c: &[f64]) -> Self {
-        f64x4::new(std::array::from_fn(|l| c[l]))
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        f64x4::sqrt(self)
-    }
-    #[inline(always)]
-    fn max(self, o: Self) -> Self {
-        self.fast_max(o)
-    }
-    #[inline(always)]
-    fn total(self) -> f64 {
-        self.to_array().iter().fold(0.0, |s, v| s + v)
-    }
+/// `Lanes` for a `wide` vector of `$n` f64 lanes.
+macro_rules! impl_lanes {
+    ($t:ty, $n:expr) => {
+        impl Lanes for $t {
+            const N: usize = $n;
+            #[inline(always)]
+            fn splat(v: f64) -> Self {
+                <$t>::splat(v)
+            }
+            #[inline(always)]
+            fn load(c: &[f64]) -> Self {
+                <$t>::new(std::array::from_fn(|l| c[l]))
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                <$t>::sqrt(self)
+            }
+            #[inline(always)]
+            fn max(self, o: Self) -> Self {
+                self.fast_max(o)
+            }
+            #[inline(always)]
+            fn total(self) -> f64 {
+                self.to_array().iter().fold(0.0, |s, v| s + v)
+            }
+        }
+    };
 }
 
-impl Lanes for f64x2 {
-    const N: usize = 2;
-    #[inline(always)]
-    fn splat(v: f64) -> Self {
-        f64x2::splat(v)
-    }
-    #[inline(always)]
-    fn load(c: &[f64]) -> Self {
-        f64x2::new([c[0], c[1]])
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        f64x2::sqrt(self)
-    }
-    #[inline(always)]
-    fn max(self, o: Self) -> Self {
-        self.fast_max(o)
-    }
-    #[inline(always)]
-    fn total(self) -> f64 {
-        self.to_array().iter().fold(0.0, |s, v| s + v)
-    }
-}
+impl_lanes!(f64x4, 4);
+impl_lanes!(f64x2, 2);
 
 #[inline(always)]
 fn lane_sums<const GRADIENT: bool, V: Lanes>(
