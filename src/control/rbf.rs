@@ -11,7 +11,7 @@
 mod sums;
 
 use sums::SortedRuns;
-pub use sums::{LANES, PackedWeights, Sums};
+pub use sums::{PackedWeights, Sums};
 
 /// Cells of the lookup grid per support radius 1/s: the finer (shorter runs
 /// of centres in [`sums`]) where the grid fits in [`MAX_CELLS`], else the coarser.

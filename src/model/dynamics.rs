@@ -55,6 +55,10 @@ pub fn stance_terms(model: &Swm, x: [f64; 4]) -> StanceTerms {
 /// [`stance_terms`] from trigonometry already computed at x's (θ, φ).
 #[inline(always)]
 pub fn stance_terms_with(model: &Swm, x: [f64; 4], trig: Trig) -> StanceTerms {
+    debug_assert!(
+        trig.at[0].to_bits() == x[0].to_bits() && trig.at[1].to_bits() == x[1].to_bits(),
+        "trigonometry of another state"
+    );
     let [_, _, theta_dot, phi_dot] = x;
     let k = model.consts();
     let (sg, cg) = (model.sin_slope(), model.cos_slope());

@@ -1,5 +1,5 @@
 //! The controllers' fast path through an [`RbfBasis`]: the sums of eq. 4/8/C-18
-//! at q over the centres near q, in blocks of [`LANES`] with explicit SIMD.
+//! at q over the centres near q, in SIMD blocks of 4 lanes (2 for the PF form).
 //!
 //! The centres are sorted along their principal axis (the thesis' centres
 //! follow the reference step, a curve in (θ, φ)), so each lookup cell's
@@ -11,8 +11,8 @@ use wide::{f64x2, f64x4};
 
 use super::RbfBasis;
 
-/// Block width of the sums.
-pub const LANES: usize = 4;
+/// Run lengths are multiples of this (the widest block of the sums).
+const LANES: usize = 4;
 /// Position of padding centres (in units of the support radius): outside every support.
 const FAR: f64 = 1e9;
 /// The largest s·|c| a basis may have ([`RbfBasis::new`] checks it), so that
@@ -128,31 +128,12 @@ impl RbfBasis {
             return Sums::default();
         };
         let qs = [self.scale * q[0], self.scale * q[1]];
-        block_sums::<GRADIENT>(qs, xs, ys, w0, w1)
-    }
-}
-
-/// The sums of [`RbfBasis::sums`] over runs of scaled centres, in branch-free
-/// blocks of consecutive centres (4 lanes, 2 for the PF form) with one
-/// accumulator per lane: centres outside the support and the padding
-/// contribute exact zeros.
-///
-/// Explicit SIMD (`wide`: SSE2/AVX natively, simd128 in wasm), because LLVM
-/// leaves the six PF sums scalar. Lanes hold only IEEE add, mul, sqrt and
-/// max, and are summed in a fixed order, so native and wasm give the same bits.
-#[inline(always)]
-fn block_sums<const GRADIENT: bool>(
-    qs: [f64; 2],
-    xs: &[f64],
-    ys: &[f64],
-    w0: &[f64],
-    w1: &[f64],
-) -> Sums {
-    if GRADIENT {
-        // Six live sums: two-wide vectors keep every accumulator in a register.
-        lane_sums::<GRADIENT, f64x2>(qs, xs, ys, w0, w1)
-    } else {
-        lane_sums::<GRADIENT, f64x4>(qs, xs, ys, w0, w1)
+        if GRADIENT {
+            // Six live sums: two-wide vectors keep every accumulator in a register.
+            lane_sums::<GRADIENT, f64x2>(qs, xs, ys, w0, w1)
+        } else {
+            lane_sums::<GRADIENT, f64x4>(qs, xs, ys, w0, w1)
+        }
     }
 }
 
@@ -205,6 +186,13 @@ macro_rules! impl_lanes {
 impl_lanes!(f64x4, 4);
 impl_lanes!(f64x2, 2);
 
+/// The sums of [`RbfBasis::sums`] over runs of scaled centres, in branch-free
+/// blocks of V::N consecutive centres with one accumulator per lane: centres
+/// outside the support and the padding contribute exact zeros.
+///
+/// Explicit SIMD (`wide`: SSE2/AVX natively, simd128 in wasm), because LLVM
+/// leaves the six PF sums scalar. Lanes hold only IEEE add, mul, sqrt and
+/// max, and are summed in a fixed order, so native and wasm give the same bits.
 #[inline(always)]
 fn lane_sums<const GRADIENT: bool, V: Lanes>(
     qs: [f64; 2],
