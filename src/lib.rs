@@ -4,14 +4,18 @@
 //! Potential Fields to achieve Limit-Cycle Walking*. This crate's core has no
 //! UI, no clock and no threads, and is deterministic; see `ARCHITECTURE.md`.
 
-pub mod analysis;
+// The core's layers, lowest first: a module imports only the layers listed in
+// this list before its own (tests/architecture.rs checks it; ARCHITECTURE.md).
+pub mod benchmark;
 pub mod control;
+pub mod gait;
 pub mod integrate;
 pub mod learn;
 pub mod linalg;
 pub mod math;
 pub mod model;
 pub mod sim;
+pub mod synthesis;
 
 #[cfg(all(feature = "app", target_arch = "wasm32"))]
 pub mod app;

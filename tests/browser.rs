@@ -135,7 +135,7 @@ fn the_worker_exports_run_a_split_batch_like_one_power() {
         WorkerMessage, lcl_worker_compute, lcl_worker_receive, lcl_worker_setup, lcl_worker_target,
     };
     use limit_cycle_lab::control::rbf::RbfBasis;
-    use limit_cycle_lab::control::{Param, Policy};
+    use limit_cycle_lab::control::{Policy, PolicyForm};
     use limit_cycle_lab::learn::split_setup::{RunStart, SplitSetup};
     use limit_cycle_lab::learn::{Power, PowerSettings};
     use limit_cycle_lab::model::Swm;
@@ -143,7 +143,7 @@ fn the_worker_exports_run_a_split_batch_like_one_power() {
     // A small PF policy with all-zero weights: a passive walker plus noise.
     let centers = vec![[-0.2, -0.4], [0.0, 0.0], [0.2, 0.4]];
     let basis = RbfBasis::new(centers, 2.0).expect("basis");
-    let policy = Policy::new(Param::Pf, basis, vec![0.0; 3]).expect("policy");
+    let policy = Policy::new(PolicyForm::Pf, basis, vec![0.0; 3]).expect("policy");
     let model = Swm::reference();
     let settings = PowerSettings {
         batch: 6,

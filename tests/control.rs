@@ -2,14 +2,15 @@
 //! unity, zero work of a potential field around a loop, and the thesis' fits.
 
 use limit_cycle_lab::control::centers::{BasisSettings, select_centers};
-use limit_cycle_lab::control::fit::{self, Row};
-use limit_cycle_lab::control::initial::{FitSettings, TrainingData, design_rows, fit_policy};
-use limit_cycle_lab::control::policy_file::PolicyFile;
 use limit_cycle_lab::control::rbf::RbfBasis;
-use limit_cycle_lab::control::training::inverse_dynamics_torques;
-use limit_cycle_lab::control::{Case, Controller, Param, Policy};
-use limit_cycle_lab::model::{State, Swm};
-use limit_cycle_lab::sim::{StepOptions, walk};
+use limit_cycle_lab::control::{Policy, PolicyForm};
+use limit_cycle_lab::model::{Case, State, Swm};
+use limit_cycle_lab::sim::{Controller, StepOptions, walk};
+use limit_cycle_lab::synthesis::design::design_rows;
+use limit_cycle_lab::synthesis::least_squares::{self, Row};
+use limit_cycle_lab::synthesis::policy_file::PolicyFile;
+use limit_cycle_lab::synthesis::training::inverse_dynamics_torques;
+use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 use std::sync::OnceLock;
 
 fn data() -> &'static TrainingData {
@@ -18,7 +19,7 @@ fn data() -> &'static TrainingData {
 }
 
 /// A basis like the thesis' and smooth pseudo-random weights.
-fn sample_policy(param: Param) -> Policy {
+fn sample_policy(param: PolicyForm) -> Policy {
     let path: Vec<[f64; 2]> = (0..=40)
         .map(|i| {
             let t = i as f64 / 40.0;
@@ -36,7 +37,7 @@ fn sample_policy(param: Param) -> Policy {
 
 #[test]
 fn partition_of_unity_inside_and_zero_outside() {
-    let p = sample_policy(Param::Unconstrained);
+    let p = sample_policy(PolicyForm::Unconstrained);
     let mut inside = 0;
     for i in 0..60 {
         for j in 0..60 {
@@ -46,7 +47,7 @@ fn partition_of_unity_inside_and_zero_outside() {
             assert!(tau.iter().all(|v| v.is_finite()), "NaN torque at {q:?}");
             if g.is_empty() {
                 assert_eq!(tau, [0.0, 0.0]);
-                assert_eq!(sample_policy(Param::Pf).torque(q), [0.0, 0.0]);
+                assert_eq!(sample_policy(PolicyForm::Pf).torque(q), [0.0, 0.0]);
             } else {
                 inside += 1;
                 let sum: f64 = g.iter().map(|(_, v)| v).sum();
@@ -56,8 +57,11 @@ fn partition_of_unity_inside_and_zero_outside() {
     }
     assert!(inside > 100 && inside < 3600, "{inside} grid points inside");
     // Far away: nothing, not NaN.
-    assert_eq!(sample_policy(Param::Pf).torque([10.0, -10.0]), [0.0, 0.0]);
-    assert_eq!(sample_policy(Param::Pf).potential([10.0, -10.0]), None);
+    assert_eq!(
+        sample_policy(PolicyForm::Pf).torque([10.0, -10.0]),
+        [0.0, 0.0]
+    );
+    assert_eq!(sample_policy(PolicyForm::Pf).potential([10.0, -10.0]), None);
 }
 
 /// Work of τ along a closed polygon by 10-point Gauss–Legendre on fine pieces.
@@ -106,8 +110,8 @@ fn loop_work(p: &Policy, centre: [f64; 2], radius: f64) -> f64 {
 
 #[test]
 fn potential_field_does_no_work_around_a_loop_unconstrained_does() {
-    let pf = sample_policy(Param::Pf);
-    let un = sample_policy(Param::Unconstrained);
+    let pf = sample_policy(PolicyForm::Pf);
+    let un = sample_policy(PolicyForm::Unconstrained);
     for (centre, radius) in [([0.0, -0.05], 0.12), ([0.1, 0.1], 0.05)] {
         let w_pf = loop_work(&pf, centre, radius);
         let w_un = loop_work(&un, centre, radius);
@@ -129,11 +133,11 @@ fn rls_equals_batch_and_the_per_sample_recursion() {
     .expect("basis");
     let model = Swm::new(Case::SlopeModified.params().expect("thesis case")).expect("model");
     let tau = inverse_dynamics_torques(&model, &d.samples);
-    for param in [Param::Pf, Param::Unconstrained] {
+    for param in [PolicyForm::Pf, PolicyForm::Unconstrained] {
         let rows: Vec<Row> = design_rows(param, &basis, &d.samples, &tau, None).remove(0);
         let n = basis.len();
-        let rls = fit::rls(n, &rows, 0.1, 1024).expect("rls");
-        let batch = fit::batch(n, &rows, 0.1).expect("batch");
+        let rls = least_squares::rls(n, &rows, 0.1, 1024).expect("rls");
+        let batch = least_squares::batch(n, &rows, 0.1).expect("batch");
         let scale = batch.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         let worst = rls
             .iter()
@@ -146,8 +150,8 @@ fn rls_equals_batch_and_the_per_sample_recursion() {
         );
         // The literal C-2..C-4 recursion on a subset equals batch on that subset.
         let sub: Vec<Row> = rows.iter().step_by(37).cloned().collect();
-        let literal = fit::rls_per_sample(n, &sub, 0.1);
-        let sub_batch = fit::batch(n, &sub, 0.1).expect("batch");
+        let literal = least_squares::rls_per_sample(n, &sub, 0.1);
+        let sub_batch = least_squares::batch(n, &sub, 0.1).expect("batch");
         let worst = literal
             .iter()
             .zip(&sub_batch)
@@ -160,7 +164,7 @@ fn rls_equals_batch_and_the_per_sample_recursion() {
 #[test]
 fn reference_fit_needs_no_torque_and_keeps_the_passive_cycle() {
     let reference = Case::Reference.params().expect("case");
-    for param in [Param::Pf, Param::Unconstrained] {
+    for param in [PolicyForm::Pf, PolicyForm::Unconstrained] {
         let r = fit_policy(data(), &reference, param, &FitSettings::default()).expect("fit");
         assert!(
             r.rms_error[0] < 1e-10 && r.rms_error[1] < 1e-10,
@@ -179,7 +183,7 @@ fn reference_fit_needs_no_torque_and_keeps_the_passive_cycle() {
         .expect("valid");
         let passive = walk(
             &model,
-            &limit_cycle_lab::control::Passive,
+            &limit_cycle_lab::sim::Passive,
             State::THESIS_X0,
             20,
             0.0,
@@ -200,7 +204,7 @@ fn reference_fit_needs_no_torque_and_keeps_the_passive_cycle() {
 fn slope_modified_fits_walk_on_flat_ground() {
     let target = Case::SlopeModified.params().expect("case");
     let model = Swm::new(target).expect("model");
-    for param in [Param::Pf, Param::Unconstrained] {
+    for param in [PolicyForm::Pf, PolicyForm::Unconstrained] {
         let r = fit_policy(data(), &target, param, &FitSettings::default()).expect("fit");
         let w = walk(
             &model,
@@ -223,7 +227,7 @@ fn slope_modified_fits_walk_on_flat_ground() {
         // The controlled gait keeps its stride; the passive walker on flat ground runs down.
         let passive = walk(
             &model,
-            &limit_cycle_lab::control::Passive,
+            &limit_cycle_lab::sim::Passive,
             State::THESIS_X0,
             10,
             0.0,
@@ -242,7 +246,7 @@ fn slope_modified_fits_walk_on_flat_ground() {
 
 #[test]
 fn policy_file_round_trip_and_clear_errors() {
-    let policy = sample_policy(Param::Unconstrained);
+    let policy = sample_policy(PolicyForm::Unconstrained);
     let model = Case::MassModified.params().expect("case");
     let file = PolicyFile::new(&policy, model, Default::default());
     let text = file.to_json();
@@ -280,13 +284,12 @@ fn fitted_limit_cycles_are_found_at_tight_tolerances() {
     let target = Case::SlopeModified.params().expect("case");
     let model = Swm::new(target).expect("model");
     let tight = StepOptions::with_tolerances(limit_cycle_lab::integrate::Tolerances::TIGHT);
-    for param in [Param::Pf, Param::Unconstrained] {
+    for param in [PolicyForm::Pf, PolicyForm::Unconstrained] {
         let policy = fit_policy(data(), &target, param, &FitSettings::default())
             .expect("fit")
             .policy;
-        let fp =
-            limit_cycle_lab::analysis::find_fixed_point(&model, &policy, State::THESIS_X0, &tight)
-                .unwrap_or_else(|e| panic!("{param:?}: {e}"));
+        let fp = limit_cycle_lab::gait::find_fixed_point(&model, &policy, State::THESIS_X0, &tight)
+            .unwrap_or_else(|e| panic!("{param:?}: {e}"));
         assert!(fp.residual <= 1e-9, "{param:?}: residual {:e}", fp.residual);
         assert!(
             fp.spectral_radius < 1.0,
@@ -307,7 +310,8 @@ fn centres_far_out_for_their_scale_are_an_error() {
 fn a_basis_too_wide_for_the_fine_index_gets_the_coarse_one() {
     // 152 × 152 support radii: 1824² cells at 12 per radius are too many, 912² at 6 fit.
     let basis = RbfBasis::new(vec![[0.0, 0.0], [150.0, 150.0]], 1.0).expect("coarse index");
-    let p = Policy::new(Param::Unconstrained, basis, vec![1.0, 2.0, 3.0, 4.0]).expect("policy");
+    let p =
+        Policy::new(PolicyForm::Unconstrained, basis, vec![1.0, 2.0, 3.0, 4.0]).expect("policy");
     assert_eq!(p.torque([150.2, 149.9]), [2.0, 4.0]);
     assert_eq!(p.torque([0.1, 0.0]), [1.0, 3.0]);
 }

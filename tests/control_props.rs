@@ -4,7 +4,8 @@
 
 use limit_cycle_lab::control::centers::{BasisSettings, select_centers};
 use limit_cycle_lab::control::rbf::RbfBasis;
-use limit_cycle_lab::control::{Controller, Param, Policy};
+use limit_cycle_lab::control::{Policy, PolicyForm};
+use limit_cycle_lab::sim::Controller;
 use proptest::prelude::*;
 
 fn pf_policy(seed: u64) -> Policy {
@@ -16,7 +17,7 @@ fn pf_policy(seed: u64) -> Policy {
     let weights = (0..basis.len())
         .map(|i| (((i as u64 + 1) * (seed + 7)) as f64 * 0.731).sin())
         .collect();
-    Policy::new(Param::Pf, basis, weights).expect("policy")
+    Policy::new(PolicyForm::Pf, basis, weights).expect("policy")
 }
 
 proptest! {
@@ -44,7 +45,7 @@ proptest! {
         let p = pf_policy(seed);
         let t = p.torque([theta, phi]);
         prop_assert!(t[0].is_finite() && t[1].is_finite());
-        let u = Policy::new(Param::Unconstrained, p.basis().clone(), [p.weights(), p.weights()].concat()).expect("policy");
+        let u = Policy::new(PolicyForm::Unconstrained, p.basis().clone(), [p.weights(), p.weights()].concat()).expect("policy");
         let t = u.torque([theta, phi]);
         prop_assert!(t[0].is_finite() && t[1].is_finite());
     }
@@ -83,7 +84,7 @@ proptest! {
             "PF: fast {:?}, per centre {:?} at {:?}", fast, slow, q);
         let n = w.len();
         let u_weights: Vec<f64> = w.iter().chain(w.iter().rev()).copied().collect();
-        let u = Policy::new(Param::Unconstrained, p.basis().clone(), u_weights.clone()).expect("policy");
+        let u = Policy::new(PolicyForm::Unconstrained, p.basis().clone(), u_weights.clone()).expect("policy");
         let (mut slow, mut size) = ([0.0; 2], 0.0);
         for (j, g) in u.basis().normalized(q) {
             for k in 0..2 {

@@ -1,8 +1,10 @@
 //! The learning-curve file: lossless JSON round trip, CSV layout, and clear
 //! errors naming the field for wrong, truncated or inconsistent files.
 
-use limit_cycle_lab::control::{Case, Param};
+use limit_cycle_lab::control::PolicyForm;
+
 use limit_cycle_lab::learn::{CurveFile, PowerSettings, TrialCurve};
+use limit_cycle_lab::model::Case;
 use serde_json::{Map, Value, json};
 
 fn sample() -> CurveFile {
@@ -24,7 +26,7 @@ fn sample() -> CurveFile {
     prov.insert("tolerance".into(), json!("thesis"));
     CurveFile::new(
         "slope-modified",
-        Param::Pf,
+        PolicyForm::Pf,
         Case::SlopeModified.params().expect("case"),
         PowerSettings::app_default(),
         trials,

@@ -4,14 +4,15 @@
 
 use std::sync::OnceLock;
 
-use limit_cycle_lab::control::fit::{self, Weighting};
-use limit_cycle_lab::control::fit_steps::{COST_RLS_ROW, PolicyFit};
-use limit_cycle_lab::control::initial::{
-    FitReport, FitSettings, PACKET_ROWS, TrainingData, basis_for, design_rows, fit_policy,
-};
-use limit_cycle_lab::control::training::inverse_dynamics_torques;
-use limit_cycle_lab::control::{Case, Controller, Param, Policy};
-use limit_cycle_lab::model::{Swm, SwmParams};
+use limit_cycle_lab::control::{Policy, PolicyForm};
+use limit_cycle_lab::model::{Case, Swm, SwmParams};
+use limit_cycle_lab::sim::Controller;
+use limit_cycle_lab::synthesis::design::{PACKET_ROWS, design_rows};
+use limit_cycle_lab::synthesis::fit::basis_for;
+use limit_cycle_lab::synthesis::least_squares::{self, Weighting};
+use limit_cycle_lab::synthesis::sliced_fit::{COST_RLS_ROW, PolicyFit};
+use limit_cycle_lab::synthesis::training::inverse_dynamics_torques;
+use limit_cycle_lab::synthesis::{FitReport, FitSettings, TrainingData, fit_policy};
 
 fn data() -> &'static TrainingData {
     static DATA: OnceLock<TrainingData> = OnceLock::new();
@@ -25,7 +26,7 @@ fn target() -> SwmParams {
 /// The fit in one go from its public parts, as `fit_policy` ran before it
 /// was sliced: torques, rows, `fit::rls` in packets of `PACKET_ROWS`, RMS.
 /// Returns the weights, the RMS errors and the number of design rows.
-fn in_one_go(param: Param, settings: &FitSettings) -> (Vec<f64>, [f64; 2], usize) {
+fn in_one_go(param: PolicyForm, settings: &FitSettings) -> (Vec<f64>, [f64; 2], usize) {
     let d = data();
     let model = Swm::new(target()).expect("model");
     let basis = basis_for(d, &settings.basis).expect("basis");
@@ -39,7 +40,7 @@ fn in_one_go(param: Param, settings: &FitSettings) -> (Vec<f64>, [f64; 2], usize
         * 0.1;
     let mut weights = Vec::new();
     for rows in &problems {
-        weights.extend(fit::rls(basis.len(), rows, lambda, PACKET_ROWS).expect("rls"));
+        weights.extend(least_squares::rls(basis.len(), rows, lambda, PACKET_ROWS).expect("rls"));
     }
     let policy = Policy::new(param, basis, weights.clone()).expect("policy");
     let mut sq = [0.0; 2];
@@ -59,7 +60,7 @@ fn in_one_go(param: Param, settings: &FitSettings) -> (Vec<f64>, [f64; 2], usize
 /// budget by less than one RLS packet (plus the units of rows that no sample
 /// produced, `skipped`). Returns the report and the number of calls.
 fn sliced(
-    param: Param,
+    param: PolicyForm,
     settings: &FitSettings,
     budget: usize,
     skipped: usize,
@@ -90,12 +91,12 @@ fn bits(v: &[f64]) -> Vec<u64> {
     v.iter().map(|x| x.to_bits()).collect()
 }
 
-fn check_budgets(param: Param, settings: &FitSettings, budgets: &[usize]) {
+fn check_budgets(param: PolicyForm, settings: &FitSettings, budgets: &[usize]) {
     let (weights, rms, rows) = in_one_go(param, settings);
     let n = data().samples.len();
     let bound = match param {
-        Param::Pf => 2 * n + 1,
-        Param::Unconstrained => 2 * n,
+        PolicyForm::Pf => 2 * n + 1,
+        PolicyForm::Unconstrained => 2 * n,
     };
     let skipped = (bound - rows) * COST_RLS_ROW;
     let whole = fit_policy(data(), &target(), param, settings).expect("fit");
@@ -130,7 +131,7 @@ fn check_budgets(param: Param, settings: &FitSettings, budgets: &[usize]) {
 #[test]
 fn pf_fit_is_the_same_in_any_slices() {
     check_budgets(
-        Param::Pf,
+        PolicyForm::Pf,
         &FitSettings::default(),
         &[1, 1000, 20_481, 40_960, usize::MAX],
     );
@@ -139,7 +140,7 @@ fn pf_fit_is_the_same_in_any_slices() {
 #[test]
 fn unconstrained_fit_is_the_same_in_any_slices() {
     check_budgets(
-        Param::Unconstrained,
+        PolicyForm::Unconstrained,
         &FitSettings::default(),
         &[1, 1000, 20_481, 40_960, usize::MAX],
     );
@@ -152,14 +153,14 @@ fn weighted_fit_is_the_same_in_slices() {
         weighting: Some(Weighting::default()),
         ..FitSettings::default()
     };
-    check_budgets(Param::Pf, &settings, &[1000, usize::MAX]);
+    check_budgets(PolicyForm::Pf, &settings, &[1000, usize::MAX]);
 }
 
 #[test]
 fn a_zero_budget_does_nothing_and_a_finished_fit_answers_again() {
     let d = data();
     let mut fit =
-        PolicyFit::new(d, &target(), Param::Pf, &FitSettings::default()).expect("fit starts");
+        PolicyFit::new(d, &target(), PolicyForm::Pf, &FitSettings::default()).expect("fit starts");
     let start = fit.progress();
     for _ in 0..3 {
         assert!(fit.advance(d, 0).is_none());
@@ -185,16 +186,21 @@ fn bad_input_is_an_error_not_a_panic() {
         samples: Vec::new(),
         reference_path: d.reference_path.clone(),
     };
-    let err = PolicyFit::new(&empty, &target(), Param::Pf, &FitSettings::default())
+    let err = PolicyFit::new(&empty, &target(), PolicyForm::Pf, &FitSettings::default())
         .expect_err("no samples");
     assert!(err.contains("no training samples"), "{err}");
     let mut bad_target = target();
     bad_target.foot_mass = -1.0;
-    assert!(PolicyFit::new(d, &bad_target, Param::Pf, &FitSettings::default()).is_err());
+    assert!(PolicyFit::new(d, &bad_target, PolicyForm::Pf, &FitSettings::default()).is_err());
 
     // Other data than the fit started on: an error, and the fit is over.
-    let mut fit = PolicyFit::new(d, &target(), Param::Unconstrained, &FitSettings::default())
-        .expect("fit starts");
+    let mut fit = PolicyFit::new(
+        d,
+        &target(),
+        PolicyForm::Unconstrained,
+        &FitSettings::default(),
+    )
+    .expect("fit starts");
     assert!(fit.advance(d, 1000).is_none());
     let short = TrainingData {
         samples: d.samples[..100].to_vec(),

@@ -17,10 +17,9 @@
 mod common;
 
 use common::{Fnv1a64, walk_hash};
-use limit_cycle_lab::control::Passive;
 use limit_cycle_lab::integrate::Tolerances;
 use limit_cycle_lab::model::{State, Swm};
-use limit_cycle_lab::sim::{StepOptions, Walk, walk};
+use limit_cycle_lab::sim::{Passive, StepOptions, Walk, walk};
 
 /// 20 passive strides from THESIS_X0, thesis tolerances, `sample_dt` = 0.01 s:
 /// every sample and every step summary.
@@ -169,13 +168,14 @@ const GOLDEN_LEARNING: u64 = 0x24b4_3a8a_a858_4d59;
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 fn golden_learning_curve() {
-    use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
-    use limit_cycle_lab::control::{Case, Param};
+    use limit_cycle_lab::control::PolicyForm;
     use limit_cycle_lab::learn::{EpisodeSettings, Power, PowerSettings};
+    use limit_cycle_lab::model::Case;
+    use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 
     let data = TrainingData::generate().expect("training data");
     let target = Case::SlopeModified.params().expect("case");
-    let initial = fit_policy(&data, &target, Param::Pf, &FitSettings::default())
+    let initial = fit_policy(&data, &target, PolicyForm::Pf, &FitSettings::default())
         .expect("fit")
         .policy;
     let settings = PowerSettings {

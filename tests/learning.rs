@@ -1,12 +1,12 @@
 //! PoWER: the update on a hand-computed batch, the variance schedule, each reward
 //! term, determinism, and that learning improves the slope-modified PF policy.
 
-use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
-use limit_cycle_lab::control::{Case, Param};
+use limit_cycle_lab::control::PolicyForm;
 use limit_cycle_lab::learn::power::power_update;
 use limit_cycle_lab::learn::reward::{RewardWeights, StepFacts, step_reward};
 use limit_cycle_lab::learn::{EpisodeSettings, Power, PowerSettings};
-use limit_cycle_lab::model::{State, Swm};
+use limit_cycle_lab::model::{Case, State, Swm};
+use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 
 #[test]
 fn update_rule_on_a_hand_computed_batch() {
@@ -99,7 +99,7 @@ fn learner(seed: u64, settings: PowerSettings) -> Power {
     static DATA: std::sync::OnceLock<TrainingData> = std::sync::OnceLock::new();
     let data = DATA.get_or_init(|| TrainingData::generate().expect("data"));
     let target = Case::SlopeModified.params().expect("case");
-    let initial = fit_policy(data, &target, Param::Pf, &FitSettings::default())
+    let initial = fit_policy(data, &target, PolicyForm::Pf, &FitSettings::default())
         .expect("fit")
         .policy;
     Power::new(Swm::new(target).expect("model"), initial, settings, seed).expect("settings")
@@ -192,7 +192,7 @@ fn an_episode_that_falls_at_once_returns_plus_zero() {
     };
     let e = limit_cycle_lab::learn::rollout(
         &Swm::reference(),
-        &limit_cycle_lab::control::Passive,
+        &limit_cycle_lab::sim::Passive,
         &settings,
     );
     assert!(e.fell && e.rewards.is_empty());

@@ -1,9 +1,8 @@
 //! The SWM against truth: the 4-DOF matrices, conservation laws, Garcia's limit, and Newton's law.
 
-use limit_cycle_lab::control::Passive;
 use limit_cycle_lab::integrate::Tolerances;
 use limit_cycle_lab::model::{State, Swm, SwmParams, dynamics, energy, impact, kinematics};
-use limit_cycle_lab::sim::{StepOptions, StepOutcome, step};
+use limit_cycle_lab::sim::{Passive, StepOptions, StepOutcome, step};
 
 fn model(slope: f64, foot_mass: f64) -> Swm {
     Swm::new(SwmParams::with_slope_and_foot_mass(slope, foot_mass)).expect("valid")

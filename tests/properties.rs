@@ -2,9 +2,8 @@
 //! no NaN, and every outcome is a heel strike or a named fall.
 #![cfg(not(target_arch = "wasm32"))]
 
-use limit_cycle_lab::control::Passive;
 use limit_cycle_lab::model::{State, Swm, SwmParams, impact};
-use limit_cycle_lab::sim::{FallReason, StepOptions, StepOutcome, step, walk};
+use limit_cycle_lab::sim::{FallReason, Passive, StepOptions, StepOutcome, step, walk};
 use proptest::prelude::*;
 
 fn params() -> impl Strategy<Value = SwmParams> {

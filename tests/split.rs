@@ -5,19 +5,24 @@
 
 use std::collections::VecDeque;
 
-use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
-use limit_cycle_lab::control::{Case, Param, Policy};
+use limit_cycle_lab::control::{Policy, PolicyForm};
 use limit_cycle_lab::learn::split::{Collector, Share, SplitRun, new_trials, share_range};
 use limit_cycle_lab::learn::{IterReport, Power, PowerSettings};
-use limit_cycle_lab::model::Swm;
+use limit_cycle_lab::model::{Case, Swm};
+use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 
 fn setup() -> (Swm, Policy, PowerSettings) {
     static DATA: std::sync::OnceLock<TrainingData> = std::sync::OnceLock::new();
     let data = DATA.get_or_init(|| TrainingData::generate().expect("data"));
     let target = Case::SlopeModified.params().expect("case");
-    let initial = fit_policy(data, &target, Param::Unconstrained, &FitSettings::default())
-        .expect("fit")
-        .policy;
+    let initial = fit_policy(
+        data,
+        &target,
+        PolicyForm::Unconstrained,
+        &FitSettings::default(),
+    )
+    .expect("fit")
+    .policy;
     let settings = PowerSettings {
         batch: 7,
         elite: 3,

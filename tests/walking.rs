@@ -1,10 +1,11 @@
 //! Walks, falls and the limit cycle against the thesis and Garcia et al. (1998).
 
-use limit_cycle_lab::analysis::{GaitTracker, passive_gait, robustness, stride_map};
-use limit_cycle_lab::control::{Controller, Passive};
+use limit_cycle_lab::gait::{GaitTracker, passive_gait, robustness, stride_map};
 use limit_cycle_lab::integrate::Tolerances;
 use limit_cycle_lab::model::{State, Swm, SwmParams};
-use limit_cycle_lab::sim::{FallReason, SimError, StepOptions, StepOutcome, step, walk};
+use limit_cycle_lab::sim::{
+    Controller, FallReason, Passive, SimError, StepOptions, StepOutcome, step, walk,
+};
 
 #[test]
 fn thesis_x0_converges_to_a_limit_cycle() {

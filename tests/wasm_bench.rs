@@ -14,9 +14,8 @@ mod common;
 
 use std::hint::black_box;
 
-use limit_cycle_lab::control::Passive;
 use limit_cycle_lab::model::{State, Swm};
-use limit_cycle_lab::sim::{StepOptions, StepOutcome, step, walk};
+use limit_cycle_lab::sim::{Passive, StepOptions, StepOutcome, step, walk};
 
 /// Strides walked from THESIS_X0 before timing, to sit on the limit cycle.
 const CONVERGE_STRIDES: usize = 50;
@@ -172,17 +171,18 @@ fn bench_passive_stride() {
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[ignore = "benchmark: run with --ignored --nocapture (scripts/bench_wasm.sh)"]
 fn bench_power_iteration() {
-    use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
-    use limit_cycle_lab::control::{Case, Param};
+    use limit_cycle_lab::control::PolicyForm;
     use limit_cycle_lab::learn::{Power, PowerSettings};
+    use limit_cycle_lab::model::Case;
+    use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 
     let data = TrainingData::generate().expect("training data");
     let target = Case::SlopeModified.params().expect("case");
     let model = Swm::new(target).expect("model");
     let clock = Clock::new();
     for (param, key) in [
-        (Param::Unconstrained, "power_iteration_ms"),
-        (Param::Pf, "pf_power_iteration_ms"),
+        (PolicyForm::Unconstrained, "power_iteration_ms"),
+        (PolicyForm::Pf, "pf_power_iteration_ms"),
     ] {
         let initial = fit_policy(&data, &target, param, &FitSettings::default())
             .expect("fit")

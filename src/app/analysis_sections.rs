@@ -6,8 +6,8 @@ use super::fit_job::FitJob;
 use super::gait_panel::{GaitPanel, gait_panel_ui};
 use super::table_panel::{TablePanel, table_panel_ui};
 use super::walker_sim::WalkerSim;
-use crate::control::Case;
-use crate::control::initial::TrainingData;
+use crate::model::Case;
+use crate::synthesis::TrainingData;
 
 /// What the sections read and keep.
 pub struct Sections<'a> {

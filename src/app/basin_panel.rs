@@ -6,7 +6,7 @@ use egui::{Color32, Ui};
 use egui_plot::{PlotPoints, Points};
 
 use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
-use crate::control::training::{BasinOutcome, BasinPoint};
+use crate::synthesis::training::{BasinOutcome, BasinPoint};
 
 const CONVERGED: Color32 = Color32::from_rgb(90, 200, 120);
 const WALKED: Color32 = Color32::from_rgb(230, 190, 80);

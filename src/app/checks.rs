@@ -6,7 +6,8 @@ use std::ops::RangeInclusive;
 
 use super::controls::{FOOT_MASS_RANGE, SLOPE_RANGE};
 use super::learn_settings::VARIANCE_RANGE;
-use crate::control::{Case, Param};
+use crate::control::PolicyForm;
+use crate::model::Case;
 
 /// `x` for a message: plain for ordinary magnitudes, else scientific (1e-13).
 pub fn readable(x: f64) -> String {
@@ -46,10 +47,10 @@ pub fn variance(v: f64) -> Result<f64, String> {
 }
 
 /// "pf" or "unconstrained".
-pub fn param(s: &str) -> Result<Param, String> {
+pub fn param(s: &str) -> Result<PolicyForm, String> {
     match s {
-        "pf" => Ok(Param::Pf),
-        "unconstrained" => Ok(Param::Unconstrained),
+        "pf" => Ok(PolicyForm::Pf),
+        "unconstrained" => Ok(PolicyForm::Unconstrained),
         other => Err(format!("param {other:?}: expected pf or unconstrained")),
     }
 }

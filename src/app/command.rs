@@ -8,7 +8,8 @@ use std::collections::VecDeque;
 use serde_json::{Map, Value};
 
 use super::checks;
-use crate::control::{Case, Param};
+use crate::control::PolicyForm;
+use crate::model::Case;
 
 /// A checked command.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -45,7 +46,7 @@ pub struct SetRequest {
     /// σ²_start of the next learning run.
     pub variance: Option<f64>,
     /// Form of the next fit.
-    pub param: Option<Param>,
+    pub param: Option<PolicyForm>,
     /// A thesis case (applied before slope and foot mass).
     pub case: Option<Case>,
     /// "Learn fast, draw less".

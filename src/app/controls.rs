@@ -5,8 +5,8 @@ use egui::{ProgressBar, RichText, Slider, Ui};
 
 use super::playback::{MAX_SPEED, MIN_SPEED, Playback};
 use super::{help, model_controls};
-use crate::control::{Case, Param};
-use crate::model::SwmParams;
+use crate::control::PolicyForm;
+use crate::model::{Case, SwmParams};
 
 /// Slope slider range, rad.
 pub const SLOPE_RANGE: std::ops::RangeInclusive<f64> = -0.01..=0.02;
@@ -29,7 +29,7 @@ pub enum Action {
     /// Disturb the next stride by this fraction.
     Push(f64),
     /// Fit the initial policy of this form.
-    Fit(Param),
+    Fit(PolicyForm),
     /// Drop the controller.
     Passive,
     /// Back to the policy of the last fit or import (a learning run is kept).
@@ -48,14 +48,14 @@ pub struct PanelSettings {
     /// Push magnitude, fraction of θ̇.
     pub push: f64,
     /// Form for the next fit.
-    pub param: Param,
+    pub param: PolicyForm,
 }
 
 impl Default for PanelSettings {
     fn default() -> Self {
         Self {
             push: -0.05,
-            param: Param::Pf,
+            param: PolicyForm::Pf,
         }
     }
 }
@@ -184,10 +184,14 @@ fn fit_ui(
     ui.label(RichText::new("Controller").strong());
     ui.label(format!("walker uses: {}", view.controller));
     ui.horizontal(|ui| {
-        ui.radio_value(&mut settings.param, Param::Pf, "potential field")
+        ui.radio_value(&mut settings.param, PolicyForm::Pf, "potential field")
             .on_hover_text(help::FORM_PF);
-        ui.radio_value(&mut settings.param, Param::Unconstrained, "unconstrained")
-            .on_hover_text(help::FORM_UNCONSTRAINED);
+        ui.radio_value(
+            &mut settings.param,
+            PolicyForm::Unconstrained,
+            "unconstrained",
+        )
+        .on_hover_text(help::FORM_UNCONSTRAINED);
     });
     ui.horizontal(|ui| {
         let busy = view.fitting.is_some();

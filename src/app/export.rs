@@ -10,8 +10,8 @@ use super::files_panel::FileAction;
 use super::learn_job::LearnJob;
 use super::runs::{self, Run};
 use super::{App, checks};
-use crate::control::policy_file::PolicyFile;
 use crate::learn::CurveFile;
+use crate::synthesis::policy_file::PolicyFile;
 
 /// A file to save: name, MIME type, text.
 pub struct Export {
@@ -51,7 +51,7 @@ impl App {
         Some(Export {
             file_name: format!(
                 "policy-{}-{}.json",
-                policy.param().as_str(),
+                policy.form().as_str(),
                 self.case().as_str()
             ),
             mime: "application/json",
@@ -64,7 +64,7 @@ impl App {
         let job = self.learn.as_ref()?;
         Some(CurveFile::new(
             super::case_of(job.model().params()).as_str(),
-            job.policy().param(),
+            job.policy().form(),
             *job.model().params(),
             *job.settings(),
             job.trial_curves(),
@@ -221,12 +221,12 @@ impl App {
         self.set_params(file.model);
         let what = format!(
             "{} policy with {} centres for slope {} rad, foot mass {} kg",
-            policy.param().as_str(),
+            policy.form().as_str(),
             policy.basis().centers().len(),
             file.model.slope,
             file.model.foot_mass
         );
-        self.settings.param = policy.param();
+        self.settings.param = policy.form();
         self.sim.set_policy(Some(policy));
         self.sim.reset();
         self.policy_provenance = file.provenance;

@@ -7,11 +7,11 @@
 //! The scanned training data does not depend on the case or the form, so it
 //! is kept and later fits skip the scan.
 
-use crate::control::Param;
-use crate::control::fit_steps::PolicyFit;
-use crate::control::initial::{FitReport, FitSettings, TrainingData};
-use crate::control::training::{BasinPoint, BasinScan};
+use crate::control::PolicyForm;
 use crate::model::SwmParams;
+use crate::synthesis::sliced_fit::PolicyFit;
+use crate::synthesis::training::{BasinPoint, BasinScan};
+use crate::synthesis::{FitReport, FitSettings, TrainingData};
 
 /// Initial conditions scanned per frame (each is a 10-step passive walk).
 pub const SCAN_PER_FRAME: usize = 24;
@@ -35,7 +35,7 @@ const SCAN_SHARE: usize = 250;
 #[derive(Debug)]
 pub struct FitJob {
     target: SwmParams,
-    param: Param,
+    param: PolicyForm,
     scan: Option<(BasinScan, Vec<[f64; 2]>)>,
     /// The data this job scanned, handed over with the result.
     data: Option<TrainingData>,
@@ -57,7 +57,7 @@ pub enum FitStep {
 
 impl FitJob {
     /// Starts a fit of `param` for `target`; scans unless `have_data`.
-    pub fn start(target: SwmParams, param: Param, have_data: bool) -> Result<Self, String> {
+    pub fn start(target: SwmParams, param: PolicyForm, have_data: bool) -> Result<Self, String> {
         let scan = if have_data {
             None
         } else {

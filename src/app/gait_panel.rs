@@ -6,10 +6,9 @@ use egui::{RichText, Ui};
 use egui_plot::{AxisHints, Line, PlotPoints, Points};
 
 use super::plots::{BLUE, KeyEntry, Mark, RED, key_row_ui, small_plot, tick_label};
-use crate::analysis::{FixedPoint, GaitTracker, robustness};
-use crate::control::Passive;
+use crate::gait::{FixedPoint, GaitTracker, robustness};
 use crate::model::{State, Swm, SwmParams};
-use crate::sim::{StepOptions, walk};
+use crate::sim::{Passive, StepOptions, walk};
 
 /// Slopes of the bifurcation diagram, rad.
 const SLOPE_RANGE: (f64, f64, f64) = (0.001, 0.0195, 0.00025);

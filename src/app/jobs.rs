@@ -5,9 +5,9 @@ use super::controls::LearnView;
 use super::fit_job::{FitJob, FitStep};
 use super::learn_job::LearnJob;
 use super::{App, web};
-use crate::control::Param;
-use crate::control::initial::FitSettings;
-use crate::control::provenance::fit_provenance;
+use crate::control::PolicyForm;
+use crate::synthesis::FitSettings;
+use crate::synthesis::provenance::fit_provenance;
 
 impl App {
     /// Starts the learning workers (`workers=0` in the URL: none). Without
@@ -26,7 +26,7 @@ impl App {
         }
     }
 
-    pub(super) fn start_fit(&mut self, param: Param) {
+    pub(super) fn start_fit(&mut self, param: PolicyForm) {
         self.retire_learning();
         self.model_change = None;
         match FitJob::start(*self.sim.params(), param, self.training.is_some()) {
@@ -95,7 +95,7 @@ impl App {
                         Ok(report) => {
                             self.fit_note = Some(format!(
                                 "fitted {} on {} samples, rms error {:.2e} / {:.2e} N·m",
-                                report.policy.param().as_str(),
+                                report.policy.form().as_str(),
                                 report.n_samples,
                                 report.rms_error[0],
                                 report.rms_error[1]

@@ -62,9 +62,8 @@ use overlay::OverlayCache;
 use playback::Playback;
 use walker_sim::WalkerSim;
 
-use crate::control::Case;
-use crate::control::initial::TrainingData;
-use crate::model::{State, Swm, SwmParams};
+use crate::model::{Case, State, Swm, SwmParams};
+use crate::synthesis::TrainingData;
 
 /// Frame interval of "learn fast, draw less" while web workers learn.
 const FAST_FRAME_INTERVAL: std::time::Duration = std::time::Duration::from_millis(100);
@@ -181,7 +180,7 @@ impl App {
     }
 
     pub(super) fn controller_name(&self) -> &'static str {
-        self.sim.policy().map_or("passive", |p| p.param().as_str())
+        self.sim.policy().map_or("passive", |p| p.form().as_str())
     }
 
     fn apply(&mut self, action: Action) {

@@ -5,8 +5,7 @@ use egui::{RichText, Slider, Ui};
 
 use super::controls::{Action, FOOT_MASS_RANGE, SLOPE_RANGE};
 use super::help;
-use crate::control::Case;
-use crate::model::SwmParams;
+use crate::model::{Case, SwmParams};
 
 /// Slope and foot-mass sliders and the preset buttons.
 pub fn model_ui(ui: &mut Ui, params: SwmParams, actions: &mut Vec<Action>) {

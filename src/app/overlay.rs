@@ -3,9 +3,10 @@
 //! core ([`Controller::torque`], [`Policy::potential`]) and cached: a frame
 //! only compares the policy with the cached one.
 
-use crate::analysis::contour::{self, Grid, Segment};
-use crate::control::{Controller, Param, Policy};
+use crate::control::{Policy, PolicyForm};
+use crate::math::contour::{self, Grid, Segment};
 use crate::model::State;
+use crate::sim::Controller;
 
 /// Arrow grid nodes per axis.
 const ARROW_NODES: usize = 15;
@@ -74,7 +75,7 @@ impl Overlay {
             .zip(&torques)
             .map(|(q, t)| [q[0] + t[0] * scale * h[0], q[1] + t[1] * scale * h[1]])
             .collect();
-        let psi = (policy.param() == Param::Pf).then(|| {
+        let psi = (policy.form() == PolicyForm::Pf).then(|| {
             Grid::sample(lo, hi, CONTOUR_NODES, CONTOUR_NODES, |q| {
                 policy.potential(q)
             })

@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::{App, checks, learn_settings};
-use crate::control::Param;
+use crate::control::PolicyForm;
 use crate::learn::PowerSettings;
 use crate::model::SwmParams;
 
@@ -20,7 +20,7 @@ pub struct Saved {
     /// Foot mass m_f, kg.
     pub foot_mass: f64,
     /// Form for the next fit.
-    pub param: Param,
+    pub param: PolicyForm,
     /// Push magnitude.
     pub push: f64,
     /// PoWER settings of the next learning run.

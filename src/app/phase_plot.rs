@@ -9,7 +9,7 @@ use super::help;
 use super::overlay::Overlay;
 use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
 use super::walker_sim::WalkerSim;
-use crate::analysis::contour::Grid;
+use crate::math::contour::Grid;
 
 const REFERENCE: Color32 = Color32::from_gray(140);
 const WALKER: Color32 = Color32::from_rgb(120, 180, 255);

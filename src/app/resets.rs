@@ -17,7 +17,7 @@ impl App {
     /// Whether "reset policy" has something to do.
     pub(super) fn can_reset_policy(&self) -> bool {
         // Runs every frame: compare form and weights, not the shared basis.
-        let same = |p: &Policy, b: &Policy| p.param() == b.param() && p.weights() == b.weights();
+        let same = |p: &Policy, b: &Policy| p.form() == b.form() && p.weights() == b.weights();
         match (&self.base_policy, self.sim.policy()) {
             (None, _) => false,
             (Some((b, _)), Some(p)) => self.learn.is_some() || !same(p, b),
@@ -34,7 +34,7 @@ impl App {
         self.autostart_learn = false;
         self.retire_learning();
         self.model_change = None;
-        self.settings.param = base.param();
+        self.settings.param = base.form();
         self.sim.set_policy(Some(base));
         self.sim.reset();
         self.policy_provenance = provenance;

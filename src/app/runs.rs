@@ -3,8 +3,8 @@
 //! policy, overlaid on the learning plot and exportable. Nothing the user
 //! learned is dropped silently.
 
-use crate::control::policy_file::PolicyFile;
 use crate::learn::CurveFile;
+use crate::synthesis::policy_file::PolicyFile;
 
 /// Most runs kept; the oldest goes first, and the panel says so.
 pub const MAX_RUNS: usize = 12;

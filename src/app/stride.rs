@@ -1,9 +1,8 @@
 //! One stride for playback: the core's step with its sampled trajectory,
 //! which the core closes with the exact end state (heel strike or fall).
 
-use crate::control::Controller;
 use crate::model::{State, Swm};
-use crate::sim::{self, Sample, SimError, StepOptions, StepOutcome};
+use crate::sim::{self, Controller, Sample, SimError, StepOptions, StepOutcome};
 
 /// Sample interval of the drawn trajectory, s (one sample per 60 Hz frame at 1×).
 pub const SAMPLE_DT: f64 = 1.0 / 60.0;

@@ -5,17 +5,17 @@ use std::collections::BTreeMap;
 
 use egui::Ui;
 
-use crate::analysis::thesis_table::{cell, thesis_row};
-use crate::analysis::{Criteria, criteria};
-use crate::control::{Case, Param, Policy};
-use crate::model::Swm;
+use crate::benchmark::thesis_table::{cell, thesis_row};
+use crate::benchmark::{Criteria, criteria};
+use crate::control::{Policy, PolicyForm};
+use crate::model::{Case, Swm};
 use crate::sim::StepOptions;
 
 /// (case, form, "initial" | "learned"): the key, sorted as Table 1 is.
 type RowKey = (&'static str, &'static str, &'static str);
 
 /// A measured row: case, form, learned, and our criteria.
-type Row = (Case, Param, bool, Criteria);
+type Row = (Case, PolicyForm, bool, Criteria);
 
 /// Measured rows.
 #[derive(Default)]
@@ -49,8 +49,8 @@ pub fn table_panel_ui(
                     panel.note = Some("Table 1 has rows for the three thesis cases only: pick a preset.".into());
                 } else {
                     let c = criteria(model, Some(p), 10, &StepOptions::default());
-                    let key = (case.as_str(), p.param().as_str(), if learned { "learned" } else { "initial" });
-                    panel.rows.insert(key, (case, p.param(), learned, c));
+                    let key = (case.as_str(), p.form().as_str(), if learned { "learned" } else { "initial" });
+                    panel.rows.insert(key, (case, p.form(), learned, c));
                     panel.note = None;
                 }
             }

@@ -8,10 +8,11 @@
 use std::collections::VecDeque;
 
 pub use super::stride::{SAMPLE_DT, Stride};
-use crate::control::{Controller, Passive, Policy};
+use crate::control::Policy;
 use crate::model::kinematics::{self, SWING_FOOT};
 use crate::model::{State, Swm, SwmParams};
 use crate::sim;
+use crate::sim::{Controller, Passive};
 /// Strides kept for the phase plot.
 pub const PHASE_HISTORY: usize = 6;
 /// Footprints kept for drawing.

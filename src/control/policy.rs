@@ -6,12 +6,12 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use crate::control::Controller;
 use crate::control::rbf::{PackedWeights, RbfBasis};
+use crate::sim::Controller;
 
 /// Which parameterization.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Param {
+pub enum PolicyForm {
     /// Potential-field constrained: τ = −∇ψ.
     #[serde(rename = "pf")]
     Pf,
@@ -20,7 +20,7 @@ pub enum Param {
     Unconstrained,
 }
 
-impl Param {
+impl PolicyForm {
     /// "pf" or "unconstrained".
     pub fn as_str(&self) -> &'static str {
         match self {
@@ -52,7 +52,7 @@ impl Param {
 /// An RBF impedance controller τ(q).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Policy {
-    param: Param,
+    param: PolicyForm,
     /// Shared: perturbed copies (PoWER) only change the weights.
     basis: Arc<RbfBasis>,
     /// PF: N weights of ψ. Unconstrained: 2N, ankle (τ_θ) first, then hip (τ_φ).
@@ -63,11 +63,15 @@ pub struct Policy {
 
 impl Policy {
     /// Checks that the weight count fits the form and every weight is finite.
-    pub fn new(param: Param, basis: RbfBasis, weights: Vec<f64>) -> Result<Self, String> {
+    pub fn new(param: PolicyForm, basis: RbfBasis, weights: Vec<f64>) -> Result<Self, String> {
         Self::with_basis(param, Arc::new(basis), weights)
     }
 
-    fn with_basis(param: Param, basis: Arc<RbfBasis>, weights: Vec<f64>) -> Result<Self, String> {
+    fn with_basis(
+        param: PolicyForm,
+        basis: Arc<RbfBasis>,
+        weights: Vec<f64>,
+    ) -> Result<Self, String> {
         let expected = param.n_weights(basis.len());
         if weights.len() != expected {
             return Err(format!(
@@ -82,8 +86,8 @@ impl Policy {
         }
         let n = basis.len();
         let packed = match param {
-            Param::Pf => basis.pack_weights(|j| [weights[j], 0.0]),
-            Param::Unconstrained => basis.pack_weights(|j| [weights[j], weights[n + j]]),
+            PolicyForm::Pf => basis.pack_weights(|j| [weights[j], 0.0]),
+            PolicyForm::Unconstrained => basis.pack_weights(|j| [weights[j], weights[n + j]]),
         };
         Ok(Self {
             param,
@@ -94,7 +98,7 @@ impl Policy {
     }
 
     /// The form.
-    pub fn param(&self) -> Param {
+    pub fn form(&self) -> PolicyForm {
         self.param
     }
 
@@ -115,7 +119,7 @@ impl Policy {
 
     /// ψ(q) in J for the PF form (eq. 8); `None` for the unconstrained form or outside all supports.
     pub fn potential(&self, q: [f64; 2]) -> Option<f64> {
-        if self.param != Param::Pf {
+        if self.param != PolicyForm::Pf {
             return None;
         }
         let sums = self.basis.sums::<false>(q, &self.packed);
@@ -126,7 +130,7 @@ impl Policy {
     /// ψ(q_start) − min ψ. The most work the field can do along any path.
     /// Sampled on a grid of spacing radius/`resolution` plus the centres.
     pub fn pf_budget(&self, q_start: [f64; 2], resolution: usize) -> Option<(f64, f64)> {
-        if self.param != Param::Pf {
+        if self.param != PolicyForm::Pf {
             return None;
         }
         let r = self.basis.radius();
@@ -157,14 +161,14 @@ impl Controller for Policy {
     #[inline(always)]
     fn torque(&self, q: [f64; 2]) -> [f64; 2] {
         let sums = match self.param {
-            Param::Pf => self.basis.sums::<true>(q, &self.packed),
-            Param::Unconstrained => self.basis.sums::<false>(q, &self.packed),
+            PolicyForm::Pf => self.basis.sums::<true>(q, &self.packed),
+            PolicyForm::Unconstrained => self.basis.sums::<false>(q, &self.packed),
         };
         if !sums.f.is_normal() {
             return [0.0, 0.0];
         }
         match self.param {
-            Param::Pf => {
+            PolicyForm::Pf => {
                 // Eq. C-18 summed over j: −∇ψ = 20 s (D − C ψ) / Σf (C, D carry one s).
                 let k20 = 20.0 * self.basis.scale() / sums.f;
                 let psi = sums.wf[0] / sums.f;
@@ -173,7 +177,7 @@ impl Controller for Policy {
                     k20 * (sums.d[1] - sums.c[1] * psi),
                 ]
             }
-            Param::Unconstrained => [sums.wf[0] / sums.f, sums.wf[1] / sums.f],
+            PolicyForm::Unconstrained => [sums.wf[0] / sums.f, sums.wf[1] / sums.f],
         }
     }
 }

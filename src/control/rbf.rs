@@ -158,6 +158,25 @@ impl RbfBasis {
         Some(self.cell_start[c] as usize..self.cell_start[c + 1] as usize)
     }
 
+    /// The weights laid out for [`sums`](Self::sums): `lane(j)` gives the two
+    /// weight lanes of centre j.
+    pub fn pack_weights(&self, lane: impl Fn(usize) -> [f64; 2]) -> PackedWeights {
+        self.runs.pack_weights(lane)
+    }
+
+    /// The sums of eq. 4/8/C-18 at q in one pass over q's run of centres.
+    /// `packed` comes from [`pack_weights`](Self::pack_weights). With
+    /// `GRADIENT = false` the gradient sums `c` and `d` are left at zero (the
+    /// unconstrained form and ψ need only Σf and Σwf); with it, `wf[1]` is.
+    #[inline(always)]
+    pub fn sums<const GRADIENT: bool>(&self, q: [f64; 2], packed: &PackedWeights) -> Sums {
+        let Some(c) = self.cell_of(q) else {
+            return Sums::default();
+        };
+        let qs = [self.scale * q[0], self.scale * q[1]];
+        self.runs.sums::<GRADIENT>(c, qs, packed)
+    }
+
     /// The centres (θ, φ) in rad.
     pub fn centers(&self) -> &[[f64; 2]] {
         &self.centers

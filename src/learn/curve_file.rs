@@ -13,11 +13,11 @@
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
-use crate::control::Param;
-use crate::control::policy_file::check_header;
+use crate::control::PolicyForm;
 use crate::learn::PowerSettings;
 use crate::learn::trials::mean_std;
 use crate::model::SwmParams;
+use crate::synthesis::policy_file::check_header;
 
 /// The `format` tag.
 pub const FORMAT: &str = "limit-cycle-lab/learning-curve";
@@ -49,7 +49,7 @@ pub struct CurveFile {
     /// "reference", "slope-modified", "mass-modified" or "custom".
     pub case: String,
     /// The policy form that learned.
-    pub param: Param,
+    pub param: PolicyForm,
     /// The model it learned on.
     pub model: SwmParams,
     /// Every PoWER setting.
@@ -69,7 +69,7 @@ impl CurveFile {
     /// crate version to the provenance.
     pub fn new(
         case: &str,
-        param: Param,
+        param: PolicyForm,
         model: SwmParams,
         settings: PowerSettings,
         trials: Vec<TrialCurve>,

@@ -3,11 +3,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::control::{Controller, Policy};
+use crate::control::Policy;
+
 use crate::integrate::Tolerances;
 use crate::learn::reward::{RewardWeights, StepFacts, step_reward};
 use crate::model::{State, Swm};
-use crate::sim::{StepOptions, StepOutcome, step};
+use crate::sim::{Controller, StepOptions, StepOutcome, step};
 
 /// How an episode is run and scored.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

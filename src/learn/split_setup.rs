@@ -5,10 +5,10 @@
 use serde::{Deserialize, Serialize};
 
 use crate::control::Policy;
-use crate::control::policy_file::PolicyFile;
 use crate::learn::PowerSettings;
 use crate::learn::split::{SplitRun, new_trials};
 use crate::model::Swm;
+use crate::synthesis::policy_file::PolicyFile;
 
 /// A participant's setup.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

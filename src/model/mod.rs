@@ -5,6 +5,7 @@
 //! Coordinates follow eq. B-1/B-5 in the slope frame (x downhill): θ is the
 //! stance-leg angle from the slope normal, φ the inter-leg angle.
 
+mod cases;
 pub mod dynamics;
 pub mod energy;
 pub mod impact;
@@ -13,6 +14,7 @@ mod params;
 mod state;
 mod swm;
 
+pub use cases::Case;
 pub use params::{ModelError, SwmParams};
 pub use state::State;
 pub use swm::Swm;

@@ -2,11 +2,13 @@
 //! Dormand–Prince integrator, heel-strike detection, impact and leg swap, and
 //! the fall conditions of NOTES.md.
 
+mod controller;
 mod energy_range;
 mod outcome;
 mod step;
 mod walk;
 
+pub use controller::{Controller, Passive};
 pub use outcome::{Fall, FallReason, HeelStrike, Sample, SimError, StepOutcome};
 pub use step::{StepOptions, step};
 pub use walk::{Walk, apply_disturbance, walk};

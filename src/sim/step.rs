@@ -6,9 +6,9 @@
 use std::cell::Cell;
 use std::ops::ControlFlow;
 
-use crate::control::Controller;
 use crate::integrate::{self, DenseStep, Outcome, Stats, Tolerances, events};
 use crate::model::{State, Swm, dynamics, energy, impact};
+use crate::sim::Controller;
 use crate::sim::energy_range::EnergyRange;
 use crate::sim::{Fall, FallReason, HeelStrike, Sample, SimError, StepOutcome};
 

@@ -1,9 +1,8 @@
 //! A walk: N consecutive steps, with the optional velocity disturbance of the
 //! listing (`integration_sequence_fun`, lines 27–36) at the start of step 1.
 
-use crate::control::Controller;
 use crate::model::{State, Swm};
-use crate::sim::{Fall, HeelStrike, SimError, StepOptions, StepOutcome, step};
+use crate::sim::{Controller, Fall, HeelStrike, SimError, StepOptions, StepOutcome, step};
 
 /// A walk's steps, and the fall that ended it early, if any.
 #[derive(Clone, Debug, PartialEq)]

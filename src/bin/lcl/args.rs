@@ -1,11 +1,11 @@
 //! Arguments shared by the subcommands, and their validation.
 
 use clap::Args;
-use limit_cycle_lab::control::policy_file::PolicyFile;
-use limit_cycle_lab::control::{Controller, Passive, Policy};
+use limit_cycle_lab::control::Policy;
 use limit_cycle_lab::integrate::Tolerances;
 use limit_cycle_lab::model::{State, Swm, SwmParams};
-use limit_cycle_lab::sim::StepOptions;
+use limit_cycle_lab::sim::{Controller, Passive, StepOptions};
+use limit_cycle_lab::synthesis::policy_file::PolicyFile;
 
 /// Model parameters and integration mode.
 #[derive(Args, Clone, Debug)]

@@ -7,13 +7,13 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use clap::Args;
-use limit_cycle_lab::analysis::{find_fixed_point, passive_gait};
-use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
-use limit_cycle_lab::control::{Case, Controller, Param, Passive};
+use limit_cycle_lab::control::PolicyForm;
+use limit_cycle_lab::gait::{find_fixed_point, passive_gait};
 use limit_cycle_lab::integrate::Tolerances;
 use limit_cycle_lab::learn::{Power, PowerSettings};
-use limit_cycle_lab::model::{State, Swm, SwmParams};
-use limit_cycle_lab::sim::{StepOptions, StepOutcome, step};
+use limit_cycle_lab::model::{Case, State, Swm, SwmParams};
+use limit_cycle_lab::sim::{Controller, Passive, StepOptions, StepOutcome, step};
+use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 use serde_json::json;
 
 use crate::args::print_json;
@@ -124,7 +124,7 @@ pub fn run(a: &BenchArgs) -> Result<(), String> {
         let t0 = Instant::now();
         let data = TrainingData::generate()?;
         let target = Case::SlopeModified.params().ok_or("no case model")?;
-        let report = fit_policy(&data, &target, Param::Pf, &FitSettings::default())?;
+        let report = fit_policy(&data, &target, PolicyForm::Pf, &FitSettings::default())?;
         fit_runs.push(t0.elapsed().as_secs_f64());
         last = Some((report.policy, target));
     }
@@ -141,7 +141,7 @@ pub fn run(a: &BenchArgs) -> Result<(), String> {
     let unconstrained = fit_policy(
         &data,
         &target,
-        Param::Unconstrained,
+        PolicyForm::Unconstrained,
         &FitSettings::default(),
     )?
     .policy;

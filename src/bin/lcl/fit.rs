@@ -5,11 +5,11 @@
 use std::time::Instant;
 
 use clap::Args;
-use limit_cycle_lab::control::initial::{FitReport, FitSettings, TrainingData, fit_policy};
-use limit_cycle_lab::control::policy_file::PolicyFile;
-use limit_cycle_lab::control::provenance::fit_provenance;
-use limit_cycle_lab::control::{Case, Param};
-use limit_cycle_lab::model::{State, SwmParams};
+use limit_cycle_lab::control::PolicyForm;
+use limit_cycle_lab::model::{Case, State, SwmParams};
+use limit_cycle_lab::synthesis::policy_file::PolicyFile;
+use limit_cycle_lab::synthesis::provenance::fit_provenance;
+use limit_cycle_lab::synthesis::{FitReport, FitSettings, TrainingData, fit_policy};
 use serde_json::json;
 
 use crate::args::{parse_finite, print_json};
@@ -27,8 +27,8 @@ pub struct FitArgs {
     #[arg(long = "foot-mass", value_parser = parse_finite, allow_hyphen_values = true)]
     pub foot_mass: Option<f64>,
     /// pf | unconstrained.
-    #[arg(long, value_parser = Param::parse)]
-    pub param: Param,
+    #[arg(long, value_parser = PolicyForm::parse)]
+    pub param: PolicyForm,
     /// Use the listing's joint and torque-magnitude weights instead of unit weights.
     #[arg(long)]
     pub weighted: bool,

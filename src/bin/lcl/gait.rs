@@ -1,7 +1,7 @@
 //! `lcl gait`: the passive long-period gait by continuation, or a sweep over slopes.
 
 use clap::Args;
-use limit_cycle_lab::analysis::{FixedPoint, GaitTracker};
+use limit_cycle_lab::gait::{FixedPoint, GaitTracker};
 use serde_json::{Value, json};
 
 use crate::args::{ModelArgs, fmt_state, print_json};

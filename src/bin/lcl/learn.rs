@@ -5,19 +5,19 @@
 use std::time::Instant;
 
 use clap::Args;
-use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
-use limit_cycle_lab::control::policy_file::PolicyFile;
-use limit_cycle_lab::control::provenance::fit_provenance;
-use limit_cycle_lab::control::{Case, Param};
+use limit_cycle_lab::control::PolicyForm;
 use limit_cycle_lab::learn::reward::{RewardSet, RewardWeights};
 use limit_cycle_lab::learn::trials::mean_std;
 use limit_cycle_lab::learn::{EpisodeSettings, PowerSettings};
-use limit_cycle_lab::model::Swm;
+use limit_cycle_lab::model::{Case, Swm};
+use limit_cycle_lab::synthesis::policy_file::PolicyFile;
+use limit_cycle_lab::synthesis::provenance::fit_provenance;
+use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 use serde_json::{Value, json};
 
 use crate::args::print_json;
 use crate::fit::target_model;
-use crate::learning::{MAX_TRIALS, paper_variances, progress, run_trials};
+use crate::trials::{MAX_TRIALS, paper_variances, progress, run_trials};
 
 /// Arguments of `lcl learn`.
 #[derive(Args, Debug)]
@@ -71,13 +71,13 @@ pub struct LearnArgs {
 
 /// The forms to learn.
 #[derive(Clone, Debug)]
-pub struct Forms(pub Vec<Param>);
+pub struct Forms(pub Vec<PolicyForm>);
 
 /// Parses "pf", "unconstrained" or "both".
 pub fn parse_params(s: &str) -> Result<Forms, String> {
     match s {
-        "both" => Ok(Forms(vec![Param::Unconstrained, Param::Pf])),
-        other => Param::parse(other)
+        "both" => Ok(Forms(vec![PolicyForm::Unconstrained, PolicyForm::Pf])),
+        other => PolicyForm::parse(other)
             .map(|p| Forms(vec![p]))
             .map_err(|e| format!("{e}, or \"both\"")),
     }
@@ -128,7 +128,7 @@ pub fn check_writable(path: &std::path::Path) -> Result<(), String> {
 
 /// One form's learning run.
 struct Run {
-    param: Param,
+    param: PolicyForm,
     json: Value,
     mean: Vec<f64>,
     std: Vec<f64>,
@@ -219,7 +219,7 @@ fn learn_one(
     a: &LearnArgs,
     case: Case,
     params: limit_cycle_lab::model::SwmParams,
-    param: Param,
+    param: PolicyForm,
     data: &TrainingData,
 ) -> Result<Run, String> {
     let (vs, ve) = paper_variances(case, param);
@@ -256,7 +256,7 @@ fn learn_one(
     let trials = run_trials(&model, &initial, &settings, a.seed, a.trials, &bar)?;
     bar.finish_and_clear();
     let (mean, std) = mean_std(&trials.iter().map(|t| t.returns.clone()).collect::<Vec<_>>());
-    let file_of = |t: &crate::learning::Trial| {
+    let file_of = |t: &crate::trials::Trial| {
         let mut prov = fit_provenance(case, &fit_settings, data);
         prov.insert("learning".into(), json!({"algorithm": "PoWER", "seed": t.seed, "settings": settings, "best_return": t.best_return}));
         PolicyFile::new(&t.best_policy, params, prov)

@@ -15,13 +15,13 @@ mod gait;
 #[cfg(not(target_arch = "wasm32"))]
 mod learn;
 #[cfg(not(target_arch = "wasm32"))]
-mod learning;
-#[cfg(not(target_arch = "wasm32"))]
 mod reproduce;
 #[cfg(not(target_arch = "wasm32"))]
 mod robustness;
 #[cfg(not(target_arch = "wasm32"))]
 mod sweep;
+#[cfg(not(target_arch = "wasm32"))]
+mod trials;
 #[cfg(not(target_arch = "wasm32"))]
 mod walk;
 

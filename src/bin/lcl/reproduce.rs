@@ -7,17 +7,17 @@
 use std::time::Instant;
 
 use clap::Args;
-use limit_cycle_lab::analysis::thesis_table::{ThesisRow, cell, thesis_row};
-use limit_cycle_lab::analysis::{Criteria, criteria};
-use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
-use limit_cycle_lab::control::{Case, Param};
+use limit_cycle_lab::benchmark::thesis_table::{ThesisRow, cell, thesis_row};
+use limit_cycle_lab::benchmark::{Criteria, criteria};
+use limit_cycle_lab::control::PolicyForm;
 use limit_cycle_lab::learn::PowerSettings;
-use limit_cycle_lab::model::Swm;
+use limit_cycle_lab::model::{Case, Swm};
 use limit_cycle_lab::sim::StepOptions;
+use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 use serde_json::{Value, json};
 
 use crate::args::print_json;
-use crate::learning::{paper_variances, progress, run_trials};
+use crate::trials::{paper_variances, progress, run_trials};
 
 /// Arguments of `lcl reproduce`.
 #[derive(Args, Debug)]
@@ -45,7 +45,7 @@ pub fn run(a: &ReproduceArgs) -> Result<(), String> {
     for case in Case::THESIS {
         let target = case.params().ok_or("case without model")?;
         let model = Swm::new(target).map_err(|e| e.to_string())?;
-        for param in [Param::Unconstrained, Param::Pf] {
+        for param in [PolicyForm::Unconstrained, PolicyForm::Pf] {
             let initial = fit_policy(&data, &target, param, &FitSettings::default())?.policy;
             let (vs, ve) = paper_variances(case, param);
             let settings = PowerSettings {

@@ -1,7 +1,7 @@
 //! `lcl robustness`: the range of step-1 velocity disturbances that still walk.
 
 use clap::Args;
-use limit_cycle_lab::analysis::robustness;
+use limit_cycle_lab::gait::robustness;
 use limit_cycle_lab::sim::StepOptions;
 use serde_json::json;
 

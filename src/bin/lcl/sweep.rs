@@ -6,18 +6,18 @@
 use std::time::Instant;
 
 use clap::Args;
-use limit_cycle_lab::analysis::criteria;
-use limit_cycle_lab::control::initial::{FitSettings, TrainingData, fit_policy};
-use limit_cycle_lab::control::{Case, Param};
+use limit_cycle_lab::benchmark::criteria;
+use limit_cycle_lab::control::PolicyForm;
 use limit_cycle_lab::learn::reward::{RewardSet, RewardWeights};
 use limit_cycle_lab::learn::{EpisodeSettings, PowerSettings, rollout};
-use limit_cycle_lab::model::{Swm, SwmParams};
+use limit_cycle_lab::model::{Case, Swm, SwmParams};
 use limit_cycle_lab::sim::StepOptions;
+use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 use serde_json::{Value, json};
 
 use crate::args::print_json;
 use crate::learn::{check_trials, check_writable};
-use crate::learning::{paper_variances, progress, run_trials};
+use crate::trials::{paper_variances, progress, run_trials};
 
 /// Arguments of `lcl sweep` and `lcl rescue`.
 #[derive(Args, Debug)]
@@ -67,7 +67,7 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
     let t0 = Instant::now();
     let data = TrainingData::generate()?;
     let cases = [Case::SlopeModified, Case::MassModified];
-    let params = [Param::Unconstrained, Param::Pf];
+    let params = [PolicyForm::Unconstrained, PolicyForm::Pf];
     let rewards = [RewardSet::Listing, RewardSet::Paper];
     let total =
         (VARIANCES.len() * cases.len() * params.len() * rewards.len() * a.trials * a.iterations)
@@ -171,7 +171,7 @@ pub fn run_rescue(a: &SweepArgs) -> Result<(), String> {
         for slope in RESCUE_SLOPES {
             let target = SwmParams::with_slope_and_foot_mass(slope, foot_mass);
             let model = Swm::new(target).map_err(|e| e.to_string())?;
-            for param in [Param::Unconstrained, Param::Pf] {
+            for param in [PolicyForm::Unconstrained, PolicyForm::Pf] {
                 let initial = fit_policy(&data, &target, param, &FitSettings::default())?.policy;
                 let before = criteria(&model, Some(&initial), 10, &options);
                 let mut learned = Value::Null;

@@ -1,4 +1,4 @@
-//! The controllers' fast path through an [`RbfBasis`]: the sums of eq. 4/8/C-18
+//! The controllers' fast path through an RBF basis: the sums of eq. 4/8/C-18
 //! at q over the centres near q, in SIMD blocks of 4 lanes (2 for the PF form).
 //!
 //! The centres are sorted along their principal axis (the thesis' centres
@@ -9,17 +9,15 @@
 
 use wide::{f64x2, f64x4};
 
-use super::RbfBasis;
-
 /// Run lengths are multiples of this (the widest block of the sums).
 const LANES: usize = 4;
 /// Position of padding centres (in units of the support radius): outside every support.
 const FAR: f64 = 1e9;
-/// The largest s·|c| a basis may have ([`RbfBasis::new`] checks it), so that
+/// The largest s·|c| a basis may have (`RbfBasis::new` checks it), so that
 /// padding stays more than a support radius away from every q in the index.
 pub(super) const MAX_SCALED: f64 = 1e8;
 
-/// Sums over the centres at q, from [`RbfBasis::sums`].
+/// Sums over the centres at q, from `RbfBasis::sums`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Sums {
     /// Σ f_j.
@@ -32,7 +30,7 @@ pub struct Sums {
     pub d: [f64; 2],
 }
 
-/// Weights in the basis' evaluation order, from [`RbfBasis::pack_weights`].
+/// Weights in the basis' evaluation order, from `RbfBasis::pack_weights`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PackedWeights {
     /// Lane 0 (ψ or τ_θ weights), zero-padded.
@@ -89,13 +87,12 @@ impl SortedRuns {
     }
 }
 
-impl RbfBasis {
+impl SortedRuns {
     /// The weights laid out for [`sums`](Self::sums): `lane(j)` gives the two
     /// weight lanes of centre j.
-    pub fn pack_weights(&self, lane: impl Fn(usize) -> [f64; 2]) -> PackedWeights {
-        let order = &self.runs.order;
+    pub(super) fn pack_weights(&self, lane: impl Fn(usize) -> [f64; 2]) -> PackedWeights {
         let lanes = |k: usize| {
-            order
+            self.order
                 .iter()
                 .map(|&j| lane(j as usize)[k])
                 .chain(std::iter::repeat_n(0.0, LANES - 1))
@@ -107,27 +104,29 @@ impl RbfBasis {
         }
     }
 
-    /// The sums of eq. 4/8/C-18 at q in one pass over q's run of centres.
-    /// `packed` comes from [`pack_weights`](Self::pack_weights). With
-    /// `GRADIENT = false` the gradient sums `c` and `d` are left at zero (the
-    /// unconstrained form and ψ need only Σf and Σwf); with it, `wf[1]` is.
+    /// The sums of eq. 4/8/C-18 over the run of lookup cell `cell`, at the
+    /// scaled point `qs` = s·q. With `GRADIENT = false` the gradient sums `c`
+    /// and `d` are left at zero (the unconstrained form and ψ need only Σf and
+    /// Σwf); with it, `wf[1]` is.
     #[inline(always)]
-    pub fn sums<const GRADIENT: bool>(&self, q: [f64; 2], packed: &PackedWeights) -> Sums {
-        let Some(c) = self.cell_of(q) else {
+    pub(super) fn sums<const GRADIENT: bool>(
+        &self,
+        cell: usize,
+        qs: [f64; 2],
+        packed: &PackedWeights,
+    ) -> Sums {
+        let Some(&(start, len)) = self.run.get(cell) else {
             return Sums::default();
         };
-        let runs = &self.runs;
-        let (start, len) = runs.run[c];
         let range = start as usize..(start + len) as usize;
         let (Some(xs), Some(ys), Some(w0), Some(w1)) = (
-            runs.x.get(range.clone()),
-            runs.y.get(range.clone()),
+            self.x.get(range.clone()),
+            self.y.get(range.clone()),
             packed.w0.get(range.clone()),
             packed.w1.get(range),
         ) else {
             return Sums::default();
         };
-        let qs = [self.scale * q[0], self.scale * q[1]];
         if GRADIENT {
             // Six live sums: two-wide vectors keep every accumulator in a register.
             lane_sums::<GRADIENT, f64x2>(qs, xs, ys, w0, w1)
@@ -186,7 +185,7 @@ macro_rules! impl_lanes {
 impl_lanes!(f64x4, 4);
 impl_lanes!(f64x2, 2);
 
-/// The sums of [`RbfBasis::sums`] over runs of scaled centres, in branch-free
+/// The sums of `RbfBasis::sums` over runs of scaled centres, in branch-free
 /// blocks of V::N consecutive centres with one accumulator per lane: centres
 /// outside the support and the padding contribute exact zeros.
 ///

@@ -6,6 +6,8 @@
 //! bit-identical (see the golden tests). Basic arithmetic and `sqrt` are
 //! correctly rounded by IEEE 754 on both targets and need no wrapper.
 
+pub mod contour;
+
 /// Sine of `x` (radians), bit-identical on every target.
 #[inline(always)]
 pub fn sin(x: f64) -> f64 {

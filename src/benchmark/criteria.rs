@@ -4,10 +4,10 @@
 
 use serde::Serialize;
 
-use crate::analysis::robustness;
-use crate::control::{Controller, Policy};
+use crate::control::Policy;
+use crate::gait::robustness;
 use crate::model::{State, Swm};
-use crate::sim::{StepOptions, walk};
+use crate::sim::{Controller, Passive, StepOptions, walk};
 
 /// One row of Table 1, measured.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -31,7 +31,7 @@ pub fn criteria(
     steps: usize,
     options: &StepOptions,
 ) -> Criteria {
-    let passive = crate::control::Passive;
+    let passive = Passive;
     let controller: &dyn Controller = match policy {
         Some(p) => p,
         None => &passive,

@@ -3,11 +3,11 @@
 
 use serde_json::{Map, Value, json};
 
-use crate::control::Case;
-use crate::control::initial::{FitSettings, TrainingData};
+use crate::model::Case;
+use crate::synthesis::{FitSettings, TrainingData};
 
 /// Case, tolerance, training data, RBF convention and fit method of a policy
-/// fitted by [`crate::control::initial::fit_policy`] (thesis Section 4).
+/// fitted by [`crate::synthesis::fit_policy`] (thesis Section 4).
 pub fn fit_provenance(
     case: Case,
     settings: &FitSettings,

@@ -4,10 +4,9 @@
 //! most 0.001 rad from the nearest solved slope, so Newton never jumps to the
 //! unstable short-period branch (NOTES.md "Which gait").
 
-use crate::analysis::{FixedPoint, GaitError, find_fixed_point};
-use crate::control::Passive;
+use crate::gait::fixed_point::{FixedPoint, GaitError, find_fixed_point};
 use crate::model::{State, Swm, SwmParams};
-use crate::sim::{StepOptions, walk};
+use crate::sim::{Passive, StepOptions, walk};
 
 /// Slope where continuation starts, rad.
 pub const BASE_SLOPE: f64 = 0.004;

@@ -4,19 +4,20 @@
 //!
 //! Slicing changes no number: each stage visits the samples in order, and the
 //! RLS folds in the same packets of [`PACKET_ROWS`] rows as
-//! [`rls`](crate::control::fit::rls).
-//! [`fit_policy`](crate::control::initial::fit_policy) is this job run in one call.
+//! [`rls`](crate::synthesis::least_squares::rls).
+//! [`fit_policy`] is this job run in one call.
 
-use crate::control::Controller;
-use crate::control::fit::{Rls, Row, initial_lambda};
-use crate::control::initial::{
-    FitReport, FitSettings, PACKET_ROWS, RowWeights, TrainingData, basis_for, empty_problems,
-    push_gauge_row, push_sample_rows,
-};
-use crate::control::policy::{Param, Policy};
+use crate::control::policy::{Policy, PolicyForm};
 use crate::control::rbf::RbfBasis;
-use crate::control::training::{Sample, inverse_dynamics_torques};
 use crate::model::{Swm, SwmParams};
+use crate::sim::Controller;
+use crate::synthesis::design::{
+    PACKET_ROWS, RowWeights, empty_problems, push_gauge_row, push_sample_rows,
+};
+use crate::synthesis::fit::{FitReport, FitSettings, basis_for};
+use crate::synthesis::least_squares::{Rls, Row, initial_lambda};
+use crate::synthesis::training::{Sample, inverse_dynamics_torques};
+use crate::synthesis::training_data::TrainingData;
 
 /// Work units of one sample's inverse dynamics (a unit is about 40 ns natively).
 pub const COST_TORQUES: usize = 1;
@@ -32,7 +33,7 @@ pub const COST_ERROR: usize = 4;
 #[derive(Clone, Debug)]
 pub struct PolicyFit {
     model: Swm,
-    param: Param,
+    param: PolicyForm,
     basis: RbfBasis,
     q: RowWeights,
     n_samples: usize,
@@ -77,7 +78,7 @@ impl PolicyFit {
     pub fn new(
         data: &TrainingData,
         target: &SwmParams,
-        param: Param,
+        param: PolicyForm,
         settings: &FitSettings,
     ) -> Result<Self, String> {
         let model = Swm::new(*target).map_err(|e| e.to_string())?;
@@ -87,8 +88,8 @@ impl PolicyFit {
         }
         let basis = basis_for(data, &settings.basis)?;
         let row_bound = match param {
-            Param::Pf => 2 * n + 1,
-            Param::Unconstrained => 2 * n,
+            PolicyForm::Pf => 2 * n + 1,
+            PolicyForm::Unconstrained => 2 * n,
         };
         Ok(Self {
             model,
@@ -267,5 +268,21 @@ impl PolicyFit {
             lambda,
             weights: Vec::with_capacity(self.param.n_weights(self.basis.len())),
         };
+    }
+}
+
+/// Fits `param` so that `target` follows the reference trajectories: a
+/// [`PolicyFit`] run to the end in one call.
+pub fn fit_policy(
+    data: &TrainingData,
+    target: &SwmParams,
+    param: PolicyForm,
+    settings: &FitSettings,
+) -> Result<FitReport, String> {
+    let mut fit = PolicyFit::new(data, target, param, settings)?;
+    loop {
+        if let Some(result) = fit.advance(data, usize::MAX) {
+            return result;
+        }
     }
 }

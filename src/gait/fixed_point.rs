@@ -4,11 +4,11 @@
 
 use serde::Serialize;
 
-use crate::analysis::{Complex, eigenvalues_3x3, stride_map, stride_map_jacobian};
-use crate::control::Controller;
+use crate::gait::stride_map::{stride_map, stride_map_jacobian};
 use crate::linalg;
+use crate::linalg::{Complex, eigenvalues_3x3};
 use crate::model::{State, Swm};
-use crate::sim::StepOptions;
+use crate::sim::{Controller, StepOptions};
 
 /// A period-one gait and its linear stability.
 #[derive(Clone, Debug, PartialEq, Serialize)]

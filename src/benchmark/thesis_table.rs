@@ -1,7 +1,9 @@
 //! The thesis' Table 1 as printed (Feirstein 2016, Section 6.4), for showing
 //! beside our measurements. "×" cells (no limit cycle) have `walks = false`.
 
-use crate::control::{Case, Param};
+use crate::control::PolicyForm;
+
+use crate::model::Case;
 
 /// One Table 1 entry as printed.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -17,9 +19,9 @@ pub struct ThesisRow {
 }
 
 /// Table 1's entry for a case, form and policy; `None` where the thesis has no row.
-pub fn thesis_row(case: Case, param: Param, learned: bool) -> Option<ThesisRow> {
+pub fn thesis_row(case: Case, param: PolicyForm, learned: bool) -> Option<ThesisRow> {
     use Case::*;
-    use Param::*;
+    use PolicyForm::*;
     let row = |e, w, d| {
         Some(ThesisRow {
             walks: true,

@@ -5,9 +5,8 @@
 
 use serde::Serialize;
 
-use crate::control::Controller;
 use crate::model::{State, Swm};
-use crate::sim::{StepOptions, walk};
+use crate::sim::{Controller, StepOptions, walk};
 
 /// Grid spacing of the disturbance scan.
 pub const GRID: f64 = 0.01;

@@ -1,9 +1,8 @@
 //! The stride map P: start state of one step → start state of the next, on the
 //! Poincaré section φ = 2θ (double support), with free coordinates (θ, θ̇, φ̇).
 
-use crate::control::Controller;
 use crate::model::{State, Swm};
-use crate::sim::{Fall, HeelStrike, StepOptions, StepOutcome, step};
+use crate::sim::{Controller, Fall, HeelStrike, StepOptions, StepOutcome, step};
 
 /// P(x) for x = (θ, θ̇, φ̇) at double support, with the step that produced it.
 /// `Err` carries the fall when the walker does not reach the next heel strike.

@@ -9,9 +9,8 @@
 
 use serde::Serialize;
 
-use crate::control::Passive;
 use crate::model::{State, Swm, dynamics};
-use crate::sim::{StepOptions, walk};
+use crate::sim::{Passive, StepOptions, walk};
 
 /// The scan grid of Section 4.2: θ ∈ [0.1, 0.2] and θ̇ ∈ [−0.68, −0.38], step 0.005, φ = 2θ, φ̇ = 0.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]

@@ -2,6 +2,9 @@
 //! partial pivoting. Used for the impact system B-18 (6×6) and Newton (3×3);
 //! nothing here is on the integrator's hot path.
 
+mod eigen;
+pub use eigen::{Complex, eigenvalues_3x3};
+
 /// Solves `a · x = b`. Returns `None` when `a` is singular to working precision
 /// or the result is not finite.
 #[allow(clippy::needless_range_loop)] // row operations index two rows of `a` at once

@@ -12,7 +12,7 @@
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
-use crate::control::policy::{Param, Policy};
+use crate::control::policy::{Policy, PolicyForm};
 use crate::control::rbf::RbfBasis;
 use crate::model::SwmParams;
 
@@ -30,7 +30,7 @@ pub struct PolicyFile {
     /// Always [`VERSION`].
     pub version: u32,
     /// "pf" or "unconstrained".
-    pub param: Param,
+    pub param: PolicyForm,
     /// The model the policy was made for.
     pub model: SwmParams,
     /// RBF centres (θ, φ) in rad.
@@ -74,7 +74,7 @@ impl PolicyFile {
         Self {
             format: FORMAT.into(),
             version: VERSION,
-            param: policy.param(),
+            param: policy.form(),
             model,
             centers: policy.basis().centers().to_vec(),
             radius_scale: policy.basis().scale(),

@@ -4,10 +4,10 @@
 //! depend on the number of threads.
 
 use indicatif::{ProgressBar, ProgressStyle};
-use limit_cycle_lab::control::{Case, Param, Policy};
+use limit_cycle_lab::control::{Policy, PolicyForm};
 use limit_cycle_lab::learn::episode::episode_return;
 use limit_cycle_lab::learn::{Power, PowerSettings};
-use limit_cycle_lab::model::Swm;
+use limit_cycle_lab::model::{Case, Swm};
 use rayon::prelude::*;
 
 /// Most trials per run or sweep point.
@@ -26,10 +26,10 @@ pub struct Trial {
 }
 
 /// The paper's exploration variances (σ²_start, σ²_end) for a case and form.
-pub fn paper_variances(case: Case, param: Param) -> (f64, f64) {
+pub fn paper_variances(case: Case, param: PolicyForm) -> (f64, f64) {
     match (case, param) {
-        (Case::MassModified, Param::Unconstrained) => (1e-5, 1e-10),
-        (Case::MassModified, Param::Pf) => (1e-6, 1e-10),
+        (Case::MassModified, PolicyForm::Unconstrained) => (1e-5, 1e-10),
+        (Case::MassModified, PolicyForm::Pf) => (1e-6, 1e-10),
         _ => (1e-6, 1e-11),
     }
 }

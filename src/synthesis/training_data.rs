@@ -1,0 +1,75 @@
+//! The training data shared by every case and form (Section 4.2): the scanned
+//! basin of the reference walker, the samples of its converged runs, and the
+//! reference limit-cycle step that places the RBF centres.
+
+use crate::gait::passive_gait;
+use crate::integrate::Tolerances;
+use crate::model::{State, Swm};
+use crate::sim::{Passive, StepOptions, StepOutcome, step};
+use crate::synthesis::training::{BasinOutcome, BasinPoint, BasinScan, Sample, ScanGrid};
+
+/// Training data shared by every case and form: the scanned basin and its samples.
+#[derive(Clone, Debug)]
+pub struct TrainingData {
+    /// Every scanned initial condition.
+    pub points: Vec<BasinPoint>,
+    /// Samples of the converged runs.
+    pub samples: Vec<Sample>,
+    /// The reference limit-cycle step in (θ, φ), for centre selection and drawing.
+    pub reference_path: Vec<[f64; 2]>,
+}
+
+impl TrainingData {
+    /// Runs the whole scan on the reference model at thesis tolerances.
+    pub fn generate() -> Result<Self, String> {
+        let (job, path) = Self::start()?;
+        let (points, samples) = job.finish();
+        Ok(Self {
+            points,
+            samples,
+            reference_path: path,
+        })
+    }
+
+    /// A resumable scan plus the reference path, for callers that show progress.
+    pub fn start() -> Result<(BasinScan, Vec<[f64; 2]>), String> {
+        let reference = Swm::reference();
+        let options = StepOptions::with_tolerances(Tolerances::THESIS);
+        let gait = passive_gait(*reference.params(), options).map_err(|e| e.to_string())?;
+        let path = reference_path(&reference, gait.state)?;
+        Ok((
+            BasinScan::new(
+                reference,
+                gait.state,
+                ScanGrid::default(),
+                Tolerances::THESIS,
+            ),
+            path,
+        ))
+    }
+
+    /// Number of converged runs.
+    pub fn n_converged(&self) -> usize {
+        self.points
+            .iter()
+            .filter(|p| p.outcome == BasinOutcome::Converged)
+            .count()
+    }
+}
+
+fn reference_path(reference: &Swm, start: State) -> Result<Vec<[f64; 2]>, String> {
+    let options = StepOptions {
+        sample_dt: Some(0.005),
+        ..StepOptions::with_tolerances(Tolerances::THESIS)
+    };
+    match step(reference, &Passive, start, &options).map_err(|e| e.to_string())? {
+        StepOutcome::HeelStrike(hs) => Ok(hs
+            .trajectory
+            .unwrap_or_default()
+            .iter()
+            .map(|s| [s.state.theta, s.state.phi])
+            .chain(std::iter::once([hs.end.theta, hs.end.phi]))
+            .collect()),
+        StepOutcome::Fall(f) => Err(format!("the reference gait fell ({})", f.reason.as_str())),
+    }
+}

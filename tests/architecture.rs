@@ -1,0 +1,139 @@
+//! The layout rules of ARCHITECTURE.md, checked on the source tree:
+//! - a core module imports only its own layer and the layers below it (the
+//!   order of `src/lib.rs`), and never the app;
+//! - no two files import each other, directly or through a longer cycle.
+//!
+//! Imports are read from `use` trees and inline `crate::`/`super::`/`self::`
+//! paths outside comments; a path into a folder's `mod.rs` that names one of
+//! its `pub use` re-exports counts as an import of the file that defines it.
+#![cfg(not(target_arch = "wasm32"))]
+
+#[path = "architecture/imports.rs"]
+mod imports;
+
+use imports::{Tree, cycles, layer_violations};
+
+/// The core's layers, lowest first (as declared in `src/lib.rs`).
+const LAYERS: [&str; 10] = [
+    "math",
+    "linalg",
+    "model",
+    "integrate",
+    "sim",
+    "gait",
+    "control",
+    "synthesis",
+    "benchmark",
+    "learn",
+];
+
+fn source_tree() -> Tree {
+    Tree::read(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("src")
+            .as_path(),
+    )
+    .expect("read src/")
+}
+
+/// Every top module of `src/lib.rs` is a layer of [`LAYERS`] (or the app),
+/// so a new module must take a place in the order.
+#[test]
+fn every_top_module_has_a_layer() {
+    let tree = source_tree();
+    let tops: std::collections::BTreeSet<&str> = tree
+        .files
+        .values()
+        .filter_map(|f| f.module.first().map(String::as_str))
+        .collect();
+    let unplaced: Vec<&&str> = tops
+        .iter()
+        .filter(|m| !LAYERS.contains(m) && **m != "app")
+        .collect();
+    assert!(unplaced.is_empty(), "modules without a layer: {unplaced:?}");
+    for layer in LAYERS {
+        assert!(
+            tops.contains(layer),
+            "layer {layer} is missing from src/lib.rs"
+        );
+    }
+}
+
+#[test]
+fn core_layers_import_only_downwards() {
+    let tree = source_tree();
+    let v = layer_violations(&tree, &LAYERS);
+    assert!(
+        v.is_empty(),
+        "imports against the layer order:\n{}",
+        v.join("\n")
+    );
+}
+
+#[test]
+fn no_import_cycles_between_files() {
+    let tree = source_tree();
+    let c = cycles(&tree);
+    assert!(
+        c.is_empty(),
+        "import cycles between files:\n{}",
+        c.join("\n")
+    );
+}
+
+/// The checker itself finds what it must: a synthetic tree with an upward
+/// import, an import of the app, and a two-file cycle through a re-export.
+#[test]
+fn the_checks_can_fail() {
+    let dir = std::env::temp_dir().join(format!("lcl-arch-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let files = [
+        ("lib.rs", "pub mod math;\npub mod model;\npub mod app;\n"),
+        (
+            "math/mod.rs",
+            "mod a;\npub use a::A;\n// use crate::model::X; (a comment is no import)\n",
+        ),
+        ("math/a.rs", "use crate::model::Swm;\npub struct A;\n"),
+        (
+            "model/mod.rs",
+            "mod b;\nmod c;\npub use b::B;\npub use c::C;\npub struct Swm;\n",
+        ),
+        ("model/b.rs", "use super::C;\npub struct B;\n"),
+        (
+            "model/c.rs",
+            "pub struct C;\nfn f() -> crate::model::B { crate::model::B }\n",
+        ),
+        ("app/mod.rs", "pub struct App;\n"),
+    ];
+    for (name, text) in files {
+        let path = dir.join(name);
+        std::fs::create_dir_all(path.parent().expect("parent")).expect("mkdir");
+        std::fs::write(path, text).expect("write");
+    }
+    let tree = Tree::read(&dir).expect("read the synthetic tree");
+    let layers = ["math", "model"];
+    let v = layer_violations(&tree, &layers);
+    assert!(
+        v.iter()
+            .any(|l| l.contains("math/a.rs") && l.contains("model")),
+        "{v:?}"
+    );
+    assert_eq!(v.len(), 1, "{v:?}");
+    let c = cycles(&tree);
+    assert!(
+        c.iter()
+            .any(|l| l.contains("model/b.rs") && l.contains("model/c.rs")),
+        "{c:?}"
+    );
+    // Importing the app from the core is refused too.
+    std::fs::write(dir.join("model/c.rs"), "use crate::app::App;\n").expect("write");
+    let tree = Tree::read(&dir).expect("read again");
+    let v = layer_violations(&tree, &layers);
+    assert!(
+        v.iter()
+            .any(|l| l.contains("model/c.rs") && l.contains("app")),
+        "{v:?}"
+    );
+    assert!(cycles(&tree).is_empty());
+    let _ = std::fs::remove_dir_all(&dir);
+}
