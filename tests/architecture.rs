@@ -72,12 +72,69 @@ fn core_layers_import_only_downwards() {
 
 #[test]
 fn no_import_cycles_between_files() {
-    let tree = source_tree();
-    let c = cycles(&tree);
+    let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let cli = Tree::read_crate(&src, "bin/lcl/main.rs").expect("read src/bin/lcl");
+    let mut c = cycles(&source_tree());
+    c.extend(cycles(&cli));
     assert!(
         c.is_empty(),
         "import cycles between files:\n{}",
         c.join("\n")
+    );
+}
+
+/// Most lines of a source file, and of a function (docs included).
+const MAX_FILE_LINES: usize = 330;
+const MAX_FN_LINES: usize = 80;
+
+/// Files in `src/` stay short, and so do their functions: a `fn` item runs
+/// from its line to the `}` at its own indentation.
+#[test]
+fn files_and_functions_are_short() {
+    let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let cli = Tree::read_crate(&src, "bin/lcl/main.rs").expect("read src/bin/lcl");
+    let tree = source_tree();
+    let mut long = Vec::new();
+    for (rel, f) in tree.files.iter().chain(&cli.files) {
+        let raw = std::fs::read_to_string(
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("src")
+                .join(rel),
+        )
+        .expect("read");
+        let lines: Vec<&str> = raw.lines().collect();
+        if lines.len() > MAX_FILE_LINES {
+            long.push(format!("{rel}: {} lines", lines.len()));
+        }
+        let _ = f;
+        for (i, l) in lines.iter().enumerate() {
+            let t = l.trim_start();
+            let indent = &l[..l.len() - t.len()];
+            let is_fn = [
+                "fn ",
+                "pub fn ",
+                "pub(crate) fn ",
+                "pub(super) fn ",
+                "const fn ",
+                "pub const fn ",
+            ]
+            .iter()
+            .any(|p| t.starts_with(p));
+            if !is_fn || t.trim_end().ends_with(';') {
+                continue;
+            }
+            let close = format!("{indent}}}");
+            if let Some(end) = lines[i + 1..].iter().position(|m| *m == close) {
+                if end + 2 > MAX_FN_LINES {
+                    long.push(format!("{rel}:{}: a function of {} lines", i + 1, end + 2));
+                }
+            }
+        }
+    }
+    assert!(
+        long.is_empty(),
+        "over {MAX_FILE_LINES} lines per file or {MAX_FN_LINES} per function:\n{}",
+        long.join("\n")
     );
 }
 

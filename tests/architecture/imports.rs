@@ -62,11 +62,17 @@ fn is_ident(c: char) -> bool {
 impl Tree {
     /// Reads the crate whose root (`lib.rs`) is in `root`.
     pub fn read(root: &Path) -> std::io::Result<Self> {
+        Self::read_crate(root, "lib.rs")
+    }
+
+    /// Reads the crate rooted at `root/main` (e.g. `bin/lcl/main.rs`); file
+    /// names stay relative to `root`.
+    pub fn read_crate(root: &Path, main: &str) -> std::io::Result<Self> {
         let mut tree = Tree {
             files: BTreeMap::new(),
             by_module: BTreeMap::new(),
         };
-        tree.add(root, &root.join("lib.rs"), Vec::new())?;
+        tree.add(root, &root.join(main), Vec::new())?;
         Ok(tree)
     }
 
@@ -80,7 +86,9 @@ impl Tree {
             .replace('\\', "/");
         // Children live beside lib.rs/mod.rs, or in a folder named after x.rs.
         let dir: PathBuf = match path.file_name().and_then(|n| n.to_str()) {
-            Some("lib.rs" | "mod.rs") => path.parent().map(Path::to_path_buf).unwrap_or_default(),
+            Some("lib.rs" | "mod.rs" | "main.rs") => {
+                path.parent().map(Path::to_path_buf).unwrap_or_default()
+            }
             _ => path.with_extension(""),
         };
         let mut children = BTreeSet::new();
