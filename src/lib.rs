@@ -17,5 +17,5 @@ pub mod model;
 pub mod sim;
 pub mod synthesis;
 
-#[cfg(all(feature = "app", target_arch = "wasm32"))]
+#[cfg(feature = "app")]
 pub mod app;

@@ -95,7 +95,7 @@ fn files_and_functions_are_short() {
     let cli = Tree::read_crate(&src, "bin/lcl/main.rs").expect("read src/bin/lcl");
     let tree = source_tree();
     let mut long = Vec::new();
-    for (rel, f) in tree.files.iter().chain(&cli.files) {
+    for rel in tree.files.keys().chain(cli.files.keys()) {
         let raw = std::fs::read_to_string(
             std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
                 .join("src")
@@ -106,7 +106,6 @@ fn files_and_functions_are_short() {
         if lines.len() > MAX_FILE_LINES {
             long.push(format!("{rel}: {} lines", lines.len()));
         }
-        let _ = f;
         for (i, l) in lines.iter().enumerate() {
             let t = l.trim_start();
             let indent = &l[..l.len() - t.len()];
@@ -124,10 +123,10 @@ fn files_and_functions_are_short() {
                 continue;
             }
             let close = format!("{indent}}}");
-            if let Some(end) = lines[i + 1..].iter().position(|m| *m == close) {
-                if end + 2 > MAX_FN_LINES {
-                    long.push(format!("{rel}:{}: a function of {} lines", i + 1, end + 2));
-                }
+            if let Some(end) = lines[i + 1..].iter().position(|m| *m == close)
+                && end + 2 > MAX_FN_LINES
+            {
+                long.push(format!("{rel}:{}: a function of {} lines", i + 1, end + 2));
             }
         }
     }

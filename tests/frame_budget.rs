@@ -1,11 +1,10 @@
-//! The app's per-frame learning budget (`src/app/frame_budget.rs`), tested
-//! natively: the file is plain std, so it is compiled into this test as is.
+//! The app's per-frame learning budget (`src/app/jobs/frame_budget.rs`),
+//! tested natively like the rest of the app's logic.
+#![cfg(feature = "app")]
 
-#[allow(dead_code)]
-#[path = "../src/app/frame_budget.rs"]
-mod frame_budget;
-
-use frame_budget::{FAST_BUDGET_MS, FAST_MAX_BUDGET_MS, FRAME_BUDGET_MS, FrameBudget};
+use limit_cycle_lab::app::jobs::{
+    FAST_BUDGET_MS, FAST_MAX_BUDGET_MS, FRAME_BUDGET_MS, FrameBudget,
+};
 
 /// Runs `frames` frames with a fixed cost per episode and a fixed time per frame
 /// outside learning; returns the budget and the last frame's learning time.

@@ -1,0 +1,137 @@
+//! Gait analysis on demand (thesis Section 5.3; Garcia et al. 1998): the
+//! passive stride map's fixed point, its eigenvalues and the max velocity
+//! disturbance, and a bifurcation diagram over the slope computed in slices.
+
+use crate::gait::{FixedPoint, GaitTracker, robustness};
+use crate::model::{State, Swm, SwmParams};
+use crate::sim::{Passive, StepOptions, walk};
+
+/// Slopes of the bifurcation diagram, rad.
+const SLOPE_RANGE: (f64, f64, f64) = (0.001, 0.0195, 0.00025);
+/// Strides walked before heel strikes are recorded.
+pub const BIFURCATION_TRANSIENT: usize = 100;
+/// Heel strikes recorded per slope.
+pub const BIFURCATION_RECORDED: usize = 16;
+/// Slopes per frame.
+const SLOPES_PER_FRAME: usize = 2;
+
+/// The fixed point and robustness at one model.
+#[derive(Debug)]
+pub struct GaitAnalysis {
+    /// The model analysed.
+    pub params: SwmParams,
+    /// The passive gait and its max velocity disturbance, or why there is none.
+    pub result: Result<(FixedPoint, Option<f64>), String>,
+}
+
+/// The bifurcation diagram in progress.
+#[derive(Debug)]
+pub struct Bifurcation {
+    /// Continuation of the gait in slope (or why it could not start).
+    pub tracker: Result<GaitTracker, String>,
+    /// The next slope's index.
+    pub next: usize,
+    /// (γ, θ at heel strike) so far.
+    pub points: Vec<[f64; 2]>,
+}
+
+impl Bifurcation {
+    /// Starts the diagram for the foot mass etc. of `params` (from γ = 0.004).
+    pub fn start(params: SwmParams) -> Self {
+        let p = SwmParams {
+            slope: 0.004,
+            ..params
+        };
+        Self {
+            tracker: GaitTracker::new(p, StepOptions::default()).map_err(|e| e.to_string()),
+            next: 0,
+            points: Vec::new(),
+        }
+    }
+
+    /// True until every slope is done (false if the tracker failed).
+    pub fn is_running(&self) -> bool {
+        self.tracker.is_ok() && self.next < slope_count()
+    }
+}
+
+/// The passive gait analysis and the bifurcation diagram.
+#[derive(Debug, Default)]
+pub struct GaitJob {
+    /// The last analysis.
+    pub analysis: Option<GaitAnalysis>,
+    /// The diagram, once started.
+    pub bifurcation: Option<Bifurcation>,
+}
+
+impl GaitJob {
+    /// Analyses the passive gait on `params` now.
+    pub fn analyse(&mut self, params: SwmParams) {
+        self.analysis = Some(analyse(params));
+    }
+
+    /// Work for this frame (bifurcation slices); true while running.
+    pub fn work(&mut self) -> bool {
+        let Some(b) = self.bifurcation.as_mut() else {
+            return false;
+        };
+        let Ok(tracker) = b.tracker.as_mut() else {
+            return false;
+        };
+        let n = slope_count();
+        let options = StepOptions::default();
+        for _ in 0..SLOPES_PER_FRAME {
+            if b.next >= n {
+                return false;
+            }
+            let slope = SLOPE_RANGE.0 + b.next as f64 * SLOPE_RANGE.2;
+            b.next += 1;
+            let Ok(fp) = tracker.solve(slope) else {
+                continue;
+            };
+            let Ok(model) = Swm::new(SwmParams {
+                slope,
+                ..*tracker.params()
+            }) else {
+                continue;
+            };
+            let start = State {
+                theta_dot: fp.state.theta_dot * (1.0 - 1e-3),
+                ..fp.state
+            };
+            if let Ok(w) = walk(
+                &model,
+                &Passive,
+                start,
+                BIFURCATION_TRANSIENT + BIFURCATION_RECORDED,
+                0.0,
+                &options,
+            ) {
+                let tail = w.steps.len().saturating_sub(BIFURCATION_RECORDED);
+                b.points
+                    .extend(w.steps[tail..].iter().map(|s| [slope, s.next.theta]));
+            }
+        }
+        b.next < n
+    }
+}
+
+/// Slopes of the diagram.
+pub fn slope_count() -> usize {
+    ((SLOPE_RANGE.1 - SLOPE_RANGE.0) / SLOPE_RANGE.2).floor() as usize + 1
+}
+
+fn analyse(params: SwmParams) -> GaitAnalysis {
+    let options = StepOptions::default();
+    let result = GaitTracker::new(params, options)
+        .and_then(|mut t| t.solve(params.slope))
+        .map_err(|e| e.to_string())
+        .map(|fp| {
+            let rob = Swm::new(params)
+                .ok()
+                .and_then(|m| robustness(&m, &Passive, State::THESIS_X0, 10, &options).ok())
+                .map(|r| r.negative);
+            (fp, rob)
+        });
+    GaitAnalysis { params, result }
+}

@@ -1,0 +1,22 @@
+//! Work that spans many frames: the basin scan and least-squares fit in slices
+//! ([`FitJob`]), PoWER learning in slices or in web workers ([`LearnJob`]),
+//! how much of a frame learning may take ([`FrameBudget`]), and the passive
+//! gait analysis with its bifurcation diagram ([`GaitJob`]).
+
+mod fit_job;
+mod frame_budget;
+mod gait_job;
+mod learn_job;
+mod remote;
+mod trial;
+mod trials;
+mod worker_link;
+
+pub use fit_job::{FitJob, FitStep, PROGRESS_TOTAL};
+pub use frame_budget::{FAST_BUDGET_MS, FAST_MAX_BUDGET_MS, FRAME_BUDGET_MS, FrameBudget};
+pub use gait_job::{
+    BIFURCATION_RECORDED, BIFURCATION_TRANSIENT, Bifurcation, GaitAnalysis, GaitJob, slope_count,
+};
+pub use learn_job::LearnJob;
+pub use trial::CurvePoint;
+pub use worker_link::{Incoming, MAX_WORKERS, WorkerLink, WorkerMessage};

@@ -1,0 +1,206 @@
+//! The page's side of learning in web workers: sends each worker its setup,
+//! tells them how far to run, and completes the page's own copy of the trials
+//! from the shares they send ([`crate::learn::split::Collector`]), so the
+//! page's curves and policies are the same as when it learns by itself.
+
+use std::rc::Rc;
+
+use super::worker_link::{WorkerLink, WorkerMessage};
+use crate::learn::split::Collector;
+use crate::learn::split_setup::{RunStart, SplitSetup};
+use crate::learn::{IterReport, Power};
+
+/// Share intervals kept for the median.
+const TIMED: usize = 20;
+/// How long the workers may take to load before the page learns by itself, ms.
+const START_LIMIT_MS: f64 = 15_000.0;
+
+/// A learning run carried out by the page's workers.
+pub struct Remote {
+    pool: Rc<dyn WorkerLink>,
+    generation: u32,
+    collector: Collector,
+    /// The setups, until they are sent (the workers may still be loading).
+    setups: Option<Vec<String>>,
+    target: usize,
+    /// Intervals between worker 0's shares while it ran without pause, ms.
+    intervals: Vec<f64>,
+    /// Worker time of each of the last shares, ms, for the CPU cost per iteration.
+    busy: Vec<f64>,
+    /// Episodes completed by the last poll.
+    last_episodes: usize,
+    /// When the page first waited for the workers to load, ms.
+    asked_ms: Option<f64>,
+}
+
+impl Remote {
+    /// A run on the pool's workers, paused.
+    pub fn new(pool: Rc<dyn WorkerLink>, start: &RunStart<'_>) -> Self {
+        let generation = pool.next_generation();
+        let count = pool.count();
+        let setups = (0..count)
+            .map(|k| SplitSetup::new(generation, k, count, start).to_json())
+            .collect();
+        Self {
+            pool,
+            generation,
+            collector: Collector::new(count),
+            setups: Some(setups),
+            target: 0,
+            intervals: Vec::new(),
+            busy: Vec::new(),
+            last_episodes: 0,
+            asked_ms: None,
+        }
+    }
+
+    /// Workers running the shares.
+    pub fn workers(&self) -> usize {
+        self.pool.count()
+    }
+
+    /// Lets the workers run up to `iteration` (0 pauses at the end of their current share).
+    pub fn set_target(&mut self, iteration: usize) {
+        if iteration != self.target {
+            self.target = iteration;
+            if self.setups.is_none() {
+                self.pool.set_target(self.generation, iteration);
+            }
+        }
+    }
+
+    /// The iteration the workers may run to.
+    pub fn target(&self) -> usize {
+        self.target
+    }
+
+    /// True until the workers have their setups.
+    pub fn is_starting(&self) -> bool {
+        self.setups.is_some()
+    }
+
+    /// Sends the setups once the workers are ready, then completes the
+    /// iterations whose shares have all arrived, adding them to `done`. An
+    /// error means the workers cannot go on (the page then learns by itself
+    /// from where it is); `done` still holds what completed before it.
+    /// `now_ms` is a millisecond clock (for the start-up time limit).
+    pub fn poll<T: AsMut<Power>>(
+        &mut self,
+        trials: &mut [T],
+        now_ms: f64,
+        done: &mut Vec<(usize, IterReport)>,
+    ) -> Result<(), String> {
+        self.last_episodes = 0;
+        if let Some(why) = self.pool.failure() {
+            return Err(why);
+        }
+        if self.setups.is_some() {
+            if !self.pool.is_ready() {
+                let since = *self.asked_ms.get_or_insert(now_ms);
+                if now_ms - since > START_LIMIT_MS {
+                    return Err(format!("not ready after {:.0} s", START_LIMIT_MS / 1000.0));
+                }
+                return Ok(());
+            }
+            let setups = self.setups.take().unwrap_or_default();
+            self.pool.setup(&setups)?;
+            self.pool.set_target(self.generation, self.target);
+        }
+        let before = done.len();
+        let result = self.receive_all(trials, done);
+        self.last_episodes = done[before..]
+            .iter()
+            .map(|(t, _)| trials[*t].as_mut().settings().batch + 1)
+            .sum();
+        result
+    }
+
+    fn receive_all<T: AsMut<Power>>(
+        &mut self,
+        trials: &mut [T],
+        done: &mut Vec<(usize, IterReport)>,
+    ) -> Result<(), String> {
+        for m in self.pool.drain() {
+            let msg: WorkerMessage = serde_json::from_str(&m.json)
+                .map_err(|e| format!("web worker {}: bad message: {e}", m.worker))?;
+            if msg.generation != self.generation {
+                continue;
+            }
+            if let Some(e) = msg.error {
+                return Err(format!("web worker {}: {e}", m.worker));
+            }
+            let Some(share) = msg.share else { continue };
+            if m.worker == 0
+                && let Some(dt) = m.interval_ms
+            {
+                push_capped(&mut self.intervals, dt);
+            }
+            push_capped(&mut self.busy, m.busy_ms);
+            self.collector.receive(trials, share, done)?;
+        }
+        Ok(())
+    }
+
+    /// Median wall time of one iteration while the workers run, ms: the
+    /// interval between worker 0's shares (each share is one iteration's part).
+    pub fn iteration_ms(&self) -> Option<f64> {
+        crate::app::frame_stats::median(&self.intervals)
+    }
+
+    /// Worker time on one iteration's batch episodes (all workers' shares), ms;
+    /// the update and the noise-free episode each worker also runs are not in it.
+    pub fn iteration_cpu_ms(&self) -> Option<f64> {
+        (!self.busy.is_empty())
+            .then(|| self.busy.iter().sum::<f64>() / self.busy.len() as f64 * self.workers() as f64)
+    }
+
+    /// Where learning runs and how fast, one line for the controls.
+    pub fn pace(&self) -> String {
+        let n = self.workers();
+        let workers = if n == 1 {
+            "1 web worker".to_owned()
+        } else {
+            format!("{n} web workers")
+        };
+        if self.is_starting() {
+            return format!("starting {workers}…");
+        }
+        match (self.iteration_ms(), self.iteration_cpu_ms()) {
+            (Some(wall), Some(cpu)) => {
+                format!("{workers}: {wall:.1} ms/iteration ({cpu:.1} ms CPU)")
+            }
+            _ => format!("in {workers}"),
+        }
+    }
+
+    /// Episodes the last poll completed.
+    pub fn last_episodes(&self) -> usize {
+        self.last_episodes
+    }
+}
+
+impl Drop for Remote {
+    /// Pauses the workers: a new run's setup replaces this one.
+    fn drop(&mut self) {
+        if self.setups.is_none() {
+            self.pool.set_target(self.generation, 0);
+        }
+    }
+}
+
+fn push_capped(v: &mut Vec<f64>, x: f64) {
+    if v.len() == TIMED {
+        v.remove(0);
+    }
+    v.push(x);
+}
+
+impl std::fmt::Debug for Remote {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Remote")
+            .field("workers", &self.pool.count())
+            .field("generation", &self.generation)
+            .field("target", &self.target)
+            .finish()
+    }
+}

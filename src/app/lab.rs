@@ -1,0 +1,235 @@
+//! The app's logic without its pictures: the [`AppState`], the [`Resources`]
+//! that outlive a reset, [`Lab::apply`] (the one way to change the state) and
+//! [`Lab::frame`] (the work of one frame). Plain Rust, tested natively; the
+//! browser shell draws it and turns clicks, keys, commands and files into actions.
+
+use crate::app::state::{
+    self, Action, AppState, Effect, LearnPatch, Resources, persist::Saved, settings, share,
+};
+use crate::app::update::{files, fit, learning, model, resets};
+
+/// The app's state and resources.
+#[derive(Debug)]
+pub struct Lab {
+    /// What "reset all" clears.
+    pub state: AppState,
+    /// What it keeps.
+    pub res: Resources,
+}
+
+/// What the page URL asked for besides state changes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Startup {
+    /// `workers=N`: web workers for learning (`None`: the page's default).
+    pub workers: Option<usize>,
+}
+
+impl Lab {
+    /// A fresh lab on `res`; `error` is a start-up error to show.
+    pub fn new(res: Resources, error: Option<String>) -> Self {
+        let mut lab = Self {
+            state: AppState::default(),
+            res,
+        };
+        lab.state.notes.error = error;
+        lab
+    }
+
+    /// Restores stored settings; a value that fails its check is skipped quietly.
+    pub fn restore(&mut self, saved: &Saved) {
+        for a in saved.actions() {
+            if state::check(&a).is_ok() {
+                self.apply(a);
+            }
+        }
+    }
+
+    /// Applies the page URL's query (after stored settings); what was wrong
+    /// with it becomes the notice.
+    pub fn apply_query(&mut self, search: &str) -> Startup {
+        let q = share::parse(search);
+        let mut notices = q.notices;
+        for a in q.set.actions() {
+            self.apply(a);
+        }
+        if let Some(seed) = q.seed {
+            self.apply(Action::SetSeed(seed));
+        }
+        self.apply_learn_patch(&q.learn, &mut notices);
+        if q.autostart_learn {
+            self.apply(Action::Learn);
+        }
+        self.state.notes.notice = settings::notice_line(&notices);
+        Startup { workers: q.workers }
+    }
+
+    fn apply_learn_patch(&mut self, patch: &LearnPatch, notices: &mut Vec<String>) {
+        if *patch == LearnPatch::default() {
+            return;
+        }
+        match patch.patched(&self.state.learning.settings) {
+            Ok(s) => {
+                self.apply(Action::SetLearnSettings(s));
+            }
+            Err(e) => notices.push(e),
+        }
+    }
+
+    /// Applies `a` after checking its values (an out-of-range value becomes
+    /// the error, and nothing changes); returns what only the browser can do.
+    pub fn apply(&mut self, a: Action) -> Vec<Effect> {
+        if let Err(e) = state::check(&a) {
+            self.state.notes.error = Some(e);
+            return Vec::new();
+        }
+        match a {
+            Action::SetModel { .. }
+            | Action::Preset(_)
+            | Action::TogglePlay
+            | Action::SetSpeed(_)
+            | Action::OneStride
+            | Action::ResetWalker
+            | Action::Push
+            | Action::SetPush(_) => self.apply_walker(a),
+            Action::ExportPolicy
+            | Action::ExportCurve { .. }
+            | Action::Import(_)
+            | Action::FileOpened { .. }
+            | Action::ExportRunCurve { .. }
+            | Action::ExportRunPolicy(_)
+            | Action::UseRunPolicy(_)
+            | Action::RemoveRun(_)
+            | Action::CopyShareLink => return self.apply_files(a),
+            _ => self.apply_policy(a),
+        }
+        Vec::new()
+    }
+
+    /// The model, the walker and its playback.
+    fn apply_walker(&mut self, a: Action) {
+        let (s, res) = (&mut self.state, &self.res);
+        match a {
+            Action::SetModel { slope, foot_mass } => model::set_model(s, res, slope, foot_mass),
+            Action::Preset(case) => model::preset(s, res, case),
+            Action::TogglePlay => s.playback.toggle(),
+            Action::SetSpeed(v) => s.playback.speed = v,
+            Action::OneStride => s.walker.one_stride(),
+            Action::ResetWalker => s.walker.reset(),
+            Action::Push => s.walker.push(s.push),
+            Action::SetPush(v) => s.push = v,
+            _ => {}
+        }
+    }
+
+    /// The controller, learning, analysis and notices.
+    fn apply_policy(&mut self, a: Action) {
+        let (s, res) = (&mut self.state, &self.res);
+        match a {
+            Action::SetForm(form) => s.policy.form = form,
+            Action::Fit if s.policy.fit.is_none() => fit::start_fit(s, res),
+            Action::Refit => {
+                s.notes.model_change = None;
+                fit::start_fit(s, res);
+            }
+            Action::Passive => resets::go_passive(s),
+            Action::ResetPolicy => resets::reset_policy(s),
+            Action::Learn => learning::start_learning(s, res),
+            Action::LearnHere => {
+                s.notes.model_change = None;
+                learning::start_learning(s, res);
+            }
+            Action::Pause => learning::pause(s),
+            Action::ToggleLearn => learning::toggle(s, res),
+            Action::OneIteration => learning::one_iteration(s, res),
+            Action::SetVariance(v) => s.learning.settings.set_variance(v),
+            Action::SetLearnSettings(l) => s.learning.settings = l,
+            Action::SetFast(fast) => s.learning.settings.fast = fast,
+            Action::SetSeed(seed) => s.learning.settings.seed = seed,
+            Action::DismissModelChange => s.notes.model_change = None,
+            Action::DismissNotice => s.notes.notice = None,
+            Action::AnalyseGait => s.gait.analyse(*s.walker.params()),
+            Action::StartBifurcation => {
+                s.gait.bifurcation = Some(crate::app::jobs::Bifurcation::start(*s.walker.params()));
+            }
+            Action::MeasureTable => measure_table(s),
+            Action::SetLayers(layers) => s.layers = layers,
+            Action::ResetAll => self.state = AppState::default(),
+            _ => {}
+        }
+    }
+
+    /// Files, downloads and the share link.
+    fn apply_files(&mut self, a: Action) -> Vec<Effect> {
+        let s = &mut self.state;
+        let effect = match a {
+            Action::ExportPolicy => files::export_policy(s),
+            Action::ExportCurve { csv } => files::export_curve(s, csv),
+            Action::Import(purpose) => Some(Effect::PickFile(purpose)),
+            Action::FileOpened {
+                purpose,
+                name,
+                bytes,
+            } => {
+                files::file_opened(s, purpose, &name, &bytes);
+                None
+            }
+            Action::ExportRunCurve { run, csv } => files::export_run_curve(s, run, csv),
+            Action::ExportRunPolicy(i) => files::export_run_policy(s, i),
+            Action::UseRunPolicy(i) => {
+                files::use_run_policy(s, i);
+                None
+            }
+            Action::RemoveRun(i) => {
+                s.learning.runs.remove(i);
+                None
+            }
+            Action::CopyShareLink => {
+                let link = self.share_url();
+                self.state.notes.share_link = Some(link.clone());
+                Some(Effect::CopyText(link))
+            }
+            _ => None,
+        };
+        effect.into_iter().collect()
+    }
+
+    /// Applies every action of `actions`, in order; returns their effects.
+    pub fn apply_all(&mut self, actions: impl IntoIterator<Item = Action>) -> Vec<Effect> {
+        actions.into_iter().flat_map(|a| self.apply(a)).collect()
+    }
+
+    /// One frame's work, `dt_s` seconds of wall time after the last: the
+    /// model-change check, the walker's playback, and a slice of fitting,
+    /// learning and the bifurcation diagram.
+    pub fn frame(&mut self, dt_s: f64) {
+        let (s, res) = (&mut self.state, &mut self.res);
+        model::check_model_change(s);
+        s.walker.advance(s.playback.sim_dt(dt_s));
+        fit::fit_frame(s, res);
+        learning::learn_frame(s, res);
+        s.gait.work();
+    }
+
+    /// True while something runs that needs the next frame soon.
+    pub fn is_busy(&self) -> bool {
+        let s = &self.state;
+        s.playback.playing
+            || s.policy.fit.is_some()
+            || s.learning.job.as_ref().is_some_and(|l| l.is_busy())
+            || s.gait.bifurcation.as_ref().is_some_and(|b| b.is_running())
+    }
+
+    /// The share link of the current settings.
+    pub fn share_url(&self) -> String {
+        share::share_url(&self.state, &self.res.base_url)
+    }
+}
+
+/// Measures Table 1's criteria of the walker's policy, if it has one.
+fn measure_table(s: &mut AppState) {
+    let learned = s.learning.job.is_some();
+    let case = state::case_of(s.walker.params());
+    if let Some(p) = s.walker.policy() {
+        s.table.measure(s.walker.model(), case, p, learned);
+    }
+}

@@ -1,0 +1,18 @@
+//! The side panel's analysis sections: the basin of attraction, gait
+//! analysis, and Table 1.
+
+use super::basin::basin_section_ui;
+use super::gait::gait_section_ui;
+use super::table::table_section_ui;
+use crate::app::lab::Lab;
+use crate::app::state::Action;
+
+/// Draws the three sections.
+pub fn analysis_sections_ui(ui: &mut egui::Ui, lab: &Lab, actions: &mut Vec<Action>) {
+    let s = &lab.state;
+    let scanned = s.policy.fit.as_ref().and_then(|f| f.scanned());
+    let points = scanned.or(lab.res.training.as_ref().map(|t| t.points.as_slice()));
+    basin_section_ui(ui, points.unwrap_or(&[]), scanned.is_some());
+    gait_section_ui(ui, &s.gait, actions);
+    table_section_ui(ui, &s.table, s.walker.policy().is_some(), actions);
+}

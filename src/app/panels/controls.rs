@@ -1,0 +1,205 @@
+//! The controls section of the side panel: the model sliders and presets,
+//! playback and push, the fit and the learning run. It reads the lab and
+//! sends [`Action`]s; the lab applies them.
+
+use egui::{ProgressBar, RichText, Slider, Ui};
+
+use super::help;
+use super::model::model_ui;
+use super::model_change::model_change_ui;
+use crate::app::lab::Lab;
+use crate::app::report::controller_name;
+use crate::app::state::{Action, AppState, settings};
+use crate::app::update::resets::can_reset_policy;
+use crate::app::web::status::record_rect;
+use crate::control::PolicyForm;
+
+/// Draws the section; the requests go to `actions`. The model-change notice
+/// sits right below the model sliders, so what it adds never moves the
+/// sliders while they are dragged.
+pub fn controls_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+    ui.heading(crate::app::TITLE);
+    ui.label(RichText::new("Simplest Walking Model, RBF impedance control, PoWER").small());
+    ui.separator();
+    let s = &lab.state;
+    model_ui(ui, *s.walker.params(), actions);
+    if let Some(change) = &s.notes.model_change {
+        egui::Frame::group(ui.style()).show(ui, |ui| model_change_ui(ui, change, actions));
+    }
+    ui.separator();
+    playback_ui(ui, s, actions);
+    ui.separator();
+    fit_ui(ui, lab, actions);
+    ui.separator();
+    learn_ui(ui, lab, actions);
+    if let Some(err) = s.notes.error.as_deref().or_else(|| s.walker.error()) {
+        ui.separator();
+        ui.colored_label(egui::Color32::from_rgb(255, 110, 110), err);
+    }
+}
+
+fn playback_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
+    ui.label(RichText::new("Walker").strong());
+    let mut speed = s.playback.speed;
+    let r = ui
+        .add(
+            Slider::new(&mut speed, settings::SPEED_RANGE)
+                .logarithmic(true)
+                .text("speed (×)")
+                .max_decimals(2),
+        )
+        .on_hover_text(help::SPEED);
+    if r.changed() {
+        actions.push(Action::SetSpeed(speed));
+    }
+    ui.horizontal(|ui| {
+        let label = if s.playback.playing { "pause" } else { "play" };
+        if ui.button(label).on_hover_text(help::PLAY).clicked() {
+            actions.push(Action::TogglePlay);
+        }
+        if ui
+            .button("one stride")
+            .on_hover_text(help::ONE_STRIDE)
+            .clicked()
+        {
+            actions.push(Action::OneStride);
+        }
+        if ui
+            .button("reset walker")
+            .on_hover_text(help::RESET)
+            .clicked()
+        {
+            actions.push(Action::ResetWalker);
+        }
+    });
+    ui.horizontal(|ui| {
+        if ui.button("push").on_hover_text(help::PUSH).clicked() {
+            actions.push(Action::Push);
+        }
+        let mut push = s.push;
+        let r = ui
+            .add(Slider::new(&mut push, settings::PUSH_RANGE).max_decimals(3))
+            .on_hover_text(help::PUSH);
+        if r.changed() {
+            actions.push(Action::SetPush(push));
+        }
+    });
+    ui.label(RichText::new("push: θ̇ ← θ̇(1 − mag), negative = faster").small());
+}
+
+fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+    let s = &lab.state;
+    ui.label(RichText::new("Controller").strong());
+    ui.label(format!("walker uses: {}", controller_name(lab)));
+    let mut form = s.policy.form;
+    ui.horizontal(|ui| {
+        ui.radio_value(&mut form, PolicyForm::Pf, "potential field")
+            .on_hover_text(help::FORM_PF);
+        ui.radio_value(&mut form, PolicyForm::Unconstrained, "unconstrained")
+            .on_hover_text(help::FORM_UNCONSTRAINED);
+    });
+    if form != s.policy.form {
+        actions.push(Action::SetForm(form));
+    }
+    let fitting = s.policy.fit.as_ref().map(|f| (f.stage(), f.progress()));
+    ui.horizontal(|ui| {
+        let busy = fitting.is_some();
+        if ui
+            .add_enabled(!busy, egui::Button::new("Fit"))
+            .on_hover_text(help::FIT)
+            .on_disabled_hover_text("A fit is running.")
+            .clicked()
+        {
+            actions.push(Action::Fit);
+        }
+        if ui.button("passive").on_hover_text(help::PASSIVE).clicked() {
+            actions.push(Action::Passive);
+        }
+        if ui
+            .add_enabled(can_reset_policy(s), egui::Button::new("reset policy"))
+            .on_hover_text(help::RESET_POLICY)
+            .on_disabled_hover_text(help::RESET_POLICY)
+            .clicked()
+        {
+            actions.push(Action::ResetPolicy);
+        }
+    });
+    if let Some((stage, (done, total))) = fitting {
+        let f = if total > 0 {
+            done as f32 / total as f32
+        } else {
+            0.0
+        };
+        ui.add(ProgressBar::new(f).text(format!("{stage}, {:.0} %", 100.0 * f)));
+    }
+    if let Some(note) = &s.policy.fit_note {
+        ui.label(RichText::new(note).small());
+    }
+}
+
+fn learn_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+    let s = &lab.state;
+    let job = s.learning.job.as_ref();
+    let passive = s.walker.policy().is_none();
+    ui.label(RichText::new("Learning (PoWER)").strong());
+    // Without a policy, "learn" fits one of the selected form first.
+    let can_learn = s.policy.fit.is_none();
+    let finished = job.is_some_and(|l| l.is_finished());
+    ui.horizontal(|ui| {
+        let label = if job.is_some_and(|l| l.is_running()) {
+            "pause learning"
+        } else if finished {
+            "learn more"
+        } else {
+            "learn"
+        };
+        let learn = ui
+            .add_enabled(can_learn, egui::Button::new(label))
+            .on_hover_text(help::LEARN)
+            .on_disabled_hover_text("Waits for the fit to finish.");
+        record_rect("learn_button", learn.rect);
+        if learn.clicked() {
+            actions.push(Action::ToggleLearn);
+        }
+        if ui
+            .add_enabled(
+                can_learn && !finished && (job.is_some() || !passive),
+                egui::Button::new("one iteration"),
+            )
+            .on_hover_text(help::ONE_ITERATION)
+            .on_disabled_hover_text(
+                "Needs a policy (press Fit) and an unfinished run; \"learn more\" starts a new one.",
+            )
+            .clicked()
+        {
+            actions.push(Action::OneIteration);
+        }
+    });
+    match job {
+        None if passive => {
+            ui.label(RichText::new("learn fits a policy first").small());
+        }
+        None => {}
+        Some(l) => {
+            let (i, n) = l.iteration();
+            ui.add(ProgressBar::new(l.iteration_progress()).text(format!("iteration {i}/{n}")));
+            let (now, best) = l.returns();
+            ui.label(format!(
+                "return {now:.4}   best {best:.4}\nσ² = {:.1e}   {}",
+                l.variance(),
+                l.pace()
+            ));
+            let warn = ui.visuals().warn_fg_color;
+            if l.curve().last().and_then(|p| p.batch_mean) == Some(0.0) {
+                ui.label(
+                    RichText::new(help::BATCH_EARNED_NOTHING)
+                        .small()
+                        .color(warn),
+                );
+            }
+            if let Some(note) = l.note() {
+                ui.label(RichText::new(note).small().color(warn));
+            }
+        }
+    }
+}

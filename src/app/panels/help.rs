@@ -1,0 +1,68 @@
+//! Tooltip texts: one or two sentences per control, citing the thesis.
+
+/// The slope slider.
+pub const SLOPE: &str = "Slope γ of the ground in rad (downhill to the right). On the reference slope \
+    0.004 rad gravity supplies exactly the energy the heel strike loses, so the passive walker settles \
+    on a limit cycle (thesis Section 1-1-1); on flat ground it needs a controller.";
+/// The foot-mass slider.
+pub const FOOT_MASS: &str = "Foot mass m_f in kg, relative to the hip mass m_h = 1 kg (logarithmic). \
+    The Simplest Walking Model takes m_f → 0; heavier feet change the passive gait, and the \
+    mass-modified case (0.01 kg) is the thesis' harder control problem (Section 5.2).";
+/// The preset buttons.
+pub const PRESETS: &str = "The thesis' three cases (Section 5.2): the passive reference walker \
+    (γ = 0.004, m_f = 0.001), the slope-modified walker on flat ground, and the mass-modified walker \
+    with ten times heavier feet. Choosing one resets the walker.";
+/// The speed slider.
+pub const SPEED: &str = "Playback speed, × real time. The physics does not change: each stride is \
+    integrated once by the core and its samples are played back at this rate.";
+/// Play/pause.
+pub const PLAY: &str = "Starts or pauses the animation (key: space). A limit cycle is a closed orbit \
+    the gait returns to stride after stride (thesis Section 1-1-1).";
+/// One stride.
+pub const ONE_STRIDE: &str = "Skips to the start of the next stride (key: S). The stride map, from one \
+    heel strike to the next, is what makes a gait a limit cycle (Section 1-1-1).";
+/// Reset.
+pub const RESET: &str = "Puts the walker back at the thesis' start state x0 = (0.1534, 0.3068, −0.4942, \
+    −0.0231), step 0, and keeps the model and the controller.";
+/// Push button and slider.
+pub const PUSH: &str = "Disturbs the next stride's start velocity, θ̇ ← θ̇(1 − mag), as in the thesis' \
+    robustness test (Section 5.3). Within the basin of attraction the walker returns to its limit \
+    cycle (Section 1-1-1); the passive walker survives about −0.05.";
+/// The fit form radio.
+pub const FORM_PF: &str = "Potential-field form: τ = −∇ψ with ψ a weighted sum of RBFs. A potential \
+    field stores energy but cannot add any around a closed path, so it bounds the walker's energy \
+    (thesis Section 2.2).";
+/// The unconstrained form radio.
+pub const FORM_UNCONSTRAINED: &str = "Unconstrained form: each joint torque is its own RBF sum \
+    (thesis Section 2, eq. 4). It can inject energy without bound, unlike the potential field \
+    (Section 2.2).";
+/// The fit button.
+pub const FIT: &str = "Fits the initial impedance controller: scans the passive walker's basin, \
+    computes the torques that make the current model follow those trajectories, and fits the RBF \
+    weights by least squares (thesis Section 2 and 4.2). The walker then uses the fitted policy.";
+/// Passive button.
+pub const PASSIVE: &str = "Removes the controller: the walker is passive again and only gravity \
+    drives it (Section 1-1-1).";
+/// Learn/pause.
+pub const LEARN: &str = "Runs PoWER policy search (thesis Section 3) in web workers beside the \
+    page (or, with ?workers=0, in slices of each frame): 100 perturbed 10-step episodes per iteration, the 10 best weighted by return, \
+    σ² from 1e-8 down to 1e-13. The walker takes the updated policy after each iteration. \
+    Without a policy it fits one first; after a finished run, \"learn more\" starts a new run \
+    from the learned policy (the finished one is kept under earlier runs).";
+/// Shown when a whole batch earned 0.
+pub const BATCH_EARNED_NOTHING: &str = "Every episode of the last batch earned 0, so PoWER had \
+    nothing to weight and the policy did not change. An episode earns 0 when the walker falls at \
+    once, or when the torque penalty outweighs R_step on every step (heavy feet, from about \
+    m_f = 0.05 kg): try a lighter foot, or smaller torque weights under \"advanced\".";
+/// Reset policy.
+pub const RESET_POLICY: &str = "Puts the walker back on the policy of the last fit or import, \
+    before any learning (Section 2). A learning run is kept under \"earlier runs\".";
+/// Reset all.
+pub const RESET_ALL: &str = "Starts over as a fresh page: the reference model, the passive \
+    walker, default settings, and no policy, runs or analysis results.";
+/// Reset all, asked again.
+pub const RESET_ALL_CONFIRM: &str = "Reset everything? The policy, the learning runs (export \
+    them first to keep them) and the analysis results are dropped.";
+/// One iteration.
+pub const ONE_ITERATION: &str = "Finishes the current PoWER iteration at once (thesis Section 3, \
+    Algorithm 2) and gives the walker the updated policy.";

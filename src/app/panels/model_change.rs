@@ -1,0 +1,63 @@
+//! The notice after a slope or foot-mass change with a policy: whether the
+//! policy still walks on the new model, and the offer to re-fit or learn here.
+
+use egui::{RichText, Ui};
+
+use crate::app::state::{Action, CHECK_STEPS, ModelChange, Verdict};
+
+/// The notice; the user's choice goes to `actions`.
+pub fn model_change_ui(ui: &mut Ui, change: &ModelChange, actions: &mut Vec<Action>) {
+    ui.label(RichText::new("Model changed").strong());
+    if change.kept_run {
+        ui.label("Learning paused; the run so far is kept under \"earlier runs\".");
+    } else if change.stopped_learning {
+        ui.label("Learning stopped before its first iteration finished.");
+    }
+    let (text, walks) = match &change.verdict {
+        Verdict::Pending => ("checking the policy on the new model…".to_owned(), None),
+        Verdict::Walks => (
+            format!("The current policy still walks {CHECK_STEPS} steps from x0."),
+            Some(true),
+        ),
+        Verdict::Falls(n, why) => (
+            format!(
+                "The current policy falls on this model after {n} steps: {}.",
+                crate::app::walker::fall_words(why).trim_start_matches("fell: ")
+            ),
+            Some(false),
+        ),
+        Verdict::Error(e) => (format!("The walk could not be simulated: {e}"), Some(false)),
+    };
+    let color = match walks {
+        Some(true) => egui::Color32::from_rgb(120, 200, 120),
+        Some(false) => egui::Color32::from_rgb(230, 140, 90),
+        None => ui.visuals().text_color(),
+    };
+    ui.label(RichText::new(text).color(color));
+    ui.horizontal_wrapped(|ui| {
+        if ui
+            .button("re-fit for this model")
+            .on_hover_text(
+                "Fits a new policy by inverse dynamics on this slope and foot mass from the same \
+                 reference training data (thesis Section 4).",
+            )
+            .clicked()
+        {
+            actions.push(Action::Refit);
+        }
+        if ui
+            .button("learn here")
+            .on_hover_text("Starts a new learning run on this model from the current policy.")
+            .clicked()
+        {
+            actions.push(Action::LearnHere);
+        }
+        if ui
+            .button("dismiss")
+            .on_hover_text("Hide this notice; the walker keeps its policy on the new model.")
+            .clicked()
+        {
+            actions.push(Action::DismissModelChange);
+        }
+    });
+}

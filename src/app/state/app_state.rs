@@ -1,0 +1,114 @@
+//! What "reset all" clears: everything the user changed, learned or measured,
+//! in one [`AppState`] (a fresh page is `AppState::default()`). What survives
+//! a reset (the training-data cache, the web workers, the clock) is in
+//! [`Resources`](super::Resources).
+
+use serde_json::{Map, Value};
+
+use super::learn_settings::LearnSettings;
+use super::model_change::ModelChange;
+use super::runs::Runs;
+use super::table::TableRows;
+use super::view::PhaseLayers;
+use crate::app::jobs::{FitJob, GaitJob, LearnJob};
+use crate::app::walker::{Playback, WalkerSim};
+use crate::control::{Policy, PolicyForm};
+use crate::model::{State, Swm};
+
+/// Where a policy came from (written into exports).
+pub type Provenance = Map<String, Value>;
+
+/// The app's state.
+#[derive(Debug)]
+pub struct AppState {
+    /// The walker on its model, with its controller.
+    pub walker: WalkerSim,
+    /// Play/pause and speed.
+    pub playback: Playback,
+    /// Push magnitude, a fraction of θ̇.
+    pub push: f64,
+    /// Fitting and the walker's policy.
+    pub policy: PolicyState,
+    /// Learning runs.
+    pub learning: LearningState,
+    /// Messages on screen.
+    pub notes: Notes,
+    /// Gait analysis and the bifurcation diagram.
+    pub gait: GaitJob,
+    /// Table 1 rows measured so far.
+    pub table: TableRows,
+    /// The phase plot's optional layers.
+    pub layers: PhaseLayers,
+}
+
+impl Default for AppState {
+    /// A fresh page: the reference model, the passive walker, default settings.
+    fn default() -> Self {
+        Self {
+            walker: WalkerSim::new(Swm::reference(), State::THESIS_X0),
+            playback: Playback::default(),
+            push: -0.05,
+            policy: PolicyState::default(),
+            learning: LearningState::default(),
+            notes: Notes::default(),
+            gait: GaitJob::default(),
+            table: TableRows::default(),
+            layers: PhaseLayers::default(),
+        }
+    }
+}
+
+/// Fitting, and where the walker's policy came from.
+#[derive(Debug)]
+pub struct PolicyState {
+    /// Form of the next fit.
+    pub form: PolicyForm,
+    /// A fit in progress.
+    pub fit: Option<FitJob>,
+    /// The last fit's result line.
+    pub fit_note: Option<String>,
+    /// The policy of the last fit or import and its provenance, for "reset policy".
+    pub base: Option<(Policy, Provenance)>,
+    /// Where the walker's policy came from.
+    pub provenance: Provenance,
+}
+
+impl Default for PolicyState {
+    fn default() -> Self {
+        Self {
+            form: PolicyForm::Pf,
+            fit: None,
+            fit_note: None,
+            base: None,
+            provenance: Provenance::new(),
+        }
+    }
+}
+
+/// The learning run and the runs kept from before.
+#[derive(Debug, Default)]
+pub struct LearningState {
+    /// Settings of the next run.
+    pub settings: LearnSettings,
+    /// The current run.
+    pub job: Option<LearnJob>,
+    /// Learn as soon as the fit in progress is done (a link, a command, a click).
+    pub autostart: bool,
+    /// Earlier runs, kept for the plot and export.
+    pub runs: Runs,
+}
+
+/// Messages on screen.
+#[derive(Debug, Default)]
+pub struct Notes {
+    /// The last error.
+    pub error: Option<String>,
+    /// Why some link settings were ignored, until dismissed.
+    pub notice: Option<String>,
+    /// The last export/import message.
+    pub file_note: Option<String>,
+    /// The notice after a slope or foot-mass change.
+    pub model_change: Option<ModelChange>,
+    /// The last share link copied, shown selectable.
+    pub share_link: Option<String>,
+}

@@ -1,0 +1,158 @@
+//! Commands from scripts (`lcl_command(json)`): `{"action": …}` or
+//! `{"set": {…}}`, parsed and checked at once into [`Action`]s (the caller
+//! gets "ok" or the reason); the page applies them on its next frame.
+
+use serde_json::{Map, Value};
+
+use super::action::Action;
+use super::settings;
+use crate::control::PolicyForm;
+use crate::model::Case;
+
+/// Settings to change; `None` leaves one as it is.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SetRequest {
+    /// Slope γ, rad.
+    pub slope: Option<f64>,
+    /// Foot mass, kg.
+    pub foot_mass: Option<f64>,
+    /// σ²_start of the next learning run.
+    pub variance: Option<f64>,
+    /// Form of the next fit.
+    pub param: Option<PolicyForm>,
+    /// A thesis case (applied before slope and foot mass).
+    pub case: Option<Case>,
+    /// "Learn fast, draw less".
+    pub fast: Option<bool>,
+}
+
+/// Longest command accepted, bytes.
+pub const MAX_COMMAND_BYTES: usize = 64 * 1024;
+
+/// Parses one command: `{"action": …}` or `{"set": {…}}`, into the actions it asks for.
+pub fn parse(json: &str) -> Result<Vec<Action>, String> {
+    if json.len() > MAX_COMMAND_BYTES {
+        return Err(format!(
+            "command of {} bytes refused: at most {MAX_COMMAND_BYTES}",
+            json.len()
+        ));
+    }
+    let value: Value = serde_json::from_str(json).map_err(|e| format!("bad JSON: {e}"))?;
+    let Value::Object(obj) = value else {
+        return Err("expected a JSON object".to_owned());
+    };
+    if obj.len() != 1 {
+        return Err(r#"expected exactly one key, "action" or "set""#.to_owned());
+    }
+    if let Some(a) = obj.get("action") {
+        return parse_action(a);
+    }
+    if let Some(Value::Object(set)) = obj.get("set") {
+        return parse_set(set).map(|r| r.actions());
+    }
+    Err(r#"expected {"action": …} or {"set": {…}}"#.to_owned())
+}
+
+fn parse_action(a: &Value) -> Result<Vec<Action>, String> {
+    let action = match a.as_str() {
+        Some("learn") => Action::Learn,
+        Some("pause") => Action::Pause,
+        Some("iterate") => Action::OneIteration,
+        Some("fit") => Action::Fit,
+        Some("reset") => Action::ResetWalker,
+        Some("reset_policy") => Action::ResetPolicy,
+        Some("reset_all") => Action::ResetAll,
+        Some("push") => Action::Push,
+        Some("stride") => Action::OneStride,
+        _ => {
+            return Err(format!(
+                "unknown action {}: expected learn, pause, iterate, fit, reset, reset_policy, \
+             reset_all, push or stride",
+                short_json(a)
+            ));
+        }
+    };
+    Ok(vec![action])
+}
+
+/// `v` as JSON, at most 60 characters.
+fn short_json(v: &Value) -> String {
+    settings::short(&v.to_string())
+}
+
+fn number(set: &Map<String, Value>, key: &str) -> Result<Option<f64>, String> {
+    match set.get(key) {
+        None => Ok(None),
+        Some(v) => v
+            .as_f64()
+            .map(Some)
+            .ok_or_else(|| format!("{key}: expected a number, got {}", short_json(v))),
+    }
+}
+
+fn text<'a>(set: &'a Map<String, Value>, key: &str) -> Result<Option<&'a str>, String> {
+    match set.get(key) {
+        None => Ok(None),
+        Some(v) => v
+            .as_str()
+            .map(Some)
+            .ok_or_else(|| format!("{key}: expected a string, got {}", short_json(v))),
+    }
+}
+
+fn parse_set(set: &Map<String, Value>) -> Result<SetRequest, String> {
+    const KEYS: [&str; 6] = ["slope", "foot_mass", "variance", "param", "case", "fast"];
+    if let Some(k) = set.keys().find(|k| !KEYS.contains(&k.as_str())) {
+        return Err(format!(
+            "unknown setting {:?}: expected slope, foot_mass, variance, param, case or fast",
+            settings::short(k)
+        ));
+    }
+    let fast = match set.get("fast") {
+        None => None,
+        Some(Value::Bool(b)) => Some(*b),
+        Some(v) => return Err(format!("fast must be true or false, got {}", short_json(v))),
+    };
+    if set.is_empty() {
+        return Err("set: nothing to set".to_owned());
+    }
+    Ok(SetRequest {
+        slope: number(set, "slope")?.map(settings::slope).transpose()?,
+        foot_mass: number(set, "foot_mass")?
+            .map(settings::foot_mass)
+            .transpose()?,
+        variance: number(set, "variance")?
+            .map(settings::variance)
+            .transpose()?,
+        param: text(set, "param")?.map(settings::form).transpose()?,
+        case: text(set, "case")?.map(settings::case).transpose()?,
+        fast,
+    })
+}
+
+impl SetRequest {
+    /// The actions that apply these settings: the case first, then slope and
+    /// foot mass, then the rest.
+    pub fn actions(&self) -> Vec<Action> {
+        let mut out = Vec::new();
+        if let Some(case) = self.case {
+            out.push(Action::Preset(case));
+        }
+        if self.slope.is_some() || self.foot_mass.is_some() {
+            out.push(Action::SetModel {
+                slope: self.slope,
+                foot_mass: self.foot_mass,
+            });
+        }
+        if let Some(v) = self.variance {
+            out.push(Action::SetVariance(v));
+        }
+        if let Some(form) = self.param {
+            out.push(Action::SetForm(form));
+        }
+        if let Some(fast) = self.fast {
+            out.push(Action::SetFast(fast));
+        }
+        out
+    }
+}

@@ -1,0 +1,79 @@
+//! Settings kept across reloads (the browser's local storage). Restoring them
+//! goes through the same actions and checks as the panel, so a stale or
+//! tampered entry is ignored value by value and cannot break the page; a
+//! share link's query is applied after them and overrides them.
+
+use serde::{Deserialize, Serialize};
+
+use super::action::Action;
+use super::app_state::AppState;
+use super::learn_settings::LearnSettings;
+use crate::control::PolicyForm;
+use crate::learn::PowerSettings;
+
+/// Storage key.
+pub const KEY: &str = "limit-cycle-lab/settings/v1";
+
+/// What is remembered.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Saved {
+    /// Slope γ, rad.
+    pub slope: f64,
+    /// Foot mass m_f, kg.
+    pub foot_mass: f64,
+    /// Form for the next fit.
+    pub param: PolicyForm,
+    /// Push magnitude.
+    pub push: f64,
+    /// PoWER settings of the next learning run.
+    pub power: PowerSettings,
+    /// Exploration seed.
+    pub seed: u64,
+    /// Trials per learning run (absent in older stored settings).
+    #[serde(default = "one")]
+    pub trials: usize,
+    /// "Learn fast, draw less".
+    #[serde(default)]
+    pub fast: bool,
+}
+
+fn one() -> usize {
+    1
+}
+
+impl Saved {
+    /// The settings of `s` worth keeping.
+    pub fn of(s: &AppState) -> Self {
+        let p = s.walker.params();
+        let l = &s.learning.settings;
+        Self {
+            slope: p.slope,
+            foot_mass: p.foot_mass,
+            param: s.policy.form,
+            push: s.push,
+            power: l.power,
+            seed: l.seed,
+            trials: l.trials,
+            fast: l.fast,
+        }
+    }
+
+    /// The actions that restore these settings; each is checked when applied.
+    pub fn actions(&self) -> Vec<Action> {
+        let learn = LearnSettings {
+            power: self.power,
+            seed: self.seed,
+            trials: self.trials,
+            fast: self.fast,
+        };
+        vec![
+            Action::SetModel {
+                slope: Some(self.slope),
+                foot_mass: Some(self.foot_mass),
+            },
+            Action::SetPush(self.push),
+            Action::SetForm(self.param),
+            Action::SetLearnSettings(learn),
+        ]
+    }
+}

@@ -1,0 +1,59 @@
+//! What the app keeps across "reset all": the training data (a cache of the
+//! basin scan), the reference cycle, the web workers, the clock and the
+//! frame timings.
+
+use std::rc::Rc;
+
+use super::status::Drawn;
+use crate::app::frame_stats::FrameStats;
+use crate::app::jobs::WorkerLink;
+use crate::synthesis::TrainingData;
+
+/// The app's resources.
+pub struct Resources {
+    /// The scanned training data, once a fit has scanned it.
+    pub training: Option<TrainingData>,
+    /// The passive reference step in (θ, φ), for the phase plot.
+    pub reference_path: Vec<[f64; 2]>,
+    /// The web workers learning runs on (`None`: the page learns itself).
+    pub workers: Option<Rc<dyn WorkerLink>>,
+    /// A millisecond clock (`performance.now()` in the page).
+    pub clock: fn() -> f64,
+    /// The page URL without query, for the share link.
+    pub base_url: String,
+    /// Frame timings.
+    pub frames: FrameStats,
+    /// What the plots drew in the last frame.
+    pub drawn: Drawn,
+}
+
+impl Resources {
+    /// Resources with `clock`, no workers, and the reference cycle (an error
+    /// if it could not be computed).
+    pub fn new(clock: fn() -> f64) -> (Self, Option<String>) {
+        let (reference_path, error) = match TrainingData::start() {
+            Ok((_, path)) => (path, None),
+            Err(e) => (Vec::new(), Some(format!("reference gait: {e}"))),
+        };
+        let res = Self {
+            training: None,
+            reference_path,
+            workers: None,
+            clock,
+            base_url: String::new(),
+            frames: FrameStats::default(),
+            drawn: Drawn::default(),
+        };
+        (res, error)
+    }
+}
+
+impl std::fmt::Debug for Resources {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Resources")
+            .field("training", &self.training.is_some())
+            .field("workers", &self.workers.as_ref().map(|w| w.count()))
+            .field("base_url", &self.base_url)
+            .finish()
+    }
+}

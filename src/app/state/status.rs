@@ -1,0 +1,103 @@
+//! The app's status as JSON for browser tests and scripts (`lcl_status()`):
+//! what it shows, how it runs, and where it drew its panels.
+
+use std::collections::BTreeMap;
+
+use serde::Serialize;
+
+/// The walker part of the status.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct WalkerStatus {
+    /// Completed strides.
+    pub steps: usize,
+    /// True once the walker fell.
+    pub fallen: bool,
+    /// The fall reason, if it fell.
+    pub fall_reason: Option<String>,
+    /// Simulated time, s.
+    pub time: f64,
+}
+
+/// What the plots drew in the last frame.
+#[derive(Clone, Copy, Debug, Default, Serialize)]
+pub struct Drawn {
+    /// τ(q) arrows in the phase plot.
+    pub phase_arrows: usize,
+    /// ψ contour line segments in the phase plot.
+    pub contour_lines: usize,
+    /// Points of the learning curve (all three series).
+    pub curve_points: usize,
+    /// Points of the walker's trail in the phase plot.
+    pub trail_points: usize,
+    /// Tiles of the ψ heatmap (0 when it is off).
+    pub heatmap_tiles: usize,
+}
+
+/// Everything `lcl_status()` reports.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct Status {
+    /// True once the app has drawn a frame.
+    pub ready: bool,
+    /// When the first frame was done, ms after navigation start (`performance.now()`).
+    pub first_frame_ms: Option<f64>,
+    /// The case matching the current slope and foot mass ("custom" otherwise).
+    pub case: String,
+    /// The walker's controller: "passive", "pf" or "unconstrained".
+    pub param: String,
+    /// Slope γ, rad.
+    pub slope: f64,
+    /// Foot mass m_f, kg.
+    pub foot_mass: f64,
+    /// σ²_start of the next learning run (the variance slider).
+    pub variance: f64,
+    /// The share link of the current settings.
+    pub share_link: String,
+    /// True while the animation plays.
+    pub playing: bool,
+    /// True while PoWER runs.
+    pub learning: bool,
+    /// Completed PoWER iterations.
+    pub iteration: usize,
+    /// Noise-free return of the last iteration (or the initial policy).
+    pub last_return: Option<f64>,
+    /// Best noise-free return so far.
+    pub best_return: Option<f64>,
+    /// Progress of a fit (basin scan, then least squares): (done, total) per mille.
+    pub fitting: Option<(usize, usize)>,
+    /// The walker.
+    pub walker: WalkerStatus,
+    /// The last error message, if any.
+    pub error: Option<String>,
+    /// 95th percentile of the last 120 frame intervals, ms.
+    pub frame_ms_p95: Option<f64>,
+    /// 95th percentile of the app's own work per frame (`App::ui`), ms.
+    pub work_ms_p95: Option<f64>,
+    /// What the plots drew.
+    pub drawn: Drawn,
+    /// The visible notice (ignored URL settings), if any.
+    pub notice: Option<String>,
+    /// The last export/import message.
+    pub file_note: Option<String>,
+    /// After a slope/foot-mass change with a policy: "pending", "walks",
+    /// "falls" or "error"; null without such a notice.
+    pub model_change: Option<String>,
+    /// Earlier learning runs kept (replaced or imported).
+    pub earlier_runs: usize,
+    /// Trials of the current learning run (0 without one).
+    pub trials: usize,
+    /// Median time of one PoWER iteration in the page, ms: the sum of its
+    /// slices, or with web workers the wall time between iterations.
+    pub power_iteration_ms: Option<f64>,
+    /// Web workers running the current run's episodes (0: the page itself).
+    pub workers: usize,
+    /// Why the workers stopped, if they did.
+    pub workers_note: Option<String>,
+    /// Learning episodes the last frame ran (adapted to the frame budget;
+    /// more than a batch + 1 means the frame spanned an iteration end); with
+    /// web workers, the episodes of the iterations it completed from their shares.
+    pub episodes_last_frame: Option<usize>,
+    /// Where panels and some controls were drawn in the last frame, as
+    /// `[x, y, width, height]` in CSS px from the canvas' top left (browser
+    /// tests click by these positions).
+    pub layout: BTreeMap<String, [f32; 4]>,
+}

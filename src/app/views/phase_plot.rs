@@ -1,0 +1,277 @@
+//! The phase portrait (θ, φ): the passive reference cycle, the walker's last
+//! strides and, with a policy, its vector field τ(q), ψ contours (PF form)
+//! and optionally the RBF centres with their supports.
+
+use egui::{Color32, Ui};
+use egui_plot::{Arrows, Heatmap, Line, MarkerShape, PlotPoint, PlotPoints, Points};
+
+use super::help;
+use super::overlay::Overlay;
+use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
+use crate::app::state::PhaseLayers;
+use crate::app::walker::WalkerSim;
+use crate::app::web::status::record_rect;
+use crate::math::contour::Grid;
+
+const REFERENCE: Color32 = Color32::from_gray(140);
+const WALKER: Color32 = Color32::from_rgb(120, 180, 255);
+const FIELD: Color32 = Color32::from_rgb(120, 200, 120);
+const CONTOUR: Color32 = Color32::from_rgb(200, 150, 255);
+const BASIS: Color32 = Color32::from_rgba_premultiplied(90, 70, 30, 90);
+const CENTRE: Color32 = Color32::from_rgb(230, 180, 80);
+/// The ψ heatmap's palette, low to high.
+const HEAT: [Color32; 3] = [
+    Color32::from_rgb(20, 30, 70),
+    Color32::from_rgb(150, 60, 140),
+    Color32::from_rgb(250, 200, 90),
+];
+/// Polygon corners per support circle.
+const CIRCLE_CORNERS: usize = 32;
+
+/// What the phase plot drew this frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PhaseDrawn {
+    /// τ(q) arrows.
+    pub arrows: usize,
+    /// ψ contour line segments.
+    pub contour_segments: usize,
+    /// Points of the walker's trail.
+    pub trail_points: usize,
+    /// Points of the reference cycle.
+    pub reference_points: usize,
+    /// ψ heatmap tiles.
+    pub heatmap_tiles: usize,
+}
+
+/// What the phase plot shows.
+#[derive(Clone, Copy, Debug)]
+pub struct PhaseInputs<'a> {
+    /// The walker.
+    pub sim: &'a WalkerSim,
+    /// The passive reference step.
+    pub reference: &'a [[f64; 2]],
+    /// The policy's cached overlay, if there is a policy.
+    pub overlay: Option<&'a Overlay>,
+    /// The box the overlay covers: lower-left and upper-right (θ, φ).
+    pub range: ([f64; 2], [f64; 2]),
+    /// Plot height, px.
+    pub height: f32,
+}
+
+fn circle(c: [f64; 2], r: f64) -> Vec<[f64; 2]> {
+    (0..=CIRCLE_CORNERS)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / CIRCLE_CORNERS as f64;
+            [c[0] + r * a.cos(), c[1] + r * a.sin()]
+        })
+        .collect()
+}
+
+/// ψ as heatmap tiles centred on the grid nodes (NaN drawn as the lowest value).
+fn psi_heatmap(g: &Grid) -> Option<Heatmap> {
+    let (lo, hi) = g.range()?;
+    let values = g
+        .values
+        .iter()
+        .map(|v| if v.is_finite() { *v } else { lo })
+        .collect();
+    Some(
+        Heatmap::new(values, g.nx)
+            .range(lo, hi.max(lo + f64::EPSILON))
+            .palette(&HEAT)
+            .show_labels(false)
+            .tile_size(g.step[0] as f32, g.step[1] as f32)
+            .at(PlotPoint::new(
+                g.origin[0] - 0.5 * g.step[0],
+                g.origin[1] - 0.5 * g.step[1],
+            ))
+            .name("ψ heatmap (dark low, light high)"),
+    )
+}
+
+/// Draws the phase portrait; `layers` may be changed by its checkboxes.
+/// Returns what it drew.
+pub fn phase_plot_ui(ui: &mut Ui, input: PhaseInputs<'_>, layers: &mut PhaseLayers) -> PhaseDrawn {
+    let key_height = phase_header_ui(ui, &input, layers);
+    phase_body_ui(ui, &input, *layers, key_height)
+}
+
+/// The title, the layer checkboxes and the key; returns the key's extra height.
+fn phase_header_ui(ui: &mut Ui, input: &PhaseInputs<'_>, layers: &mut PhaseLayers) -> f32 {
+    let has_psi = input.overlay.is_some_and(|o| o.psi.is_some());
+    let key = phase_key(input.overlay, layers.basis, layers.heatmap && has_psi);
+    let header = |ui: &mut Ui| {
+        ui.label("phase (θ, φ)").on_hover_text(help::PHASE);
+        ui.add_enabled(
+            input.overlay.is_some(),
+            egui::Checkbox::new(&mut layers.basis, "RBF"),
+        )
+        .on_hover_text(
+            "Show the RBF centres (crosses) and their circular supports (thesis Section 2, \
+                 Fig. 3); the arrows are τ(q), the purple lines contours of ψ for the PF form.",
+        )
+        .on_disabled_hover_text("The walker is passive: fit or import a policy to see its RBFs.");
+        let heat = ui.add_enabled(has_psi, egui::Checkbox::new(&mut layers.heatmap, "ψ"));
+        record_rect("heatmap_checkbox", heat.rect);
+        heat.on_hover_text(
+            "Show the potential ψ(q) as a heatmap (PF form): the walker's torque −∇ψ pushes \
+                 it downhill, from light to dark (thesis Section 2.2).",
+        )
+        .on_disabled_hover_text(
+            "Only a potential-field (PF) policy has a potential ψ: fit one to see it.",
+        );
+    };
+    // The key follows the checkboxes, outside the plot.
+    key_row_ui(ui, header, &key).0
+}
+
+/// The plot itself.
+fn phase_body_ui(
+    ui: &mut Ui,
+    input: &PhaseInputs<'_>,
+    layers: PhaseLayers,
+    key_height: f32,
+) -> PhaseDrawn {
+    let strides: Vec<Vec<[f64; 2]>> = input.sim.phase_history().map(<[_]>::to_vec).collect();
+    let reference = input.reference.to_vec();
+    let overlay = input.overlay.cloned();
+    let mut drawn = PhaseDrawn {
+        trail_points: strides.iter().map(Vec::len).sum(),
+        reference_points: reference.len(),
+        ..PhaseDrawn::default()
+    };
+    if let Some(o) = &overlay {
+        drawn.arrows = o.origins.len();
+        drawn.contour_segments = o.contours.len();
+    }
+    let n = strides.len();
+    let (lo, hi) = input.range;
+    let show_basis = layers.basis;
+    let heat = if layers.heatmap {
+        overlay
+            .as_ref()
+            .and_then(|o| o.psi.as_ref())
+            .and_then(psi_heatmap)
+    } else {
+        None
+    };
+    if heat.is_some() {
+        drawn.heatmap_tiles = overlay
+            .as_ref()
+            .and_then(|o| o.psi.as_ref())
+            .map_or(0, |g| g.values.len());
+    }
+    small_plot("phase", input.height - key_height)
+        .x_axis_label("θ (rad)")
+        .y_axis_label("φ (rad)")
+        .include_x(lo[0])
+        .include_x(hi[0])
+        .include_y(lo[1])
+        .include_y(hi[1])
+        .show(ui, move |plot| {
+            if let Some(h) = heat {
+                plot.heatmap(h);
+            }
+            if let Some(o) = overlay {
+                overlay_items(plot, o, show_basis);
+            }
+            if !reference.is_empty() {
+                plot.line(
+                    Line::new("passive reference", PlotPoints::from(reference))
+                        .color(REFERENCE)
+                        .width(3.0),
+                );
+            }
+            // Oldest first, so the newest stride is on top.
+            for (i, s) in strides.into_iter().enumerate() {
+                let alpha = 60 + (195 * (i + 1) / n.max(1)) as u8;
+                let c = Color32::from_rgba_unmultiplied(WALKER.r(), WALKER.g(), WALKER.b(), alpha);
+                plot.line(Line::new("walker", PlotPoints::from(s)).color(c).width(1.5));
+            }
+        });
+    drawn
+}
+
+/// The policy's layers: RBF supports and centres, ψ contours, τ(q) arrows.
+fn overlay_items(plot: &mut egui_plot::PlotUi<'_>, o: Overlay, show_basis: bool) {
+    if show_basis {
+        for c in &o.centers {
+            plot.line(
+                Line::new("RBF supports", PlotPoints::from(circle(*c, o.radius)))
+                    .color(BASIS)
+                    .width(1.0),
+            );
+        }
+        plot.points(
+            Points::new("RBF centres", PlotPoints::from(o.centers.clone()))
+                .shape(MarkerShape::Cross)
+                .radius(2.5)
+                .color(CENTRE),
+        );
+    }
+    if !o.contours.is_empty() {
+        // Arrows without tips are plain segments: one item for all.
+        let (a, b): (Vec<[f64; 2]>, Vec<[f64; 2]>) =
+            o.contours.iter().map(|s| (s[0], s[1])).unzip();
+        plot.arrows(
+            Arrows::new("ψ contours", a, b)
+                .tip_length(0.0)
+                .color(CONTOUR),
+        );
+    }
+    let name = format!("τ(q), longest {:.2e} N·m", o.max_torque);
+    plot.arrows(
+        Arrows::new(name, o.origins, o.tips)
+            .tip_length(4.0)
+            .color(FIELD),
+    );
+}
+
+/// The phase plot's key: the layers drawn.
+fn phase_key(overlay: Option<&Overlay>, basis: bool, heat: bool) -> Vec<KeyEntry> {
+    let mut key = vec![
+        KeyEntry::new(Mark::Line, REFERENCE, "reference"),
+        KeyEntry::new(Mark::Line, WALKER, "walker"),
+    ];
+    if let Some(o) = overlay {
+        let tau = format!("τ(q) ≤ {:.1e} N·m", o.max_torque);
+        key.push(KeyEntry::new(Mark::Line, FIELD, tau));
+        if !o.contours.is_empty() {
+            key.push(KeyEntry::new(Mark::Line, CONTOUR, "ψ contours"));
+        }
+        if basis {
+            key.push(KeyEntry::new(Mark::Cross, CENTRE, "RBF centres, supports"));
+        }
+    }
+    if heat {
+        key.push(KeyEntry::new(
+            Mark::Band,
+            HEAT[1],
+            "ψ: dark low, light high",
+        ));
+    }
+    key
+}
+
+/// The box the overlay covers: the reference cycle's bounding box, padded by
+/// a quarter of its extent (a unit box around 0 without a reference).
+pub fn phase_range(reference: &[[f64; 2]]) -> ([f64; 2], [f64; 2]) {
+    let mut lo = [f64::INFINITY; 2];
+    let mut hi = [f64::NEG_INFINITY; 2];
+    for p in reference.iter().filter(|p| p.iter().all(|x| x.is_finite())) {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    for k in 0..2 {
+        if hi[k].partial_cmp(&lo[k]) != Some(std::cmp::Ordering::Greater) {
+            lo[k] = -0.5;
+            hi[k] = 0.5;
+        }
+        let pad = 0.25 * (hi[k] - lo[k]);
+        lo[k] -= pad;
+        hi[k] += pad;
+    }
+    (lo, hi)
+}

@@ -1,0 +1,281 @@
+//! Plots (egui_plot): the current stride's energies and torques and the
+//! learning curve; the phase portrait is in [`super::phase_plot`]. Each plot's
+//! key is drawn outside it ([`key_row_ui`]), so no legend covers the data.
+
+use egui::{Color32, RichText, TextStyle, Ui};
+use egui_plot::{FilledArea, Line, LineStyle, Plot, PlotPoints, VLine};
+
+use super::help;
+pub use super::plot_key::{KeyEntry, Mark, key_row_ui, tick_label};
+use crate::app::jobs::CurvePoint;
+use crate::app::walker::WalkerSim;
+
+const CURSOR: Color32 = Color32::from_rgb(255, 190, 80);
+pub const RED: Color32 = Color32::from_rgb(230, 110, 100);
+pub const BLUE: Color32 = Color32::from_rgb(110, 160, 240);
+pub const GREEN: Color32 = Color32::from_rgb(160, 210, 90);
+const ORANGE: Color32 = Color32::from_rgb(240, 170, 70);
+const PURPLE: Color32 = Color32::from_rgb(200, 140, 240);
+const BAND: Color32 = Color32::from_rgb(120, 180, 255);
+/// Colours of earlier runs on the learning plot, in turn.
+const EARLIER: [Color32; 4] = [
+    Color32::from_rgb(150, 150, 150),
+    Color32::from_rgb(90, 190, 180),
+    Color32::from_rgb(200, 120, 160),
+    Color32::from_rgb(190, 190, 110),
+];
+
+/// A fixed-size plot without legend, zoom or drag; ticks via [`tick_label`].
+pub fn small_plot(id: &str, height: f32) -> Plot<'static> {
+    Plot::new(id.to_owned())
+        .height(height.max(40.0))
+        .allow_scroll(false)
+        .allow_zoom(false)
+        .allow_drag(false)
+        .allow_boxed_zoom(false)
+        .x_axis_formatter(tick_label)
+        .y_axis_formatter(tick_label)
+}
+
+/// Columns of the current stride's samples: time and one value per sample.
+fn series(sim: &WalkerSim, value: impl Fn(&crate::sim::Sample) -> f64) -> Vec<[f64; 2]> {
+    sim.stride()
+        .map(|s| s.samples.iter().map(|p| [p.t, value(p)]).collect())
+        .unwrap_or_default()
+}
+
+/// A one-line small label, cut with "…" if the column is narrow.
+fn fact_ui(ui: &mut Ui, text: String, hover: &str) {
+    ui.add(egui::Label::new(RichText::new(text).small()).truncate())
+        .on_hover_text(hover);
+}
+
+/// V, T and E over the current stride, with the stride's work and
+/// `energy_max` and the policy's `pf_budget` underneath, one line each.
+pub fn energy_plot_ui(ui: &mut Ui, sim: &WalkerSim, pf_budget: Option<f64>, height: f32) {
+    // V ≈ m_h g L dwarfs T, so V and E are drawn relative to the stride's start E₀.
+    let e0 = sim
+        .stride()
+        .and_then(|s| s.samples.first())
+        .map_or(0.0, |p| p.potential + p.kinetic);
+    let (key, _) = key_row_ui(
+        ui,
+        |ui| {
+            ui.label("energy (J)").on_hover_text(help::ENERGY);
+        },
+        &[
+            KeyEntry::new(Mark::Line, RED, "V − E₀"),
+            KeyEntry::new(Mark::Line, BLUE, "T"),
+            KeyEntry::new(Mark::Line, GREEN, "E − E₀"),
+        ],
+    );
+    let v = series(sim, |p| p.potential - e0);
+    let t = series(sim, |p| p.kinetic);
+    let e = series(sim, |p| p.potential + p.kinetic - e0);
+    let now = sim.clock();
+    let facts = 3.0 * (ui.text_style_height(&TextStyle::Small) + ui.spacing().item_spacing.y);
+    small_plot("energy", height - key - facts)
+        .x_axis_label("t (s)")
+        .show(ui, move |plot| {
+            plot.line(Line::new("V − E₀", PlotPoints::from(v)).color(RED));
+            plot.line(Line::new("T", PlotPoints::from(t)).color(BLUE));
+            plot.line(
+                Line::new("E − E₀", PlotPoints::from(e))
+                    .color(GREEN)
+                    .width(2.0),
+            );
+            plot.vline(
+                VLine::new("", now)
+                    .color(CURSOR)
+                    .style(LineStyle::dashed_loose()),
+            );
+        });
+    let (work, e_max) = sim
+        .stride()
+        .map_or((None, None), |s| (Some(s.work), Some(s.energy_max)));
+    let fmt = |x: Option<f64>| x.map_or("–".to_owned(), |v| format!("{v:.4}"));
+    fact_ui(
+        ui,
+        format!("E₀ {e0:.4} J at the stride's start, work {} J", fmt(work)),
+        "E₀: the total energy V + T at the start of this stride. Work: the actuator work ∫τ·q̇ dt \
+         over this stride (eq. 18); on flat ground it replaces what the heel-strike impact \
+         dissipates.",
+    );
+    fact_ui(
+        ui,
+        format!(
+            "energy_max {} J: the highest E = V + T this stride",
+            fmt(e_max)
+        ),
+        "energy_max: the largest total energy E = V + T during this stride, the \
+         energy bound of Table 1 (Section 5.3).",
+    );
+    fact_ui(
+        ui,
+        format!(
+            "pf_budget {} J: the most work ψ can do, max ψ − min ψ",
+            fmt(pf_budget)
+        ),
+        "pf_budget: max ψ − min ψ over the RBF supports, the most work the potential \
+         field can ever do along any path: the energy bound a PF promises (Section 2.2). \
+         None for the unconstrained form, which promises no bound.",
+    );
+}
+
+/// τ_θ and τ_φ over the current stride.
+pub fn torque_plot_ui(ui: &mut Ui, sim: &WalkerSim, height: f32) {
+    let (key, _) = key_row_ui(
+        ui,
+        |ui| {
+            ui.label("torques (N·m)").on_hover_text(help::TORQUE);
+        },
+        &[
+            KeyEntry::new(Mark::Line, RED, "τ_θ (ankle)"),
+            KeyEntry::new(Mark::Line, BLUE, "τ_φ (hip)"),
+        ],
+    );
+    let ankle = series(sim, |p| p.torque[0]);
+    let hip = series(sim, |p| p.torque[1]);
+    let now = sim.clock();
+    small_plot("torque", height - key)
+        .x_axis_label("t (s)")
+        .include_y(0.0)
+        .show(ui, move |plot| {
+            plot.line(Line::new("τ_θ (ankle)", PlotPoints::from(ankle)).color(RED));
+            plot.line(Line::new("τ_φ (hip)", PlotPoints::from(hip)).color(BLUE));
+            plot.vline(
+                VLine::new("", now)
+                    .color(CURSOR)
+                    .style(LineStyle::dashed_loose()),
+            );
+        });
+}
+
+/// What the learning plot shows besides the primary trial.
+pub struct CurveExtras<'a> {
+    /// Mean and std over the trials of the current run (with more than one trial).
+    pub band: Option<(Vec<f64>, Vec<f64>)>,
+    /// Earlier runs: label and mean curve.
+    pub earlier: Vec<(&'a str, &'a [f64])>,
+}
+
+/// Earlier runs named one by one in the key; more are summed up in one entry.
+const EARLIER_IN_KEY: usize = 2;
+
+/// The learning plot's title and key; earlier runs beyond
+/// [`EARLIER_IN_KEY`] share one entry that names them on hover.
+fn curve_key_ui(ui: &mut Ui, band: bool, earlier: &[(String, Vec<[f64; 2]>)]) -> f32 {
+    let mut entries = vec![
+        KeyEntry::new(Mark::Line, GREEN, "noise-free (trial 0)"),
+        KeyEntry::new(Mark::Line, ORANGE, "batch mean"),
+        KeyEntry::new(Mark::Dashed, PURPLE, "best"),
+    ];
+    if band {
+        entries.push(KeyEntry::new(Mark::Band, BAND, "trials mean ± std"));
+    }
+    let summed = earlier.len() > EARLIER_IN_KEY;
+    if summed {
+        let name = format!("{} earlier runs (hover)", earlier.len());
+        entries.push(KeyEntry::new(Mark::Line, earlier_color(0), name));
+    } else {
+        for (i, (label, _)) in earlier.iter().enumerate() {
+            entries.push(KeyEntry::new(Mark::Line, earlier_color(i), label.clone()));
+        }
+    }
+    let title = |ui: &mut Ui| {
+        ui.label("learning curve (return J)")
+            .on_hover_text(help::CURVE);
+    };
+    let (extra, responses) = key_row_ui(ui, title, &entries);
+    if let (true, Some(r)) = (summed, responses.last()) {
+        r.clone().on_hover_ui(|ui| {
+            for (i, (label, _)) in earlier.iter().enumerate() {
+                ui.colored_label(earlier_color(i), label);
+            }
+        });
+    }
+    extra
+}
+
+fn earlier_color(i: usize) -> Color32 {
+    EARLIER[i % EARLIER.len()]
+}
+
+/// The learning curve: the primary trial's noise-free return, batch mean and
+/// best; the trials' mean ± std band; earlier runs as thin lines (thesis
+/// Figures 9 and 13 overlay PF and unconstrained). Returns the points drawn.
+pub fn learning_plot_ui(
+    ui: &mut Ui,
+    curve: &[CurvePoint],
+    extras: CurveExtras<'_>,
+    height: f32,
+) -> usize {
+    let nf: Vec<[f64; 2]> = curve
+        .iter()
+        .map(|c| [c.iteration as f64, c.noise_free_return])
+        .collect();
+    let mean: Vec<[f64; 2]> = curve
+        .iter()
+        .filter_map(|c| c.batch_mean.map(|m| [c.iteration as f64, m]))
+        .collect();
+    let best: Vec<[f64; 2]> = curve
+        .iter()
+        .map(|c| [c.iteration as f64, c.best_return])
+        .collect();
+    let indexed = |ys: &[f64]| -> Vec<[f64; 2]> {
+        ys.iter().enumerate().map(|(i, y)| [i as f64, *y]).collect()
+    };
+    let band = extras.band.map(|(m, sd)| {
+        let xs: Vec<f64> = (0..m.len()).map(|i| i as f64).collect();
+        let lo: Vec<f64> = m.iter().zip(&sd).map(|(a, b)| a - b).collect();
+        let hi: Vec<f64> = m.iter().zip(&sd).map(|(a, b)| a + b).collect();
+        (xs, lo, hi, indexed(&m))
+    });
+    let earlier: Vec<(String, Vec<[f64; 2]>)> = extras
+        .earlier
+        .iter()
+        .map(|(label, ys)| ((*label).to_owned(), indexed(ys)))
+        .collect();
+    let drawn = nf.len()
+        + mean.len()
+        + best.len()
+        + band.as_ref().map_or(0, |b| 3 * b.0.len())
+        + earlier.iter().map(|e| e.1.len()).sum::<usize>();
+    let key = curve_key_ui(ui, band.is_some(), &earlier);
+    // Returns change in the third digit: scale to the data.
+    small_plot("learning", height - key)
+        .x_axis_label("iteration")
+        .include_x(0.0)
+        .show(ui, move |plot| {
+            for (i, (label, pts)) in earlier.into_iter().enumerate() {
+                plot.line(
+                    Line::new(label, PlotPoints::from(pts))
+                        .color(earlier_color(i))
+                        .width(1.0),
+                );
+            }
+            if let Some((xs, lo, hi, m)) = band {
+                plot.add(
+                    FilledArea::new("trials mean ± std", &xs, &lo, &hi)
+                        .fill_color(Color32::from_rgba_unmultiplied(120, 180, 255, 50)),
+                );
+                plot.line(
+                    Line::new("trials mean ± std", PlotPoints::from(m))
+                        .color(BAND)
+                        .style(LineStyle::dashed_loose()),
+                );
+            }
+            plot.line(
+                Line::new("noise-free (trial 0)", PlotPoints::from(nf))
+                    .color(GREEN)
+                    .width(2.0),
+            );
+            plot.line(Line::new("batch mean", PlotPoints::from(mean)).color(ORANGE));
+            plot.line(
+                Line::new("best", PlotPoints::from(best))
+                    .color(PURPLE)
+                    .style(LineStyle::dashed_dense()),
+            );
+        });
+    drawn
+}

@@ -1,0 +1,12 @@
+//! The walker on screen: one walker on one model, stepped one stride at a time
+//! by the core ([`WalkerSim`]), and the clock that plays its strides back.
+
+mod fall_words;
+mod playback;
+mod sim;
+mod stride;
+
+pub use fall_words::fall_words;
+pub use playback::{MAX_SPEED, MIN_SPEED, Playback};
+pub use sim::{MAX_FOOTPRINTS, PHASE_HISTORY, WalkerSim};
+pub use stride::{SAMPLE_DT, Stride};

@@ -1,0 +1,91 @@
+//! The web worker's side of a split learning run: `web/learn_worker.js` loads
+//! this same wasm module in a worker and calls these exports. Each worker
+//! instance holds one [`SplitRun`]; the page's side is [`super::worker_pool`].
+
+use std::cell::RefCell;
+
+use wasm_bindgen::prelude::*;
+
+use crate::app::jobs::WorkerMessage;
+use crate::learn::split::{Share, SplitRun};
+use crate::learn::split_setup::SplitSetup;
+
+thread_local! {
+    static RUN: RefCell<Option<(u32, SplitRun)>> = const { RefCell::new(None) };
+}
+
+fn reply(generation: u32, share: Option<Share>, error: Option<String>) -> String {
+    serde_json::to_string(&WorkerMessage {
+        generation,
+        share,
+        error,
+    })
+    .unwrap_or_default()
+}
+
+/// Builds this worker's participant from a [`SplitSetup`] JSON; "" or an error.
+#[wasm_bindgen]
+pub fn lcl_worker_setup(json: &str) -> String {
+    match SplitSetup::build(json) {
+        Ok((setup, run)) => {
+            RUN.with(|r| *r.borrow_mut() = Some((setup.generation, run)));
+            String::new()
+        }
+        Err(e) => {
+            RUN.with(|r| *r.borrow_mut() = None);
+            e
+        }
+    }
+}
+
+/// Runs shares of run `generation`'s iterations up to `iteration` (0 pauses
+/// after the current share); ignored if this worker holds another run.
+#[wasm_bindgen]
+pub fn lcl_worker_target(generation: u32, iteration: usize) {
+    RUN.with(|r| {
+        if let Some((g, run)) = r.borrow_mut().as_mut()
+            && *g == generation
+        {
+            run.set_target(iteration);
+        }
+    });
+}
+
+/// Runs this worker's next due share: its [`WorkerMessage`] JSON, or "" when nothing is due.
+#[wasm_bindgen]
+pub fn lcl_worker_compute() -> String {
+    RUN.with(|r| {
+        let mut slot = r.borrow_mut();
+        let Some((generation, run)) = slot.as_mut() else {
+            return String::new();
+        };
+        match run.compute_next() {
+            Ok(Some(share)) => reply(*generation, Some(share), None),
+            Ok(None) => String::new(),
+            Err(e) => reply(*generation, None, Some(e)),
+        }
+    })
+}
+
+/// Records a peer's [`WorkerMessage`]: "" when done, or an error message JSON
+/// for the page. Messages of other runs are ignored.
+#[wasm_bindgen]
+pub fn lcl_worker_receive(json: &str) -> String {
+    RUN.with(|r| {
+        let mut slot = r.borrow_mut();
+        let Some((generation, run)) = slot.as_mut() else {
+            return String::new();
+        };
+        let msg: WorkerMessage = match serde_json::from_str(json) {
+            Ok(m) => m,
+            Err(e) => return reply(*generation, None, Some(format!("bad peer message: {e}"))),
+        };
+        match msg.share {
+            Some(share) if msg.generation == *generation => match run.receive(share) {
+                Ok(_) => String::new(),
+                Err(e) => reply(*generation, None, Some(e)),
+            },
+            _ => String::new(),
+        }
+    })
+}
