@@ -108,7 +108,7 @@ impl App {
     }
 
     /// Draws the panels and the walker; returns what they asked for.
-    fn draw(&mut self, ui: &mut egui::Ui) -> Vec<Action> {
+    fn draw_ui(&mut self, ui: &mut egui::Ui) -> Vec<Action> {
         let mut actions = Vec::new();
         self.side.ui(ui, &self.lab, &mut actions);
         self.lab.res.drawn = self.plots.ui(ui, &self.lab, &mut actions);
@@ -182,7 +182,7 @@ impl eframe::App for App {
         arrived.extend(Self::keys(&ctx));
         self.apply(arrived);
         self.lab.frame(f64::from(ctx.input(|i| i.stable_dt)));
-        let asked = self.draw(ui);
+        let asked = self.draw_ui(ui);
         self.apply(asked);
         self.lab.res.frames.work_done(frame_start, now_ms());
         let mut now = report::status(&self.lab);

@@ -16,8 +16,7 @@ use crate::synthesis::{FitReport, FitSettings, TrainingData};
 /// Initial conditions scanned per frame (each is a 10-step passive walk).
 pub const SCAN_PER_FRAME: usize = 24;
 
-/// Fit work units per slice: two RLS packets, about 2 ms natively and in
-/// Node's wasm (measured; headless Chromium up to 2-4× slower). A frame runs
+/// Fit work units per slice: two RLS packets, a few ms of work. A frame runs
 /// slices until [`FIT_FRAME_MS`] is spent (at least one).
 pub const FIT_PER_FRAME: usize = 40_960;
 
