@@ -15,10 +15,13 @@ fn clock() -> f64 {
     0.0
 }
 
+/// A lab in lab mode (the full dashboard).
 fn lab() -> Lab {
     let (res, error) = Resources::new(clock);
     assert_eq!(error, None);
-    Lab::new(res, error)
+    let mut lab = Lab::new(res, error);
+    lab.start(None, "?mode=lab");
+    lab
 }
 
 /// Runs frames until `done` holds (at most `limit` frames).

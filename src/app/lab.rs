@@ -3,10 +3,11 @@
 //! [`Lab::frame`] (the work of one frame). Plain Rust, tested natively; the
 //! browser shell draws it and turns clicks, keys, commands and files into actions.
 
+use crate::app::lessons::{LESSON_COUNT, LessonState, Mode};
 use crate::app::state::{
     self, Action, AppState, Effect, LearnPatch, Resources, persist::Saved, settings, share,
 };
-use crate::app::update::{files, fit, learning, model, resets};
+use crate::app::update::{files, fit, learning, lessons, model, resets};
 
 /// The app's state and resources.
 #[derive(Debug)]
@@ -15,6 +16,8 @@ pub struct Lab {
     pub state: AppState,
     /// What it keeps.
     pub res: Resources,
+    /// Lessons or lab, the open lesson, the tasks done (kept across "reset all").
+    pub lessons: LessonState,
 }
 
 /// What the page URL asked for besides state changes.
@@ -30,6 +33,7 @@ impl Lab {
         let mut lab = Self {
             state: AppState::default(),
             res,
+            lessons: LessonState::default(),
         };
         lab.state.notes.error = error;
         lab
@@ -44,11 +48,26 @@ impl Lab {
         }
     }
 
-    /// Applies the page URL's query (after stored settings); what was wrong
-    /// with it becomes the notice.
-    pub fn apply_query(&mut self, search: &str) -> Startup {
+    /// Opens the page: the stored progress (`None` on a first visit) and
+    /// the URL's query (after stored settings, which it overrides). The screen
+    /// comes first, so that a lesson's scenario never undoes the link's
+    /// settings: a link's `mode`, else its `lesson`, else the lab when it
+    /// carries lab settings, else the stored screen (lessons on a first visit).
+    /// What was wrong with the query becomes the notice.
+    pub fn start(&mut self, stored: Option<LessonState>, search: &str) -> Startup {
         let q = share::parse(search);
         let mut notices = q.notices;
+        self.lessons = stored.unwrap_or_default();
+        self.lessons.index = q.lesson.unwrap_or(self.lessons.index).min(LESSON_COUNT - 1);
+        self.lessons.mode = match (q.mode, q.lesson) {
+            (Some(m), _) => m,
+            (None, Some(_)) => Mode::Lessons,
+            (None, None) if q.lab_settings => Mode::Lab,
+            (None, None) => self.lessons.mode,
+        };
+        if self.lessons.mode == Mode::Lessons {
+            self.apply(Action::SetLesson(self.lessons.index));
+        }
         for a in q.set.actions() {
             self.apply(a);
         }
@@ -61,6 +80,12 @@ impl Lab {
         }
         self.state.notes.notice = settings::notice_line(&notices);
         Startup { workers: q.workers }
+    }
+
+    /// Applies a query to a running page (tests and scripts); see [`Lab::start`].
+    pub fn apply_query(&mut self, search: &str) -> Startup {
+        let lessons = std::mem::take(&mut self.lessons);
+        self.start(Some(lessons), search)
     }
 
     fn apply_learn_patch(&mut self, patch: &LearnPatch, notices: &mut Vec<String>) {
@@ -100,6 +125,15 @@ impl Lab {
             | Action::UseRunPolicy(_)
             | Action::RemoveRun(_)
             | Action::CopyShareLink => return self.apply_files(a),
+            Action::SetMode(_)
+            | Action::SetLesson(_)
+            | Action::LessonNext
+            | Action::LessonPrev
+            | Action::StartFrom(_)
+            | Action::ScanBasin
+            | Action::SetWalkerView(_)
+            | Action::SetPortraitSwing(_)
+            | Action::ResetAll => self.apply_lessons(a),
             _ => self.apply_policy(a),
         }
         Vec::new()
@@ -153,7 +187,48 @@ impl Lab {
             }
             Action::MeasureTable => measure_table(s),
             Action::SetLayers(layers) => s.layers = layers,
-            Action::ResetAll => self.state = AppState::default(),
+            _ => {}
+        }
+    }
+
+    /// Lessons, the lab, and what the lessons' pictures need.
+    fn apply_lessons(&mut self, a: Action) {
+        let (s, res) = (&mut self.state, &self.res);
+        match a {
+            Action::SetMode(mode) => {
+                self.lessons.mode = mode;
+                if mode == Mode::Lessons {
+                    self.apply(Action::SetLesson(self.lessons.index));
+                }
+            }
+            Action::SetLesson(i) => {
+                self.lessons.index = i;
+                self.lessons.progress = Default::default();
+                if self.lessons.mode == Mode::Lessons {
+                    let lesson = self.lessons.lesson();
+                    let setup = lessons::scenario(lesson, &self.state);
+                    self.apply_all(setup);
+                    let extras = lessons::lesson_extras(lesson, &self.state, &self.res);
+                    self.apply_all(extras);
+                }
+            }
+            Action::LessonNext if self.lessons.index + 1 < LESSON_COUNT => {
+                self.apply(Action::SetLesson(self.lessons.index + 1));
+            }
+            Action::LessonPrev if self.lessons.index > 0 => {
+                self.apply(Action::SetLesson(self.lessons.index - 1));
+            }
+            Action::StartFrom(x) => lessons::start_from(s, &mut self.lessons, x),
+            Action::ScanBasin => lessons::scan_basin(s, res),
+            Action::SetWalkerView(v) => s.walker_view = v,
+            Action::SetPortraitSwing(swing) => s.portrait_swing = swing,
+            Action::ResetAll => {
+                self.state = AppState::default();
+                // A fresh lesson, the same one: the tasks done are kept.
+                if self.lessons.mode == Mode::Lessons {
+                    self.apply(Action::SetLesson(self.lessons.index));
+                }
+            }
             _ => {}
         }
     }
@@ -207,7 +282,9 @@ impl Lab {
         s.walker.advance(s.playback.sim_dt(dt_s));
         fit::fit_frame(s, res);
         learning::learn_frame(s, res);
+        lessons::scan_frame(s, res);
         s.gait.work();
+        lessons::observe(&mut self.lessons, &self.state);
     }
 
     /// True while something runs that needs the next frame soon.
@@ -217,11 +294,16 @@ impl Lab {
             || s.policy.fit.is_some()
             || s.learning.job.as_ref().is_some_and(|l| l.is_busy())
             || s.gait.bifurcation.as_ref().is_some_and(|b| b.is_running())
+            || s.scan.is_some()
     }
 
-    /// The share link of the current settings.
+    /// The share link of the current settings: the open lesson in lessons
+    /// mode, every setting in the lab.
     pub fn share_url(&self) -> String {
-        share::share_url(&self.state, &self.res.base_url)
+        match self.lessons.mode {
+            Mode::Lessons => format!("{}?lesson={}", self.res.base_url, self.lessons.index),
+            Mode::Lab => share::share_url(&self.state, &self.res.base_url) + "&mode=lab",
+        }
     }
 }
 

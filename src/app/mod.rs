@@ -12,6 +12,8 @@
 pub mod frame_stats;
 pub mod jobs;
 pub mod lab;
+pub mod layout;
+pub mod lessons;
 pub mod report;
 pub mod state;
 pub mod update;

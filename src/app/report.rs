@@ -3,7 +3,8 @@
 
 use crate::app::jobs::{FitJob, LearnJob};
 use crate::app::lab::Lab;
-use crate::app::state::{Drawn, Status, WalkerStatus, case_of};
+use crate::app::lessons::{LESSON_COUNT, Mode};
+use crate::app::state::{Drawn, LessonStatus, Status, WalkerStatus, case_of};
 
 /// The "drawn" line of the diagnostics.
 pub fn drawn_line(d: &Drawn) -> String {
@@ -43,8 +44,20 @@ pub fn status(lab: &Lab) -> Status {
     let p = s.walker.params();
     let learn = s.learning.job.as_ref();
     let sim = &s.walker;
+    let lesson = (lab.lessons.mode == Mode::Lessons).then(|| {
+        let l = lab.lessons.lesson();
+        LessonStatus {
+            index: lab.lessons.index,
+            count: LESSON_COUNT,
+            id: l.id.to_owned(),
+            title: l.title.to_owned(),
+            task_done: lab.lessons.is_done(lab.lessons.index),
+        }
+    });
     Status {
         ready: true,
+        mode: lab.lessons.mode.as_str().to_owned(),
+        lesson,
         first_frame_ms: lab.res.frames.first_frame_ms(),
         case: case_of(p).as_str().to_owned(),
         param: controller_name(lab).to_owned(),

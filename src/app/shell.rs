@@ -8,11 +8,16 @@ use std::rc::Rc;
 
 use crate::app::jobs::WorkerLink;
 use crate::app::lab::Lab;
-use crate::app::panels::{SidePanel, unfilled};
+use crate::app::layout::{self, Plan, Want};
+use crate::app::lessons::{LAB_PLOTS, LessonState, Mode};
+use crate::app::panels::{
+    ResetAllButton, SidePanel, TopBar, keys_ui, lesson_ui, notice_strip_ui, playback_bar_ui,
+    teacher_notes_ui,
+};
 use crate::app::report;
-use crate::app::state::persist::{KEY, Saved};
-use crate::app::state::{Action, Effect, Resources};
-use crate::app::views::{PlotsPanel, walker_ui};
+use crate::app::state::persist::{KEY, LESSONS_KEY, Saved};
+use crate::app::state::{Action, Drawn, Effect, Resources};
+use crate::app::views::{PlotArea, walker_ui};
 use crate::app::web::page::{location_base, location_search, now_ms};
 use crate::app::web::{commands, files, status, worker_pool};
 
@@ -23,7 +28,11 @@ const FAST_FRAME_INTERVAL: std::time::Duration = std::time::Duration::from_milli
 pub struct App {
     lab: Lab,
     side: SidePanel,
-    plots: PlotsPanel,
+    top: TopBar,
+    reset_all: ResetAllButton,
+    plots: PlotArea,
+    /// On a narrow screen, the lab's controls sheet is open.
+    sheet_open: bool,
     /// The page's workers, also held by the lab's resources (to set their wake-up).
     workers: Option<Rc<worker_pool::WorkerPool>>,
     /// For waking the app from callbacks (file dialog) and copying text.
@@ -42,13 +51,19 @@ impl App {
         if let Some(saved) = cc.storage.and_then(|s| eframe::get_value::<Saved>(s, KEY)) {
             lab.restore(&saved);
         }
-        let startup = lab.apply_query(&location_search());
+        let stored = cc
+            .storage
+            .and_then(|s| eframe::get_value::<LessonState>(s, LESSONS_KEY));
+        let startup = lab.start(stored, &location_search());
         let workers = start_workers(startup.workers, &cc.egui_ctx);
         lab.res.workers = workers.clone().map(|w| w as Rc<dyn WorkerLink>);
         Self {
             lab,
-            side: SidePanel::default(),
-            plots: PlotsPanel::default(),
+            side: SidePanel,
+            top: TopBar::default(),
+            reset_all: ResetAllButton::default(),
+            plots: PlotArea::default(),
+            sheet_open: false,
             workers,
             ctx: cc.egui_ctx.clone(),
         }
@@ -89,39 +104,127 @@ impl App {
         }
     }
 
-    /// Actions from the keyboard: space plays/pauses, S one stride, L learn/pause.
-    fn keys(ctx: &egui::Context) -> Vec<Action> {
+    /// Actions from the keyboard (the help overlay lists them).
+    fn keys(&mut self, ctx: &egui::Context) -> Vec<Action> {
         if ctx.egui_wants_keyboard_input() {
             return Vec::new();
         }
-        ctx.input(|i| {
-            [
-                (egui::Key::L, Action::ToggleLearn),
-                (egui::Key::Space, Action::TogglePlay),
-                (egui::Key::S, Action::OneStride),
-            ]
-            .into_iter()
-            .filter(|(k, _)| i.key_pressed(*k))
-            .map(|(_, a)| a)
-            .collect()
+        let slope = self.lab.state.walker.params().slope;
+        let nudge = |d: f64| Action::SetModel {
+            slope: Some(((slope + d) / 0.0005).round() * 0.0005),
+            foot_mass: None,
+        };
+        let mode = match self.lab.lessons.mode {
+            Mode::Lessons => Mode::Lab,
+            Mode::Lab => Mode::Lessons,
+        };
+        let pressed: Vec<egui::Key> = ctx.input(|i| {
+            i.events
+                .iter()
+                .filter_map(|e| match e {
+                    egui::Event::Key {
+                        key,
+                        pressed: true,
+                        repeat: false,
+                        ..
+                    } => Some(*key),
+                    _ => None,
+                })
+                .collect()
+        });
+        let mut out = Vec::new();
+        for key in pressed {
+            use egui::Key;
+            let a = match key {
+                Key::L => Action::ToggleLearn,
+                Key::Space => Action::TogglePlay,
+                Key::S => Action::OneStride,
+                Key::R => Action::ResetWalker,
+                Key::P => Action::Push,
+                Key::F => Action::Fit,
+                Key::N | Key::ArrowRight => Action::LessonNext,
+                Key::B | Key::ArrowLeft => Action::LessonPrev,
+                Key::M => Action::SetMode(mode),
+                Key::OpenBracket => nudge(-0.0005),
+                Key::CloseBracket => nudge(0.0005),
+                Key::Questionmark | Key::Slash => {
+                    self.top.help_open = !self.top.help_open;
+                    continue;
+                }
+                Key::T => {
+                    self.plots.first += 1;
+                    continue;
+                }
+                _ => continue,
+            };
+            out.push(a);
+        }
+        out
+    }
+
+    /// The layout for this frame.
+    fn plan(&self, ui: &egui::Ui) -> Plan {
+        let screen = ui.max_rect();
+        let plots = match self.lab.lessons.mode {
+            Mode::Lessons => self.lab.lessons.lesson().plots,
+            Mode::Lab => &LAB_PLOTS[..],
+        };
+        layout::plan(&Want {
+            width: screen.width(),
+            height: screen.height(),
+            mode: self.lab.lessons.mode,
+            plots,
+            first_plot: self.plots.first,
+            sheet_open: self.sheet_open,
         })
     }
 
-    /// Draws the panels and the walker; returns what they asked for.
+    /// Draws every region of the layout; returns what they asked for.
     fn draw_ui(&mut self, ui: &mut egui::Ui) -> Vec<Action> {
         let mut actions = Vec::new();
-        self.side.ui(ui, &self.lab, &mut actions);
-        self.lab.res.drawn = self.plots.ui(ui, &self.lab, &mut actions);
-        let walker = egui::CentralPanel::default()
-            .frame(unfilled(egui::Frame::central_panel(ui.style())))
-            .show(ui, |ui| {
-                walker_ui(
-                    ui,
-                    &self.lab.state.walker,
-                    report::controller_name(&self.lab),
-                );
+        let plan = self.plan(ui);
+        touch_sized(ui, plan.narrow);
+        let lab = &self.lab;
+        region_ui(ui, plan.top_bar, "top_bar", |ui| {
+            let sheet =
+                (plan.narrow && lab.lessons.mode == Mode::Lab).then_some(&mut self.sheet_open);
+            self.top.ui(ui, lab, sheet, &mut actions);
+        });
+        region_ui(ui, plan.bottom_bar, "playback_bar", |ui| {
+            playback_bar_ui(ui, lab, &mut self.reset_all, &mut actions);
+        });
+        if let Some(r) = plan.lesson {
+            region_ui(ui, r, "lesson", |ui| lesson_ui(ui, lab, &mut actions));
+        }
+        if let Some(r) = plan.controls {
+            region_ui(ui, r, "controls", |ui| self.side.ui(ui, lab, &mut actions));
+        }
+        region_ui(ui, plan.walker, "walker", |ui| {
+            notice_strip_ui(ui, lab, &mut actions);
+            walker_ui(ui, &lab.state.walker, report::controller_name(lab));
+        });
+        let mut drawn = Drawn::default();
+        if let Some(r) = plan.tabs {
+            let plots = match lab.lessons.mode {
+                Mode::Lessons => lab.lessons.lesson().plots,
+                Mode::Lab => &LAB_PLOTS[..],
+            };
+            region_ui(ui, r, "plot_tabs", |ui| self.plots.tabs_ui(ui, plots));
+        }
+        for (plot, r) in &plan.plots {
+            region_ui(ui, *r, plot.layout_name(), |ui| {
+                self.plots.plot_ui(ui, *plot, lab, &mut actions, &mut drawn);
             });
-        status::record_rect("walker", walker.response.rect);
+        }
+        if !plan.plots.is_empty() {
+            let first = plan.plots[0].1;
+            let last = plan.plots[plan.plots.len() - 1].1;
+            let all = layout::Rect::new(first.x, first.y, last.right() - first.x, first.h);
+            status::record_rect("plots", egui_rect(all));
+        }
+        keys_ui(ui.ctx(), &mut self.top.help_open);
+        teacher_notes_ui(ui.ctx(), &mut self.top.notes_open);
+        self.lab.res.drawn = drawn;
         actions
     }
 
@@ -165,10 +268,12 @@ fn start_workers(count: Option<usize>, ctx: &egui::Context) -> Option<Rc<worker_
 impl eframe::App for App {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         eframe::set_value(storage, KEY, &Saved::of(&self.lab.state));
+        eframe::set_value(storage, LESSONS_KEY, &self.lab.lessons);
     }
 
-    /// The panels' colour: the panels then paint no background of their own
-    /// (see `panels::unfilled`).
+    /// The panels' colour: the regions paint no background of their own, so
+    /// no second full-size layer is painted each frame (on software rendering,
+    /// without a GPU, a large share of the frame).
     fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
         visuals.panel_fill.to_normalized_gamma_f32()
     }
@@ -179,7 +284,7 @@ impl eframe::App for App {
         self.lab.res.frames.tick(frame_start);
         let mut arrived = commands::drain();
         arrived.extend(files::take_picked());
-        arrived.extend(Self::keys(&ctx));
+        arrived.extend(self.keys(&ctx));
         self.apply(arrived);
         self.lab.frame(f64::from(ctx.input(|i| i.stable_dt)));
         let asked = self.draw_ui(ui);
@@ -194,4 +299,40 @@ impl eframe::App for App {
     fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
         Some(&mut *self)
     }
+}
+
+/// An egui rectangle from a layout one.
+fn egui_rect(r: layout::Rect) -> egui::Rect {
+    egui::Rect::from_min_size(egui::pos2(r.x, r.y), egui::vec2(r.w, r.h))
+}
+
+/// Draws `add` inside `rect` only (clipped), with a small margin, and
+/// records the region's place for browser tests.
+fn region_ui<R>(
+    ui: &mut egui::Ui,
+    rect: layout::Rect,
+    name: &str,
+    add: impl FnOnce(&mut egui::Ui) -> R,
+) -> R {
+    let r = egui_rect(rect);
+    status::record_rect(name, r);
+    let inner = r.shrink(4.0);
+    let mut child = ui.new_child(
+        egui::UiBuilder::new()
+            .max_rect(inner)
+            .layout(egui::Layout::top_down(egui::Align::Min)),
+    );
+    child.set_clip_rect(r.intersect(ui.clip_rect()));
+    add(&mut child)
+}
+
+/// Bigger touch targets on narrow screens (at least 32 px).
+fn touch_sized(ui: &mut egui::Ui, narrow: bool) {
+    let style = ui.style_mut();
+    style.spacing.interact_size.y = if narrow { 32.0 } else { 20.0 };
+    style.spacing.button_padding = if narrow {
+        egui::vec2(8.0, 7.0)
+    } else {
+        egui::vec2(4.0, 1.0)
+    };
 }

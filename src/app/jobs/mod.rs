@@ -8,6 +8,7 @@ mod frame_budget;
 mod gait_job;
 mod learn_job;
 mod remote;
+mod scan_job;
 mod trial;
 mod trials;
 mod worker_link;
@@ -18,5 +19,6 @@ pub use gait_job::{
     BIFURCATION_RECORDED, BIFURCATION_TRANSIENT, Bifurcation, GaitAnalysis, GaitJob, slope_count,
 };
 pub use learn_job::LearnJob;
+pub use scan_job::ScanJob;
 pub use trial::CurvePoint;
 pub use worker_link::{Incoming, MAX_WORKERS, WorkerLink, WorkerMessage};

@@ -10,9 +10,14 @@ use crate::app::state::Action;
 /// Draws the three sections.
 pub fn analysis_sections_ui(ui: &mut egui::Ui, lab: &Lab, actions: &mut Vec<Action>) {
     let s = &lab.state;
-    let scanned = s.policy.fit.as_ref().and_then(|f| f.scanned());
+    let scanned = s
+        .policy
+        .fit
+        .as_ref()
+        .and_then(|f| f.scanned())
+        .or(s.scan.as_ref().map(|j| j.scanned()));
     let points = scanned.or(lab.res.training.as_ref().map(|t| t.points.as_slice()));
-    basin_section_ui(ui, points.unwrap_or(&[]), scanned.is_some());
-    gait_section_ui(ui, &s.gait, actions);
+    basin_section_ui(ui, points.unwrap_or(&[]), s.walker.start(), actions);
+    gait_section_ui(ui, &s.gait, s.walker.params().slope, actions);
     table_section_ui(ui, &s.table, s.walker.policy().is_some(), actions);
 }

@@ -18,9 +18,6 @@ use crate::control::PolicyForm;
 /// sits right below the model sliders, so what it adds never moves the
 /// sliders while they are dragged.
 pub fn controls_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
-    ui.heading(crate::app::TITLE);
-    ui.label(RichText::new("Simplest Walking Model, RBF impedance control, PoWER").small());
-    ui.separator();
     let s = &lab.state;
     model_ui(ui, *s.walker.params(), actions);
     if let Some(change) = &s.notes.model_change {

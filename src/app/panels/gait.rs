@@ -2,21 +2,20 @@
 //! passive stride map's fixed point, its eigenvalues on the unit circle, the
 //! max velocity disturbance, and the bifurcation diagram over the slope.
 
-use egui::{RichText, Ui};
-use egui_plot::{AxisHints, Line, PlotPoints, Points};
+use egui::Ui;
+use egui_plot::{Line, PlotPoints, Points};
 
-use crate::app::jobs::{
-    BIFURCATION_RECORDED, BIFURCATION_TRANSIENT, Bifurcation, GaitAnalysis, GaitJob, slope_count,
-};
+use crate::app::jobs::{Bifurcation, GaitAnalysis, GaitJob};
 use crate::app::state::Action;
-use crate::app::views::plots::{BLUE, KeyEntry, Mark, RED, key_row_ui, small_plot, tick_label};
+use crate::app::views::bifurcation_plot_ui;
+use crate::app::views::plots::{BLUE, KeyEntry, Mark, RED, key_row_ui, small_plot};
 use crate::app::web::status::record_section;
 
 /// Height of the bifurcation diagram, px.
 const BIFURCATION_HEIGHT: f32 = 260.0;
 
 /// The "gait analysis" section for the passive walker; requests go to `actions`.
-pub fn gait_section_ui(ui: &mut Ui, gait: &GaitJob, actions: &mut Vec<Action>) {
+pub fn gait_section_ui(ui: &mut Ui, gait: &GaitJob, slope: f64, actions: &mut Vec<Action>) {
     let shown = egui::CollapsingHeader::new("gait analysis").show(ui, |ui| {
         if ui
             .button("analyse passive gait")
@@ -43,7 +42,7 @@ pub fn gait_section_ui(ui: &mut Ui, gait: &GaitJob, actions: &mut Vec<Action>) {
             actions.push(Action::StartBifurcation);
         }
         if let Some(b) = &gait.bifurcation {
-            bifurcation_ui(ui, b);
+            bifurcation_ui(ui, b, slope);
         }
     });
     record_section("gait", &shown);
@@ -99,53 +98,10 @@ fn analysis_ui(ui: &mut Ui, a: &GaitAnalysis) {
     }
 }
 
-fn bifurcation_ui(ui: &mut Ui, b: &Bifurcation) {
-    if let Err(e) = &b.tracker {
-        ui.colored_label(egui::Color32::from_rgb(240, 120, 100), e);
-        return;
-    }
-    let n = slope_count();
-    if b.next < n {
-        ui.add(
-            egui::ProgressBar::new(b.next as f32 / n as f32).text(format!("slope {}/{n}", b.next)),
-        );
-    }
-    ui.label(
-        RichText::new(format!(
-            "Each dot is θ at one of the last {BIFURCATION_RECORDED} heel strikes after {BIFURCATION_TRANSIENT} strides: \
-             one row of dots is a period-one gait, two rows a period-two gait."
-        ))
-        .small(),
-    );
-    ui.label(
-        RichText::new(
-            "Drag to pan, Ctrl+scroll or right-drag a box to zoom, double-click to reset.",
-        )
-        .small(),
-    );
-    let pts = b.points.clone();
-    // Both axes auto-fit; the whole slope range stays in view until zoomed.
-    // Narrower than the panel: the right tick label and the scroll bar fit.
-    small_plot("bifurcation", BIFURCATION_HEIGHT)
-        .width((ui.available_width() - 12.0).max(100.0))
-        .allow_drag(true)
-        .allow_zoom(true)
-        .allow_boxed_zoom(true)
-        .include_x(0.0)
-        .include_x(0.02)
-        // Closer tick labels than egui_plot's 60 px, so a zoomed axis keeps them.
-        .custom_x_axes(vec![
-            AxisHints::new_x()
-                .label("slope γ (rad)")
-                .formatter(tick_label)
-                .label_spacing(40.0..=55.0),
-        ])
-        .y_axis_label("θ at heel strike (rad)")
-        .show(ui, move |plot| {
-            plot.points(
-                Points::new("θ at heel strike", PlotPoints::from(pts))
-                    .radius(1.0)
-                    .color(RED),
-            );
-        });
+fn bifurcation_ui(ui: &mut Ui, b: &Bifurcation, slope: f64) {
+    let height = BIFURCATION_HEIGHT;
+    ui.scope(|ui| {
+        ui.set_max_width((ui.available_width() - 12.0).max(100.0));
+        bifurcation_plot_ui(ui, Some(b), slope, height);
+    });
 }

@@ -4,6 +4,7 @@
 //! "reset all" confirmation) are structs with a `ui` method.
 
 mod analysis;
+mod bars;
 mod basin;
 mod controls;
 mod diagnostics;
@@ -11,8 +12,11 @@ mod files;
 mod gait;
 mod help;
 mod learn_settings;
+mod lesson;
+mod lesson_controls;
 mod model;
 mod model_change;
+mod overlays;
 mod reset_all;
 mod share;
 mod table;
@@ -22,39 +26,23 @@ use crate::app::report::{drawn_line, learning_line};
 use crate::app::state::Action;
 use crate::app::web::status::record_rect;
 
-/// Width of the side panel, px.
-const SIDE_WIDTH: f32 = 300.0;
+pub use bars::{TopBar, playback_bar_ui};
+pub use lesson::lesson_ui;
+pub use overlays::{keys_ui, teacher_notes_ui};
+pub use reset_all::ResetAllButton;
 
-/// A panel frame without its fill. The canvas is cleared to the panel colour
-/// (`App::clear_color`), so a filled panel would paint a second full-size
-/// layer every frame: on software rendering (no GPU) a large share of the frame.
-pub fn unfilled(frame: egui::Frame) -> egui::Frame {
-    frame.fill(egui::Color32::TRANSPARENT)
-}
-
-/// The notice bar and the left side panel.
+/// The lab's controls: every section of the dashboard, scrolled.
 #[derive(Debug, Default)]
-pub struct SidePanel {
-    reset_all: reset_all::ResetAllButton,
-}
+pub struct SidePanel;
 
 impl SidePanel {
-    /// Draws the notice bar (if there is a notice) and the side panel; the
+    /// Draws the sections in `ui` (the layout's controls region); the
     /// requests go to `actions`.
     pub fn ui(&mut self, ui: &mut egui::Ui, lab: &Lab, actions: &mut Vec<Action>) {
-        if let Some(notice) = &lab.state.notes.notice {
-            egui::Panel::top("notice")
-                .frame(unfilled(egui::Frame::side_top_panel(ui.style())))
-                .show(ui, |ui| share::notice_ui(ui, notice, actions));
-        }
-        let controls = egui::Panel::left("controls")
-            .frame(unfilled(egui::Frame::side_top_panel(ui.style())))
-            .resizable(false)
-            .exact_size(SIDE_WIDTH)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.sections_ui(ui, lab, actions));
-            });
-        record_rect("controls", controls.response.rect);
+        record_rect("controls", ui.max_rect());
+        egui::ScrollArea::vertical()
+            .auto_shrink([false, false])
+            .show(ui, |ui| self.sections_ui(ui, lab, actions));
     }
 
     fn sections_ui(&mut self, ui: &mut egui::Ui, lab: &Lab, actions: &mut Vec<Action>) {
@@ -66,7 +54,6 @@ impl SidePanel {
         analysis::analysis_sections_ui(ui, lab, actions);
         ui.separator();
         share::share_ui(ui, lab.state.notes.share_link.as_deref(), actions);
-        self.reset_all.ui(ui, actions);
         ui.separator();
         diagnostics::diagnostics_ui(
             ui,
@@ -74,5 +61,12 @@ impl SidePanel {
             &drawn_line(&lab.res.drawn),
             &learning_line(lab),
         );
+    }
+}
+
+/// The notice about ignored link settings, as a strip; "dismiss" closes it.
+pub fn notice_strip_ui(ui: &mut egui::Ui, lab: &Lab, actions: &mut Vec<Action>) {
+    if let Some(notice) = &lab.state.notes.notice {
+        share::notice_ui(ui, notice, actions);
     }
 }

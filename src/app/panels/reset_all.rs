@@ -1,10 +1,11 @@
-//! "Reset all", set apart at the panel's end, with a confirmation (it drops
-//! the policy and the kept runs).
+//! "Reset all", set apart at the playback bar's right end, with a
+//! confirmation (it drops the policy and the kept runs).
 
 use egui::{RichText, Ui};
 
 use super::help;
 use crate::app::state::Action;
+use crate::app::web::status::record_rect;
 
 /// The button and whether it waits for its confirmation.
 #[derive(Debug, Default)]
@@ -13,26 +14,27 @@ pub struct ResetAllButton {
 }
 
 impl ResetAllButton {
-    /// Draws the button (or the question); a confirmed reset goes to `actions`.
+    /// Draws the button (or the question, in a row); a confirmed reset goes to `actions`.
     pub fn ui(&mut self, ui: &mut Ui, actions: &mut Vec<Action>) {
-        ui.separator();
         if self.confirming {
-            ui.label(RichText::new(help::RESET_ALL_CONFIRM).small());
-            ui.horizontal(|ui| {
-                if ui.button("yes, reset all").clicked() {
-                    actions.push(Action::ResetAll);
-                    self.confirming = false;
-                }
-                if ui.button("cancel").clicked() {
-                    self.confirming = false;
-                }
-            });
-        } else if ui
-            .button("reset all")
-            .on_hover_text(help::RESET_ALL)
-            .clicked()
-        {
-            self.confirming = true;
+            // Right to left in the bar: "cancel", "yes", the question.
+            if ui.button("cancel").clicked() {
+                self.confirming = false;
+            }
+            let yes = ui.button(RichText::new("yes, reset all").strong());
+            record_rect("reset_all_yes", yes.rect);
+            if yes.clicked() {
+                actions.push(Action::ResetAll);
+                self.confirming = false;
+            }
+            ui.label(RichText::new("Reset everything?").small())
+                .on_hover_text(help::RESET_ALL_CONFIRM);
+        } else {
+            let b = ui.button("⟲ reset all").on_hover_text(help::RESET_ALL);
+            record_rect("reset_all_button", b.rect);
+            if b.clicked() {
+                self.confirming = true;
+            }
         }
     }
 }

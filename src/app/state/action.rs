@@ -6,9 +6,10 @@
 //! clipboard) comes back as an [`Effect`] for the web glue.
 
 use super::learn_settings::LearnSettings;
-use super::view::PhaseLayers;
+use super::view::{PhaseLayers, WalkerView};
+use crate::app::lessons::Mode;
 use crate::control::PolicyForm;
-use crate::model::Case;
+use crate::model::{Case, State};
 
 /// What a picked file is for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -118,6 +119,22 @@ pub enum Action {
     SetLayers(PhaseLayers),
     /// Everything back to a fresh page's state.
     ResetAll,
+    /// Lessons or the lab.
+    SetMode(Mode),
+    /// Open lesson i (0-based); an index out of range is refused.
+    SetLesson(usize),
+    /// The next lesson.
+    LessonNext,
+    /// The previous lesson.
+    LessonPrev,
+    /// Start the walker from this state (a click in the basin map).
+    StartFrom(State),
+    /// Scan the basin of attraction (Fig. 2).
+    ScanBasin,
+    /// How the walker is drawn.
+    SetWalkerView(WalkerView),
+    /// The phase portrait of the swing leg (φ, φ̇) instead of the stance leg (θ, θ̇).
+    SetPortraitSwing(bool),
 }
 
 /// What `Lab::apply` asks the browser to do.

@@ -9,11 +9,11 @@ use super::learn_settings::LearnSettings;
 use super::model_change::ModelChange;
 use super::runs::Runs;
 use super::table::TableRows;
-use super::view::PhaseLayers;
-use crate::app::jobs::{FitJob, GaitJob, LearnJob};
+use super::view::{PhaseLayers, WalkerView};
+use crate::app::jobs::{FitJob, GaitJob, LearnJob, ScanJob};
 use crate::app::walker::{Playback, WalkerSim};
 use crate::control::{Policy, PolicyForm};
-use crate::model::{State, Swm};
+use crate::model::{Case, State, Swm};
 
 /// Where a policy came from (written into exports).
 pub type Provenance = Map<String, Value>;
@@ -39,13 +39,22 @@ pub struct AppState {
     pub table: TableRows,
     /// The phase plot's optional layers.
     pub layers: PhaseLayers,
+    /// How the walker is drawn.
+    pub walker_view: WalkerView,
+    /// The portrait shows the swing leg (φ, φ̇) instead of the stance leg.
+    pub portrait_swing: bool,
+    /// A basin scan in progress.
+    pub scan: Option<ScanJob>,
 }
 
 impl Default for AppState {
-    /// A fresh page: the reference model, the passive walker, default settings.
+    /// A fresh lab: the slope-modified case (flat ground, where the passive
+    /// walker falls and a fitted, then learned, controller makes it walk),
+    /// the passive walker, default settings.
     fn default() -> Self {
+        let flat = Case::SlopeModified.params().and_then(|p| Swm::new(p).ok());
         Self {
-            walker: WalkerSim::new(Swm::reference(), State::THESIS_X0),
+            walker: WalkerSim::new(flat.unwrap_or_else(Swm::reference), State::THESIS_X0),
             playback: Playback::default(),
             push: -0.05,
             policy: PolicyState::default(),
@@ -54,6 +63,9 @@ impl Default for AppState {
             gait: GaitJob::default(),
             table: TableRows::default(),
             layers: PhaseLayers::default(),
+            walker_view: WalkerView::default(),
+            portrait_swing: false,
+            scan: None,
         }
     }
 }

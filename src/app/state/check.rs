@@ -20,9 +20,26 @@ pub fn check(a: &Action) -> Result<(), String> {
         Action::SetSpeed(v) => settings::speed(*v).map(drop),
         Action::SetVariance(v) => settings::variance(*v).map(drop),
         Action::SetLearnSettings(s) => s.validate(),
+        Action::StartFrom(x) => start_state(x),
+        Action::SetLesson(i) => crate::app::lessons::LessonState::check_index(*i).map(drop),
         Action::SetSeed(s) if *s > SEED_MAX => {
             Err(format!("seed {s} is not a whole number in 0..={SEED_MAX}"))
         }
         _ => Ok(()),
     }
+}
+
+/// A start state: four finite numbers, the stance leg above the ground.
+fn start_state(x: &crate::model::State) -> Result<(), String> {
+    if !x.is_finite() {
+        return Err("start state: expected four finite numbers θ, φ, θ̇, φ̇".into());
+    }
+    if x.theta.abs() >= std::f64::consts::FRAC_PI_2 || x.phi.abs() >= std::f64::consts::PI {
+        return Err(format!(
+            "start state: θ = {} rad and φ = {} rad must be within (−π/2, π/2) and (−π, π)",
+            settings::readable(x.theta),
+            settings::readable(x.phi)
+        ));
+    }
+    Ok(())
 }

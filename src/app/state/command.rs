@@ -6,8 +6,22 @@ use serde_json::{Map, Value};
 
 use super::action::Action;
 use super::settings;
+use crate::app::lessons::{LessonState, Mode};
 use crate::control::PolicyForm;
-use crate::model::Case;
+use crate::model::{Case, State};
+
+/// `"lesson": i`, a lesson index (0-based); out of range is refused, not clamped.
+fn lesson(set: &Map<String, Value>) -> Result<Option<usize>, String> {
+    match set.get("lesson") {
+        None => Ok(None),
+        Some(v) => {
+            let i = v
+                .as_u64()
+                .ok_or_else(|| format!("lesson: expected a whole number, got {}", short_json(v)))?;
+            LessonState::check_index(usize::try_from(i).unwrap_or(usize::MAX)).map(Some)
+        }
+    }
+}
 
 /// Settings to change; `None` leaves one as it is.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -24,6 +38,10 @@ pub struct SetRequest {
     pub case: Option<Case>,
     /// "Learn fast, draw less".
     pub fast: Option<bool>,
+    /// Open this lesson (0-based).
+    pub lesson: Option<usize>,
+    /// Lessons or lab.
+    pub mode: Option<Mode>,
 }
 
 /// Longest command accepted, bytes.
@@ -41,6 +59,11 @@ pub fn parse(json: &str) -> Result<Vec<Action>, String> {
     let Value::Object(obj) = value else {
         return Err("expected a JSON object".to_owned());
     };
+    if let Some(a) = obj.get("action")
+        && a.as_str() == Some("start_from")
+    {
+        return parse_start_from(&obj);
+    }
     if obj.len() != 1 {
         return Err(r#"expected exactly one key, "action" or "set""#.to_owned());
     }
@@ -64,10 +87,12 @@ fn parse_action(a: &Value) -> Result<Vec<Action>, String> {
         Some("reset_all") => Action::ResetAll,
         Some("push") => Action::Push,
         Some("stride") => Action::OneStride,
+        Some("lesson_next") => Action::LessonNext,
+        Some("lesson_prev") => Action::LessonPrev,
         _ => {
             return Err(format!(
                 "unknown action {}: expected learn, pause, iterate, fit, reset, reset_policy, \
-             reset_all, push or stride",
+             reset_all, push, stride, lesson_next, lesson_prev or start_from",
                 short_json(a)
             ));
         }
@@ -100,11 +125,51 @@ fn text<'a>(set: &'a Map<String, Value>, key: &str) -> Result<Option<&'a str>, S
     }
 }
 
+/// `{"action":"start_from","state":[θ, φ, θ̇, φ̇]}` (rad, rad/s).
+fn parse_start_from(obj: &Map<String, Value>) -> Result<Vec<Action>, String> {
+    if let Some(k) = obj
+        .keys()
+        .find(|k| !matches!(k.as_str(), "action" | "state"))
+    {
+        return Err(format!(
+            "start_from: unknown key {:?}: expected \"state\"",
+            settings::short(k)
+        ));
+    }
+    let Some(Value::Array(xs)) = obj.get("state") else {
+        return Err("start_from needs \"state\": [θ, φ, θ̇, φ̇] (rad, rad/s)".to_owned());
+    };
+    let v: Vec<f64> = xs.iter().filter_map(Value::as_f64).collect();
+    let [theta, phi, theta_dot, phi_dot] = v[..] else {
+        return Err(format!(
+            "start_from: state must be four numbers θ, φ, θ̇, φ̇, got {}",
+            short_json(&Value::Array(xs.clone()))
+        ));
+    };
+    let a = Action::StartFrom(State {
+        theta,
+        phi,
+        theta_dot,
+        phi_dot,
+    });
+    super::check::check(&a)?;
+    Ok(vec![a])
+}
+
 fn parse_set(set: &Map<String, Value>) -> Result<SetRequest, String> {
-    const KEYS: [&str; 6] = ["slope", "foot_mass", "variance", "param", "case", "fast"];
+    const KEYS: [&str; 8] = [
+        "slope",
+        "foot_mass",
+        "variance",
+        "param",
+        "case",
+        "fast",
+        "lesson",
+        "mode",
+    ];
     if let Some(k) = set.keys().find(|k| !KEYS.contains(&k.as_str())) {
         return Err(format!(
-            "unknown setting {:?}: expected slope, foot_mass, variance, param, case or fast",
+            "unknown setting {:?}: expected slope, foot_mass, variance, param, case, fast, lesson or mode",
             settings::short(k)
         ));
     }
@@ -127,6 +192,8 @@ fn parse_set(set: &Map<String, Value>) -> Result<SetRequest, String> {
         param: text(set, "param")?.map(settings::form).transpose()?,
         case: text(set, "case")?.map(settings::case).transpose()?,
         fast,
+        lesson: lesson(set)?,
+        mode: text(set, "mode")?.map(Mode::parse).transpose()?,
     })
 }
 
@@ -152,6 +219,13 @@ impl SetRequest {
         }
         if let Some(fast) = self.fast {
             out.push(Action::SetFast(fast));
+        }
+        if let Some(mode) = self.mode {
+            out.push(Action::SetMode(mode));
+        }
+        if let Some(i) = self.lesson {
+            out.push(Action::SetMode(Mode::Lessons));
+            out.push(Action::SetLesson(i));
         }
         out
     }

@@ -11,8 +11,10 @@ use super::learn_settings::LearnSettings;
 use crate::control::PolicyForm;
 use crate::learn::PowerSettings;
 
-/// Storage key.
+/// Storage key of the settings.
 pub const KEY: &str = "limit-cycle-lab/settings/v1";
+/// Storage key of the lessons' progress (mode, open lesson, tasks done).
+pub const LESSONS_KEY: &str = "limit-cycle-lab/lessons/v1";
 
 /// What is remembered.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

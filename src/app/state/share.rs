@@ -8,6 +8,7 @@ use super::app_state::AppState;
 use super::command::SetRequest;
 use super::settings::{self, MAX_WORKERS, SEED_MAX};
 use super::share_learn::{self, LearnPatch};
+use crate::app::lessons::{LessonState, Mode};
 
 /// Settings from the URL.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -22,6 +23,12 @@ pub struct Query {
     pub learn: LearnPatch,
     /// `workers=N`: web workers for learning (0: learn in the page itself).
     pub workers: Option<usize>,
+    /// `mode=lessons|lab`.
+    pub mode: Option<Mode>,
+    /// `lesson=i` (0-based): open lesson i in lessons mode.
+    pub lesson: Option<usize>,
+    /// Some lab setting (case, slope, learning…) was given: the link opens the lab.
+    pub lab_settings: bool,
     /// What was wrong with the query, one line per problem.
     pub notices: Vec<String>,
 }
@@ -72,53 +79,63 @@ pub fn parse(search: &str) -> Query {
     for pair in search.split('&').filter(|p| !p.is_empty()) {
         let (k, v) = pair.split_once('=').unwrap_or((pair, ""));
         let (k, v) = (decode(k), decode(v));
-        let result = match k.as_str() {
-            "case" => settings::case(&v).map(|c| q.set.case = Some(c)),
-            "param" => settings::form(&v).map(|p| q.set.param = Some(p)),
-            "slope" => {
-                settings::number_text("slope", &v, settings::slope).map(|x| q.set.slope = Some(x))
-            }
-            "foot_mass" => settings::number_text("foot_mass", &v, settings::foot_mass)
-                .map(|x| q.set.foot_mass = Some(x)),
-            "variance" => settings::number_text("variance", &v, settings::variance)
-                .map(|x| q.set.variance = Some(x)),
-            "seed" => match v.trim().parse::<u64>() {
-                Ok(s) if s <= SEED_MAX => {
-                    q.seed = Some(s);
-                    Ok(())
-                }
-                _ => Err(format!(
-                    "seed {:?} is not a whole number in 0..={SEED_MAX}",
-                    settings::short(&v)
-                )),
-            },
-            "autostart" if v == "learn" => {
-                q.autostart_learn = true;
-                Ok(())
-            }
-            "autostart" => Err(format!(
-                "autostart {:?}: only autostart=learn is known",
-                settings::short(&v)
-            )),
-            "workers" => match v.trim().parse::<usize>() {
-                Ok(n) if n <= MAX_WORKERS => {
-                    q.workers = Some(n);
-                    Ok(())
-                }
-                _ => Err(format!(
-                    "workers {:?}: expected 0 to {MAX_WORKERS} (0 learns in the page itself)",
-                    settings::short(&v)
-                )),
-            },
-            other => q.learn.parse_pair(other, &v).unwrap_or_else(|| {
-                Err(format!("unknown URL setting {:?}", settings::short(other)))
-            }),
-        };
-        if let Err(e) = result {
+        if let Err(e) = parse_pair(&mut q, &k, &v) {
             q.notices.push(e);
         }
     }
     q
+}
+
+/// Reads one `key=value` into `q`.
+fn parse_pair(q: &mut Query, k: &str, v: &str) -> Result<(), String> {
+    let lab_key = !matches!(k, "mode" | "lesson" | "workers");
+    let result = match k {
+        "case" => settings::case(v).map(|c| q.set.case = Some(c)),
+        "param" => settings::form(v).map(|p| q.set.param = Some(p)),
+        "slope" => {
+            settings::number_text("slope", v, settings::slope).map(|x| q.set.slope = Some(x))
+        }
+        "foot_mass" => settings::number_text("foot_mass", v, settings::foot_mass)
+            .map(|x| q.set.foot_mass = Some(x)),
+        "variance" => settings::number_text("variance", v, settings::variance)
+            .map(|x| q.set.variance = Some(x)),
+        "seed" => match v.trim().parse::<u64>() {
+            Ok(s) if s <= SEED_MAX => {
+                q.seed = Some(s);
+                Ok(())
+            }
+            _ => Err(format!(
+                "seed {:?} is not a whole number in 0..={SEED_MAX}",
+                settings::short(v)
+            )),
+        },
+        "autostart" if v == "learn" => {
+            q.autostart_learn = true;
+            Ok(())
+        }
+        "autostart" => Err(format!(
+            "autostart {:?}: only autostart=learn is known",
+            settings::short(v)
+        )),
+        "workers" => {
+            settings::whole_text("workers", v, 0, MAX_WORKERS).map(|n| q.workers = Some(n))
+        }
+        "mode" => Mode::parse(v).map(|m| q.mode = Some(m)),
+        "lesson" => v
+            .trim()
+            .parse::<usize>()
+            .map_err(|_| format!("lesson {:?} is not a lesson number", settings::short(v)))
+            .and_then(LessonState::check_index)
+            .map(|i| q.lesson = Some(i)),
+        other => q
+            .learn
+            .parse_pair(other, v)
+            .unwrap_or_else(|| Err(format!("unknown URL setting {:?}", settings::short(other)))),
+    };
+    if result.is_ok() && lab_key {
+        q.lab_settings = true;
+    }
+    result
 }
 
 /// The settings a share link carries.

@@ -31,6 +31,25 @@ pub struct Drawn {
     pub trail_points: usize,
     /// Tiles of the ψ heatmap (0 when it is off).
     pub heatmap_tiles: usize,
+    /// Points the phase portrait drew (trajectory, jumps, cycle, current state).
+    pub portrait_points: usize,
+    /// Points the return map drew (section points, staircase, fixed point, attractor).
+    pub return_map_points: usize,
+}
+
+/// The open lesson (lessons mode).
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct LessonStatus {
+    /// 0-based index.
+    pub index: usize,
+    /// Lessons in the track.
+    pub count: usize,
+    /// A stable name.
+    pub id: String,
+    /// The title.
+    pub title: String,
+    /// Whether its task is done.
+    pub task_done: bool,
 }
 
 /// Everything `lcl_status()` reports.
@@ -38,6 +57,10 @@ pub struct Drawn {
 pub struct Status {
     /// True once the app has drawn a frame.
     pub ready: bool,
+    /// "lessons" or "lab".
+    pub mode: String,
+    /// The open lesson in lessons mode, null in the lab.
+    pub lesson: Option<LessonStatus>,
     /// When the first frame was done, ms after navigation start (`performance.now()`).
     pub first_frame_ms: Option<f64>,
     /// The case matching the current slope and foot mass ("custom" otherwise).

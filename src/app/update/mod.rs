@@ -5,6 +5,7 @@
 pub mod files;
 pub mod fit;
 pub mod learning;
+pub mod lessons;
 pub mod model;
 pub mod resets;
 pub mod runs;

@@ -3,13 +3,19 @@
 //! bottom panel that lays the plots out. Drawing only: every number comes
 //! from the lab.
 
+mod basin_plot;
+mod bifurcation_plot;
 mod help;
 mod overlay;
 mod phase_plot;
+mod plot_area;
 mod plot_key;
 pub mod plots;
-mod plots_panel;
+mod portrait;
+mod return_map;
 mod walker_view;
 
-pub use plots_panel::PlotsPanel;
+pub use basin_plot::basin_plot_ui;
+pub use bifurcation_plot::bifurcation_plot_ui;
+pub use plot_area::PlotArea;
 pub use walker_view::walker_ui;

@@ -80,6 +80,11 @@ impl WalkerSim {
         Ok(())
     }
 
+    /// The start state the walker resets to.
+    pub fn start(&self) -> State {
+        self.start
+    }
+
     /// The model's parameters.
     pub fn params(&self) -> &SwmParams {
         self.model.params()

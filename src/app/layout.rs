@@ -1,0 +1,208 @@
+//! Where everything goes on screen, from the viewport's size alone: plain
+//! arithmetic, tested natively for the phone (390 × 844), the tablet
+//! (1024 × 768), the laptop (1280 × 720) and larger, so that no two regions
+//! overlap, all lie inside the viewport and no plot is narrower than
+//! [`MIN_PLOT_WIDTH`]. Wide screens put the lesson or the controls beside the
+//! walker; narrow ones stack walker, lesson and plots, with the lab's
+//! controls in a bottom sheet. Plots that do not fit side by side get tabs.
+
+use crate::app::lessons::{Mode, Plot};
+
+/// A rectangle in CSS px: x, y, width, height.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Rect {
+    /// Left edge.
+    pub x: f32,
+    /// Top edge.
+    pub y: f32,
+    /// Width.
+    pub w: f32,
+    /// Height.
+    pub h: f32,
+}
+
+impl Rect {
+    /// A rectangle from its left, top, width and height.
+    pub fn new(x: f32, y: f32, w: f32, h: f32) -> Self {
+        Self {
+            x,
+            y,
+            w: w.max(0.0),
+            h: h.max(0.0),
+        }
+    }
+
+    /// Right edge.
+    pub fn right(&self) -> f32 {
+        self.x + self.w
+    }
+
+    /// Bottom edge.
+    pub fn bottom(&self) -> f32 {
+        self.y + self.h
+    }
+
+    /// Whether the interiors of `self` and `o` meet.
+    pub fn overlaps(&self, o: &Rect) -> bool {
+        self.x < o.right() && o.x < self.right() && self.y < o.bottom() && o.y < self.bottom()
+    }
+
+    /// Whether `self` lies inside `o` (edges may touch).
+    pub fn inside(&self, o: &Rect) -> bool {
+        self.x >= o.x && self.y >= o.y && self.right() <= o.right() && self.bottom() <= o.bottom()
+    }
+
+    /// The top `h` px, and the rest below.
+    fn split_top(&self, h: f32) -> (Rect, Rect) {
+        let h = h.clamp(0.0, self.h);
+        (
+            Rect::new(self.x, self.y, self.w, h),
+            Rect::new(self.x, self.y + h, self.w, self.h - h),
+        )
+    }
+
+    /// The left `w` px, and the rest to the right.
+    fn split_left(&self, w: f32) -> (Rect, Rect) {
+        let w = w.clamp(0.0, self.w);
+        (
+            Rect::new(self.x, self.y, w, self.h),
+            Rect::new(self.x + w, self.y, self.w - w, self.h),
+        )
+    }
+}
+
+/// Narrowest plot, px.
+pub const MIN_PLOT_WIDTH: f32 = 250.0;
+/// Below this width the page stacks its regions (phone, narrow tablet), px.
+pub const NARROW_BELOW: f32 = 900.0;
+/// Height of the top bar (title, mode, lessons, help), px.
+pub const TOP_BAR: f32 = 44.0;
+/// Height of the playback bar at the bottom centre, px.
+pub const BOTTOM_BAR: f32 = 48.0;
+/// Height of a plot's tab strip, px.
+pub const TABS: f32 = 36.0;
+/// Width of the lab's controls panel on wide screens, px.
+pub const CONTROLS_WIDTH: f32 = 300.0;
+
+/// What to lay out.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Want<'a> {
+    /// The viewport, px.
+    pub width: f32,
+    /// The viewport, px.
+    pub height: f32,
+    /// Lessons or lab.
+    pub mode: Mode,
+    /// The pictures to show, most important first.
+    pub plots: &'a [Plot],
+    /// The plot the tabs start at.
+    pub first_plot: usize,
+    /// On a narrow screen, the lab's controls sheet is open.
+    pub sheet_open: bool,
+}
+
+/// Where everything goes.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Plan {
+    /// The page is narrow: stacked regions, touch-sized controls.
+    pub narrow: bool,
+    /// Title, mode switch, lessons, help.
+    pub top_bar: Rect,
+    /// Play, stride, reset, speed; bottom centre.
+    pub bottom_bar: Rect,
+    /// The lesson (lessons mode).
+    pub lesson: Option<Rect>,
+    /// The lab's controls (a side panel, or the open sheet on narrow screens).
+    pub controls: Option<Rect>,
+    /// The walker.
+    pub walker: Rect,
+    /// The plot tabs, when not every plot fits.
+    pub tabs: Option<Rect>,
+    /// The plots shown, left to right.
+    pub plots: Vec<(Plot, Rect)>,
+}
+
+/// The plan for `want`.
+pub fn plan(want: &Want<'_>) -> Plan {
+    let screen = Rect::new(0.0, 0.0, want.width, want.height);
+    let (top_bar, rest) = screen.split_top(TOP_BAR);
+    let (middle, bottom) = rest.split_top(rest.h - BOTTOM_BAR);
+    let narrow = want.width < NARROW_BELOW;
+    let mut plan = Plan {
+        narrow,
+        top_bar,
+        bottom_bar: bottom,
+        ..Plan::default()
+    };
+    let content = if narrow {
+        narrow_regions(want, middle, &mut plan)
+    } else {
+        wide_regions(want, middle, &mut plan)
+    };
+    let Some(area) = content else {
+        return plan;
+    };
+    place_plots(want, area, &mut plan);
+    plan
+}
+
+/// Wide: the lesson or the controls on the left; walker above the plots on
+/// the right. Returns the plots' area.
+fn wide_regions(want: &Want<'_>, middle: Rect, plan: &mut Plan) -> Option<Rect> {
+    let side_w = match want.mode {
+        Mode::Lessons => (0.3 * want.width).clamp(320.0, 420.0),
+        Mode::Lab => CONTROLS_WIDTH,
+    };
+    let (side, right) = middle.split_left(side_w);
+    match want.mode {
+        Mode::Lessons => plan.lesson = Some(side),
+        Mode::Lab => plan.controls = Some(side),
+    }
+    let plots_h = (0.42 * right.h).clamp(230.0, 440.0);
+    let (walker, plots) = right.split_top(right.h - plots_h);
+    plan.walker = walker;
+    Some(plots)
+}
+
+/// Narrow: walker on top; then the lesson and one plot, or in the lab the
+/// plots (or the open controls sheet in their place). Returns the plots' area.
+fn narrow_regions(want: &Want<'_>, middle: Rect, plan: &mut Plan) -> Option<Rect> {
+    let (walker, below) = middle.split_top((0.36 * middle.h).max(160.0));
+    plan.walker = walker;
+    match want.mode {
+        Mode::Lessons => {
+            let (lesson, plots) = below.split_top(0.5 * below.h);
+            plan.lesson = Some(lesson);
+            Some(plots)
+        }
+        Mode::Lab if want.sheet_open => {
+            plan.controls = Some(below);
+            None
+        }
+        Mode::Lab => Some(below),
+    }
+}
+
+/// As many plots side by side as fit at [`MIN_PLOT_WIDTH`]; tabs for the rest.
+fn place_plots(want: &Want<'_>, area: Rect, plan: &mut Plan) {
+    let n = want.plots.len();
+    if n == 0 {
+        return;
+    }
+    let fit = ((area.w / MIN_PLOT_WIDTH).floor() as usize).clamp(1, n);
+    let row = if fit < n {
+        let (tabs, row) = area.split_top(TABS);
+        plan.tabs = Some(tabs);
+        row
+    } else {
+        area
+    };
+    let w = row.w / fit as f32;
+    let first = want.first_plot % n;
+    plan.plots = (0..fit)
+        .map(|k| {
+            let plot = want.plots[(first + k) % n];
+            (plot, Rect::new(row.x + k as f32 * w, row.y, w, row.h))
+        })
+        .collect();
+}

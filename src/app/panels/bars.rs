@@ -1,0 +1,172 @@
+//! The two bars every screen has (PhET's fixed layout): the top bar with the
+//! mode switch, the lessons and help, and the playback bar at the bottom
+//! centre, with "reset all" set apart at its right end.
+
+use egui::{RichText, Ui};
+
+use super::reset_all::ResetAllButton;
+use crate::app::lab::Lab;
+use crate::app::lessons::{LESSON_COUNT, LESSONS, Mode};
+use crate::app::state::{Action, settings};
+use crate::app::web::status::record_rect;
+
+/// What the top bar toggles besides actions: overlays and the controls sheet.
+#[derive(Debug, Default)]
+pub struct TopBar {
+    /// The keys overlay is open.
+    pub help_open: bool,
+    /// The teacher notes are open.
+    pub notes_open: bool,
+}
+
+impl TopBar {
+    /// Draws the bar; `sheet` is the narrow lab's controls sheet (None when
+    /// there is none to toggle).
+    pub fn ui(
+        &mut self,
+        ui: &mut Ui,
+        lab: &Lab,
+        sheet: Option<&mut bool>,
+        actions: &mut Vec<Action>,
+    ) {
+        let narrow = sheet.is_some() || ui.available_width() < 700.0;
+        ui.horizontal_centered(|ui| {
+            if !narrow {
+                ui.label(RichText::new(crate::app::TITLE).strong().size(17.0));
+                ui.separator();
+            }
+            mode_switch_ui(ui, lab.lessons.mode, actions);
+            if lab.lessons.mode == Mode::Lessons {
+                ui.separator();
+                lesson_dots_ui(ui, lab, narrow, actions);
+            }
+            ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                let help = ui
+                    .button(RichText::new(" ? ").strong())
+                    .on_hover_text("Keys (key ?)");
+                record_rect("help_button", help.rect);
+                if help.clicked() {
+                    self.help_open = !self.help_open;
+                }
+                if !narrow && ui.button("teacher notes").clicked() {
+                    self.notes_open = true;
+                }
+                if let Some(open) = sheet {
+                    let label = if *open {
+                        "▾ close controls"
+                    } else {
+                        "☰ controls"
+                    };
+                    let b = ui.button(label);
+                    record_rect("controls_toggle", b.rect);
+                    if b.clicked() {
+                        *open = !*open;
+                    }
+                }
+            });
+        });
+    }
+}
+
+fn mode_switch_ui(ui: &mut Ui, mode: Mode, actions: &mut Vec<Action>) {
+    for (m, label, tip) in [
+        (
+            Mode::Lessons,
+            "Lessons",
+            "Short guided lessons, one idea each.",
+        ),
+        (
+            Mode::Lab,
+            "Lab",
+            "The full dashboard: every control and picture (key M switches).",
+        ),
+    ] {
+        let r = ui
+            .selectable_label(mode == m, RichText::new(label).strong())
+            .on_hover_text(tip);
+        record_rect(&format!("mode_{}", m.as_str()), r.rect);
+        if r.clicked() && mode != m {
+            actions.push(Action::SetMode(m));
+        }
+    }
+}
+
+/// One button per lesson, ticked when its task is done; on a narrow screen just "n/7".
+fn lesson_dots_ui(ui: &mut Ui, lab: &Lab, narrow: bool, actions: &mut Vec<Action>) {
+    let l = &lab.lessons;
+    if narrow {
+        ui.label(format!("lesson {}/{LESSON_COUNT}", l.index + 1));
+        return;
+    }
+    for (i, lesson) in LESSONS.iter().enumerate() {
+        let text = if l.is_done(i) {
+            format!("{}✔", i + 1)
+        } else {
+            format!("{}", i + 1)
+        };
+        let r = ui
+            .selectable_label(l.index == i, text)
+            .on_hover_text(lesson.title);
+        record_rect(&format!("lesson_dot_{i}"), r.rect);
+        if r.clicked() && l.index != i {
+            actions.push(Action::SetLesson(i));
+        }
+    }
+}
+
+/// The playback bar: play/pause, one stride, reset walker and speed in the
+/// centre; "reset all" at the right end.
+pub fn playback_bar_ui(
+    ui: &mut Ui,
+    lab: &Lab,
+    reset_all: &mut ResetAllButton,
+    actions: &mut Vec<Action>,
+) {
+    let s = &lab.state;
+    ui.horizontal_centered(|ui| {
+        let width = ui.available_width();
+        let roomy = width > 600.0;
+        ui.add_space((0.5 * width - if roomy { 190.0 } else { 150.0 }).max(0.0));
+        let play = if s.playback.playing {
+            "⏸ pause"
+        } else {
+            "▶ play"
+        };
+        let b = ui
+            .button(RichText::new(play).strong())
+            .on_hover_text("Play or pause (space).");
+        record_rect("play_button", b.rect);
+        if b.clicked() {
+            actions.push(Action::TogglePlay);
+        }
+        let b = ui
+            .button("step")
+            .on_hover_text("Skip to the next stride (S).");
+        record_rect("stride_button", b.rect);
+        if b.clicked() {
+            actions.push(Action::OneStride);
+        }
+        let b = ui
+            .button("reset")
+            .on_hover_text("The walker back to its start (R).");
+        record_rect("reset_button", b.rect);
+        if b.clicked() {
+            actions.push(Action::ResetWalker);
+        }
+        let mut speed = s.playback.speed;
+        let slider = egui::Slider::new(&mut speed, settings::SPEED_RANGE)
+            .logarithmic(true)
+            .max_decimals(1)
+            .suffix("×");
+        if ui
+            .add(slider)
+            .on_hover_text("Playback speed (the physics does not change).")
+            .changed()
+        {
+            actions.push(Action::SetSpeed(speed));
+        }
+        ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+            reset_all.ui(ui, actions);
+        });
+    });
+}

@@ -1,0 +1,168 @@
+//! The open lesson: its text, the one equation, the "try this" task with the
+//! page's own tick and cues, the few controls the lesson needs, and Back/Next.
+
+use egui::{RichText, Ui};
+
+use super::lesson_controls::lesson_controls_ui;
+use crate::app::lab::Lab;
+use crate::app::lessons::{LESSON_COUNT, TaskProgress, progress};
+use crate::app::state::Action;
+use crate::app::web::status::record_rect;
+
+const DONE: egui::Color32 = egui::Color32::from_rgb(120, 210, 120);
+const TODO: egui::Color32 = egui::Color32::from_rgb(230, 190, 90);
+
+/// Draws the lesson; requests go to `actions`.
+pub fn lesson_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+    let lessons = &lab.lessons;
+    let lesson = lessons.lesson();
+    let i = lessons.index;
+    // Reading text: larger than the dashboard's.
+    let width = ui.available_width();
+    let style = ui.style_mut();
+    for (t, size) in [
+        (egui::TextStyle::Body, 15.0),
+        (egui::TextStyle::Button, 15.0),
+        (egui::TextStyle::Small, 12.5),
+    ] {
+        if let Some(f) = style.text_styles.get_mut(&t) {
+            f.size = size;
+        }
+    }
+    style.spacing.slider_width = (width - 150.0).clamp(100.0, 240.0);
+    ui.label(
+        RichText::new(format!("Lesson {} of {LESSON_COUNT}", i + 1))
+            .small()
+            .weak(),
+    );
+    ui.heading(lesson.title);
+    egui::ScrollArea::vertical()
+        .auto_shrink([false, false])
+        .max_height(ui.available_height() - 44.0)
+        .show(ui, |ui| {
+            for p in lesson.paragraphs {
+                ui.label(*p);
+                ui.add_space(4.0);
+            }
+            if let Some(eq) = lesson.equation {
+                egui::Frame::group(ui.style()).show(ui, |ui| {
+                    ui.label(RichText::new(eq).monospace());
+                });
+            }
+            ui.label(
+                RichText::new(format!("From the {}.", lesson.section))
+                    .small()
+                    .weak(),
+            );
+            ui.add_space(6.0);
+            task_ui(ui, lab, actions);
+        });
+    back_next_ui(ui, i, actions);
+}
+
+/// The task card: the task, its tick, what the page saw so far, the controls.
+fn task_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+    let lessons = &lab.lessons;
+    let done = lessons.is_done(lessons.index);
+    let card = egui::Frame::group(ui.style()).show(ui, |ui| {
+        ui.horizontal_wrapped(|ui| {
+            let (mark, color) = if done { ("✔", DONE) } else { ("☐", TODO) };
+            ui.label(RichText::new(mark).color(color).size(20.0));
+            ui.label(RichText::new(format!("Try this: {}", lessons.lesson().task)).strong());
+        });
+        for (seen, text) in cues(lessons.index, &lessons.progress) {
+            let (mark, color) = if seen {
+                ("✔", DONE)
+            } else {
+                ("·", ui.visuals().weak_text_color())
+            };
+            ui.label(RichText::new(format!("{mark} {text}")).color(color).small());
+        }
+        if done {
+            ui.label(RichText::new("Done! Go on with Next, or keep exploring.").color(DONE));
+        }
+        ui.add_space(4.0);
+        lesson_controls_ui(ui, lab, actions);
+    });
+    record_rect("lesson_task", card.response.rect.intersect(ui.clip_rect()));
+}
+
+/// Back and Next, at the bottom of the lesson.
+fn back_next_ui(ui: &mut Ui, i: usize, actions: &mut Vec<Action>) {
+    ui.separator();
+    ui.horizontal(|ui| {
+        let back = ui
+            .add_enabled(i > 0, egui::Button::new("◀ Back"))
+            .on_hover_text("The previous lesson (key B or ←).");
+        record_rect("lesson_back", back.rect);
+        if back.clicked() {
+            actions.push(Action::LessonPrev);
+        }
+        let next = ui
+            .add_enabled(i + 1 < LESSON_COUNT, egui::Button::new("Next ▶"))
+            .on_hover_text("The next lesson (key N or →).");
+        record_rect("lesson_next", next.rect);
+        if next.clicked() {
+            actions.push(Action::LessonNext);
+        }
+    });
+}
+
+/// What the page has seen for lesson `index`'s task: (seen, what).
+fn cues(index: usize, p: &TaskProgress) -> Vec<(bool, String)> {
+    let at = |s: Option<f64>| s.map_or(String::new(), |g| format!(" (γ = {g:.4} rad)"));
+    match index {
+        0 => vec![
+            (
+                p.walked_on.is_some(),
+                format!(
+                    "{} steps on one slope{}",
+                    progress::WALK_STEPS,
+                    at(p.walked_on)
+                ),
+            ),
+            (
+                p.stopped_on.is_some(),
+                format!("a slope where it stops{}", at(p.stopped_on)),
+            ),
+        ],
+        1 => vec![
+            (p.pushed_at.is_some(), "a push".to_owned()),
+            (p.recovered, "back on the cycle".to_owned()),
+        ],
+        2 => vec![(
+            p.doubling_at.is_some(),
+            format!("a period-two gait{}", at(p.doubling_at)),
+        )],
+        3 => vec![
+            (p.start_fell, "a start that falls".to_owned()),
+            (p.start_converged, "a start that converges".to_owned()),
+        ],
+        4 => vec![(
+            p.fitted_walked,
+            format!(
+                "{} steps on flat ground with the controller",
+                progress::FITTED_STEPS
+            ),
+        )],
+        5 => {
+            let e = |v: Option<f64>| v.map_or("–".to_owned(), |x| format!("{x:.4} J"));
+            vec![
+                (
+                    p.energy_max[0].is_some(),
+                    format!("potential field: energy_max {}", e(p.energy_max[0])),
+                ),
+                (
+                    p.energy_max[1].is_some(),
+                    format!("unconstrained: energy_max {}", e(p.energy_max[1])),
+                ),
+            ]
+        }
+        _ => vec![(
+            p.gain.is_some_and(|g| g > 0.0),
+            p.gain.map_or("the return rises".to_owned(), |g| {
+                format!("return gained {g:+.3}")
+            }),
+        )],
+    }
+}

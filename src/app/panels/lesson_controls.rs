@@ -1,0 +1,175 @@
+//! The few controls a lesson offers (PhET's "few controls per screen"): the
+//! slope, a push, the fit and its form, learning and σ², and the basin scan's
+//! progress. Each sends the same [`Action`] as its twin in the lab.
+
+use egui::{ProgressBar, RichText, Slider, Ui};
+
+use super::help;
+use crate::app::lab::Lab;
+use crate::app::lessons::Control;
+use crate::app::state::{Action, settings};
+use crate::app::web::status::record_rect;
+use crate::control::PolicyForm;
+
+/// The open lesson's controls.
+pub fn lesson_controls_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+    for c in lab.lessons.lesson().controls {
+        match c {
+            Control::Slope => slope_ui(ui, lab, actions),
+            Control::Push => push_ui(ui, lab, actions),
+            Control::ScanBasin => scan_ui(ui, lab),
+            Control::Form => form_ui(ui, lab, actions),
+            Control::Fit => fit_ui(ui, lab, actions),
+            Control::Learn => learn_ui(ui, lab, actions),
+            Control::Variance => variance_ui(ui, lab, actions),
+            Control::Speed => {}
+        }
+    }
+}
+
+fn slope_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+    let mut slope = lab.state.walker.params().slope;
+    let r = ui
+        .add(
+            Slider::new(&mut slope, settings::SLOPE_RANGE)
+                .text("slope γ (rad)")
+                .step_by(0.0001)
+                .max_decimals(4),
+        )
+        .on_hover_text(format!(
+            "{} Keys: [ and ] change it by 0.0005 rad.",
+            help::SLOPE
+        ));
+    record_rect("slope_slider", r.rect);
+    if r.changed() {
+        actions.push(Action::SetModel {
+            slope: Some(slope),
+            foot_mass: None,
+        });
+    }
+}
+
+fn push_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+    ui.horizontal(|ui| {
+        let b = ui
+            .button(RichText::new("push").strong())
+            .on_hover_text(format!("{} (key P)", help::PUSH));
+        record_rect("push_button", b.rect);
+        if b.clicked() {
+            actions.push(Action::Push);
+        }
+        let mut push = lab.state.push;
+        if ui
+            .add(
+                Slider::new(&mut push, settings::PUSH_RANGE)
+                    .max_decimals(2)
+                    .text("size"),
+            )
+            .on_hover_text("θ̇ ← θ̇(1 − size) at the next step; negative is a shove forward.")
+            .changed()
+        {
+            actions.push(Action::SetPush(push));
+        }
+    });
+    if lab.state.walker.push_pending() {
+        ui.label(RichText::new("the push comes at the next step…").small());
+    }
+}
+
+fn scan_ui(ui: &mut Ui, lab: &Lab) {
+    match (&lab.state.scan, &lab.res.training) {
+        (Some(job), _) => {
+            let n = job.scanned().len();
+            ui.add(
+                ProgressBar::new(n as f32 / 1281.0).text(format!("scanning: {n} of 1281 starts")),
+            );
+        }
+        (None, Some(_)) => {
+            ui.label(
+                RichText::new("Click a point in the basin map to start the walker there.").small(),
+            );
+        }
+        (None, None) => {}
+    }
+}
+
+fn form_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+    let mut form = lab.state.policy.form;
+    ui.horizontal(|ui| {
+        ui.radio_value(&mut form, PolicyForm::Pf, "potential field")
+            .on_hover_text(help::FORM_PF);
+        ui.radio_value(&mut form, PolicyForm::Unconstrained, "unconstrained")
+            .on_hover_text(help::FORM_UNCONSTRAINED);
+    });
+    if form != lab.state.policy.form {
+        actions.push(Action::SetForm(form));
+    }
+}
+
+fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+    let fit = lab.state.policy.fit.as_ref();
+    let b = ui
+        .add_enabled(
+            fit.is_none(),
+            egui::Button::new(RichText::new("Fit the controller").strong()),
+        )
+        .on_hover_text(format!("{} (key F)", help::FIT))
+        .on_disabled_hover_text("A fit is running.");
+    record_rect("fit_button", b.rect);
+    if b.clicked() {
+        actions.push(Action::Fit);
+    }
+    if let Some(job) = fit {
+        let (done, total) = job.progress();
+        let f = done as f32 / total.max(1) as f32;
+        ui.add(ProgressBar::new(f).text(format!("{}, {:.0} %", job.stage(), 100.0 * f)));
+    } else if let Some(note) = &lab.state.policy.fit_note {
+        ui.label(RichText::new(note).small());
+    }
+}
+
+fn learn_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+    let job = lab.state.learning.job.as_ref();
+    let running = job.is_some_and(|j| j.is_running());
+    let label = if running { "pause learning" } else { "Learn" };
+    let b = ui
+        .add_enabled(
+            lab.state.policy.fit.is_none(),
+            egui::Button::new(RichText::new(label).strong()),
+        )
+        .on_hover_text(format!("{} (key L)", help::LEARN))
+        .on_disabled_hover_text("Waits for the fit to finish.");
+    record_rect("learn_button", b.rect);
+    if b.clicked() {
+        actions.push(Action::ToggleLearn);
+    }
+    if let Some(j) = job {
+        let (i, n) = j.iteration();
+        ui.add(ProgressBar::new(i as f32 / n.max(1) as f32).text(format!("iteration {i} of {n}")));
+        let (now, best) = j.returns();
+        let first = j.curve().first().map_or(now, |c| c.noise_free_return);
+        ui.label(format!(
+            "return {now:.3} (started at {first:.3}, best {best:.3})"
+        ));
+    } else if lab.state.walker.policy().is_none() {
+        ui.label(RichText::new("Learn fits a controller first.").small());
+    }
+}
+
+fn variance_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+    let mut v = lab.state.learning.settings.variance();
+    let r = ui
+        .add(
+            Slider::new(&mut v, settings::VARIANCE_RANGE)
+                .logarithmic(true)
+                .text("σ²")
+                .custom_formatter(|x, _| format!("{x:.0e}")),
+        )
+        .on_hover_text(
+            "Exploration variance of the next learning run (PoWER, thesis Section 3): the size of \
+             the random changes tried each iteration.",
+        );
+    if r.changed() {
+        actions.push(Action::SetVariance(v));
+    }
+}

@@ -1,0 +1,101 @@
+//! Lessons and the lab: the scenario a lesson sets up when it opens, the
+//! evidence for its task each frame, and starting the walker from a chosen
+//! state or scanning the basin for the lesson on Fig. 2.
+
+use crate::app::jobs::ScanJob;
+use crate::app::lessons::{Lesson, LessonState, Mode, Start, progress::Observation};
+use crate::app::state::{Action, AppState, Resources, WalkerView, case_of};
+use crate::model::State;
+
+/// The actions that set up `lesson`, given the state now: its model, its
+/// controller, how the walker is drawn, and the walker playing from x0.
+pub fn scenario(lesson: &Lesson, s: &AppState) -> Vec<Action> {
+    let sc = lesson.scenario;
+    let mut out = vec![Action::Preset(sc.case)];
+    let keeps = sc.start == Start::Keep && case_of(s.walker.params()) == sc.case;
+    if !keeps {
+        out.push(Action::Passive);
+    }
+    out.push(Action::SetWalkerView(WalkerView {
+        mark_angles: sc.mark_angles,
+        exaggerate_slope: sc.exaggerate_slope,
+    }));
+    out.push(Action::ResetWalker);
+    if !s.playback.playing {
+        out.push(Action::TogglePlay);
+    }
+    out
+}
+
+/// What else opening a lesson starts: the bifurcation diagram of the
+/// stability lesson, the basin scan of the basin lesson.
+pub fn lesson_extras(lesson: &Lesson, s: &AppState, res: &Resources) -> Vec<Action> {
+    use crate::app::lessons::Plot;
+    let mut out = Vec::new();
+    if lesson.plots.contains(&Plot::Bifurcation) && s.gait.bifurcation.is_none() {
+        out.push(Action::StartBifurcation);
+    }
+    if lesson.plots.contains(&Plot::Basin) && res.training.is_none() && s.scan.is_none() {
+        out.push(Action::ScanBasin);
+    }
+    out
+}
+
+/// Starts the walker from `start` on its model and controller.
+pub fn start_from(s: &mut AppState, lessons: &mut LessonState, start: State) {
+    let policy = s.walker.policy().cloned();
+    s.walker = crate::app::walker::WalkerSim::new(*s.walker.model(), start);
+    s.walker.set_policy(policy);
+    lessons.progress.started_from();
+}
+
+/// Starts the basin scan unless the training data is there or a scan runs.
+pub fn scan_basin(s: &mut AppState, res: &Resources) {
+    if res.training.is_some() || s.scan.is_some() || s.policy.fit.is_some() {
+        return;
+    }
+    match ScanJob::start() {
+        Ok(job) => s.scan = Some(job),
+        Err(e) => s.notes.error = Some(format!("basin scan: {e}")),
+    }
+}
+
+/// One frame of the basin scan; its data becomes the fits' training data.
+pub fn scan_frame(s: &mut AppState, res: &mut Resources) {
+    if let Some(job) = &mut s.scan
+        && let Some(data) = job.step()
+    {
+        res.training = Some(data);
+        s.scan = None;
+    }
+}
+
+/// The evidence for the open lesson's task this frame.
+pub fn observe(lessons: &mut LessonState, s: &AppState) {
+    if lessons.mode != Mode::Lessons {
+        return;
+    }
+    let p = s.walker.params();
+    let job = s.learning.job.as_ref();
+    let o = Observation {
+        slope: p.slope,
+        foot_mass: p.foot_mass,
+        form: s.walker.policy().map(|p| p.form()),
+        steps: s.walker.steps(),
+        fallen: s.walker.is_fallen(),
+        heel_strikes: &[],
+        last_push_stride: None,
+        fixed_point: None,
+        attractor_period: None,
+        energy_max: s.walker.stride().map(|st| st.energy_max),
+        returns: job.and_then(|j| {
+            j.curve()
+                .first()
+                .map(|c| (c.noise_free_return, j.returns().1))
+        }),
+    };
+    let index = lessons.index;
+    if lessons.progress.observe(index, &o) && !lessons.is_done(index) {
+        lessons.mark_done();
+    }
+}

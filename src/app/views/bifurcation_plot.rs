@@ -1,0 +1,58 @@
+//! The bifurcation diagram (Garcia et al. 1998): θ at the last heel strikes
+//! after transients against the slope γ; one row of dots is a period-one gait,
+//! two rows a period-two gait. Drawn as the slopes are computed.
+
+use egui::{RichText, Ui};
+use egui_plot::{AxisHints, PlotPoints, Points, VLine};
+
+use super::plots::{RED, small_plot, tick_label};
+use crate::app::jobs::{BIFURCATION_RECORDED, BIFURCATION_TRANSIENT, Bifurcation, slope_count};
+
+/// The diagram in `height` px, with the walker's slope marked; returns the points drawn.
+pub fn bifurcation_plot_ui(ui: &mut Ui, b: Option<&Bifurcation>, slope: f64, height: f32) -> usize {
+    let Some(b) = b else {
+        ui.label("The bifurcation diagram is computed in the gait analysis section.");
+        return 0;
+    };
+    if let Err(e) = &b.tracker {
+        ui.colored_label(egui::Color32::from_rgb(240, 120, 100), e);
+        return 0;
+    }
+    let n = slope_count();
+    let title = if b.next < n {
+        format!("bifurcation: slope {}/{n}", b.next)
+    } else {
+        "bifurcation diagram".to_owned()
+    };
+    let hint = format!(
+        "Each dot is θ at one of the last {BIFURCATION_RECORDED} heel strikes after \
+         {BIFURCATION_TRANSIENT} strides: one row is a period-one gait, two rows a period-two \
+         gait. Drag to pan, Ctrl+scroll to zoom, double-click to reset."
+    );
+    ui.label(RichText::new(title)).on_hover_text(hint);
+    let pts = b.points.clone();
+    let drawn = pts.len();
+    small_plot("bifurcation", height)
+        .allow_drag(true)
+        .allow_zoom(true)
+        .allow_boxed_zoom(true)
+        .include_x(0.0)
+        .include_x(0.02)
+        // Closer tick labels than egui_plot's 60 px, so a zoomed axis keeps them.
+        .custom_x_axes(vec![
+            AxisHints::new_x()
+                .label("slope γ (rad)")
+                .formatter(tick_label)
+                .label_spacing(40.0..=55.0),
+        ])
+        .y_axis_label("θ at heel strike (rad)")
+        .show(ui, move |plot| {
+            plot.points(
+                Points::new("θ at heel strike", PlotPoints::from(pts))
+                    .radius(1.0)
+                    .color(RED),
+            );
+            plot.vline(VLine::new("the walker's slope", slope).color(egui::Color32::LIGHT_BLUE));
+        });
+    drawn
+}

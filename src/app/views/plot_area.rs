@@ -1,0 +1,138 @@
+//! The plots the layout placed, each in its own rectangle, and the tab strip
+//! when not every plot fits side by side. It keeps the policy's drawing
+//! geometry cached between frames and which tab the strip starts at.
+
+use egui::Ui;
+
+use super::basin_plot::basin_plot_ui;
+use super::bifurcation_plot::bifurcation_plot_ui;
+use super::overlay::OverlayCache;
+use super::phase_plot::{PhaseInputs, phase_plot_ui, phase_range};
+use super::plots::{self, CurveExtras};
+use super::portrait::portrait_ui;
+use super::return_map::return_map_ui;
+use crate::app::jobs::LearnJob;
+use crate::app::lab::Lab;
+use crate::app::lessons::Plot;
+use crate::app::state::{Action, Drawn, Runs};
+
+/// The plots' shared state.
+#[derive(Debug, Default)]
+pub struct PlotArea {
+    overlay: OverlayCache,
+    /// The plot the tab strip starts at.
+    pub first: usize,
+}
+
+impl PlotArea {
+    /// The tab strip over `plots`: a click brings that plot first.
+    pub fn tabs_ui(&mut self, ui: &mut Ui, plots: &[Plot]) {
+        ui.horizontal_wrapped(|ui| {
+            for (i, p) in plots.iter().enumerate() {
+                let shown = i == self.first % plots.len().max(1);
+                let r = ui.selectable_label(shown, p.label());
+                crate::app::web::status::record_rect(&format!("tab_{}", p.layout_name()), r.rect);
+                if r.clicked() {
+                    self.first = i;
+                }
+            }
+        });
+    }
+
+    /// Draws `plot` in the whole of `ui`; requests go to `actions`, counts to `drawn`.
+    pub fn plot_ui(
+        &mut self,
+        ui: &mut Ui,
+        plot: Plot,
+        lab: &Lab,
+        actions: &mut Vec<Action>,
+        drawn: &mut Drawn,
+    ) {
+        let s = &lab.state;
+        // Each plot's own height below its title row.
+        let height = ui.available_height() - ui.spacing().interact_size.y - 8.0;
+        match plot {
+            Plot::Portrait => {
+                drawn.portrait_points = portrait_ui(ui, &s.walker, s.portrait_swing, height)
+            }
+            Plot::ReturnMap => drawn.return_map_points = return_map_ui(ui, &s.walker, height),
+            Plot::Bifurcation => {
+                bifurcation_plot_ui(
+                    ui,
+                    s.gait.bifurcation.as_ref(),
+                    s.walker.params().slope,
+                    height,
+                );
+            }
+            Plot::Basin => {
+                let scanned = s.scan.as_ref().map(|j| j.scanned());
+                let points = scanned.or(lab.res.training.as_ref().map(|t| t.points.as_slice()));
+                let (_, clicked) =
+                    basin_plot_ui(ui, points.unwrap_or(&[]), s.walker.start(), height);
+                if let Some(x) = clicked {
+                    actions.push(Action::StartFrom(x));
+                }
+            }
+            Plot::Field => self.field_ui(ui, lab, height, actions, drawn),
+            Plot::Energy => {
+                let (lo, hi) = phase_range(&lab.res.reference_path);
+                let budget = self
+                    .overlay
+                    .get(s.walker.policy(), lo, hi)
+                    .and_then(|o| o.pf_budget);
+                plots::energy_plot_ui(ui, &s.walker, budget, height);
+            }
+            Plot::Torque => plots::torque_plot_ui(ui, &s.walker, height),
+            Plot::Learning => {
+                let job = s.learning.job.as_ref();
+                let curve = job.map_or(&[][..], LearnJob::curve);
+                let extras = curve_extras(job, &s.learning.runs);
+                drawn.curve_points = plots::learning_plot_ui(ui, curve, extras, height);
+            }
+        }
+    }
+
+    /// The (θ, φ) plane with the policy's τ(q) arrows and ψ contours.
+    fn field_ui(
+        &mut self,
+        ui: &mut Ui,
+        lab: &Lab,
+        height: f32,
+        actions: &mut Vec<Action>,
+        drawn: &mut Drawn,
+    ) {
+        let s = &lab.state;
+        let (lo, hi) = phase_range(&lab.res.reference_path);
+        let overlay = self.overlay.get(s.walker.policy(), lo, hi);
+        let input = PhaseInputs {
+            sim: &s.walker,
+            reference: &lab.res.reference_path,
+            overlay,
+            range: (lo, hi),
+            height,
+        };
+        let mut layers = s.layers;
+        let phase = phase_plot_ui(ui, input, &mut layers);
+        if layers != s.layers {
+            actions.push(Action::SetLayers(layers));
+        }
+        drawn.heatmap_tiles = phase.heatmap_tiles;
+        drawn.phase_arrows = phase.arrows;
+        drawn.contour_lines = phase.contour_segments;
+        drawn.trail_points = phase.trail_points;
+    }
+}
+
+/// The learning plot's band (trials of the current run) and the earlier runs.
+fn curve_extras<'a>(learn: Option<&LearnJob>, runs: &'a Runs) -> CurveExtras<'a> {
+    let band = learn.filter(|l| l.trial_count() > 1).map(|l| {
+        let returns: Vec<Vec<f64>> = l.trial_curves().into_iter().map(|t| t.returns).collect();
+        crate::learn::trials::mean_std(&returns)
+    });
+    let earlier = runs
+        .list()
+        .iter()
+        .map(|r| (r.label.as_str(), r.curve.mean.as_slice()))
+        .collect();
+    CurveExtras { band, earlier }
+}

@@ -1,0 +1,121 @@
+//! The page's layout at every screen the issue names (phone 390 × 844,
+//! tablet 1024 × 768, laptop 1280 × 720, and 1400 × 1000), in both modes,
+//! for every lesson and the lab, with the controls sheet open and closed:
+//! every region inside the viewport, no two overlapping, every plot at
+//! least 250 px wide, and the walker given real room.
+#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
+
+use limit_cycle_lab::app::layout::{MIN_PLOT_WIDTH, Plan, Rect, Want, plan};
+use limit_cycle_lab::app::lessons::{LAB_PLOTS, LESSONS, Mode, Plot};
+
+const SCREENS: [(f32, f32); 5] = [
+    (390.0, 844.0),
+    (1024.0, 768.0),
+    (1280.0, 720.0),
+    (1400.0, 1000.0),
+    (1024.0, 618.0),
+];
+
+fn regions(p: &Plan) -> Vec<(String, Rect)> {
+    let mut out = vec![
+        ("top bar".to_owned(), p.top_bar),
+        ("playback bar".to_owned(), p.bottom_bar),
+        ("walker".to_owned(), p.walker),
+    ];
+    out.extend(p.lesson.map(|r| ("lesson".to_owned(), r)));
+    out.extend(p.controls.map(|r| ("controls".to_owned(), r)));
+    out.extend(p.tabs.map(|r| ("tabs".to_owned(), r)));
+    out.extend(
+        p.plots
+            .iter()
+            .map(|(k, r)| (k.layout_name().to_owned(), *r)),
+    );
+    out
+}
+
+fn check(want: &Want<'_>) -> Plan {
+    let p = plan(want);
+    let screen = Rect::new(0.0, 0.0, want.width, want.height);
+    let all = regions(&p);
+    let what = format!(
+        "{}×{} {:?} {:?}",
+        want.width, want.height, want.mode, want.plots
+    );
+    for (name, r) in &all {
+        assert!(
+            r.inside(&screen),
+            "{name} {r:?} leaves the screen at {what}"
+        );
+        assert!(r.w > 0.0 && r.h > 0.0, "{name} is empty at {what}");
+    }
+    for (i, (a, ra)) in all.iter().enumerate() {
+        for (b, rb) in &all[i + 1..] {
+            assert!(!ra.overlaps(rb), "{a} {ra:?} overlaps {b} {rb:?} at {what}");
+        }
+    }
+    for (k, r) in &p.plots {
+        assert!(r.w >= MIN_PLOT_WIDTH, "{k:?} is {} px wide at {what}", r.w);
+        assert!(r.h >= 150.0, "{k:?} is {} px tall at {what}", r.h);
+    }
+    assert!(
+        p.walker.h >= 150.0 && p.walker.w >= 300.0,
+        "walker {:?} at {what}",
+        p.walker
+    );
+    // Tabs exactly when some plot does not fit (none while the sheet covers the plots).
+    assert!(p.plots.is_empty() || (p.plots.len() == want.plots.len()) == p.tabs.is_none());
+    p
+}
+
+#[test]
+fn every_screen_every_lesson_and_the_lab_fit_without_overlap() {
+    for (w, h) in SCREENS {
+        for lesson in &LESSONS {
+            for first in 0..lesson.plots.len() {
+                check(&Want {
+                    width: w,
+                    height: h,
+                    mode: Mode::Lessons,
+                    plots: lesson.plots,
+                    first_plot: first,
+                    sheet_open: false,
+                });
+            }
+        }
+        for sheet_open in [false, true] {
+            let p = check(&Want {
+                width: w,
+                height: h,
+                mode: Mode::Lab,
+                plots: &LAB_PLOTS,
+                first_plot: 0,
+                sheet_open,
+            });
+            assert!(p.controls.is_some() || !sheet_open || !p.narrow || p.plots.is_empty());
+        }
+    }
+}
+
+#[test]
+fn narrow_screens_stack_and_wide_ones_sit_side_by_side() {
+    let want = |w, h, mode, sheet_open| Want {
+        width: w,
+        height: h,
+        mode,
+        plots: &LAB_PLOTS,
+        first_plot: 0,
+        sheet_open,
+    };
+    let phone = plan(&want(390.0, 844.0, Mode::Lab, false));
+    assert!(
+        phone.narrow && phone.controls.is_none(),
+        "the sheet starts closed"
+    );
+    assert_eq!(phone.plots.len(), 1, "one plot at a time, with tabs");
+    let open = plan(&want(390.0, 844.0, Mode::Lab, true));
+    assert!(open.controls.is_some() && open.plots.is_empty());
+    let laptop = plan(&want(1400.0, 1000.0, Mode::Lab, false));
+    assert!(!laptop.narrow && laptop.controls.is_some());
+    assert_eq!(laptop.plots.len(), 4);
+    assert_eq!(laptop.plots[0].0, Plot::Field);
+}
