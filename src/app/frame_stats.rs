@@ -54,6 +54,11 @@ impl FrameStats {
         p95(&self.work)
     }
 
+    /// The longest of the app's work per frame over the window, ms.
+    pub fn work_max(&self) -> Option<f64> {
+        self.work.iter().copied().reduce(f64::max)
+    }
+
     /// The latest interval, ms.
     pub fn last_interval(&self) -> Option<f64> {
         self.intervals.back().copied()

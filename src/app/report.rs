@@ -84,6 +84,8 @@ pub fn status(lab: &Lab) -> Status {
             .or_else(|| sim.error().map(str::to_owned)),
         frame_ms_p95: lab.res.frames.p95(),
         work_ms_p95: lab.res.frames.work_p95(),
+        work_ms_max: lab.res.frames.work_max(),
+        wasm_memory_bytes: wasm_memory_bytes(),
         drawn: lab.res.drawn,
         notice: s.notes.notice.clone(),
         file_note: s.notes.file_note.clone(),
@@ -99,5 +101,18 @@ pub fn status(lab: &Lab) -> Status {
         workers_note: learn.and_then(|l| l.note().map(str::to_owned)),
         episodes_last_frame: learn.map(|l| l.load().0),
         layout: Default::default(),
+        plot_bounds: Default::default(),
+    }
+}
+
+/// The wasm module's linear memory, bytes (0 natively).
+fn wasm_memory_bytes() -> usize {
+    #[cfg(target_arch = "wasm32")]
+    {
+        core::arch::wasm32::memory_size(0) * 65536
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        0
     }
 }

@@ -292,6 +292,7 @@ impl eframe::App for App {
         self.lab.res.frames.work_done(frame_start, now_ms());
         let mut now = report::status(&self.lab);
         now.layout = status::take_layout();
+        now.plot_bounds = status::take_bounds();
         status::publish(now);
         self.schedule(&ctx);
     }
@@ -314,16 +315,20 @@ fn region_ui<R>(
     name: &str,
     add: impl FnOnce(&mut egui::Ui) -> R,
 ) -> R {
-    let r = egui_rect(rect);
+    let r = egui_rect(rect).intersect(ui.clip_rect());
+    status::set_clip(egui::Rect::EVERYTHING);
     status::record_rect(name, r);
+    status::set_clip(r);
     let inner = r.shrink(4.0);
     let mut child = ui.new_child(
         egui::UiBuilder::new()
             .max_rect(inner)
             .layout(egui::Layout::top_down(egui::Align::Min)),
     );
-    child.set_clip_rect(r.intersect(ui.clip_rect()));
-    add(&mut child)
+    child.set_clip_rect(r);
+    let out = add(&mut child);
+    status::set_clip(egui::Rect::EVERYTHING);
+    out
 }
 
 /// Bigger touch targets on narrow screens (at least 32 px).

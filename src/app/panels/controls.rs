@@ -172,6 +172,9 @@ fn learn_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
             actions.push(Action::OneIteration);
         }
     });
+    if crate::app::state::case_of(s.walker.params()) == crate::model::Case::Reference {
+        ui.label(RichText::new(help::NOTHING_TO_LEARN).small().color(ui.visuals().warn_fg_color));
+    }
     match job {
         None if passive => {
             ui.label(RichText::new("learn fits a policy first").small());

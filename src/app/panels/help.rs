@@ -66,3 +66,7 @@ pub const RESET_ALL_CONFIRM: &str = "Reset everything? The policy, the learning 
 /// One iteration.
 pub const ONE_ITERATION: &str = "Finishes the current PoWER iteration at once (thesis Section 3, \
     Algorithm 2) and gives the walker the updated policy.";
+/// Shown on the reference case, where learning cannot help.
+pub const NOTHING_TO_LEARN: &str = "On the reference slope the passive walker already walks its \
+    limit cycle: the fitted torques are about 1e-12 N·m and there is nothing for learning to \
+    improve (thesis Section 6.1). Choose slope-modified or mass-modified to see learning work.";

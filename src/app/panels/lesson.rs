@@ -40,6 +40,8 @@ pub fn lesson_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
         .auto_shrink([false, false])
         .max_height(ui.available_height() - 44.0)
         .show(ui, |ui| {
+            // Only what the scroll area shows counts as on screen.
+            crate::app::web::status::set_clip(ui.clip_rect());
             for p in lesson.paragraphs {
                 ui.label(*p);
                 ui.add_space(4.0);
@@ -57,6 +59,7 @@ pub fn lesson_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
             ui.add_space(6.0);
             task_ui(ui, lab, actions);
         });
+    crate::app::web::status::set_clip(ui.clip_rect());
     back_next_ui(ui, i, actions);
 }
 

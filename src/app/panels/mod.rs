@@ -42,7 +42,11 @@ impl SidePanel {
         record_rect("controls", ui.max_rect());
         egui::ScrollArea::vertical()
             .auto_shrink([false, false])
-            .show(ui, |ui| self.sections_ui(ui, lab, actions));
+            .show(ui, |ui| {
+                // Only what the scroll area shows counts as on screen.
+                crate::app::web::status::set_clip(ui.clip_rect());
+                self.sections_ui(ui, lab, actions);
+            });
     }
 
     fn sections_ui(&mut self, ui: &mut egui::Ui, lab: &Lab, actions: &mut Vec<Action>) {

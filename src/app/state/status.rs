@@ -95,6 +95,10 @@ pub struct Status {
     pub frame_ms_p95: Option<f64>,
     /// 95th percentile of the app's own work per frame (`App::ui`), ms.
     pub work_ms_p95: Option<f64>,
+    /// The longest of the app's own work per frame over the last 120 frames, ms.
+    pub work_ms_max: Option<f64>,
+    /// The wasm module's linear memory, bytes (0 natively).
+    pub wasm_memory_bytes: usize,
     /// What the plots drew.
     pub drawn: Drawn,
     /// The visible notice (ignored URL settings), if any.
@@ -123,4 +127,7 @@ pub struct Status {
     /// `[x, y, width, height]` in CSS px from the canvas' top left (browser
     /// tests click by these positions).
     pub layout: BTreeMap<String, [f32; 4]>,
+    /// The data bounds of some plots, `[x_min, x_max, y_min, y_max]`, drawn in
+    /// the plot area `layout[NAME + "_area"]` (browser tests click data points).
+    pub plot_bounds: BTreeMap<String, [f64; 4]>,
 }

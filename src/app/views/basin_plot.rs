@@ -80,6 +80,7 @@ pub fn basin_plot_ui(
             );
             plot.pointer_coordinate()
         });
+    crate::app::web::status::record_plot("basin_plot", &shown.transform);
     let clicked = shown
         .inner
         .filter(|_| shown.response.clicked())
