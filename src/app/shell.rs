@@ -293,6 +293,7 @@ impl eframe::App for App {
         let mut now = report::status(&self.lab);
         now.layout = status::take_layout();
         now.plot_bounds = status::take_bounds();
+        now.work_parts_ms = status::take_times();
         status::publish(now);
         self.schedule(&ctx);
     }
@@ -315,6 +316,7 @@ fn region_ui<R>(
     name: &str,
     add: impl FnOnce(&mut egui::Ui) -> R,
 ) -> R {
+    let t0 = now_ms();
     let r = egui_rect(rect).intersect(ui.clip_rect());
     status::set_clip(egui::Rect::EVERYTHING);
     status::record_rect(name, r);
@@ -328,6 +330,7 @@ fn region_ui<R>(
     child.set_clip_rect(r);
     let out = add(&mut child);
     status::set_clip(egui::Rect::EVERYTHING);
+    status::record_time(name, now_ms() - t0);
     out
 }
 

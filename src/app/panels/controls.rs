@@ -173,7 +173,11 @@ fn learn_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
         }
     });
     if crate::app::state::case_of(s.walker.params()) == crate::model::Case::Reference {
-        ui.label(RichText::new(help::NOTHING_TO_LEARN).small().color(ui.visuals().warn_fg_color));
+        ui.label(
+            RichText::new(help::NOTHING_TO_LEARN)
+                .small()
+                .color(ui.visuals().warn_fg_color),
+        );
     }
     match job {
         None if passive => {

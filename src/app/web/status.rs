@@ -15,6 +15,19 @@ thread_local! {
     static STATUS: RefCell<Status> = RefCell::new(Status::default());
     static LAYOUT: RefCell<BTreeMap<String, [f32; 4]>> = const { RefCell::new(BTreeMap::new()) };
     static BOUNDS: RefCell<BTreeMap<String, [f64; 4]>> = const { RefCell::new(BTreeMap::new()) };
+    static TIMES: RefCell<BTreeMap<String, f64>> = const { RefCell::new(BTreeMap::new()) };
+}
+
+/// Records how long drawing the region `name` took this frame, ms.
+pub fn record_time(name: &str, ms: f64) {
+    TIMES.with(|t| {
+        t.borrow_mut().insert(name.to_owned(), ms);
+    });
+}
+
+/// Takes this frame's region times.
+pub fn take_times() -> BTreeMap<String, f64> {
+    TIMES.with(|t| std::mem::take(&mut *t.borrow_mut()))
 }
 
 /// Records a plot's data bounds and the screen rectangle of its plot area
