@@ -71,6 +71,7 @@ pub fn status(lab: &Lab) -> Status {
         last_return: learn.map(|l| l.returns().0),
         best_return: learn.map(|l| l.returns().1),
         fitting: s.policy.fit.as_ref().map(FitJob::progress),
+        basin_scan: s.scan.as_ref().map(|j| j.progress()),
         walker: WalkerStatus {
             steps: sim.steps(),
             fallen: sim.is_fallen(),

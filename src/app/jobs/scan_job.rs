@@ -3,7 +3,7 @@
 //! its result is the training data every later fit reuses.
 
 use crate::synthesis::TrainingData;
-use crate::synthesis::training::{BasinPoint, BasinScan};
+use crate::synthesis::training::{BasinPoint, BasinScan, ScanGrid};
 
 /// Initial conditions scanned per frame (each is a 10-step passive walk).
 const PER_FRAME: usize = 24;
@@ -24,6 +24,11 @@ impl ScanJob {
             scan: Some(scan),
             reference_path,
         })
+    }
+
+    /// Start states scanned and to scan.
+    pub fn progress(&self) -> (usize, usize) {
+        (self.scanned().len(), ScanGrid::default().len())
     }
 
     /// The initial conditions scanned so far.

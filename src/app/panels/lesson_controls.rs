@@ -96,10 +96,14 @@ fn scan_ui(ui: &mut Ui, lab: &Lab) {
 fn form_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
     let mut form = lab.state.policy.form;
     ui.horizontal(|ui| {
-        ui.radio_value(&mut form, PolicyForm::Pf, "potential field")
+        let pf = ui
+            .radio_value(&mut form, PolicyForm::Pf, "potential field")
             .on_hover_text(help::FORM_PF);
-        ui.radio_value(&mut form, PolicyForm::Unconstrained, "unconstrained")
+        record_rect("form_pf", pf.rect);
+        let unc = ui
+            .radio_value(&mut form, PolicyForm::Unconstrained, "unconstrained")
             .on_hover_text(help::FORM_UNCONSTRAINED);
+        record_rect("form_unconstrained", unc.rect);
     });
     if form != lab.state.policy.form {
         actions.push(Action::SetForm(form));

@@ -87,6 +87,8 @@ pub struct Status {
     pub best_return: Option<f64>,
     /// Progress of a fit (basin scan, then least squares): (done, total) per mille.
     pub fitting: Option<(usize, usize)>,
+    /// Progress of a basin scan on its own: (scanned, total) start states.
+    pub basin_scan: Option<(usize, usize)>,
     /// The walker.
     pub walker: WalkerStatus,
     /// The last error message, if any.

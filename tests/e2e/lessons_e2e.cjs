@@ -1,0 +1,192 @@
+// End-to-end test of the lessons, as a student would take them: a fresh page
+// opens lesson 1 (index 0); each lesson's task is done with clicks, keys and
+// the basin map (not with commands), and the page ticks it; progress survives
+// a reload. Then every screen (phone, tablet, laptop, desktop) in both modes:
+// the layout inside the viewport with nothing overlapping, no plot under
+// 250 px, touch targets of 32 px on the phone, the controls sheet, the keys
+// overlay and the teacher notes; screenshots of each in OUT_DIR.
+//
+//   node tests/e2e/lessons_e2e.cjs http://127.0.0.1:PORT/ OUT_DIR
+'use strict';
+
+const fs = require('fs');
+const {
+  SCREENS, makeChecker, launch, status, waitStatus, clickLayout, clickData, shot, newPage,
+  layoutProblems, writeFigures,
+} = require('./lib.cjs');
+
+const [base, outDir] = process.argv.slice(2);
+if (!base || !outDir) {
+  console.error('usage: node tests/e2e/lessons_e2e.cjs BASE_URL OUT_DIR');
+  process.exit(2);
+}
+fs.mkdirSync(outDir, { recursive: true });
+const counts = makeChecker();
+const { check } = counts;
+const figures = {};
+
+async function press(page, key, times) {
+  for (let i = 0; i < times; i += 1) {
+    await page.keyboard.press(key);
+    await page.waitForTimeout(40);
+  }
+}
+
+async function clicks(page, name, times) {
+  for (let i = 0; i < times; i += 1) {
+    await clickLayout(page, check, name);
+    await page.waitForTimeout(60);
+  }
+}
+
+async function taskDone(page, what, limitMs) {
+  const w = await waitStatus(page, check, what, limitMs, (x) => x.lesson && x.lesson.task_done);
+  if (w.ok) check(true, what, `after ${w.ms} ms`);
+  return w;
+}
+
+async function nextLesson(page, id) {
+  await clickLayout(page, check, 'lesson_next');
+  const w = await waitStatus(page, check, `lesson ${id} opens`, 10000, (x) => x.lesson && x.lesson.id === id);
+  return w.s;
+}
+
+async function lessonsAsAStudent(browser, errors) {
+  const { page, context } = await newPage(browser, base, errors);
+  let s = await status(page);
+  check(s.mode === 'lessons' && s.lesson && s.lesson.index === 0 && s.lesson.count === 7,
+    'a fresh page opens lesson 1 (index 0) of 7', JSON.stringify(s.lesson));
+  check(s.param === 'passive' && s.case === 'reference', 'lesson 1: the passive walker on the reference slope', `${s.param} ${s.case}`);
+  // Lesson 1: 20 steps on one slope, then a slope on which it stops.
+  await clicks(page, 'stride_button', 21);
+  check(!(await status(page)).lesson.task_done, 'walking alone is half of lesson 1');
+  await page.mouse.click(700, 300);
+  await press(page, 'BracketLeft', 18);
+  s = await status(page);
+  check(s.slope < 0, 'keys [ lower the slope', s.slope);
+  await clicks(page, 'stride_button', 6);
+  await taskDone(page, 'lesson 1: walks 20 steps, then stops uphill', 10000);
+  await shot(browser, page, check, outDir, 'lesson-1-done');
+
+  // Lesson 2: push, and back on the cycle.
+  s = await nextLesson(page, 'limit-cycle');
+  check(s.drawn.portrait_points > 0, 'lesson 2 draws the phase portrait', s.drawn.portrait_points);
+  await clickLayout(page, check, 'push_button');
+  await clicks(page, 'stride_button', 10);
+  await taskDone(page, 'lesson 2: pushed, it returns to the cycle', 20000);
+
+  // Lesson 3: the slope where period one is lost.
+  s = await nextLesson(page, 'stability');
+  check(s.drawn.return_map_points > 0, 'lesson 3 draws the return map', s.drawn.return_map_points);
+  await page.mouse.click(700, 300);
+  await press(page, 'BracketRight', 22);
+  await taskDone(page, 'lesson 3: a period-two gait near γ ≈ 0.015', 20000);
+  await shot(browser, page, check, outDir, 'lesson-3-period-two');
+
+  // Lesson 4: starts from the basin map, one that falls and one that converges.
+  await nextLesson(page, 'basin');
+  await waitStatus(page, check, 'the basin is scanned', 60000, (x) => x.plot_bounds && x.plot_bounds.basin_plot
+    && x.basin_scan === null);
+  for (const [x, y] of [[0.1, -0.68], [0.2, -0.38], [0.1, -0.38], [0.2, -0.68]]) {
+    await clickData(page, check, 'basin_plot', x, y);
+    await clicks(page, 'stride_button', 10);
+    if ((await status(page)).walker.fallen) break;
+  }
+  await clickData(page, check, 'basin_plot', 0.1534, -0.4942);
+  await clicks(page, 'stride_button', 12);
+  await taskDone(page, 'lesson 4: a start that falls and one that converges', 20000);
+  await shot(browser, page, check, outDir, 'lesson-4-basin');
+
+  // Lesson 5: fit on flat ground, and walk.
+  await nextLesson(page, 'controller');
+  await clickLayout(page, check, 'fit_button');
+  await waitStatus(page, check, 'lesson 5: the fit finishes', 90000, (x) => x.fitting === null && x.param !== 'passive');
+  await clicks(page, 'stride_button', 11);
+  await taskDone(page, 'lesson 5: the fitted walker walks on flat ground', 10000);
+  await shot(browser, page, check, outDir, 'lesson-5-fitted');
+
+  // Lesson 6: both forms' energy bound.
+  await nextLesson(page, 'potential-field');
+  await clicks(page, 'stride_button', 2);
+  await clickLayout(page, check, 'form_unconstrained');
+  await clickLayout(page, check, 'fit_button');
+  await waitStatus(page, check, 'lesson 6: the unconstrained fit finishes', 90000,
+    (x) => x.fitting === null && x.param === 'unconstrained');
+  await clicks(page, 'stride_button', 2);
+  await taskDone(page, 'lesson 6: both forms compared', 10000);
+
+  // Lesson 7: learning raises the return.
+  await nextLesson(page, 'learning');
+  await clickLayout(page, check, 'learn_button');
+  const w = await taskDone(page, 'lesson 7: learning raised the return', 180000);
+  if (w.ok) figures.lesson7_iterations = w.s.iteration;
+  await shot(browser, page, check, outDir, 'lesson-7-learned');
+
+  // Progress is kept across reloads.
+  await page.reload();
+  await page.waitForFunction(() => window.wasmBindings && JSON.parse(window.wasmBindings.lcl_status()).ready);
+  s = await status(page);
+  check(s.mode === 'lessons' && s.lesson.index === 6 && s.lesson.task_done, 'after a reload: lesson 7, ticked', JSON.stringify(s.lesson));
+  await context.close();
+}
+
+// Every screen in both modes.
+async function screens(browser, errors) {
+  for (const sc of SCREENS) {
+    const viewport = { width: sc.width, height: sc.height };
+    for (const q of ['?lesson=0', '?lesson=1', '?lesson=2', '?lesson=3', '?lesson=6', '?mode=lab']) {
+      const { page, context } = await newPage(browser, base + q, errors, viewport);
+      await page.waitForTimeout(1500);
+      const s = await status(page);
+      const problems = layoutProblems(s, sc.width, sc.height);
+      check(problems.length === 0, `${sc.name} ${q}: layout inside the viewport, no overlap, plots ≥ 250 px`, problems.join('; '));
+      await shot(browser, page, check, outDir, `screen-${sc.name}-${q.slice(1).replace('=', '-')}`);
+      if (sc.width < 900) {
+        const small = ['play_button', 'stride_button', 'reset_button', 'help_button', 'mode_lab', 'mode_lessons',
+          'lesson_next', 'lesson_back'].filter((n) => s.layout[n] && s.layout[n][3] < 31.5);
+        check(small.length === 0, `${sc.name} ${q}: touch targets at least 32 px`, small.join(', '));
+      }
+      if (q === '?mode=lab' && sc.width < 900) {
+        check(s.layout.controls === undefined, `${sc.name}: the controls sheet starts closed`);
+        await clickLayout(page, check, 'controls_toggle');
+        const w = await waitStatus(page, check, `${sc.name}: the controls sheet opens`, 5000, (x) => x.layout.controls !== undefined);
+        const open = layoutProblems(w.s, sc.width, sc.height);
+        check(open.length === 0, `${sc.name}: the open sheet overlaps nothing`, open.join('; '));
+        await shot(browser, page, check, outDir, `screen-${sc.name}-lab-controls`);
+      }
+      if (sc.name === 'desktop' && q === '?lesson=1') {
+        await clickLayout(page, check, 'help_button');
+        await page.waitForTimeout(500);
+        await shot(browser, page, check, outDir, 'keys-overlay');
+        await page.keyboard.press('Escape');
+      }
+      await context.close();
+    }
+  }
+}
+
+async function main() {
+  const browser = await launch();
+  const errors = [];
+  await lessonsAsAStudent(browser, errors);
+  await screens(browser, errors);
+  // A lesson index out of range is refused with a notice, not clamped.
+  const bad = await newPage(browser, base + '?lesson=9', errors);
+  const s = await status(bad.page);
+  check(typeof s.notice === 'string' && s.notice.includes('lesson 9') && s.lesson.index === 0,
+    '?lesson=9 is refused with a notice', s.notice);
+  await bad.context.close();
+  check(errors.length === 0, 'no console errors', errors.slice(0, 5).join(' | '));
+  writeFigures(outDir, 'lessons', figures);
+  await browser.close();
+  if (counts.failures > 0) {
+    console.error(`${counts.failures} lessons e2e check(s) failed; screenshots in ${outDir}`);
+    process.exit(1);
+  }
+  console.log(`all lessons e2e checks passed; screenshots in ${outDir}`);
+}
+
+main().catch((e) => {
+  console.error(e);
+  process.exit(1);
+});

@@ -1,0 +1,174 @@
+// Helpers shared by the end-to-end tests (Node + playwright-core driving
+// Debian's Chromium against the built site): the app's hooks, waiting on its
+// status, clicking where it drew something, screenshots that must not be blank.
+'use strict';
+
+const fs = require('fs');
+const path = require('path');
+const { chromium } = require(path.join(__dirname, '..', '..', 'node_modules', 'playwright-core'));
+
+const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+
+/// The screens the page must work on.
+const SCREENS = [
+  { name: 'phone', width: 390, height: 844 },
+  { name: 'tablet', width: 1024, height: 768 },
+  { name: 'laptop', width: 1280, height: 720 },
+  { name: 'desktop', width: 1400, height: 1000 },
+];
+
+function makeChecker() {
+  const state = { failures: 0 };
+  state.check = (ok, what, detail) => {
+    console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail === undefined ? '' : ': ' + detail}`);
+    if (!ok) state.failures += 1;
+    return ok;
+  };
+  return state;
+}
+
+async function launch() {
+  return chromium.launch({ executablePath: '/usr/bin/chromium', args: ARGS });
+}
+
+async function status(page) {
+  return JSON.parse(await page.evaluate(() => window.wasmBindings.lcl_status()));
+}
+
+async function command(page, json) {
+  return page.evaluate((j) => window.wasmBindings.lcl_command(j), JSON.stringify(json));
+}
+
+// Polls lcl_status() until `done(s)`; returns { ok, s, ms }.
+async function waitStatus(page, check, what, limitMs, done) {
+  const t0 = Date.now();
+  let s = await status(page);
+  while (!done(s)) {
+    if (Date.now() - t0 > limitMs) {
+      check(false, what, `not within ${limitMs} ms; status ${JSON.stringify(s).slice(0, 600)}`);
+      return { ok: false, s };
+    }
+    await page.waitForTimeout(100);
+    s = await status(page);
+  }
+  return { ok: true, s, ms: Date.now() - t0 };
+}
+
+function center(rect) {
+  return { x: rect[0] + rect[2] / 2, y: rect[1] + rect[3] / 2 };
+}
+
+async function clickLayout(page, check, name) {
+  const s = await status(page);
+  const r = s.layout[name];
+  if (!check(Array.isArray(r), `layout has ${name}`, Object.keys(s.layout).join(','))) return false;
+  const c = center(r);
+  await page.mouse.click(c.x, c.y);
+  return true;
+}
+
+// Clicks the data point (x, y) of plot `name` (its bounds and plot area in the status).
+async function clickData(page, check, name, x, y) {
+  const s = await status(page);
+  const b = s.plot_bounds[name];
+  const a = s.layout[`${name}_area`];
+  if (!check(b && a, `plot ${name} reports its bounds`, JSON.stringify(Object.keys(s.plot_bounds)))) return false;
+  const px = a[0] + ((x - b[0]) / (b[1] - b[0])) * a[2];
+  const py = a[1] + (1 - (y - b[2]) / (b[3] - b[2])) * a[3];
+  await page.mouse.click(px, py);
+  return true;
+}
+
+// Pixel statistics of a PNG, decoded by the browser in a blank page: the
+// WebGL canvas' own toDataURL is blank (the drawing buffer is not preserved).
+async function pixelStats(browser, png) {
+  const p = await browser.newPage();
+  const stats = await p.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = 'data:image/png;base64,' + b64;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const g = c.getContext('2d');
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    const n = d.length / 4;
+    let sum = 0, sum2 = 0;
+    const colours = new Set();
+    for (let i = 0; i < d.length; i += 4) {
+      const v = (d[i] + d[i + 1] + d[i + 2]) / 3;
+      sum += v;
+      sum2 += v * v;
+      if (colours.size < 5000) colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+    }
+    const mean = sum / n;
+    return { width: c.width, height: c.height, mean, std: Math.sqrt(sum2 / n - mean * mean), colours: colours.size };
+  }, png.toString('base64'));
+  await p.close();
+  return stats;
+}
+
+async function shot(browser, page, check, outDir, name, rect) {
+  const clip = rect ? { x: rect[0], y: rect[1], width: Math.max(1, rect[2]), height: Math.max(1, rect[3]) } : undefined;
+  const file = path.join(outDir, `${name}.png`);
+  const png = await page.screenshot({ path: file, clip });
+  const st = await pixelStats(browser, png);
+  check(st.std > 4 && st.colours > 16, `screenshot ${name} is not blank`, `std ${st.std.toFixed(1)}, ${st.colours} colours`);
+  return st;
+}
+
+async function newPage(browser, url, errors, viewport) {
+  const context = await browser.newContext({ viewport: viewport || { width: 1400, height: 1000 }, acceptDownloads: true });
+  const page = await context.newPage();
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  const t0 = Date.now();
+  await page.goto(url);
+  await page.waitForFunction(
+    () => window.wasmBindings && JSON.parse(window.wasmBindings.lcl_status()).ready,
+    null,
+    { timeout: 60000 },
+  );
+  return { page, context, readyMs: Date.now() - t0 };
+}
+
+// The regions of the layout that must lie inside the viewport and not overlap.
+const REGIONS = ['top_bar', 'playback_bar', 'lesson', 'controls', 'walker', 'plot_tabs',
+  'portrait_plot', 'return_map_plot', 'bifurcation_plot', 'basin_plot', 'phase_plot',
+  'energy_plot', 'torque_plot', 'learning_plot'];
+const PLOTS = REGIONS.filter((r) => r.endsWith('_plot'));
+
+// Checks the layout of a status against the viewport; returns the problems.
+function layoutProblems(s, width, height) {
+  const out = [];
+  const rects = REGIONS.filter((n) => s.layout[n]).map((n) => [n, s.layout[n]]);
+  for (const [n, r] of Object.entries(s.layout)) {
+    if (r[0] < -0.5 || r[1] < -0.5 || r[0] + r[2] > width + 0.5 || r[1] + r[3] > height + 0.5) {
+      out.push(`${n} ${JSON.stringify(r)} leaves the ${width}×${height} viewport`);
+    }
+  }
+  for (let i = 0; i < rects.length; i += 1) {
+    for (let j = i + 1; j < rects.length; j += 1) {
+      const [a, ra] = rects[i];
+      const [b, rb] = rects[j];
+      const overlap = ra[0] < rb[0] + rb[2] - 0.5 && rb[0] < ra[0] + ra[2] - 0.5
+        && ra[1] < rb[1] + rb[3] - 0.5 && rb[1] < ra[1] + ra[3] - 0.5;
+      if (overlap) out.push(`${a} ${JSON.stringify(ra)} overlaps ${b} ${JSON.stringify(rb)}`);
+    }
+  }
+  for (const n of PLOTS) {
+    if (s.layout[n] && s.layout[n][2] < 250) out.push(`${n} is ${s.layout[n][2].toFixed(0)} px wide`);
+  }
+  return out;
+}
+
+function writeFigures(outDir, name, figures) {
+  fs.writeFileSync(path.join(outDir, `${name}.json`), JSON.stringify(figures, null, 2) + '\n');
+}
+
+module.exports = {
+  SCREENS, makeChecker, launch, status, command, waitStatus, clickLayout, clickData, shot,
+  newPage, layoutProblems, writeFigures, pixelStats,
+};
