@@ -105,28 +105,78 @@ impl Overlay {
     }
 }
 
-/// The overlay of the last policy seen, recomputed only when the policy changes.
+/// While the policy keeps changing (learning), the overlay is rebuilt at
+/// most this often, ms; a still policy is drawn as it is at once.
+const REBUILD_EVERY_MS: f64 = 500.0;
+
+/// What an overlay was computed for: the policy's form and weights, its basis
+/// (by identity: copies share it) and the plot's box.
+#[derive(Clone, Debug, PartialEq)]
+struct Key {
+    form: crate::control::PolicyForm,
+    weights: Vec<f64>,
+    basis: usize,
+    lo: [f64; 2],
+    hi: [f64; 2],
+}
+
+impl Key {
+    fn of(policy: &Policy, lo: [f64; 2], hi: [f64; 2]) -> Self {
+        Self {
+            form: policy.form(),
+            weights: policy.weights().to_vec(),
+            basis: std::ptr::from_ref(policy.basis()) as usize,
+            lo,
+            hi,
+        }
+    }
+
+    fn matches(&self, policy: &Policy, lo: [f64; 2], hi: [f64; 2]) -> bool {
+        self.form == policy.form()
+            && self.basis == std::ptr::from_ref(policy.basis()) as usize
+            && self.lo == lo
+            && self.hi == hi
+            && self.weights == policy.weights()
+    }
+}
+
+/// The overlay of the last policy seen: rebuilt when the policy changes,
+/// but while it changes every few milliseconds (learning), at most every
+/// [`REBUILD_EVERY_MS`].
 #[derive(Debug, Default)]
 pub struct OverlayCache {
-    key: Option<(Policy, [f64; 2], [f64; 2])>,
+    key: Option<Key>,
     overlay: Option<Overlay>,
+    built_ms: f64,
 }
 
 impl OverlayCache {
-    /// The overlay of `policy` over `lo`..`hi` (`None` without a policy).
-    pub fn get(&mut self, policy: Option<&Policy>, lo: [f64; 2], hi: [f64; 2]) -> Option<&Overlay> {
+    /// The overlay of `policy` over `lo`..`hi` (`None` without a policy) at
+    /// time `now_ms`.
+    pub fn get(
+        &mut self,
+        policy: Option<&Policy>,
+        lo: [f64; 2],
+        hi: [f64; 2],
+        now_ms: f64,
+    ) -> Option<&Overlay> {
         let Some(policy) = policy else {
             self.key = None;
             self.overlay = None;
             return None;
         };
-        let fresh = self
-            .key
-            .as_ref()
-            .is_some_and(|(p, a, b)| p == policy && *a == lo && *b == hi);
-        if !fresh {
+        let key = self.key.as_ref();
+        let fresh = key.is_some_and(|k| k.matches(policy, lo, hi));
+        // The same basis with other weights: a recent overlay stands in for a while.
+        let recent = key.is_some_and(|k| {
+            k.form == policy.form()
+                && k.basis == std::ptr::from_ref(policy.basis()) as usize
+                && (now_ms - self.built_ms).abs() < REBUILD_EVERY_MS
+        });
+        if !fresh && !recent {
             self.overlay = Some(Overlay::compute(policy, lo, hi));
-            self.key = Some((policy.clone(), lo, hi));
+            self.key = Some(Key::of(policy, lo, hi));
+            self.built_ms = now_ms;
         }
         self.overlay.as_ref()
     }

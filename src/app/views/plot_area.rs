@@ -76,9 +76,10 @@ impl PlotArea {
             Plot::Field => self.field_ui(ui, lab, height, actions, drawn),
             Plot::Energy => {
                 let (lo, hi) = phase_range(&lab.res.reference_path);
+                let now = (lab.res.clock)();
                 let budget = self
                     .overlay
-                    .get(s.walker.policy(), lo, hi)
+                    .get(s.walker.policy(), lo, hi, now)
                     .and_then(|o| o.pf_budget);
                 plots::energy_plot_ui(ui, &s.walker, budget, height);
             }
@@ -103,7 +104,9 @@ impl PlotArea {
     ) {
         let s = &lab.state;
         let (lo, hi) = phase_range(&lab.res.reference_path);
-        let overlay = self.overlay.get(s.walker.policy(), lo, hi);
+        let overlay = self
+            .overlay
+            .get(s.walker.policy(), lo, hi, (lab.res.clock)());
         let input = PhaseInputs {
             sim: &s.walker,
             reference: &lab.res.reference_path,
