@@ -1,0 +1,172 @@
+// End-to-end test of the page against hostile but realistic input (issue
+// "Reliability"): lcl_command called with things that are not strings, link
+// queries of 12,500 unknown keys or one key of 1 MB, a 2000-centre policy
+// file imported while the page stays responsive, and a soak of about a minute
+// of learning in which wasm memory and the JS heap do not grow after warm-up.
+//
+//   node tests/e2e/robust_e2e.cjs http://127.0.0.1:PORT/ OUT_DIR
+'use strict';
+
+const fs = require('fs');
+const { chromium } = require('../../node_modules/playwright-core');
+const {
+  makeChecker, status, waitStatus, clickLayout, newPage, writeFigures,
+} = require('./lib.cjs');
+
+const [base, outDir] = process.argv.slice(2);
+if (!base || !outDir) {
+  console.error('usage: node tests/e2e/robust_e2e.cjs BASE_URL OUT_DIR');
+  process.exit(2);
+}
+fs.mkdirSync(outDir, { recursive: true });
+const counts = makeChecker();
+const { check } = counts;
+const figures = {};
+const SOAK_MS = Number(process.env.LCL_SOAK_MS || 60000);
+
+async function commandsThatAreNotStrings(browser, errors) {
+  const { page, context } = await newPage(browser, base + '?mode=lab', errors);
+  const answers = await page.evaluate(() => {
+    const out = [];
+    for (const v of [123, true, { action: 'learn' }, undefined, null, ['x']]) {
+      try {
+        out.push(String(window.wasmBindings.lcl_command(v)));
+      } catch (e) {
+        out.push(`threw ${e}`);
+      }
+    }
+    return out;
+  });
+  check(answers.every((a) => a.startsWith('lcl_command expects a JSON string')),
+    'lcl_command with a number, a boolean, an object, undefined, null or an array answers with a message',
+    answers.join(' | '));
+  const s = await status(page);
+  check(s.ready && s.error === null, 'the page keeps running after them', s.error);
+  await context.close();
+}
+
+async function hugeQueries(browser, errors) {
+  const many = '?' + Array.from({ length: 12500 }, (_, i) => `k${i}=1`).join('&');
+  const oneKey = '?' + 'x'.repeat(1 << 20) + '=1';
+  for (const [what, q] of [['12,500 unknown keys', many], ['a key of 1 MB', oneKey]]) {
+    const { page, context } = await newPage(browser, base + q, errors);
+    const s = await status(page);
+    check(typeof s.notice === 'string' && s.notice.length < 700,
+      `a link with ${what} gives a short notice`, `${s.notice ? s.notice.length : 'no'} characters`);
+    figures[`notice_chars_${what.replace(/[^a-z0-9]+/gi, '_')}`] = s.notice ? s.notice.length : null;
+    await context.close();
+  }
+}
+
+// A PF policy file of `n` random centres inside the model's reach.
+function bigPolicy(n) {
+  let seed = 12345;
+  const rnd = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed / 2147483648; };
+  const centers = Array.from({ length: n }, () => [-0.6 + 1.2 * rnd(), -1.2 + 2.4 * rnd()]);
+  return JSON.stringify({
+    format: 'limit-cycle-lab/policy', version: 1, param: 'pf',
+    model: { slope: 0.0, foot_mass: 0.001, leg_length: 1.0, hip_mass: 1.0, gravity: 10.0 },
+    centers, radius_scale: 5.729577951308232, weights: centers.map(() => 0.0),
+    provenance: { case: 'custom' },
+  });
+}
+
+async function bigImportStaysResponsive(browser, errors) {
+  const { page, context } = await newPage(browser, base + '?mode=lab&workers=0', errors);
+  await clickLayout(page, check, 'files_header');
+  await waitStatus(page, check, 'files section opens', 5000, (x) => x.layout.import_policy_button !== undefined);
+  await page.waitForTimeout(1500);
+  const text = bigPolicy(2000);
+  const [chooser] = await Promise.all([
+    page.waitForEvent('filechooser', { timeout: 10000 }),
+    clickLayout(page, check, 'import_policy_button'),
+  ]);
+  const t0 = Date.now();
+  await chooser.setFiles({ name: 'big.json', mimeType: 'application/json', buffer: Buffer.from(text) });
+  // The page answers lcl_status() all along, and the file is answered within a second.
+  let longest = 0;
+  let answered = null;
+  while (Date.now() - t0 < 10000) {
+    const t = Date.now();
+    const s = await status(page);
+    longest = Math.max(longest, Date.now() - t);
+    if (s.file_note && s.file_note.includes('big.json')) {
+      answered = { ms: Date.now() - t0, note: s.file_note, workMax: s.work_ms_max };
+      break;
+    }
+    await page.waitForTimeout(20);
+  }
+  check(answered !== null && answered.ms < 1000, 'a 2000-centre policy file is answered within 1 s', JSON.stringify(answered));
+  check(answered !== null && answered.workMax !== null && answered.workMax <= 50,
+    'importing it blocks no frame for more than ~50 ms', answered && `${answered.workMax} ms`);
+  check(longest < 1000, 'lcl_status() is answered throughout', `${longest} ms at most`);
+  figures.import_2000_centres_ms = answered && answered.ms;
+  figures.import_2000_centres_longest_frame_work_ms = answered && answered.workMax;
+  await context.close();
+}
+
+async function soak(errors) {
+  const browser = await chromium.launch({
+    executablePath: '/usr/bin/chromium',
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync',
+      '--enable-precise-memory-info', '--js-flags=--expose-gc'],
+  });
+  const { page, context } = await newPage(browser, base + '?case=slope-modified&param=pf&iterations=500&autostart=learn', errors);
+  await waitStatus(page, check, 'soak: learning starts', 90000, (x) => x.learning && x.iteration >= 2);
+  const sample = async () => {
+    const s = await status(page);
+    const heap = await page.evaluate(() => { if (window.gc) window.gc(); return performance.memory.usedJSHeapSize; });
+    return { t: Date.now(), wasm: s.wasm_memory_bytes, heap, iteration: s.iteration };
+  };
+  const samples = [];
+  const t0 = Date.now();
+  while (Date.now() - t0 < SOAK_MS) {
+    await page.waitForTimeout(2000);
+    samples.push(await sample());
+  }
+  const warm = samples.filter((x) => x.t - t0 >= SOAK_MS / 3);
+  const first = warm[0];
+  const last = warm[warm.length - 1];
+  const minHeap = (xs) => Math.min(...xs.map((x) => x.heap));
+  const early = minHeap(warm.slice(0, 3));
+  const late = minHeap(warm.slice(-3));
+  figures.soak = {
+    seconds: SOAK_MS / 1000, iterations: last.iteration - samples[0].iteration,
+    wasm_bytes_after_warmup: first.wasm, wasm_bytes_end: last.wasm,
+    js_heap_after_warmup: early, js_heap_end: late,
+  };
+  check(last.iteration > first.iteration, 'soak: learning ran all along', `${first.iteration} → ${last.iteration}`);
+  check(last.wasm === first.wasm, 'soak: wasm memory does not grow after warm-up', `${first.wasm} → ${last.wasm} bytes`);
+  // After a forced GC the heap's floor may wander by a little; a leak per iteration would not.
+  check(late <= early * 1.05 + 512 * 1024, 'soak: the JS heap does not grow after warm-up', `${early} → ${late} bytes`);
+  await context.close();
+  await browser.close();
+}
+
+async function main() {
+  const browser = await chromium.launch({
+    executablePath: '/usr/bin/chromium',
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  });
+  const errors = [];
+  await commandsThatAreNotStrings(browser, errors);
+  await hugeQueries(browser, errors);
+  await bigImportStaysResponsive(browser, errors);
+  await browser.close();
+  await soak(errors);
+  check(errors.length === 0, 'no console errors', errors.slice(0, 5).join(' | '));
+  writeFigures(outDir, 'robust', figures);
+  console.log(`figures: ${JSON.stringify(figures)}`);
+  if (counts.failures > 0) {
+    console.error(`${counts.failures} robustness e2e check(s) failed`);
+    process.exit(1);
+  }
+  console.log('all robustness e2e checks passed');
+}
+
+main().catch((e) => {
+  console.error(e);
+  process.exit(1);
+});
