@@ -14,7 +14,7 @@ mod imports;
 use imports::{Tree, cycles, layer_violations};
 
 /// The core's layers, lowest first (as declared in `src/lib.rs`).
-const LAYERS: [&str; 10] = [
+const LAYERS: [&str; 11] = [
     "math",
     "linalg",
     "model",
@@ -25,6 +25,7 @@ const LAYERS: [&str; 10] = [
     "synthesis",
     "benchmark",
     "learn",
+    "prelude",
 ];
 
 fn source_tree() -> Tree {
@@ -124,10 +125,10 @@ fn files_and_functions_are_short() {
                 continue;
             }
             let close = format!("{indent}}}");
-            if let Some(end) = lines[i + 1..].iter().position(|m| *m == close) {
-                if end + 2 > MAX_FN_LINES {
-                    long.push(format!("{rel}:{}: a function of {} lines", i + 1, end + 2));
-                }
+            if let Some(end) = lines[i + 1..].iter().position(|m| *m == close)
+                && end + 2 > MAX_FN_LINES
+            {
+                long.push(format!("{rel}:{}: a function of {} lines", i + 1, end + 2));
             }
         }
     }

@@ -255,7 +255,7 @@ fn policy_file_round_trip_and_clear_errors() {
     assert_eq!(back.policy().expect("valid"), policy);
     assert!(text.contains("\"format\": \"limit-cycle-lab/policy\""));
 
-    let err = |t: &str| PolicyFile::from_json(t).expect_err("must fail");
+    let err = |t: &str| PolicyFile::from_json(t).expect_err("must fail").to_string();
     assert!(err(&text[..text.len() / 2]).contains("EOF"));
     assert!(err(&text.replace("\"version\": 1", "\"version\": 7")).contains("version"));
     assert!(
@@ -303,7 +303,7 @@ fn fitted_limit_cycles_are_found_at_tight_tolerances() {
 fn centres_far_out_for_their_scale_are_an_error() {
     // The fast sums store s·c and pad far beyond it (a tampered policy file).
     let err = RbfBasis::new(vec![[1.0, 1.0]], 1e9).expect_err("too far out");
-    assert!(err.contains("from the origin"), "{err}");
+    assert!(err.to_string().contains("from the origin"), "{err}");
 }
 
 #[test]
@@ -320,7 +320,7 @@ fn a_basis_too_wide_for_the_fine_index_gets_the_coarse_one() {
 fn a_basis_too_wide_for_its_index_is_an_error_not_an_allocation() {
     // Two centres a million support radii apart (e.g. from a tampered policy file).
     let err = RbfBasis::new(vec![[0.0, 0.0], [1e4, 1e4]], 100.0).expect_err("too wide");
-    assert!(err.contains("too wide"), "{err}");
+    assert!(err.to_string().contains("too wide"), "{err}");
     // The thesis' basis is far from the limit.
     assert!(RbfBasis::new(vec![[0.0, 0.0], [0.5, 1.0]], 5.73).is_ok());
 }

@@ -100,3 +100,45 @@ proptest! {
         }
     }
 }
+
+/// Centres drawn over a square of `side` support radii, and a point among them.
+fn random_basis() -> impl Strategy<Value = (Vec<[f64; 2]>, f64, [f64; 2])> {
+    (1usize..300, 0.5f64..30.0, 0.02f64..0.5).prop_flat_map(|(n, side, radius)| {
+        let coordinate = -side * radius..side * radius;
+        (
+            prop::collection::vec([coordinate.clone(), coordinate.clone()], n),
+            Just(1.0 / radius),
+            [coordinate.clone(), coordinate],
+        )
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    #[test]
+    fn the_index_finds_exactly_the_centres_whose_support_holds_q((centers, scale, q) in random_basis()) {
+        let r = |c: &[f64; 2]| scale * (q[0] - c[0]).hypot(q[1] - c[1]);
+        // Off the supports' edges, where the two roundings of r may disagree.
+        prop_assume!(centers.iter().all(|c| (r(c) - 1.0).abs() > 1e-9));
+        let basis = RbfBasis::new(centers.clone(), scale).expect("basis");
+        let expected: Vec<usize> = (0..centers.len()).filter(|&j| r(&centers[j]) < 1.0).collect();
+        let mut found = Vec::new();
+        basis.for_each_active(q, |a| found.push(a.index));
+        prop_assert_eq!(&found, &expected);
+        // The sorted runs of the fast sums cover the same centres: with weight
+        // j on centre j, τ_θ is the f-weighted mean index.
+        let n = centers.len();
+        let weights: Vec<f64> = (0..2 * n).map(|j| (j % n) as f64).collect();
+        let p = Policy::new(PolicyForm::Unconstrained, basis, weights).expect("policy");
+        let f: Vec<f64> = expected.iter().map(|&j| limit_cycle_lab::control::rbf::wendland(r(&centers[j]))).collect();
+        let total: f64 = f.iter().sum();
+        let mean = expected.iter().zip(&f).map(|(&j, f)| j as f64 * f).sum::<f64>() / total;
+        let tau = p.torque(q);
+        if total > 0.0 {
+            prop_assert!((tau[0] - mean).abs() <= 1e-9 * (1.0 + mean), "{} vs {}", tau[0], mean);
+        } else {
+            prop_assert_eq!(tau, [0.0, 0.0]);
+        }
+    }
+}

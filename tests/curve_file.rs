@@ -103,7 +103,7 @@ fn bad_files_give_errors_that_name_the_field() {
         (edited(|v| v["version"] = json!(2)), "\"version\""),
         (
             edited(|v| v["model"]["foot_mass"] = json!(-1.0)),
-            "\"model\"",
+            "field \"model.foot_mass\": foot mass -1 kg is outside [1e-9, 1] kg",
         ),
         (
             edited(|v| v["settings"]["batch"] = json!(0)),
@@ -128,7 +128,9 @@ fn bad_files_give_errors_that_name_the_field() {
         (edited(|v| v["param"] = json!("neural")), "unknown variant"),
     ];
     for (text, expected) in cases {
-        let err = CurveFile::from_json(&text).expect_err(&format!("accepted: {text}"));
+        let err = CurveFile::from_json(&text)
+            .expect_err(&format!("accepted: {text}"))
+            .to_string();
         assert!(err.contains(expected), "error {err:?} lacks {expected:?}");
     }
 }

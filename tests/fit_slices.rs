@@ -188,7 +188,7 @@ fn bad_input_is_an_error_not_a_panic() {
     };
     let err = PolicyFit::new(&empty, &target(), PolicyForm::Pf, &FitSettings::default())
         .expect_err("no samples");
-    assert!(err.contains("no training samples"), "{err}");
+    assert!(err.to_string().contains("no training samples"), "{err}");
     let mut bad_target = target();
     bad_target.foot_mass = -1.0;
     assert!(PolicyFit::new(d, &bad_target, PolicyForm::Pf, &FitSettings::default()).is_err());
@@ -210,7 +210,7 @@ fn bad_input_is_an_error_not_a_panic() {
         .advance(&short, 1000)
         .expect("finished")
         .expect_err("mismatch");
-    assert!(err.contains("samples"), "{err}");
+    assert!(err.to_string().contains("samples"), "{err}");
     let (done, total) = fit.progress();
     assert_eq!(done, total);
     assert!(fit.advance(d, 1000).expect("finished").is_err());

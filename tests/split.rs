@@ -6,7 +6,9 @@
 use std::collections::VecDeque;
 
 use limit_cycle_lab::control::{Policy, PolicyForm};
-use limit_cycle_lab::learn::split::{Collector, Share, SplitRun, new_trials, share_range};
+use limit_cycle_lab::learn::split::{
+    Collector, Share, SplitError, SplitRun, new_trials, share_range,
+};
 use limit_cycle_lab::learn::{IterReport, Power, PowerSettings};
 use limit_cycle_lab::model::{Case, Swm};
 use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
@@ -39,7 +41,7 @@ fn collect(
     c: &mut Collector,
     trials: &mut [Power],
     share: Share,
-) -> Result<Vec<(usize, IterReport)>, String> {
+) -> Result<Vec<(usize, IterReport)>, SplitError> {
     let mut done = Vec::new();
     c.receive(trials, share, &mut done).map(|()| done)
 }
@@ -207,7 +209,7 @@ fn bad_shares_are_errors() {
     ];
     for share in bad {
         let e = collect(&mut c, &mut trials, share.clone()).expect_err("bad share");
-        assert!(!e.is_empty(), "{share:?}");
+        assert!(!e.to_string().is_empty(), "{share:?}");
     }
     assert_eq!(
         collect(&mut c, &mut trials, good.clone()).expect("good"),
@@ -222,7 +224,7 @@ fn bad_shares_are_errors() {
         ..good.clone()
     };
     let e = collect(&mut c, &mut trials, off).expect_err("disagreeing prior return");
-    assert!(e.contains("disagrees"), "{e}");
+    assert!(e.to_string().contains("disagrees"), "{e}");
     assert_eq!(trials[0].iteration(), 0);
 
     // The same for a share that arrived early, for the iteration after next.
@@ -244,7 +246,7 @@ fn bad_shares_are_errors() {
     let e = c
         .receive(&mut trials, whole(1, j0), &mut done)
         .expect_err("early share from j0");
-    assert!(e.contains("before iteration 2"), "{e}");
+    assert!(e.to_string().contains("before iteration 2"), "{e}");
     assert_eq!(trials[0].iteration(), 1, "iteration 1 itself was fine");
     assert_eq!(done.len(), 1, "and is reported despite the error");
     assert_eq!(done[0].1.iteration, 1);

@@ -4,7 +4,8 @@ use limit_cycle_lab::gait::{GaitTracker, passive_gait, robustness, stride_map};
 use limit_cycle_lab::integrate::Tolerances;
 use limit_cycle_lab::model::{State, Swm, SwmParams};
 use limit_cycle_lab::sim::{
-    Controller, FallReason, Passive, SimError, StepOptions, StepOutcome, step, walk,
+    Controller, FallReason, Passive, SimError, StepOptions, StepOutcome, apply_disturbance, step,
+    walk,
 };
 
 #[test]
@@ -264,4 +265,25 @@ fn untracked_energy_changes_nothing_else() {
         }
         _ => unreachable!(),
     }
+}
+
+#[test]
+fn an_integrator_fall_reports_the_last_state_reached() {
+    // θ̇ ← θ̇(1 − 1e308): the first right-hand side already overflows, so no
+    // integrator step is accepted and the fall is at the (disturbed) start.
+    let m = Swm::reference();
+    let w = walk(
+        &m,
+        &Passive,
+        State::THESIS_X0,
+        3,
+        1e308,
+        &StepOptions::default(),
+    )
+    .expect("finite input");
+    let f = w.fall.expect("the walker falls");
+    assert_eq!(f.reason, FallReason::Integrator);
+    assert_eq!(f.state, apply_disturbance(State::THESIS_X0, 1e308));
+    assert_eq!(f.time, 0.0);
+    assert!(f.state.is_finite() && f.state != State::from_array([0.0; 4]));
 }

@@ -203,3 +203,37 @@ fn bench_power_iteration() {
         out!("{TARGET}_{key}={:.3}", median(ms));
     }
 }
+
+/// Loading a policy file of `MAX_CENTERS` random centres, as the CLI and the
+/// page do (`PolicyFile::from_json`, then `policy()`): spread over the widest
+/// lookup index, and packed inside one support. Prints the median of 11 loads
+/// of each and `{target}_max_policy_load_ms=` for the slower.
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[ignore = "benchmark: run with --ignored --nocapture (scripts/bench_wasm.sh)"]
+fn bench_max_policy_load() {
+    use limit_cycle_lab::control::rbf::{MAX_CELLS, MAX_CENTERS};
+    use limit_cycle_lab::synthesis::policy_file::PolicyFile;
+
+    let clock = Clock::new();
+    let widest = ((MAX_CELLS as f64).sqrt() / 12.0 - 3.0) * 10f64.to_radians();
+    let mut slowest = 0.0_f64;
+    for (name, side) in [("spread", widest), ("packed", 0.1)] {
+        let text = common::random_policy_json(MAX_CENTERS, side, 1);
+        let mut ms = Vec::new();
+        for _ in 0..11 {
+            let t0 = clock.now_ms();
+            let file = PolicyFile::from_json(black_box(&text)).expect("loads");
+            let policy = file.policy().expect("valid");
+            ms.push(clock.now_ms() - t0);
+            black_box(policy);
+        }
+        let m = median(ms);
+        out!(
+            "{TARGET}: {MAX_CENTERS} centres {name} over {side:.2} rad, {} bytes: {m:.2} ms",
+            text.len()
+        );
+        slowest = slowest.max(m);
+    }
+    out!("{TARGET}_max_policy_load_ms={slowest:.2}");
+}

@@ -7,4 +7,4 @@ pub mod centers;
 pub mod policy;
 pub mod rbf;
 
-pub use policy::{Policy, PolicyForm};
+pub use policy::{Policy, PolicyError, PolicyForm, UnknownForm};

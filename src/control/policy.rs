@@ -30,13 +30,11 @@ impl PolicyForm {
     }
 
     /// Parses "pf" or "unconstrained".
-    pub fn parse(s: &str) -> Result<Self, String> {
+    pub fn parse(s: &str) -> Result<Self, UnknownForm> {
         match s {
             "pf" => Ok(Self::Pf),
             "unconstrained" => Ok(Self::Unconstrained),
-            other => Err(format!(
-                "unknown parameterization {other:?}: expected \"pf\" or \"unconstrained\""
-            )),
+            other => Err(UnknownForm(other.to_owned())),
         }
     }
 
@@ -47,6 +45,31 @@ impl PolicyForm {
             Self::Unconstrained => 2 * n_basis,
         }
     }
+}
+
+/// A form name that [`PolicyForm::parse`] does not know.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("unknown parameterization {0:?}: expected \"pf\" or \"unconstrained\"")]
+pub struct UnknownForm(pub String);
+
+/// Weights that do not make a policy of a basis.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum PolicyError {
+    /// The weight count does not fit the form and the basis.
+    #[error("{} policy with {n_centers} centres needs {expected} weights, got {got}", .form.as_str())]
+    WeightCount {
+        /// The form.
+        form: PolicyForm,
+        /// N, the basis' centres.
+        n_centers: usize,
+        /// N (PF) or 2N (unconstrained).
+        expected: usize,
+        /// The weights given.
+        got: usize,
+    },
+    /// Weight `0` is NaN or infinite.
+    #[error("weight {0} is not finite")]
+    NonFiniteWeight(usize),
 }
 
 /// An RBF impedance controller τ(q).
@@ -63,7 +86,22 @@ pub struct Policy {
 
 impl Policy {
     /// Checks that the weight count fits the form and every weight is finite.
-    pub fn new(param: PolicyForm, basis: RbfBasis, weights: Vec<f64>) -> Result<Self, String> {
+    ///
+    /// ```
+    /// use limit_cycle_lab::control::rbf::RbfBasis;
+    /// use limit_cycle_lab::prelude::*;
+    ///
+    /// // ψ = gᵀw over two centres 0.1 rad apart in θ (support radius 0.2 rad).
+    /// let basis = RbfBasis::new(vec![[0.0, 0.0], [0.1, 0.0]], 5.0)?;
+    /// let policy = Policy::new(PolicyForm::Pf, basis, vec![0.0, 1.0])?;
+    /// // ψ rises towards the second centre, so τ = −∇ψ pushes θ back, and the
+    /// // field does nothing to φ on the line between the centres.
+    /// let tau = policy.torque([0.05, 0.0]);
+    /// assert!(tau[0] < 0.0 && tau[1].abs() < 1e-12, "{tau:?}");
+    /// assert_eq!(policy.torque([5.0, 5.0]), [0.0, 0.0]); // outside every support
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn new(param: PolicyForm, basis: RbfBasis, weights: Vec<f64>) -> Result<Self, PolicyError> {
         Self::with_basis(param, Arc::new(basis), weights)
     }
 
@@ -71,18 +109,18 @@ impl Policy {
         param: PolicyForm,
         basis: Arc<RbfBasis>,
         weights: Vec<f64>,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, PolicyError> {
         let expected = param.n_weights(basis.len());
         if weights.len() != expected {
-            return Err(format!(
-                "{} policy with {} centres needs {expected} weights, got {}",
-                param.as_str(),
-                basis.len(),
-                weights.len()
-            ));
+            return Err(PolicyError::WeightCount {
+                form: param,
+                n_centers: basis.len(),
+                expected,
+                got: weights.len(),
+            });
         }
         if let Some(i) = weights.iter().position(|w| !w.is_finite()) {
-            return Err(format!("weight {i} is not finite"));
+            return Err(PolicyError::NonFiniteWeight(i));
         }
         let n = basis.len();
         let packed = match param {
@@ -113,7 +151,7 @@ impl Policy {
     }
 
     /// The same policy with other weights (e.g. a PoWER perturbation).
-    pub fn with_weights(&self, weights: Vec<f64>) -> Result<Self, String> {
+    pub fn with_weights(&self, weights: Vec<f64>) -> Result<Self, PolicyError> {
         Self::with_basis(self.param, Arc::clone(&self.basis), weights)
     }
 
@@ -128,7 +166,8 @@ impl Policy {
 
     /// PF energy budget max ψ − min ψ over the region the supports cover, in J, and
     /// ψ(q_start) − min ψ. The most work the field can do along any path.
-    /// Sampled on a grid of spacing radius/`resolution` plus the centres.
+    /// Sampled on a grid of spacing radius/`resolution` (coarser where that
+    /// grid would pass [`MAX_BUDGET_NODES`] nodes) plus the centres.
     pub fn pf_budget(&self, q_start: [f64; 2], resolution: usize) -> Option<(f64, f64)> {
         if self.param != PolicyForm::Pf {
             return None;
@@ -137,7 +176,9 @@ impl Policy {
         let c = self.basis.centers();
         let lo = [0, 1].map(|k| c.iter().map(|p| p[k]).fold(f64::INFINITY, f64::min) - r);
         let hi = [0, 1].map(|k| c.iter().map(|p| p[k]).fold(f64::NEG_INFINITY, f64::max) + r);
-        let h = r / resolution.max(1) as f64;
+        let fine = r / resolution.max(1) as f64;
+        let area = (hi[0] - lo[0]) * (hi[1] - lo[1]);
+        let h = fine.max((area / MAX_BUDGET_NODES as f64).sqrt());
         let n = [0, 1].map(|k| ((hi[k] - lo[k]) / h).ceil() as usize);
         let (mut min, mut max) = (f64::INFINITY, f64::NEG_INFINITY);
         let mut visit = |q: [f64; 2]| {
@@ -156,6 +197,10 @@ impl Policy {
         (max >= min).then_some((max - min, start - min))
     }
 }
+
+/// Most grid nodes [`Policy::pf_budget`] samples (about 256²; the thesis'
+/// 50-centre basis at resolution 40 needs about 40 000).
+pub const MAX_BUDGET_NODES: usize = 1 << 16;
 
 impl Controller for Policy {
     #[inline(always)]

@@ -8,31 +8,76 @@
 //! in one pass the sums that give both the normalized weights and the PF
 //! gradient of eq. C-18: −∇ψ = 20 s² (Σ w(1−r)³δ / Σf − (Σ(1−r)³δ)(Σ w f) / (Σf)²).
 
+mod index;
 mod sums;
 
+use std::sync::OnceLock;
+
+pub use index::MAX_CELLS;
+use index::{Candidates, CellIndex};
 use sums::SortedRuns;
 pub use sums::{PackedWeights, Sums};
 
-/// Cells of the lookup grid per support radius 1/s: the finer (shorter runs
-/// of centres in [`sums`]) where the grid fits in [`MAX_CELLS`], else the coarser.
-const CELLS_PER_RADIUS: [f64; 2] = [12.0, 6.0];
-/// Most cells of the lookup grid (the thesis' basis needs a few thousand).
-const MAX_CELLS: usize = 1 << 20;
+/// Most centres a basis may have. 4096 holds the thesis' centre grid
+/// (0.05 × 0.1 rad, Section 5.1) over the whole configuration space a step
+/// can reach (|θ| < π/2, |φ| < π: 63 × 63 = 3969 points), 80 times the 50
+/// centres of the thesis' fits; a basis this size builds in milliseconds.
+pub const MAX_CENTERS: usize = 4096;
+
+/// Why a set of centres and a scale make no basis.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum BasisError {
+    /// Too few or too many centres (the count).
+    #[error("need 1 to {MAX_CENTERS} centres, got {0}")]
+    CenterCount(usize),
+    /// The scale s is not a positive finite number.
+    #[error("radius scale must be positive and finite, got {0:e}")]
+    Scale(f64),
+    /// A centre coordinate is NaN or infinite.
+    #[error("centres must be finite")]
+    NonFiniteCenter,
+    /// Some s·|c| is beyond the fast sums' padding (the largest s·|c|).
+    #[error(
+        "the centres lie up to {0:.3e} support radii from the origin (at most {max:e})",
+        max = sums::MAX_SCALED
+    )]
+    FarOut(f64),
+    /// The centres' extent in support radii (θ, φ) needs more than [`MAX_CELLS`] cells.
+    #[error(
+        "the centres span {:.3e} × {:.3e} support radii: too wide for the lookup index (at most {MAX_CELLS} cells)",
+        .0[0], .0[1]
+    )]
+    TooWide([f64; 2]),
+}
+
+impl BasisError {
+    /// The policy-file field at fault: "radius_scale" or "centers".
+    pub fn field(&self) -> &'static str {
+        match self {
+            Self::Scale(_) => "radius_scale",
+            _ => "centers",
+        }
+    }
+}
 
 /// A set of RBF centres with a common scale s and a cell index for lookups.
-#[derive(Clone, Debug, PartialEq)]
+/// Two bases are equal when their centres and scale are.
+#[derive(Clone, Debug)]
 pub struct RbfBasis {
     centers: Vec<[f64; 2]>,
     scale: f64,
-    origin: [f64; 2],
-    cell: f64,
-    dims: [usize; 2],
-    /// Per cell, the centres whose support intersects the cell, stored flat:
-    /// cell c's are `cand_j[cell_start[c]..cell_start[c + 1]]`.
-    cell_start: Vec<u32>,
-    cand_j: Vec<u16>,
-    /// The same cells as runs of centres in principal-axis order, for [`sums`].
+    index: CellIndex,
+    /// The cells as runs of centres in principal-axis order, for [`sums`].
     runs: SortedRuns,
+    /// The cells' candidate lists, laid out at the first [`RbfBasis::for_each_active`].
+    candidates: OnceLock<Candidates>,
+}
+
+impl PartialEq for RbfBasis {
+    fn eq(&self, other: &Self) -> bool {
+        // The index, the runs and the lists are functions of these two.
+        self.centers == other.centers && self.scale == other.scale
+    }
 }
 
 /// One basis function's contribution at q.
@@ -47,115 +92,57 @@ pub struct Active {
 }
 
 impl RbfBasis {
-    /// Builds the basis; `scale` is s in 1/rad (support radius 1/s).
-    pub fn new(centers: Vec<[f64; 2]>, scale: f64) -> Result<Self, String> {
-        // Centre indices are u16.
-        if centers.is_empty() || centers.len() >= u16::MAX as usize {
-            return Err(format!(
-                "need 1 to {} centres, got {}",
-                u16::MAX - 1,
-                centers.len()
-            ));
+    /// Builds the basis of `centers` (θ, φ) in rad with scale `scale` = s in
+    /// 1/rad (support radius 1/s), in O(S log S) for S centres.
+    ///
+    /// ```
+    /// use limit_cycle_lab::control::rbf::RbfBasis;
+    ///
+    /// let basis = RbfBasis::new(vec![[0.15, 0.3], [0.1, 0.2]], 1.0 / 0.17453)?;
+    /// // Normalized: the values at q sum to 1 (eq. 4).
+    /// let g = basis.normalized([0.12, 0.25]);
+    /// assert!((g.iter().map(|(_, v)| v).sum::<f64>() - 1.0).abs() < 1e-15);
+    /// assert!(RbfBasis::new(vec![], 1.0).is_err());
+    /// # Ok::<(), limit_cycle_lab::control::rbf::BasisError>(())
+    /// ```
+    pub fn new(centers: Vec<[f64; 2]>, scale: f64) -> Result<Self, BasisError> {
+        if centers.is_empty() || centers.len() > MAX_CENTERS {
+            return Err(BasisError::CenterCount(centers.len()));
         }
         if !(scale.is_finite() && scale > 0.0) {
-            return Err(format!(
-                "radius scale must be positive and finite, got {scale:e}"
-            ));
+            return Err(BasisError::Scale(scale));
         }
         if centers.iter().flatten().any(|v| !v.is_finite()) {
-            return Err("centres must be finite".into());
+            return Err(BasisError::NonFiniteCenter);
         }
-        // The fast sums hold s·c and pad with centres at sums::FAR.
+        // The fast sums hold s·c and pad with centres far beyond it.
         let far = centers
             .iter()
             .flatten()
             .fold(0.0f64, |m, v| m.max(scale * v.abs()));
         if far > sums::MAX_SCALED {
-            return Err(format!(
-                "the centres lie up to {far:.3e} support radii from the origin (at most {:e})",
-                sums::MAX_SCALED
-            ));
+            return Err(BasisError::FarOut(far));
         }
-        let radius = 1.0 / scale;
-        let lo = |k: usize| centers.iter().map(|c| c[k]).fold(f64::INFINITY, f64::min) - radius;
-        let hi = |k: usize| {
-            centers
-                .iter()
-                .map(|c| c[k])
-                .fold(f64::NEG_INFINITY, f64::max)
-                + radius
-        };
-        let origin = [lo(0), lo(1)];
-        let grid = |per_radius: f64| {
-            let cell = radius / per_radius;
-            let dims = [0, 1].map(|k| (((hi(k) - origin[k]) / cell).ceil() as usize).max(1));
-            (cell, dims)
-        };
-        let fits = |dims: [usize; 2]| dims[0].saturating_mul(dims[1]) <= MAX_CELLS;
-        let (cell, dims) = CELLS_PER_RADIUS
-            .map(grid)
-            .into_iter()
-            .find(|&(_, dims)| fits(dims))
-            .unwrap_or_else(|| grid(CELLS_PER_RADIUS[1]));
-        // A file's centres far apart with a tiny radius would ask for a huge index.
-        if !fits(dims) {
-            return Err(format!(
-                "the centres span {:.3e} × {:.3e} support radii: too wide for the lookup index (at most {MAX_CELLS} cells)",
-                (hi(0) - origin[0]) / radius,
-                (hi(1) - origin[1]) / radius
-            ));
-        }
-        let mut cells: Vec<Vec<u16>> = vec![Vec::new(); dims[0] * dims[1]];
-        for (j, c) in centers.iter().enumerate() {
-            for ix in 0..dims[0] {
-                for iy in 0..dims[1] {
-                    // Distance from the centre to the cell rectangle.
-                    let x0 = origin[0] + ix as f64 * cell;
-                    let y0 = origin[1] + iy as f64 * cell;
-                    let dx = (x0 - c[0]).max(c[0] - (x0 + cell)).max(0.0);
-                    let dy = (y0 - c[1]).max(c[1] - (y0 + cell)).max(0.0);
-                    if dx * dx + dy * dy < radius * radius {
-                        cells[ix * dims[1] + iy].push(j as u16);
-                    }
-                }
-            }
-        }
-        let mut cell_start = Vec::with_capacity(cells.len() + 1);
-        let mut cand_j = Vec::new();
-        for list in &cells {
-            cell_start.push(cand_j.len() as u32);
-            cand_j.extend_from_slice(list);
-        }
-        cell_start.push(cand_j.len() as u32);
-        let runs = SortedRuns::new(&centers, scale, &cells);
+        let index = CellIndex::new(&centers, 1.0 / scale).map_err(BasisError::TooWide)?;
+        let runs = SortedRuns::new(&centers, scale, &index);
         Ok(Self {
             centers,
             scale,
-            origin,
-            cell,
-            dims,
-            cell_start,
-            cand_j,
+            index,
             runs,
+            candidates: OnceLock::new(),
         })
     }
 
-    /// The cell containing q, if q is inside the index.
+    /// Candidate centres of the cell containing q (empty outside the index).
     #[inline(always)]
-    fn cell_of(&self, q: [f64; 2]) -> Option<usize> {
-        let fx = (q[0] - self.origin[0]) / self.cell;
-        let fy = (q[1] - self.origin[1]) / self.cell;
-        if !(fx >= 0.0 && fy >= 0.0 && fx < self.dims[0] as f64 && fy < self.dims[1] as f64) {
-            return None;
-        }
-        Some(fx as usize * self.dims[1] + fy as usize)
-    }
-
-    /// Candidate range of the cell containing q, if q is inside the index.
-    #[inline(always)]
-    fn cell_range(&self, q: [f64; 2]) -> Option<std::ops::Range<usize>> {
-        let c = self.cell_of(q)?;
-        Some(self.cell_start[c] as usize..self.cell_start[c + 1] as usize)
+    fn candidates(&self, q: [f64; 2]) -> &[u16] {
+        let Some(c) = self.index.cell_of(q) else {
+            return &[];
+        };
+        self.candidates
+            .get_or_init(|| self.index.candidates_of(&self.centers))
+            .of_cell(c)
     }
 
     /// The weights laid out for [`sums`](Self::sums): `lane(j)` gives the two
@@ -170,7 +157,7 @@ impl RbfBasis {
     /// unconstrained form and ψ need only Σf and Σwf); with it, `wf[1]` is.
     #[inline(always)]
     pub fn sums<const GRADIENT: bool>(&self, q: [f64; 2], packed: &PackedWeights) -> Sums {
-        let Some(c) = self.cell_of(q) else {
+        let Some(c) = self.index.cell_of(q) else {
             return Sums::default();
         };
         let qs = [self.scale * q[0], self.scale * q[1]];
@@ -202,15 +189,13 @@ impl RbfBasis {
         1.0 / self.scale
     }
 
-    /// Calls `visit` for every centre whose support contains q (r < 1).
+    /// Calls `visit` for every centre whose support contains q (r < 1), in
+    /// increasing centre index. The first call lays out the cells' candidate
+    /// lists (O(S·K), as building the basis).
     #[inline]
     pub fn for_each_active(&self, q: [f64; 2], mut visit: impl FnMut(Active)) {
-        let Some(range) = self.cell_range(q) else {
-            return;
-        };
         let s2 = self.scale * self.scale;
-        for k in range {
-            let j = self.cand_j[k];
+        for &j in self.candidates(q) {
             let c = self.centers[j as usize];
             let d = [q[0] - c[0], q[1] - c[1]];
             let r2 = s2 * (d[0] * d[0] + d[1] * d[1]);

@@ -4,7 +4,9 @@
 //! most 0.001 rad from the nearest solved slope, so Newton never jumps to the
 //! unstable short-period branch (NOTES.md "Which gait").
 
-use crate::gait::fixed_point::{FixedPoint, GaitError, find_fixed_point};
+use crate::gait::GaitError;
+use crate::gait::fixed_point::{FixedPoint, find_fixed_point};
+use crate::math;
 use crate::model::{State, Swm, SwmParams};
 use crate::sim::{Passive, StepOptions, walk};
 
@@ -35,7 +37,13 @@ impl GaitTracker {
             foot_mass: BASE_FOOT_MASS,
             ..params
         };
-        let model = Swm::new(base).map_err(|e| GaitError::Invalid(e.to_string()))?;
+        // The target's parameters (slope aside) are checked before any work.
+        SwmParams {
+            slope: BASE_SLOPE,
+            ..params
+        }
+        .validate()?;
+        let model = Swm::new(base)?;
         let settle = walk(
             &model,
             &Passive,
@@ -43,8 +51,7 @@ impl GaitTracker {
             SETTLE_STEPS,
             0.0,
             &options,
-        )
-        .map_err(|e| GaitError::Invalid(e.to_string()))?;
+        )?;
         if let Some(f) = settle.fall {
             return Err(GaitError::Falls {
                 slope: BASE_SLOPE,
@@ -55,16 +62,13 @@ impl GaitTracker {
         let mut fp = find_fixed_point(&model, &Passive, guess, &options)?;
         // Foot-mass continuation in log steps at the base slope.
         let target = params.foot_mass;
-        if !(target.is_finite() && target > 0.0) {
-            return Err(GaitError::Invalid("foot mass must be positive".into()));
-        }
-        let n = ((target / BASE_FOOT_MASS).ln().abs() / MAX_MASS_RATIO.ln() - 1e-9)
+        let n = ((math::ln(target / BASE_FOOT_MASS)).abs() / math::ln(MAX_MASS_RATIO) - 1e-9)
             .ceil()
             .max(0.0) as usize;
         for i in 1..=n {
-            let foot_mass = BASE_FOOT_MASS * (target / BASE_FOOT_MASS).powf(i as f64 / n as f64);
-            let model = Swm::new(SwmParams { foot_mass, ..base })
-                .map_err(|e| GaitError::Invalid(e.to_string()))?;
+            let foot_mass =
+                BASE_FOOT_MASS * math::powf(target / BASE_FOOT_MASS, i as f64 / n as f64);
+            let model = Swm::new(SwmParams { foot_mass, ..base })?;
             fp = find_fixed_point(&model, &Passive, fp.state, &options)?;
         }
         Ok(Self {
@@ -87,14 +91,16 @@ impl GaitTracker {
         let model = Swm::new(SwmParams {
             slope,
             ..self.params
-        })
-        .map_err(|e| GaitError::Invalid(e.to_string()))?;
-        let (from_slope, from) = self
+        })?;
+        // `new` solved the base slope, so there is always a nearest solved gait.
+        let Some((from_slope, from)) = self
             .solved
             .iter()
             .min_by(|a, b| (a.0 - slope).abs().total_cmp(&(b.0 - slope).abs()))
             .map(|(s, fp)| (*s, fp.clone()))
-            .ok_or_else(|| GaitError::Invalid("no solved gait to continue from".into()))?;
+        else {
+            return find_fixed_point(&model, &Passive, State::THESIS_X0, &self.options);
+        };
         let span = slope - from_slope;
         let n = ((span.abs() / MAX_SLOPE_STEP) - 1e-9).ceil().max(0.0) as usize;
         let mut fp = from;
@@ -106,8 +112,7 @@ impl GaitTracker {
                 Swm::new(SwmParams {
                     slope: s,
                     ..self.params
-                })
-                .map_err(|e| GaitError::Invalid(e.to_string()))?
+                })?
             };
             fp = find_fixed_point(&m, &Passive, fp.state, &self.options)?;
             self.solved.push((s, fp.clone()));
@@ -120,6 +125,16 @@ impl GaitTracker {
 }
 
 /// The passive long-period gait for `params` (slope and foot mass), by continuation.
+///
+/// ```
+/// use limit_cycle_lab::prelude::*;
+///
+/// let gait = passive_gait(SwmParams::default(), StepOptions::default())?;
+/// assert!(gait.stable());
+/// // Garcia's long-period gait at γ = 0.004 rad: a step of about 1.2 s.
+/// assert!((gait.step_time - 1.2).abs() < 0.05, "{} s", gait.step_time);
+/// # Ok::<(), limit_cycle_lab::gait::GaitError>(())
+/// ```
 pub fn passive_gait(params: SwmParams, options: StepOptions) -> Result<FixedPoint, GaitError> {
     let mut tracker = GaitTracker::new(params, options)?;
     tracker.solve(params.slope)

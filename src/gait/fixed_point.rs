@@ -4,11 +4,12 @@
 
 use serde::Serialize;
 
+use crate::gait::GaitError;
 use crate::gait::stride_map::{stride_map, stride_map_jacobian};
 use crate::linalg;
 use crate::linalg::{Complex, eigenvalues_3x3};
 use crate::model::{State, Swm};
-use crate::sim::{Controller, StepOptions};
+use crate::sim::{Controller, Fall, StepOptions};
 
 /// A period-one gait and its linear stability.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -38,59 +39,32 @@ impl FixedPoint {
     }
 }
 
-/// Why no fixed point was found.
-#[derive(Clone, Debug, PartialEq)]
-pub enum GaitError {
-    /// The stride map fell (reason given) at this slope, so no gait continues here.
-    Falls { slope: f64, reason: &'static str },
-    /// Newton did not converge.
-    NoConvergence {
-        slope: f64,
-        iterations: usize,
-        residual: f64,
-    },
-    /// P − I is singular at the iterate.
-    SingularJacobian { slope: f64 },
-    /// Invalid model or input.
-    Invalid(String),
-}
+/// Newton's largest number of iterations.
+const MAX_ITERATIONS: usize = 40;
+/// A damped Newton step is halved down to this fraction before it counts as stalled.
+const MIN_SCALE: f64 = 1e-3;
 
-impl std::fmt::Display for GaitError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Self::Falls { slope, reason } => write!(
-                f,
-                "no fixed point found: at slope {slope} rad the walker falls ({reason}) before the next heel strike, so no period-one gait continues there"
-            ),
-            Self::NoConvergence {
-                slope,
-                iterations,
-                residual,
-            } => write!(
-                f,
-                "no fixed point found: Newton did not converge at slope {slope} rad after {iterations} iterations (residual {residual:.3e})"
-            ),
-            Self::SingularJacobian { slope } => write!(
-                f,
-                "no fixed point found: the stride map's Jacobian minus I is singular at slope {slope} rad"
-            ),
-            Self::Invalid(why) => write!(f, "{why}"),
-        }
-    }
-}
-
-impl std::error::Error for GaitError {}
-
-/// Newton iteration on r(x) = P(x) − x from `guess` (its φ is ignored: φ = 2θ).
+/// The period-one gait of `controller` on `model`: Newton iteration on
+/// r(x) = P(x) − x from `guess` (its φ is ignored: φ = 2θ), then the
+/// eigenvalues of ∂P/∂x at x*.
+///
+/// ```
+/// use limit_cycle_lab::prelude::*;
+///
+/// let options = StepOptions::default();
+/// let gait = find_fixed_point(&Swm::reference(), &Passive, State::THESIS_X0, &options)?;
+/// assert!(gait.stable(), "|λ| = {}", gait.spectral_radius);
+/// assert!((gait.state.phi - 2.0 * gait.state.theta).abs() < 1e-15);
+/// # Ok::<(), limit_cycle_lab::gait::GaitError>(())
+/// ```
 pub fn find_fixed_point<C: Controller + ?Sized>(
     model: &Swm,
     controller: &C,
     guess: State,
     options: &StepOptions,
 ) -> Result<FixedPoint, GaitError> {
-    const MAX_ITERATIONS: usize = 40;
     let slope = model.params().slope;
-    let falls = |f: Box<crate::sim::Fall>| GaitError::Falls {
+    let falls = |f: Box<Fall>| GaitError::Falls {
         slope,
         reason: f.reason.as_str(),
     };
@@ -116,32 +90,16 @@ pub fn find_fixed_point<C: Controller + ?Sized>(
         }
         let r = [px[0] - x[0], px[1] - x[1], px[2] - x[2]];
         let delta = linalg::solve(a, r).ok_or(GaitError::SingularJacobian { slope })?;
-        // Damped step: halve until the map is defined and the residual drops.
-        let mut scale = 1.0;
-        loop {
-            let trial = [
-                x[0] - scale * delta[0],
-                x[1] - scale * delta[1],
-                x[2] - scale * delta[2],
-            ];
-            match stride_map(model, controller, trial, options) {
-                Ok((pt, _)) if max_abs_diff(&pt, &trial) < residual || scale < 1e-3 => {
-                    x = trial;
-                    px = pt;
-                    residual = max_abs_diff(&pt, &trial);
-                    break;
-                }
-                Err(f) if scale < 1e-3 => return Err(falls(f)),
-                _ => scale *= 0.5,
-            }
-        }
+        let scale;
+        (x, px, residual, scale) =
+            damped_step(model, controller, options, x, delta, residual).map_err(falls)?;
         // The map's own floor (the integrator's step choices jump with the
         // start state) is a few 1e-10 at tight tolerances: where Newton can no
         // longer reduce the residual, within 10 × tol counts as converged.
-        if scale < 1e-3 && residual <= 10.0 * tol {
+        if scale < MIN_SCALE && residual <= 10.0 * tol {
             break;
         }
-        if scale < 1e-3 && residual > tol {
+        if scale < MIN_SCALE && residual > tol {
             return Err(GaitError::NoConvergence {
                 slope,
                 iterations,
@@ -162,6 +120,35 @@ pub fn find_fixed_point<C: Controller + ?Sized>(
         iterations,
         residual,
     })
+}
+
+/// The damped Newton step x − scale·δ: the scale halves from 1 until the map
+/// is defined and the residual drops, or falls below [`MIN_SCALE`] (then the
+/// step is taken if the map is defined). Returns (x, P(x), residual, scale).
+#[allow(clippy::type_complexity)]
+fn damped_step<C: Controller + ?Sized>(
+    model: &Swm,
+    controller: &C,
+    options: &StepOptions,
+    x: [f64; 3],
+    delta: [f64; 3],
+    residual: f64,
+) -> Result<([f64; 3], [f64; 3], f64, f64), Box<Fall>> {
+    let mut scale = 1.0;
+    loop {
+        let trial = [
+            x[0] - scale * delta[0],
+            x[1] - scale * delta[1],
+            x[2] - scale * delta[2],
+        ];
+        match stride_map(model, controller, trial, options) {
+            Ok((pt, _)) if max_abs_diff(&pt, &trial) < residual || scale < MIN_SCALE => {
+                return Ok((trial, pt, max_abs_diff(&pt, &trial), scale));
+            }
+            Err(f) if scale < MIN_SCALE => return Err(f),
+            _ => scale *= 0.5,
+        }
+    }
 }
 
 fn max_abs_diff(a: &[f64; 3], b: &[f64; 3]) -> f64 {

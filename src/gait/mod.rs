@@ -5,11 +5,13 @@
 //! NOTES.md "Analysis").
 
 mod continuation;
+mod error;
 mod fixed_point;
 mod robustness;
 mod stride_map;
 
 pub use continuation::{GaitTracker, passive_gait};
-pub use fixed_point::{FixedPoint, GaitError, find_fixed_point};
+pub use error::GaitError;
+pub use fixed_point::{FixedPoint, find_fixed_point};
 pub use robustness::{Robustness, RobustnessError, robustness};
 pub use stride_map::{stride_map, stride_map_jacobian};

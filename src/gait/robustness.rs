@@ -6,7 +6,7 @@
 use serde::Serialize;
 
 use crate::model::{State, Swm};
-use crate::sim::{Controller, StepOptions, walk};
+use crate::sim::{Controller, SimError, StepOptions, walk};
 
 /// Grid spacing of the disturbance scan.
 pub const GRID: f64 = 0.01;
@@ -29,29 +29,15 @@ pub struct Robustness {
 }
 
 /// Why robustness could not be measured.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum RobustnessError {
-    /// The undisturbed walk already falls.
+    /// The undisturbed walk already falls (the fall's reason).
+    #[error("the undisturbed walk already falls ({0}), so there is no robustness to measure")]
     FallsUndisturbed(&'static str),
-    /// Invalid input.
-    Invalid(String),
+    /// The start state or the step options cannot be simulated.
+    #[error(transparent)]
+    Sim(#[from] SimError),
 }
-
-impl std::fmt::Display for RobustnessError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Self::FallsUndisturbed(reason) => {
-                write!(
-                    f,
-                    "the undisturbed walk already falls ({reason}), so there is no robustness to measure"
-                )
-            }
-            Self::Invalid(why) => write!(f, "{why}"),
-        }
-    }
-}
-
-impl std::error::Error for RobustnessError {}
 
 /// Scans the disturbance on the grid in both directions, then bisects each boundary.
 pub fn robustness<C: Controller + ?Sized>(
@@ -62,12 +48,9 @@ pub fn robustness<C: Controller + ?Sized>(
     options: &StepOptions,
 ) -> Result<Robustness, RobustnessError> {
     let walks = |mag: f64| -> Result<bool, RobustnessError> {
-        walk(model, controller, start, n_steps, mag, options)
-            .map(|w| w.walked())
-            .map_err(|e| RobustnessError::Invalid(e.to_string()))
+        Ok(walk(model, controller, start, n_steps, mag, options)?.walked())
     };
-    let undisturbed = walk(model, controller, start, n_steps, 0.0, options)
-        .map_err(|e| RobustnessError::Invalid(e.to_string()))?;
+    let undisturbed = walk(model, controller, start, n_steps, 0.0, options)?;
     if let Some(f) = undisturbed.fall {
         return Err(RobustnessError::FallsUndisturbed(f.reason.as_str()));
     }

@@ -8,9 +8,12 @@
 //! the thesis' results come from `ode45`, and locates events with the Illinois
 //! method on the 4th-order dense output of Hairer, Nørsett & Wanner.
 
+mod dense;
 mod dopri5;
 pub mod events;
+mod tableau;
 mod tolerances;
 
-pub use dopri5::{DenseStep, IntegrationError, Outcome, Stats, integrate};
+pub use dense::DenseStep;
+pub use dopri5::{IntegrationError, Outcome, Stats, integrate};
 pub use tolerances::Tolerances;

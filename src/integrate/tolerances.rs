@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 /// Step-size control settings. Errors are measured as in MATLAB's `ode45`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Tolerances {
     /// Relative tolerance.
     pub rtol: f64,

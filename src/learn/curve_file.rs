@@ -8,21 +8,73 @@
 //!  "trials":[{"seed":1,"returns":[J0,…,Jn],"batch_mean":[…n…],"best":[…n+1…]}],
 //!  "mean":[…],"std":[…],"provenance":{"tolerance","rbf","crate_version",…}}
 //! ```
-//! Reading checks every field and names the one that is wrong.
+//! Reading checks every field and names the one that is wrong; unknown keys
+//! (also inside `model`, `settings` and the trials) are errors that name them.
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
 use crate::control::PolicyForm;
-use crate::learn::PowerSettings;
 use crate::learn::trials::mean_std;
-use crate::model::SwmParams;
-use crate::synthesis::policy_file::check_header;
+use crate::learn::{PowerError, PowerSettings};
+use crate::model::{ModelError, SwmParams};
+use crate::synthesis::file_header::{HeaderError, check_header};
 
 /// The `format` tag.
 pub const FORMAT: &str = "limit-cycle-lab/learning-curve";
 /// The current `version`.
 pub const VERSION: u32 = 1;
+
+/// Why a text is not a usable learning-curve file; each names the field at fault.
+#[derive(Debug, thiserror::Error)]
+pub enum CurveFileError {
+    /// Not JSON, a missing or unknown field, or a value of the wrong type
+    /// (serde's message names the field and the line).
+    #[error("not a valid learning-curve file: {0}")]
+    Syntax(#[source] serde_json::Error),
+    /// Another kind of file, or another version.
+    #[error(transparent)]
+    Header(#[from] HeaderError),
+    /// A model parameter out of range, named as `model.<field>`.
+    #[error("field \"model.{field}\": {0}", field = .0.field().unwrap_or("?"))]
+    Model(ModelError),
+    /// PoWER settings that make no run.
+    #[error("field \"settings\": {0}")]
+    Settings(PowerError),
+    /// No trial.
+    #[error("field \"trials\" is empty")]
+    NoTrials,
+    /// A trial without returns (the trial's index).
+    #[error("field \"trials[{0}].returns\" is empty")]
+    NoReturns(usize),
+    /// A return that is negative, NaN or infinite.
+    #[error("field \"trials[{trial}].returns\" holds {value}; returns are finite and ≥ 0")]
+    BadReturn {
+        /// The trial's index.
+        trial: usize,
+        /// The return.
+        value: f64,
+    },
+    /// A per-iteration list of the wrong length.
+    #[error(
+        "field \"trials[{trial}].{field}\" has {got} entries, expected {expected} (one per {per})"
+    )]
+    Length {
+        /// The trial's index.
+        trial: usize,
+        /// "batch_mean" or "best".
+        field: &'static str,
+        /// Its entries.
+        got: usize,
+        /// The entries it needs.
+        expected: usize,
+        /// "update" or "return".
+        per: &'static str,
+    },
+    /// `mean` or `std` is not what the trials' returns give.
+    #[error("field \"{0}\" does not match the trials' returns")]
+    Statistics(&'static str),
+}
 
 /// One trial's curve.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -100,51 +152,21 @@ impl CurveFile {
     }
 
     /// Parses and validates a curve file; the error names the offending field.
-    pub fn from_json(text: &str) -> Result<Self, String> {
-        let file: CurveFile = serde_json::from_str(text)
-            .map_err(|e| format!("not a valid learning-curve file: {e}"))?;
+    pub fn from_json(text: &str) -> Result<Self, CurveFileError> {
+        let file: CurveFile = serde_json::from_str(text).map_err(CurveFileError::Syntax)?;
         file.validate()?;
         Ok(file)
     }
 
-    fn validate(&self) -> Result<(), String> {
+    fn validate(&self) -> Result<(), CurveFileError> {
         check_header((&self.format, self.version), (FORMAT, VERSION))?;
-        self.model
-            .validate()
-            .map_err(|e| format!("field \"model\": {e}"))?;
-        self.settings
-            .validate()
-            .map_err(|e| format!("field \"settings\": {e}"))?;
+        self.model.validate().map_err(CurveFileError::Model)?;
+        self.settings.validate().map_err(CurveFileError::Settings)?;
         if self.trials.is_empty() {
-            return Err("field \"trials\" is empty".into());
+            return Err(CurveFileError::NoTrials);
         }
-        for (i, t) in self.trials.iter().enumerate() {
-            let at = |f: &str| format!("field \"trials[{i}].{f}\"");
-            if t.returns.is_empty() {
-                return Err(format!("{} is empty", at("returns")));
-            }
-            if let Some(j) = t.returns.iter().find(|j| !(j.is_finite() && **j >= 0.0)) {
-                return Err(format!(
-                    "{} holds {j}; returns are finite and ≥ 0",
-                    at("returns")
-                ));
-            }
-            if t.batch_mean.len() + 1 != t.returns.len() {
-                return Err(format!(
-                    "{} has {} entries, expected {} (one per update)",
-                    at("batch_mean"),
-                    t.batch_mean.len(),
-                    t.returns.len() - 1
-                ));
-            }
-            if t.best.len() != t.returns.len() {
-                return Err(format!(
-                    "{} has {} entries, expected {} (one per return)",
-                    at("best"),
-                    t.best.len(),
-                    t.returns.len()
-                ));
-            }
+        for (trial, t) in self.trials.iter().enumerate() {
+            t.validate(trial)?;
         }
         let expected = Self::new(
             &self.case,
@@ -164,9 +186,7 @@ impl CurveFile {
                     .zip(theirs)
                     .all(|(a, b)| (a - b).abs() <= 1e-9 * (1.0 + b.abs()));
             if !agrees {
-                return Err(format!(
-                    "field \"{name}\" does not match the trials' returns"
-                ));
+                return Err(CurveFileError::Statistics(name));
             }
         }
         Ok(())
@@ -201,6 +221,35 @@ impl CurveFile {
             }
         }
         out
+    }
+}
+
+impl TrialCurve {
+    /// Checks trial number `trial`: returns finite and ≥ 0, one batch mean
+    /// per update, one best return per return.
+    fn validate(&self, trial: usize) -> Result<(), CurveFileError> {
+        if self.returns.is_empty() {
+            return Err(CurveFileError::NoReturns(trial));
+        }
+        if let Some(&value) = self.returns.iter().find(|j| !(j.is_finite() && **j >= 0.0)) {
+            return Err(CurveFileError::BadReturn { trial, value });
+        }
+        let n = self.returns.len();
+        for (field, got, expected, per) in [
+            ("batch_mean", self.batch_mean.len(), n - 1, "update"),
+            ("best", self.best.len(), n, "return"),
+        ] {
+            if got != expected {
+                return Err(CurveFileError::Length {
+                    trial,
+                    field,
+                    got,
+                    expected,
+                    per,
+                });
+            }
+        }
+        Ok(())
     }
 }
 

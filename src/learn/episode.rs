@@ -12,6 +12,7 @@ use crate::sim::{Controller, StepOptions, StepOutcome, step};
 
 /// How an episode is run and scored.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct EpisodeSettings {
     /// Horizon H in steps.
     pub horizon: usize,

@@ -6,12 +6,14 @@ pub mod curve_file;
 pub mod episode;
 pub mod noise;
 pub mod power;
+pub mod power_settings;
 pub mod reward;
 pub mod split;
 pub mod split_setup;
 pub mod trials;
 
-pub use curve_file::{CurveFile, TrialCurve};
+pub use curve_file::{CurveFile, CurveFileError, TrialCurve};
 pub use episode::{Episode, EpisodeSettings, rollout};
-pub use power::{IterReport, Power, PowerSettings};
+pub use power::{IterReport, Power};
+pub use power_settings::{PowerError, PowerSettings};
 pub use reward::{RewardSet, RewardWeights};

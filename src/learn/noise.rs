@@ -34,7 +34,7 @@ impl Gaussian {
             return z;
         }
         let (u1, u2) = (self.uniform(), self.uniform());
-        let radius = math::sqrt(-2.0 * libm::log(u1));
+        let radius = math::sqrt(-2.0 * math::ln(u1));
         let (s, c) = math::sin_cos(std::f64::consts::TAU * u2);
         self.spare = Some(radius * s);
         radius * c

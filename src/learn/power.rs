@@ -6,104 +6,14 @@
 //! noise-free episode. [`Power::advance`] does at most a budget of episodes, so a
 //! UI frame can do a slice; [`Power::next_iter`] finishes an iteration.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::control::Policy;
-use crate::learn::episode::{EpisodeSettings, episode_return, rollout};
+use crate::learn::episode::{episode_return, rollout};
 use crate::learn::noise::Gaussian;
+use crate::learn::power_settings::{PowerError, PowerSettings};
 use crate::math;
 use crate::model::Swm;
-
-/// Most episodes per batch [`PowerSettings::validate`] accepts (the thesis uses 100).
-pub const MAX_BATCH: usize = 100_000;
-/// Most iterations per run (the thesis uses 30).
-pub const MAX_ITERATIONS: usize = 1_000_000;
-/// Most steps per episode (the thesis uses 10).
-pub const MAX_HORIZON: usize = 10_000;
-
-/// Every setting of a learning run.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct PowerSettings {
-    /// Perturbed episodes per iteration (100).
-    pub batch: usize,
-    /// Best episodes kept for the update (10).
-    pub elite: usize,
-    /// Iterations I.
-    pub iterations: usize,
-    /// σ² at iteration 0.
-    pub variance_start: f64,
-    /// σ² at iteration I.
-    pub variance_end: f64,
-    /// Episode length, start, reward and tolerances.
-    pub episode: EpisodeSettings,
-}
-
-impl Default for PowerSettings {
-    /// The paper's slope-modified settings: 100 × 10 elite, 1e-6 → 1e-11, H = 10.
-    fn default() -> Self {
-        Self {
-            batch: 100,
-            elite: 10,
-            iterations: 30,
-            variance_start: 1e-6,
-            variance_end: 1e-11,
-            episode: EpisodeSettings::default(),
-        }
-    }
-}
-
-impl PowerSettings {
-    /// The app's defaults, chosen from `lcl sweep` (assets/sweep.json, RESULTS.md):
-    /// σ² from 1e-8 to 1e-13 improves the fitted policy in all four
-    /// case/form rows, whereas the paper's 1e-6 makes both slope-modified rows worse.
-    pub fn app_default() -> Self {
-        Self {
-            variance_start: 1e-8,
-            variance_end: 1e-13,
-            ..Self::default()
-        }
-    }
-
-    /// σ² of iteration i (1-based), linear from start to end.
-    pub fn variance(&self, i: usize) -> f64 {
-        let f = (i as f64 / self.iterations.max(1) as f64).min(1.0);
-        // Same line as σ²_s + (σ²_e − σ²_s)·f, written to hit both endpoints exactly.
-        self.variance_start * (1.0 - f) + self.variance_end * f
-    }
-
-    /// Checks the settings, naming the bad one.
-    pub fn validate(&self) -> Result<(), String> {
-        if self.batch == 0 || self.elite == 0 || self.elite > self.batch {
-            return Err(format!(
-                "need 1 ≤ elite ({}) ≤ batch ({})",
-                self.elite, self.batch
-            ));
-        }
-        if self.episode.horizon == 0 {
-            return Err("horizon must be at least 1".into());
-        }
-        for (name, v, max) in [
-            ("batch", self.batch, MAX_BATCH),
-            ("iterations", self.iterations, MAX_ITERATIONS),
-            ("horizon", self.episode.horizon, MAX_HORIZON),
-        ] {
-            if v > max {
-                return Err(format!("{name} must be at most {max}, got {v}"));
-            }
-        }
-        for (name, v) in [
-            ("variance_start", self.variance_start),
-            ("variance_end", self.variance_end),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(format!(
-                    "{name} must be a finite non-negative number, got {v}"
-                ));
-            }
-        }
-        Ok(())
-    }
-}
 
 /// What one iteration produced.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -145,7 +55,7 @@ impl Power {
         initial: Policy,
         settings: PowerSettings,
         seed: u64,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, PowerError> {
         settings.validate()?;
         let j0 = rollout(&model, &initial, &settings.episode).ret;
         Ok(Self {

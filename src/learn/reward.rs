@@ -7,6 +7,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::math;
 use crate::model::State;
 
 /// Which reward.
@@ -22,6 +23,7 @@ pub enum RewardSet {
 
 /// Reward weights. For the paper set only `torque_ankle` is used, as R_τ.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RewardWeights {
     /// Which formula.
     pub set: RewardSet,
@@ -108,7 +110,7 @@ pub fn step_reward(w: &RewardWeights, x0: State, steps: &[StepFacts]) -> f64 {
             w.step
                 - w.change * (d_theta.abs() + d_rate.abs())
                 - w.time * (last.step_time - w.t0).abs()
-                - w.torque_ankle * last.rms_torque[0].hypot(last.rms_torque[1])
+                - w.torque_ankle * math::hypot(last.rms_torque[0], last.rms_torque[1])
         }
     };
     if r.is_finite() { r.max(0.0) } else { 0.0 }

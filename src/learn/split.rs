@@ -16,8 +16,66 @@ use std::ops::Range;
 use serde::{Deserialize, Serialize};
 
 use crate::control::Policy;
+use crate::learn::PowerError;
 use crate::learn::episode::episode_return;
 use crate::learn::power::{IterReport, Power};
+
+/// A share or a participant that does not fit the run.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SplitError {
+    /// A share for a trial the run does not have.
+    #[error("share for unknown trial {0}")]
+    UnknownTrial(usize),
+    /// A share from a participant index beyond the count.
+    #[error("share from unknown participant {0}")]
+    UnknownParticipant(usize),
+    /// A share of the wrong number of returns.
+    #[error("share of {got} returns, expected {expected}")]
+    ShareLength {
+        /// Returns in the share.
+        got: usize,
+        /// Returns of the sender's share range.
+        expected: usize,
+    },
+    /// A share for an iteration that is already complete.
+    #[error("share for iteration {iteration} of trial {trial}, which is complete")]
+    Complete {
+        /// The share's iteration.
+        iteration: usize,
+        /// The share's trial.
+        trial: usize,
+    },
+    /// A sender started from another noise-free return than this copy.
+    #[error(
+        "participant {participant} disagrees on trial {trial}'s return before iteration {iteration}: {theirs} vs {ours}"
+    )]
+    Disagrees {
+        /// The sender.
+        participant: usize,
+        /// The trial.
+        trial: usize,
+        /// The iteration being completed.
+        iteration: usize,
+        /// The sender's prior return.
+        theirs: f64,
+        /// This copy's.
+        ours: f64,
+    },
+    /// A participant index beyond the count.
+    #[error("participant {index} of {count}")]
+    BadIndex {
+        /// The index.
+        index: usize,
+        /// The participants.
+        count: usize,
+    },
+    /// A run without trials.
+    #[error("a run needs at least one trial")]
+    NoTrials,
+    /// The learning settings make no run.
+    #[error(transparent)]
+    Power(#[from] PowerError),
+}
 
 /// One participant's returns for its share of a batch.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -86,26 +144,26 @@ impl Collector {
         trials: &mut [T],
         share: Share,
         done: &mut Vec<(usize, IterReport)>,
-    ) -> Result<(), String> {
+    ) -> Result<(), SplitError> {
         let Some(power) = trials.get_mut(share.trial).map(AsMut::as_mut) else {
-            return Err(format!("share for unknown trial {}", share.trial));
+            return Err(SplitError::UnknownTrial(share.trial));
         };
         if share.from >= self.count {
-            return Err(format!("share from unknown participant {}", share.from));
+            return Err(SplitError::UnknownParticipant(share.from));
         }
         let batch = power.settings().batch;
-        let want = share_range(batch, share.from, self.count).len();
-        if share.returns.len() != want {
-            return Err(format!(
-                "share of {} returns, expected {want}",
-                share.returns.len()
-            ));
+        let expected = share_range(batch, share.from, self.count).len();
+        if share.returns.len() != expected {
+            return Err(SplitError::ShareLength {
+                got: share.returns.len(),
+                expected,
+            });
         }
         if share.iteration <= power.iteration() {
-            return Err(format!(
-                "share for iteration {} of trial {}, which is complete",
-                share.iteration, share.trial
-            ));
+            return Err(SplitError::Complete {
+                iteration: share.iteration,
+                trial: share.trial,
+            });
         }
         let slot = self
             .waiting
@@ -124,7 +182,7 @@ impl Collector {
         &mut self,
         trials: &mut [T],
         t: usize,
-    ) -> Result<Option<IterReport>, String> {
+    ) -> Result<Option<IterReport>, SplitError> {
         let power = trials[t].as_mut();
         let key = (t, power.iteration() + 1);
         let full = self
@@ -143,10 +201,13 @@ impl Collector {
             .collect();
         let prior = power.noise_free_return();
         if let Some(k) = shares.iter().position(|s| s.1.to_bits() != prior.to_bits()) {
-            return Err(format!(
-                "participant {k} disagrees on trial {t}'s return before iteration {}: {} vs {prior}",
-                key.1, shares[k].1
-            ));
+            return Err(SplitError::Disagrees {
+                participant: k,
+                trial: t,
+                iteration: key.1,
+                theirs: shares[k].1,
+                ours: prior,
+            });
         }
         let returns: Vec<f64> = shares.into_iter().flat_map(|s| s.0).collect();
         Ok(power.submit(&returns))
@@ -165,12 +226,12 @@ pub struct SplitRun {
 
 impl SplitRun {
     /// Participant `index` of `count`, holding `trials`; starts paused (target 0).
-    pub fn new(trials: Vec<Power>, index: usize, count: usize) -> Result<Self, String> {
+    pub fn new(trials: Vec<Power>, index: usize, count: usize) -> Result<Self, SplitError> {
         if index >= count.max(1) {
-            return Err(format!("participant {index} of {count}"));
+            return Err(SplitError::BadIndex { index, count });
         }
         if trials.is_empty() {
-            return Err("a run needs at least one trial".into());
+            return Err(SplitError::NoTrials);
         }
         Ok(Self {
             index,
@@ -205,7 +266,7 @@ impl SplitRun {
 
     /// Runs this participant's next share, if any is due, and returns it to be
     /// sent to every other participant; it is also recorded here.
-    pub fn compute_next(&mut self) -> Result<Option<Share>, String> {
+    pub fn compute_next(&mut self) -> Result<Option<Share>, SplitError> {
         let Some((t, iteration)) = self.next_job() else {
             return Ok(None);
         };
@@ -232,7 +293,7 @@ impl SplitRun {
     }
 
     /// Records another participant's share; returns the iterations it completed.
-    pub fn receive(&mut self, share: Share) -> Result<Vec<(usize, IterReport)>, String> {
+    pub fn receive(&mut self, share: Share) -> Result<Vec<(usize, IterReport)>, SplitError> {
         let mut done = Vec::new();
         self.collector.receive(&mut self.trials, share, &mut done)?;
         Ok(done)
@@ -246,7 +307,7 @@ pub fn new_trials(
     settings: crate::learn::PowerSettings,
     seed: u64,
     trials: usize,
-) -> Result<Vec<Power>, String> {
+) -> Result<Vec<Power>, PowerError> {
     (0..trials.max(1) as u64)
         .map(|t| Power::new(model, initial.clone(), settings, seed.wrapping_add(t)))
         .collect()

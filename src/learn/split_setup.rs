@@ -5,10 +5,31 @@
 use serde::{Deserialize, Serialize};
 
 use crate::control::Policy;
+use crate::learn::PowerError;
 use crate::learn::PowerSettings;
-use crate::learn::split::{SplitRun, new_trials};
-use crate::model::Swm;
-use crate::synthesis::policy_file::PolicyFile;
+use crate::learn::split::{SplitError, SplitRun, new_trials};
+use crate::model::{ModelError, Swm};
+use crate::synthesis::policy_file::{PolicyFile, PolicyFileError};
+
+/// Why a setup message builds no participant.
+#[derive(Debug, thiserror::Error)]
+pub enum SetupError {
+    /// Not JSON of a setup (serde's message names the field).
+    #[error("bad worker setup: {0}")]
+    Syntax(#[source] serde_json::Error),
+    /// The policy in the setup is not usable.
+    #[error(transparent)]
+    Policy(#[from] PolicyFileError),
+    /// The policy file's model is out of range.
+    #[error("model: {0}")]
+    Model(#[from] ModelError),
+    /// The learning settings make no run.
+    #[error(transparent)]
+    Power(#[from] PowerError),
+    /// The index or the trials do not fit.
+    #[error(transparent)]
+    Split(#[from] SplitError),
+}
 
 /// A participant's setup.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -65,11 +86,10 @@ impl SplitSetup {
     }
 
     /// Parses a setup and builds the participant; errors name what is wrong.
-    pub fn build(text: &str) -> Result<(Self, SplitRun), String> {
-        let setup: SplitSetup =
-            serde_json::from_str(text).map_err(|e| format!("bad worker setup: {e}"))?;
+    pub fn build(text: &str) -> Result<(Self, SplitRun), SetupError> {
+        let setup: SplitSetup = serde_json::from_str(text).map_err(SetupError::Syntax)?;
         let policy = setup.policy.policy()?;
-        let model = Swm::new(setup.policy.model).map_err(|e| format!("model: {e}"))?;
+        let model = Swm::new(setup.policy.model)?;
         let trials = new_trials(model, &policy, setup.settings, setup.seed, setup.trials)?;
         let run = SplitRun::new(trials, setup.index, setup.count)?;
         Ok((setup, run))

@@ -3,6 +3,8 @@
 
 use serde::Serialize;
 
+use crate::math;
+
 /// A complex number (re, im).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Complex {
@@ -15,7 +17,7 @@ pub struct Complex {
 impl Complex {
     /// |z|.
     pub fn abs(&self) -> f64 {
-        self.re.hypot(self.im)
+        math::hypot(self.re, self.im)
     }
 }
 

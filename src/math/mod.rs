@@ -109,6 +109,19 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     libm::atan2(y, x)
 }
 
+/// Natural logarithm, bit-identical on every target.
+#[inline(always)]
+pub fn ln(x: f64) -> f64 {
+    libm::log(x)
+}
+
+/// √(x² + y²) without overflow, bit-identical on every target (std's `hypot`
+/// calls the platform's libm).
+#[inline(always)]
+pub fn hypot(x: f64, y: f64) -> f64 {
+    libm::hypot(x, y)
+}
+
 /// Square root (correctly rounded on every target).
 #[inline(always)]
 pub fn sqrt(x: f64) -> f64 {

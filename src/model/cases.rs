@@ -5,6 +5,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::model::SwmParams;
 
+/// A case name that [`Case::parse`] does not know.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("unknown case {0:?}: expected reference, slope-modified, mass-modified or custom")]
+pub struct UnknownCase(pub String);
+
 /// A named experiment case.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Case {
@@ -37,15 +42,13 @@ impl Case {
     }
 
     /// Parses a case name.
-    pub fn parse(s: &str) -> Result<Self, String> {
+    pub fn parse(s: &str) -> Result<Self, UnknownCase> {
         match s {
             "reference" => Ok(Self::Reference),
             "slope-modified" => Ok(Self::SlopeModified),
             "mass-modified" => Ok(Self::MassModified),
             "custom" => Ok(Self::Custom),
-            other => Err(format!(
-                "unknown case {other:?}: expected reference, slope-modified, mass-modified or custom"
-            )),
+            other => Err(UnknownCase(other.to_owned())),
         }
     }
 

@@ -6,6 +6,8 @@
 //! M = L²·[[m_h + 2m_f(1 − cos φ), m_f(cos φ − 1)], [m_f(cos φ − 1), m_f]],
 //! the lower-right block of F_qᵀ M F_q (checked against it in the tests).
 
+use glam::DVec2;
+
 use crate::math;
 use crate::model::Swm;
 
@@ -129,30 +131,29 @@ impl StanceTerms {
         ]
     }
 
-    /// Contact force (Q_xc, Q_yc) in N on the stance foot, from the x_c and y_c
-    /// rows of the 4-DOF equations (B-9): Σ m_k p̈_k − Σ m_k g_vec.
+    /// Contact force (Q_xc, Q_yc) in N on the stance foot, slope frame, from
+    /// the x_c and y_c rows of the 4-DOF equations (B-9): Σ m_k p̈_k − Σ m_k g_vec.
     /// Q_yc is the normal force; ≤ 0 means the stance foot lifts off.
-    pub fn contact_force(&self, model: &Swm, x: [f64; 4], qdd: [f64; 2]) -> [f64; 2] {
+    pub fn contact_force(&self, model: &Swm, x: [f64; 4], qdd: [f64; 2]) -> DVec2 {
         let p = model.params();
         let l = p.leg_length;
         let (s1, c1, s2, c2) = (self.sin_theta, self.cos_theta, self.sin_psi, self.cos_psi);
         let (td, tdd) = (x[2], qdd[0]);
         let psid = x[3] - x[2];
         let psidd = qdd[1] - qdd[0];
-        let hip_acc = [
+        // p̈ of the hip and the swing foot (B-5 differentiated twice).
+        let hip_acc = DVec2::new(
             l * (s1 * td * td - c1 * tdd),
             -l * (c1 * td * td + s1 * tdd),
-        ];
-        let swing_acc = [
-            hip_acc[0] + l * (s2 * psid * psid - c2 * psidd),
-            hip_acc[1] + l * (c2 * psid * psid + s2 * psidd),
-        ];
+        );
+        let swing_acc = hip_acc
+            + DVec2::new(
+                l * (s2 * psid * psid - c2 * psidd),
+                l * (c2 * psid * psid + s2 * psidd),
+            );
+        // Gravity g(sin γ, −cos γ) in the slope frame (B-4), times the total mass.
         let (sg, cg) = (model.sin_slope(), model.cos_slope());
-        let (mh, mf) = (p.hip_mass, p.foot_mass);
         let weight = p.total_mass() * p.gravity;
-        [
-            mh * hip_acc[0] + mf * swing_acc[0] - weight * sg,
-            mh * hip_acc[1] + mf * swing_acc[1] + weight * cg,
-        ]
+        p.hip_mass * hip_acc + p.foot_mass * swing_acc + weight * DVec2::new(-sg, cg)
     }
 }

@@ -4,6 +4,8 @@
 //! The 4-DOF coordinates are q = (x_c, y_c, θ, φ). ψ = φ − θ is the swing leg's
 //! angle from the slope normal (positive: swing foot uphill of the hip).
 
+use glam::DVec2;
+
 use crate::math;
 use crate::model::SwmParams;
 
@@ -19,13 +21,15 @@ pub fn masses(p: &SwmParams) -> [f64; 3] {
     [p.foot_mass, p.hip_mass, p.foot_mass]
 }
 
-/// Positions (x, y) in m of stance foot, hip and swing foot, eq. B-5, with the stance foot at the origin.
-pub fn positions(p: &SwmParams, theta: f64, phi: f64) -> [[f64; 2]; 3] {
+/// Positions (x, y) in m of stance foot, hip and swing foot, eq. B-5, with
+/// the stance foot at the origin: the hip at L(−sin θ, cos θ), the swing foot
+/// a leg below it at angle ψ = φ − θ.
+pub fn positions(p: &SwmParams, theta: f64, phi: f64) -> [DVec2; 3] {
     let l = p.leg_length;
     let (s1, c1) = math::sin_cos(theta);
     let (s2, c2) = math::sin_cos(phi - theta);
-    let hip = [-l * s1, l * c1];
-    [[0.0, 0.0], hip, [hip[0] - l * s2, hip[1] - l * c2]]
+    let hip = DVec2::new(-l * s1, l * c1);
+    [DVec2::ZERO, hip, hip - DVec2::new(l * s2, l * c2)]
 }
 
 /// Jacobians ∂p_k/∂q (2×4, columns x_c, y_c, θ, φ) of the three masses, eq. B-7.
@@ -43,16 +47,12 @@ pub fn jacobians(p: &SwmParams, theta: f64, phi: f64) -> [[[f64; 4]; 2]; 3] {
     ]
 }
 
-/// Velocities (ẋ, ẏ) in m/s of the three masses for 4-DOF rates q̇ = (ẋ_c, ẏ_c, θ̇, φ̇), eq. B-24 to B-27.
-pub fn velocities(p: &SwmParams, theta: f64, phi: f64, qd: [f64; 4]) -> [[f64; 2]; 3] {
-    let j = jacobians(p, theta, phi);
-    let mut v = [[0.0; 2]; 3];
-    for (vk, jk) in v.iter_mut().zip(j.iter()) {
-        for (vki, row) in vk.iter_mut().zip(jk.iter()) {
-            *vki = row.iter().zip(qd.iter()).map(|(a, b)| a * b).sum();
-        }
-    }
-    v
+/// Velocities (ẋ, ẏ) in m/s of the three masses for 4-DOF rates
+/// q̇ = (ẋ_c, ẏ_c, θ̇, φ̇): ṗ_k = (∂p_k/∂q) q̇, eq. B-24 to B-27.
+pub fn velocities(p: &SwmParams, theta: f64, phi: f64, qd: [f64; 4]) -> [DVec2; 3] {
+    let row_times_rates =
+        |row: &[f64; 4]| -> f64 { row.iter().zip(qd.iter()).map(|(a, b)| a * b).sum() };
+    jacobians(p, theta, phi).map(|[x, y]| DVec2::new(row_times_rates(&x), row_times_rates(&y)))
 }
 
 /// The full reduced mass matrix M̄ = F_qᵀ M F_q (4×4), eq. B-10.

@@ -10,11 +10,13 @@ pub mod dynamics;
 pub mod energy;
 pub mod impact;
 pub mod kinematics;
+pub mod limits;
 mod params;
 mod state;
 mod swm;
 
-pub use cases::Case;
-pub use params::{ModelError, SwmParams};
+pub use cases::{Case, UnknownCase};
+pub use limits::ModelError;
+pub use params::SwmParams;
 pub use state::State;
 pub use swm::Swm;

@@ -2,8 +2,14 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::model::limits::{self, ModelError};
+
 /// Parameters of the Simplest Walking Model, SI units.
+///
+/// Files that hold a model refuse unknown keys, so a misspelt parameter is
+/// an error, not a silent default.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SwmParams {
     /// Slope γ in rad (positive: downhill in +x).
     pub slope: f64,
@@ -16,32 +22,6 @@ pub struct SwmParams {
     /// Gravitational acceleration g in m/s².
     pub gravity: f64,
 }
-
-/// A model that cannot be simulated.
-#[derive(Clone, Debug, PartialEq)]
-pub enum ModelError {
-    /// A parameter is NaN or infinite.
-    NonFinite(&'static str),
-    /// A mass, length or gravity that must be positive is not.
-    NotPositive(&'static str),
-    /// The slope is outside (−π/4, π/4), where the model is meaningless.
-    SlopeOutOfRange(f64),
-    /// A start state has a NaN or infinite component.
-    NonFiniteState,
-}
-
-impl std::fmt::Display for ModelError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Self::NonFinite(name) => write!(f, "{name} must be a finite number"),
-            Self::NotPositive(name) => write!(f, "{name} must be positive"),
-            Self::SlopeOutOfRange(s) => write!(f, "slope {s} rad is outside (-pi/4, pi/4)"),
-            Self::NonFiniteState => write!(f, "the state must have four finite components"),
-        }
-    }
-}
-
-impl std::error::Error for ModelError {}
 
 impl Default for SwmParams {
     /// The thesis' reference case: L = 1 m, m_h = 1 kg, g = 10 m/s², m_f = 0.001 kg, γ = 0.004 rad.
@@ -66,27 +46,18 @@ impl SwmParams {
         }
     }
 
-    /// Checks that every parameter is finite and physically meaningful.
+    /// Checks every parameter against the range table of
+    /// [`limits`](crate::model::limits), in field order; the error names the
+    /// first parameter out of range and its range.
     pub fn validate(&self) -> Result<(), ModelError> {
-        let fields = [
-            ("slope", self.slope),
-            ("foot mass", self.foot_mass),
-            ("leg length", self.leg_length),
-            ("hip mass", self.hip_mass),
-            ("gravity", self.gravity),
-        ];
-        for (name, value) in fields {
-            if !value.is_finite() {
-                return Err(ModelError::NonFinite(name));
-            }
-        }
-        for (name, value) in &fields[1..] {
-            if *value <= 0.0 {
-                return Err(ModelError::NotPositive(name));
-            }
-        }
-        if self.slope.abs() >= std::f64::consts::FRAC_PI_4 {
-            return Err(ModelError::SlopeOutOfRange(self.slope));
+        for (limit, value) in [
+            (limits::SLOPE, self.slope),
+            (limits::FOOT_MASS, self.foot_mass),
+            (limits::LEG_LENGTH, self.leg_length),
+            (limits::HIP_MASS, self.hip_mass),
+            (limits::GRAVITY, self.gravity),
+        ] {
+            limit.check(value)?;
         }
         Ok(())
     }

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 /// Stance-phase state: angles in rad, rates in rad/s.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct State {
     /// Stance-leg angle θ from the slope normal (rad).
     pub theta: f64,

@@ -27,7 +27,7 @@ pub struct Constants {
 }
 
 impl Swm {
-    /// Validates `params` (finite, positive masses, |γ| < π/4).
+    /// Validates `params` against the range table of [`limits`](crate::model::limits).
     pub fn new(params: SwmParams) -> Result<Self, ModelError> {
         params.validate()?;
         let (sin_slope, cos_slope) = math::sin_cos(params.slope);

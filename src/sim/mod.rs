@@ -4,11 +4,14 @@
 
 mod controller;
 mod energy_range;
+mod options;
 mod outcome;
+mod stance;
 mod step;
 mod walk;
 
 pub use controller::{Controller, Passive};
+pub use options::StepOptions;
 pub use outcome::{Fall, FallReason, HeelStrike, Sample, SimError, StepOutcome};
-pub use step::{StepOptions, step};
+pub use step::step;
 pub use walk::{Walk, apply_disturbance, walk};

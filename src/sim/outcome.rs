@@ -118,21 +118,12 @@ pub enum StepOutcome {
 }
 
 /// Input that cannot be simulated at all (as opposed to a fall).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SimError {
     /// The start state has a NaN or infinite component.
+    #[error("the start state must be four finite numbers")]
     NonFiniteState,
     /// The options are invalid (e.g. a non-positive sample interval).
+    #[error("invalid simulation options: {0}")]
     InvalidOptions(&'static str),
 }
-
-impl std::fmt::Display for SimError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Self::NonFiniteState => write!(f, "the start state must be four finite numbers"),
-            Self::InvalidOptions(why) => write!(f, "invalid simulation options: {why}"),
-        }
-    }
-}
-
-impl std::error::Error for SimError {}

@@ -12,6 +12,25 @@
 
 use serde::{Deserialize, Serialize};
 
+/// Why a least-squares solve failed.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum LeastSquaresError {
+    /// A row names a column beyond the weights.
+    #[error("row column {column} out of {n} weights")]
+    ColumnOutOfRange {
+        /// The column.
+        column: usize,
+        /// The number of weights.
+        n: usize,
+    },
+    /// The packet RLS' information matrix Π⁻¹ lost positive definiteness.
+    #[error("the information matrix is not positive definite")]
+    InformationMatrix,
+    /// The batch solve's normal equations are not positive definite.
+    #[error("the normal equations are not positive definite")]
+    NormalEquations,
+}
+
 /// One weighted row of the design matrix: sparse G-row, target, weight q.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Row {
@@ -52,7 +71,12 @@ pub fn initial_lambda(rows: &[Row]) -> f64 {
 }
 
 /// Recursive least squares in packets of `packet` rows, information form.
-pub fn rls(n: usize, rows: &[Row], lambda: f64, packet: usize) -> Result<Vec<f64>, String> {
+pub fn rls(
+    n: usize,
+    rows: &[Row],
+    lambda: f64,
+    packet: usize,
+) -> Result<Vec<f64>, LeastSquaresError> {
     let mut state = Rls::new(n, lambda);
     for chunk in rows.chunks(packet.max(1)) {
         state.packet(chunk)?;
@@ -83,10 +107,10 @@ impl Rls {
 
     /// Folds in one packet: Π⁻¹ += G_pᵀQG_p, ŵ += Π G_pᵀQ(y_p − G_p ŵ).
     /// Columns must be below `n`.
-    pub fn packet(&mut self, rows: &[Row]) -> Result<(), String> {
+    pub fn packet(&mut self, rows: &[Row]) -> Result<(), LeastSquaresError> {
         let n = self.w.len();
-        if let Some(j) = rows.iter().flat_map(|r| &r.entries).find(|e| e.0 >= n) {
-            return Err(format!("row column {} out of {n} weights", j.0));
+        if let Some(&(column, _)) = rows.iter().flat_map(|r| &r.entries).find(|e| e.0 >= n) {
+            return Err(LeastSquaresError::ColumnOutOfRange { column, n });
         }
         let (info, w) = (&mut self.info, &mut self.w);
         let mut rhs = vec![0.0; n];
@@ -100,8 +124,7 @@ impl Rls {
                 }
             }
         }
-        let delta =
-            cholesky_solve(info, &rhs).ok_or("the information matrix is not positive definite")?;
+        let delta = cholesky_solve(info, &rhs).ok_or(LeastSquaresError::InformationMatrix)?;
         for (wi, d) in w.iter_mut().zip(delta) {
             *wi += d;
         }
@@ -144,7 +167,7 @@ pub fn rls_per_sample(n: usize, rows: &[Row], lambda: f64) -> Vec<f64> {
 }
 
 /// The same problem solved in one go: (GᵀQG + λI) w = GᵀQ τ, by nalgebra's Cholesky.
-pub fn batch(n: usize, rows: &[Row], lambda: f64) -> Result<Vec<f64>, String> {
+pub fn batch(n: usize, rows: &[Row], lambda: f64) -> Result<Vec<f64>, LeastSquaresError> {
     let mut a = nalgebra::DMatrix::<f64>::identity(n, n) * lambda;
     let mut b = nalgebra::DVector::<f64>::zeros(n);
     for row in rows {
@@ -155,9 +178,7 @@ pub fn batch(n: usize, rows: &[Row], lambda: f64) -> Result<Vec<f64>, String> {
             }
         }
     }
-    let chol = a
-        .cholesky()
-        .ok_or("the normal equations are not positive definite")?;
+    let chol = a.cholesky().ok_or(LeastSquaresError::NormalEquations)?;
     Ok(chol.solve(&b).iter().copied().collect())
 }
 

@@ -4,6 +4,7 @@
 //! provenance.
 
 pub mod design;
+pub mod file_header;
 pub mod fit;
 pub mod least_squares;
 pub mod policy_file;
@@ -12,6 +13,6 @@ pub mod sliced_fit;
 pub mod training;
 pub mod training_data;
 
-pub use fit::{FitReport, FitSettings};
+pub use fit::{FitError, FitReport, FitSettings};
 pub use sliced_fit::{PolicyFit, fit_policy};
-pub use training_data::TrainingData;
+pub use training_data::{TrainingData, TrainingError};

@@ -7,6 +7,8 @@
 //! [`rls`](crate::synthesis::least_squares::rls).
 //! [`fit_policy`] is this job run in one call.
 
+use std::ops::Range;
+
 use crate::control::policy::{Policy, PolicyForm};
 use crate::control::rbf::RbfBasis;
 use crate::model::{Swm, SwmParams};
@@ -14,12 +16,14 @@ use crate::sim::Controller;
 use crate::synthesis::design::{
     PACKET_ROWS, RowWeights, empty_problems, push_gauge_row, push_sample_rows,
 };
-use crate::synthesis::fit::{FitReport, FitSettings, basis_for};
+use crate::synthesis::fit::{FitError, FitReport, FitSettings, basis_for};
 use crate::synthesis::least_squares::{Rls, Row, initial_lambda};
 use crate::synthesis::training::{Sample, inverse_dynamics_torques};
 use crate::synthesis::training_data::TrainingData;
 
-/// Work units of one sample's inverse dynamics (a unit is about 40 ns natively).
+/// Work units of one sample's inverse dynamics, the cheapest item: the
+/// units of the stages are weighed so that a unit takes about the same time
+/// in each, and a budget of units is a budget of time.
 pub const COST_TORQUES: usize = 1;
 /// Work units of one sample's design rows (basis values or gradients).
 pub const COST_ROWS: usize = 16;
@@ -69,7 +73,7 @@ enum Stage {
         next: usize,
         sq: [f64; 2],
     },
-    Done(Result<FitReport, String>),
+    Done(Result<FitReport, FitError>),
 }
 
 impl PolicyFit {
@@ -80,11 +84,11 @@ impl PolicyFit {
         target: &SwmParams,
         param: PolicyForm,
         settings: &FitSettings,
-    ) -> Result<Self, String> {
-        let model = Swm::new(*target).map_err(|e| e.to_string())?;
+    ) -> Result<Self, FitError> {
+        let model = Swm::new(*target)?;
         let n = data.samples.len();
         if n == 0 {
-            return Err("no training samples: no scanned run converged".into());
+            return Err(FitError::NoSamples);
         }
         let basis = basis_for(data, &settings.basis)?;
         let row_bound = match param {
@@ -125,13 +129,12 @@ impl PolicyFit {
         &mut self,
         data: &TrainingData,
         budget: usize,
-    ) -> Option<Result<FitReport, String>> {
+    ) -> Option<Result<FitReport, FitError>> {
         if data.samples.len() != self.n_samples && !matches!(self.stage, Stage::Done(_)) {
-            let got = data.samples.len();
-            self.finish(Err(format!(
-                "the fit started on {} samples, not {got}",
-                self.n_samples
-            )));
+            self.finish(Err(FitError::DataChanged {
+                started: self.n_samples,
+                got: data.samples.len(),
+            }));
         }
         let mut left = budget;
         while left > 0 && !matches!(self.stage, Stage::Done(_)) {
@@ -149,7 +152,7 @@ impl PolicyFit {
         }
     }
 
-    fn finish(&mut self, result: Result<FitReport, String>) {
+    fn finish(&mut self, result: Result<FitReport, FitError>) {
         self.done = self.total;
         self.tau = Vec::new();
         self.problems = Vec::new();
@@ -158,93 +161,120 @@ impl PolicyFit {
 
     /// About `budget` (≥ 1) units of the current stage, at least one item,
     /// or a move to the next stage (0 units); returns the units used.
-    fn slice(&mut self, samples: &[Sample], budget: usize) -> Result<usize, String> {
-        let n = self.n_samples;
-        // The next items of `cost` units each, at least one, up to `n`.
-        let items =
-            |next: usize, cost: usize| next..next.saturating_add((budget / cost).max(1)).min(n);
-        match &mut self.stage {
-            Stage::Torques { next } => {
-                let range = items(*next, COST_TORQUES);
-                let tau = inverse_dynamics_torques(&self.model, &samples[range.clone()]);
-                for t in &tau {
-                    for (max, v) in self.q.max.iter_mut().zip(t) {
-                        *max = max.max(v.abs());
-                    }
-                }
-                self.tau.extend(tau);
-                *next = range.end;
-                if range.end == n {
-                    self.stage = Stage::Rows { next: 0 };
-                }
-                Ok(range.len() * COST_TORQUES)
-            }
-            Stage::Rows { next } => {
-                let range = items(*next, COST_ROWS);
-                for (s, t) in samples[range.clone()].iter().zip(&self.tau[range.clone()]) {
-                    push_sample_rows(self.param, &self.basis, s, *t, &self.q, &mut self.problems);
-                }
-                *next = range.end;
-                if range.end == n {
-                    self.end_rows();
-                }
-                Ok(range.len() * COST_ROWS)
-            }
-            Stage::Rls {
-                problem,
-                next,
-                rls,
-                lambda,
-                weights,
-            } => {
-                let Some(rows) = self.problems.get_mut(*problem) else {
-                    let weights = std::mem::take(weights);
-                    let policy = Policy::new(self.param, self.basis.clone(), weights)?;
-                    self.problems = Vec::new();
-                    self.stage = Stage::Errors {
-                        policy,
-                        next: 0,
-                        sq: [0.0; 2],
-                    };
-                    return Ok(0);
-                };
-                if *next >= rows.len() {
-                    // This problem is solved: keep its weights, free its rows.
-                    let solved = std::mem::replace(rls, Rls::new(self.basis.len(), *lambda));
-                    weights.extend(solved.into_weights());
-                    *rows = Vec::new();
-                    (*problem, *next) = (*problem + 1, 0);
-                    return Ok(0);
-                }
-                let end = next.saturating_add(PACKET_ROWS).min(rows.len());
-                let packet = &mut rows[*next..end];
-                rls.packet(packet)?;
-                // Free the packet's entries now, not all rows in one slice.
-                packet.iter_mut().for_each(|r| r.entries = Vec::new());
-                *next += packet.len();
-                Ok(packet.len() * COST_RLS_ROW)
-            }
-            Stage::Errors { policy, next, sq } => {
-                let range = items(*next, COST_ERROR);
-                for (s, t) in samples[range.clone()].iter().zip(&self.tau[range.clone()]) {
-                    let fit = policy.torque(s.q);
-                    for k in 0..2 {
-                        sq[k] += (fit[k] - t[k]).powi(2);
-                    }
-                }
-                *next = range.end;
-                if range.end == n {
-                    let report = FitReport {
-                        policy: policy.clone(),
-                        n_samples: n,
-                        rms_error: sq.map(|v| (v / n as f64).sqrt()),
-                    };
-                    self.finish(Ok(report));
-                }
-                Ok(range.len() * COST_ERROR)
-            }
+    fn slice(&mut self, samples: &[Sample], budget: usize) -> Result<usize, FitError> {
+        match self.stage {
+            Stage::Torques { next } => Ok(self.torques(samples, next, budget)),
+            Stage::Rows { next } => Ok(self.rows(samples, next, budget)),
+            Stage::Rls { .. } => self.rls_packet(),
+            Stage::Errors { next, .. } => Ok(self.errors(samples, next, budget)),
             Stage::Done(_) => Ok(0),
         }
+    }
+
+    /// The next items of `cost` units each from `next`: at least one, at most
+    /// what `budget` pays for, up to the last sample.
+    fn items(&self, next: usize, cost: usize, budget: usize) -> Range<usize> {
+        next..next
+            .saturating_add((budget / cost).max(1))
+            .min(self.n_samples)
+    }
+
+    /// τ₀ by inverse dynamics (eq. 15) at the next samples, and max |τ₀| per joint.
+    fn torques(&mut self, samples: &[Sample], next: usize, budget: usize) -> usize {
+        let range = self.items(next, COST_TORQUES, budget);
+        let tau = inverse_dynamics_torques(&self.model, &samples[range.clone()]);
+        for t in &tau {
+            for (max, v) in self.q.max.iter_mut().zip(t) {
+                *max = max.max(v.abs());
+            }
+        }
+        self.tau.extend(tau);
+        self.stage = if range.end == self.n_samples {
+            Stage::Rows { next: 0 }
+        } else {
+            Stage::Torques { next: range.end }
+        };
+        range.len() * COST_TORQUES
+    }
+
+    /// The design rows of the next samples (eq. 4 or 9).
+    fn rows(&mut self, samples: &[Sample], next: usize, budget: usize) -> usize {
+        let range = self.items(next, COST_ROWS, budget);
+        for (s, t) in samples[range.clone()].iter().zip(&self.tau[range.clone()]) {
+            push_sample_rows(self.param, &self.basis, s, *t, &self.q, &mut self.problems);
+        }
+        if range.end == self.n_samples {
+            self.end_rows();
+        } else {
+            self.stage = Stage::Rows { next: range.end };
+        }
+        range.len() * COST_ROWS
+    }
+
+    /// One RLS packet of the current problem, or the move to the next problem
+    /// (and after the last, to the error pass with the solved policy).
+    fn rls_packet(&mut self) -> Result<usize, FitError> {
+        let Stage::Rls {
+            problem,
+            next,
+            rls,
+            lambda,
+            weights,
+        } = &mut self.stage
+        else {
+            return Ok(0);
+        };
+        let Some(rows) = self.problems.get_mut(*problem) else {
+            let weights = std::mem::take(weights);
+            let policy = Policy::new(self.param, self.basis.clone(), weights)?;
+            self.problems = Vec::new();
+            self.stage = Stage::Errors {
+                policy,
+                next: 0,
+                sq: [0.0; 2],
+            };
+            return Ok(0);
+        };
+        if *next >= rows.len() {
+            // This problem is solved: keep its weights, free its rows.
+            let solved = std::mem::replace(rls, Rls::new(self.basis.len(), *lambda));
+            weights.extend(solved.into_weights());
+            *rows = Vec::new();
+            (*problem, *next) = (*problem + 1, 0);
+            return Ok(0);
+        }
+        let end = next.saturating_add(PACKET_ROWS).min(rows.len());
+        let packet = &mut rows[*next..end];
+        rls.packet(packet)?;
+        // Free the packet's entries now, not all rows in one slice.
+        packet.iter_mut().for_each(|r| r.entries = Vec::new());
+        *next += packet.len();
+        Ok(packet.len() * COST_RLS_ROW)
+    }
+
+    /// The fitted torque's squared error at the next samples; the report after the last.
+    fn errors(&mut self, samples: &[Sample], next: usize, budget: usize) -> usize {
+        let range = self.items(next, COST_ERROR, budget);
+        let n = self.n_samples;
+        let Stage::Errors { policy, next, sq } = &mut self.stage else {
+            return 0;
+        };
+        for (s, t) in samples[range.clone()].iter().zip(&self.tau[range.clone()]) {
+            let fit = policy.torque(s.q);
+            for k in 0..2 {
+                sq[k] += (fit[k] - t[k]).powi(2);
+            }
+        }
+        *next = range.end;
+        if range.end == n {
+            let report = FitReport {
+                policy: policy.clone(),
+                n_samples: n,
+                rms_error: sq.map(|v| (v / n as f64).sqrt()),
+            };
+            self.finish(Ok(report));
+        }
+        range.len() * COST_ERROR
     }
 
     /// After the last sample's rows: the PF gauge row, λ, and the rows that
@@ -278,7 +308,7 @@ pub fn fit_policy(
     target: &SwmParams,
     param: PolicyForm,
     settings: &FitSettings,
-) -> Result<FitReport, String> {
+) -> Result<FitReport, FitError> {
     let mut fit = PolicyFit::new(data, target, param, settings)?;
     loop {
         if let Some(result) = fit.advance(data, usize::MAX) {

@@ -2,11 +2,25 @@
 //! basin of the reference walker, the samples of its converged runs, and the
 //! reference limit-cycle step that places the RBF centres.
 
-use crate::gait::passive_gait;
+use crate::gait::{GaitError, passive_gait};
 use crate::integrate::Tolerances;
 use crate::model::{State, Swm};
-use crate::sim::{Passive, StepOptions, StepOutcome, step};
+use crate::sim::{Passive, SimError, StepOptions, StepOutcome, step};
 use crate::synthesis::training::{BasinOutcome, BasinPoint, BasinScan, Sample, ScanGrid};
+
+/// Why the training data could not be made.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum TrainingError {
+    /// The reference model's passive gait was not found.
+    #[error(transparent)]
+    Gait(#[from] GaitError),
+    /// The reference step could not be simulated.
+    #[error(transparent)]
+    Sim(#[from] SimError),
+    /// The reference gait fell (the reason) on its sampled step.
+    #[error("the reference gait fell ({0})")]
+    ReferenceFell(&'static str),
+}
 
 /// Training data shared by every case and form: the scanned basin and its samples.
 #[derive(Clone, Debug)]
@@ -20,8 +34,9 @@ pub struct TrainingData {
 }
 
 impl TrainingData {
-    /// Runs the whole scan on the reference model at thesis tolerances.
-    pub fn generate() -> Result<Self, String> {
+    /// Runs the whole scan on the reference model at thesis tolerances
+    /// (Section 4.2: 1281 initial conditions, 10 steps each).
+    pub fn generate() -> Result<Self, TrainingError> {
         let (job, path) = Self::start()?;
         let (points, samples) = job.finish();
         Ok(Self {
@@ -32,10 +47,10 @@ impl TrainingData {
     }
 
     /// A resumable scan plus the reference path, for callers that show progress.
-    pub fn start() -> Result<(BasinScan, Vec<[f64; 2]>), String> {
+    pub fn start() -> Result<(BasinScan, Vec<[f64; 2]>), TrainingError> {
         let reference = Swm::reference();
         let options = StepOptions::with_tolerances(Tolerances::THESIS);
-        let gait = passive_gait(*reference.params(), options).map_err(|e| e.to_string())?;
+        let gait = passive_gait(*reference.params(), options)?;
         let path = reference_path(&reference, gait.state)?;
         Ok((
             BasinScan::new(
@@ -57,12 +72,13 @@ impl TrainingData {
     }
 }
 
-fn reference_path(reference: &Swm, start: State) -> Result<Vec<[f64; 2]>, String> {
+/// The reference step from `start` in (θ, φ), sampled every 5 ms, ending at heel strike.
+fn reference_path(reference: &Swm, start: State) -> Result<Vec<[f64; 2]>, TrainingError> {
     let options = StepOptions {
         sample_dt: Some(0.005),
         ..StepOptions::with_tolerances(Tolerances::THESIS)
     };
-    match step(reference, &Passive, start, &options).map_err(|e| e.to_string())? {
+    match step(reference, &Passive, start, &options)? {
         StepOutcome::HeelStrike(hs) => Ok(hs
             .trajectory
             .unwrap_or_default()
@@ -70,6 +86,6 @@ fn reference_path(reference: &Swm, start: State) -> Result<Vec<[f64; 2]>, String
             .map(|s| [s.state.theta, s.state.phi])
             .chain(std::iter::once([hs.end.theta, hs.end.phi]))
             .collect()),
-        StepOutcome::Fall(f) => Err(format!("the reference gait fell ({})", f.reason.as_str())),
+        StepOutcome::Fall(f) => Err(TrainingError::ReferenceFell(f.reason.as_str())),
     }
 }

@@ -126,3 +126,53 @@ macro_rules! out {
         println!($($t)*);
     }};
 }
+
+/// SplitMix64: a seeded stream of u64 with no dependency, the same on every target.
+#[derive(Clone, Debug)]
+pub struct SplitMix64(u64);
+
+impl SplitMix64 {
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+
+    /// A uniform in [0, 1).
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// The JSON of a PF policy file with `n` centres drawn uniformly over a
+/// square of `side` rad around (0.15, 0.3), support radius 10°, weights of
+/// order 1, on the slope-modified model.
+pub fn random_policy_json(n: usize, side: f64, seed: u64) -> String {
+    let mut rng = SplitMix64::new(seed);
+    let centers: Vec<[f64; 2]> = (0..n)
+        .map(|_| {
+            [
+                0.15 + side * (rng.unit() - 0.5),
+                0.3 + side * (rng.unit() - 0.5),
+            ]
+        })
+        .collect();
+    let weights: Vec<f64> = (0..n).map(|_| rng.unit() - 0.5).collect();
+    serde_json::json!({
+        "format": "limit-cycle-lab/policy",
+        "version": 1,
+        "param": "pf",
+        "model": {"slope": 0.0, "foot_mass": 0.001, "leg_length": 1.0, "hip_mass": 1.0, "gravity": 10.0},
+        "centers": centers,
+        "radius_scale": 1.0 / 0.174_532_925_199_432_95,
+        "weights": weights,
+        "provenance": {"case": "slope-modified"},
+    })
+    .to_string()
+}

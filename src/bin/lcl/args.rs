@@ -134,7 +134,7 @@ pub fn load_policy(path: &std::path::Path) -> Result<(Policy, SwmParams), String
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let file = PolicyFile::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok((file.policy()?, file.model))
+    Ok((file.policy().map_err(|e| e.to_string())?, file.model))
 }
 
 /// The model (the policy's, or the reference, with the flags applied) and the policy, if a file is given.

@@ -122,9 +122,10 @@ pub fn run(a: &BenchArgs) -> Result<(), String> {
     let mut last = None;
     for _ in 0..5 {
         let t0 = Instant::now();
-        let data = TrainingData::generate()?;
+        let data = TrainingData::generate().map_err(|e| e.to_string())?;
         let target = Case::SlopeModified.params().ok_or("no case model")?;
-        let report = fit_policy(&data, &target, PolicyForm::Pf, &FitSettings::default())?;
+        let report = fit_policy(&data, &target, PolicyForm::Pf, &FitSettings::default())
+            .map_err(|e| e.to_string())?;
         fit_runs.push(t0.elapsed().as_secs_f64());
         last = Some((report.policy, target));
     }
@@ -137,13 +138,14 @@ pub fn run(a: &BenchArgs) -> Result<(), String> {
     let (controlled_us, controlled_evals) =
         time_strides(&flat, &policy, cycle.state, &thesis, a.batch, a.batches)?;
     // One PoWER iteration: 100 episodes × 10 strides + the noise-free one, single-threaded.
-    let data = TrainingData::generate()?;
+    let data = TrainingData::generate().map_err(|e| e.to_string())?;
     let unconstrained = fit_policy(
         &data,
         &target,
         PolicyForm::Unconstrained,
         &FitSettings::default(),
-    )?
+    )
+    .map_err(|e| e.to_string())?
     .policy;
     let settings = PowerSettings {
         iterations: 7,
@@ -153,7 +155,8 @@ pub fn run(a: &BenchArgs) -> Result<(), String> {
     // iterations is steadier than over one run's seven on a busy machine.
     let mut iteration_ms = Vec::new();
     for _ in 0..POWER_RUNS {
-        let mut power = Power::new(flat, unconstrained.clone(), settings, 1)?;
+        let mut power =
+            Power::new(flat, unconstrained.clone(), settings, 1).map_err(|e| e.to_string())?;
         while !power.is_finished() {
             let t0 = Instant::now();
             power.next_iter();

@@ -72,8 +72,9 @@ pub fn run(a: &FitArgs) -> Result<(), String> {
         ..FitSettings::default()
     };
     let t0 = Instant::now();
-    let data = TrainingData::generate()?;
-    let report: FitReport = fit_policy(&data, &params, a.param, &settings)?;
+    let data = TrainingData::generate().map_err(|e| e.to_string())?;
+    let report: FitReport =
+        fit_policy(&data, &params, a.param, &settings).map_err(|e| e.to_string())?;
     let seconds = t0.elapsed().as_secs_f64();
     let q0 = [State::THESIS_X0.theta, State::THESIS_X0.phi];
     let budget = report.policy.pf_budget(q0, 40);

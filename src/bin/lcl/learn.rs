@@ -149,7 +149,7 @@ pub fn run(a: &LearnArgs) -> Result<(), String> {
         check_writable(path)?;
     }
     let t0 = Instant::now();
-    let data = TrainingData::generate()?;
+    let data = TrainingData::generate().map_err(|e| e.to_string())?;
     let mut runs = Vec::new();
     for &param in &a.param.0 {
         runs.push(learn_one(a, case, params, param, &data)?);
@@ -235,7 +235,7 @@ fn learn_one(
             ..EpisodeSettings::default()
         },
     };
-    settings.validate()?;
+    settings.validate().map_err(|e| e.to_string())?;
     if settings.variance_end > settings.variance_start {
         eprintln!(
             "warning: {}: σ² rises from {:e} to {:e}; the thesis lowers it over the run",
@@ -246,7 +246,9 @@ fn learn_one(
     }
     let t0 = Instant::now();
     let fit_settings = FitSettings::default();
-    let initial = fit_policy(data, &params, param, &fit_settings)?.policy;
+    let initial = fit_policy(data, &params, param, &fit_settings)
+        .map_err(|e| e.to_string())?
+        .policy;
     let model = Swm::new(params).map_err(|e| e.to_string())?;
     let bar = progress(
         (a.trials * a.iterations) as u64,

@@ -34,7 +34,7 @@ pub struct ReproduceArgs {
 pub fn run(a: &ReproduceArgs) -> Result<(), String> {
     let (trials, iterations) = if a.quick { (2, 5) } else { (10, 30) };
     let t0 = Instant::now();
-    let data = TrainingData::generate()?;
+    let data = TrainingData::generate().map_err(|e| e.to_string())?;
     let options = StepOptions::default();
     let bar = progress(
         (Case::THESIS.len() * 2 * trials * iterations) as u64,
@@ -46,7 +46,9 @@ pub fn run(a: &ReproduceArgs) -> Result<(), String> {
         let target = case.params().ok_or("case without model")?;
         let model = Swm::new(target).map_err(|e| e.to_string())?;
         for param in [PolicyForm::Unconstrained, PolicyForm::Pf] {
-            let initial = fit_policy(&data, &target, param, &FitSettings::default())?.policy;
+            let initial = fit_policy(&data, &target, param, &FitSettings::default())
+                .map_err(|e| e.to_string())?
+                .policy;
             let (vs, ve) = paper_variances(case, param);
             let settings = PowerSettings {
                 iterations,

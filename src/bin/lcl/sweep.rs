@@ -65,7 +65,7 @@ fn check(a: &SweepArgs) -> Result<(), String> {
 pub fn run(a: &SweepArgs) -> Result<(), String> {
     check(a)?;
     let t0 = Instant::now();
-    let data = TrainingData::generate()?;
+    let data = TrainingData::generate().map_err(|e| e.to_string())?;
     let cases = [Case::SlopeModified, Case::MassModified];
     let params = [PolicyForm::Unconstrained, PolicyForm::Pf];
     let rewards = [RewardSet::Listing, RewardSet::Paper];
@@ -78,7 +78,9 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
         let target = case.params().ok_or("case without model")?;
         let model = Swm::new(target).map_err(|e| e.to_string())?;
         for param in params {
-            let initial = fit_policy(&data, &target, param, &FitSettings::default())?.policy;
+            let initial = fit_policy(&data, &target, param, &FitSettings::default())
+                .map_err(|e| e.to_string())?
+                .policy;
             for reward in rewards {
                 for vs in VARIANCES {
                     let settings = PowerSettings {
@@ -159,7 +161,7 @@ pub const RESCUE_SLOPES: [f64; 3] = [-0.002, 0.0, 0.002];
 /// Runs `lcl rescue`.
 pub fn run_rescue(a: &SweepArgs) -> Result<(), String> {
     check(a)?;
-    let data = TrainingData::generate()?;
+    let data = TrainingData::generate().map_err(|e| e.to_string())?;
     let options = StepOptions::default();
     let mut rows = Vec::new();
     let bar = progress(
@@ -172,7 +174,9 @@ pub fn run_rescue(a: &SweepArgs) -> Result<(), String> {
             let target = SwmParams::with_slope_and_foot_mass(slope, foot_mass);
             let model = Swm::new(target).map_err(|e| e.to_string())?;
             for param in [PolicyForm::Unconstrained, PolicyForm::Pf] {
-                let initial = fit_policy(&data, &target, param, &FitSettings::default())?.policy;
+                let initial = fit_policy(&data, &target, param, &FitSettings::default())
+                    .map_err(|e| e.to_string())?
+                    .policy;
                 let before = criteria(&model, Some(&initial), 10, &options);
                 let mut learned = Value::Null;
                 if !before.walks {

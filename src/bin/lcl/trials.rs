@@ -60,7 +60,8 @@ pub fn run_trials(
 ) -> Result<Vec<Trial>, String> {
     let mut out = Vec::with_capacity(trials);
     for t in 0..trials as u64 {
-        let mut power = Power::new(*model, initial.clone(), *settings, seed + t)?;
+        let mut power =
+            Power::new(*model, initial.clone(), *settings, seed + t).map_err(|e| e.to_string())?;
         while !power.is_finished() {
             let pending = power.pending();
             let episode = settings.episode;

@@ -9,6 +9,8 @@
 
 use wide::{f64x2, f64x4};
 
+use super::index::CellIndex;
+
 /// Run lengths are multiples of this (the widest block of the sums).
 const LANES: usize = 4;
 /// Position of padding centres (in units of the support radius): outside every support.
@@ -52,8 +54,9 @@ pub(super) struct SortedRuns {
 }
 
 impl SortedRuns {
-    /// Runs for the cells' candidate lists `cells` (centre indices).
-    pub(super) fn new(centers: &[[f64; 2]], scale: f64, cells: &[Vec<u16>]) -> Self {
+    /// Runs for the cells of `index`: each cell's run spans the positions of
+    /// the centres whose support meets it, found centre by centre.
+    pub(super) fn new(centers: &[[f64; 2]], scale: f64, index: &CellIndex) -> Self {
         let order = principal_order(centers);
         let mut position = vec![0u32; centers.len()];
         for (k, &j) in order.iter().enumerate() {
@@ -66,18 +69,24 @@ impl SortedRuns {
                 .chain(std::iter::repeat_n(FAR, LANES - 1))
                 .collect()
         };
-        let run = cells
-            .iter()
-            .map(|list| {
-                let ks = list.iter().map(|&j| position[j as usize]);
-                match (ks.clone().min(), ks.max()) {
-                    (Some(lo), Some(hi)) => {
-                        (lo, (hi - lo + 1).div_ceil(LANES as u32) * LANES as u32)
-                    }
-                    _ => (0, 0),
-                }
-            })
-            .collect();
+        // Per cell, the least and the greatest position among its candidates.
+        let mut bounds = vec![(u32::MAX, 0u32); index.len()];
+        for (c, &k) in centers.iter().zip(&position) {
+            index.for_each_cell_near(*c, |cell| {
+                let b = &mut bounds[cell];
+                *b = (b.0.min(k), b.1.max(k));
+            });
+        }
+        // In place: (start, length rounded up to whole blocks), (0, 0) when empty.
+        let mut run = bounds;
+        for r in &mut run {
+            let (lo, hi) = *r;
+            *r = if lo > hi {
+                (0, 0)
+            } else {
+                (lo, (hi - lo + 1).div_ceil(LANES as u32) * LANES as u32)
+            };
+        }
         Self {
             x: scaled(0),
             y: scaled(1),
