@@ -107,14 +107,8 @@ fn strides(model: &Swm, start: State, n: usize, options: &StepOptions) -> (f64, 
     (black_box(sum), evals)
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
+fn median(v: Vec<f64>) -> f64 {
+    limit_cycle_lab::math::stats::median(&v).unwrap_or(f64::NAN)
 }
 
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]

@@ -33,6 +33,24 @@ pub struct IterReport {
 }
 
 /// The learner's state.
+///
+/// ```
+/// use limit_cycle_lab::control::rbf::RbfBasis;
+/// use limit_cycle_lab::prelude::*;
+///
+/// // The passive walker on flat ground as the start: a PF policy of zero
+/// // weights over 5 centres along the step, which PoWER then perturbs.
+/// let centers = vec![[0.15, 0.3], [0.1, 0.2], [0.0, 0.0], [-0.1, -0.2], [-0.15, -0.3]];
+/// let basis = RbfBasis::new(centers, 1.0 / 0.1745)?;
+/// let zero = Policy::new(PolicyForm::Pf, basis, vec![0.0; 5])?;
+/// let flat = Swm::new(Case::SlopeModified.params().ok_or("a thesis case")?)?;
+/// let settings = PowerSettings { batch: 6, elite: 2, iterations: 2, ..PowerSettings::app_default() };
+/// let mut power = Power::new(flat, zero, settings, 7)?;
+/// while power.next_iter().is_some() {}
+/// assert_eq!(power.returns().len(), 3); // J0, J1, J2
+/// assert!(power.best().1 >= power.returns()[0]);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug)]
 pub struct Power {
     settings: PowerSettings,

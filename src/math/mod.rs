@@ -7,6 +7,7 @@
 //! correctly rounded by IEEE 754 on both targets and need no wrapper.
 
 pub mod contour;
+pub mod stats;
 
 /// Sine of `x` (radians), bit-identical on every target.
 #[inline(always)]

@@ -34,6 +34,21 @@ pub fn apply_disturbance(state: State, mag: f64) -> State {
 }
 
 /// Walks up to `n_steps` steps from `start`, disturbing step 1 by `disturbance`.
+///
+/// ```
+/// use limit_cycle_lab::prelude::*;
+///
+/// let model = Swm::reference();
+/// let options = StepOptions::default();
+/// // Pushed 5 % faster at step 1 (θ̇ ← 1.05 θ̇), the passive walker
+/// // recovers (the thesis' robustness of x0 is −0.05):
+/// let w = walk(&model, &Passive, State::THESIS_X0, 10, -0.05, &options)?;
+/// assert!(w.walked());
+/// // Slowed by half, it does not reach the next heel strike.
+/// let w = walk(&model, &Passive, State::THESIS_X0, 10, 0.5, &options)?;
+/// assert!(!w.walked() && w.steps.is_empty());
+/// # Ok::<(), limit_cycle_lab::sim::SimError>(())
+/// ```
 pub fn walk<C: Controller + ?Sized>(
     model: &Swm,
     controller: &C,

@@ -6,6 +6,7 @@
 pub mod design;
 pub mod file_header;
 pub mod fit;
+mod fit_policy;
 pub mod least_squares;
 pub mod policy_file;
 pub mod provenance;
@@ -14,5 +15,6 @@ pub mod training;
 pub mod training_data;
 
 pub use fit::{FitError, FitReport, FitSettings};
-pub use sliced_fit::{PolicyFit, fit_policy};
+pub use fit_policy::fit_policy;
+pub use sliced_fit::PolicyFit;
 pub use training_data::{TrainingData, TrainingError};

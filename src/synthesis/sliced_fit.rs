@@ -5,7 +5,7 @@
 //! Slicing changes no number: each stage visits the samples in order, and the
 //! RLS folds in the same packets of [`PACKET_ROWS`] rows as
 //! [`rls`](crate::synthesis::least_squares::rls).
-//! [`fit_policy`] is this job run in one call.
+//! [`fit_policy`](crate::synthesis::fit_policy) is this job run in one call.
 
 use std::ops::Range;
 
@@ -298,21 +298,5 @@ impl PolicyFit {
             lambda,
             weights: Vec::with_capacity(self.param.n_weights(self.basis.len())),
         };
-    }
-}
-
-/// Fits `param` so that `target` follows the reference trajectories: a
-/// [`PolicyFit`] run to the end in one call.
-pub fn fit_policy(
-    data: &TrainingData,
-    target: &SwmParams,
-    param: PolicyForm,
-    settings: &FitSettings,
-) -> Result<FitReport, FitError> {
-    let mut fit = PolicyFit::new(data, target, param, settings)?;
-    loop {
-        if let Some(result) = fit.advance(data, usize::MAX) {
-            return result;
-        }
     }
 }

@@ -34,10 +34,15 @@ pub struct TrainingData {
 }
 
 impl TrainingData {
-    /// Runs the whole scan on the reference model at thesis tolerances
-    /// (Section 4.2: 1281 initial conditions, 10 steps each).
+    /// Runs the whole scan of Section 4.2 (1281 initial conditions of 10
+    /// steps each) on the reference model at thesis tolerances.
     pub fn generate() -> Result<Self, TrainingError> {
-        let (job, path) = Self::start()?;
+        Self::generate_with(ScanGrid::default())
+    }
+
+    /// [`generate`](Self::generate) on another grid of initial conditions.
+    pub fn generate_with(grid: ScanGrid) -> Result<Self, TrainingError> {
+        let (job, path) = Self::start_with(grid)?;
         let (points, samples) = job.finish();
         Ok(Self {
             points,
@@ -48,17 +53,17 @@ impl TrainingData {
 
     /// A resumable scan plus the reference path, for callers that show progress.
     pub fn start() -> Result<(BasinScan, Vec<[f64; 2]>), TrainingError> {
+        Self::start_with(ScanGrid::default())
+    }
+
+    /// [`start`](Self::start) on another grid of initial conditions.
+    pub fn start_with(grid: ScanGrid) -> Result<(BasinScan, Vec<[f64; 2]>), TrainingError> {
         let reference = Swm::reference();
         let options = StepOptions::with_tolerances(Tolerances::THESIS);
         let gait = passive_gait(*reference.params(), options)?;
         let path = reference_path(&reference, gait.state)?;
         Ok((
-            BasinScan::new(
-                reference,
-                gait.state,
-                ScanGrid::default(),
-                Tolerances::THESIS,
-            ),
+            BasinScan::new(reference, gait.state, grid, Tolerances::THESIS),
             path,
         ))
     }
