@@ -10,10 +10,11 @@ use limit_cycle_lab::control::rbf::{MAX_CELLS, MAX_CENTERS};
 use limit_cycle_lab::synthesis::policy_file::PolicyFile;
 use serde_json::{Value, json};
 
-/// Support radii across the square of centres that fills the fine index
-/// (12 cells per radius, a radius of margin on each side) nearly to [`MAX_CELLS`].
-fn widest_side_rad() -> f64 {
-    let radii = (MAX_CELLS as f64).sqrt() / 12.0 - 3.0;
+/// The side in rad of a square of centres whose index (`per_radius` cells
+/// per support radius of 10°, a radius of margin on each side) has nearly
+/// [`MAX_CELLS`] cells.
+fn widest_side_rad(per_radius: f64) -> f64 {
+    let radii = (MAX_CELLS as f64).sqrt() / per_radius - 3.0;
     radii * 10f64.to_radians()
 }
 
@@ -25,8 +26,8 @@ fn refused(text: &str) -> String {
 
 #[test]
 fn a_policy_of_max_centers_loads_and_one_more_is_refused() {
-    // Spread over the widest index, and packed inside one support.
-    for side in [widest_side_rad(), 0.1] {
+    // Spread over the widest fine and coarse indexes, and packed inside one support.
+    for side in [widest_side_rad(12.0), widest_side_rad(6.0), 0.1] {
         let file = PolicyFile::from_json(&random_policy_json(MAX_CENTERS, side, 1))
             .unwrap_or_else(|e| panic!("side {side} rad: {e}"));
         let policy = file.policy().expect("valid policy");
@@ -35,6 +36,9 @@ fn a_policy_of_max_centers_loads_and_one_more_is_refused() {
         let c = policy.basis().centers()[0];
         let tau = limit_cycle_lab::sim::Controller::torque(&policy, c);
         assert!(tau.iter().all(|t| t.is_finite()), "{tau:?}");
+        // Its energy budget is sampled on a bounded grid, however wide the basis.
+        let (budget, _) = policy.pf_budget(c, 40).expect("a PF budget");
+        assert!(budget.is_finite() && budget > 0.0, "{budget}");
     }
     let e = refused(&random_policy_json(MAX_CENTERS + 1, 1.0, 2));
     assert!(

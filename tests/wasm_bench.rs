@@ -200,8 +200,9 @@ fn bench_power_iteration() {
 
 /// Loading a policy file of `MAX_CENTERS` random centres, as the CLI and the
 /// page do (`PolicyFile::from_json`, then `policy()`): spread over the widest
-/// lookup index, and packed inside one support. Prints the median of 11 loads
-/// of each and `{target}_max_policy_load_ms=` for the slower.
+/// fine index (12 cells per support radius) and the widest coarse one (6),
+/// each nearly `MAX_CELLS` cells, and packed inside one support. Prints the
+/// median of 11 loads of each and `{target}_max_policy_load_ms=` for the slowest.
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[ignore = "benchmark: run with --ignored --nocapture (scripts/bench_wasm.sh)"]
@@ -210,9 +211,14 @@ fn bench_max_policy_load() {
     use limit_cycle_lab::synthesis::policy_file::PolicyFile;
 
     let clock = Clock::new();
-    let widest = ((MAX_CELLS as f64).sqrt() / 12.0 - 3.0) * 10f64.to_radians();
+    let widest =
+        |per_radius: f64| ((MAX_CELLS as f64).sqrt() / per_radius - 3.0) * 10f64.to_radians();
     let mut slowest = 0.0_f64;
-    for (name, side) in [("spread", widest), ("packed", 0.1)] {
+    for (name, side) in [
+        ("spread (fine index)", widest(12.0)),
+        ("spread (coarse index)", widest(6.0)),
+        ("packed", 0.1),
+    ] {
         let text = common::random_policy_json(MAX_CENTERS, side, 1);
         let mut ms = Vec::new();
         for _ in 0..11 {

@@ -2,6 +2,7 @@
 //! of 0.05 rad in θ and 0.1 rad in φ, keeping the N grid points closest to the
 //! reference limit-cycle step in (θ, φ).
 
+use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 /// Grid spacing in θ, rad.
@@ -66,17 +67,20 @@ pub fn select_centers(path: &[[f64; 2]], n: usize) -> Vec<[f64; 2]> {
     scored.into_iter().take(n).map(|(_, c)| c).collect()
 }
 
+/// Distance in rad from `c` to the polyline `path` (a single point if it has one).
 fn distance_to_path(c: [f64; 2], path: &[[f64; 2]]) -> f64 {
+    let c = DVec2::from_array(c);
+    // Distance to the segment a–b: to its nearest point a + t (b − a), t ∈ [0, 1].
     let seg = |a: [f64; 2], b: [f64; 2]| {
-        let ab = [b[0] - a[0], b[1] - a[1]];
-        let len2 = ab[0] * ab[0] + ab[1] * ab[1];
+        let (a, b) = (DVec2::from_array(a), DVec2::from_array(b));
+        let ab = b - a;
+        let len2 = ab.dot(ab);
         let t = if len2 > 0.0 {
-            (((c[0] - a[0]) * ab[0] + (c[1] - a[1]) * ab[1]) / len2).clamp(0.0, 1.0)
+            ((c - a).dot(ab) / len2).clamp(0.0, 1.0)
         } else {
             0.0
         };
-        let p = [a[0] + t * ab[0] - c[0], a[1] + t * ab[1] - c[1]];
-        (p[0] * p[0] + p[1] * p[1]).sqrt()
+        (a + t * ab - c).length()
     };
     if path.len() == 1 {
         return seg(path[0], path[0]);

@@ -110,18 +110,7 @@ impl Policy {
         basis: Arc<RbfBasis>,
         weights: Vec<f64>,
     ) -> Result<Self, PolicyError> {
-        let expected = param.n_weights(basis.len());
-        if weights.len() != expected {
-            return Err(PolicyError::WeightCount {
-                form: param,
-                n_centers: basis.len(),
-                expected,
-                got: weights.len(),
-            });
-        }
-        if let Some(i) = weights.iter().position(|w| !w.is_finite()) {
-            return Err(PolicyError::NonFiniteWeight(i));
-        }
+        Self::check(param, basis.len(), &weights)?;
         let n = basis.len();
         let packed = match param {
             PolicyForm::Pf => basis.pack_weights(|j| [weights[j], 0.0]),
@@ -133,6 +122,24 @@ impl Policy {
             weights,
             packed,
         })
+    }
+
+    /// Checks that [`new`](Self::new) would accept `weights` for `param` over
+    /// a basis of `n_centers` centres (a file reader's validation).
+    pub fn check(param: PolicyForm, n_centers: usize, weights: &[f64]) -> Result<(), PolicyError> {
+        let expected = param.n_weights(n_centers);
+        if weights.len() != expected {
+            return Err(PolicyError::WeightCount {
+                form: param,
+                n_centers,
+                expected,
+                got: weights.len(),
+            });
+        }
+        if let Some(i) = weights.iter().position(|w| !w.is_finite()) {
+            return Err(PolicyError::NonFiniteWeight(i));
+        }
+        Ok(())
     }
 
     /// The form.
@@ -198,9 +205,11 @@ impl Policy {
     }
 }
 
-/// Most grid nodes [`Policy::pf_budget`] samples (about 256²; the thesis'
-/// 50-centre basis at resolution 40 needs about 40 000).
-pub const MAX_BUDGET_NODES: usize = 1 << 16;
+/// Most grid nodes [`Policy::pf_budget`] samples (512²). The thesis' 50-centre
+/// bases at resolution 40 need about 52 000 (10° support) and 140 000 (5°),
+/// so their budgets are sampled at full resolution; only a file's far wider
+/// basis is sampled more coarsely, which bounds the evaluations of ψ.
+pub const MAX_BUDGET_NODES: usize = 1 << 18;
 
 impl Controller for Policy {
     #[inline(always)]

@@ -106,6 +106,25 @@ impl RbfBasis {
     /// # Ok::<(), limit_cycle_lab::control::rbf::BasisError>(())
     /// ```
     pub fn new(centers: Vec<[f64; 2]>, scale: f64) -> Result<Self, BasisError> {
+        let index = Self::index_for(&centers, scale)?;
+        let runs = SortedRuns::new(&centers, scale, &index);
+        Ok(Self {
+            centers,
+            scale,
+            index,
+            runs,
+            candidates: OnceLock::new(),
+        })
+    }
+
+    /// Checks that [`new`](Self::new) would accept `centers` and `scale`, in
+    /// O(S) and without building the index (a file reader's validation).
+    pub fn check(centers: &[[f64; 2]], scale: f64) -> Result<(), BasisError> {
+        Self::index_for(centers, scale).map(|_| ())
+    }
+
+    /// Validates the input and lays out the index grid (no per-cell data yet).
+    fn index_for(centers: &[[f64; 2]], scale: f64) -> Result<CellIndex, BasisError> {
         if centers.is_empty() || centers.len() > MAX_CENTERS {
             return Err(BasisError::CenterCount(centers.len()));
         }
@@ -123,15 +142,7 @@ impl RbfBasis {
         if far > sums::MAX_SCALED {
             return Err(BasisError::FarOut(far));
         }
-        let index = CellIndex::new(&centers, 1.0 / scale).map_err(BasisError::TooWide)?;
-        let runs = SortedRuns::new(&centers, scale, &index);
-        Ok(Self {
-            centers,
-            scale,
-            index,
-            runs,
-            candidates: OnceLock::new(),
-        })
+        CellIndex::new(centers, 1.0 / scale).map_err(BasisError::TooWide)
     }
 
     /// Candidate centres of the cell containing q (empty outside the index).

@@ -80,9 +80,10 @@ pub fn powf(x: f64, y: f64) -> f64 {
     libm::pow(x, y)
 }
 
-/// x^(1/5) for x ≥ 0, the step-size controller's exponent. Newton's method from
-/// a bit-level first guess and four iterations: pure arithmetic, so deterministic
-/// on every target, and several times cheaper than `pow`. Relative error below 1e-13.
+/// x^(1/5) for x ≥ 0, the step-size controller's exponent (`ode45`'s
+/// (rtol/err)^(1/5)). Newton's method from a bit-level first guess and four
+/// iterations: pure arithmetic, so deterministic on every target, and no call
+/// to `pow` in every integrator step. Relative error below 1e-13.
 #[inline]
 pub fn fifth_root(x: f64) -> f64 {
     if x <= 0.0 || !x.is_finite() {

@@ -132,11 +132,14 @@ impl PolicyFile {
         {
             return Err(PolicyFileError::WeightTooLarge { index, value });
         }
-        file.policy()?;
+        // What `policy` checks, without building the basis: O(S).
+        RbfBasis::check(&file.centers, file.radius_scale).map_err(PolicyFileError::Basis)?;
+        Policy::check(file.param, file.centers.len(), &file.weights)
+            .map_err(PolicyFileError::Policy)?;
         Ok(file)
     }
 
-    /// The policy, validated.
+    /// The policy, validated: builds its basis in O(S log S), once per call.
     pub fn policy(&self) -> Result<Policy, PolicyFileError> {
         let basis = RbfBasis::new(self.centers.clone(), self.radius_scale)
             .map_err(PolicyFileError::Basis)?;
