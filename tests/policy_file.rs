@@ -26,7 +26,8 @@ fn refused(text: &str) -> String {
 
 #[test]
 fn a_policy_of_max_centers_loads_and_one_more_is_refused() {
-    // Spread over the widest fine and coarse indexes, and packed inside one support.
+    // Spread over 83 support radii and over 166 (the widest index a basis
+    // may have), and packed inside one support.
     for side in [widest_side_rad(12.0), widest_side_rad(6.0), 0.1] {
         let file = PolicyFile::from_json(&random_policy_json(MAX_CENTERS, side, 1))
             .unwrap_or_else(|e| panic!("side {side} rad: {e}"));

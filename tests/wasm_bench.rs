@@ -199,10 +199,11 @@ fn bench_power_iteration() {
 }
 
 /// Loading a policy file of `MAX_CENTERS` random centres, as the CLI and the
-/// page do (`PolicyFile::from_json`, then `policy()`): spread over the widest
-/// fine index (12 cells per support radius) and the widest coarse one (6),
-/// each nearly `MAX_CELLS` cells, and packed inside one support. Prints the
-/// median of 11 loads of each and `{target}_max_policy_load_ms=` for the slowest.
+/// page do (`PolicyFile::from_json`, then `policy()`): spread over 83 and
+/// over 166 support radii (the widest index a basis may have: nearly
+/// `MAX_CELLS` cells of a sixth of a radius), and packed inside one support.
+/// Prints the median of 11 loads of each and `{target}_max_policy_load_ms=`
+/// for the slowest.
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[ignore = "benchmark: run with --ignored --nocapture (scripts/bench_wasm.sh)"]
@@ -215,9 +216,9 @@ fn bench_max_policy_load() {
         |per_radius: f64| ((MAX_CELLS as f64).sqrt() / per_radius - 3.0) * 10f64.to_radians();
     let mut slowest = 0.0_f64;
     for (name, side) in [
-        ("spread (fine index)", widest(12.0)),
-        ("spread (coarse index)", widest(6.0)),
-        ("packed", 0.1),
+        ("spread over 83 radii", widest(12.0)),
+        ("spread over 166 radii", widest(6.0)),
+        ("packed in one support", 0.1),
     ] {
         let text = common::random_policy_json(MAX_CENTERS, side, 1);
         let mut ms = Vec::new();
@@ -230,7 +231,7 @@ fn bench_max_policy_load() {
         }
         let m = median(ms);
         out!(
-            "{TARGET}: {MAX_CENTERS} centres {name} over {side:.2} rad, {} bytes: {m:.2} ms",
+            "{TARGET}: {MAX_CENTERS} centres {name} ({side:.2} rad), {} bytes: {m:.2} ms",
             text.len()
         );
         slowest = slowest.max(m);

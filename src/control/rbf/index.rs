@@ -3,16 +3,29 @@
 //! candidates), so an evaluation at q visits only the centres of q's cell.
 //!
 //! A centre's cells are found by visiting only the cells within a support
-//! radius of it (at most (2·12 + 3)² of them), so every pass over the
-//! candidates costs O(S·K) for S centres and K cells per support, never
-//! O(S · cells). The candidate lists themselves ([`Candidates`]) are laid out
+//! radius of it (at most (2·12 + 5)² of them), so every pass over the
+//! candidates costs O(S·K + cells) for S centres and K cells per support,
+//! never O(S · cells). The candidate lists themselves ([`Candidates`]) are laid out
 //! only when a caller asks for the active centres one by one
 //! (`RbfBasis::for_each_active`); the controllers' sums need only the runs of
 //! [`SortedRuns`](super::sums::SortedRuns), which are built from the same cells.
 
 /// Cells of the lookup grid per support radius 1/s: the finer (shorter runs
-/// of centres in the sums) where the grid fits in [`MAX_CELLS`], else the coarser.
+/// of centres in the sums) where the grid fits in [`MAX_CELLS`] and its cost
+/// to build in [`MAX_FINE_VISITS`], else the coarser.
 const CELLS_PER_RADIUS: [f64; 2] = [12.0, 6.0];
+/// Most (centre, cell) visits of a fine index: a centre visits up to
+/// (2·12 + 5)² cells of it, so bases of up to 1246 centres get the fine
+/// index (the thesis' have 50) and larger ones the coarse, with a quarter of
+/// the cells per support, which keeps the build of a basis of
+/// [`MAX_CENTERS`](super::MAX_CENTERS) within a frame.
+const MAX_FINE_VISITS: usize = 1 << 20;
+/// Cells of a centre's bounding square at `per_radius` cells per radius
+/// (2 radii, a cell of rounding and one of margin on each side).
+fn visits_per_center(per_radius: f64) -> usize {
+    let side = 2 * per_radius as usize + 5;
+    side * side
+}
 /// Most cells of the lookup grid (the thesis' basis needs a few thousand).
 pub const MAX_CELLS: usize = 1 << 20;
 
@@ -58,11 +71,16 @@ impl CellIndex {
             (cell, dims)
         };
         let fits = |dims: [usize; 2]| dims[0].saturating_mul(dims[1]) <= MAX_CELLS;
-        let (cell, dims) = CELLS_PER_RADIUS
-            .map(grid)
-            .into_iter()
-            .find(|&(_, dims)| fits(dims))
-            .unwrap_or_else(|| grid(CELLS_PER_RADIUS[1]));
+        let fine_is_cheap = centers
+            .len()
+            .saturating_mul(visits_per_center(CELLS_PER_RADIUS[0]))
+            <= MAX_FINE_VISITS;
+        let (fine, coarse) = (grid(CELLS_PER_RADIUS[0]), grid(CELLS_PER_RADIUS[1]));
+        let (cell, dims) = if fine_is_cheap && fits(fine.1) {
+            fine
+        } else {
+            coarse
+        };
         // A file's centres far apart with a tiny radius would ask for a huge index.
         if !fits(dims) {
             return Err([(top[0] - origin[0]) / radius, (top[1] - origin[1]) / radius]);
@@ -118,13 +136,11 @@ impl CellIndex {
         let rows = span(1);
         for ix in span(0) {
             // Distance from the centre to the column's strip, then to each cell.
-            let x0 = origin[0] + ix as f64 * cell;
-            let dx = (x0 - c[0]).max(c[0] - (x0 + cell)).max(0.0);
+            let dx = gap(c[0], origin[0] + ix as f64 * cell, cell);
             let dx2 = dx * dx;
             let column = ix * self.dims[1];
             for iy in rows.clone() {
-                let y0 = origin[1] + iy as f64 * cell;
-                let dy = (y0 - c[1]).max(c[1] - (y0 + cell)).max(0.0);
+                let dy = gap(c[1], origin[1] + iy as f64 * cell, cell);
                 if dx2 + dy * dy < r2 {
                     visit(column + iy);
                 }
@@ -157,5 +173,21 @@ impl Candidates {
             (Some(&a), Some(&b)) => self.cand_j.get(a as usize..b as usize).unwrap_or(&[]),
             _ => &[],
         }
+    }
+}
+
+/// Distance from `c` to the interval [lo, lo + width], 0 inside: the same
+/// value as max(lo − c, c − (lo + width), 0) up to the sign of a zero, by
+/// comparisons (wasm32 has no f64 max that Rust's `max` may use, so each
+/// `max` there is a call to `fmax`).
+#[inline(always)]
+fn gap(c: f64, lo: f64, width: f64) -> f64 {
+    let hi = lo + width;
+    if c < lo {
+        lo - c
+    } else if c > hi {
+        c - hi
+    } else {
+        0.0
     }
 }
