@@ -3,7 +3,7 @@
 //! inverse dynamics eq. 15, recursive least squares, Appendix C) and let it
 //! walk 20 steps on flat ground, where the passive walker cannot.
 //!
-//! `cargo run --release --example fit_and_walk`
+//! `cargo run --example fit_and_walk` (about a second)
 
 use limit_cycle_lab::prelude::*;
 

@@ -3,7 +3,7 @@
 //! 10-step episodes and updated for 5 iterations; prints the learning curve
 //! (the noise-free return J after each update; J0 is the fitted policy's).
 //!
-//! `cargo run --release --example learn`
+//! `cargo run --example learn` (about a second)
 
 use limit_cycle_lab::prelude::*;
 

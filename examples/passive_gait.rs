@@ -2,7 +2,7 @@
 //! (Garcia et al. 1998; thesis Section 4.1): the fixed point of the stride
 //! map on the section φ = 2θ, and the eigenvalues of its Jacobian.
 //!
-//! `cargo run --example passive_gait`
+//! `cargo run --example passive_gait` (under a second)
 
 use limit_cycle_lab::prelude::*;
 
