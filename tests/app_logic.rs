@@ -49,7 +49,19 @@ fn an_out_of_range_value_is_refused_from_any_source_and_nothing_changes() {
         foot_mass: None,
     });
     let error = lab.state.notes.error.clone().unwrap_or_default();
-    assert!(error.contains("slope") && error.contains("0.02"), "{error}");
+    assert!(
+        error.contains("slope 5 rad is outside [-0.5, 0.5] rad"),
+        "the core's range: {error}"
+    );
+    lab.apply(Action::SetModel {
+        slope: Some(0.05),
+        foot_mass: None,
+    });
+    let error = lab.state.notes.error.clone().unwrap_or_default();
+    assert!(
+        error.contains("slope") && error.contains("0.02"),
+        "the slider's range: {error}"
+    );
     lab.apply(Action::SetPush(0.5));
     assert!(
         lab.state

@@ -14,7 +14,7 @@ mod imports;
 use imports::{Tree, cycles, layer_violations};
 
 /// The core's layers, lowest first (as declared in `src/lib.rs`).
-const LAYERS: [&str; 10] = [
+const LAYERS: [&str; 11] = [
     "math",
     "linalg",
     "model",
@@ -25,6 +25,7 @@ const LAYERS: [&str; 10] = [
     "synthesis",
     "benchmark",
     "learn",
+    "prelude",
 ];
 
 fn source_tree() -> Tree {

@@ -7,6 +7,7 @@
 //! correctly rounded by IEEE 754 on both targets and need no wrapper.
 
 pub mod contour;
+pub mod stats;
 
 /// Sine of `x` (radians), bit-identical on every target.
 #[inline(always)]
@@ -79,9 +80,10 @@ pub fn powf(x: f64, y: f64) -> f64 {
     libm::pow(x, y)
 }
 
-/// x^(1/5) for x ≥ 0, the step-size controller's exponent. Newton's method from
-/// a bit-level first guess and four iterations: pure arithmetic, so deterministic
-/// on every target, and several times cheaper than `pow`. Relative error below 1e-13.
+/// x^(1/5) for x ≥ 0, the step-size controller's exponent (`ode45`'s
+/// (rtol/err)^(1/5)). Newton's method from a bit-level first guess and four
+/// iterations: pure arithmetic, so deterministic on every target, and no call
+/// to `pow` in every integrator step. Relative error below 1e-13.
 #[inline]
 pub fn fifth_root(x: f64) -> f64 {
     if x <= 0.0 || !x.is_finite() {
@@ -107,6 +109,19 @@ pub fn fifth_root(x: f64) -> f64 {
 #[inline(always)]
 pub fn atan2(y: f64, x: f64) -> f64 {
     libm::atan2(y, x)
+}
+
+/// Natural logarithm, bit-identical on every target.
+#[inline(always)]
+pub fn ln(x: f64) -> f64 {
+    libm::log(x)
+}
+
+/// √(x² + y²) without overflow, bit-identical on every target (std's `hypot`
+/// calls the platform's libm).
+#[inline(always)]
+pub fn hypot(x: f64, y: f64) -> f64 {
+    libm::hypot(x, y)
 }
 
 /// Square root (correctly rounded on every target).

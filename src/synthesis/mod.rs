@@ -4,7 +4,9 @@
 //! provenance.
 
 pub mod design;
+pub mod file_header;
 pub mod fit;
+mod fit_policy;
 pub mod least_squares;
 pub mod policy_file;
 pub mod provenance;
@@ -12,6 +14,7 @@ pub mod sliced_fit;
 pub mod training;
 pub mod training_data;
 
-pub use fit::{FitReport, FitSettings};
-pub use sliced_fit::{PolicyFit, fit_policy};
-pub use training_data::TrainingData;
+pub use fit::{FitError, FitReport, FitSettings};
+pub use fit_policy::fit_policy;
+pub use sliced_fit::PolicyFit;
+pub use training_data::{TrainingData, TrainingError};

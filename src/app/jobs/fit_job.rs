@@ -60,7 +60,7 @@ impl FitJob {
         let scan = if have_data {
             None
         } else {
-            Some(TrainingData::start()?)
+            Some(TrainingData::start().map_err(|e| e.to_string())?)
         };
         Ok(Self {
             target,
@@ -125,7 +125,7 @@ impl FitJob {
                 let settings = FitSettings::default();
                 match PolicyFit::new(data, &self.target, self.param, &settings) {
                     Ok(fit) => self.fit.insert(fit),
-                    Err(e) => return FitStep::Done(Err(e), self.data.take()),
+                    Err(e) => return FitStep::Done(Err(e.to_string()), self.data.take()),
                 }
             }
         };
@@ -143,7 +143,7 @@ impl FitJob {
         let (done, total) = fit.progress();
         self.progress.0 = scaled(done, total, self.fit_from, PROGRESS_TOTAL);
         match result {
-            Some(result) => FitStep::Done(result, self.data.take()),
+            Some(result) => FitStep::Done(result.map_err(|e| e.to_string()), self.data.take()),
             None => FitStep::Working,
         }
     }

@@ -50,7 +50,8 @@ impl LearnJob {
             trials: trials.max(1),
         };
         let remote = workers.map(|pool| Remote::new(pool, &start));
-        let list = new_trials(model, &initial, settings, seed, start.trials)?
+        let list = new_trials(model, &initial, settings, seed, start.trials)
+            .map_err(|e| e.to_string())?
             .into_iter()
             .zip(0..)
             .map(|(power, t)| Trial::new(seed.wrapping_add(t), power))

@@ -136,7 +136,9 @@ impl Remote {
                 push_capped(&mut self.intervals, dt);
             }
             push_capped(&mut self.busy, m.busy_ms);
-            self.collector.receive(trials, share, done)?;
+            self.collector
+                .receive(trials, share, done)
+                .map_err(|e| e.to_string())?;
         }
         Ok(())
     }

@@ -19,7 +19,7 @@ pub struct ScanJob {
 impl ScanJob {
     /// Starts the scan of the reference walker's basin.
     pub fn start() -> Result<Self, String> {
-        let (scan, reference_path) = TrainingData::start()?;
+        let (scan, reference_path) = TrainingData::start().map_err(|e| e.to_string())?;
         Ok(Self {
             scan: Some(scan),
             reference_path,

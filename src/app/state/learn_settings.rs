@@ -82,6 +82,6 @@ impl LearnSettings {
         ] {
             settings::weight(name, v)?;
         }
-        p.validate()
+        p.validate().map_err(|e| e.to_string())
     }
 }

@@ -1,12 +1,15 @@
 //! Every setting's range and check, in one place. The panel's sliders, the
 //! page URL, stored settings and `lcl_command` all reach the state through
 //! `Lab::apply`, which checks each value here; a value outside its range is
-//! refused with a message naming the range, never clamped.
+//! refused with a message naming the range, never clamped. Physical
+//! parameters pass the core's one range table (`model::limits`, shared with
+//! the CLI and policy files) first, then the slider's narrower range.
 
 use std::ops::RangeInclusive;
 
 use crate::control::PolicyForm;
 use crate::model::Case;
+use crate::model::limits;
 
 /// Slope slider range, rad.
 pub const SLOPE_RANGE: RangeInclusive<f64> = -0.01..=0.02;
@@ -63,13 +66,16 @@ fn in_range(name: &str, unit: &str, v: f64, range: &RangeInclusive<f64>) -> Resu
     }
 }
 
-/// Slope γ in rad, inside the slider range.
+/// Slope γ in rad: a physical slope (the core's range table, as for the
+/// CLI and policy files), inside the slider range.
 pub fn slope(v: f64) -> Result<f64, String> {
+    limits::SLOPE.check(v).map_err(|e| e.to_string())?;
     in_range("slope", " rad", v, &SLOPE_RANGE)
 }
 
-/// Foot mass in kg, inside the slider range.
+/// Foot mass in kg: a physical mass (the core's range table), inside the slider range.
 pub fn foot_mass(v: f64) -> Result<f64, String> {
+    limits::FOOT_MASS.check(v).map_err(|e| e.to_string())?;
     in_range("foot_mass", " kg", v, &FOOT_MASS_RANGE)
 }
 

@@ -114,7 +114,9 @@ pub fn file_opened(
         .map_err(Clone::clone)
         .and_then(|b| text_of(b).map(str::to_owned))
         .and_then(|text| match purpose {
-            FilePurpose::Policy => PolicyFile::from_json(&text).and_then(|f| use_policy_file(s, f)),
+            FilePurpose::Policy => PolicyFile::from_json(&text)
+                .map_err(|e| e.to_string())
+                .and_then(|f| use_policy_file(s, f)),
             FilePurpose::Curve => import_curve(s, name, &text),
         });
     let name = settings::short(name);
@@ -136,7 +138,7 @@ pub fn use_run_policy(s: &mut AppState, i: usize) {
 
 /// Puts a checked policy file on the walker, with its model.
 fn use_policy_file(s: &mut AppState, file: PolicyFile) -> Result<String, String> {
-    let policy = file.policy()?;
+    let policy = file.policy().map_err(|e| e.to_string())?;
     settings::slope(file.model.slope).map_err(|e| format!("field \"model.slope\": {e}"))?;
     settings::foot_mass(file.model.foot_mass)
         .map_err(|e| format!("field \"model.foot_mass\": {e}"))?;
@@ -162,7 +164,7 @@ fn use_policy_file(s: &mut AppState, file: PolicyFile) -> Result<String, String>
 }
 
 fn import_curve(s: &mut AppState, name: &str, text: &str) -> Result<String, String> {
-    let curve = CurveFile::from_json(text)?;
+    let curve = CurveFile::from_json(text).map_err(|e| e.to_string())?;
     let label = label(&curve, "imported ");
     let what = format!("{label} (shown with the earlier runs)");
     s.learning.runs.push(Run {

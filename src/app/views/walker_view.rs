@@ -87,7 +87,7 @@ pub fn walker_ui(ui: &mut Ui, sim: &WalkerSim, mode: &str) {
     }
 
     // Legs and masses.
-    let [foot, hip, swing] = [0, HIP, SWING_FOOT].map(|k| t.apply(slope_pt(rel[k])));
+    let [foot, hip, swing] = [0, HIP, SWING_FOOT].map(|k| t.apply(slope_pt(rel[k].to_array())));
     let leg_px = (scale * 0.012).clamp(2.0, 5.0);
     painter.line_segment([foot, hip], Stroke::new(leg_px, STANCE));
     painter.line_segment([hip, swing], Stroke::new(leg_px, SWING));

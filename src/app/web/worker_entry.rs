@@ -33,7 +33,7 @@ pub fn lcl_worker_setup(json: &str) -> String {
         }
         Err(e) => {
             RUN.with(|r| *r.borrow_mut() = None);
-            e
+            e.to_string()
         }
     }
 }
@@ -62,7 +62,7 @@ pub fn lcl_worker_compute() -> String {
         match run.compute_next() {
             Ok(Some(share)) => reply(*generation, Some(share), None),
             Ok(None) => String::new(),
-            Err(e) => reply(*generation, None, Some(e)),
+            Err(e) => reply(*generation, None, Some(e.to_string())),
         }
     })
 }
@@ -83,7 +83,7 @@ pub fn lcl_worker_receive(json: &str) -> String {
         match msg.share {
             Some(share) if msg.generation == *generation => match run.receive(share) {
                 Ok(_) => String::new(),
-                Err(e) => reply(*generation, None, Some(e)),
+                Err(e) => reply(*generation, None, Some(e.to_string())),
             },
             _ => String::new(),
         }

@@ -6,6 +6,11 @@
 
 use std::rc::Rc;
 
+mod keys;
+mod regions;
+
+use regions::{egui_rect, region_ui, touch_sized};
+
 use crate::app::jobs::WorkerLink;
 use crate::app::lab::Lab;
 use crate::app::layout::{self, Plan, Want};
@@ -102,64 +107,6 @@ impl App {
             }
             Effect::CopyText(text) => self.ctx.copy_text(text),
         }
-    }
-
-    /// Actions from the keyboard (the help overlay lists them).
-    fn keys(&mut self, ctx: &egui::Context) -> Vec<Action> {
-        if ctx.egui_wants_keyboard_input() {
-            return Vec::new();
-        }
-        let slope = self.lab.state.walker.params().slope;
-        let nudge = |d: f64| Action::SetModel {
-            slope: Some(((slope + d) / 0.0005).round() * 0.0005),
-            foot_mass: None,
-        };
-        let mode = match self.lab.lessons.mode {
-            Mode::Lessons => Mode::Lab,
-            Mode::Lab => Mode::Lessons,
-        };
-        let pressed: Vec<egui::Key> = ctx.input(|i| {
-            i.events
-                .iter()
-                .filter_map(|e| match e {
-                    egui::Event::Key {
-                        key,
-                        pressed: true,
-                        repeat: false,
-                        ..
-                    } => Some(*key),
-                    _ => None,
-                })
-                .collect()
-        });
-        let mut out = Vec::new();
-        for key in pressed {
-            use egui::Key;
-            let a = match key {
-                Key::L => Action::ToggleLearn,
-                Key::Space => Action::TogglePlay,
-                Key::S => Action::OneStride,
-                Key::R => Action::ResetWalker,
-                Key::P => Action::Push,
-                Key::F => Action::Fit,
-                Key::N | Key::ArrowRight => Action::LessonNext,
-                Key::B | Key::ArrowLeft => Action::LessonPrev,
-                Key::M => Action::SetMode(mode),
-                Key::OpenBracket => nudge(-0.0005),
-                Key::CloseBracket => nudge(0.0005),
-                Key::Questionmark | Key::Slash => {
-                    self.top.help_open = !self.top.help_open;
-                    continue;
-                }
-                Key::T => {
-                    self.plots.first += 1;
-                    continue;
-                }
-                _ => continue,
-            };
-            out.push(a);
-        }
-        out
     }
 
     /// The layout for this frame.
@@ -284,7 +231,12 @@ impl eframe::App for App {
         self.lab.res.frames.tick(frame_start);
         let mut arrived = commands::drain();
         arrived.extend(files::take_picked());
-        arrived.extend(self.keys(&ctx));
+        arrived.extend(keys::key_actions(
+            &ctx,
+            &self.lab,
+            &mut self.top,
+            &mut self.plots,
+        ));
         self.apply(arrived);
         self.lab.frame(f64::from(ctx.input(|i| i.stable_dt)));
         let asked = self.draw_ui(ui);
@@ -301,46 +253,4 @@ impl eframe::App for App {
     fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
         Some(&mut *self)
     }
-}
-
-/// An egui rectangle from a layout one.
-fn egui_rect(r: layout::Rect) -> egui::Rect {
-    egui::Rect::from_min_size(egui::pos2(r.x, r.y), egui::vec2(r.w, r.h))
-}
-
-/// Draws `add` inside `rect` only (clipped), with a small margin, and
-/// records the region's place for browser tests.
-fn region_ui<R>(
-    ui: &mut egui::Ui,
-    rect: layout::Rect,
-    name: &str,
-    add: impl FnOnce(&mut egui::Ui) -> R,
-) -> R {
-    let t0 = now_ms();
-    let r = egui_rect(rect).intersect(ui.clip_rect());
-    status::set_clip(egui::Rect::EVERYTHING);
-    status::record_rect(name, r);
-    status::set_clip(r);
-    let inner = r.shrink(4.0);
-    let mut child = ui.new_child(
-        egui::UiBuilder::new()
-            .max_rect(inner)
-            .layout(egui::Layout::top_down(egui::Align::Min)),
-    );
-    child.set_clip_rect(r);
-    let out = add(&mut child);
-    status::set_clip(egui::Rect::EVERYTHING);
-    status::record_time(name, now_ms() - t0);
-    out
-}
-
-/// Bigger touch targets on narrow screens (at least 32 px).
-fn touch_sized(ui: &mut egui::Ui, narrow: bool) {
-    let style = ui.style_mut();
-    style.spacing.interact_size.y = if narrow { 32.0 } else { 20.0 };
-    style.spacing.button_padding = if narrow {
-        egui::vec2(8.0, 7.0)
-    } else {
-        egui::vec2(4.0, 1.0)
-    };
 }
