@@ -3,6 +3,8 @@
 
 use std::collections::VecDeque;
 
+use crate::math::stats;
+
 /// Intervals kept.
 pub const WINDOW: usize = 120;
 
@@ -51,7 +53,7 @@ impl FrameStats {
 
     /// 95th percentile of the app's work per frame, ms.
     pub fn work_p95(&self) -> Option<f64> {
-        p95(&self.work)
+        stats::p95(&Vec::from(self.work.clone()))
     }
 
     /// The longest of the app's work per frame over the window, ms.
@@ -82,24 +84,6 @@ impl FrameStats {
 
     /// 95th percentile (nearest rank), ms.
     pub fn p95(&self) -> Option<f64> {
-        p95(&self.intervals)
+        stats::p95(&Vec::from(self.intervals.clone()))
     }
-}
-
-/// The median (the upper one of an even count).
-pub fn median(values: &[f64]) -> Option<f64> {
-    let mut v = values.to_vec();
-    v.sort_by(f64::total_cmp);
-    v.get(v.len() / 2).copied()
-}
-
-/// 95th percentile (nearest rank).
-fn p95(values: &VecDeque<f64>) -> Option<f64> {
-    let mut v: Vec<f64> = values.iter().copied().collect();
-    if v.is_empty() {
-        return None;
-    }
-    v.sort_by(f64::total_cmp);
-    let rank = (0.95 * v.len() as f64).ceil() as usize;
-    v.get(rank.clamp(1, v.len()) - 1).copied()
 }

@@ -146,7 +146,7 @@ impl Remote {
     /// Median wall time of one iteration while the workers run, ms: the
     /// interval between worker 0's shares (each share is one iteration's part).
     pub fn iteration_ms(&self) -> Option<f64> {
-        crate::app::frame_stats::median(&self.intervals)
+        crate::math::stats::median(&self.intervals)
     }
 
     /// Worker time on one iteration's batch episodes (all workers' shares), ms;

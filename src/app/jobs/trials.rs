@@ -108,7 +108,7 @@ impl Trials {
 
     /// Median time of one iteration, ms: the sum of its slices.
     pub fn iteration_ms(&self) -> Option<f64> {
-        crate::app::frame_stats::median(&self.iteration_ms)
+        crate::math::stats::median(&self.iteration_ms)
     }
 
     /// Every trial's curve, for export and the mean ± std band.
