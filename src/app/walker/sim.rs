@@ -3,17 +3,17 @@
 //!
 //! The driver holds no physics of its own: strides come from
 //! [`crate::sim::step`], pushes from [`crate::sim::apply_disturbance`], foot
-//! positions from [`crate::model::kinematics::positions`].
+//! positions from [`crate::model::kinematics::positions`]. The last strides
+//! and heel strikes are kept in a [`History`] for the teaching plots.
 
 use std::collections::VecDeque;
 
+use super::history::{History, StrideRecord};
 use super::stride::{SAMPLE_DT, Stride};
 use crate::control::Policy;
 use crate::model::kinematics::{self, SWING_FOOT};
 use crate::model::{State, Swm, SwmParams};
 use crate::sim::{self, Controller, Passive};
-/// Strides kept for the phase plot.
-pub const PHASE_HISTORY: usize = 6;
 /// Footprints kept for drawing.
 pub const MAX_FOOTPRINTS: usize = 64;
 
@@ -33,7 +33,7 @@ pub struct WalkerSim {
     stride_start_time: f64,
     steps: usize,
     footprints: VecDeque<f64>,
-    phase: VecDeque<Vec<[f64; 2]>>,
+    history: History,
     error: Option<String>,
 }
 
@@ -51,7 +51,7 @@ impl WalkerSim {
             stride_start_time: 0.0,
             steps: 0,
             footprints: VecDeque::new(),
-            phase: VecDeque::new(),
+            history: History::default(),
             error: None,
         };
         sim.reset();
@@ -68,9 +68,31 @@ impl WalkerSim {
         self.steps = 0;
         self.footprints.clear();
         self.footprints.push_back(0.0);
-        self.phase.clear();
+        self.history.clear();
         self.error = None;
         self.simulate_next(0.0);
+    }
+
+    /// A new start state, then [`Self::reset`]. Refuses a non-finite state or
+    /// |θ| ≥ π/2 (the walker would lie on the ground: a fall by angle).
+    pub fn start_from(&mut self, start: State) -> Result<(), String> {
+        if !start.is_finite() {
+            return Err("the start state must be four finite numbers (θ, φ, θ̇, φ̇)".to_owned());
+        }
+        if start.theta.abs() >= std::f64::consts::FRAC_PI_2 {
+            return Err(format!(
+                "the start angle θ = {} rad must be less than π/2 in size: the stance leg would lie on the ground",
+                start.theta
+            ));
+        }
+        self.start = start;
+        self.reset();
+        Ok(())
+    }
+
+    /// The start state of a reset.
+    pub fn start(&self) -> State {
+        self.start
     }
 
     /// Replaces the model (validated by the core); applies from the next stride.
@@ -158,6 +180,7 @@ impl WalkerSim {
         }
         self.stride_start_time += stride.duration;
         self.steps += 1;
+        self.history.finish();
         let end = stride.samples.last().map_or(self.next, |s| s.state);
         let ahead = kinematics::positions(self.model.params(), end.theta, end.phi)[SWING_FOOT][0];
         let x = stride.stance_x + ahead;
@@ -169,7 +192,8 @@ impl WalkerSim {
 
     fn simulate_next(&mut self, clock: f64) {
         let mut start = self.next;
-        if let Some(mag) = self.push.take() {
+        let push = self.push.take();
+        if let Some(mag) = push {
             start = sim::apply_disturbance(start, mag);
         }
         let controller: &dyn Controller = match &self.policy {
@@ -177,26 +201,21 @@ impl WalkerSim {
             None => &Passive,
         };
         let stance_x = self.footprints.back().copied().unwrap_or(0.0);
-        let (stride, next) = match Stride::simulate(&self.model, controller, start, stance_x) {
+        let stride = match Stride::simulate(&self.model, controller, start, stance_x) {
             Ok(s) => s,
             Err(e) => {
                 self.error = Some(e.to_string());
                 return;
             }
         };
-        if let Some(next) = next {
+        if let Some(next) = stride.next {
             self.next = next;
         }
-        self.phase.push_back(
-            stride
-                .samples
-                .iter()
-                .map(|s| [s.state.theta, s.state.phi])
-                .collect(),
-        );
-        while self.phase.len() > PHASE_HISTORY {
-            self.phase.pop_front();
-        }
+        let strike = stride.end.zip(stride.next);
+        let samples = stride.samples.clone();
+        let pushed = push.is_some();
+        self.history
+            .begin(self.steps, start, pushed, samples, strike);
         self.clock = clock.min(stride.duration);
         self.stride = Some(stride);
     }
@@ -213,26 +232,10 @@ impl WalkerSim {
 
     /// The state shown now: linear interpolation between samples.
     pub fn current_state(&self) -> State {
-        let Some(stride) = &self.stride else {
-            return self.next;
-        };
-        let s = &stride.samples;
-        let i = s.partition_point(|p| p.t <= self.clock);
-        match (i.checked_sub(1).and_then(|k| s.get(k)), s.get(i)) {
-            (Some(a), Some(b)) if b.t > a.t => {
-                let f = ((self.clock - a.t) / (b.t - a.t)).clamp(0.0, 1.0);
-                let lerp = |x: f64, y: f64| x + (y - x) * f;
-                State {
-                    theta: lerp(a.state.theta, b.state.theta),
-                    phi: lerp(a.state.phi, b.state.phi),
-                    theta_dot: lerp(a.state.theta_dot, b.state.theta_dot),
-                    phi_dot: lerp(a.state.phi_dot, b.state.phi_dot),
-                }
-            }
-            (Some(a), _) => a.state,
-            (None, Some(b)) => b.state,
-            (None, None) => self.next,
-        }
+        self.stride
+            .as_ref()
+            .and_then(|s| s.state_at(self.clock))
+            .unwrap_or(self.next)
     }
 
     /// Stance-foot position along the slope now, m.
@@ -240,9 +243,48 @@ impl WalkerSim {
         self.stride.as_ref().map_or(0.0, |s| s.stance_x)
     }
 
-    /// Completed strides.
+    /// Completed strides (heel strikes played) since the last reset; also
+    /// the index of the stride now playing.
     pub fn steps(&self) -> usize {
         self.steps
+    }
+
+    /// Completed strides since the last reset (the same as [`Self::steps`]).
+    pub fn strides_done(&self) -> usize {
+        self.steps
+    }
+
+    /// Playback seconds since the last heel strike (the start of the current
+    /// stride); `None` in the first stride after a reset, which starts from
+    /// the start state, not from a heel strike.
+    pub fn time_since_heel_strike(&self) -> Option<f64> {
+        (self.steps > 0 && self.stride.is_some()).then_some(self.clock)
+    }
+
+    /// The last strides, oldest first, the current one last (at most
+    /// [`super::HISTORY_STRIDES`]); a stride's jump (`end`, `next`) appears
+    /// once its heel strike has been played.
+    pub fn history(&self) -> impl Iterator<Item = &StrideRecord> + '_ {
+        self.history.records()
+    }
+
+    /// The start states of the strides since the last reset, on the section
+    /// φ = 2θ (the last [`super::MAX_HEEL_STRIKES`]), oldest first, the
+    /// current stride's last: a push shows in its θ̇.
+    pub fn heel_strikes(&self) -> &[State] {
+        self.history.heel_strikes()
+    }
+
+    /// The stride index of `heel_strikes()[0]` (0 until more than
+    /// [`super::MAX_HEEL_STRIKES`] strides were walked).
+    pub fn first_heel_strike_index(&self) -> usize {
+        self.history.first_index()
+    }
+
+    /// The index of the stride whose start the last push changed, since the
+    /// last reset (`steps() - i` strides ago).
+    pub fn last_push_stride(&self) -> Option<usize> {
+        self.history.last_push()
     }
 
     /// Simulated time, s.
@@ -277,6 +319,6 @@ impl WalkerSim {
 
     /// (θ, φ) of the last strides, oldest first.
     pub fn phase_history(&self) -> impl Iterator<Item = &[[f64; 2]]> + '_ {
-        self.phase.iter().map(Vec::as_slice)
+        self.history.phase()
     }
 }

@@ -22,46 +22,67 @@ pub struct Stride {
     pub work: f64,
     /// `energy_max`: the largest total energy E = V + T during the stride, J.
     pub energy_max: f64,
+    /// The pre-impact state (the core's `HeelStrike::end`), `None` for a fall.
+    pub end: Option<State>,
+    /// The next stride's start after impact and leg swap (`HeelStrike::next`).
+    pub next: Option<State>,
 }
 
 impl Stride {
-    /// Simulates one stride from `start` with the stance foot at `stance_x`;
-    /// also returns the next stride's start state after a heel strike.
+    /// Simulates one stride from `start` with the stance foot at `stance_x`.
     pub fn simulate(
         model: &Swm,
         controller: &dyn Controller,
         start: State,
         stance_x: f64,
-    ) -> Result<(Self, Option<State>), SimError> {
+    ) -> Result<Self, SimError> {
         let options = StepOptions {
             sample_dt: Some(SAMPLE_DT),
             ..Default::default()
         };
         Ok(match sim::step(model, controller, start, &options)? {
-            StepOutcome::HeelStrike(hs) => {
-                let samples = hs.trajectory.unwrap_or_default();
-                let stride = Self {
-                    samples,
-                    duration: hs.step_time,
-                    stance_x,
-                    fall: None,
-                    work: hs.work,
-                    energy_max: hs.energy_max,
-                };
-                (stride, Some(hs.next))
-            }
-            StepOutcome::Fall(f) => {
-                let samples = f.trajectory.unwrap_or_default();
-                let stride = Self {
-                    samples,
-                    duration: f.time,
-                    stance_x,
-                    fall: Some(f.reason.as_str()),
-                    work: f.work,
-                    energy_max: f.energy_max,
-                };
-                (stride, None)
-            }
+            StepOutcome::HeelStrike(hs) => Self {
+                samples: hs.trajectory.unwrap_or_default(),
+                duration: hs.step_time,
+                stance_x,
+                fall: None,
+                work: hs.work,
+                energy_max: hs.energy_max,
+                end: Some(hs.end),
+                next: Some(hs.next),
+            },
+            StepOutcome::Fall(f) => Self {
+                samples: f.trajectory.unwrap_or_default(),
+                duration: f.time,
+                stance_x,
+                fall: Some(f.reason.as_str()),
+                work: f.work,
+                energy_max: f.energy_max,
+                end: None,
+                next: None,
+            },
         })
+    }
+
+    /// The state at playback time `t` s: linear interpolation between samples
+    /// (drawing only), `None` without samples.
+    pub fn state_at(&self, t: f64) -> Option<State> {
+        let s = &self.samples;
+        let i = s.partition_point(|p| p.t <= t);
+        match (i.checked_sub(1).and_then(|k| s.get(k)), s.get(i)) {
+            (Some(a), Some(b)) if b.t > a.t => {
+                let f = ((t - a.t) / (b.t - a.t)).clamp(0.0, 1.0);
+                let lerp = |x: f64, y: f64| x + (y - x) * f;
+                Some(State {
+                    theta: lerp(a.state.theta, b.state.theta),
+                    phi: lerp(a.state.phi, b.state.phi),
+                    theta_dot: lerp(a.state.theta_dot, b.state.theta_dot),
+                    phi_dot: lerp(a.state.phi_dot, b.state.phi_dot),
+                })
+            }
+            (Some(a), _) => Some(a.state),
+            (None, Some(b)) => Some(b.state),
+            (None, None) => None,
+        }
     }
 }
