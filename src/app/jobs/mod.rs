@@ -3,6 +3,8 @@
 //! how much of a frame learning may take ([`FrameBudget`]), and the passive
 //! gait analysis with its bifurcation diagram ([`GaitJob`]).
 
+mod attractor;
+mod cycle;
 mod fit_job;
 mod frame_budget;
 mod gait_job;
@@ -12,6 +14,10 @@ mod trial;
 mod trials;
 mod worker_link;
 
+pub use attractor::{
+    Attractor, AttractorCache, MAX_TRANSIENT, PERIOD_TOLERANCE, PERIODS, period_of,
+};
+pub use cycle::{Cycle, CycleCache, ORBIT_SAMPLE_DT, REFRESH_CALLS, period_one};
 pub use fit_job::{FitJob, FitStep, PROGRESS_TOTAL};
 pub use frame_budget::{FAST_BUDGET_MS, FAST_MAX_BUDGET_MS, FRAME_BUDGET_MS, FrameBudget};
 pub use gait_job::{
