@@ -7,7 +7,7 @@ use std::time::Instant;
 
 use limit_cycle_lab::app::jobs::{
     Attractor, AttractorCache, Cycle, CycleCache, ORBIT_SAMPLE_DT, PERIOD_TOLERANCE, REFRESH_CALLS,
-    period_of,
+    SETTLE_CALLS, period_of,
 };
 use limit_cycle_lab::app::walker::{
     HISTORY_STRIDES, MAX_HEEL_STRIKES, PHASE_HISTORY, SAMPLE_DT, WalkerSim,
@@ -351,13 +351,19 @@ fn a_fitted_policy_has_its_cycle_and_a_new_weight_recomputes_it() {
     assert_eq!(cache.computations(), 1 + 3);
     assert!(!cache.is_current());
     let last = policies.last().expect("policy");
-    frames(&mut cache, &m, Some(last), 2 * REFRESH_CALLS);
+    frames(&mut cache, &m, Some(last), SETTLE_CALLS - 1);
+    let before = cache.computations();
+    assert!(
+        before <= 1 + 3 + SETTLE_CALLS / REFRESH_CALLS,
+        "quick attempts only"
+    );
+    let retried = !cache.is_current();
+    frames(&mut cache, &m, Some(last), REFRESH_CALLS + 1);
     assert!(cache.is_current(), "once the policy rests");
     let n = cache.computations();
-    assert!(
-        (4..=6).contains(&n),
-        "{n}: a quick attempt, then the tight retry"
-    );
+    if retried {
+        assert_eq!(n, before + 1, "the tight retry, once");
+    }
     let shown = cache.get(&m, Some(last)).expect("the new policy's cycle");
     let fresh = Cycle::compute(&m, Some(last)).expect("cycle");
     assert!(*shown == fresh && shown.fixed_point != c.fixed_point);
@@ -472,7 +478,11 @@ fn periods_are_found_only_where_the_thetas_repeat() {
         Some(1)
     );
     assert_eq!(period_of(&[0.2], tol), None, "too short");
-    assert_eq!(period_of(&[0.2, 0.21, 0.2], tol), None, "two full periods needed");
+    assert_eq!(
+        period_of(&[0.2, 0.21, 0.2], tol),
+        None,
+        "two full periods needed"
+    );
     assert_eq!(period_of(&[], tol), None);
     assert_eq!(period_of(&[f64::NAN; 16], tol), None);
 }

@@ -147,7 +147,8 @@ impl AttractorCache {
     /// The attractor of `model` under `policy`, recomputed only when they
     /// changed, at most every [`super::REFRESH_CALLS`] calls (meanwhile the
     /// last result; [`Self::is_current`] tells); the tight check under a
-    /// policy waits until the policy has not changed for as many calls.
+    /// policy waits until the policy has not changed for
+    /// [`super::SETTLE_CALLS`] calls.
     /// `None` only when the walk cannot be simulated ([`Self::error`]); a
     /// fall is an attractor with `fall` set and no period.
     pub fn get(&mut self, model: &Swm, policy: Option<&Policy>) -> Option<&Attractor> {

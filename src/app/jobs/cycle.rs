@@ -22,6 +22,9 @@ pub const ORBIT_SAMPLE_DT: f64 = 0.01;
 const SETTLE_STEPS: usize = 10;
 /// Calls between two computations of a cache (1/3 s at 60 frames/s).
 pub const REFRESH_CALLS: usize = 20;
+/// Calls without a change after which the model and policy count as settled
+/// (2 s at 60 frames/s; PoWER in the page changes the policy far more often).
+pub const SETTLE_CALLS: usize = 120;
 
 /// The period-one gait and one step of it.
 #[derive(Clone, Debug, PartialEq)]
@@ -154,7 +157,7 @@ pub(super) struct Refresh {
 impl Refresh {
     /// Notes a call for `model` and `policy`; `Some(settled)` when a
     /// computation is due, `settled` when they have not changed for
-    /// [`REFRESH_CALLS`] calls (or nothing was computed yet).
+    /// [`SETTLE_CALLS`] calls (or nothing was computed yet).
     pub(super) fn due(&mut self, model: &Swm, policy: Option<&Policy>) -> Option<bool> {
         self.since_compute = self.since_compute.saturating_add(1);
         if self
@@ -170,7 +173,7 @@ impl Refresh {
         }
         let first = self.computations == 0;
         (!self.fresh && (first || self.since_compute >= REFRESH_CALLS))
-            .then_some(first || self.unchanged >= REFRESH_CALLS)
+            .then_some(first || self.unchanged >= SETTLE_CALLS)
     }
 
     /// A computation ran; `stored` when its result now belongs to the key.
@@ -202,7 +205,7 @@ impl CycleCache {
     /// none (see [`Self::error`]). Recomputed only when they changed, at most
     /// every [`REFRESH_CALLS`] calls; meanwhile the last result is returned
     /// ([`Self::is_current`] tells). The tight retry under a policy (~30 ms)
-    /// waits until the policy has not changed for [`REFRESH_CALLS`] calls.
+    /// waits until the policy has not changed for [`SETTLE_CALLS`] calls.
     /// An unstable cycle is returned too: `fixed_point.stable()` tells.
     pub fn get(&mut self, model: &Swm, policy: Option<&Policy>) -> Option<&Cycle> {
         if let Some(settled) = self.refresh.due(model, policy) {

@@ -17,7 +17,7 @@ mod worker_link;
 pub use attractor::{
     Attractor, AttractorCache, MAX_TRANSIENT, PERIOD_TOLERANCE, PERIODS, period_of,
 };
-pub use cycle::{Cycle, CycleCache, ORBIT_SAMPLE_DT, REFRESH_CALLS, period_one};
+pub use cycle::{Cycle, CycleCache, ORBIT_SAMPLE_DT, REFRESH_CALLS, SETTLE_CALLS, period_one};
 pub use fit_job::{FitJob, FitStep, PROGRESS_TOTAL};
 pub use frame_budget::{FAST_BUDGET_MS, FAST_MAX_BUDGET_MS, FRAME_BUDGET_MS, FrameBudget};
 pub use gait_job::{
