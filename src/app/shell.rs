@@ -12,7 +12,7 @@ use crate::app::panels::{SidePanel, unfilled};
 use crate::app::report;
 use crate::app::state::persist::{KEY, Saved};
 use crate::app::state::{Action, Effect, Resources};
-use crate::app::views::{PlotsPanel, walker_ui};
+use crate::app::views::{PlotsPanel, WalkerViewOptions, walker_ui};
 use crate::app::web::page::{location_base, location_search, now_ms};
 use crate::app::web::{commands, files, status, worker_pool};
 
@@ -119,6 +119,7 @@ impl App {
                     ui,
                     &self.lab.state.walker,
                     report::controller_name(&self.lab),
+                    WalkerViewOptions::default(),
                 );
             });
         status::record_rect("walker", walker.response.rect);

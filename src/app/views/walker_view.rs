@@ -1,185 +1,329 @@
-//! The walker panel: the tilted ground, footprints, legs, point masses, and
-//! the time, step and fall overlays, drawn with egui's `Painter`.
+//! The walker panel, drawn for teaching: the slope at its angle (optionally
+//! exaggerated), footprints, legs and point masses to scale, the angles θ and
+//! φ, a flash at each heel strike, and a fall in words.
 //!
-//! Coordinates: the core's slope frame (x along the slope, downhill positive;
-//! y along the slope normal) is rotated by the slope into the world frame
-//! (y up), which [`ScreenFromWorld`] maps to pixels.
+//! Frames: the core's slope frame (x along the slope, downhill positive, y
+//! along its normal) is rotated by the drawn slope into the world frame (y
+//! up), `world_from_slope`; the world is mapped to pixels following the hip,
+//! `screen_from_world`. Positions come from the core's kinematics (B-5).
 
-use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Ui, vec2};
+use egui::{Align2, Color32, FontId, Galley, Painter, Pos2, Rect, Sense, Shape, Stroke, Ui, vec2};
+use glam::{DAffine2, DVec2};
+use std::sync::Arc;
 
+use super::angle_marks::{THETA, draw_angle_marks};
 use crate::app::walker::{WalkerSim, fall_words};
 use crate::math;
-use crate::model::kinematics::{self, HIP, SWING_FOOT};
+use crate::model::kinematics::{self, HIP, STANCE_FOOT, SWING_FOOT};
 
+/// How the walker is drawn (kept by the lead in the app state).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct WalkerViewOptions {
+    /// Mark θ (slope normal to stance leg) and φ (between the legs).
+    pub mark_angles: bool,
+    /// Draw the slope [`SLOPE_FACTOR`] times steeper (0.004 rad is invisible).
+    pub exaggerate_slope: bool,
+}
+
+/// Drawn tilt per real slope angle with `exaggerate_slope`.
+pub const SLOPE_FACTOR: f64 = 10.0;
+/// Steepest drawn tilt, rad.
+const MAX_DRAWN_SLOPE: f64 = 0.35;
+/// The legs span this share of the view's height.
+const LEG_SHARE: f64 = 0.5;
+/// The ground under the hip, as a share of the height from the top.
+const GROUND_SHARE: f32 = 0.8;
+/// Playback seconds the heel-strike ring shows.
+const FLASH_S: f64 = 0.2;
 /// Hip circle radius in leg lengths, for m_h.
 const HIP_RADIUS: f64 = 0.06;
 /// Smallest drawn foot radius, px.
-const MIN_FOOT_PX: f32 = 1.5;
+const MIN_FOOT_PX: f32 = 3.0;
+/// Narrower views get smaller text and no gravity arrow, px.
+const NARROW_PX: f32 = 600.0;
 /// Ground drawn this many leg lengths either side of the hip.
-const GROUND_HALF_WIDTH: f64 = 6.0;
+const GROUND_HALF_WIDTH: f64 = 8.0;
 
-const GROUND: Color32 = Color32::from_rgb(120, 110, 90);
+const BACKGROUND: Color32 = Color32::from_rgb(24, 26, 30);
+const EARTH: Color32 = Color32::from_rgb(52, 46, 38);
+const GROUND: Color32 = Color32::from_rgb(150, 135, 105);
 const STANCE: Color32 = Color32::from_rgb(230, 230, 230);
 const SWING: Color32 = Color32::from_rgb(120, 180, 255);
 const HIP_FILL: Color32 = Color32::from_rgb(255, 190, 80);
-const FOOTPRINT: Color32 = Color32::from_rgb(170, 150, 110);
+const FOOTPRINT: Color32 = Color32::from_rgb(190, 170, 125);
 const FELL: Color32 = Color32::from_rgb(255, 80, 80);
+const FLASH: Color32 = Color32::from_rgb(255, 240, 200);
 
-/// World (m, y up) → screen (px, y down), centred on a world point.
-#[derive(Clone, Copy, Debug)]
-pub struct ScreenFromWorld {
-    /// World point drawn at `anchor`.
-    pub origin: [f64; 2],
-    /// Screen position of `origin`.
-    pub anchor: Pos2,
+/// One frame's geometry in pixels.
+struct Scene {
+    screen_from_slope: DAffine2,
     /// Pixels per metre.
-    pub scale: f32,
+    scale: f64,
+    /// Stance foot, hip and swing foot on screen.
+    foot: Pos2,
+    hip: Pos2,
+    swing: Pos2,
+    hip_r: f32,
+    foot_r: f32,
+    /// The hip's position along the slope, m.
+    hip_x: f64,
+    /// The ground under the hip on screen, px.
+    ground_y: f32,
 }
 
-impl ScreenFromWorld {
-    /// The screen position of world point `p`.
-    pub fn apply(&self, p: [f64; 2]) -> Pos2 {
-        Pos2::new(
-            self.anchor.x + ((p[0] - self.origin[0]) as f32) * self.scale,
-            self.anchor.y - ((p[1] - self.origin[1]) as f32) * self.scale,
-        )
+fn pos(v: DVec2) -> Pos2 {
+    Pos2::new(v.x as f32, v.y as f32)
+}
+
+/// The drawn tilt of a slope of `slope` rad.
+fn drawn_slope(slope: f64, options: WalkerViewOptions) -> f64 {
+    if options.exaggerate_slope {
+        (slope * SLOPE_FACTOR).clamp(-MAX_DRAWN_SLOPE, MAX_DRAWN_SLOPE)
+    } else {
+        slope
     }
 }
 
-/// Slope frame → world frame: a rotation by −γ (downhill to the right).
-pub fn world_from_slope(slope: f64, p: [f64; 2]) -> [f64; 2] {
-    let (s, c) = math::sin_cos(slope);
-    [p[0] * c + p[1] * s, -p[0] * s + p[1] * c]
-}
-
-/// Draws the walker in the remaining space of `ui`.
-pub fn walker_ui(ui: &mut Ui, sim: &WalkerSim, mode: &str) {
-    let size = ui.available_size().max(vec2(200.0, 160.0));
-    let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
-    let painter = ui.painter_at(rect);
-    painter.rect_filled(rect, 0.0, Color32::from_rgb(24, 26, 30));
-
-    let p = *sim.params();
+/// The transforms of this frame: the hip followed, the legs [`LEG_SHARE`] of the height.
+fn scene(rect: Rect, text_bottom: f32, sim: &WalkerSim, options: WalkerViewOptions) -> Scene {
+    let p = sim.params();
     let state = sim.current_state();
-    let stance_x = sim.stance_x();
-    let rel = kinematics::positions(&p, state.theta, state.phi);
-    let slope_pt = |q: [f64; 2]| world_from_slope(p.slope, [q[0] + stance_x, q[1]]);
-    let hip_x = stance_x + rel[HIP][0];
-
-    let scale = (rect.height() * 0.45 / p.leg_length as f32).min(rect.width() * 0.3);
-    let t = ScreenFromWorld {
-        origin: world_from_slope(p.slope, [hip_x, 0.0]),
-        anchor: Pos2::new(rect.center().x, rect.top() + rect.height() * 0.78),
-        scale,
-    };
-
-    // Ground and footprints.
-    let half = GROUND_HALF_WIDTH * p.leg_length;
-    let ground = [hip_x - half, hip_x + half].map(|x| t.apply(world_from_slope(p.slope, [x, 0.0])));
-    painter.line_segment(ground, Stroke::new(2.0, GROUND));
-    for fx in sim.footprints() {
-        let a = t.apply(world_from_slope(p.slope, [fx - 0.03, 0.0]));
-        let b = t.apply(world_from_slope(p.slope, [fx + 0.03, 0.0]));
-        painter.line_segment(
-            [a + vec2(0.0, 3.0), b + vec2(0.0, 3.0)],
-            Stroke::new(3.0, FOOTPRINT),
-        );
-    }
-
-    // Legs and masses.
-    let [foot, hip, swing] = [0, HIP, SWING_FOOT].map(|k| t.apply(slope_pt(rel[k])));
-    let leg_px = (scale * 0.012).clamp(2.0, 5.0);
-    painter.line_segment([foot, hip], Stroke::new(leg_px, STANCE));
-    painter.line_segment([hip, swing], Stroke::new(leg_px, SWING));
-    let hip_r = (HIP_RADIUS * p.leg_length) as f32 * scale;
+    let rel = kinematics::positions(p, state.theta, state.phi);
+    let slope_pt = |k: usize| DVec2::new(sim.stance_x() + rel[k][0], rel[k][1]);
+    let world_from_slope = DAffine2::from_angle(-drawn_slope(p.slope, options));
+    let ground_y = rect.top() + GROUND_SHARE * rect.height();
+    // The legs take LEG_SHARE of the height, the hip stays under the text.
+    let under_text = f64::from(ground_y - text_bottom - 20.0) / (1.0 + HIP_RADIUS);
+    let fit = (LEG_SHARE * f64::from(rect.height()))
+        .min(0.8 * f64::from(rect.width()))
+        .min(under_text)
+        .max(20.0);
+    let scale = fit / p.leg_length;
+    let origin = world_from_slope.transform_point2(DVec2::new(slope_pt(HIP).x, 0.0));
+    let anchor = DVec2::new(f64::from(rect.center().x), f64::from(ground_y));
+    let screen_from_world = DAffine2::from_translation(anchor)
+        * DAffine2::from_scale(DVec2::new(scale, -scale))
+        * DAffine2::from_translation(-origin);
+    let screen_from_slope = screen_from_world * world_from_slope;
+    let [foot, hip, swing] = [STANCE_FOOT, HIP, SWING_FOOT]
+        .map(|k| pos(screen_from_slope.transform_point2(slope_pt(k))));
+    let hip_r = (HIP_RADIUS * p.leg_length * scale) as f32;
     let ratio = if p.hip_mass > 0.0 {
         math::powf(p.foot_mass.max(0.0) / p.hip_mass, 1.0 / 3.0)
     } else {
         0.0
     };
-    let foot_r = (hip_r * ratio as f32).max(MIN_FOOT_PX);
-    painter.circle_filled(hip, hip_r, HIP_FILL);
-    painter.circle_filled(foot, foot_r, STANCE);
-    painter.circle_filled(swing, foot_r, SWING);
-
-    // The walker, and the ground with its tilt across the panel: the banner avoids both.
-    let body = Rect::from_points(&[foot, hip, swing]).expand(hip_r.max(foot_r) + 4.0);
-    let ground_y = t.anchor.y + (p.slope.abs() as f32) * 0.5 * rect.width() + 6.0;
-    overlay_text(&painter, rect, sim, mode);
-    banner(&painter, rect, sim, body, ground_y);
-}
-
-fn overlay_text(painter: &egui::Painter, rect: Rect, sim: &WalkerSim, mode: &str) {
-    let text = format!(
-        "t = {:.2} s    steps: {}    {}",
-        sim.time(),
-        sim.steps(),
-        mode
-    );
-    painter.text(
-        rect.left_top() + vec2(10.0, 8.0),
-        Align2::LEFT_TOP,
-        text,
-        FontId::proportional(16.0),
-        Color32::LIGHT_GRAY,
-    );
-    let p = sim.params();
-    painter.text(
-        rect.left_top() + vec2(10.0, 30.0),
-        Align2::LEFT_TOP,
-        format!(
-            "slope γ = {:.4} rad    m_f = {:.4} kg",
-            p.slope, p.foot_mass
-        ),
-        FontId::proportional(13.0),
-        Color32::GRAY,
-    );
-    if sim.push_pending() {
-        painter.text(
-            rect.right_top() + vec2(-10.0, 8.0),
-            Align2::RIGHT_TOP,
-            "push on the next stride",
-            FontId::proportional(14.0),
-            HIP_FILL,
-        );
+    Scene {
+        screen_from_slope,
+        scale,
+        foot,
+        hip,
+        swing,
+        hip_r,
+        foot_r: (hip_r * ratio as f32).max(MIN_FOOT_PX),
+        hip_x: slope_pt(HIP).x,
+        ground_y: anchor.y as f32,
     }
 }
 
-/// The fall or error banner: under the ground and the walker's `body` if
-/// there is room, else above the walker, else in the top right corner.
-fn banner(painter: &egui::Painter, rect: Rect, sim: &WalkerSim, body: Rect, ground_y: f32) {
+/// Draws the walker in the remaining space of `ui`; `controller` names it.
+pub fn walker_ui(ui: &mut Ui, sim: &WalkerSim, controller: &str, options: WalkerViewOptions) {
+    let size = ui.available_size().max(vec2(200.0, 160.0));
+    let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
+    let painter = ui.painter_at(rect);
+    painter.rect_filled(rect, 0.0, BACKGROUND);
+    let text_bottom = overlay_text(&painter, rect, sim, controller, options);
+    let s = scene(rect, text_bottom, sim, options);
+    draw_ground(&painter, &s, sim);
+    let marks = options.mark_angles.then(|| {
+        let normal = s.screen_from_slope.transform_vector2(DVec2::Y);
+        let leg_px = (s.scale * sim.params().leg_length) as f32;
+        let legs = [s.foot, s.hip, s.swing];
+        draw_angle_marks(&painter, legs, normal, leg_px, &sim.current_state())
+    });
+    draw_body(&painter, &s);
+    if let Some(t) = sim.time_since_heel_strike().filter(|t| *t < FLASH_S) {
+        let f = (t / FLASH_S) as f32;
+        let stroke = Stroke::new(3.0, FLASH.gamma_multiply(1.0 - f));
+        painter.circle_stroke(s.foot, s.foot_r + 6.0 + 26.0 * f, stroke);
+    }
+    let legs = Rect::from_points(&[s.foot, s.hip, s.swing]).expand(s.hip_r.max(s.foot_r) + 4.0);
+    let body = marks.map_or(legs, |m| legs.union(m));
+    banner(&painter, rect, sim, body, s.ground_y, text_bottom);
+}
+
+/// The slope, the earth under it and the footprints.
+fn draw_ground(painter: &Painter, s: &Scene, sim: &WalkerSim) {
+    let p = sim.params();
+    let half = GROUND_HALF_WIDTH * p.leg_length;
+    let at = |x: f64, y: f64| pos(s.screen_from_slope.transform_point2(DVec2::new(x, y)));
+    let (left, right) = (at(s.hip_x - half, 0.0), at(s.hip_x + half, 0.0));
+    let deep = vec2(0.0, 4000.0);
+    painter.add(Shape::convex_polygon(
+        vec![left, right, right + deep, left + deep],
+        EARTH,
+        Stroke::NONE,
+    ));
+    painter.line_segment([left, right], Stroke::new(2.0, GROUND));
+    let mark = 0.03 * p.leg_length;
+    let below = -3.0 / s.scale;
+    for fx in sim.footprints() {
+        let seg = [at(fx - mark, below), at(fx + mark, below)];
+        painter.line_segment(seg, Stroke::new(3.0, FOOTPRINT));
+    }
+}
+
+/// Legs and point masses (hip mass to scale, feet by the cube root of m_f/m_h).
+fn draw_body(painter: &Painter, s: &Scene) {
+    let leg_px = (s.scale as f32 * 0.015).clamp(2.5, 7.0);
+    painter.line_segment([s.foot, s.hip], Stroke::new(leg_px, STANCE));
+    painter.line_segment([s.hip, s.swing], Stroke::new(leg_px, SWING));
+    painter.circle_filled(s.hip, s.hip_r, HIP_FILL);
+    painter.circle_filled(s.foot, s.foot_r, STANCE);
+    painter.circle_filled(s.swing, s.foot_r, SWING);
+}
+
+/// The status lines in the top left; returns their bottom, px.
+fn overlay_text(
+    painter: &Painter,
+    rect: Rect,
+    sim: &WalkerSim,
+    controller: &str,
+    options: WalkerViewOptions,
+) -> f32 {
+    let p = sim.params();
+    let narrow = rect.width() < NARROW_PX;
+    let (big, small) = if narrow { (13.0, 11.0) } else { (16.0, 13.0) };
+    let (gap, slope) = if narrow {
+        (" · ", "γ")
+    } else {
+        ("    ", "slope γ")
+    };
+    let (t, n) = (sim.time(), sim.steps());
+    let mut lines = vec![
+        (
+            format!("t = {t:.2} s{gap}steps: {n}{gap}{controller}"),
+            big,
+            Color32::LIGHT_GRAY,
+        ),
+        (
+            format!(
+                "{slope} = {:.4} rad{gap}m_f = {:.4} kg",
+                p.slope, p.foot_mass
+            ),
+            small,
+            Color32::GRAY,
+        ),
+    ];
+    if options.exaggerate_slope && p.slope != 0.0 {
+        let factor = drawn_slope(p.slope, options) / p.slope;
+        lines.push((format!("slope drawn ×{factor:.0}"), small, THETA));
+    }
+    if sim.push_pending() {
+        lines.push(("push on the next stride".to_owned(), small + 1.0, HIP_FILL));
+    }
+    let mut y = rect.top() + 8.0;
+    for (text, size, color) in lines {
+        let wrap = (rect.width() - 20.0).max(40.0);
+        let galley = painter.layout(text, FontId::proportional(size), color, wrap);
+        let h = galley.size().y;
+        painter.galley(egui::pos2(rect.left() + 10.0, y), galley, color);
+        y += h + 2.0;
+    }
+    if !narrow {
+        draw_gravity(painter, rect, rect.top() + 4.0);
+    }
+    y
+}
+
+/// A small "g" arrow straight down in the top right: the slope is tilted against it.
+fn draw_gravity(painter: &Painter, rect: Rect, top: f32) {
+    let x = rect.right() - 22.0;
+    let (a, b) = (egui::pos2(x, top + 6.0), egui::pos2(x, top + 40.0));
+    let stroke = Stroke::new(2.0, Color32::GRAY);
+    painter.line_segment([a, b], stroke);
+    painter.line_segment([b, b + vec2(-5.0, -8.0)], stroke);
+    painter.line_segment([b, b + vec2(5.0, -8.0)], stroke);
+    painter.text(
+        a + vec2(-8.0, 10.0),
+        Align2::RIGHT_CENTER,
+        "g",
+        FontId::proportional(14.0),
+        Color32::GRAY,
+    );
+}
+
+/// The fall or error banner, wrapped to fit, where it covers neither the
+/// walker's `body` nor the status lines above `text_bottom`: under the
+/// ground at the hip (`ground_y`), else above the walker, else beside it.
+fn banner(
+    painter: &Painter,
+    rect: Rect,
+    sim: &WalkerSim,
+    body: Rect,
+    ground_y: f32,
+    text_bottom: f32,
+) {
     let text = match (sim.error(), sim.fallen()) {
         (Some(e), _) => format!("error: {e}"),
         (None, Some(reason)) => fall_words(reason),
         (None, None) => return,
     };
-    // Banner box and hint line, px; the top lines of text end above `text_bottom`.
-    const HEIGHT: f32 = 80.0;
-    let text_bottom = rect.top() + 56.0;
-    let below = body.bottom().max(ground_y) + 14.0;
-    let (pos, align) = if below + HEIGHT <= rect.bottom() {
-        (egui::pos2(rect.center().x, below), Align2::CENTER_TOP)
-    } else if body.top() - 10.0 - HEIGHT >= text_bottom {
-        let top = body.top() - 10.0 - HEIGHT;
-        (egui::pos2(rect.center().x, top + 8.0), Align2::CENTER_TOP)
-    } else {
+    let size = if rect.width() < 500.0 { 18.0 } else { 24.0 };
+    let layout = |wrap: f32| {
+        let wrap = wrap.max(60.0);
+        let hint = "press “reset walker” to start again".to_owned();
         (
-            egui::pos2(rect.right() - 20.0, text_bottom),
-            Align2::RIGHT_TOP,
+            painter.layout(text.clone(), FontId::proportional(size), FELL, wrap),
+            painter.layout(hint, FontId::proportional(13.0), Color32::LIGHT_GRAY, wrap),
         )
     };
-    let r = painter.text(pos, align, &text, FontId::proportional(26.0), FELL);
-    painter.rect_stroke(
-        r.expand(8.0),
-        4.0,
-        Stroke::new(2.0, FELL),
-        egui::StrokeKind::Outside,
-    );
-    painter.text(
-        r.center_bottom() + vec2(0.0, 16.0),
-        Align2::CENTER_TOP,
-        "press “reset walker” to start again",
-        FontId::proportional(14.0),
-        Color32::LIGHT_GRAY,
-    );
+    let full = rect.width() - 40.0;
+    let (left_room, right_room) = (body.left() - rect.left(), rect.right() - body.right());
+    let side_x = if right_room >= left_room {
+        0.5 * (body.right() + rect.right())
+    } else {
+        0.5 * (rect.left() + body.left())
+    };
+    let places = [
+        (
+            Some(body.bottom().max(ground_y) + 18.0),
+            rect.center().x,
+            full,
+        ),
+        (None, rect.center().x, full),
+        (
+            Some(text_bottom + 14.0),
+            side_x,
+            left_room.max(right_room) - 36.0,
+        ),
+    ];
+    let mut last = None;
+    for (top, x, wrap) in places {
+        let (galley, hint) = layout(wrap);
+        let w = galley.size().x.max(hint.size().x);
+        let h = galley.size().y + 12.0 + hint.size().y;
+        let top = top.unwrap_or(body.top() - 18.0 - h);
+        let frame = Rect::from_min_size(egui::pos2(x - 0.5 * w, top), vec2(w, h)).expand(8.0);
+        let clear =
+            rect.contains_rect(frame) && !frame.intersects(body) && frame.top() >= text_bottom;
+        if clear {
+            return draw_banner(painter, galley, hint, frame);
+        }
+        last = Some((galley, hint, frame));
+    }
+    if let Some((galley, hint, frame)) = last {
+        draw_banner(painter, galley, hint, frame);
+    }
+}
+
+/// The banner in its `frame`: the reason, and the hint under it.
+fn draw_banner(painter: &Painter, galley: Arc<Galley>, hint: Arc<Galley>, frame: Rect) {
+    painter.rect_filled(frame, 4.0, BACKGROUND.gamma_multiply(0.9));
+    painter.rect_stroke(frame, 4.0, Stroke::new(2.0, FELL), egui::StrokeKind::Inside);
+    let inner = frame.shrink(8.0);
+    let x = |g: &Galley| inner.center().x - 0.5 * g.size().x;
+    let hint_top = inner.top() + galley.size().y + 12.0;
+    painter.galley(egui::pos2(x(&galley), inner.top()), galley, FELL);
+    painter.galley(egui::pos2(x(&hint), hint_top), hint, Color32::LIGHT_GRAY);
 }

@@ -1,0 +1,263 @@
+//! The phase portrait, (θ, θ̇) or (φ, φ̇): the picture that defines a limit
+//! cycle. Each stride is a curve; each heel strike a jump (impact B-18 changes
+//! the rates at once and the legs swap, θ⁺ = θ⁻ − φ⁻), drawn dashed from the
+//! core's pre-impact state to its post-impact one; the period-one cycle is
+//! the closed loop of one stride and its jump (Garcia et al. 1998).
+
+use egui::{Color32, Ui};
+use std::ops::RangeInclusive;
+
+use egui_plot::{
+    AxisHints, GridInput, GridMark, Line, LineStyle, MarkerShape, Plot, PlotPoints, PlotUi, Points,
+    uniform_grid_spacer,
+};
+
+use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
+use crate::app::jobs::Cycle;
+use crate::app::walker::WalkerSim;
+use crate::model::State;
+
+/// Which leg's angle and rate the portrait shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum PortraitVar {
+    /// The stance leg: (θ, θ̇).
+    #[default]
+    Stance,
+    /// The inter-leg (hip) angle: (φ, φ̇).
+    Swing,
+}
+
+impl PortraitVar {
+    /// The plotted point of `s`: (angle in rad, rate in rad/s).
+    fn of(self, s: &State) -> [f64; 2] {
+        match self {
+            Self::Stance => [s.theta, s.theta_dot],
+            Self::Swing => [s.phi, s.phi_dot],
+        }
+    }
+
+    /// Title and axis labels.
+    fn labels(self) -> (&'static str, &'static str, &'static str) {
+        match self {
+            Self::Stance => ("phase portrait (θ, dθ/dt)", "θ (rad)", "dθ/dt (rad/s)"),
+            Self::Swing => ("phase portrait (φ, dφ/dt)", "φ (rad)", "dφ/dt (rad/s)"),
+        }
+    }
+}
+
+/// What the portrait shows.
+#[derive(Clone, Copy, Debug)]
+pub struct PortraitInputs<'a> {
+    /// The walker, with its last strides.
+    pub sim: &'a WalkerSim,
+    /// The period-one cycle of its model, if there is one.
+    pub cycle: Option<&'a Cycle>,
+    /// Stance (θ, θ̇) or swing (φ, φ̇).
+    pub var: PortraitVar,
+    /// Height of the plot and its key beyond one row, px (as the other plots).
+    pub height: f32,
+}
+
+const WALKER: Color32 = Color32::from_rgb(120, 180, 255);
+const JUMP: Color32 = Color32::from_rgb(255, 150, 90);
+const CYCLE: Color32 = Color32::from_gray(150);
+const NOW: Color32 = Color32::from_rgb(255, 220, 120);
+
+/// The portrait's hover text.
+const HELP: &str = "The state of one leg, angle against rate. A limit cycle is a closed loop \
+    here: every stride traces the same curve, and the heel strike (dashed) jumps from its end \
+    back to its start, as the impact changes the rates at once and the legs swap (Garcia et \
+    al. 1998; thesis Section 1-1-1, impact B-18).";
+
+/// The period-one cycle: its orbit and its jump, pre-impact → x*.
+struct CycleLayer {
+    orbit: Vec<[f64; 2]>,
+    jump: [[f64; 2]; 2],
+}
+
+/// What one frame draws, in plot coordinates.
+struct Layers {
+    /// The last strides, oldest first, with their opacity; the current one up to now.
+    strides: Vec<(Vec<[f64; 2]>, u8)>,
+    /// Heel strikes: pre-impact → post-impact.
+    jumps: Vec<([[f64; 2]; 2], u8)>,
+    /// The period-one cycle.
+    cycle: Option<CycleLayer>,
+    /// The state now.
+    now: [f64; 2],
+}
+
+impl Layers {
+    fn of(input: &PortraitInputs<'_>) -> Self {
+        let (sim, var) = (input.sim, input.var);
+        let n = sim.history().count().max(1);
+        let clock = sim.clock();
+        let now = var.of(&sim.current_state());
+        let mut strides = Vec::with_capacity(n);
+        let mut jumps = Vec::with_capacity(n);
+        for (i, r) in sim.history().enumerate() {
+            let alpha = (70 + 185 * (i + 1) / n) as u8;
+            let current = i + 1 == n;
+            let shown = r.samples.iter().take_while(|s| !current || s.t <= clock);
+            let mut pts: Vec<[f64; 2]> = shown.map(|s| var.of(&s.state)).collect();
+            if current {
+                pts.push(now);
+            }
+            strides.push((pts, alpha));
+            if let (Some(end), Some(next)) = (r.end, r.next) {
+                jumps.push(([var.of(&end), var.of(&next)], alpha));
+            }
+        }
+        let cycle = input.cycle.map(|c| {
+            let orbit = match var {
+                PortraitVar::Stance => c.stance.clone(),
+                PortraitVar::Swing => c.swing.clone(),
+            };
+            let jump = [var.of(&c.pre_impact), var.of(&c.fixed_point.state)];
+            CycleLayer { orbit, jump }
+        });
+        Self {
+            strides,
+            jumps,
+            cycle,
+            now,
+        }
+    }
+
+    /// Points drawn: trajectories, jump ends, the cycle with its jump and x*, the dot.
+    fn count(&self) -> usize {
+        let strides: usize = self.strides.iter().map(|s| s.0.len()).sum();
+        let cycle = self.cycle.as_ref().map_or(0, |c| c.orbit.len() + 3);
+        strides + 2 * self.jumps.len() + cycle + 1
+    }
+
+    fn draw(self, plot: &mut PlotUi<'_>) {
+        let faded = |c: Color32, a: u8| Color32::from_rgba_unmultiplied(c.r(), c.g(), c.b(), a);
+        if let Some(CycleLayer { orbit, jump }) = self.cycle {
+            let x_star = jump[1];
+            plot.line(
+                Line::new("limit cycle", PlotPoints::from(orbit))
+                    .color(CYCLE)
+                    .width(4.0),
+            );
+            plot.line(
+                Line::new("limit cycle", PlotPoints::from(jump.to_vec()))
+                    .color(CYCLE)
+                    .width(2.5)
+                    .style(LineStyle::dashed_loose()),
+            );
+            plot.points(
+                Points::new("x* (fixed point)", PlotPoints::from(x_star))
+                    .shape(MarkerShape::Diamond)
+                    .radius(5.0)
+                    .color(CYCLE),
+            );
+        }
+        for (pts, alpha) in self.strides {
+            let line = Line::new("walker", PlotPoints::from(pts));
+            plot.line(line.color(faded(WALKER, alpha)).width(1.5));
+        }
+        for (jump, alpha) in self.jumps {
+            let line = Line::new("heel strike", PlotPoints::from(jump.to_vec()));
+            plot.line(
+                line.color(faded(JUMP, alpha))
+                    .width(1.5)
+                    .style(LineStyle::dashed_dense()),
+            );
+        }
+        plot.points(
+            Points::new("now", PlotPoints::from(self.now))
+                .shape(MarkerShape::Circle)
+                .filled(true)
+                .radius(4.5)
+                .color(NOW),
+        );
+    }
+}
+
+/// A narrow teaching plot: [`small_plot`] with ticks on 1-2-5 steps, about
+/// four labelled per axis (egui_plot's powers of ten can leave a 250 px
+/// plot with one label or none), labels from 32 px apart on x.
+pub(super) fn teaching_plot(
+    id: &str,
+    height: f32,
+    x: &'static str,
+    y: &'static str,
+) -> Plot<'static> {
+    let grid = || {
+        uniform_grid_spacer(|input: GridInput| {
+            let step = nice_step((input.bounds.1 - input.bounds.0).abs() / 4.0);
+            // Minor lines a fifth of a step: too close to be labelled.
+            [0.2 * step, step, 10.0 * step]
+        })
+    };
+    small_plot(id, height)
+        .custom_x_axes(vec![
+            AxisHints::new_x()
+                .label(x)
+                .formatter(step_label)
+                .label_spacing(32.0..=48.0),
+        ])
+        .y_axis_label(y)
+        .y_axis_formatter(step_label)
+        .x_grid_spacer(grid())
+        .y_grid_spacer(grid())
+}
+
+/// The 1, 2 or 5 × 10ᵏ at or above `raw` (1 for a degenerate input).
+fn nice_step(raw: f64) -> f64 {
+    if !(raw.is_finite() && raw > 0.0) {
+        return 1.0;
+    }
+    let power = 10f64.powf(raw.log10().floor());
+    let m = raw / power;
+    let k = [1.0, 2.0, 5.0]
+        .into_iter()
+        .find(|k| m <= k + 1e-9)
+        .unwrap_or(10.0);
+    k * power
+}
+
+/// A tick label with as many decimals as its step needs (0.005 → 3).
+fn step_label(mark: GridMark, _range: &RangeInclusive<f64>) -> String {
+    let step = mark.step_size.abs();
+    if !(step.is_finite() && step > 0.0) || mark.value.abs() < 0.5 * step {
+        return "0".to_owned();
+    }
+    let decimals = (-step.log10() - 1e-9).ceil().clamp(0.0, 12.0) as usize;
+    format!("{:.decimals$}", mark.value)
+}
+
+/// The portrait with its key; returns the points drawn.
+pub fn portrait_ui(ui: &mut Ui, input: PortraitInputs<'_>) -> usize {
+    let (title, x_label, y_label) = input.var.labels();
+    let mut key = vec![
+        KeyEntry::new(Mark::Line, WALKER, "walker"),
+        KeyEntry::new(Mark::Dashed, JUMP, "heel strike"),
+    ];
+    if let Some(c) = input.cycle {
+        let name = if c.fixed_point.stable() {
+            "limit cycle"
+        } else {
+            "unstable cycle"
+        };
+        key.push(KeyEntry::new(Mark::Line, CYCLE, name));
+    }
+    key.push(KeyEntry::new(Mark::Dot, NOW, "now"));
+    let (extra, _) = key_row_ui(
+        ui,
+        |ui| {
+            ui.label(title).on_hover_text(HELP);
+        },
+        &key,
+    );
+    let layers = Layers::of(&input);
+    let drawn = layers.count();
+    let id = match input.var {
+        PortraitVar::Stance => "portrait_stance",
+        PortraitVar::Swing => "portrait_swing",
+    };
+    teaching_plot(id, input.height - extra, x_label, y_label)
+        .show(ui, move |plot| layers.draw(plot));
+    drawn
+}
