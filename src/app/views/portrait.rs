@@ -177,7 +177,7 @@ impl Layers {
 
 /// A narrow teaching plot: [`small_plot`] with ticks on 1-2-5 steps, about
 /// four labelled per axis (egui_plot's powers of ten can leave a 250 px
-/// plot with one label or none), labels from 32 px apart on x.
+/// plot with one label or none), labels from 32 px apart on x, 28 px on y.
 pub(super) fn teaching_plot(
     id: &str,
     height: f32,
@@ -198,8 +198,12 @@ pub(super) fn teaching_plot(
                 .formatter(step_label)
                 .label_spacing(32.0..=48.0),
         ])
-        .y_axis_label(y)
-        .y_axis_formatter(step_label)
+        .custom_y_axes(vec![
+            AxisHints::new_y()
+                .label(y)
+                .formatter(step_label)
+                .label_spacing(28.0..=40.0),
+        ])
         .x_grid_spacer(grid())
         .y_grid_spacer(grid())
 }

@@ -92,10 +92,11 @@ fn scene(rect: Rect, text_bottom: f32, sim: &WalkerSim, options: WalkerViewOptio
     let slope_pt = |k: usize| DVec2::new(sim.stance_x() + rel[k][0], rel[k][1]);
     let world_from_slope = DAffine2::from_angle(-drawn_slope(p.slope, options));
     let ground_y = rect.top() + GROUND_SHARE * rect.height();
-    // The legs take LEG_SHARE of the height, the hip stays under the text.
+    // The legs take LEG_SHARE of the height, the hip stays under the text, a
+    // leg lying flat from the hip (a fall) stays inside the width.
     let under_text = f64::from(ground_y - text_bottom - 20.0) / (1.0 + HIP_RADIUS);
     let fit = (LEG_SHARE * f64::from(rect.height()))
-        .min(0.8 * f64::from(rect.width()))
+        .min(0.45 * f64::from(rect.width()))
         .min(under_text)
         .max(20.0);
     let scale = fit / p.leg_length;
@@ -108,11 +109,8 @@ fn scene(rect: Rect, text_bottom: f32, sim: &WalkerSim, options: WalkerViewOptio
     let [foot, hip, swing] = [STANCE_FOOT, HIP, SWING_FOOT]
         .map(|k| pos(screen_from_slope.transform_point2(slope_pt(k))));
     let hip_r = (HIP_RADIUS * p.leg_length * scale) as f32;
-    let ratio = if p.hip_mass > 0.0 {
-        math::powf(p.foot_mass.max(0.0) / p.hip_mass, 1.0 / 3.0)
-    } else {
-        0.0
-    };
+    // Masses are positive (SwmParams::validate): radii as the cube root.
+    let ratio = math::powf(p.foot_mass / p.hip_mass, 1.0 / 3.0);
     Scene {
         screen_from_slope,
         scale,
@@ -269,13 +267,17 @@ fn banner(
         (None, Some(reason)) => fall_words(reason),
         (None, None) => return,
     };
-    let size = if rect.width() < 500.0 { 18.0 } else { 24.0 };
+    let (size, small) = match rect.width() {
+        w if w >= 700.0 => (24.0, 13.0),
+        w if w >= 450.0 => (18.0, 12.0),
+        _ => (14.0, 11.0),
+    };
     let layout = |wrap: f32| {
         let wrap = wrap.max(60.0);
         let hint = "press “reset walker” to start again".to_owned();
         (
             painter.layout(text.clone(), FontId::proportional(size), FELL, wrap),
-            painter.layout(hint, FontId::proportional(13.0), Color32::LIGHT_GRAY, wrap),
+            painter.layout(hint, FontId::proportional(small), Color32::LIGHT_GRAY, wrap),
         )
     };
     let full = rect.width() - 40.0;
@@ -285,34 +287,33 @@ fn banner(
     } else {
         0.5 * (rect.left() + body.left())
     };
+    let below = body.bottom().max(ground_y) + 18.0;
+    let side = left_room.max(right_room) - 36.0;
     let places = [
-        (
-            Some(body.bottom().max(ground_y) + 18.0),
-            rect.center().x,
-            full,
-        ),
+        (Some(below), rect.center().x, full),
         (None, rect.center().x, full),
-        (
-            Some(text_bottom + 14.0),
-            side_x,
-            left_room.max(right_room) - 36.0,
-        ),
+        (Some(text_bottom + 14.0), side_x, side),
     ];
-    let mut last = None;
+    // The first clear place, else the one that hides least of the walker.
+    let mut best: Option<(f32, Arc<Galley>, Arc<Galley>, Rect)> = None;
     for (top, x, wrap) in places {
         let (galley, hint) = layout(wrap);
         let w = galley.size().x.max(hint.size().x);
         let h = galley.size().y + 12.0 + hint.size().y;
         let top = top.unwrap_or(body.top() - 18.0 - h);
         let frame = Rect::from_min_size(egui::pos2(x - 0.5 * w, top), vec2(w, h)).expand(8.0);
-        let clear =
-            rect.contains_rect(frame) && !frame.intersects(body) && frame.top() >= text_bottom;
-        if clear {
-            return draw_banner(painter, galley, hint, frame);
+        let hidden = frame.intersect(body).area().max(0.0);
+        let outside = frame.area() - frame.intersect(rect).area().max(0.0);
+        let over_text = (text_bottom - frame.top()).max(0.0) * frame.width();
+        let cost = hidden + outside + over_text;
+        if best.as_ref().is_none_or(|b| cost < b.0) {
+            best = Some((cost, galley, hint, frame));
         }
-        last = Some((galley, hint, frame));
+        if cost <= 0.0 {
+            break;
+        }
     }
-    if let Some((galley, hint, frame)) = last {
+    if let Some((_, galley, hint, frame)) = best {
         draw_banner(painter, galley, hint, frame);
     }
 }
