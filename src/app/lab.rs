@@ -284,6 +284,7 @@ impl Lab {
         learning::learn_frame(s, res);
         lessons::scan_frame(s, res);
         s.gait.work();
+        lessons::refresh_cycle(s, &self.lessons, res.cycle_shown);
         lessons::observe(&mut self.lessons, &self.state);
     }
 

@@ -14,7 +14,7 @@ use regions::{egui_rect, region_ui, touch_sized};
 use crate::app::jobs::WorkerLink;
 use crate::app::lab::Lab;
 use crate::app::layout::{self, Plan, Want};
-use crate::app::lessons::{LAB_PLOTS, LessonState, Mode};
+use crate::app::lessons::{LAB_PLOTS, LessonState, Mode, Plot};
 use crate::app::panels::{
     ResetAllButton, SidePanel, TopBar, keys_ui, lesson_ui, notice_strip_ui, playback_bar_ui,
     teacher_notes_ui,
@@ -22,7 +22,7 @@ use crate::app::panels::{
 use crate::app::report;
 use crate::app::state::persist::{KEY, LESSONS_KEY, Saved};
 use crate::app::state::{Action, Drawn, Effect, Resources};
-use crate::app::views::{PlotArea, walker_ui};
+use crate::app::views::{PlotArea, WalkerViewOptions, walker_ui};
 use crate::app::web::page::{location_base, location_search, now_ms};
 use crate::app::web::{commands, files, status, worker_pool};
 
@@ -131,6 +131,10 @@ impl App {
         let mut actions = Vec::new();
         let plan = self.plan(ui);
         touch_sized(ui, plan.narrow);
+        self.lab.res.cycle_shown = plan
+            .plots
+            .iter()
+            .any(|(p, _)| matches!(p, Plot::Portrait | Plot::ReturnMap));
         let lab = &self.lab;
         region_ui(ui, plan.top_bar, "top_bar", |ui| {
             let sheet =
@@ -148,7 +152,12 @@ impl App {
         }
         region_ui(ui, plan.walker, "walker", |ui| {
             notice_strip_ui(ui, lab, &mut actions);
-            walker_ui(ui, &lab.state.walker, report::controller_name(lab));
+            let v = lab.state.walker_view;
+            let options = WalkerViewOptions {
+                mark_angles: v.mark_angles,
+                exaggerate_slope: v.exaggerate_slope,
+            };
+            walker_ui(ui, &lab.state.walker, report::controller_name(lab), options);
         });
         let mut drawn = Drawn::default();
         if let Some(r) = plan.tabs {

@@ -10,7 +10,7 @@ use super::model_change::ModelChange;
 use super::runs::Runs;
 use super::table::TableRows;
 use super::view::{PhaseLayers, WalkerView};
-use crate::app::jobs::{FitJob, GaitJob, LearnJob, ScanJob};
+use crate::app::jobs::{AttractorCache, CycleCache, FitJob, GaitJob, LearnJob, ScanJob};
 use crate::app::walker::{Playback, WalkerSim};
 use crate::control::{Policy, PolicyForm};
 use crate::model::{Case, State, Swm};
@@ -45,6 +45,10 @@ pub struct AppState {
     pub portrait_swing: bool,
     /// A basin scan in progress.
     pub scan: Option<ScanJob>,
+    /// The period-one cycle of the walker's model and controller.
+    pub cycle: CycleCache,
+    /// The attractor at the walker's model and controller.
+    pub attractor: AttractorCache,
 }
 
 impl Default for AppState {
@@ -66,6 +70,8 @@ impl Default for AppState {
             walker_view: WalkerView::default(),
             portrait_swing: false,
             scan: None,
+            cycle: CycleCache::default(),
+            attractor: AttractorCache::default(),
         }
     }
 }

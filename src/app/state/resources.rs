@@ -25,6 +25,9 @@ pub struct Resources {
     pub frames: FrameStats,
     /// What the plots drew in the last frame.
     pub drawn: Drawn,
+    /// The page shows the phase portrait or the return map (set each frame
+    /// by the shell): the cycle and the attractor are kept up to date.
+    pub cycle_shown: bool,
 }
 
 impl Resources {
@@ -43,6 +46,7 @@ impl Resources {
             base_url: String::new(),
             frames: FrameStats::default(),
             drawn: Drawn::default(),
+            cycle_shown: false,
         };
         (res, error)
     }

@@ -43,10 +43,10 @@ pub fn lesson_extras(lesson: &Lesson, s: &AppState, res: &Resources) -> Vec<Acti
 
 /// Starts the walker from `start` on its model and controller.
 pub fn start_from(s: &mut AppState, lessons: &mut LessonState, start: State) {
-    let policy = s.walker.policy().cloned();
-    s.walker = crate::app::walker::WalkerSim::new(*s.walker.model(), start);
-    s.walker.set_policy(policy);
-    lessons.progress.started_from();
+    match s.walker.start_from(start) {
+        Ok(()) => lessons.progress.started_from(),
+        Err(e) => s.notes.error = Some(e),
+    }
 }
 
 /// Starts the basin scan unless the training data is there or a scan runs.
@@ -70,6 +70,21 @@ pub fn scan_frame(s: &mut AppState, res: &mut Resources) {
     }
 }
 
+/// Keeps the cycle and the attractor up to date while a picture shows them
+/// or the open lesson's task needs them (the limit cycle, stability and
+/// basin lessons); otherwise they cost nothing.
+pub fn refresh_cycle(s: &mut AppState, lessons: &LessonState, shown: bool) {
+    let task_needs = lessons.mode == Mode::Lessons && (1..=3).contains(&lessons.index);
+    if !(shown || task_needs) {
+        return;
+    }
+    let (model, policy) = (*s.walker.model(), s.walker.policy());
+    s.cycle.get(&model, policy);
+    if shown || lessons.index == 2 {
+        s.attractor.get(&model, policy);
+    }
+}
+
 /// The evidence for the open lesson's task this frame.
 pub fn observe(lessons: &mut LessonState, s: &AppState) {
     if lessons.mode != Mode::Lessons {
@@ -83,10 +98,10 @@ pub fn observe(lessons: &mut LessonState, s: &AppState) {
         form: s.walker.policy().map(|p| p.form()),
         steps: s.walker.steps(),
         fallen: s.walker.is_fallen(),
-        heel_strikes: &[],
-        last_push_stride: None,
-        fixed_point: None,
-        attractor_period: None,
+        heel_strikes: s.walker.heel_strikes(),
+        last_push_stride: s.walker.last_push_stride(),
+        fixed_point: s.cycle.last().map(|c| c.fixed_point.state),
+        attractor_period: s.attractor.last().and_then(|a| a.period),
         energy_max: s.walker.stride().map(|st| st.energy_max),
         returns: job.and_then(|j| {
             j.curve()

@@ -1,8 +1,10 @@
-//! What the page draws: the walker on its slope, the phase plot with the
-//! policy's field, the energy and torque plots, the learning curve, and the
-//! bottom panel that lays the plots out. Drawing only: every number comes
-//! from the lab.
+//! What the page draws: the walker on its slope, the phase portrait and the
+//! return map, the (θ, φ) plane with the policy's field, the energy and
+//! torque plots, the learning curve, the basin map and the bifurcation
+//! diagram, and the plot area that draws whichever the layout placed.
+//! Drawing only: every number comes from the lab.
 
+mod angle_marks;
 mod basin_plot;
 mod bifurcation_plot;
 mod help;
@@ -18,4 +20,4 @@ mod walker_view;
 pub use basin_plot::basin_plot_ui;
 pub use bifurcation_plot::bifurcation_plot_ui;
 pub use plot_area::PlotArea;
-pub use walker_view::walker_ui;
+pub use walker_view::{WalkerViewOptions, walker_ui};

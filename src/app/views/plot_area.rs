@@ -9,8 +9,8 @@ use super::bifurcation_plot::bifurcation_plot_ui;
 use super::overlay::OverlayCache;
 use super::phase_plot::{PhaseInputs, phase_plot_ui, phase_range};
 use super::plots::{self, CurveExtras};
-use super::portrait::portrait_ui;
-use super::return_map::return_map_ui;
+use super::portrait::{PortraitInputs, PortraitVar, portrait_ui};
+use super::return_map::{ReturnMapInputs, return_map_ui};
 use crate::app::jobs::LearnJob;
 use crate::app::lab::Lab;
 use crate::app::lessons::Plot;
@@ -53,9 +53,28 @@ impl PlotArea {
         let height = ui.available_height() - ui.spacing().interact_size.y - 8.0;
         match plot {
             Plot::Portrait => {
-                drawn.portrait_points = portrait_ui(ui, &s.walker, s.portrait_swing, height)
+                let var = if s.portrait_swing {
+                    PortraitVar::Swing
+                } else {
+                    PortraitVar::Stance
+                };
+                let input = PortraitInputs {
+                    sim: &s.walker,
+                    cycle: s.cycle.last(),
+                    var,
+                    height,
+                };
+                drawn.portrait_points = portrait_ui(ui, input);
             }
-            Plot::ReturnMap => drawn.return_map_points = return_map_ui(ui, &s.walker, height),
+            Plot::ReturnMap => {
+                let input = ReturnMapInputs {
+                    sim: &s.walker,
+                    cycle: s.cycle.last(),
+                    attractor: s.attractor.last(),
+                    height,
+                };
+                drawn.return_map_points = return_map_ui(ui, input);
+            }
             Plot::Bifurcation => {
                 bifurcation_plot_ui(
                     ui,
