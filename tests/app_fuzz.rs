@@ -11,6 +11,7 @@ use proptest::prelude::*;
 use serde_json::Value;
 
 use limit_cycle_lab::app::lab::Lab;
+use limit_cycle_lab::app::startup;
 use limit_cycle_lab::app::state::{Resources, check, command, share};
 
 /// Longest time one parse may take, for inputs up to 1 MiB.
@@ -153,7 +154,7 @@ proptest! {
         }
         LAB.with(|lab| {
             let mut lab = lab.borrow_mut();
-            lab.apply_query(&q);
+            startup::apply_query(&mut lab, &q);
             let notice = lab.state.notes.notice.clone().unwrap_or_default();
             assert!(notice.chars().count() <= 700, "{} chars", notice.len());
             lab.apply(limit_cycle_lab::app::state::Action::ResetAll);

@@ -6,13 +6,14 @@
 
 use limit_cycle_lab::app::lab::Lab;
 use limit_cycle_lab::app::lessons::{LESSON_COUNT, LESSONS, LessonState, Mode};
+use limit_cycle_lab::app::startup;
 use limit_cycle_lab::app::state::{Action, Resources, case_of, command};
 use limit_cycle_lab::model::Case;
 
 fn fresh(query: &str) -> Lab {
     let (res, error) = Resources::new(|| 0.0);
     let mut lab = Lab::new(res, error);
-    lab.start(None, query);
+    startup::start(&mut lab, None, query);
     lab
 }
 
@@ -144,4 +145,115 @@ fn lesson_five_is_done_by_fitting_and_walking_on_flat_ground() {
         frames(&mut lab, 1);
     }
     assert!(done(&lab), "{:?}", lab.lessons.progress);
+}
+
+#[test]
+fn on_flat_ground_the_walker_runs_down_and_that_counts_as_stopping() {
+    let mut lab = fresh("");
+    for _ in 0..20 {
+        lab.apply(Action::OneStride);
+        frames(&mut lab, 1);
+    }
+    lab.apply(Action::SetModel {
+        slope: Some(0.0),
+        foot_mass: None,
+    });
+    for _ in 0..8 {
+        lab.apply(Action::OneStride);
+        frames(&mut lab, 1);
+    }
+    assert!(!lab.state.walker.is_fallen(), "it does not fall at once");
+    assert!(
+        done(&lab),
+        "shrinking steps count: {:?}",
+        lab.lessons.progress
+    );
+}
+
+#[test]
+fn lesson_two_is_done_by_a_push_and_the_return_to_the_cycle() {
+    let mut lab = fresh("?lesson=1");
+    frames(&mut lab, 2);
+    assert!(
+        lab.state.cycle.last().is_some(),
+        "the lesson keeps the cycle"
+    );
+    for _ in 0..10 {
+        lab.apply(Action::OneStride);
+        frames(&mut lab, 1);
+    }
+    assert!(!done(&lab), "no push yet");
+    lab.apply(Action::Push);
+    for _ in 0..20 {
+        lab.apply(Action::OneStride);
+        frames(&mut lab, 1);
+        if done(&lab) {
+            break;
+        }
+    }
+    assert!(done(&lab), "{:?}", lab.lessons.progress);
+}
+
+#[test]
+fn lesson_three_is_done_at_the_slope_where_period_one_is_lost() {
+    let mut lab = fresh("?lesson=2");
+    lab.apply(Action::SetModel {
+        slope: Some(0.012),
+        foot_mass: None,
+    });
+    frames(&mut lab, 60);
+    assert!(!done(&lab), "0.012 rad is still period one");
+    lab.apply(Action::SetModel {
+        slope: Some(0.0155),
+        foot_mass: None,
+    });
+    frames(&mut lab, 60);
+    assert_eq!(lab.state.attractor.last().and_then(|a| a.period), Some(2));
+    assert!(done(&lab), "{:?}", lab.lessons.progress);
+}
+
+#[test]
+fn lesson_four_is_done_by_starts_that_fall_and_converge() {
+    use limit_cycle_lab::model::State;
+    let mut lab = fresh("?lesson=3");
+    frames(&mut lab, 200);
+    assert!(
+        lab.res.training.is_some(),
+        "the basin is scanned when the lesson opens"
+    );
+    lab.apply(Action::StartFrom(State::on_section(0.1, -0.68, 0.0)));
+    for _ in 0..12 {
+        lab.apply(Action::OneStride);
+        frames(&mut lab, 1);
+    }
+    assert!(lab.lessons.progress.start_fell || lab.state.walker.is_fallen());
+    lab.apply(Action::StartFrom(State::THESIS_X0));
+    for _ in 0..12 {
+        lab.apply(Action::OneStride);
+        frames(&mut lab, 1);
+    }
+    assert!(done(&lab), "{:?}", lab.lessons.progress);
+}
+
+#[test]
+fn in_the_stability_lesson_a_fall_restarts_near_the_cycle() {
+    let mut lab = fresh("?lesson=2");
+    lab.apply(Action::SetModel {
+        slope: Some(0.0155),
+        foot_mass: None,
+    });
+    lab.apply(Action::ResetWalker);
+    for _ in 0..30 {
+        lab.apply(Action::OneStride);
+        frames(&mut lab, 1);
+    }
+    assert!(
+        !lab.state.walker.is_fallen(),
+        "from x0 it falls at this slope; the lesson restarts it"
+    );
+    assert!(
+        lab.state.walker.heel_strikes().len() > 5,
+        "{}",
+        lab.state.walker.heel_strikes().len()
+    );
 }

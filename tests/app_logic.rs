@@ -6,6 +6,7 @@
 #![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 use limit_cycle_lab::app::lab::Lab;
+use limit_cycle_lab::app::startup;
 use limit_cycle_lab::app::state::persist::Saved;
 use limit_cycle_lab::app::state::{Action, AppState, Effect, FilePurpose, Resources, command};
 use limit_cycle_lab::control::PolicyForm;
@@ -20,7 +21,7 @@ fn lab() -> Lab {
     let (res, error) = Resources::new(clock);
     assert_eq!(error, None);
     let mut lab = Lab::new(res, error);
-    lab.start(None, "?mode=lab");
+    startup::start(&mut lab, None, "?mode=lab");
     lab
 }
 
@@ -79,7 +80,7 @@ fn an_out_of_range_value_is_refused_from_any_source_and_nothing_changes() {
     saved.push = 0.5;
     saved.slope = 0.001;
     let mut other = self::lab();
-    other.restore(&saved);
+    startup::restore(&mut other, &saved);
     assert_eq!(other.state.push, -0.05);
     assert_eq!(other.state.walker.params().slope, 0.001);
     assert_eq!(other.state.notes.error, None);
@@ -163,7 +164,7 @@ fn a_share_link_reproduces_the_settings() {
     let link = lab.share_url();
     let query = link.strip_prefix("http://x/").expect("base");
     let mut other = self::lab();
-    other.apply_query(query);
+    startup::apply_query(&mut other, query);
     assert_eq!(other.state.notes.notice, None, "{link}");
     assert_eq!(settings_of(&other.state), settings_of(&lab.state));
 }
@@ -171,21 +172,24 @@ fn a_share_link_reproduces_the_settings() {
 #[test]
 fn a_bad_link_gives_one_short_notice() {
     let mut lab = lab();
-    lab.apply_query("?slope=banana&case=nope&seed=99999999999&r_step=1e9&param=pf");
+    startup::apply_query(
+        &mut lab,
+        "?slope=banana&case=nope&seed=99999999999&r_step=1e9&param=pf",
+    );
     let notice = lab.state.notes.notice.clone().expect("a notice");
     for word in ["slope", "case", "seed", "r_step"] {
         assert!(notice.contains(word), "{notice}");
     }
     // 12,500 unknown keys, or one key of 1 MB: the notice stays short.
     let many: String = (0..12_500).map(|i| format!("k{i}=1&")).collect();
-    lab.apply_query(&many);
+    startup::apply_query(&mut lab, &many);
     let notice = lab.state.notes.notice.clone().expect("a notice");
     assert!(
         notice.chars().count() < 700 && notice.contains("more"),
         "{}",
         notice.len()
     );
-    lab.apply_query(&format!("?{}=1", "x".repeat(1 << 20)));
+    startup::apply_query(&mut lab, &format!("?{}=1", "x".repeat(1 << 20)));
     let notice = lab.state.notes.notice.clone().expect("a notice");
     assert!(notice.chars().count() < 700, "{}", notice.len());
 }

@@ -4,9 +4,7 @@
 //! browser shell draws it and turns clicks, keys, commands and files into actions.
 
 use crate::app::lessons::{LESSON_COUNT, LessonState, Mode};
-use crate::app::state::{
-    self, Action, AppState, Effect, LearnPatch, Resources, persist::Saved, settings, share,
-};
+use crate::app::state::{self, Action, AppState, Effect, Resources, share};
 use crate::app::update::{files, fit, learning, lessons, model, resets};
 
 /// The app's state and resources.
@@ -20,13 +18,6 @@ pub struct Lab {
     pub lessons: LessonState,
 }
 
-/// What the page URL asked for besides state changes.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Startup {
-    /// `workers=N`: web workers for learning (`None`: the page's default).
-    pub workers: Option<usize>,
-}
-
 impl Lab {
     /// A fresh lab on `res`; `error` is a start-up error to show.
     pub fn new(res: Resources, error: Option<String>) -> Self {
@@ -37,67 +28,6 @@ impl Lab {
         };
         lab.state.notes.error = error;
         lab
-    }
-
-    /// Restores stored settings; a value that fails its check is skipped quietly.
-    pub fn restore(&mut self, saved: &Saved) {
-        for a in saved.actions() {
-            if state::check(&a).is_ok() {
-                self.apply(a);
-            }
-        }
-    }
-
-    /// Opens the page: the stored progress (`None` on a first visit) and
-    /// the URL's query (after stored settings, which it overrides). The screen
-    /// comes first, so that a lesson's scenario never undoes the link's
-    /// settings: a link's `mode`, else its `lesson`, else the lab when it
-    /// carries lab settings, else the stored screen (lessons on a first visit).
-    /// What was wrong with the query becomes the notice.
-    pub fn start(&mut self, stored: Option<LessonState>, search: &str) -> Startup {
-        let q = share::parse(search);
-        let mut notices = q.notices;
-        self.lessons = stored.unwrap_or_default();
-        self.lessons.index = q.lesson.unwrap_or(self.lessons.index).min(LESSON_COUNT - 1);
-        self.lessons.mode = match (q.mode, q.lesson) {
-            (Some(m), _) => m,
-            (None, Some(_)) => Mode::Lessons,
-            (None, None) if q.lab_settings => Mode::Lab,
-            (None, None) => self.lessons.mode,
-        };
-        if self.lessons.mode == Mode::Lessons {
-            self.apply(Action::SetLesson(self.lessons.index));
-        }
-        for a in q.set.actions() {
-            self.apply(a);
-        }
-        if let Some(seed) = q.seed {
-            self.apply(Action::SetSeed(seed));
-        }
-        self.apply_learn_patch(&q.learn, &mut notices);
-        if q.autostart_learn {
-            self.apply(Action::Learn);
-        }
-        self.state.notes.notice = settings::notice_line(&notices);
-        Startup { workers: q.workers }
-    }
-
-    /// Applies a query to a running page (tests and scripts); see [`Lab::start`].
-    pub fn apply_query(&mut self, search: &str) -> Startup {
-        let lessons = std::mem::take(&mut self.lessons);
-        self.start(Some(lessons), search)
-    }
-
-    fn apply_learn_patch(&mut self, patch: &LearnPatch, notices: &mut Vec<String>) {
-        if *patch == LearnPatch::default() {
-            return;
-        }
-        match patch.patched(&self.state.learning.settings) {
-            Ok(s) => {
-                self.apply(Action::SetLearnSettings(s));
-            }
-            Err(e) => notices.push(e),
-        }
     }
 
     /// Applies `a` after checking its values (an out-of-range value becomes
@@ -285,6 +215,7 @@ impl Lab {
         lessons::scan_frame(s, res);
         s.gait.work();
         lessons::refresh_cycle(s, &self.lessons, res.cycle_shown);
+        lessons::keep_walking(s, &self.lessons);
         lessons::observe(&mut self.lessons, &self.state);
     }
 

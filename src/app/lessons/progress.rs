@@ -8,6 +8,8 @@ use crate::model::State;
 
 /// Steps the passive walker must take on one slope (lesson 1).
 pub const WALK_STEPS: usize = 20;
+/// Strides of shrinking steps that show the walker running down (lesson 1).
+const RUN_DOWN_STRIDES: usize = 5;
 /// Steps the fitted walker must take on flat ground (lesson 5).
 pub const FITTED_STEPS: usize = 10;
 /// Strides after a push before recovery counts (lesson 2).
@@ -116,11 +118,24 @@ impl TaskProgress {
             if !o.fallen && o.steps.saturating_sub(self.steps_at_change) >= WALK_STEPS {
                 self.walked_on.get_or_insert(o.slope);
             }
-            if o.fallen {
+            if o.fallen || self.runs_down(o) {
                 self.stopped_on.get_or_insert(o.slope);
             }
         }
         self.walked_on.is_some() && self.stopped_on.is_some()
+    }
+
+    /// Without a slope to pay for the collisions the walker runs down: on
+    /// level or uphill ground its steps shrink, stride after stride.
+    fn runs_down(&self, o: &Observation<'_>) -> bool {
+        let since = o.steps.saturating_sub(self.steps_at_change);
+        let n = o.heel_strikes.len();
+        o.slope <= 0.0
+            && since >= RUN_DOWN_STRIDES
+            && n > RUN_DOWN_STRIDES
+            && o.heel_strikes[n - RUN_DOWN_STRIDES - 1..]
+                .windows(2)
+                .all(|w| w[1].theta < w[0].theta)
     }
 
     fn limit_cycle(&mut self, o: &Observation<'_>) -> bool {

@@ -126,7 +126,10 @@ fn cues(index: usize, p: &TaskProgress) -> Vec<(bool, String)> {
             ),
             (
                 p.stopped_on.is_some(),
-                format!("a slope where it stops{}", at(p.stopped_on)),
+                format!(
+                    "a slope where it stops: it falls or runs down{}",
+                    at(p.stopped_on)
+                ),
             ),
         ],
         1 => vec![

@@ -19,12 +19,12 @@ use crate::app::panels::{
     ResetAllButton, SidePanel, TopBar, keys_ui, lesson_ui, notice_strip_ui, playback_bar_ui,
     teacher_notes_ui,
 };
-use crate::app::report;
 use crate::app::state::persist::{KEY, LESSONS_KEY, Saved};
 use crate::app::state::{Action, Drawn, Effect, Resources};
 use crate::app::views::{PlotArea, WalkerViewOptions, walker_ui};
 use crate::app::web::page::{location_base, location_search, now_ms};
 use crate::app::web::{commands, files, status, worker_pool};
+use crate::app::{report, startup};
 
 /// Frame interval of "learn fast, draw less" while web workers learn.
 const FAST_FRAME_INTERVAL: std::time::Duration = std::time::Duration::from_millis(100);
@@ -54,13 +54,13 @@ impl App {
         res.base_url = location_base();
         let mut lab = Lab::new(res, error);
         if let Some(saved) = cc.storage.and_then(|s| eframe::get_value::<Saved>(s, KEY)) {
-            lab.restore(&saved);
+            startup::restore(&mut lab, &saved);
         }
         let stored = cc
             .storage
             .and_then(|s| eframe::get_value::<LessonState>(s, LESSONS_KEY));
-        let startup = lab.start(stored, &location_search());
-        let workers = start_workers(startup.workers, &cc.egui_ctx);
+        let opened = startup::start(&mut lab, stored, &location_search());
+        let workers = start_workers(opened.workers, &cc.egui_ctx);
         lab.res.workers = workers.clone().map(|w| w as Rc<dyn WorkerLink>);
         Self {
             lab,

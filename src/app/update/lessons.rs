@@ -85,6 +85,25 @@ pub fn refresh_cycle(s: &mut AppState, lessons: &LessonState, shown: bool) {
     }
 }
 
+/// In the stability lesson a fall (steep slopes from x0) restarts the walker
+/// near the current model's period-one fixed point, so its strides keep
+/// drawing the return map's staircase towards the attractor.
+pub fn keep_walking(s: &mut AppState, lessons: &LessonState) {
+    if lessons.mode != Mode::Lessons || lessons.lesson().id != "stability" || !s.walker.is_fallen()
+    {
+        return;
+    }
+    if let Some(x) = s.cycle.last().map(|c| c.fixed_point.state) {
+        let near = State {
+            theta_dot: x.theta_dot * (1.0 - 1e-3),
+            ..x
+        };
+        if s.walker.start_from(near).is_err() {
+            s.notes.error = Some("could not restart the walker on the cycle".into());
+        }
+    }
+}
+
 /// The evidence for the open lesson's task this frame.
 pub fn observe(lessons: &mut LessonState, s: &AppState) {
     if lessons.mode != Mode::Lessons {
