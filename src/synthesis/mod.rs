@@ -4,6 +4,7 @@
 //! provenance.
 
 pub mod design;
+pub mod file_text;
 pub mod fit;
 pub mod least_squares;
 pub mod policy_file;
