@@ -7,14 +7,16 @@ use limit_cycle_lab::model::{State, Swm, SwmParams};
 use limit_cycle_lab::sim::{Controller, Passive, StepOptions};
 use limit_cycle_lab::synthesis::policy_file::PolicyFile;
 
+use crate::input_file::read_text;
+
 /// Model parameters and integration mode.
 #[derive(Args, Clone, Debug)]
 pub struct ModelArgs {
     /// Slope γ in rad [default: 0.004, or the policy's].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub slope: Option<f64>,
     /// Foot mass m_f in kg [default: 0.001, or the policy's].
-    #[arg(long = "foot-mass", allow_negative_numbers = true)]
+    #[arg(long = "foot-mass", allow_hyphen_values = true)]
     pub foot_mass: Option<f64>,
     /// Tight tolerances (rtol 1e-10, atol 1e-12) instead of the thesis' (rtol 1e-3, atol 1e-6).
     #[arg(long)]
@@ -55,8 +57,8 @@ impl ModelArgs {
     }
 }
 
-/// A walker to simulate: model, start state, steps and an optional policy
-/// (shared by `lcl walk` and `lcl robustness`).
+/// A walker to simulate: model, start state and an optional policy (shared
+/// by `lcl walk` and `lcl robustness`).
 #[derive(Args, Clone, Debug)]
 pub struct WalkerArgs {
     #[command(flatten)]
@@ -64,9 +66,6 @@ pub struct WalkerArgs {
     /// Start state θ,φ,θ̇,φ̇ (rad, rad/s); default the thesis' x0.
     #[arg(long, value_parser = parse_state, allow_hyphen_values = true)]
     pub state: Option<State>,
-    /// Number of steps (robustness: steps the walker must complete).
-    #[arg(long, default_value_t = 10)]
-    pub steps: usize,
     /// A policy file (from `lcl fit` or `lcl learn`); its model is the default model.
     #[arg(long)]
     pub policy: Option<std::path::PathBuf>,
@@ -122,17 +121,9 @@ pub fn fmt_state(s: &State) -> String {
     )
 }
 
-/// Pretty JSON to stdout.
-pub fn print_json(value: &serde_json::Value) -> Result<(), String> {
-    let text = serde_json::to_string_pretty(value).map_err(|e| e.to_string())?;
-    println!("{text}");
-    Ok(())
-}
-
 /// Reads a policy file: the policy and the model it was made for.
 pub fn load_policy(path: &std::path::Path) -> Result<(Policy, SwmParams), String> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let text = read_text(path)?;
     let file = PolicyFile::from_json(&text).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok((file.policy()?, file.model))
 }

@@ -12,7 +12,10 @@ use limit_cycle_lab::synthesis::provenance::fit_provenance;
 use limit_cycle_lab::synthesis::{FitReport, FitSettings, TrainingData, fit_policy};
 use serde_json::json;
 
-use crate::args::{parse_finite, print_json};
+use crate::args::parse_finite;
+use crate::error::CliResult;
+use crate::out_file::{check_out, write_out};
+use crate::output::Out;
 
 /// Arguments of `lcl fit`.
 #[derive(Args, Debug)]
@@ -32,7 +35,7 @@ pub struct FitArgs {
     /// Use the listing's joint and torque-magnitude weights instead of unit weights.
     #[arg(long)]
     pub weighted: bool,
-    /// Write the policy file here.
+    /// Write the policy file here (checked before the fit).
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
     /// Print JSON instead of a table.
@@ -65,8 +68,9 @@ pub fn target_model(
 }
 
 /// Runs `lcl fit`.
-pub fn run(a: &FitArgs) -> Result<(), String> {
+pub fn run(a: &FitArgs, out: &mut Out) -> CliResult {
     let (case, params) = target_model(a.case, a.slope, a.foot_mass)?;
+    check_out(a.out.as_deref())?;
     let settings = FitSettings {
         weighting: a.weighted.then(Default::default),
         ..FitSettings::default()
@@ -83,11 +87,10 @@ pub fn run(a: &FitArgs) -> Result<(), String> {
             params,
             fit_provenance(case, &settings, &data),
         );
-        std::fs::write(path, file.to_json())
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        write_out(path, &file.to_json())?;
     }
     if a.json {
-        return print_json(&json!({
+        return Ok(out.json(&json!({
             "case": case.as_str(),
             "param": a.param.as_str(),
             "n_centers": report.policy.basis().len(),
@@ -97,32 +100,38 @@ pub fn run(a: &FitArgs) -> Result<(), String> {
             "rms_error": report.rms_error,
             "pf_budget": budget.map(|b| b.0),
             "seconds": seconds,
-        }));
+        }))?);
     }
-    println!(
+    writeln!(
+        out,
         "case {} (γ = {} rad, m_f = {} kg), {} form, {} centres",
         case.as_str(),
         params.slope,
         params.foot_mass,
         a.param.as_str(),
         report.policy.basis().len()
-    );
-    println!(
+    )?;
+    writeln!(
+        out,
         "basin scan: {} initial conditions, {} converged, {} samples",
         data.points.len(),
         data.n_converged(),
         report.n_samples
-    );
-    println!(
+    )?;
+    writeln!(
+        out,
         "RMS fit error: ankle {:.3e} N·m, hip {:.3e} N·m",
         report.rms_error[0], report.rms_error[1]
-    );
+    )?;
     if let Some((b, start)) = budget {
-        println!("PF energy budget max ψ − min ψ = {b:.6} J; ψ(q0) − min ψ = {start:.6} J");
+        writeln!(
+            out,
+            "PF energy budget max ψ − min ψ = {b:.6} J; ψ(q0) − min ψ = {start:.6} J"
+        )?;
     }
-    println!("took {seconds:.3} s");
+    writeln!(out, "took {seconds:.3} s")?;
     if let Some(path) = &a.out {
-        println!("wrote {}", path.display());
+        writeln!(out, "wrote {}", path.display())?;
     }
     Ok(())
 }

@@ -4,14 +4,18 @@ use clap::Args;
 use limit_cycle_lab::gait::{FixedPoint, GaitTracker};
 use serde_json::{Value, json};
 
-use crate::args::{ModelArgs, fmt_state, print_json};
+use crate::args::{ModelArgs, fmt_state};
+use crate::error::CliResult;
+use crate::limits::MAX_SWEEP_POINTS;
+use crate::output::Out;
 
 /// Arguments of `lcl gait`.
 #[derive(Args, Debug)]
 pub struct GaitArgs {
     #[command(flatten)]
     pub model: ModelArgs,
-    /// Sweep START:END:STEP in rad instead of one slope (continuation from slope to slope).
+    /// Sweep START:END:STEP in rad instead of one slope (continuation from slope
+    /// to slope), at most 10000 points.
     #[arg(long, allow_hyphen_values = true)]
     pub sweep: Option<String>,
 }
@@ -52,14 +56,14 @@ fn parse_sweep(s: &str) -> Result<Vec<f64>, String> {
     if n < 0.0 {
         return Err("--sweep END must not be below START".into());
     }
-    if n > 10_000.0 {
-        return Err("--sweep has more than 10000 points".into());
+    if n >= MAX_SWEEP_POINTS as f64 {
+        return Err(format!("--sweep has more than {MAX_SWEEP_POINTS} points"));
     }
     Ok((0..=n as usize).map(|i| start + step * i as f64).collect())
 }
 
 /// Runs `lcl gait`.
-pub fn run(a: &GaitArgs) -> Result<(), String> {
+pub fn run(a: &GaitArgs, out: &mut Out) -> CliResult {
     a.model.model()?;
     let slopes = match &a.sweep {
         Some(s) => parse_sweep(s)?,
@@ -73,7 +77,7 @@ pub fn run(a: &GaitArgs) -> Result<(), String> {
         match tracker.solve(slope) {
             Ok(fp) => rows.push((slope, Ok(fp))),
             Err(e) if a.sweep.is_some() => rows.push((slope, Err(e.to_string()))),
-            Err(e) => return Err(e.to_string()),
+            Err(e) => return Err(e.to_string().into()),
         }
     }
     if a.model.json {
@@ -84,19 +88,21 @@ pub fn run(a: &GaitArgs) -> Result<(), String> {
                 Err(e) => json!({"slope": s, "foot_mass": a.model.params().foot_mass, "error": e}),
             })
             .collect();
-        return print_json(&if a.sweep.is_some() {
+        return Ok(out.json(&if a.sweep.is_some() {
             Value::Array(items)
         } else {
             items[0].clone()
-        });
+        })?);
     }
-    println!(
+    writeln!(
+        out,
         "{:>8} {:>46} {:>9} {:>8} {:>6} {:>10} {:>8}  eigenvalues",
         "slope", "fixed point [θ, φ, θ̇, φ̇]", "step (s)", "|λ|max", "stable", "E (J)", "loss (J)"
-    );
+    )?;
     for (slope, r) in &rows {
         match r {
-            Ok(fp) => println!(
+            Ok(fp) => writeln!(
+                out,
                 "{:>8.4} {:>46} {:>9.5} {:>8.5} {:>6} {:>10.6} {:>8.6}  {}",
                 slope,
                 fmt_state(&fp.state),
@@ -110,8 +116,8 @@ pub fn run(a: &GaitArgs) -> Result<(), String> {
                     .map(|z| format!("{:.4}{:+.4}i", z.re, z.im))
                     .collect::<Vec<_>>()
                     .join(", ")
-            ),
-            Err(e) => println!("{slope:>8.4} {e}"),
+            )?,
+            Err(e) => writeln!(out, "{slope:>8.4} {e}")?,
         }
     }
     Ok(())

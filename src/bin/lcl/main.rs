@@ -9,13 +9,25 @@ mod args;
 #[cfg(not(target_arch = "wasm32"))]
 mod bench;
 #[cfg(not(target_arch = "wasm32"))]
+mod error;
+#[cfg(not(target_arch = "wasm32"))]
 mod fit;
 #[cfg(not(target_arch = "wasm32"))]
 mod gait;
 #[cfg(not(target_arch = "wasm32"))]
+mod input_file;
+#[cfg(not(target_arch = "wasm32"))]
 mod learn;
 #[cfg(not(target_arch = "wasm32"))]
+mod limits;
+#[cfg(not(target_arch = "wasm32"))]
+mod out_file;
+#[cfg(not(target_arch = "wasm32"))]
+mod output;
+#[cfg(not(target_arch = "wasm32"))]
 mod reproduce;
+#[cfg(not(target_arch = "wasm32"))]
+mod rescue;
 #[cfg(not(target_arch = "wasm32"))]
 mod robustness;
 #[cfg(not(target_arch = "wasm32"))]
@@ -27,6 +39,10 @@ mod walk;
 
 #[cfg(not(target_arch = "wasm32"))]
 use clap::{Parser, Subcommand};
+#[cfg(not(target_arch = "wasm32"))]
+use error::{CliError, CliResult};
+#[cfg(not(target_arch = "wasm32"))]
+use output::{Out, warn};
 
 #[cfg(target_arch = "wasm32")]
 fn main() {}
@@ -64,21 +80,62 @@ enum Command {
 }
 
 #[cfg(not(target_arch = "wasm32"))]
-fn main() {
-    let cli = Cli::parse();
-    let result = match cli.command {
-        Command::Gait(a) => gait::run(&a),
-        Command::Walk(a) => walk::run(&a),
-        Command::Robustness(a) => robustness::run(&a),
-        Command::Fit(a) => fit::run(&a),
-        Command::Learn(a) => learn::run(&a),
-        Command::Reproduce(a) => reproduce::run(&a),
-        Command::Sweep(a) => sweep::run(&a),
-        Command::Rescue(a) => sweep::run_rescue(&a),
-        Command::Bench(a) => bench::run(&a),
-    };
-    if let Err(message) = result {
-        eprintln!("error: {message}");
-        std::process::exit(1);
+impl Command {
+    /// Runs the subcommand, writing its tables or JSON to `out`.
+    fn run(&self, out: &mut Out) -> CliResult {
+        match self {
+            Self::Gait(a) => gait::run(a, out),
+            Self::Walk(a) => walk::run(a, out),
+            Self::Robustness(a) => robustness::run(a, out),
+            Self::Fit(a) => fit::run(a, out),
+            Self::Learn(a) => learn::run(a, out),
+            Self::Reproduce(a) => reproduce::run(a, out),
+            Self::Sweep(a) => sweep::run(a, out),
+            Self::Rescue(a) => rescue::run(a, out),
+            Self::Bench(a) => bench::run(a, out),
+        }
     }
+}
+
+/// Parses the arguments. Help and version text go through `out` when it is
+/// not a terminal (so a full disk is reported); usage errors go to stderr
+/// with clap's exit code 2.
+#[cfg(not(target_arch = "wasm32"))]
+fn parse(out: &mut Out) -> Result<Cli, CliResult> {
+    use std::io::IsTerminal;
+    Cli::try_parse().map_err(|e| {
+        if e.use_stderr() || std::io::stdout().is_terminal() {
+            let _ = e.print();
+            std::process::exit(e.exit_code());
+        }
+        write!(out, "{}", e.render()).map_err(CliError::from)
+    })
+}
+
+/// Exit codes: 0 on success, and also when the reader of stdout closed the
+/// pipe early (`lcl walk | head -1` ends quietly); 1 with an `error:` line on
+/// stderr for bad input, a failed computation or output that cannot be
+/// written (a full disk); 2 for a usage error (from clap).
+#[cfg(not(target_arch = "wasm32"))]
+fn main() {
+    let mut out = Out::stdout();
+    let result = match parse(&mut out) {
+        Ok(cli) => cli.command.run(&mut out),
+        Err(help) => help,
+    };
+    // Output written before a failure still goes out, ahead of the message.
+    let flushed = out.flush().map_err(CliError::from);
+    let code = match result.and(flushed) {
+        Ok(()) => 0,
+        Err(CliError::Output(e)) if e.is_closed_pipe() => 0,
+        Err(CliError::Output(e)) => {
+            warn(format_args!("error: {e}"));
+            1
+        }
+        Err(CliError::Message(message)) => {
+            warn(format_args!("error: {message}"));
+            1
+        }
+    };
+    std::process::exit(code);
 }

@@ -10,9 +10,6 @@ use limit_cycle_lab::learn::{Power, PowerSettings};
 use limit_cycle_lab::model::{Case, Swm};
 use rayon::prelude::*;
 
-/// Most trials per run or sweep point.
-pub const MAX_TRIALS: usize = 10_000;
-
 /// The outcome of one trial.
 pub struct Trial {
     /// Seed of the trial's random stream.
@@ -34,7 +31,20 @@ pub fn paper_variances(case: Case, param: PolicyForm) -> (f64, f64) {
     }
 }
 
-/// A progress bar on stderr, hidden when `hidden` (e.g. with --json) or not a terminal.
+/// Trial seeds S..S + T − 1 must fit in u64 (T is at least 1, checked by
+/// the argument parser).
+pub fn check_seeds(seed: u64, trials: usize) -> Result<(), String> {
+    if seed.checked_add(trials.saturating_sub(1) as u64).is_none() {
+        return Err(format!(
+            "--seed {seed} with {trials} trials: trial seeds S + t would pass 2^64 − 1"
+        ));
+    }
+    Ok(())
+}
+
+/// A progress bar on stderr, hidden when `hidden` (e.g. with --json) or not a
+/// terminal. The CLI only calls methods that ignore a failed write to stderr
+/// (`inc`, `set_message`, `finish_and_clear`); `set_tab_width` would panic.
 pub fn progress(total: u64, hidden: bool, what: &str) -> ProgressBar {
     if hidden {
         return ProgressBar::hidden();

@@ -1,36 +1,37 @@
 //! `lcl walk`: N steps from a start state, optionally disturbed at step 1.
 
 use clap::Args;
-use limit_cycle_lab::sim::walk;
+use limit_cycle_lab::sim::{Walk, walk};
 use serde_json::json;
 
-use crate::args::{
-    WalkerArgs, controller_of, fmt_state, model_and_policy, parse_finite, print_json,
-};
+use crate::args::{WalkerArgs, controller_of, fmt_state, model_and_policy, parse_finite};
+use crate::error::CliResult;
+use crate::limits::{MAX_WALK_STEPS, count};
+use crate::output::{Out, OutputError};
 
 /// Arguments of `lcl walk`.
 #[derive(Args, Debug)]
 pub struct WalkArgs {
     #[command(flatten)]
     pub walker: WalkerArgs,
+    /// Number of steps, 0 to 100000.
+    #[arg(long, default_value_t = 10, value_parser = count::<0, MAX_WALK_STEPS>, allow_hyphen_values = true)]
+    pub steps: usize,
     /// Velocity disturbance at step 1: θ̇ ← θ̇(1 − MAG), a fraction; negative is faster.
     #[arg(long, default_value_t = 0.0, value_parser = parse_finite, allow_hyphen_values = true)]
     pub disturbance: f64,
 }
 
 /// Runs `lcl walk`.
-pub fn run(a: &WalkArgs) -> Result<(), String> {
+pub fn run(a: &WalkArgs, out: &mut Out) -> CliResult {
     let (model, policy) = model_and_policy(&a.walker.model, a.walker.policy.as_deref())?;
     let controller = controller_of(policy.as_ref());
-    if a.walker.steps > 100_000 {
-        return Err("--steps must be at most 100000".into());
-    }
     let start = a.walker.start();
     let w = walk(
         &model,
         controller,
         start,
-        a.walker.steps,
+        a.steps,
         a.disturbance,
         &a.walker.model.options(),
     )
@@ -51,13 +52,19 @@ pub fn run(a: &WalkArgs) -> Result<(), String> {
                 })
             })
             .collect();
-        return print_json(&json!({
+        return Ok(out.json(&json!({
             "outcome": if w.walked() { "walked" } else { "fell" },
             "fall_reason": w.fall.as_ref().map(|f| f.reason.as_str()),
             "steps": steps,
-        }));
+        }))?);
     }
-    println!(
+    Ok(table(&w, out)?)
+}
+
+/// The walk as a table, one row per step, and how it ended.
+fn table(w: &Walk, out: &mut Out) -> Result<(), OutputError> {
+    writeln!(
+        out,
         "{:>4} {:>46} {:>9} {:>11} {:>11} {:>10} {:>10}",
         "step",
         "start [θ, φ, θ̇, φ̇]",
@@ -66,9 +73,10 @@ pub fn run(a: &WalkArgs) -> Result<(), String> {
         "E max (J)",
         "work (J)",
         "loss (J)"
-    );
+    )?;
     for (i, s) in w.steps.iter().enumerate() {
-        println!(
+        writeln!(
+            out,
             "{:>4} {:>46} {:>9.5} {:>11.6} {:>11.6} {:>10.2e} {:>10.6}",
             i + 1,
             fmt_state(&s.start),
@@ -77,11 +85,12 @@ pub fn run(a: &WalkArgs) -> Result<(), String> {
             s.energy_max,
             s.work,
             s.impact_loss
-        );
+        )?;
     }
     match &w.fall {
-        None => println!("walked {} steps", w.steps.len()),
-        Some(f) => println!(
+        None => writeln!(out, "walked {} steps", w.steps.len()),
+        Some(f) => writeln!(
+            out,
             "fell in step {} after {:.4} s: {} (state {})",
             w.steps.len() + 1,
             f.time,
@@ -89,5 +98,4 @@ pub fn run(a: &WalkArgs) -> Result<(), String> {
             fmt_state(&f.state)
         ),
     }
-    Ok(())
 }
