@@ -1,18 +1,17 @@
-//! The `lcl` command-line contract: JSON fields, and errors with a non-zero exit.
+//! The `lcl` command-line contract: JSON fields, errors with a non-zero exit,
+//! the limit of every count, negative numbers, output errors and input files.
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::process::Command;
+#[path = "cli/run.rs"]
+mod run;
 
+use std::time::Duration;
+
+/// `lcl ARGS`: exit code (-1 if killed), stdout, stderr; killed after 5 minutes.
 fn lcl(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_lcl"))
-        .args(args)
-        .output()
-        .expect("run lcl");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    let o = run::run(args, 300);
+    assert!(!o.timed_out, "lcl {args:?} ran over 5 minutes");
+    (o.code.unwrap_or(-1), o.stdout, o.stderr)
 }
 
 fn json(args: &[&str]) -> serde_json::Value {
@@ -224,5 +223,409 @@ fn a_failed_run_leaves_out_files_as_they_were() {
         std::fs::read_to_string(&old).expect("read"),
         "earlier results"
     );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// No `panicked` in stderr, no backtrace.
+fn assert_no_panic(what: &str, o: &run::Outcome) {
+    assert!(
+        !o.stderr.contains("panicked") && !o.stderr.contains("backtrace"),
+        "{what} panicked: {}",
+        o.stderr
+    );
+}
+
+#[test]
+fn a_closed_stdout_ends_the_run_quietly_with_success() {
+    for args in [
+        &["walk", "--steps", "100000"][..],
+        &["walk", "--steps", "100000", "--json"],
+        &["gait", "--sweep", "0.001:0.019:0.001"],
+        &["--help"],
+    ] {
+        // Like `lcl ARGS | head -1`.
+        let o = run::finish_reading(run::command(args), Duration::from_secs(120), Some(1));
+        assert!(!o.timed_out, "{args:?} kept running");
+        assert_no_panic(&format!("{args:?}"), &o);
+        assert_eq!(o.code, Some(0), "{args:?}: {}", o.stderr);
+        assert_eq!(o.stderr, "", "{args:?} should end without a message");
+    }
+}
+
+#[test]
+fn a_full_disk_is_an_error_not_a_panic() {
+    for args in [
+        &["gait", "--json"][..],
+        &["walk", "--steps", "3"],
+        &["walk", "--steps", "100000"],
+        &["--help"],
+    ] {
+        let mut cmd = run::command(args);
+        cmd.stdout(
+            std::fs::OpenOptions::new()
+                .write(true)
+                .open("/dev/full")
+                .expect("/dev/full"),
+        );
+        let o = run::finish(cmd, Duration::from_secs(120));
+        assert_no_panic(&format!("{args:?}"), &o);
+        assert_eq!(o.code, Some(1), "{args:?}: {}", o.stderr);
+        assert!(
+            o.stderr.starts_with("error: cannot write output: ")
+                && o.stderr.contains("No space left on device"),
+            "{args:?}: {}",
+            o.stderr
+        );
+    }
+    // With stderr full too there is nowhere to report: exit 1, no panic.
+    let mut cmd = run::command(&["walk", "--policy", "/nonexistent/p.json"]);
+    cmd.stderr(
+        std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .expect("/dev/full"),
+    );
+    let o = run::finish(cmd, Duration::from_secs(60));
+    assert_eq!(o.code, Some(1));
+}
+
+/// Every count: (subcommand, flag, smallest, largest, arguments the subcommand needs).
+const COUNTS: [(&str, &str, u64, u64, &[&str]); 13] = [
+    ("walk", "--steps", 0, 100_000, &[]),
+    ("robustness", "--steps", 1, 1000, &[]),
+    ("learn", "--iterations", 0, 1_000_000, LEARN),
+    ("learn", "--trials", 1, 10_000, LEARN),
+    ("learn", "--batch", 1, 100_000, LEARN),
+    ("learn", "--elite", 1, 100_000, LEARN),
+    ("learn", "--horizon", 1, 10_000, LEARN),
+    ("sweep", "--trials", 1, 10_000, &[]),
+    ("sweep", "--iterations", 0, 1_000_000, &[]),
+    ("rescue", "--trials", 1, 10_000, &[]),
+    ("rescue", "--iterations", 0, 1_000_000, &[]),
+    ("bench", "--batch", 1, 1_000_000, &[]),
+    ("bench", "--batches", 1, 10_000, &[]),
+];
+const LEARN: &[&str] = &["--case", "reference", "--param", "pf"];
+
+/// The `--help` text of a subcommand's flag (clap puts it on the flag's line
+/// or, when long, on the next).
+fn help_line(sub: &str, flag: &str) -> String {
+    let o = run::run(&[sub, "--help"], 60);
+    let lines: Vec<&str> = o.stdout.lines().collect();
+    let i = lines
+        .iter()
+        .position(|l| l.trim_start().starts_with(&format!("{flag} <")))
+        .unwrap_or_else(|| panic!("no {flag} in `lcl {sub} --help`:\n{}", o.stdout));
+    lines[i..(i + 2).min(lines.len())].join(" ")
+}
+
+#[test]
+fn every_count_has_a_stated_limit_checked_before_any_work() {
+    for (sub, flag, min, max, base) in COUNTS {
+        let range = format!("{min} to {max}");
+        let line = help_line(sub, flag);
+        assert!(line.contains(&range), "`lcl {sub} --help` {flag}: {line}");
+        let over = (max + 1).to_string();
+        let mut bad = vec![
+            over.as_str(),
+            "18446744073709551615",
+            "99999999999999999999999",
+        ];
+        let under = min.checked_sub(1).map(|u| u.to_string());
+        bad.extend(under.as_deref());
+        for value in bad {
+            let mut args = vec![sub];
+            args.extend_from_slice(base);
+            args.extend([flag, value]);
+            let o = run::run(&args, 20);
+            assert!(!o.timed_out, "{args:?} started the work");
+            assert_no_panic(&format!("{args:?}"), &o);
+            assert_eq!(o.code, Some(2), "{args:?}: {}", o.stderr);
+            assert!(
+                o.stderr.contains(flag) && o.stderr.contains(&format!("from {range}")),
+                "{args:?}: {}",
+                o.stderr
+            );
+        }
+    }
+    // bench also bounds the strides of a series, and gait the sweep's points.
+    let o = run::run(&["bench", "--batch", "1000000", "--batches", "11"], 20);
+    assert_eq!(o.code, Some(1), "{}", o.stderr);
+    assert!(
+        o.stderr.contains("at most 10000000 strides"),
+        "{}",
+        o.stderr
+    );
+    assert!(help_line("bench", "--batches").contains("at most 10000000"));
+    assert!(help_line("gait", "--sweep").contains("at most 10000 points"));
+    let o = run::run(&["gait", "--sweep", "0:10000:1"], 20);
+    assert_eq!(o.code, Some(1), "{}", o.stderr);
+    assert!(o.stderr.contains("more than 10000 points"), "{}", o.stderr);
+}
+
+/// Every numeric flag of every subcommand, with arguments that make the run
+/// short, and a negative value (an exponent too, which clap's own negative
+/// number check does not take for a number).
+const NUMERIC: [(&str, &[&str], &str, &str); 34] = [
+    ("gait", &[], "--slope", "-1e-3"),
+    ("gait", &[], "--foot-mass", "-1e-3"),
+    ("gait", &[], "--sweep", "-1e-3:1e-3:1e-3"),
+    ("walk", &["--steps", "2", "--json"], "--slope", "-1e-3"),
+    ("walk", &[], "--foot-mass", "-1e-3"),
+    (
+        "walk",
+        &["--steps", "2", "--json"],
+        "--state",
+        "-1e-2,-0.3,-0.4,-1e-2",
+    ),
+    (
+        "walk",
+        &["--steps", "2", "--json"],
+        "--disturbance",
+        "-1e-3",
+    ),
+    ("walk", &[], "--steps", "-1"),
+    ("robustness", &[], "--slope", "-1e3"),
+    ("robustness", &[], "--foot-mass", "-1e-3"),
+    (
+        "robustness",
+        &["--steps", "2", "--json"],
+        "--state",
+        "-1e-2,-0.3,-0.4,-1e-2",
+    ),
+    ("robustness", &[], "--steps", "-1"),
+    ("fit", FIT_FAST, "--slope", "-1e-3"),
+    ("fit", FIT_FAST, "--foot-mass", "-1e-3"),
+    ("learn", LEARN_FAST, "--slope", "-1e-3"),
+    ("learn", LEARN_FAST, "--foot-mass", "-1e-3"),
+    ("learn", LEARN_FAST, "--iterations", "-1"),
+    ("learn", LEARN_FAST, "--trials", "-1"),
+    ("learn", LEARN_FAST, "--seed", "-1"),
+    ("learn", LEARN_FAST, "--batch", "-1"),
+    ("learn", LEARN_FAST, "--elite", "-1"),
+    ("learn", LEARN_FAST, "--horizon", "-1"),
+    ("learn", LEARN_FAST, "--variance-start", "-1e-8"),
+    ("learn", LEARN_FAST, "--variance-end", "-1e-13"),
+    ("sweep", &[], "--trials", "-1"),
+    ("sweep", &[], "--iterations", "-1"),
+    ("rescue", &[], "--trials", "-1"),
+    ("rescue", &[], "--iterations", "-1"),
+    ("bench", &[], "--batch", "-1"),
+    ("bench", &[], "--batches", "-1"),
+    ("bench", &[], "--batch", "-1e3"),
+    ("gait", &[], "--slope", "-0.5"),
+    ("walk", &["--steps", "2", "--json"], "--slope", "-2e-3"),
+    ("fit", FIT_FAST, "--slope", "-1"),
+];
+/// Stops at the `--out` check, after the arguments.
+const FIT_FAST: &[&str] = &[
+    "--case",
+    "reference",
+    "--param",
+    "pf",
+    "--out",
+    "/nonexistent/p.json",
+];
+const LEARN_FAST: &[&str] = &[
+    "--case",
+    "reference",
+    "--param",
+    "pf",
+    "--out",
+    "/nonexistent/p.json",
+];
+/// Flags whose values are no numbers.
+const NOT_NUMERIC: [&str; 5] = ["--case", "--param", "--reward", "--policy", "--out"];
+
+#[test]
+fn a_negative_value_after_a_space_means_the_same_as_after_equals() {
+    for (sub, base, flag, value) in NUMERIC {
+        let mut spaced = vec![sub];
+        spaced.extend_from_slice(base);
+        let mut joined = spaced.clone();
+        spaced.extend([flag, value]);
+        let pair = format!("{flag}={value}");
+        joined.push(&pair);
+        let (a, b) = (run::run(&spaced, 120), run::run(&joined, 120));
+        assert!(!a.timed_out && !b.timed_out, "{spaced:?}");
+        assert!(
+            !a.stderr.contains("unexpected argument"),
+            "{spaced:?}: {}",
+            a.stderr
+        );
+        assert_no_panic(&format!("{spaced:?}"), &a);
+        assert_eq!(
+            (a.code, &a.stdout, &a.stderr),
+            (b.code, &b.stdout, &b.stderr),
+            "{spaced:?} and {joined:?} differ"
+        );
+    }
+}
+
+#[test]
+fn the_negative_number_list_covers_every_flag_with_a_value() {
+    for sub in [
+        "gait",
+        "walk",
+        "robustness",
+        "fit",
+        "learn",
+        "reproduce",
+        "sweep",
+        "rescue",
+        "bench",
+    ] {
+        let help = run::run(&[sub, "--help"], 60).stdout;
+        for line in help.lines().map(str::trim_start) {
+            let Some((flag, _)) = line.split_once(" <") else {
+                continue;
+            };
+            let flag = flag.rsplit(' ').next().unwrap_or(flag);
+            let listed = NUMERIC.iter().any(|(s, _, f, _)| *s == sub && *f == flag);
+            assert!(
+                listed || NOT_NUMERIC.contains(&flag),
+                "lcl {sub} {flag}: add it to NUMERIC (or NOT_NUMERIC)"
+            );
+        }
+    }
+}
+
+/// A fresh temporary directory for one test.
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("lcl-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+#[test]
+fn fit_checks_out_before_the_fit() {
+    let dir = temp_dir("fit-out");
+    let good = dir.join("p.json");
+    let fit = |out: &str| {
+        let o = run::run(
+            &[
+                "fit",
+                "--case",
+                "reference",
+                "--param",
+                "pf",
+                "--json",
+                "--out",
+                out,
+            ],
+            300,
+        );
+        assert!(!o.timed_out);
+        o
+    };
+    let ok = fit(good.to_str().expect("utf-8"));
+    assert_eq!(ok.code, Some(0), "{}", ok.stderr);
+    let work: serde_json::Value = serde_json::from_str(&ok.stdout).expect("JSON");
+    let fit_seconds = work["seconds"].as_f64().expect("seconds");
+    for bad in ["/nonexistent/p.json", dir.to_str().expect("utf-8")] {
+        let o = fit(bad);
+        assert_eq!(o.code, Some(1));
+        assert!(
+            o.stderr.contains("cannot write") && o.stderr.contains(bad),
+            "{}",
+            o.stderr
+        );
+        // Refused before the basin scan and fit: far quicker than they are.
+        assert!(
+            o.wall.as_secs_f64() < 0.5 * fit_seconds,
+            "{bad}: failed after {:?}; the fit takes {fit_seconds} s",
+            o.wall
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn input_files_are_checked_and_decoded() {
+    let dir = temp_dir("input");
+    let plain = dir.join("plain.json");
+    let (code, _, stderr) = lcl(&[
+        "fit",
+        "--case",
+        "slope-modified",
+        "--param",
+        "pf",
+        "--out",
+        plain.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let bytes = std::fs::read(&plain).expect("read the policy");
+    let walk = |path: &std::path::Path| {
+        let p = path.to_str().expect("utf-8").to_owned();
+        lcl(&["walk", "--policy", &p, "--steps", "3", "--json"])
+    };
+    // A byte-order mark is skipped: the same walk as without it.
+    let bom = dir.join("bom.json");
+    std::fs::write(&bom, [b"\xEF\xBB\xBF".as_slice(), &bytes].concat()).expect("write");
+    let (code, with_bom, stderr) = walk(&bom);
+    assert_eq!(code, 0, "{stderr}");
+    assert_eq!(with_bom, walk(&plain).1);
+    // Invalid UTF-8 is named with its byte offset.
+    let at = bytes.iter().position(|&b| b == b'"').expect("a string") + 1;
+    let mut broken = bytes.clone();
+    broken.insert(at, 0xFF);
+    let bad = dir.join("bad.json");
+    std::fs::write(&bad, broken).expect("write");
+    let (code, _, stderr) = walk(&bad);
+    assert_eq!(code, 1);
+    assert!(
+        stderr.contains(bad.to_str().expect("utf-8"))
+            && stderr.contains("not UTF-8")
+            && stderr.contains(&format!("offset {at}")),
+        "{stderr}"
+    );
+    // Over 64 MiB (a sparse file: no disk space used) is refused unread.
+    let big = dir.join("big.json");
+    std::fs::File::create(&big)
+        .and_then(|f| f.set_len(64 * 1024 * 1024 + 1))
+        .expect("sparse file");
+    let (code, _, stderr) = walk(&big);
+    assert_eq!(code, 1);
+    assert!(
+        stderr.contains("64 MiB") && stderr.contains("big.json"),
+        "{stderr}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn only_regular_files_are_read() {
+    let dir = temp_dir("special");
+    let fifo = dir.join("fifo");
+    let made = std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .expect("mkfifo");
+    assert!(made.success());
+    for path in [
+        "/dev/zero",
+        dir.to_str().expect("utf-8"),
+        fifo.to_str().expect("utf-8"),
+    ] {
+        // Under a 4 GB address-space limit, so reading /dev/zero to its
+        // (missing) end aborts instead of filling the machine's memory.
+        let mut cmd = std::process::Command::new("sh");
+        cmd.args(["-c", "ulimit -v 4000000 && exec \"$0\" \"$@\""])
+            .arg(env!("CARGO_BIN_EXE_lcl"))
+            .args(["walk", "--policy", path])
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped());
+        let o = run::finish(cmd, Duration::from_secs(20));
+        assert!(!o.timed_out, "{path}: still reading");
+        assert_no_panic(path, &o);
+        assert_eq!(o.code, Some(1), "{path}: {}", o.stderr);
+        assert!(
+            o.stderr
+                .contains(&format!("cannot read {path}: not a regular file")),
+            "{path}: {}",
+            o.stderr
+        );
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
