@@ -1,5 +1,6 @@
 //! RBF controllers against truth: gradients by finite differences, partition of
 //! unity, zero work of a potential field around a loop, and the thesis' fits.
+#![cfg(not(target_arch = "wasm32"))]
 
 use limit_cycle_lab::control::centers::{BasisSettings, select_centers};
 use limit_cycle_lab::control::rbf::RbfBasis;

@@ -1,5 +1,6 @@
 //! The learning-curve file: lossless JSON round trip, CSV layout, and clear
 //! errors naming the field for wrong, truncated or inconsistent files.
+#![cfg(not(target_arch = "wasm32"))]
 
 use limit_cycle_lab::control::PolicyForm;
 

@@ -1,6 +1,7 @@
 //! The initial-policy fit in slices (`PolicyFit`, thesis Section 4.2,
 //! Appendix C) against the same fit in one go: any budget gives the same
 //! bits, progress only grows and ends at its total, bad input is an error.
+#![cfg(not(target_arch = "wasm32"))]
 
 use std::sync::OnceLock;
 

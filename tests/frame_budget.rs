@@ -1,5 +1,6 @@
 //! The app's per-frame learning budget (`src/app/frame_budget.rs`), tested
 //! natively: the file is plain std, so it is compiled into this test as is.
+#![cfg(not(target_arch = "wasm32"))]
 
 #[allow(dead_code)]
 #[path = "../src/app/frame_budget.rs"]

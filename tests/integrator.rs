@@ -1,4 +1,5 @@
 //! The Dormand–Prince integrator against closed forms.
+#![cfg(not(target_arch = "wasm32"))]
 
 use std::ops::ControlFlow;
 

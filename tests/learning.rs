@@ -1,5 +1,6 @@
 //! PoWER: the update on a hand-computed batch, the variance schedule, each reward
 //! term, determinism, and that learning improves the slope-modified PF policy.
+#![cfg(not(target_arch = "wasm32"))]
 
 use limit_cycle_lab::control::PolicyForm;
 use limit_cycle_lab::learn::power::power_update;

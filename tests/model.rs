@@ -1,4 +1,5 @@
 //! The SWM against truth: the 4-DOF matrices, conservation laws, Garcia's limit, and Newton's law.
+#![cfg(not(target_arch = "wasm32"))]
 
 use limit_cycle_lab::integrate::Tolerances;
 use limit_cycle_lab::model::{State, Swm, SwmParams, dynamics, energy, impact, kinematics};

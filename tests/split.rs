@@ -2,6 +2,7 @@
 //! same curves and policies as one `Power` per trial, whatever the number of
 //! participants and the order in which their messages arrive; bad shares are
 //! reported as errors.
+#![cfg(not(target_arch = "wasm32"))]
 
 use std::collections::VecDeque;
 

@@ -1,4 +1,5 @@
 //! Walks, falls and the limit cycle against the thesis and Garcia et al. (1998).
+#![cfg(not(target_arch = "wasm32"))]
 
 use limit_cycle_lab::gait::{GaitTracker, passive_gait, robustness, stride_map};
 use limit_cycle_lab::integrate::Tolerances;
