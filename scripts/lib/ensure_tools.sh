@@ -7,6 +7,7 @@
 #   ensure_test_tools       # rustfmt, clippy, wasm32 target, wasm-bindgen(-test-runner), node
 #   ensure_web_tools        # wasm32 target, trunk, wasm-bindgen, wasm-opt; sets PATH
 #   ensure_chromium         # Debian chromium + chromium-driver (browser tests)
+#   ensure_wasm_pack        # wasm-pack (runs the headless browser tests)
 #
 # Versions are pinned to what works together offline; see shared TOOLCHAIN notes.
 # Works on a fresh Debian 12 with rustup, cargo, node and npm installed.
@@ -14,6 +15,7 @@
 LCL_TRUNK_VERSION="0.21.14"
 LCL_WASM_BINDGEN_VERSION="0.2.130"   # must equal wasm-bindgen in Cargo.lock
 LCL_BINARYEN_VERSION="132"           # npm binaryen@132.0.0; never Debian's binaryen 108
+LCL_WASM_PACK_VERSION="0.15.1"
 
 # The project root (two levels above this file).
 LCL_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -77,6 +79,19 @@ ensure_wasm_bindgen() {
         # No --locked: its lockfile pins a crate version the registry lacks.
         lcl_log "installing wasm-bindgen-cli $LCL_WASM_BINDGEN_VERSION (cargo install, about 4 minutes)"
         cargo install wasm-bindgen-cli --version "$LCL_WASM_BINDGEN_VERSION"
+    fi
+}
+
+# wasm-pack runs the headless browser tests with the wasm-bindgen-test-runner
+# on PATH (`--mode no-install`), so it needs wasm-bindgen too.
+ensure_wasm_pack() {
+    lcl_web_path
+    ensure_wasm_bindgen
+    if wasm-pack --version 2>/dev/null | grep -qx "wasm-pack $LCL_WASM_PACK_VERSION"; then
+        lcl_log "wasm-pack $LCL_WASM_PACK_VERSION: present"
+    else
+        lcl_log "installing wasm-pack $LCL_WASM_PACK_VERSION (cargo install, about 4 minutes)"
+        cargo install wasm-pack --locked --version "$LCL_WASM_PACK_VERSION"
     fi
 }
 
