@@ -1,14 +1,29 @@
 #!/usr/bin/env bash
 # Sets up what the tests need (skipping what is already there) and runs every test:
-# formatting, clippy (native and wasm32), the native test suite, the core's
-# golden determinism test compiled to wasm32 and run in Node, the headless
-# browser tests (wasm32 in Chromium), and the end-to-end test of the built app.
+# formatting, clippy (native and wasm32), the native test suite, the examples,
+# the core's golden determinism test compiled to wasm32 and run in Node, the
+# headless browser tests (wasm-pack: wasm32 in Chromium), and the end-to-end
+# test of the built app. Each step's time is printed after it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # shellcheck source=scripts/lib/ensure_tools.sh
 source scripts/lib/ensure_tools.sh
 
-step() { printf '\n==> %s\n' "$*"; }
+step_name=""
+step_start=$SECONDS
+# Ends the current step (printing its time) and starts the next.
+step() {
+    if [ -n "$step_name" ]; then
+        printf '    (%s: %d s)\n' "$step_name" $((SECONDS - step_start))
+    fi
+    step_name="$*"
+    step_start=$SECONDS
+    printf '\n==> %s\n' "$*"
+}
+
+# The examples of the core's API (examples/NAME.rs), run in the test profile:
+# `cargo test` has just built them and the library there.
+EXAMPLES=(passive_gait fit_and_walk learn)
 
 step "tools"
 ensure_test_tools
@@ -25,18 +40,36 @@ cargo clippy --target wasm32-unknown-unknown --lib -- -D warnings
 step "core builds and tests without the app (cargo test --no-default-features)"
 cargo test --no-default-features
 
+step "examples (${EXAMPLES[*]})"
+for example in "${EXAMPLES[@]}"; do
+    if [ -f "examples/$example.rs" ]; then
+        lcl_log "cargo run --profile test --no-default-features --example $example"
+        cargo run --quiet --profile test --no-default-features --example "$example"
+    else
+        lcl_log "note: examples/$example.rs is not in this tree; skipped"
+    fi
+done
+
 step "golden determinism on wasm32 (Node)"
 cargo test --target wasm32-unknown-unknown --no-default-features --test golden
 
-step "browser tools (trunk, wasm-opt, playwright-core, chromium)"
+step "browser tools (wasm-pack, trunk, wasm-opt, playwright-core, chromium)"
+ensure_wasm_pack
 ensure_web_tools
 ensure_chromium
 
-step "headless browser tests (wasm32 in Chromium): golden hashes, app start and learning"
-CHROMEDRIVER=/usr/bin/chromedriver WASM_BINDGEN_TEST_TIMEOUT=600 \
-    cargo test --release --target wasm32-unknown-unknown --test browser
+# wasm-pack builds every tests/*.rs for wasm32 before it runs one (the
+# native-only files are empty there, see their #![cfg]); the release profile
+# without LTO and with 16 codegen units keeps that build short, and its
+# optimised code keeps the app's learning test quick. The golden hashes do
+# not depend on the profile.
+step "headless browser tests (wasm-pack, wasm32 in Chromium): golden hashes, app start and learning"
+CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 WASM_BINDGEN_TEST_TIMEOUT=600 \
+    wasm-pack test --headless --chrome --chromedriver /usr/bin/chromedriver --mode no-install --release \
+    -- --test browser
 
 step "end-to-end test (trunk build --release, Playwright + Chromium; screenshots in target/e2e/shots)"
 bash scripts/e2e.sh
 
 step "all tests passed"
+printf '    (total: %d s)\n' "$SECONDS"
