@@ -195,28 +195,31 @@ fn learn_json_has_n_plus_one_returns() {
 
 #[test]
 fn a_failed_run_leaves_out_files_as_they_were() {
-    // `--out` is checked before the work; a run that fails after the check
-    // must neither leave a new empty file nor touch an existing one.
-    let dir = std::env::temp_dir().join(format!("lcl-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
+    // Every command with `--out`, failing on bad input: neither a new empty
+    // file nor a touched existing one is left behind.
+    let dir = temp_dir("failed-out");
     let fresh = dir.join("new.json");
     let old = dir.join("old.json");
     std::fs::write(&old, "earlier results").expect("write");
     for path in [&fresh, &old] {
         let p = path.to_str().expect("utf-8 path");
-        let (code, _, stderr) = lcl(&[
-            "learn",
-            "--case",
-            "reference",
-            "--param",
-            "pf",
-            "--elite",
-            "200",
-            "--out",
-            p,
-        ]);
-        assert_ne!(code, 0);
-        assert!(stderr.contains("elite"), "{stderr}");
+        for (args, needle) in [
+            (learn(&["--elite", "200", "--out", p]), "elite"),
+            (learn(&["--variance-start", "-1", "--out", p]), "variance"),
+            (
+                vec!["fit", "--case", "custom", "--param", "pf", "--out", p],
+                "custom",
+            ),
+            (vec!["sweep", "--trials", "0", "--out", p], "--trials"),
+            (
+                vec!["rescue", "--iterations", "-1", "--out", p],
+                "--iterations",
+            ),
+        ] {
+            let (code, _, stderr) = lcl(&args);
+            assert_ne!(code, 0, "{args:?}");
+            assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        }
     }
     assert!(!fresh.exists(), "a failed run left {}", fresh.display());
     assert_eq!(

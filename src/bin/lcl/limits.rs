@@ -41,3 +41,33 @@ pub fn seed(s: &str) -> Result<u64, String> {
         .filter(|_| t.bytes().all(|b| b.is_ascii_digit()))
         .ok_or_else(|| format!("must be a whole number from 0 to {}", u64::MAX))
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::limits::{count, seed};
+
+    #[test]
+    fn counts_are_whole_numbers_in_range() {
+        assert_eq!(count::<1, 10>("1"), Ok(1));
+        assert_eq!(count::<1, 10>(" 10 "), Ok(10));
+        assert_eq!(count::<0, 10>("0"), Ok(0));
+        for bad in [
+            "0",
+            "11",
+            "-1",
+            "1.5",
+            "1e3",
+            "",
+            "+3",
+            "x",
+            "99999999999999999999999",
+        ] {
+            let e = count::<1, 10>(bad).expect_err(bad);
+            assert_eq!(e, "must be a whole number from 1 to 10", "{bad}");
+        }
+        assert_eq!(seed("18446744073709551615"), Ok(u64::MAX));
+        for bad in ["-1", "+1", "18446744073709551616", "1e3", ""] {
+            assert!(seed(bad).is_err(), "{bad}");
+        }
+    }
+}

@@ -46,3 +46,28 @@ pub fn save_and_print(value: &Value, path: Option<&Path>, print: bool, out: &mut
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::out_file::check_writable;
+
+    #[test]
+    fn the_check_leaves_no_new_file_and_keeps_an_old_one() {
+        let dir = std::env::temp_dir().join(format!("lcl-out-file-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        let fresh = dir.join("new.json");
+        assert_eq!(check_writable(&fresh), Ok(()));
+        assert!(!fresh.exists(), "the check left {}", fresh.display());
+        let old = dir.join("old.json");
+        std::fs::write(&old, "earlier results").expect("write");
+        assert_eq!(check_writable(&old), Ok(()));
+        assert_eq!(
+            std::fs::read_to_string(&old).expect("read"),
+            "earlier results"
+        );
+        let refused = check_writable(&dir).expect_err("a directory");
+        assert!(refused.starts_with("cannot write "), "{refused}");
+        assert!(check_writable(&dir.join("no/such/dir.json")).is_err());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
