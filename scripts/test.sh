@@ -59,14 +59,17 @@ ensure_web_tools
 ensure_chromium
 
 # wasm-pack builds every tests/*.rs for wasm32 before it runs one (the
-# native-only files are empty there, see their #![cfg]); the release profile
-# without LTO and with 16 codegen units keeps that build short, and its
-# optimised code keeps the app's learning test quick. The golden hashes do
-# not depend on the profile.
+# native-only files are empty there, see their #![cfg]). The profile
+# "wasm-test" (defined here: release without LTO, 16 codegen units) keeps that
+# build short, and its optimised code keeps the app's learning test quick; as
+# its own profile it has its own target directory, so it and trunk's release
+# build (the next step) do not rebuild each other's crate. The golden hashes
+# do not depend on the profile.
 step "headless browser tests (wasm-pack, wasm32 in Chromium): golden hashes, app start and learning"
-CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 WASM_BINDGEN_TEST_TIMEOUT=600 \
-    wasm-pack test --headless --chrome --chromedriver /usr/bin/chromedriver --mode no-install --release \
-    -- --test browser
+CARGO_PROFILE_WASM_TEST_INHERITS=release CARGO_PROFILE_WASM_TEST_LTO=false \
+    CARGO_PROFILE_WASM_TEST_CODEGEN_UNITS=16 WASM_BINDGEN_TEST_TIMEOUT=600 \
+    wasm-pack test --headless --chrome --chromedriver /usr/bin/chromedriver --mode no-install \
+    -- --profile wasm-test --test browser
 
 step "end-to-end test (trunk build --release, Playwright + Chromium; screenshots in target/e2e/shots)"
 bash scripts/e2e.sh
