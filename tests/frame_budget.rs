@@ -1,6 +1,6 @@
 //! The app's per-frame learning budget (`src/app/jobs/frame_budget.rs`),
 //! tested natively like the rest of the app's logic.
-#![cfg(feature = "app")]
+#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 use limit_cycle_lab::app::jobs::{
     FAST_BUDGET_MS, FAST_MAX_BUDGET_MS, FRAME_BUDGET_MS, FrameBudget,

@@ -5,6 +5,7 @@
 
 pub mod design;
 pub mod file_header;
+pub mod file_text;
 pub mod fit;
 mod fit_policy;
 pub mod least_squares;
