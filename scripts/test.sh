@@ -40,6 +40,10 @@ cargo clippy --target wasm32-unknown-unknown --lib -- -D warnings
 step "core builds and tests without the app (cargo test --no-default-features)"
 cargo test --no-default-features
 
+step "the app's logic natively (AppState, actions, lessons, layout, parsers)"
+cargo test --test app_logic --test app_fuzz --test app_layout --test app_lessons --test app_walker \
+    --test frame_budget
+
 step "examples (${EXAMPLES[*]})"
 for example in "${EXAMPLES[@]}"; do
     if [ -f "examples/$example.rs" ]; then

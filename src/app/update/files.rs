@@ -3,6 +3,7 @@
 //! with provenance: seed, every setting, tolerance, RBF convention and crate
 //! version. Exports become downloads ([`Effect::Download`]); an imported
 //! policy goes on the walker with its model, a curve joins the earlier runs.
+//! Picked files are decoded by the same rules as the CLI's (`file_text`).
 
 use serde_json::Value;
 
@@ -10,6 +11,7 @@ use super::fit::keep_base_policy;
 use super::runs::{curve_file, provenance_now, retire_learning};
 use crate::app::state::{AppState, Effect, FilePurpose, Run, case_of, label, settings};
 use crate::learn::CurveFile;
+use crate::synthesis::file_text;
 use crate::synthesis::policy_file::PolicyFile;
 
 /// A download of `text`.
@@ -91,17 +93,6 @@ fn saved(s: &mut AppState, e: Effect) -> Effect {
     e
 }
 
-/// The text of a picked file: UTF-8, a leading byte-order mark dropped.
-fn text_of(bytes: &[u8]) -> Result<&str, String> {
-    let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
-    std::str::from_utf8(bytes).map_err(|e| {
-        format!(
-            "not UTF-8 text (invalid byte at offset {})",
-            e.valid_up_to()
-        )
-    })
-}
-
 /// Applies a picked file; the note names the file and, on error, the field.
 pub fn file_opened(
     s: &mut AppState,
@@ -112,7 +103,11 @@ pub fn file_opened(
     let result = bytes
         .as_ref()
         .map_err(Clone::clone)
-        .and_then(|b| text_of(b).map(str::to_owned))
+        .and_then(|b| {
+            file_text::decode(b)
+                .map(str::to_owned)
+                .map_err(|e| e.to_string())
+        })
         .and_then(|text| match purpose {
             FilePurpose::Policy => PolicyFile::from_json(&text)
                 .map_err(|e| e.to_string())
