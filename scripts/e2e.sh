@@ -36,4 +36,13 @@ gz=$(gzip -9 -c "$out"/dist/*_bg.wasm | wc -c)
 raw=$(cat "$out"/dist/*_bg.wasm | wc -c)
 lcl_log "wasm size: $raw bytes raw, $gz bytes gzip -9"
 rm -rf "$out/shots"
-node tests/e2e/app_e2e.cjs "http://127.0.0.1:$port/" "$out/shots"
+# Every part runs, and the step fails if any part failed.
+status=0
+for part in app_e2e lessons_e2e robust_e2e; do
+    lcl_log "e2e: $part"
+    if ! node "tests/e2e/$part.cjs" "http://127.0.0.1:$port/" "$out/shots"; then
+        lcl_log "e2e: $part FAILED"
+        status=1
+    fi
+done
+exit "$status"

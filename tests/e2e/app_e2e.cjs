@@ -1,5 +1,7 @@
-// End-to-end test of the browser app: Node + playwright-core driving Debian's
-// Chromium against the `trunk build --release` output served on 127.0.0.1.
+// End-to-end test of the browser app's lab (the full dashboard, `?mode=lab`):
+// Node + playwright-core driving Debian's Chromium against the
+// `trunk build --release` output served on 127.0.0.1. The lessons, every
+// screen size and hostile input are in lessons_e2e.cjs and robust_e2e.cjs.
 //
 //   node tests/e2e/app_e2e.cjs http://127.0.0.1:PORT/ OUT_DIR
 //
@@ -131,7 +133,7 @@ async function main() {
       '--disable-background-networking', '--disable-component-update', '--disable-sync'],
   });
   const errors = [];
-  const { page, context, readyMs } = await newPage(browser, base, errors);
+  const { page, context, readyMs } = await newPage(browser, base + '?mode=lab', errors);
   figures.ready_seen_by_playwright_ms = readyMs;
   check(readyMs <= 15000, 'first frame', `${readyMs} ms`);
   await page.waitForTimeout(1500);
@@ -302,8 +304,8 @@ async function main() {
   w = await waitStatus(shared.page, 'reset policy', 10000, (x) => !x.learning && x.iteration === 0);
   if (w.ok) check(w.s.earlier_runs >= kept && w.s.case === 'mass-modified', 'reset policy keeps the runs and the model', `${w.s.earlier_runs} runs, ${w.s.case}`);
   check((await command(shared.page, { action: 'reset_all' })) === 'ok', 'reset_all accepted');
-  w = await waitStatus(shared.page, 'reset all', 10000, (x) => x.case === 'reference' && x.earlier_runs === 0);
-  if (w.ok) check(!w.s.learning && w.s.param === 'passive' && w.s.share_link.includes('param=pf') && w.s.share_link.includes('variance_end=1e-13') && !w.s.share_link.includes('autostart'), 'reset all gives a fresh page: passive walker, default settings', `${w.s.param} ${w.s.share_link}`);
+  w = await waitStatus(shared.page, 'reset all', 10000, (x) => x.case === 'slope-modified' && x.earlier_runs === 0);
+  if (w.ok) check(!w.s.learning && w.s.param === 'passive' && w.s.share_link.includes('param=pf') && w.s.share_link.includes('variance_end=1e-13') && !w.s.share_link.includes('autostart'), 'reset all gives a fresh lab: the passive walker on flat ground, default settings', `${w.s.param} ${w.s.share_link}`);
   await shared.context.close();
 
   // In-page PoWER timing on the benchmark's case (slope-modified, unconstrained,

@@ -42,7 +42,7 @@ pub const LESSONS: [Lesson; 7] = [
         title: "The limit cycle",
         section: "thesis Section 1-1-1; Underactuated Robotics, ch. 4",
         paragraphs: &[
-            "Plot the stance leg's angle θ against its angular velocity θ̇. During a step the \
+            "Plot the stance leg's angle θ against its angular velocity dθ/dt. During a step the \
              state glides along a curve; at heel strike it jumps, because the collision changes \
              the velocities at once and the legs swap roles.",
             "After a few steps the curve closes on itself: the walker repeats the same step \
@@ -65,7 +65,7 @@ pub const LESSONS: [Lesson; 7] = [
         title: "Stability: the stride map and its fixed point",
         section: "thesis Section 5.3; Garcia et al. 1998",
         paragraphs: &[
-            "Look only at the moment of each heel strike. The state then (θ, θ̇, φ̇ with φ = 2θ) \
+            "Look only at the moment of each heel strike. The state then (θ, dθ/dt, dφ/dt with φ = 2θ) \
              fixes the next step, so there is a map P from one heel strike to the next: the \
              stride map.",
             "The limit cycle is a fixed point x* = P(x*). The return map plots θ at one heel \
@@ -91,8 +91,8 @@ pub const LESSONS: [Lesson; 7] = [
         title: "The basin of attraction",
         section: "thesis Section 4.2, Figure 2",
         paragraphs: &[
-            "Not every start leads to the cycle. Scan start states (θ₀, θ̇₀) with φ = 2θ₀ and \
-             φ̇ = 0: green ones reach the cycle within 10 steps, yellow ones keep walking without \
+            "Not every start leads to the cycle. Scan start states (θ₀, dθ₀/dt) with φ = 2θ₀ and \
+             dφ/dt = 0: green ones reach the cycle within 10 steps, yellow ones keep walking without \
              settling, red ones fall.",
             "The green region is the basin of attraction. It is narrow: the passive walker is \
              sensitive to how it starts. The thesis uses the green runs as examples of good \
@@ -124,7 +124,7 @@ pub const LESSONS: [Lesson; 7] = [
             "A sum of 50 radial basis functions is fitted to those torques by least squares. \
              The arrows show τ(q) over the (θ, φ) plane, with the walker's path on top.",
         ],
-        equation: Some("τ(q) = M(q) q̈_ref − h(q, q̇_ref)   (inverse dynamics, eq. 15)"),
+        equation: Some("τ(q) = M(q) d²q/dt²_ref − h(q, dq/dt_ref)   (inverse dynamics, eq. 15)"),
         task: "Fit the controller, and watch the walker take 10 steps on flat ground.",
         plots: &[Plot::Field, Plot::Torque, Plot::Portrait],
         controls: &[Control::Fit, Control::Speed],

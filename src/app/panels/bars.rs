@@ -128,7 +128,7 @@ pub fn playback_bar_ui(
         let roomy = width > 600.0;
         ui.add_space((0.5 * width - if roomy { 190.0 } else { 150.0 }).max(0.0));
         let play = if s.playback.playing {
-            "⏸ pause"
+            "pause"
         } else {
             "▶ play"
         };
@@ -158,10 +158,11 @@ pub fn playback_bar_ui(
             .logarithmic(true)
             .max_decimals(1)
             .suffix("×");
-        if ui
-            .add(slider)
-            .on_hover_text("Playback speed (the physics does not change).")
-            .changed()
+        if roomy
+            && ui
+                .add(slider)
+                .on_hover_text("Playback speed (the physics does not change).")
+                .changed()
         {
             actions.push(Action::SetSpeed(speed));
         }

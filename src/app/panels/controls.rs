@@ -81,7 +81,7 @@ fn playback_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
             actions.push(Action::SetPush(push));
         }
     });
-    ui.label(RichText::new("push: θ̇ ← θ̇(1 − mag), negative = faster").small());
+    ui.label(RichText::new("push: dθ/dt ← dθ/dt(1 − mag), negative = faster").small());
 }
 
 fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {

@@ -25,7 +25,7 @@ pub const ONE_STRIDE: &str = "Skips to the start of the next stride (key: S). Th
 pub const RESET: &str = "Puts the walker back at the thesis' start state x0 = (0.1534, 0.3068, −0.4942, \
     −0.0231), step 0, and keeps the model and the controller.";
 /// Push button and slider.
-pub const PUSH: &str = "Disturbs the next stride's start velocity, θ̇ ← θ̇(1 − mag), as in the thesis' \
+pub const PUSH: &str = "Disturbs the next stride's start velocity, dθ/dt ← dθ/dt(1 − mag), as in the thesis' \
     robustness test (Section 5.3). Within the basin of attraction the walker returns to its limit \
     cycle (Section 1-1-1); the passive walker survives about −0.05.";
 /// The fit form radio.

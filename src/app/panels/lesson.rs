@@ -19,6 +19,7 @@ pub fn lesson_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
     let i = lessons.index;
     // Reading text: larger than the dashboard's.
     let width = ui.available_width();
+    let narrow = ui.ctx().content_rect().width() < crate::app::layout::NARROW_BELOW;
     let style = ui.style_mut();
     for (t, size) in [
         (egui::TextStyle::Body, 15.0),
@@ -42,6 +43,11 @@ pub fn lesson_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
         .show(ui, |ui| {
             // Only what the scroll area shows counts as on screen.
             crate::app::web::status::set_clip(ui.clip_rect());
+            // On a narrow screen the task comes first: there is little room to scroll.
+            if narrow {
+                task_ui(ui, lab, actions);
+                ui.add_space(6.0);
+            }
             for p in lesson.paragraphs {
                 ui.label(*p);
                 ui.add_space(4.0);
@@ -56,8 +62,10 @@ pub fn lesson_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
                     .small()
                     .weak(),
             );
-            ui.add_space(6.0);
-            task_ui(ui, lab, actions);
+            if !narrow {
+                ui.add_space(6.0);
+                task_ui(ui, lab, actions);
+            }
         });
     crate::app::web::status::set_clip(ui.clip_rect());
     back_next_ui(ui, i, actions);

@@ -65,7 +65,7 @@ fn push_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
                     .max_decimals(2)
                     .text("size"),
             )
-            .on_hover_text("θ̇ ← θ̇(1 − size) at the next step; negative is a shove forward.")
+            .on_hover_text("dθ/dt ← dθ/dt(1 − size) at the next step; negative is a shove forward.")
             .changed()
         {
             actions.push(Action::SetPush(push));

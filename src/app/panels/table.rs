@@ -53,7 +53,7 @@ pub fn table_section_ui(
                     cell(c.pf_budget, 4)
                 ));
             }
-            ui.small("Work is the physical ∫τ·q̇ dt over step 1; the thesis' column is ≈ 120× larger (see RESULTS.md).");
+            ui.small("Work is the physical ∫τ·dq/dt dt over step 1; the thesis' column is ≈ 120× larger (see RESULTS.md).");
         });
     record_section("table", &shown);
     shown.header_response.on_hover_text(

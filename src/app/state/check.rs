@@ -32,7 +32,7 @@ pub fn check(a: &Action) -> Result<(), String> {
 /// A start state: four finite numbers, the stance leg above the ground.
 fn start_state(x: &crate::model::State) -> Result<(), String> {
     if !x.is_finite() {
-        return Err("start state: expected four finite numbers θ, φ, θ̇, φ̇".into());
+        return Err("start state: expected four finite numbers θ, φ, dθ/dt, dφ/dt".into());
     }
     if x.theta.abs() >= std::f64::consts::FRAC_PI_2 || x.phi.abs() >= std::f64::consts::PI {
         return Err(format!(

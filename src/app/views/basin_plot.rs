@@ -39,8 +39,8 @@ pub fn basin_plot_ui(
     let (key, _) = key_row_ui(
         ui,
         |ui| {
-            ui.label("basin (θ₀, θ̇₀)").on_hover_text(
-                "Start states with φ = 2θ₀, φ̇ = 0: green reach the limit cycle within 10 steps, \
+            ui.label("basin (θ₀, dθ₀/dt)").on_hover_text(
+                "Start states with φ = 2θ₀, dφ/dt = 0: green reach the limit cycle within 10 steps, \
                  yellow walk without settling, red fall (thesis Section 4.2, Figure 2). Click to \
                  start the walker there.",
             );
@@ -54,7 +54,7 @@ pub fn basin_plot_ui(
     let drawn = points.len() + 1;
     let shown = small_plot("basin", height - key)
         .x_axis_label("θ₀ (rad)")
-        .y_axis_label("θ̇₀ (rad/s)")
+        .y_axis_label("dθ₀/dt (rad/s)")
         .include_x(0.1)
         .include_x(0.2)
         .include_y(-0.68)

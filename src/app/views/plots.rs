@@ -97,7 +97,7 @@ pub fn energy_plot_ui(ui: &mut Ui, sim: &WalkerSim, pf_budget: Option<f64>, heig
     fact_ui(
         ui,
         format!("E₀ {e0:.4} J at the stride's start, work {} J", fmt(work)),
-        "E₀: the total energy V + T at the start of this stride. Work: the actuator work ∫τ·q̇ dt \
+        "E₀: the total energy V + T at the start of this stride. Work: the actuator work ∫τ·dq/dt dt \
          over this stride (eq. 18); on flat ground it replaces what the heel-strike impact \
          dissipates.",
     );

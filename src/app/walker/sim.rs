@@ -77,7 +77,9 @@ impl WalkerSim {
     /// |θ| ≥ π/2 (the walker would lie on the ground: a fall by angle).
     pub fn start_from(&mut self, start: State) -> Result<(), String> {
         if !start.is_finite() {
-            return Err("the start state must be four finite numbers (θ, φ, θ̇, φ̇)".to_owned());
+            return Err(
+                "the start state must be four finite numbers (θ, φ, dθ/dt, dφ/dt)".to_owned(),
+            );
         }
         if start.theta.abs() >= std::f64::consts::FRAC_PI_2 {
             return Err(format!(
