@@ -6,6 +6,7 @@
 mod common;
 
 use common::random_policy_json;
+use limit_cycle_lab::control::pf_budget::pf_budget;
 use limit_cycle_lab::control::rbf::{MAX_CELLS, MAX_CENTERS};
 use limit_cycle_lab::synthesis::policy_file::PolicyFile;
 use serde_json::{Value, json};
@@ -38,7 +39,7 @@ fn a_policy_of_max_centers_loads_and_one_more_is_refused() {
         let tau = limit_cycle_lab::sim::Controller::torque(&policy, c);
         assert!(tau.iter().all(|t| t.is_finite()), "{tau:?}");
         // Its energy budget is sampled on a bounded grid, however wide the basis.
-        let (budget, _) = policy.pf_budget(c, 40).expect("a PF budget");
+        let (budget, _) = pf_budget(&policy, c, 40).expect("a PF budget");
         assert!(budget.is_finite() && budget > 0.0, "{budget}");
     }
     let e = refused(&random_policy_json(MAX_CENTERS + 1, 1.0, 2));

@@ -208,10 +208,15 @@ impl Lab {
     /// learning and the bifurcation diagram.
     pub fn frame(&mut self, dt_s: f64) {
         let (s, res) = (&mut self.state, &mut self.res);
+        let clock = res.clock;
+        let t0 = clock();
         model::check_model_change(s);
         s.walker.advance(s.playback.sim_dt(dt_s));
+        let t1 = clock();
         fit::fit_frame(s, res);
         learning::learn_frame(s, res);
+        let t2 = clock();
+        res.frame_ms = [t1 - t0, t2 - t1];
         lessons::scan_frame(s, res);
         s.gait.work();
         lessons::refresh_cycle(s, &self.lessons, res.cycle_shown);

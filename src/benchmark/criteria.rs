@@ -44,7 +44,9 @@ pub fn criteria(
     Criteria {
         walks,
         energy_bound: walks.then(|| first.map(|s| s.energy_max)).flatten(),
-        pf_budget: policy.and_then(|p| p.pf_budget(q0, 40)).map(|b| b.0),
+        pf_budget: policy
+            .and_then(|p| crate::control::pf_budget::pf_budget(p, q0, 40))
+            .map(|b| b.0),
         work: walks.then(|| first.map(|s| s.work)).flatten(),
         max_velocity_disturbance: if walks {
             robustness(model, controller, start, steps, options)

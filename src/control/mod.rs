@@ -4,6 +4,7 @@
 //! and the potential-field form, and the centre layout of Section 5.1.
 
 pub mod centers;
+pub mod pf_budget;
 pub mod policy;
 pub mod rbf;
 

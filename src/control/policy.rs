@@ -170,46 +170,7 @@ impl Policy {
         let sums = self.basis.sums::<false>(q, &self.packed);
         sums.f.is_normal().then(|| sums.wf[0] / sums.f)
     }
-
-    /// PF energy budget max ψ − min ψ over the region the supports cover, in J, and
-    /// ψ(q_start) − min ψ. The most work the field can do along any path.
-    /// Sampled on a grid of spacing radius/`resolution` (coarser where that
-    /// grid would pass [`MAX_BUDGET_NODES`] nodes) plus the centres.
-    pub fn pf_budget(&self, q_start: [f64; 2], resolution: usize) -> Option<(f64, f64)> {
-        if self.param != PolicyForm::Pf {
-            return None;
-        }
-        let r = self.basis.radius();
-        let c = self.basis.centers();
-        let lo = [0, 1].map(|k| c.iter().map(|p| p[k]).fold(f64::INFINITY, f64::min) - r);
-        let hi = [0, 1].map(|k| c.iter().map(|p| p[k]).fold(f64::NEG_INFINITY, f64::max) + r);
-        let fine = r / resolution.max(1) as f64;
-        let area = (hi[0] - lo[0]) * (hi[1] - lo[1]);
-        let h = fine.max((area / MAX_BUDGET_NODES as f64).sqrt());
-        let n = [0, 1].map(|k| ((hi[k] - lo[k]) / h).ceil() as usize);
-        let (mut min, mut max) = (f64::INFINITY, f64::NEG_INFINITY);
-        let mut visit = |q: [f64; 2]| {
-            if let Some(psi) = self.potential(q) {
-                min = min.min(psi);
-                max = max.max(psi);
-            }
-        };
-        for i in 0..=n[0] {
-            for j in 0..=n[1] {
-                visit([lo[0] + i as f64 * h, lo[1] + j as f64 * h]);
-            }
-        }
-        c.iter().for_each(|&q| visit(q));
-        let start = self.potential(q_start).unwrap_or(min);
-        (max >= min).then_some((max - min, start - min))
-    }
 }
-
-/// Most grid nodes [`Policy::pf_budget`] samples (512²). The thesis' 50-centre
-/// bases at resolution 40 need about 52 000 (10° support) and 140 000 (5°),
-/// so their budgets are sampled at full resolution; only a file's far wider
-/// basis is sampled more coarsely, which bounds the evaluations of ψ.
-pub const MAX_BUDGET_NODES: usize = 1 << 18;
 
 impl Controller for Policy {
     #[inline(always)]

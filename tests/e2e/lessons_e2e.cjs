@@ -69,15 +69,21 @@ async function lessonsAsAStudent(browser, errors) {
   await shot(browser, page, check, outDir, 'lesson-1-done');
 
   // Lesson 2: push, and back on the cycle.
-  s = await nextLesson(page, 'limit-cycle');
-  check(s.drawn.portrait_points > 0, 'lesson 2 draws the phase portrait', s.drawn.portrait_points);
+  await nextLesson(page, 'limit-cycle');
+  // Paused, too: the portrait draws its cycle and the current state.
+  await clickLayout(page, check, 'play_button');
+  let drawnW = await waitStatus(page, check, 'lesson 2 draws the phase portrait (paused)', 3000,
+    (x) => !x.playing && x.drawn.portrait_points > 0);
+  if (drawnW.ok) check(true, 'lesson 2 draws the phase portrait (paused)', drawnW.s.drawn.portrait_points);
+  await clickLayout(page, check, 'play_button');
   await clickLayout(page, check, 'push_button');
   await clicks(page, 'stride_button', 10);
   await taskDone(page, 'lesson 2: pushed, it returns to the cycle', 20000);
 
   // Lesson 3: the slope where period one is lost.
-  s = await nextLesson(page, 'stability');
-  check(s.drawn.return_map_points > 0, 'lesson 3 draws the return map', s.drawn.return_map_points);
+  await nextLesson(page, 'stability');
+  drawnW = await waitStatus(page, check, 'lesson 3 draws the return map', 3000, (x) => x.drawn.return_map_points > 0);
+  if (drawnW.ok) check(true, 'lesson 3 draws the return map', drawnW.s.drawn.return_map_points);
   await page.mouse.click(700, 300);
   await press(page, 'BracketRight', 22);
   await taskDone(page, 'lesson 3: a period-two gait near γ ≈ 0.015', 20000);

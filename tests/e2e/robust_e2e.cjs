@@ -49,7 +49,19 @@ async function hugeQueries(browser, errors) {
   const many = '?' + Array.from({ length: 12500 }, (_, i) => `k${i}=1`).join('&');
   const oneKey = '?' + 'x'.repeat(1 << 20) + '=1';
   for (const [what, q] of [['12,500 unknown keys', many], ['a key of 1 MB', oneKey]]) {
-    const { page, context } = await newPage(browser, base + q, errors);
+    // The test server refuses request lines over 64 KiB: the page itself is
+    // fetched from the plain URL, so location.search still holds the long query.
+    const context = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
+    await context.route((url) => url.href.length > 4096, async (route) => {
+      const response = await route.fetch({ url: base });
+      await route.fulfill({ response });
+    });
+    const page = await context.newPage();
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    page.on('pageerror', (e) => errors.push(String(e)));
+    await page.goto(base + q);
+    await page.waitForFunction(() => window.wasmBindings && JSON.parse(window.wasmBindings.lcl_status()).ready,
+      null, { timeout: 60000 });
     const s = await status(page);
     check(typeof s.notice === 'string' && s.notice.length < 700,
       `a link with ${what} gives a short notice`, `${s.notice ? s.notice.length : 'no'} characters`);

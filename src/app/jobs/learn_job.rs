@@ -92,7 +92,7 @@ impl LearnJob {
         now_ms: impl Fn() -> f64,
         interval_ms: Option<f64>,
     ) -> Option<IterReport> {
-        if let Some(report) = self.poll_remote(now_ms()) {
+        if let Some(report) = self.poll_remote(&now_ms) {
             return report;
         }
         if !self.is_running() {
@@ -127,10 +127,11 @@ impl LearnJob {
     /// With workers: the iterations they completed since the last frame.
     /// `None` without workers, or once they failed (the page then goes on by
     /// itself; the completed iterations are kept and the note says why).
-    fn poll_remote(&mut self, now_ms: f64) -> Option<Option<IterReport>> {
+    fn poll_remote(&mut self, clock: &impl Fn() -> f64) -> Option<Option<IterReport>> {
         let remote = self.remote.as_mut()?;
         let mut done = Vec::new();
-        let result = remote.poll(&mut self.trials.list, now_ms, &mut done);
+        let fast = self.budget.fast;
+        let result = remote.poll(&mut self.trials.list, clock, fast, &mut done);
         let mut primary = None;
         for (t, report) in done {
             if let Some(r) = self.trials.list[t].record(Some(report))

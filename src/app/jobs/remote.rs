@@ -10,6 +10,11 @@ use crate::learn::split::Collector;
 use crate::learn::split_setup::{RunStart, SplitSetup};
 use crate::learn::{IterReport, Power};
 
+/// The page's time for folding in shares per frame, ms; in "learn fast,
+/// draw less" the page draws rarely and takes [`SHARES_FAST_MS`].
+const SHARES_MS: f64 = 2.0;
+/// The same in "learn fast, draw less", ms.
+const SHARES_FAST_MS: f64 = 40.0;
 /// Share intervals kept for the median.
 const TIMED: usize = 20;
 /// How long the workers may take to load before the page learns by itself, ms.
@@ -18,6 +23,8 @@ const START_LIMIT_MS: f64 = 15_000.0;
 /// A learning run carried out by the page's workers.
 pub struct Remote {
     pool: Rc<dyn WorkerLink>,
+    /// Messages received and not yet folded in (oldest first).
+    inbox: std::collections::VecDeque<super::worker_link::Incoming>,
     generation: u32,
     collector: Collector,
     /// The setups, until they are sent (the workers may still be loading).
@@ -43,6 +50,7 @@ impl Remote {
             .collect();
         Self {
             pool,
+            inbox: std::collections::VecDeque::new(),
             generation,
             collector: Collector::new(count),
             setups: Some(setups),
@@ -83,13 +91,16 @@ impl Remote {
     /// iterations whose shares have all arrived, adding them to `done`. An
     /// error means the workers cannot go on (the page then learns by itself
     /// from where it is); `done` still holds what completed before it.
-    /// `now_ms` is a millisecond clock (for the start-up time limit).
+    /// `clock` is a millisecond clock (for the start-up time limit and the
+    /// frame's time for shares); `fast` is "learn fast, draw less".
     pub fn poll<T: AsMut<Power>>(
         &mut self,
         trials: &mut [T],
-        now_ms: f64,
+        clock: &impl Fn() -> f64,
+        fast: bool,
         done: &mut Vec<(usize, IterReport)>,
     ) -> Result<(), String> {
+        let now_ms = clock();
         self.last_episodes = 0;
         if let Some(why) = self.pool.failure() {
             return Err(why);
@@ -107,7 +118,8 @@ impl Remote {
             self.pool.set_target(self.generation, self.target);
         }
         let before = done.len();
-        let result = self.receive_all(trials, done);
+        let budget = if fast { SHARES_FAST_MS } else { SHARES_MS };
+        let result = self.receive_all(trials, done, now_ms + budget, clock);
         self.last_episodes = done[before..]
             .iter()
             .map(|(t, _)| trials[*t].as_mut().settings().batch + 1)
@@ -115,12 +127,23 @@ impl Remote {
         result
     }
 
+    /// Takes the workers' messages and folds in their shares, oldest first,
+    /// until `until_ms` ([`SHARES_MS`] of the frame, or more in fast mode); the rest
+    /// wait for the next frame, so a burst of completed iterations never
+    /// holds up the drawing.
     fn receive_all<T: AsMut<Power>>(
         &mut self,
         trials: &mut [T],
         done: &mut Vec<(usize, IterReport)>,
+        until_ms: f64,
+        clock: &impl Fn() -> f64,
     ) -> Result<(), String> {
-        for m in self.pool.drain() {
+        self.inbox.extend(self.pool.drain());
+        while let Some(m) = self.inbox.pop_front() {
+            if clock() > until_ms {
+                self.inbox.push_front(m);
+                break;
+            }
             let msg: WorkerMessage = serde_json::from_str(&m.json)
                 .map_err(|e| format!("web worker {}: bad message: {e}", m.worker))?;
             if msg.generation != self.generation {

@@ -247,7 +247,11 @@ impl eframe::App for App {
             &mut self.plots,
         ));
         self.apply(arrived);
+        let t = now_ms();
         self.lab.frame(f64::from(ctx.input(|i| i.stable_dt)));
+        status::record_time("lab_frame", now_ms() - t);
+        status::record_time("lab_walker", self.lab.res.frame_ms[0]);
+        status::record_time("lab_jobs", self.lab.res.frame_ms[1]);
         let asked = self.draw_ui(ui);
         self.apply(asked);
         self.lab.res.frames.work_done(frame_start, now_ms());

@@ -28,6 +28,8 @@ pub struct Resources {
     /// The page shows the phase portrait or the return map (set each frame
     /// by the shell): the cycle and the attractor are kept up to date.
     pub cycle_shown: bool,
+    /// The last frame's walker and fit/learning work, ms (for diagnostics).
+    pub frame_ms: [f64; 2],
 }
 
 impl Resources {
@@ -47,6 +49,7 @@ impl Resources {
             frames: FrameStats::default(),
             drawn: Drawn::default(),
             cycle_shown: false,
+            frame_ms: [0.0; 2],
         };
         (res, error)
     }

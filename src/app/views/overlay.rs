@@ -1,8 +1,10 @@
-//! What the phase plot draws for a policy: τ(q) arrows on a grid, ψ contour
-//! segments (PF form) and the RBF centres. Computed once per policy from the
-//! core ([`Controller::torque`], [`Policy::potential`]) and cached: a frame
-//! only compares the policy with the cached one.
+//! What the plots draw for a policy: τ(q) arrows on a grid, ψ contour
+//! segments (PF form), the RBF centres, and the PF energy budget. Computed
+//! from the core ([`Controller::torque`], [`Policy::potential`],
+//! [`PfBudgetScan`]) and cached; the budget, up to tens of thousands of ψ
+//! evaluations, is scanned a slice per frame so no frame waits for it.
 
+use crate::control::pf_budget::PfBudgetScan;
 use crate::control::{Policy, PolicyForm};
 use crate::math::contour::{self, Grid, Segment};
 use crate::model::State;
@@ -34,8 +36,6 @@ pub struct Overlay {
     pub max_torque: f64,
     /// ψ sampled on the contour grid, for the heatmap (PF form only), J.
     pub psi: Option<Grid>,
-    /// `pf_budget` = max ψ − min ψ over the supports (PF form only), J.
-    pub pf_budget: Option<f64>,
 }
 
 impl Overlay {
@@ -98,9 +98,6 @@ impl Overlay {
             radius: policy.basis().radius(),
             max_torque,
             psi,
-            pf_budget: policy
-                .pf_budget([State::THESIS_X0.theta, State::THESIS_X0.phi], 40)
-                .map(|(budget, _)| budget),
         }
     }
 }
@@ -108,12 +105,20 @@ impl Overlay {
 /// While the policy keeps changing (learning), the overlay is rebuilt at
 /// most this often, ms; a still policy is drawn as it is at once.
 const REBUILD_EVERY_MS: f64 = 500.0;
+/// `pf_budget`'s grid per support radius for a still policy (the Table 1 reading).
+const PRECISE_BUDGET: usize = 40;
+/// Its grid while the policy changes: 16× fewer ψ evaluations.
+const QUICK_BUDGET: usize = 10;
+/// A policy unchanged this long, ms, gets the precise budget.
+const STILL_MS: f64 = 1000.0;
+/// ψ evaluations of the budget scan per frame.
+const BUDGET_POINTS_PER_FRAME: usize = 4096;
 
 /// What an overlay was computed for: the policy's form and weights, its basis
 /// (by identity: copies share it) and the plot's box.
 #[derive(Clone, Debug, PartialEq)]
 struct Key {
-    form: crate::control::PolicyForm,
+    form: PolicyForm,
     weights: Vec<f64>,
     basis: usize,
     lo: [f64; 2],
@@ -131,28 +136,45 @@ impl Key {
         }
     }
 
+    fn same_basis(&self, policy: &Policy) -> bool {
+        self.form == policy.form() && self.basis == std::ptr::from_ref(policy.basis()) as usize
+    }
+
     fn matches(&self, policy: &Policy, lo: [f64; 2], hi: [f64; 2]) -> bool {
-        self.form == policy.form()
-            && self.basis == std::ptr::from_ref(policy.basis()) as usize
+        self.same_basis(policy)
             && self.lo == lo
             && self.hi == hi
             && self.weights == policy.weights()
     }
 }
 
+/// The PF budget of the cached policy: its scan, or the value once done.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Budget {
+    /// Not a potential field.
+    None,
+    /// Being scanned: the fraction done.
+    Scanning(f32),
+    /// max ψ − min ψ, J.
+    Done(f64),
+}
+
 /// The overlay of the last policy seen: rebuilt when the policy changes,
 /// but while it changes every few milliseconds (learning), at most every
-/// [`REBUILD_EVERY_MS`].
+/// [`REBUILD_EVERY_MS`]; its budget scanned in slices, quickly while the
+/// policy changes and precisely once it is still.
 #[derive(Debug, Default)]
 pub struct OverlayCache {
     key: Option<Key>,
     overlay: Option<Overlay>,
     built_ms: f64,
+    scan: Option<(PfBudgetScan, bool)>,
+    budget: Option<f64>,
 }
 
 impl OverlayCache {
     /// The overlay of `policy` over `lo`..`hi` (`None` without a policy) at
-    /// time `now_ms`.
+    /// time `now_ms`; advances the budget's scan by one slice.
     pub fn get(
         &mut self,
         policy: Option<&Policy>,
@@ -161,23 +183,63 @@ impl OverlayCache {
         now_ms: f64,
     ) -> Option<&Overlay> {
         let Some(policy) = policy else {
-            self.key = None;
-            self.overlay = None;
+            *self = Self::default();
             return None;
         };
-        let key = self.key.as_ref();
-        let fresh = key.is_some_and(|k| k.matches(policy, lo, hi));
+        let fresh = self.key.as_ref().is_some_and(|k| k.matches(policy, lo, hi));
+        let age = (now_ms - self.built_ms).abs();
         // The same basis with other weights: a recent overlay stands in for a while.
-        let recent = key.is_some_and(|k| {
-            k.form == policy.form()
-                && k.basis == std::ptr::from_ref(policy.basis()) as usize
-                && (now_ms - self.built_ms).abs() < REBUILD_EVERY_MS
-        });
+        let recent =
+            self.key.as_ref().is_some_and(|k| k.same_basis(policy)) && age < REBUILD_EVERY_MS;
         if !fresh && !recent {
+            // A policy that changed twice within 2 STILL_MS is being learned.
+            let changing = self.overlay.is_some() && age < 2.0 * STILL_MS;
+            let resolution = if changing {
+                QUICK_BUDGET
+            } else {
+                PRECISE_BUDGET
+            };
             self.overlay = Some(Overlay::compute(policy, lo, hi));
             self.key = Some(Key::of(policy, lo, hi));
             self.built_ms = now_ms;
+            self.scan = PfBudgetScan::new(policy, resolution).map(|s| (s, !changing));
+            self.budget = None;
+        } else if fresh
+            && age >= STILL_MS
+            && self.scan.as_ref().is_some_and(|(_, precise)| !precise)
+        {
+            self.scan = PfBudgetScan::new(policy, PRECISE_BUDGET).map(|s| (s, true));
+        }
+        if fresh {
+            self.advance_budget(policy);
         }
         self.overlay.as_ref()
+    }
+
+    fn advance_budget(&mut self, policy: &Policy) {
+        let Some((scan, precise)) = &mut self.scan else {
+            return;
+        };
+        if scan.advance(policy, BUDGET_POINTS_PER_FRAME) {
+            let q0 = [State::THESIS_X0.theta, State::THESIS_X0.phi];
+            self.budget = scan.result(policy, q0).map(|(b, _)| b);
+            if *precise {
+                self.scan = None;
+            }
+        }
+    }
+
+    /// The cached policy's PF budget.
+    pub fn budget(&self, policy: Option<&Policy>) -> Budget {
+        match (policy, &self.scan, self.budget) {
+            (None, _, _) => Budget::None,
+            (Some(p), _, _) if p.form() != PolicyForm::Pf => Budget::None,
+            (_, _, Some(b)) => Budget::Done(b),
+            (Some(p), Some((scan, _)), None) => {
+                let (done, total) = scan.progress(p);
+                Budget::Scanning(done as f32 / total.max(1) as f32)
+            }
+            (Some(_), None, None) => Budget::Scanning(0.0),
+        }
     }
 }

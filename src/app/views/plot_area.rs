@@ -96,10 +96,8 @@ impl PlotArea {
             Plot::Energy => {
                 let (lo, hi) = phase_range(&lab.res.reference_path);
                 let now = (lab.res.clock)();
-                let budget = self
-                    .overlay
-                    .get(s.walker.policy(), lo, hi, now)
-                    .and_then(|o| o.pf_budget);
+                self.overlay.get(s.walker.policy(), lo, hi, now);
+                let budget = self.overlay.budget(s.walker.policy());
                 plots::energy_plot_ui(ui, &s.walker, budget, height);
             }
             Plot::Torque => plots::torque_plot_ui(ui, &s.walker, height),

@@ -6,6 +6,7 @@ use egui::{Color32, RichText, TextStyle, Ui};
 use egui_plot::{FilledArea, Line, LineStyle, Plot, PlotPoints, VLine};
 
 use super::help;
+use super::overlay::Budget;
 pub use super::plot_key::{KeyEntry, Mark, key_row_ui, tick_label};
 use crate::app::jobs::CurvePoint;
 use crate::app::walker::WalkerSim;
@@ -52,7 +53,7 @@ fn fact_ui(ui: &mut Ui, text: String, hover: &str) {
 
 /// V, T and E over the current stride, with the stride's work and
 /// `energy_max` and the policy's `pf_budget` underneath, one line each.
-pub fn energy_plot_ui(ui: &mut Ui, sim: &WalkerSim, pf_budget: Option<f64>, height: f32) {
+pub fn energy_plot_ui(ui: &mut Ui, sim: &WalkerSim, pf_budget: Budget, height: f32) {
     // V ≈ m_h g L dwarfs T, so V and E are drawn relative to the stride's start E₀.
     let e0 = sim
         .stride()
@@ -113,8 +114,12 @@ pub fn energy_plot_ui(ui: &mut Ui, sim: &WalkerSim, pf_budget: Option<f64>, heig
     fact_ui(
         ui,
         format!(
-            "pf_budget {} J: the most work ψ can do, max ψ − min ψ",
-            fmt(pf_budget)
+            "pf_budget {}: the most work ψ can do, max ψ − min ψ",
+            match pf_budget {
+                Budget::None => "–".to_owned(),
+                Budget::Scanning(f) => format!("(computing, {:.0} %)", 100.0 * f),
+                Budget::Done(b) => format!("{b:.4} J"),
+            }
         ),
         "pf_budget: max ψ − min ψ over the RBF supports, the most work the potential \
          field can ever do along any path: the energy bound a PF promises (Section 2.2). \

@@ -81,7 +81,7 @@ pub fn run(a: &FitArgs, out: &mut Out) -> CliResult {
         fit_policy(&data, &params, a.param, &settings).map_err(|e| e.to_string())?;
     let seconds = t0.elapsed().as_secs_f64();
     let q0 = [State::THESIS_X0.theta, State::THESIS_X0.phi];
-    let budget = report.policy.pf_budget(q0, 40);
+    let budget = limit_cycle_lab::control::pf_budget::pf_budget(&report.policy, q0, 40);
     if let Some(path) = &a.out {
         let file = PolicyFile::new(
             &report.policy,
