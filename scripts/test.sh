@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Sets up what the tests need (skipping what is already there) and runs every test:
 # formatting, clippy (native and wasm32), the native test suite, the examples,
-# the core's golden determinism test compiled to wasm32 and run in Node, the
-# headless browser tests (wasm-pack: wasm32 in Chromium), and the end-to-end
+# the headless browser tests (wasm-pack: wasm32 in Chromium, with the core's
+# golden determinism hashes), and the end-to-end
 # test of the built app. Each step's time is printed after it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,8 +34,8 @@ cargo fmt --all -- --check
 step "clippy (native, all targets)"
 cargo clippy --all-targets -- -D warnings
 
-step "clippy (wasm32: core and app)"
-cargo clippy --target wasm32-unknown-unknown --lib -- -D warnings
+step "clippy (wasm32, all targets: core, app and the browser tests)"
+cargo clippy --target wasm32-unknown-unknown --all-targets -- -D warnings
 
 step "core builds and tests without the app (cargo test --no-default-features)"
 cargo test --no-default-features
@@ -54,9 +54,6 @@ for example in "${EXAMPLES[@]}"; do
     fi
 done
 
-step "golden determinism on wasm32 (Node)"
-cargo test --target wasm32-unknown-unknown --no-default-features --test golden
-
 step "browser tools (wasm-pack, trunk, wasm-opt, playwright-core, chromium)"
 ensure_wasm_pack
 ensure_web_tools
@@ -68,7 +65,8 @@ ensure_chromium
 # build short, and its optimised code keeps the app's learning test quick; as
 # its own profile it has its own target directory, so it and trunk's release
 # build (the next step) do not rebuild each other's crate. The golden hashes
-# do not depend on the profile.
+# do not depend on the profile. The browser binary includes tests/golden.rs,
+# so the golden hashes are checked on wasm32 here, against the native pins.
 step "headless browser tests (wasm-pack, wasm32 in Chromium): golden hashes, app start and learning"
 CARGO_PROFILE_WASM_TEST_INHERITS=release CARGO_PROFILE_WASM_TEST_LTO=false \
     CARGO_PROFILE_WASM_TEST_CODEGEN_UNITS=16 WASM_BINDGEN_TEST_TIMEOUT=600 \

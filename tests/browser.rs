@@ -99,11 +99,13 @@ async fn app_starts_on_a_canvas_and_a_learning_iteration_advances() {
     assert_eq!(ready["error"], Value::Null, "status {ready}");
     let steps0 = {
         let app = runner.app_mut::<App>().expect("the runner holds our App");
-        app.walker().steps()
+        app.lab().state.walker.steps()
     };
 
     // `learn` fits a policy first (there is none yet), then runs PoWER.
-    assert_eq!(lcl_command(r#"{"action":"learn"}"#), "ok");
+    // A fresh page opens on the lessons; learning is a lab task.
+    assert_eq!(lcl_command(r#"{"set":{"mode":"lab"}}"#.into()), "ok");
+    assert_eq!(lcl_command(r#"{"action":"learn"}"#.into()), "ok");
     let learning = wait_for("learning starts", 60_000.0, |s| s["learning"] == true).await;
     assert_ne!(learning["param"], "passive", "status {learning}");
     let advanced = wait_for("one PoWER iteration", 120_000.0, |s| {
@@ -121,18 +123,19 @@ async fn app_starts_on_a_canvas_and_a_learning_iteration_advances() {
     // The walker animation ran meanwhile.
     let app = runner.app_mut::<App>().expect("the runner holds our App");
     assert!(
-        app.walker().steps() > steps0 || app.walker().time() > 0.0,
+        app.lab().state.walker.steps() > steps0 || app.lab().state.walker.time() > 0.0,
         "the walker did not move"
     );
     drop(app);
-    assert_eq!(lcl_command(r#"{"action":"pause"}"#), "ok");
+    assert_eq!(lcl_command(r#"{"action":"pause"}"#.into()), "ok");
     runner.destroy();
 }
 
 #[wasm_bindgen_test]
 fn the_worker_exports_run_a_split_batch_like_one_power() {
+    use limit_cycle_lab::app::jobs::WorkerMessage;
     use limit_cycle_lab::app::{
-        WorkerMessage, lcl_worker_compute, lcl_worker_receive, lcl_worker_setup, lcl_worker_target,
+        lcl_worker_compute, lcl_worker_receive, lcl_worker_setup, lcl_worker_target,
     };
     use limit_cycle_lab::control::rbf::RbfBasis;
     use limit_cycle_lab::control::{Policy, PolicyForm};
