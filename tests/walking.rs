@@ -288,3 +288,48 @@ fn an_integrator_fall_reports_the_last_state_reached() {
     assert_eq!(f.time, 0.0);
     assert!(f.state.is_finite() && f.state != State::from_array([0.0; 4]));
 }
+
+#[test]
+fn the_search_computes_one_stride_per_call_and_can_be_resumed_from_a_copy() {
+    use limit_cycle_lab::gait::{FixedPointSearch, find_fixed_point, stride_map_jacobian};
+    let model = Swm::reference();
+    let options = StepOptions::default();
+    let whole = find_fixed_point(&model, &Passive, State::THESIS_X0, &options).expect("gait");
+    let mut search = FixedPointSearch::new(&model, State::THESIS_X0, &options);
+    let mut copy = None;
+    let mut calls = 0;
+    let result = loop {
+        calls += 1;
+        if calls == 5 {
+            copy = Some(search.clone());
+        }
+        if let Some(r) = search.next_stride(&model, &Passive, &options) {
+            break r.expect("gait");
+        }
+    };
+    assert_eq!(result, whole);
+    assert_eq!(
+        search.strides(),
+        calls,
+        "one stride map evaluation per call"
+    );
+    // P(x0), 6 for each Newton Jacobian and at least one damped step, 6 for
+    // the Jacobian at x*, and the step from x*.
+    assert!(calls >= 1 + 7 * whole.iterations + 7, "{calls} calls");
+    let mut copy = copy.expect("more than five strides");
+    let resumed = loop {
+        if let Some(r) = copy.next_stride(&model, &Passive, &options) {
+            break r.expect("gait");
+        }
+    };
+    assert_eq!(resumed, whole);
+    // The eigenvalues come from the Jacobian at x*.
+    let x = [
+        whole.state.theta,
+        whole.state.theta_dot,
+        whole.state.phi_dot,
+    ];
+    let jac = stride_map_jacobian(&model, &Passive, x, &options).expect("jacobian");
+    let lambda = limit_cycle_lab::linalg::eigenvalues_3x3(&jac);
+    assert_eq!(lambda, whole.eigenvalues);
+}

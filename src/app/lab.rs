@@ -219,7 +219,7 @@ impl Lab {
         res.frame_ms = [t1 - t0, t2 - t1];
         lessons::scan_frame(s, res);
         s.gait.work();
-        lessons::refresh_cycle(s, &self.lessons, res.cycle_shown);
+        lessons::refresh_cycle(s, &self.lessons, res.cycle_shown, clock);
         lessons::keep_walking(s, &self.lessons);
         lessons::observe(&mut self.lessons, &self.state);
     }
@@ -232,6 +232,8 @@ impl Lab {
             || s.learning.job.as_ref().is_some_and(|l| l.is_busy())
             || s.gait.bifurcation.as_ref().is_some_and(|b| b.is_running())
             || s.scan.is_some()
+            || s.cycle.is_working()
+            || s.attractor.is_working()
     }
 
     /// The share link of the current settings: the open lesson in lessons

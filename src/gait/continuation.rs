@@ -5,7 +5,8 @@
 //! unstable short-period branch (NOTES.md "Which gait").
 
 use crate::gait::GaitError;
-use crate::gait::fixed_point::{FixedPoint, find_fixed_point};
+use crate::gait::fixed_point::FixedPoint;
+use crate::gait::search::find_fixed_point;
 use crate::math;
 use crate::model::{State, Swm, SwmParams};
 use crate::sim::{Passive, StepOptions, walk};

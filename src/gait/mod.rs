@@ -8,10 +8,12 @@ mod continuation;
 mod error;
 mod fixed_point;
 mod robustness;
+mod search;
 mod stride_map;
 
 pub use continuation::{GaitTracker, passive_gait};
 pub use error::GaitError;
-pub use fixed_point::{FixedPoint, find_fixed_point};
+pub use fixed_point::FixedPoint;
 pub use robustness::{Robustness, RobustnessError, robustness};
+pub use search::{FixedPointSearch, find_fixed_point};
 pub use stride_map::{stride_map, stride_map_jacobian};

@@ -1,30 +1,20 @@
 //! The period-one gait at the walker's model, for the phase portrait and the
 //! return map: the fixed point x* = P(x*) of the stride map (Garcia et al.
-//! 1998; thesis Section 5.3) and one step sampled from it, closed by its heel
-//! strike. Passive: the long-period gait by continuation
-//! ([`crate::gait::passive_gait`], NOTES.md "Which gait"); with a policy,
-//! Newton ([`crate::gait::find_fixed_point`]) from the state after walking 10
-//! steps from x0, as the thesis does: at the thesis tolerances, as the walker
-//! on screen, and again at tight ones where that fails (a PF on flat ground
-//! jitters by ~10⁻³ rad per stride at the thesis', too rough for Newton; see
-//! `lcl bench`). Cached: recomputed only when the model or the policy (form
-//! and weights) changes.
+//! 1998; thesis Section 5.3, found by [`super::PeriodOneSearch`]) and one
+//! step sampled from it, closed by its heel strike. Cached: recomputed only
+//! when the model or the policy (form and weights) changes, a few strides
+//! per frame within the frame's budget.
 
-use crate::control::{Policy, PolicyForm};
-use crate::gait::{FixedPoint, find_fixed_point, passive_gait};
-use crate::integrate::Tolerances;
-use crate::model::{State, Swm, SwmParams};
+use super::period_one::{PeriodOneSearch, period_one};
+use super::refresh::{CacheKey, Refresh};
+use super::work_budget::WorkBudget;
+use crate::control::Policy;
+use crate::gait::FixedPoint;
+use crate::model::{State, Swm};
 use crate::sim::{self, Controller, Passive, Sample, StepOptions, StepOutcome};
 
 /// Sample interval of the cycle's drawn orbit, s.
 pub const ORBIT_SAMPLE_DT: f64 = 0.01;
-/// Steps walked from x0 under a policy before Newton starts.
-const SETTLE_STEPS: usize = 10;
-/// Calls between two computations of a cache (1/3 s at 60 frames/s).
-pub const REFRESH_CALLS: usize = 20;
-/// Calls without a change after which the model and policy count as settled
-/// (2 s at 60 frames/s; PoWER in the page changes the policy far more often).
-pub const SETTLE_CALLS: usize = 120;
 
 /// The period-one gait and one step of it.
 #[derive(Clone, Debug, PartialEq)]
@@ -55,6 +45,16 @@ impl Cycle {
         retry_tight: bool,
     ) -> Result<Self, String> {
         let (fixed_point, options) = period_one(model, policy, retry_tight)?;
+        Self::from_fixed_point(model, policy, fixed_point, options)
+    }
+
+    /// The cycle through `fixed_point`, found with `options`: its step sampled.
+    pub fn from_fixed_point(
+        model: &Swm,
+        policy: Option<&Policy>,
+        fixed_point: FixedPoint,
+        options: StepOptions,
+    ) -> Result<Self, String> {
         let controller: &dyn Controller = match policy {
             Some(p) => p,
             None => &Passive,
@@ -84,120 +84,13 @@ impl Cycle {
     }
 }
 
-/// The period-one fixed point of `model` under `policy` and the step options
-/// it was found with (see the module doc), or why there is none (Newton
-/// fails, or the walker falls). `retry_tight`: under a policy, retry at
-/// tight tolerances when Newton fails at the thesis'.
-pub fn period_one(
-    model: &Swm,
-    policy: Option<&Policy>,
-    retry_tight: bool,
-) -> Result<(FixedPoint, StepOptions), String> {
-    let thesis = StepOptions::default();
-    let Some(policy) = policy else {
-        let fp = passive_gait(*model.params(), thesis).map_err(|e| e.to_string())?;
-        return Ok((fp, thesis));
-    };
-    let settle = sim::walk(model, policy, State::THESIS_X0, SETTLE_STEPS, 0.0, &thesis)
-        .map_err(|e| e.to_string())?;
-    let guess = settle.final_state().unwrap_or(State::THESIS_X0);
-    match find_fixed_point(model, policy, guess, &thesis) {
-        Ok(fp) => Ok((fp, thesis)),
-        Err(e) if !retry_tight => Err(e.to_string()),
-        Err(_) => {
-            let tight = StepOptions::with_tolerances(Tolerances::TIGHT);
-            let fp = find_fixed_point(model, policy, guess, &tight).map_err(|e| e.to_string())?;
-            Ok((fp, tight))
-        }
-    }
-}
-
-/// What a cached result was computed for: compared every frame, cheaply.
-#[derive(Clone, Debug, PartialEq)]
-pub(super) struct CacheKey {
-    params: SwmParams,
-    /// Form, number of centres and weights of the policy; `None` passive.
-    policy: Option<(PolicyForm, usize, Vec<f64>)>,
-}
-
-impl CacheKey {
-    /// True when `model` and `policy` are what this key was made of.
-    fn matches(&self, model: &Swm, policy: Option<&Policy>) -> bool {
-        *model.params() == self.params
-            && match (&self.policy, policy) {
-                (None, None) => true,
-                (Some((form, n, w)), Some(p)) => {
-                    *form == p.form() && *n == p.basis().len() && w[..] == *p.weights()
-                }
-                _ => false,
-            }
-    }
-
-    fn of(model: &Swm, policy: Option<&Policy>) -> Self {
-        Self {
-            params: *model.params(),
-            policy: policy.map(|p| (p.form(), p.basis().len(), p.weights().to_vec())),
-        }
-    }
-}
-
-/// When a cache recomputes: on a change of the model or policy, at most once
-/// every [`REFRESH_CALLS`] calls (a slider drag or PoWER, which updates the
-/// policy every frame or two, costs a computation a few times a second).
-#[derive(Debug, Default)]
-pub(super) struct Refresh {
-    asked: Option<CacheKey>,
-    /// The result belongs to `asked`.
-    fresh: bool,
-    since_compute: usize,
-    unchanged: usize,
-    computations: usize,
-}
-
-impl Refresh {
-    /// Notes a call for `model` and `policy`; `Some(settled)` when a
-    /// computation is due, `settled` when they have not changed for
-    /// [`SETTLE_CALLS`] calls (or nothing was computed yet).
-    pub(super) fn due(&mut self, model: &Swm, policy: Option<&Policy>) -> Option<bool> {
-        self.since_compute = self.since_compute.saturating_add(1);
-        if self
-            .asked
-            .as_ref()
-            .is_some_and(|k| k.matches(model, policy))
-        {
-            self.unchanged = self.unchanged.saturating_add(1);
-        } else {
-            self.asked = Some(CacheKey::of(model, policy));
-            self.fresh = false;
-            self.unchanged = 0;
-        }
-        let first = self.computations == 0;
-        (!self.fresh && (first || self.since_compute >= REFRESH_CALLS))
-            .then_some(first || self.unchanged >= SETTLE_CALLS)
-    }
-
-    /// A computation ran; `stored` when its result now belongs to the key.
-    pub(super) fn computed(&mut self, stored: bool) {
-        self.since_compute = 0;
-        self.computations += 1;
-        self.fresh = stored;
-    }
-
-    /// True when the result belongs to the last model and policy asked for.
-    pub(super) fn is_current(&self) -> bool {
-        self.fresh
-    }
-
-    pub(super) fn computations(&self) -> usize {
-        self.computations
-    }
-}
-
 /// The cycle of the last model and policy asked for.
 #[derive(Debug, Default)]
 pub struct CycleCache {
     refresh: Refresh,
     result: Option<Result<Cycle, String>>,
+    /// The computation under way, for the key it was started for.
+    work: Option<(CacheKey, bool, PeriodOneSearch)>,
 }
 
 impl CycleCache {
@@ -208,16 +101,46 @@ impl CycleCache {
     /// waits until the policy has not changed for [`SETTLE_CALLS`] calls.
     /// An unstable cycle is returned too: `fixed_point.stable()` tells.
     pub fn get(&mut self, model: &Swm, policy: Option<&Policy>) -> Option<&Cycle> {
-        if let Some(settled) = self.refresh.due(model, policy) {
-            let result = Cycle::compute_with(model, policy, settled);
+        self.get_within(model, policy, &WorkBudget::UNLIMITED)
+    }
+
+    /// As [`Self::get`], computing only until `budget` runs out (at least
+    /// one stride): a computation goes on over later calls, for the model
+    /// and policy it started with, and its result then counts as current
+    /// only if they have not changed since.
+    pub fn get_within(
+        &mut self,
+        model: &Swm,
+        policy: Option<&Policy>,
+        budget: &WorkBudget,
+    ) -> Option<&Cycle> {
+        let due = self.refresh.due(model, policy);
+        if let (None, Some(settled)) = (&self.work, due) {
+            let search = PeriodOneSearch::new(model, policy, settled);
+            self.work = Some((CacheKey::of(model, policy), settled, search));
+        }
+        if let Some((key, settled, search)) = &mut self.work
+            && let Some(found) = search.run(budget)
+        {
+            let result = found.and_then(|(fp, options)| {
+                Cycle::from_fixed_point(search.model(), search.policy(), fp, options)
+            });
             // A quick failure under a changing policy keeps the last cycle.
-            let keep = result.is_err() && !settled && policy.is_some() && self.result.is_some();
+            let keep = result.is_err() && !*settled && search.policy().is_some();
+            let keep = keep && self.result.is_some();
+            let current = self.refresh.is_asked(key);
             if !keep {
                 self.result = Some(result);
             }
-            self.refresh.computed(!keep);
+            self.refresh.computed(!keep && current);
+            self.work = None;
         }
         self.result.as_ref()?.as_ref().ok()
+    }
+
+    /// True while a computation is under way.
+    pub fn is_working(&self) -> bool {
+        self.work.is_some()
     }
 
     /// The last result, without computing anything.

@@ -4,27 +4,35 @@
 //! gait analysis with its bifurcation diagram ([`GaitJob`]).
 
 mod attractor;
+mod attractor_cache;
+mod attractor_search;
 mod cycle;
 mod fit_job;
 mod frame_budget;
 mod gait_job;
 mod learn_job;
+mod period_one;
+mod refresh;
 mod remote;
 mod scan_job;
 mod trial;
 mod trials;
+mod work_budget;
 mod worker_link;
 
-pub use attractor::{
-    Attractor, AttractorCache, MAX_TRANSIENT, PERIOD_TOLERANCE, PERIODS, period_of,
-};
-pub use cycle::{Cycle, CycleCache, ORBIT_SAMPLE_DT, REFRESH_CALLS, SETTLE_CALLS, period_one};
+pub use attractor::{Attractor, MAX_TRANSIENT, PERIOD_TOLERANCE, PERIODS, period_of};
+pub use attractor_cache::AttractorCache;
+pub use attractor_search::AttractorSearch;
+pub use cycle::{Cycle, CycleCache, ORBIT_SAMPLE_DT};
 pub use fit_job::{FitJob, FitStep, PROGRESS_TOTAL};
 pub use frame_budget::{FAST_BUDGET_MS, FAST_MAX_BUDGET_MS, FRAME_BUDGET_MS, FrameBudget};
 pub use gait_job::{
     BIFURCATION_RECORDED, BIFURCATION_TRANSIENT, Bifurcation, GaitAnalysis, GaitJob, slope_count,
 };
 pub use learn_job::LearnJob;
+pub use period_one::{PeriodOneSearch, period_one};
+pub use refresh::{REFRESH_CALLS, SETTLE_CALLS};
 pub use scan_job::ScanJob;
 pub use trial::CurvePoint;
+pub use work_budget::WorkBudget;
 pub use worker_link::{Incoming, MAX_WORKERS, WorkerLink, WorkerMessage};

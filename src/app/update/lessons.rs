@@ -2,10 +2,13 @@
 //! evidence for its task each frame, and starting the walker from a chosen
 //! state or scanning the basin for the lesson on Fig. 2.
 
-use crate::app::jobs::ScanJob;
+use crate::app::jobs::{ScanJob, WorkBudget};
 use crate::app::lessons::{Lesson, LessonState, Mode, Start, progress::Observation};
 use crate::app::state::{Action, AppState, Resources, WalkerView, case_of};
 use crate::model::State;
+
+/// The cycle's and the attractor's work per frame, ms.
+pub const CYCLE_BUDGET_MS: f64 = 2.0;
 
 /// The actions that set up `lesson`, given the state now: its model, its
 /// controller, how the walker is drawn, and the walker playing from x0.
@@ -72,16 +75,19 @@ pub fn scan_frame(s: &mut AppState, res: &mut Resources) {
 
 /// Keeps the cycle and the attractor up to date while a picture shows them
 /// or the open lesson's task needs them (the limit cycle, stability and
-/// basin lessons); otherwise they cost nothing.
-pub fn refresh_cycle(s: &mut AppState, lessons: &LessonState, shown: bool) {
+/// basin lessons); otherwise they cost nothing. Their strides stop after
+/// [`CYCLE_BUDGET_MS`] on `clock` (at least one stride each), and go on next
+/// frame.
+pub fn refresh_cycle(s: &mut AppState, lessons: &LessonState, shown: bool, clock: fn() -> f64) {
     let task_needs = lessons.mode == Mode::Lessons && (1..=3).contains(&lessons.index);
     if !(shown || task_needs) {
         return;
     }
     let (model, policy) = (*s.walker.model(), s.walker.policy());
-    s.cycle.get(&model, policy);
+    let budget = WorkBudget::from_now(clock, CYCLE_BUDGET_MS);
+    s.cycle.get_within(&model, policy, &budget);
     if shown || lessons.index == 2 {
-        s.attractor.get(&model, policy);
+        s.attractor.get_within(&model, policy, &budget);
     }
 }
 
