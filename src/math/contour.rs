@@ -33,25 +33,11 @@ impl Grid {
         ny: usize,
         f: impl Fn([f64; 2]) -> Option<f64>,
     ) -> Self {
-        let (nx, ny) = (nx.max(2), ny.max(2));
-        let step = [
-            (hi[0] - lo[0]) / (nx - 1) as f64,
-            (hi[1] - lo[1]) / (ny - 1) as f64,
-        ];
-        let mut values = Vec::with_capacity(nx * ny);
-        for j in 0..ny {
-            for i in 0..nx {
-                let q = [lo[0] + i as f64 * step[0], lo[1] + j as f64 * step[1]];
-                values.push(f(q).filter(|v| v.is_finite()).unwrap_or(f64::NAN));
-            }
+        let mut sampler = GridSampler::new(lo, hi, nx, ny);
+        while let Some(q) = sampler.next_node() {
+            sampler.push(f(q));
         }
-        Self {
-            origin: lo,
-            step,
-            nx,
-            ny,
-            values,
-        }
+        sampler.finish()
     }
 
     fn at(&self, i: usize, j: usize) -> f64 {
@@ -77,6 +63,53 @@ impl Grid {
                 None => Some((v, v)),
                 Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
             })
+    }
+}
+
+/// A [`Grid`] sampled a node at a time, row by row, so that a caller with
+/// a time budget can spread an expensive field over several calls.
+#[derive(Clone, Debug)]
+pub struct GridSampler {
+    grid: Grid,
+}
+
+impl GridSampler {
+    /// An empty `nx` × `ny` grid from `lo` to `hi` (at least 2 × 2).
+    pub fn new(lo: [f64; 2], hi: [f64; 2], nx: usize, ny: usize) -> Self {
+        let (nx, ny) = (nx.max(2), ny.max(2));
+        let step = [
+            (hi[0] - lo[0]) / (nx - 1) as f64,
+            (hi[1] - lo[1]) / (ny - 1) as f64,
+        ];
+        Self {
+            grid: Grid {
+                origin: lo,
+                step,
+                nx,
+                ny,
+                values: Vec::with_capacity(nx * ny),
+            },
+        }
+    }
+
+    /// The next node to sample, or `None` when every node has its value.
+    pub fn next_node(&self) -> Option<[f64; 2]> {
+        let g = &self.grid;
+        let k = g.values.len();
+        (k < g.nx * g.ny).then(|| g.point(k % g.nx, k / g.nx))
+    }
+
+    /// The next node's value (NaN for `None` or a non-finite value).
+    pub fn push(&mut self, value: Option<f64>) {
+        let v = value.filter(|v| v.is_finite()).unwrap_or(f64::NAN);
+        self.grid.values.push(v);
+    }
+
+    /// The grid (NaN at nodes not sampled).
+    pub fn finish(mut self) -> Grid {
+        let n = self.grid.nx * self.grid.ny;
+        self.grid.values.resize(n, f64::NAN);
+        self.grid
     }
 }
 

@@ -9,6 +9,7 @@ mod basin_plot;
 mod bifurcation_plot;
 mod help;
 mod overlay;
+mod overlay_cache;
 mod phase_plot;
 mod plot_area;
 mod plot_key;

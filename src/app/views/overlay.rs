@@ -1,13 +1,12 @@
 //! What the plots draw for a policy: τ(q) arrows on a grid, ψ contour
-//! segments (PF form), the RBF centres, and the PF energy budget. Computed
-//! from the core ([`Controller::torque`], [`Policy::potential`],
-//! [`PfBudgetScan`]) and cached; the budget, up to tens of thousands of ψ
-//! evaluations, is scanned a slice per frame so no frame waits for it.
+//! segments (PF form) and the RBF centres, computed from the core
+//! ([`Controller::torque`], [`Policy::potential`]) a slice of grid nodes at
+//! a time ([`OverlayBuild`]), so that a policy of thousands of centres
+//! spreads its evaluations over frames instead of stalling one.
 
-use crate::control::pf_budget::PfBudgetScan;
+use crate::app::jobs::WorkBudget;
 use crate::control::{Policy, PolicyForm};
-use crate::math::contour::{self, Grid, Segment};
-use crate::model::State;
+use crate::math::contour::{self, Grid, GridSampler, Segment};
 use crate::sim::Controller;
 
 /// Arrow grid nodes per axis.
@@ -38,28 +37,93 @@ pub struct Overlay {
     pub psi: Option<Grid>,
 }
 
-impl Overlay {
-    /// Computes the overlay of `policy` over the box `lo`..`hi`.
-    pub fn compute(policy: &Policy, lo: [f64; 2], hi: [f64; 2]) -> Self {
-        let n = ARROW_NODES;
-        let h = [(hi[0] - lo[0]) / n as f64, (hi[1] - lo[1]) / n as f64];
-        let mut origins = Vec::with_capacity(n * n);
-        let mut torques = Vec::with_capacity(n * n);
-        for j in 0..n {
-            for i in 0..n {
-                // Cell centres, so that no arrow starts on the plot border.
-                let q = [
-                    lo[0] + (i as f64 + 0.5) * h[0],
-                    lo[1] + (j as f64 + 0.5) * h[1],
-                ];
-                let t = policy.torque(q);
-                if t.iter().all(|x| x.is_finite()) {
-                    origins.push(q);
-                    torques.push(t);
-                }
+/// An overlay being computed for one policy and box: the arrow grid's
+/// nodes, then ψ's (PF form), then the contours.
+#[derive(Clone, Debug)]
+pub struct OverlayBuild {
+    policy: Policy,
+    lo: [f64; 2],
+    hi: [f64; 2],
+    origins: Vec<[f64; 2]>,
+    torques: Vec<[f64; 2]>,
+    /// Arrow nodes visited.
+    arrows: usize,
+    psi: Option<GridSampler>,
+}
+
+impl OverlayBuild {
+    /// A build of `policy`'s overlay over the box `lo`..`hi`.
+    pub fn new(policy: &Policy, lo: [f64; 2], hi: [f64; 2]) -> Self {
+        let pf = policy.form() == PolicyForm::Pf;
+        Self {
+            policy: policy.clone(),
+            lo,
+            hi,
+            origins: Vec::with_capacity(ARROW_NODES * ARROW_NODES),
+            torques: Vec::with_capacity(ARROW_NODES * ARROW_NODES),
+            arrows: 0,
+            psi: pf.then(|| GridSampler::new(lo, hi, CONTOUR_NODES, CONTOUR_NODES)),
+        }
+    }
+
+    /// The policy it is built for.
+    pub fn policy(&self) -> &Policy {
+        &self.policy
+    }
+
+    /// Evaluates grid nodes until `budget` runs out (at least one): the
+    /// overlay once every node is done.
+    pub fn run(&mut self, budget: &WorkBudget) -> Option<Overlay> {
+        loop {
+            if self.next_node() {
+                return Some(self.finish());
+            }
+            if !budget.has_time() {
+                return None;
             }
         }
-        let max_torque = torques
+    }
+
+    /// One node; true when none is left.
+    fn next_node(&mut self) -> bool {
+        let n = ARROW_NODES;
+        if self.arrows < n * n {
+            let (i, j) = (self.arrows % n, self.arrows / n);
+            self.arrows += 1;
+            let h = self.spacing();
+            // Cell centres, so that no arrow starts on the plot border.
+            let q = [
+                self.lo[0] + (i as f64 + 0.5) * h[0],
+                self.lo[1] + (j as f64 + 0.5) * h[1],
+            ];
+            let t = self.policy.torque(q);
+            if t.iter().all(|x| x.is_finite()) {
+                self.origins.push(q);
+                self.torques.push(t);
+            }
+            return false;
+        }
+        let Some(sampler) = &mut self.psi else {
+            return true;
+        };
+        match sampler.next_node() {
+            Some(q) => {
+                sampler.push(self.policy.potential(q));
+                sampler.next_node().is_none()
+            }
+            None => true,
+        }
+    }
+
+    fn spacing(&self) -> [f64; 2] {
+        let n = ARROW_NODES as f64;
+        [(self.hi[0] - self.lo[0]) / n, (self.hi[1] - self.lo[1]) / n]
+    }
+
+    fn finish(&mut self) -> Overlay {
+        let h = self.spacing();
+        let max_torque = self
+            .torques
             .iter()
             .map(|t| t[0].hypot(t[1]))
             .fold(0.0_f64, f64::max);
@@ -70,16 +134,13 @@ impl Overlay {
         } else {
             0.0
         };
-        let tips = origins
+        let tips = self
+            .origins
             .iter()
-            .zip(&torques)
+            .zip(&self.torques)
             .map(|(q, t)| [q[0] + t[0] * scale * h[0], q[1] + t[1] * scale * h[1]])
             .collect();
-        let psi = (policy.form() == PolicyForm::Pf).then(|| {
-            Grid::sample(lo, hi, CONTOUR_NODES, CONTOUR_NODES, |q| {
-                policy.potential(q)
-            })
-        });
+        let psi = self.psi.take().map(GridSampler::finish);
         let contours = match psi.as_ref().and_then(Grid::range) {
             Some((a, b)) if b > a => contour::levels(a, b, CONTOUR_LEVELS)
                 .into_iter()
@@ -90,156 +151,14 @@ impl Overlay {
                 .collect(),
             _ => Vec::new(),
         };
-        Self {
-            origins,
+        Overlay {
+            origins: std::mem::take(&mut self.origins),
             tips,
             contours,
-            centers: policy.basis().centers().to_vec(),
-            radius: policy.basis().radius(),
+            centers: self.policy.basis().centers().to_vec(),
+            radius: self.policy.basis().radius(),
             max_torque,
             psi,
-        }
-    }
-}
-
-/// While the policy keeps changing (learning), the overlay is rebuilt at
-/// most this often, ms; a still policy is drawn as it is at once.
-const REBUILD_EVERY_MS: f64 = 500.0;
-/// `pf_budget`'s grid per support radius for a still policy (the Table 1 reading).
-const PRECISE_BUDGET: usize = 40;
-/// Its grid while the policy changes: 16× fewer ψ evaluations.
-const QUICK_BUDGET: usize = 10;
-/// A policy unchanged this long, ms, gets the precise budget.
-const STILL_MS: f64 = 1000.0;
-/// ψ evaluations of the budget scan per frame.
-const BUDGET_POINTS_PER_FRAME: usize = 4096;
-
-/// What an overlay was computed for: the policy's form and weights, its basis
-/// (by identity: copies share it) and the plot's box.
-#[derive(Clone, Debug, PartialEq)]
-struct Key {
-    form: PolicyForm,
-    weights: Vec<f64>,
-    basis: usize,
-    lo: [f64; 2],
-    hi: [f64; 2],
-}
-
-impl Key {
-    fn of(policy: &Policy, lo: [f64; 2], hi: [f64; 2]) -> Self {
-        Self {
-            form: policy.form(),
-            weights: policy.weights().to_vec(),
-            basis: std::ptr::from_ref(policy.basis()) as usize,
-            lo,
-            hi,
-        }
-    }
-
-    fn same_basis(&self, policy: &Policy) -> bool {
-        self.form == policy.form() && self.basis == std::ptr::from_ref(policy.basis()) as usize
-    }
-
-    fn matches(&self, policy: &Policy, lo: [f64; 2], hi: [f64; 2]) -> bool {
-        self.same_basis(policy)
-            && self.lo == lo
-            && self.hi == hi
-            && self.weights == policy.weights()
-    }
-}
-
-/// The PF budget of the cached policy: its scan, or the value once done.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Budget {
-    /// Not a potential field.
-    None,
-    /// Being scanned: the fraction done.
-    Scanning(f32),
-    /// max ψ − min ψ, J.
-    Done(f64),
-}
-
-/// The overlay of the last policy seen: rebuilt when the policy changes,
-/// but while it changes every few milliseconds (learning), at most every
-/// [`REBUILD_EVERY_MS`]; its budget scanned in slices, quickly while the
-/// policy changes and precisely once it is still.
-#[derive(Debug, Default)]
-pub struct OverlayCache {
-    key: Option<Key>,
-    overlay: Option<Overlay>,
-    built_ms: f64,
-    scan: Option<(PfBudgetScan, bool)>,
-    budget: Option<f64>,
-}
-
-impl OverlayCache {
-    /// The overlay of `policy` over `lo`..`hi` (`None` without a policy) at
-    /// time `now_ms`; advances the budget's scan by one slice.
-    pub fn get(
-        &mut self,
-        policy: Option<&Policy>,
-        lo: [f64; 2],
-        hi: [f64; 2],
-        now_ms: f64,
-    ) -> Option<&Overlay> {
-        let Some(policy) = policy else {
-            *self = Self::default();
-            return None;
-        };
-        let fresh = self.key.as_ref().is_some_and(|k| k.matches(policy, lo, hi));
-        let age = (now_ms - self.built_ms).abs();
-        // The same basis with other weights: a recent overlay stands in for a while.
-        let recent =
-            self.key.as_ref().is_some_and(|k| k.same_basis(policy)) && age < REBUILD_EVERY_MS;
-        if !fresh && !recent {
-            // A policy that changed twice within 2 STILL_MS is being learned.
-            let changing = self.overlay.is_some() && age < 2.0 * STILL_MS;
-            let resolution = if changing {
-                QUICK_BUDGET
-            } else {
-                PRECISE_BUDGET
-            };
-            self.overlay = Some(Overlay::compute(policy, lo, hi));
-            self.key = Some(Key::of(policy, lo, hi));
-            self.built_ms = now_ms;
-            self.scan = PfBudgetScan::new(policy, resolution).map(|s| (s, !changing));
-            self.budget = None;
-        } else if fresh
-            && age >= STILL_MS
-            && self.scan.as_ref().is_some_and(|(_, precise)| !precise)
-        {
-            self.scan = PfBudgetScan::new(policy, PRECISE_BUDGET).map(|s| (s, true));
-        }
-        if fresh {
-            self.advance_budget(policy);
-        }
-        self.overlay.as_ref()
-    }
-
-    fn advance_budget(&mut self, policy: &Policy) {
-        let Some((scan, precise)) = &mut self.scan else {
-            return;
-        };
-        if scan.advance(policy, BUDGET_POINTS_PER_FRAME) {
-            let q0 = [State::THESIS_X0.theta, State::THESIS_X0.phi];
-            self.budget = scan.result(policy, q0).map(|(b, _)| b);
-            if *precise {
-                self.scan = None;
-            }
-        }
-    }
-
-    /// The cached policy's PF budget.
-    pub fn budget(&self, policy: Option<&Policy>) -> Budget {
-        match (policy, &self.scan, self.budget) {
-            (None, _, _) => Budget::None,
-            (Some(p), _, _) if p.form() != PolicyForm::Pf => Budget::None,
-            (_, _, Some(b)) => Budget::Done(b),
-            (Some(p), Some((scan, _)), None) => {
-                let (done, total) = scan.progress(p);
-                Budget::Scanning(done as f32 / total.max(1) as f32)
-            }
-            (Some(_), None, None) => Budget::Scanning(0.0),
         }
     }
 }

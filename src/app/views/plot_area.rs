@@ -6,7 +6,7 @@ use egui::Ui;
 
 use super::basin_plot::basin_plot_ui;
 use super::bifurcation_plot::bifurcation_plot_ui;
-use super::overlay::OverlayCache;
+use super::overlay_cache::OverlayCache;
 use super::phase_plot::{PhaseInputs, phase_plot_ui, phase_range};
 use super::plots::{self, CurveExtras};
 use super::portrait::{PortraitInputs, PortraitVar, portrait_ui};
@@ -95,8 +95,7 @@ impl PlotArea {
             Plot::Field => self.field_ui(ui, lab, height, actions, drawn),
             Plot::Energy => {
                 let (lo, hi) = phase_range(&lab.res.reference_path);
-                let now = (lab.res.clock)();
-                self.overlay.get(s.walker.policy(), lo, hi, now);
+                self.overlay.get(s.walker.policy(), lo, hi, lab.res.clock);
                 let budget = self.overlay.budget(s.walker.policy());
                 plots::energy_plot_ui(ui, &s.walker, budget, height);
             }
@@ -121,9 +120,7 @@ impl PlotArea {
     ) {
         let s = &lab.state;
         let (lo, hi) = phase_range(&lab.res.reference_path);
-        let overlay = self
-            .overlay
-            .get(s.walker.policy(), lo, hi, (lab.res.clock)());
+        let overlay = self.overlay.get(s.walker.policy(), lo, hi, lab.res.clock);
         let input = PhaseInputs {
             sim: &s.walker,
             reference: &lab.res.reference_path,

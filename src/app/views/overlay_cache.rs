@@ -1,0 +1,186 @@
+//! The plots' overlay of the walker's policy, cached: rebuilt in slices when
+//! the policy changes (while it is learned, at most every
+//! [`REBUILD_EVERY_MS`]), with the PF energy budget ([`PfBudgetScan`], up to
+//! tens of thousands of ψ evaluations) scanned a slice per frame, quickly
+//! while the policy changes and precisely once it is still.
+
+use super::overlay::{Overlay, OverlayBuild};
+use crate::app::jobs::WorkBudget;
+use crate::control::pf_budget::PfBudgetScan;
+use crate::control::{Policy, PolicyForm};
+use crate::model::State;
+
+/// While the policy keeps changing (learning), the overlay is rebuilt at
+/// most this often, ms; a still policy is drawn as it is at once.
+const REBUILD_EVERY_MS: f64 = 500.0;
+/// `pf_budget`'s grid per support radius for a still policy (the Table 1 reading).
+const PRECISE_BUDGET: usize = 40;
+/// Its grid while the policy changes: 16× fewer ψ evaluations.
+const QUICK_BUDGET: usize = 10;
+/// A policy unchanged this long, ms, gets the precise budget.
+const STILL_MS: f64 = 1000.0;
+/// ψ evaluations of the budget scan between two looks at the clock.
+const BUDGET_POINTS_PER_SLICE: usize = 64;
+/// The overlay's and the budget scan's work per call, ms.
+pub const SLICE_MS: f64 = 1.5;
+
+/// What an overlay was computed for: the policy's form and weights, its basis
+/// (by identity: copies share it) and the plot's box.
+#[derive(Clone, Debug, PartialEq)]
+struct Key {
+    form: PolicyForm,
+    weights: Vec<f64>,
+    basis: usize,
+    lo: [f64; 2],
+    hi: [f64; 2],
+}
+
+impl Key {
+    fn of(policy: &Policy, lo: [f64; 2], hi: [f64; 2]) -> Self {
+        Self {
+            form: policy.form(),
+            weights: policy.weights().to_vec(),
+            basis: std::ptr::from_ref(policy.basis()) as usize,
+            lo,
+            hi,
+        }
+    }
+
+    fn same_basis(&self, policy: &Policy) -> bool {
+        self.form == policy.form() && self.basis == std::ptr::from_ref(policy.basis()) as usize
+    }
+
+    fn matches(&self, policy: &Policy, lo: [f64; 2], hi: [f64; 2]) -> bool {
+        self.same_basis(policy)
+            && self.lo == lo
+            && self.hi == hi
+            && self.weights == policy.weights()
+    }
+}
+
+/// The PF budget of the cached policy: its scan, or the value once done.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Budget {
+    /// Not a potential field.
+    None,
+    /// Being scanned: the fraction done.
+    Scanning(f32),
+    /// max ψ − min ψ, J.
+    Done(f64),
+}
+
+/// The overlay of the last policy seen: rebuilt when the policy changes,
+/// but while it changes every few milliseconds (learning), at most every
+/// [`REBUILD_EVERY_MS`]; its budget scanned in slices, quickly while the
+/// policy changes and precisely once it is still.
+#[derive(Debug, Default)]
+pub struct OverlayCache {
+    key: Option<Key>,
+    overlay: Option<Overlay>,
+    built_ms: f64,
+    scan: Option<(PfBudgetScan, bool)>,
+    budget: Option<f64>,
+    /// The overlay being built, and whether its policy was changing then.
+    build: Option<(OverlayBuild, bool)>,
+}
+
+impl OverlayCache {
+    /// The overlay of `policy` over `lo`..`hi` (`None` without a policy, and
+    /// while a new policy's first overlay is built), with `clock` in ms:
+    /// builds and scans for at most [`SLICE_MS`] per call.
+    pub fn get(
+        &mut self,
+        policy: Option<&Policy>,
+        lo: [f64; 2],
+        hi: [f64; 2],
+        clock: fn() -> f64,
+    ) -> Option<&Overlay> {
+        let Some(policy) = policy else {
+            *self = Self::default();
+            return None;
+        };
+        let now_ms = clock();
+        let budget = WorkBudget::from_now(clock, SLICE_MS);
+        let fresh = self.key.as_ref().is_some_and(|k| k.matches(policy, lo, hi));
+        let age = (now_ms - self.built_ms).abs();
+        // The same basis with other weights: a recent overlay stands in for a while.
+        let recent =
+            self.key.as_ref().is_some_and(|k| k.same_basis(policy)) && age < REBUILD_EVERY_MS;
+        let stale_build = self
+            .build
+            .as_ref()
+            .is_some_and(|(b, _)| !Key::of(b.policy(), lo, hi).same_basis(policy));
+        if stale_build {
+            self.build = None;
+        }
+        if !fresh && !recent && self.build.is_none() {
+            // A policy that changed twice within 2 STILL_MS is being learned.
+            let changing = self.overlay.is_some() && age < 2.0 * STILL_MS;
+            self.build = Some((OverlayBuild::new(policy, lo, hi), changing));
+        } else if fresh
+            && age >= STILL_MS
+            && self.scan.as_ref().is_some_and(|(_, precise)| !precise)
+        {
+            self.scan = PfBudgetScan::new(policy, PRECISE_BUDGET).map(|s| (s, true));
+        }
+        self.advance_build(lo, hi, now_ms, &budget);
+        if self.key.as_ref().is_some_and(|k| k.matches(policy, lo, hi)) {
+            self.advance_budget(policy, &budget);
+        }
+        let shown = self.key.as_ref().is_some_and(|k| k.same_basis(policy));
+        self.overlay.as_ref().filter(|_| shown)
+    }
+
+    /// Builds within `budget`; a finished overlay replaces the cached one.
+    fn advance_build(&mut self, lo: [f64; 2], hi: [f64; 2], now_ms: f64, budget: &WorkBudget) {
+        let Some((build, changing)) = &mut self.build else {
+            return;
+        };
+        let Some(overlay) = build.run(budget) else {
+            return;
+        };
+        let (policy, changing) = (build.policy().clone(), *changing);
+        let resolution = if changing {
+            QUICK_BUDGET
+        } else {
+            PRECISE_BUDGET
+        };
+        self.overlay = Some(overlay);
+        self.key = Some(Key::of(&policy, lo, hi));
+        self.built_ms = now_ms;
+        self.scan = PfBudgetScan::new(&policy, resolution).map(|s| (s, !changing));
+        self.budget = None;
+        self.build = None;
+    }
+
+    fn advance_budget(&mut self, policy: &Policy, budget: &WorkBudget) {
+        let Some((scan, precise)) = &mut self.scan else {
+            return;
+        };
+        let mut done = scan.advance(policy, BUDGET_POINTS_PER_SLICE);
+        while !done && budget.has_time() {
+            done = scan.advance(policy, BUDGET_POINTS_PER_SLICE);
+        }
+        if done {
+            let q0 = [State::THESIS_X0.theta, State::THESIS_X0.phi];
+            self.budget = scan.result(policy, q0).map(|(b, _)| b);
+            if *precise {
+                self.scan = None;
+            }
+        }
+    }
+
+    /// The cached policy's PF budget.
+    pub fn budget(&self, policy: Option<&Policy>) -> Budget {
+        match (policy, &self.scan, self.budget) {
+            (None, _, _) => Budget::None,
+            (Some(p), _, _) if p.form() != PolicyForm::Pf => Budget::None,
+            (_, _, Some(b)) => Budget::Done(b),
+            (Some(p), Some((scan, _)), None) => {
+                let (done, total) = scan.progress(p);
+                Budget::Scanning(done as f32 / total.max(1) as f32)
+            }
+            (Some(_), None, None) => Budget::Scanning(0.0),
+        }
+    }
+}
