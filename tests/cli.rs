@@ -215,6 +215,15 @@ fn a_failed_run_leaves_out_files_as_they_were() {
                 vec!["rescue", "--iterations", "-1", "--out", p],
                 "--iterations",
             ),
+            (
+                vec!["reproduce", "--virtual-gravity", "2", "--out", p],
+                "virtual slope",
+            ),
+            (vec!["sweep", "--shard", "0/2", "--out", p], "--shard"),
+            (
+                vec!["merge", "/nonexistent/part.json", "--out", p],
+                "cannot read",
+            ),
         ] {
             let (code, _, stderr) = lcl(&args);
             assert_ne!(code, 0, "{args:?}");
@@ -369,7 +378,7 @@ fn every_count_has_a_stated_limit_checked_before_any_work() {
 /// Every numeric flag of every subcommand, with arguments that make the run
 /// short, and a negative value (an exponent too, which clap's own negative
 /// number check does not take for a number).
-const NUMERIC: [(&str, &[&str], &str, &str); 34] = [
+const NUMERIC: [(&str, &[&str], &str, &str); 42] = [
     ("gait", &[], "--slope", "-1e-3"),
     ("gait", &[], "--foot-mass", "-1e-3"),
     ("gait", &[], "--sweep", "-1e-3:1e-3:1e-3"),
@@ -419,7 +428,27 @@ const NUMERIC: [(&str, &[&str], &str, &str); 34] = [
     ("gait", &[], "--slope", "-0.5"),
     ("walk", &["--steps", "2", "--json"], "--slope", "-2e-3"),
     ("fit", FIT_FAST, "--slope", "-1"),
+    ("fit", FIT_FAST, "--sample-weights", "-1,1"),
+    ("gait", &[], "--virtual-gravity", "-1e-3"),
+    (
+        "walk",
+        &["--steps", "2", "--json"],
+        "--virtual-gravity",
+        "-1e-3",
+    ),
+    (
+        "robustness",
+        &["--steps", "2"],
+        "--virtual-gravity",
+        "-1e-3",
+    ),
+    ("reproduce", REPRODUCE_FAST, "--virtual-gravity", "-1e-3"),
+    ("reproduce", REPRODUCE_FAST, "--sample-weights", "-1e-3,1"),
+    ("reproduce", REPRODUCE_FAST, "--shard", "-1/2"),
+    ("sweep", &[], "--shard", "-1/2"),
 ];
+/// Stops at the `--out` check, after the arguments.
+const REPRODUCE_FAST: &[&str] = &["--quick", "--out", "/nonexistent/r.json"];
 /// Stops at the `--out` check, after the arguments.
 const FIT_FAST: &[&str] = &[
     "--case",
@@ -438,7 +467,17 @@ const LEARN_FAST: &[&str] = &[
     "/nonexistent/p.json",
 ];
 /// Flags whose values are no numbers.
-const NOT_NUMERIC: [&str; 5] = ["--case", "--param", "--reward", "--policy", "--out"];
+const NOT_NUMERIC: [&str; 9] = [
+    "--case",
+    "--param",
+    "--reward",
+    "--policy",
+    "--out",
+    "--disturb",
+    "--select",
+    "--from",
+    "--sweep-file",
+];
 
 #[test]
 fn a_negative_value_after_a_space_means_the_same_as_after_equals() {
@@ -476,10 +515,16 @@ fn the_negative_number_list_covers_every_flag_with_a_value() {
         "reproduce",
         "sweep",
         "rescue",
+        "merge",
         "bench",
     ] {
         let help = run::run(&[sub, "--help"], 60).stdout;
-        for line in help.lines().map(str::trim_start) {
+        // The usage line names positional arguments (`merge <PARTS>...`), no flags.
+        for line in help
+            .lines()
+            .map(str::trim_start)
+            .filter(|l| !l.starts_with("Usage:"))
+        {
             let Some((flag, _)) = line.split_once(" <") else {
                 continue;
             };

@@ -2,6 +2,8 @@
 //! for comparing a policy's measurements with the thesis'.
 
 mod criteria;
+pub mod limit_cycle;
 pub mod thesis_table;
 
-pub use criteria::{Criteria, criteria};
+pub use criteria::{Criteria, criteria, criteria_of};
+pub use limit_cycle::{CycleMethod, LimitCycle, limit_cycle, limit_cycle_from_x0};

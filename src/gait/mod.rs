@@ -13,5 +13,5 @@ mod stride_map;
 pub use continuation::{GaitTracker, passive_gait};
 pub use error::GaitError;
 pub use fixed_point::{FixedPoint, find_fixed_point};
-pub use robustness::{Robustness, RobustnessError, robustness};
+pub use robustness::{Robustness, RobustnessError, robustness, robustness_of};
 pub use stride_map::{stride_map, stride_map_jacobian};

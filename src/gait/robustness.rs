@@ -1,12 +1,12 @@
 //! Robustness to a velocity disturbance at step 1 (thesis Section 5.3; NOTES.md):
-//! θ̇ ← θ̇ (1 − mag). The most negative and most positive `mag` on a 0.01 grid,
+//! θ̇ ← θ̇ (1 − mag), or φ̇ ← φ̇ (1 − mag) (the listing's `disturbance.which = 4`). The most negative and most positive `mag` on a 0.01 grid,
 //! contiguous from 0, with which the walker still completes the steps, and each
 //! boundary refined by bisection.
 
 use serde::Serialize;
 
 use crate::model::{State, Swm};
-use crate::sim::{Controller, SimError, StepOptions, walk};
+use crate::sim::{Controller, DisturbanceKind, SimError, StepOptions, walk_disturbed};
 
 /// Grid spacing of the disturbance scan.
 pub const GRID: f64 = 0.01;
@@ -26,6 +26,9 @@ pub struct Robustness {
     pub negative_boundary: f64,
     /// Exact positive boundary.
     pub positive_boundary: f64,
+    /// Steps retried after an integrator breakdown over all the walks
+    /// ([`StepOptions::retry`]).
+    pub retries: usize,
 }
 
 /// Why robustness could not be measured.
@@ -39,7 +42,7 @@ pub enum RobustnessError {
     Sim(#[from] SimError),
 }
 
-/// Scans the disturbance on the grid in both directions, then bisects each boundary.
+/// Scans the disturbance of θ̇ on the grid in both directions, then bisects each boundary.
 pub fn robustness<C: Controller + ?Sized>(
     model: &Swm,
     controller: &C,
@@ -47,10 +50,26 @@ pub fn robustness<C: Controller + ?Sized>(
     n_steps: usize,
     options: &StepOptions,
 ) -> Result<Robustness, RobustnessError> {
+    let kind = DisturbanceKind::ThetaDot;
+    robustness_of(model, controller, start, (n_steps, kind), options)
+}
+
+/// [`robustness`] to a disturbance of `kind` (θ̇ or φ̇), `n_steps` to walk.
+pub fn robustness_of<C: Controller + ?Sized>(
+    model: &Swm,
+    controller: &C,
+    start: State,
+    (n_steps, kind): (usize, DisturbanceKind),
+    options: &StepOptions,
+) -> Result<Robustness, RobustnessError> {
+    let retries = std::cell::Cell::new(0);
     let walks = |mag: f64| -> Result<bool, RobustnessError> {
-        Ok(walk(model, controller, start, n_steps, mag, options)?.walked())
+        let w = walk_disturbed(model, controller, start, n_steps, (kind, mag), options)?;
+        retries.set(retries.get() + w.retries());
+        Ok(w.walked())
     };
-    let undisturbed = walk(model, controller, start, n_steps, 0.0, options)?;
+    let undisturbed = walk_disturbed(model, controller, start, n_steps, (kind, 0.0), options)?;
+    retries.set(undisturbed.retries());
     if let Some(f) = undisturbed.fall {
         return Err(RobustnessError::FallsUndisturbed(f.reason.as_str()));
     }
@@ -77,5 +96,6 @@ pub fn robustness<C: Controller + ?Sized>(
         positive,
         negative_boundary,
         positive_boundary,
+        retries: retries.get(),
     })
 }

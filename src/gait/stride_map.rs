@@ -24,6 +24,7 @@ pub fn stride_map<C: Controller + ?Sized>(
             work: 0.0,
             trajectory: None,
             stats: Default::default(),
+            retried: false,
         })
     })?;
     match outcome {

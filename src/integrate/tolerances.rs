@@ -38,17 +38,27 @@ impl Tolerances {
         max_steps: 200_000,
     };
 
+    /// The thesis' fallback where `ode45` failed ("odezero (internal error)",
+    /// Section 5.1): rtol 1e-5, atol 1e-8, the other settings as [`THESIS`](Self::THESIS).
+    pub const RETRY: Tolerances = Tolerances {
+        rtol: 1e-5,
+        atol: 1e-8,
+        ..Self::THESIS
+    };
+
     /// `THESIS` or `TIGHT`.
     pub fn select(tight: bool) -> Self {
         if tight { Self::TIGHT } else { Self::THESIS }
     }
 
-    /// A short name for reports: "thesis", "tight" or "custom".
+    /// A short name for reports: "thesis", "tight", "retry" or "custom".
     pub fn name(&self) -> &'static str {
         if *self == Self::THESIS {
             "thesis"
         } else if *self == Self::TIGHT {
             "tight"
+        } else if *self == Self::RETRY {
+            "retry"
         } else {
             "custom"
         }

@@ -63,6 +63,8 @@ pub struct Power {
     noise_free_return: f64,
     best: Policy,
     best_return: f64,
+    best_iteration: usize,
+    best_updated: Option<(Policy, f64, usize)>,
     returns: Vec<f64>,
 }
 
@@ -87,6 +89,8 @@ impl Power {
             batch_returns: Vec::new(),
             noise_free_return: j0,
             best_return: j0,
+            best_iteration: 0,
+            best_updated: None,
             returns: vec![j0],
         })
     }
@@ -119,6 +123,18 @@ impl Power {
     /// The policy with the best noise-free return so far, and that return.
     pub fn best(&self) -> (&Policy, f64) {
         (&self.best, self.best_return)
+    }
+
+    /// The iteration (0 for the initial policy) of [`best`](Self::best).
+    pub fn best_iteration(&self) -> usize {
+        self.best_iteration
+    }
+
+    /// The best noise-free policy among the updated ones (iterations 1…I, the
+    /// listing's `RL_log.D`, never the initial one), its return and its
+    /// iteration; the first of equal returns. `None` before iteration 1.
+    pub fn best_updated(&self) -> Option<(&Policy, f64, usize)> {
+        self.best_updated.as_ref().map(|(p, j, i)| (p, *j, *i))
     }
 
     /// Noise-free returns: `[J0, J1, …]`, J0 for the initial policy.
@@ -241,6 +257,15 @@ impl Power {
         if self.noise_free_return > self.best_return {
             self.best_return = self.noise_free_return;
             self.best = self.policy.clone();
+            self.best_iteration = self.iteration;
+        }
+        if self
+            .best_updated
+            .as_ref()
+            .is_none_or(|(_, j, _)| self.noise_free_return > *j)
+        {
+            let j = self.noise_free_return;
+            self.best_updated = Some((self.policy.clone(), j, self.iteration));
         }
         self.returns.push(self.noise_free_return);
         let n = self.batch_returns.len().max(1) as f64;

@@ -14,4 +14,7 @@ pub use controller::{Controller, Passive};
 pub use options::StepOptions;
 pub use outcome::{Fall, FallReason, HeelStrike, Sample, SimError, StepOutcome};
 pub use step::step;
-pub use walk::{Walk, apply_disturbance, walk};
+pub use walk::{
+    DisturbanceKind, UnknownDisturbance, Walk, apply_disturbance, apply_disturbance_to, walk,
+    walk_disturbed,
+};

@@ -73,8 +73,11 @@ pub struct HeelStrike {
     /// exact pre-impact state at `step_time` (a fall by angle or lift-off ends
     /// the same way at its detection).
     pub trajectory: Option<Vec<Sample>>,
-    /// Integrator work for this step.
+    /// Integrator work for this step (both attempts when retried).
     pub stats: Stats,
+    /// The integrator broke down at the step's tolerances and the step was
+    /// run again at [`StepOptions::retry`](crate::sim::StepOptions::retry)'s.
+    pub retried: bool,
 }
 
 impl HeelStrike {
@@ -104,8 +107,10 @@ pub struct Fall {
     pub work: f64,
     /// The sampled trajectory, if requested.
     pub trajectory: Option<Vec<Sample>>,
-    /// Integrator work for this step.
+    /// Integrator work for this step (both attempts when retried).
     pub stats: Stats,
+    /// The step was retried at [`StepOptions::retry`](crate::sim::StepOptions::retry)'s tolerances.
+    pub retried: bool,
 }
 
 /// The result of one step.
@@ -115,6 +120,16 @@ pub enum StepOutcome {
     HeelStrike(HeelStrike),
     /// The walker fell.
     Fall(Fall),
+}
+
+impl StepOutcome {
+    /// True when the step was retried after an integrator breakdown.
+    pub fn retried(&self) -> bool {
+        match self {
+            Self::HeelStrike(h) => h.retried,
+            Self::Fall(f) => f.retried,
+        }
+    }
 }
 
 /// Input that cannot be simulated at all (as opposed to a fall).

@@ -48,11 +48,40 @@ pub fn step<C: Controller + ?Sized>(
     if !(options.max_step_time.is_finite() && options.max_step_time > 0.0) {
         return Err(SimError::InvalidOptions("max_step_time must be positive"));
     }
-    Ok(if controller.is_passive() {
-        step_with::<N_PASSIVE, C>(model, controller, start, options)
-    } else {
-        step_with::<N_ACTUATED, C>(model, controller, start, options)
-    })
+    let run = |options: &StepOptions| {
+        if controller.is_passive() {
+            step_with::<N_PASSIVE, C>(model, controller, start, options)
+        } else {
+            step_with::<N_ACTUATED, C>(model, controller, start, options)
+        }
+    };
+    let first = run(options);
+    match (&first, options.retry) {
+        (StepOutcome::Fall(f), Some(tolerances))
+            if f.reason == FallReason::Integrator && tolerances != options.tolerances =>
+        {
+            let again = StepOptions {
+                tolerances,
+                retry: None,
+                ..*options
+            };
+            Ok(retried(run(&again), f.stats))
+        }
+        _ => Ok(first),
+    }
+}
+
+/// The outcome of a retried step: marked, with the failed attempt's work added.
+fn retried(mut outcome: StepOutcome, failed: Stats) -> StepOutcome {
+    let (flag, stats) = match &mut outcome {
+        StepOutcome::HeelStrike(h) => (&mut h.retried, &mut h.stats),
+        StepOutcome::Fall(f) => (&mut f.retried, &mut f.stats),
+    };
+    *flag = true;
+    stats.rhs_evals += failed.rhs_evals;
+    stats.accepted += failed.accepted;
+    stats.rejected += failed.rejected;
+    outcome
 }
 
 /// [`step`] on the validated input, integrating N components.
@@ -95,6 +124,7 @@ fn step_with<const N: usize, C: Controller + ?Sized>(
                         torque_sq_integral: [part(&x, 5), part(&x, 6)],
                         trajectory: stance.trajectory,
                         stats,
+                        retried: false,
                     });
                 }
                 // A singular impact system B-18: the integrator's kind of breakdown.
@@ -117,5 +147,6 @@ fn step_with<const N: usize, C: Controller + ?Sized>(
         work: part(&y, 4),
         trajectory: stance.trajectory,
         stats,
+        retried: false,
     })
 }

@@ -1,5 +1,8 @@
 //! A walk: N consecutive steps, with the optional velocity disturbance of the
-//! listing (`integration_sequence_fun`, lines 27–36) at the start of step 1.
+//! listing (`integration_sequence_fun`, lines 27–36) at the start of step 1:
+//! of the stance leg's θ̇ (`disturbance.which = 1`) or the hip's φ̇ (`which = 4`).
+
+use serde::Serialize;
 
 use crate::model::{State, Swm};
 use crate::sim::{Controller, Fall, HeelStrike, SimError, StepOptions, StepOutcome, step};
@@ -19,17 +22,69 @@ impl Walk {
         self.fall.is_none()
     }
 
+    /// Steps retried after an integrator breakdown (the fall's included).
+    pub fn retries(&self) -> usize {
+        let fall = self.fall.as_ref().is_some_and(|f| f.retried);
+        self.steps.iter().filter(|s| s.retried).count() + usize::from(fall)
+    }
+
     /// Start state of the step after the last completed one.
     pub fn final_state(&self) -> Option<State> {
         self.steps.last().map(|s| s.next)
     }
 }
 
+/// Which velocity a disturbance scales (the listing's `par.disturbance.which`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DisturbanceKind {
+    /// The stance leg's θ̇ (`which = 1`), Section 5.3's disturbance.
+    #[default]
+    ThetaDot,
+    /// The swing leg's, through the hip rate φ̇ (`which = 4`).
+    PhiDot,
+}
+
+/// A disturbance kind's name that [`DisturbanceKind::parse`] does not know.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("unknown disturbance {0:?}: expected theta-dot or phi-dot")]
+pub struct UnknownDisturbance(pub String);
+
+impl DisturbanceKind {
+    /// The name in the CLI and JSON: "theta-dot" or "phi-dot".
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Self::ThetaDot => "theta-dot",
+            Self::PhiDot => "phi-dot",
+        }
+    }
+
+    /// Parses "theta-dot" or "phi-dot".
+    pub fn parse(s: &str) -> Result<Self, UnknownDisturbance> {
+        match s {
+            "theta-dot" => Ok(Self::ThetaDot),
+            "phi-dot" => Ok(Self::PhiDot),
+            other => Err(UnknownDisturbance(other.to_owned())),
+        }
+    }
+}
+
 /// θ̇ ← θ̇ (1 − mag): `mag` is a dimensionless fraction; negative is faster.
 pub fn apply_disturbance(state: State, mag: f64) -> State {
-    State {
-        theta_dot: state.theta_dot * (1.0 - mag),
-        ..state
+    apply_disturbance_to(state, DisturbanceKind::ThetaDot, mag)
+}
+
+/// θ̇ or φ̇ (by `kind`) ← itself × (1 − mag), listing lines 29–35.
+pub fn apply_disturbance_to(state: State, kind: DisturbanceKind, mag: f64) -> State {
+    match kind {
+        DisturbanceKind::ThetaDot => State {
+            theta_dot: state.theta_dot * (1.0 - mag),
+            ..state
+        },
+        DisturbanceKind::PhiDot => State {
+            phi_dot: state.phi_dot * (1.0 - mag),
+            ..state
+        },
     }
 }
 
@@ -57,10 +112,30 @@ pub fn walk<C: Controller + ?Sized>(
     disturbance: f64,
     options: &StepOptions,
 ) -> Result<Walk, SimError> {
+    let kind = DisturbanceKind::ThetaDot;
+    walk_disturbed(
+        model,
+        controller,
+        start,
+        n_steps,
+        (kind, disturbance),
+        options,
+    )
+}
+
+/// [`walk`] with the disturbance `(kind, mag)` of θ̇ or φ̇ at step 1.
+pub fn walk_disturbed<C: Controller + ?Sized>(
+    model: &Swm,
+    controller: &C,
+    start: State,
+    n_steps: usize,
+    (kind, disturbance): (DisturbanceKind, f64),
+    options: &StepOptions,
+) -> Result<Walk, SimError> {
     if !disturbance.is_finite() {
         return Err(SimError::InvalidOptions("the disturbance must be finite"));
     }
-    let mut state = apply_disturbance(start, disturbance);
+    let mut state = apply_disturbance_to(start, kind, disturbance);
     let mut steps = Vec::with_capacity(n_steps);
     for _ in 0..n_steps {
         match step(model, controller, state, options)? {

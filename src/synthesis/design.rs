@@ -38,8 +38,8 @@ pub(crate) struct RowWeights {
 }
 
 impl RowWeights {
-    /// q of joint `k` (0 ankle, 1 hip) for torque `t`.
-    fn q(&self, k: usize, t: f64) -> f64 {
+    /// q of joint `k` (0 ankle, 1 hip) for torque `t` at sample `s`.
+    fn q(&self, k: usize, t: f64, s: &Sample) -> f64 {
         match self.weighting {
             None => 1.0,
             Some(w) => {
@@ -49,7 +49,12 @@ impl RowWeights {
                 } else {
                     0.0
                 };
-                joint * (1.0 - rel)
+                let block = if s.on_cycle() {
+                    w.cycle_samples
+                } else {
+                    w.transient_samples
+                };
+                block * joint * (1.0 - rel)
             }
         }
     }
@@ -86,12 +91,12 @@ pub(crate) fn push_sample_rows(
             ankle.push(Row {
                 entries: g.clone(),
                 target: t[0],
-                weight: q.q(0, t[0]),
+                weight: q.q(0, t[0], s),
             });
             hip.push(Row {
                 entries: g,
                 target: t[1],
-                weight: q.q(1, t[1]),
+                weight: q.q(1, t[1], s),
             });
         }
         PolicyForm::Pf => {
@@ -106,7 +111,7 @@ pub(crate) fn push_sample_rows(
                 rows.push(Row {
                     entries: g.iter().map(|&(j, v)| (j, v[k])).collect(),
                     target: t[k],
-                    weight: q.q(k, t[k]),
+                    weight: q.q(k, t[k], s),
                 });
             }
         }

@@ -42,8 +42,15 @@ pub struct Row {
     pub weight: f64,
 }
 
-/// The listing's optional weighting (`par.weightings = 1`): per joint, and
-/// lower weight for larger torques, q = λ_joint (1 − λ_τ |τ| / max|τ|).
+/// The listing's optional weighting (`par.weightings = 1`, D-2-2 lines 33–47):
+/// per sample block, per joint, and lower weight for larger torques,
+/// q = λ_block λ_joint (1 − λ_w |τ| / max|τ|), λ_block = λ_p or λ_e.
+///
+/// The listing weighs a first block of `samples_p` samples by λ_p and the
+/// next `samples_e` by λ_e without saying what the blocks are
+/// (`RBF_parameters.m` is missing). Our reading: block p is the samples of
+/// steps that start on the passive cycle (within the basin scan's convergence
+/// tolerance of x*), block e the transients from the rest of the basin.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Weighting {
     /// Ankle (θ) row weight λ_a.
@@ -52,15 +59,41 @@ pub struct Weighting {
     pub hip: f64,
     /// Torque-magnitude factor λ_w in [0, 1).
     pub torque: f64,
+    /// λ_p: weight of the samples on the passive cycle (block p).
+    #[serde(default = "unit")]
+    pub cycle_samples: f64,
+    /// λ_e: weight of the other samples, the basin's transients (block e).
+    #[serde(default = "unit")]
+    pub transient_samples: f64,
+}
+
+fn unit() -> f64 {
+    1.0
 }
 
 impl Default for Weighting {
-    /// Our choice where `RBF_parameters.m` is missing: equal joints, λ_w = 0.5.
+    /// Our choice where `RBF_parameters.m` is missing: equal joints, λ_w =
+    /// 0.5, equal sample blocks.
     fn default() -> Self {
         Self {
             ankle: 1.0,
             hip: 1.0,
             torque: 0.5,
+            cycle_samples: 1.0,
+            transient_samples: 1.0,
+        }
+    }
+}
+
+impl Weighting {
+    /// Only the sample blocks weighed, λ_p and λ_e (unit joints, λ_w = 0).
+    pub fn samples(cycle: f64, transient: f64) -> Self {
+        Self {
+            ankle: 1.0,
+            hip: 1.0,
+            torque: 0.0,
+            cycle_samples: cycle,
+            transient_samples: transient,
         }
     }
 }

@@ -95,6 +95,18 @@ pub struct Sample {
     pub qd: [f64; 2],
     /// (θ̈, φ̈) from the reference EOM.
     pub qdd: [f64; 2],
+    /// Distance of the start of the sample's step from the passive fixed
+    /// point, max(|Δθ|/tol_θ, |Δθ̇|/tol_θ̇) in units of the scan's
+    /// convergence tolerance (`ScanGrid::tolerance`): ≤ 1 on the cycle.
+    pub cycle_distance: f64,
+}
+
+impl Sample {
+    /// The sample's step starts on the passive cycle (the listing's block p
+    /// of [`Weighting`](crate::synthesis::least_squares::Weighting)).
+    pub fn on_cycle(&self) -> bool {
+        self.cycle_distance <= 1.0
+    }
 }
 
 /// The basin scan as a resumable job.
@@ -153,23 +165,7 @@ impl BasinScan {
                         && (last.theta_dot - self.fixed_point.theta_dot).abs()
                             <= self.grid.tolerance[1];
                     if near {
-                        for s in w
-                            .steps
-                            .iter()
-                            // The 0.01 s grid of Section 4.2, without the
-                            // trajectory's closing heel-strike sample.
-                            .filter_map(|h| Some((h.trajectory.as_ref()?, h.step_time)))
-                            .flat_map(|(traj, t_end)| traj.iter().filter(move |s| s.t < t_end))
-                        {
-                            let x = s.state.to_array();
-                            let qdd = dynamics::stance_terms(&self.reference, x)
-                                .accelerations([0.0, 0.0]);
-                            self.samples.push(Sample {
-                                q: [x[0], x[1]],
-                                qd: [x[2], x[3]],
-                                qdd,
-                            });
-                        }
+                        self.keep_samples(&w);
                         BasinOutcome::Converged
                     } else {
                         BasinOutcome::Walked
@@ -185,6 +181,29 @@ impl BasinScan {
         }
         self.next = end;
         (end, total)
+    }
+
+    /// Keeps the samples of a converged run: the 0.01 s grid of Section 4.2,
+    /// without each trajectory's closing heel-strike sample.
+    fn keep_samples(&mut self, w: &crate::sim::Walk) {
+        let tol = self.grid.tolerance;
+        for h in &w.steps {
+            let Some(traj) = h.trajectory.as_ref() else {
+                continue;
+            };
+            let cycle_distance = ((h.start.theta - self.fixed_point.theta).abs() / tol[0])
+                .max((h.start.theta_dot - self.fixed_point.theta_dot).abs() / tol[1]);
+            for s in traj.iter().filter(|s| s.t < h.step_time) {
+                let x = s.state.to_array();
+                let qdd = dynamics::stance_terms(&self.reference, x).accelerations([0.0, 0.0]);
+                self.samples.push(Sample {
+                    q: [x[0], x[1]],
+                    qd: [x[2], x[3]],
+                    qdd,
+                    cycle_distance,
+                });
+            }
+        }
     }
 
     /// All initial conditions scanned.

@@ -1,10 +1,10 @@
 //! Arguments shared by the subcommands, and their validation.
 
 use clap::Args;
-use limit_cycle_lab::control::Policy;
+use limit_cycle_lab::control::{Policy, VirtualGravity};
 use limit_cycle_lab::integrate::Tolerances;
 use limit_cycle_lab::model::{State, Swm, SwmParams};
-use limit_cycle_lab::sim::{Controller, Passive, StepOptions};
+use limit_cycle_lab::sim::{Controller, DisturbanceKind, Passive, StepOptions};
 use limit_cycle_lab::synthesis::policy_file::PolicyFile;
 
 use crate::input_file::read_text;
@@ -12,7 +12,7 @@ use crate::input_file::read_text;
 /// Model parameters and integration mode.
 #[derive(Args, Clone, Debug)]
 pub struct ModelArgs {
-    /// Slope γ in rad [default: 0.004, or the policy's].
+    /// Slope γ in rad [default: 0.004, or the policy's; 0 with --virtual-gravity].
     #[arg(long, allow_hyphen_values = true)]
     pub slope: Option<f64>,
     /// Foot mass m_f in kg [default: 0.001, or the policy's].
@@ -69,6 +69,15 @@ pub struct WalkerArgs {
     /// A policy file (from `lcl fit` or `lcl learn`); its model is the default model.
     #[arg(long)]
     pub policy: Option<std::path::PathBuf>,
+    /// Virtual gravity towards the virtual slope GAMMA in rad (Asano & Yamakita
+    /// 2001; the listing's `controller_vg`) instead of a policy; the real
+    /// slope defaults to 0 (flat ground), as the listing sets it.
+    #[arg(long = "virtual-gravity", value_name = "GAMMA", value_parser = parse_finite, allow_hyphen_values = true)]
+    pub virtual_gravity: Option<f64>,
+    /// The velocity disturbed at step 1: theta-dot (the stance leg, the
+    /// default) or phi-dot (the swing leg, the listing's `disturbance.which = 4`).
+    #[arg(long, default_value = "theta-dot", value_parser = parse_disturb)]
+    pub disturb: DisturbanceKind,
 }
 
 impl WalkerArgs {
@@ -76,6 +85,74 @@ impl WalkerArgs {
     pub fn start(&self) -> State {
         self.state.unwrap_or(State::THESIS_X0)
     }
+
+    /// The model and the controller to walk: a policy file's, virtual
+    /// gravity, or the passive walker.
+    pub fn walker(&self) -> Result<(Swm, Walker), String> {
+        match (self.virtual_gravity, &self.policy) {
+            (Some(_), Some(_)) => {
+                Err("--virtual-gravity and --policy are two controllers: give one".into())
+            }
+            (Some(gamma), None) => virtual_gravity(&self.model, gamma),
+            (None, policy) => {
+                let (model, policy) = model_and_policy(&self.model, policy.as_deref())?;
+                Ok((model, policy.map_or(Walker::Passive, Walker::Policy)))
+            }
+        }
+    }
+}
+
+/// A controller the CLI can walk with.
+pub enum Walker {
+    /// No torques.
+    Passive,
+    /// An RBF policy from a file.
+    Policy(Policy),
+    /// Virtual gravity.
+    VirtualGravity(VirtualGravity),
+}
+
+impl Walker {
+    /// The controller.
+    pub fn controller(&self) -> &dyn Controller {
+        match self {
+            Self::Passive => &Passive,
+            Self::Policy(p) => p,
+            Self::VirtualGravity(v) => v,
+        }
+    }
+}
+
+/// The model (flat ground unless --slope) and virtual gravity towards `gamma`.
+pub fn virtual_gravity(args: &ModelArgs, gamma: f64) -> Result<(Swm, Walker), String> {
+    let flat = SwmParams {
+        slope: 0.0,
+        ..SwmParams::default()
+    };
+    let model = args.model_over(flat)?;
+    let vg = VirtualGravity::new(&model, gamma).map_err(|e| format!("--virtual-gravity: {e}"))?;
+    Ok((model, Walker::VirtualGravity(vg)))
+}
+
+/// Parses "theta-dot" or "phi-dot".
+pub fn parse_disturb(s: &str) -> Result<DisturbanceKind, String> {
+    DisturbanceKind::parse(s).map_err(|e| e.to_string())
+}
+
+/// Parses `LP,LE`, the listing's sample weights λ_p (cycle samples) and λ_e
+/// (transient samples): two finite positive numbers.
+pub fn parse_sample_weights(s: &str) -> Result<[f64; 2], String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let [p, e] = parts.as_slice() else {
+        return Err(format!("expected LP,LE (two numbers) but got {s:?}"));
+    };
+    let weight = |name: &str, t: &str| {
+        t.parse::<f64>()
+            .ok()
+            .filter(|w| w.is_finite() && *w > 0.0)
+            .ok_or_else(|| format!("{name} = {t:?} must be a finite positive number"))
+    };
+    Ok([weight("λ_p", p)?, weight("λ_e", e)?])
 }
 
 /// Parses `θ,φ,θ̇,φ̇` (rad, rad/s).
@@ -141,12 +218,4 @@ pub fn model_and_policy(
         None => (None, SwmParams::default()),
     };
     Ok((args.model_over(base)?, policy))
-}
-
-/// The policy as a controller, or the passive walker.
-pub fn controller_of(policy: Option<&Policy>) -> &dyn Controller {
-    match policy {
-        Some(p) => p,
-        None => &Passive,
-    }
 }

@@ -7,12 +7,13 @@ use std::time::Instant;
 use clap::Args;
 use limit_cycle_lab::control::PolicyForm;
 use limit_cycle_lab::model::{Case, State, SwmParams};
+use limit_cycle_lab::synthesis::least_squares::Weighting;
 use limit_cycle_lab::synthesis::policy_file::PolicyFile;
 use limit_cycle_lab::synthesis::provenance::fit_provenance;
 use limit_cycle_lab::synthesis::{FitReport, FitSettings, TrainingData, fit_policy};
 use serde_json::json;
 
-use crate::args::parse_finite;
+use crate::args::{parse_finite, parse_sample_weights};
 use crate::error::CliResult;
 use crate::out_file::{check_out, write_out};
 use crate::output::Out;
@@ -35,6 +36,10 @@ pub struct FitArgs {
     /// Use the listing's joint and torque-magnitude weights instead of unit weights.
     #[arg(long)]
     pub weighted: bool,
+    /// The listing's sample weights λ_p,λ_e: samples of steps that start on
+    /// the passive cycle, and the basin's transients (two positive numbers).
+    #[arg(long = "sample-weights", value_parser = parse_sample_weights, allow_hyphen_values = true)]
+    pub sample_weights: Option<[f64; 2]>,
     /// Write the policy file here (checked before the fit).
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
@@ -67,12 +72,29 @@ pub fn target_model(
     Ok((recorded, params))
 }
 
+/// The row weights of `--weighted` and `--sample-weights`: unit without either.
+pub fn weighting(weighted: bool, samples: Option<[f64; 2]>) -> Option<Weighting> {
+    let base = if weighted {
+        Weighting::default()
+    } else {
+        Weighting::samples(1.0, 1.0)
+    };
+    match samples {
+        Some([p, e]) => Some(Weighting {
+            cycle_samples: p,
+            transient_samples: e,
+            ..base
+        }),
+        None => weighted.then_some(base),
+    }
+}
+
 /// Runs `lcl fit`.
 pub fn run(a: &FitArgs, out: &mut Out) -> CliResult {
     let (case, params) = target_model(a.case, a.slope, a.foot_mass)?;
     check_out(a.out.as_deref())?;
     let settings = FitSettings {
-        weighting: a.weighted.then(Default::default),
+        weighting: weighting(a.weighted, a.sample_weights),
         ..FitSettings::default()
     };
     let t0 = Instant::now();

@@ -1,10 +1,12 @@
-//! `lcl gait`: the passive long-period gait by continuation, or a sweep over slopes.
+//! `lcl gait`: the passive long-period gait by continuation, or a sweep over
+//! slopes; or the gait under virtual gravity.
 
 use clap::Args;
-use limit_cycle_lab::gait::{FixedPoint, GaitTracker};
+use limit_cycle_lab::gait::{FixedPoint, GaitTracker, find_fixed_point, passive_gait};
+use limit_cycle_lab::model::SwmParams;
 use serde_json::{Value, json};
 
-use crate::args::{ModelArgs, fmt_state};
+use crate::args::{ModelArgs, Walker, fmt_state, parse_finite, virtual_gravity};
 use crate::error::CliResult;
 use crate::limits::MAX_SWEEP_POINTS;
 use crate::output::Out;
@@ -18,6 +20,10 @@ pub struct GaitArgs {
     /// to slope), at most 10000 points.
     #[arg(long, allow_hyphen_values = true)]
     pub sweep: Option<String>,
+    /// The gait under virtual gravity towards the virtual slope GAMMA in rad
+    /// (flat ground unless --slope): Newton from the passive gait on GAMMA.
+    #[arg(long = "virtual-gravity", value_name = "GAMMA", value_parser = parse_finite, allow_hyphen_values = true)]
+    pub virtual_gravity: Option<f64>,
 }
 
 /// JSON object of one gait (the CLI contract).
@@ -62,8 +68,35 @@ fn parse_sweep(s: &str) -> Result<Vec<f64>, String> {
     Ok((0..=n as usize).map(|i| start + step * i as f64).collect())
 }
 
+/// A slope and its gait, or why there is none.
+type GaitRow = (f64, Result<FixedPoint, String>);
+
+/// The gait under virtual gravity towards `gamma`, from the passive long-period
+/// gait on the slope `gamma` (the same gait when the real slope is 0).
+fn run_virtual_gravity(a: &GaitArgs, gamma: f64) -> Result<Vec<GaitRow>, String> {
+    if a.sweep.is_some() {
+        return Err("--sweep follows the passive gait over slopes; it cannot be combined with --virtual-gravity".into());
+    }
+    let (model, vg) = virtual_gravity(&a.model, gamma)?;
+    let Walker::VirtualGravity(vg) = vg else {
+        return Err("no virtual gravity".into());
+    };
+    let options = a.model.options();
+    let on_slope = SwmParams {
+        slope: gamma,
+        ..*model.params()
+    };
+    let guess = passive_gait(on_slope, options).map_err(|e| e.to_string())?;
+    let fp = find_fixed_point(&model, &vg, guess.state, &options).map_err(|e| e.to_string())?;
+    Ok(vec![(model.params().slope, Ok(fp))])
+}
+
 /// Runs `lcl gait`.
 pub fn run(a: &GaitArgs, out: &mut Out) -> CliResult {
+    if let Some(gamma) = a.virtual_gravity {
+        let rows = run_virtual_gravity(a, gamma)?;
+        return print(a, &rows, out);
+    }
     a.model.model()?;
     let slopes = match &a.sweep {
         Some(s) => parse_sweep(s)?,
@@ -80,18 +113,30 @@ pub fn run(a: &GaitArgs, out: &mut Out) -> CliResult {
             Err(e) => return Err(e.to_string().into()),
         }
     }
+    print(a, &rows, out)
+}
+
+/// The gaits as JSON or a table.
+fn print(a: &GaitArgs, rows: &[GaitRow], out: &mut Out) -> CliResult {
+    let foot_mass = a.model.params().foot_mass;
     if a.model.json {
         let items: Vec<Value> = rows
             .iter()
             .map(|(s, r)| match r {
-                Ok(fp) => gait_json(*s, a.model.params().foot_mass, fp),
-                Err(e) => json!({"slope": s, "foot_mass": a.model.params().foot_mass, "error": e}),
+                Ok(fp) => gait_json(*s, foot_mass, fp),
+                Err(e) => json!({"slope": s, "foot_mass": foot_mass, "error": e}),
+            })
+            .map(|mut v| {
+                if let Some(g) = a.virtual_gravity {
+                    v["virtual_slope"] = json!(g);
+                }
+                v
             })
             .collect();
         return Ok(out.json(&if a.sweep.is_some() {
             Value::Array(items)
         } else {
-            items[0].clone()
+            items.into_iter().next().unwrap_or(Value::Null)
         })?);
     }
     writeln!(
@@ -99,7 +144,7 @@ pub fn run(a: &GaitArgs, out: &mut Out) -> CliResult {
         "{:>8} {:>46} {:>9} {:>8} {:>6} {:>10} {:>8}  eigenvalues",
         "slope", "fixed point [θ, φ, θ̇, φ̇]", "step (s)", "|λ|max", "stable", "E (J)", "loss (J)"
     )?;
-    for (slope, r) in &rows {
+    for (slope, r) in rows {
         match r {
             Ok(fp) => writeln!(
                 out,

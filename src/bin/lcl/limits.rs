@@ -21,6 +21,9 @@ pub const MAX_BENCH_BATCHES: usize = 10_000;
 /// minutes, not hours, per series.
 pub const MAX_BENCH_STRIDES: usize = 10_000_000;
 
+/// Most shards of a sharded `sweep` or `reproduce`, and most parts `lcl merge` reads.
+pub const MAX_SHARDS: usize = 10_000;
+
 /// Parses a whole number from `MIN` to `MAX` (a value parser for clap).
 pub fn count<const MIN: usize, const MAX: usize>(s: &str) -> Result<usize, String> {
     let t = s.trim();

@@ -21,15 +21,21 @@ mod learn;
 #[cfg(not(target_arch = "wasm32"))]
 mod limits;
 #[cfg(not(target_arch = "wasm32"))]
+mod merge;
+#[cfg(not(target_arch = "wasm32"))]
 mod out_file;
 #[cfg(not(target_arch = "wasm32"))]
 mod output;
+#[cfg(not(target_arch = "wasm32"))]
+mod part;
 #[cfg(not(target_arch = "wasm32"))]
 mod reproduce;
 #[cfg(not(target_arch = "wasm32"))]
 mod rescue;
 #[cfg(not(target_arch = "wasm32"))]
 mod robustness;
+#[cfg(not(target_arch = "wasm32"))]
+mod shard;
 #[cfg(not(target_arch = "wasm32"))]
 mod sweep;
 #[cfg(not(target_arch = "wasm32"))]
@@ -69,12 +75,14 @@ enum Command {
     Fit(fit::FitArgs),
     /// Improve a fitted policy by PoWER policy search, over seeded trials.
     Learn(learn::LearnArgs),
-    /// Reproduce the thesis' Table 1 (12 rows), ours beside the thesis' values.
+    /// Reproduce the thesis' Table 1 (15 rows), ours beside the thesis' values.
     Reproduce(reproduce::ReproduceArgs),
     /// The exploration-variance sweep (both reward sets, both cases, both forms).
     Sweep(sweep::SweepArgs),
     /// Which fitted policies fail on heavier feet and slopes, and whether learning rescues them.
-    Rescue(sweep::SweepArgs),
+    Rescue(rescue::RescueArgs),
+    /// Combine the parts of a sharded sweep or reproduce into its output.
+    Merge(merge::MergeArgs),
     /// Benchmarks of the core (median over repetitions).
     Bench(bench::BenchArgs),
 }
@@ -92,6 +100,7 @@ impl Command {
             Self::Reproduce(a) => reproduce::run(a, out),
             Self::Sweep(a) => sweep::run(a, out),
             Self::Rescue(a) => rescue::run(a, out),
+            Self::Merge(a) => merge::run(a, out),
             Self::Bench(a) => bench::run(a, out),
         }
     }

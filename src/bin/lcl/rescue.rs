@@ -1,9 +1,10 @@
-//! `lcl rescue`: which fitted policies fail on heavier feet and slopes, and
-//! whether learning (seeded trials with the paper's mass-modified variances)
-//! rescues them.
+//! `lcl rescue`: which fitted policies fail on heavier feet and slopes (reach
+//! no stable limit cycle from x0, Table 1's "walks"), and whether learning
+//! (seeded trials with the paper's mass-modified variances) rescues them.
 
+use clap::Args;
 use indicatif::ProgressBar;
-use limit_cycle_lab::benchmark::criteria;
+use limit_cycle_lab::benchmark::{criteria, limit_cycle_from_x0};
 use limit_cycle_lab::control::{Policy, PolicyForm};
 use limit_cycle_lab::learn::{EpisodeSettings, PowerSettings, rollout};
 use limit_cycle_lab::model::{Case, Swm, SwmParams};
@@ -12,10 +13,27 @@ use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 use serde_json::{Value, json};
 
 use crate::error::CliResult;
+use crate::limits::{MAX_ITERATIONS, MAX_TRIALS, count};
 use crate::out_file::{check_out, save_and_print};
 use crate::output::Out;
-use crate::sweep::SweepArgs;
-use crate::trials::{paper_variances, progress, run_trials};
+use crate::trials::{Select, paper_variances, progress, run_trials};
+
+/// Arguments of `lcl rescue`.
+#[derive(Args, Debug)]
+pub struct RescueArgs {
+    /// Trials per failing policy, 1 to 10000.
+    #[arg(long, default_value_t = 5, value_parser = count::<1, MAX_TRIALS>, allow_hyphen_values = true)]
+    pub trials: usize,
+    /// Iterations per trial, 0 to 1000000.
+    #[arg(long, default_value_t = 30, value_parser = count::<0, MAX_ITERATIONS>, allow_hyphen_values = true)]
+    pub iterations: usize,
+    /// Write the JSON here (it is also printed with --json); checked before the work.
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+}
 
 /// Foot masses of the rescue search, kg.
 pub const RESCUE_FOOT_MASSES: [f64; 5] = [0.01, 0.02, 0.05, 0.1, 0.2];
@@ -25,10 +43,10 @@ pub const RESCUE_SLOPES: [f64; 3] = [-0.002, 0.0, 0.002];
 const WALK_STEPS: usize = 10;
 
 /// Runs `lcl rescue`.
-pub fn run(a: &SweepArgs, out: &mut Out) -> CliResult {
+pub fn run(a: &RescueArgs, out: &mut Out) -> CliResult {
     check_out(a.out.as_deref())?;
     let data = TrainingData::generate()?;
-    let options = StepOptions::default();
+    let options = StepOptions::thesis_with_retry();
     let mut rows = Vec::new();
     let bar = progress(
         (RESCUE_FOOT_MASSES.len() * RESCUE_SLOPES.len() * 2) as u64,
@@ -41,16 +59,20 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> CliResult {
             let model = Swm::new(target).map_err(|e| e.to_string())?;
             for param in [PolicyForm::Unconstrained, PolicyForm::Pf] {
                 let initial = fit_policy(&data, &target, param, &FitSettings::default())?.policy;
-                let walks = criteria(&model, Some(&initial), WALK_STEPS, &options).walks;
-                let learning = if walks {
+                let c = criteria(&model, Some(&initial), WALK_STEPS, &options);
+                let learning = if c.limit_cycle {
                     Value::Null
                 } else {
                     rescue(&model, &initial, param, a)?
                 };
                 bar.inc(1);
                 let initial_return = rollout(&model, &initial, &EpisodeSettings::default()).ret;
-                rows.push(json!({"foot_mass": foot_mass, "slope": slope, "param": param.as_str(),
-                    "initial_walks": walks, "initial_return": initial_return, "learning": learning}));
+                rows.push(
+                    json!({"foot_mass": foot_mass, "slope": slope, "param": param.as_str(),
+                    "initial_walks": c.walks, "initial_limit_cycle": c.limit_cycle,
+                    "initial_lc": c.lc, "initial_retries": c.retries,
+                    "initial_return": initial_return, "learning": learning}),
+                );
             }
         }
     }
@@ -59,11 +81,12 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> CliResult {
         for r in &rows {
             writeln!(
                 out,
-                "m_f {:>5} γ {:>7} {:>13}: initial walks {:<5} learning {}",
+                "m_f {:>5} γ {:>7} {:>13}: initial walks {:<5} limit cycle {:<5} learning {}",
                 r["foot_mass"],
                 r["slope"],
                 r["param"].as_str().unwrap_or(""),
                 r["initial_walks"],
+                r["initial_limit_cycle"],
                 r["learning"]
             )?;
         }
@@ -72,12 +95,13 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> CliResult {
 }
 
 /// Learning from a failing `initial` policy: the seeds of the trials whose
-/// best policy walks, and every trial's best return.
+/// best policy walks 10 steps, of those whose best updated policy reaches a
+/// stable cycle, and every trial's best returns.
 fn rescue(
     model: &Swm,
     initial: &Policy,
     param: PolicyForm,
-    a: &SweepArgs,
+    a: &RescueArgs,
 ) -> Result<Value, String> {
     let (vs, ve) = paper_variances(Case::MassModified, param);
     let settings = PowerSettings {
@@ -94,12 +118,26 @@ fn rescue(
         a.trials,
         &ProgressBar::hidden(),
     )?;
-    let options = StepOptions::default();
+    let options = StepOptions::thesis_with_retry();
     let walking: Vec<u64> = trials
         .iter()
         .filter(|t| criteria(model, Some(&t.best_policy), WALK_STEPS, &options).walks)
         .map(|t| t.seed)
         .collect();
+    let mut cycling = Vec::new();
+    for t in &trials {
+        let (p, _, _) = Select::Updated.pick(t);
+        if limit_cycle_from_x0(model, p, WALK_STEPS, &options)
+            .map_err(|e| e.to_string())?
+            .is_some()
+        {
+            cycling.push(t.seed);
+        }
+    }
     let best_returns: Vec<f64> = trials.iter().map(|t| t.best_return).collect();
-    Ok(json!({"trials": a.trials, "walking_seeds": walking, "best_returns": best_returns}))
+    let updated: Vec<f64> = trials.iter().map(|t| Select::Updated.pick(t).1).collect();
+    Ok(
+        json!({"trials": a.trials, "walking_seeds": walking, "limit_cycle_seeds": cycling,
+        "best_returns": best_returns, "best_updated_returns": updated}),
+    )
 }

@@ -1,11 +1,13 @@
-//! `lcl robustness`: the range of step-1 velocity disturbances that still walk.
+//! `lcl robustness`: the range of step-1 velocity disturbances (of θ̇, or of φ̇
+//! with `--disturb phi-dot`) that still walk.
 
 use clap::Args;
-use limit_cycle_lab::gait::robustness;
+use limit_cycle_lab::gait::robustness_of;
+use limit_cycle_lab::sim::DisturbanceKind;
 use limit_cycle_lab::sim::StepOptions;
 use serde_json::json;
 
-use crate::args::{WalkerArgs, controller_of, model_and_policy};
+use crate::args::WalkerArgs;
 use crate::error::CliResult;
 use crate::limits::{MAX_ROBUSTNESS_STEPS, count};
 use crate::output::Out;
@@ -22,22 +24,34 @@ pub struct RobustnessArgs {
 
 /// Runs `lcl robustness` (always at thesis tolerances unless --tight).
 pub fn run(a: &RobustnessArgs, out: &mut Out) -> CliResult {
-    let (model, policy) = model_and_policy(&a.walker.model, a.walker.policy.as_deref())?;
-    let controller = controller_of(policy.as_ref());
+    let (model, walker) = a.walker.walker()?;
     let options: StepOptions = a.walker.model.options();
     let start = a.walker.start();
-    let r = robustness(&model, controller, start, a.steps, &options).map_err(|e| e.to_string())?;
+    let kind = a.walker.disturb;
+    let r = robustness_of(
+        &model,
+        walker.controller(),
+        start,
+        (a.steps, kind),
+        &options,
+    )
+    .map_err(|e| e.to_string())?;
     if a.walker.model.json {
         return Ok(out.json(&json!({
             "negative": r.negative,
             "positive": r.positive,
             "negative_boundary": r.negative_boundary,
             "positive_boundary": r.positive_boundary,
+            "disturb": kind.as_str(),
         }))?);
     }
+    let what = match kind {
+        DisturbanceKind::ThetaDot => "θ̇ ← θ̇(1 − mag)",
+        DisturbanceKind::PhiDot => "φ̇ ← φ̇(1 − mag)",
+    };
     writeln!(
         out,
-        "velocity disturbance at step 1, θ̇ ← θ̇(1 − mag), {} steps:",
+        "velocity disturbance at step 1, {what}, {} steps:",
         a.steps
     )?;
     writeln!(

@@ -1,36 +1,44 @@
 //! `lcl sweep`: the exploration-variance sweep over both cases, both forms and
-//! both reward sets (the arguments are shared with `lcl rescue`).
+//! both reward sets. Its units are the (point, trial) pairs, each with a fixed
+//! seed, so `--shard K/N` runs a share of them and `lcl merge` combines the parts.
 
 #![allow(clippy::disallowed_methods)] // the CLI may read the clock to report seconds
 
 mod point;
 mod table;
 
+use std::collections::BTreeMap;
 use std::time::Instant;
 
 use clap::Args;
-use limit_cycle_lab::control::PolicyForm;
+use limit_cycle_lab::control::Policy;
 use limit_cycle_lab::learn::PowerSettings;
-use limit_cycle_lab::learn::reward::RewardSet;
-use limit_cycle_lab::model::{Case, Swm};
+use limit_cycle_lab::model::Swm;
 use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
-use serde_json::json;
+use rayon::prelude::*;
+use serde_json::{Value, json};
 
-use crate::error::CliResult;
+use crate::error::{CliError, CliResult};
 use crate::limits::{MAX_ITERATIONS, MAX_TRIALS, count};
 use crate::out_file::{check_out, save_and_print};
 use crate::output::Out;
+use crate::part::{Units, write_part};
+use crate::shard::{Shard, check_shard_output, parse_shard};
 use crate::trials::progress;
 
-/// Arguments of `lcl sweep` and `lcl rescue`.
+/// Arguments of `lcl sweep`.
 #[derive(Args, Debug)]
 pub struct SweepArgs {
-    /// Trials per point (per failing policy for `rescue`), 1 to 10000.
+    /// Trials per point, 1 to 10000.
     #[arg(long, default_value_t = 5, value_parser = count::<1, MAX_TRIALS>, allow_hyphen_values = true)]
     pub trials: usize,
     /// Iterations per trial, 0 to 1000000.
     #[arg(long, default_value_t = 30, value_parser = count::<0, MAX_ITERATIONS>, allow_hyphen_values = true)]
     pub iterations: usize,
+    /// Run only shard K of N (1 ≤ K ≤ N ≤ 10000) and write that part to --out,
+    /// for `lcl merge`.
+    #[arg(long, value_parser = parse_shard, allow_hyphen_values = true)]
+    pub shard: Option<Shard>,
     /// Write the JSON here (it is also printed with --json); checked before the work.
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
@@ -39,48 +47,72 @@ pub struct SweepArgs {
     pub json: bool,
 }
 
-/// σ²_start values of the sweep; σ²_end = σ²_start × 1e-5 (computed as σ²_start / 1e5,
-/// which gives the round values 1e-10 … 1e-15).
-pub const VARIANCES: [f64; 6] = [1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10];
-/// The cases, forms and reward sets of the sweep.
-const CASES: [Case; 2] = [Case::SlopeModified, Case::MassModified];
-const FORMS: [PolicyForm; 2] = [PolicyForm::Unconstrained, PolicyForm::Pf];
-const REWARDS: [RewardSet; 2] = [RewardSet::Listing, RewardSet::Paper];
-
 /// Runs `lcl sweep`.
 pub fn run(a: &SweepArgs, out: &mut Out) -> CliResult {
+    check_shard_output(a.shard, a.out.as_deref(), a.json)?;
     check_out(a.out.as_deref())?;
     let t0 = Instant::now();
+    let shard = a.shard.unwrap_or(Shard::WHOLE);
+    let units = units(a, shard)?;
+    let part = Units {
+        command: "sweep".into(),
+        config: json!({"trials": a.trials, "iterations": a.iterations}),
+        total: point::points().len() * a.trials,
+        shard,
+        units,
+        seconds: t0.elapsed().as_secs_f64(),
+    };
+    if a.shard.is_some() {
+        return write_part(&part, a.out.as_deref(), a.json, out);
+    }
+    finish(&part, a.json, a.out.as_deref(), out)
+}
+
+/// The shard's units: unit p·T + t is trial t (seed t) of point p.
+fn units(a: &SweepArgs, shard: Shard) -> Result<BTreeMap<usize, Value>, CliError> {
+    let points = point::points();
+    let work: Vec<(usize, usize, u64)> = (0..points.len())
+        .flat_map(|p| (0..a.trials).map(move |t| (p * a.trials + t, p, t as u64)))
+        .filter(|(u, _, _)| shard.owns(*u))
+        .collect();
+    if work.is_empty() {
+        return Ok(BTreeMap::new());
+    }
     let data = TrainingData::generate()?;
-    let points_per_trial = VARIANCES.len() * CASES.len() * FORMS.len() * REWARDS.len();
-    let bar = progress(
-        (points_per_trial * a.trials * a.iterations) as u64,
-        a.json,
-        "σ² sweep",
-    );
-    let mut points = Vec::new();
-    for case in CASES {
-        let target = case.params().ok_or("case without model")?;
-        let model = Swm::new(target).map_err(|e| e.to_string())?;
-        for param in FORMS {
-            let initial = fit_policy(&data, &target, param, &FitSettings::default())?.policy;
-            for reward in REWARDS {
-                for vs in VARIANCES {
-                    let at = point::Point {
-                        case,
-                        param,
-                        reward,
-                        variance_start: vs,
-                    };
-                    points.push(at.run(&model, &initial, (a.trials, a.iterations), &bar)?);
-                }
-            }
+    let mut fits: BTreeMap<(&str, &str), (Swm, Policy)> = BTreeMap::new();
+    for &(_, p, _) in &work {
+        let pt = &points[p];
+        if let std::collections::btree_map::Entry::Vacant(slot) = fits.entry(pt.key()) {
+            let target = pt.case.params().ok_or("case without model")?;
+            let model = Swm::new(target)?;
+            let initial = fit_policy(&data, &target, pt.param, &FitSettings::default())?.policy;
+            slot.insert((model, initial));
         }
     }
+    let bar = progress((work.len() * a.iterations) as u64, a.json, "σ² sweep");
+    let results: Result<BTreeMap<usize, Value>, String> = work
+        .par_iter()
+        .map(|&(u, p, t)| {
+            let pt = &points[p];
+            let (model, initial) = fits.get(&pt.key()).ok_or("no fit")?;
+            Ok((u, pt.unit(model, initial, t, a.iterations, &bar)?))
+        })
+        .collect();
     bar.finish_and_clear();
+    Ok(results?)
+}
+
+/// The sweep's table or JSON from all its units (an unsharded run, or `lcl merge`).
+pub fn finish(all: &Units, json: bool, path: Option<&std::path::Path>, out: &mut Out) -> CliResult {
+    let trials = all.config["trials"].as_u64().unwrap_or(1).max(1) as usize;
+    let points: Vec<Value> = point::points()
+        .iter()
+        .enumerate()
+        .map(|(p, pt)| pt.summary(&all.slice(p * trials..(p + 1) * trials)))
+        .collect();
     let base = PowerSettings::default();
     let value = json!({
-        "trials": a.trials, "iterations": a.iterations, "seed": 0,
+        "trials": all.config["trials"], "iterations": all.config["iterations"], "seed": 0,
         "batch": base.batch, "elite": base.elite, "horizon": base.episode.horizon,
         "tolerances": base.episode.tolerances,
         "fields": {
@@ -88,11 +120,13 @@ pub fn run(a: &SweepArgs, out: &mut Out) -> CliResult {
             "mean_final_return": "mean over trials of the noise-free return after the last iteration",
             "mean_best_return": "mean over trials of the best noise-free return (J0 included)",
             "mean_work_per_step": "mean over trials of the actuator work per step of the trial's best policy, J",
+            "mean_best_updated_return": "mean over trials of the best noise-free return of the updated policies (iterations 1…I, J0 excluded)",
+            "limit_cycles": "trials whose best updated policy reaches a stable period-one cycle from x0 (Table 1's \"walks\")",
         },
-        "points": points, "seconds": t0.elapsed().as_secs_f64(),
+        "points": points, "seconds": all.seconds,
     });
-    if !a.json {
+    if !json {
         table::print(&points, out)?;
     }
-    save_and_print(&value, a.out.as_deref(), a.json, out)
+    save_and_print(&value, path, json, out)
 }

@@ -1,7 +1,7 @@
-//! Shared learning driver of `learn`, `reproduce` and `sweep`: seeded trials of
-//! PoWER with each batch's episodes evaluated in parallel (rayon). The perturbations
-//! are drawn by the core in a fixed order before evaluation, so results do not
-//! depend on the number of threads.
+//! Shared learning driver of `learn`, `reproduce`, `sweep`, `rescue` and
+//! `figures`: seeded trials of PoWER with each batch's episodes evaluated in
+//! parallel (rayon). The perturbations are drawn by the core in a fixed order
+//! before evaluation, so results do not depend on the number of threads.
 
 use indicatif::{ProgressBar, ProgressStyle};
 use limit_cycle_lab::control::{Policy, PolicyForm};
@@ -16,10 +16,44 @@ pub struct Trial {
     pub seed: u64,
     /// Noise-free returns J0..JN.
     pub returns: Vec<f64>,
-    /// Best noise-free return.
+    /// Best noise-free return (J0 included).
     pub best_return: f64,
     /// The policy that earned it.
     pub best_policy: Policy,
+    /// Its iteration (0: the initial policy).
+    pub best_iteration: usize,
+    /// The best of the updated policies (iterations 1…I): policy, return,
+    /// iteration; `None` with 0 iterations.
+    pub best_updated: Option<(Policy, f64, usize)>,
+}
+
+/// Which noise-free policy of a trial is "the learned policy".
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Select {
+    /// The best among the updated policies (iterations 1…I), as the listing
+    /// picks from `RL_log.D`; never the initial one.
+    Updated,
+    /// The best noise-free policy seen, the initial one included.
+    BestSeen,
+}
+
+impl Select {
+    /// The name in JSON.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Self::Updated => "updated",
+            Self::BestSeen => "best-seen",
+        }
+    }
+
+    /// The chosen policy of `t`, its return and its iteration. `Updated`
+    /// with no iteration run falls back to the initial policy (iteration 0).
+    pub fn pick<'a>(&self, t: &'a Trial) -> (&'a Policy, f64, usize) {
+        match (self, &t.best_updated) {
+            (Self::Updated, Some((p, j, i))) => (p, *j, *i),
+            _ => (&t.best_policy, t.best_return, t.best_iteration),
+        }
+    }
 }
 
 /// The paper's exploration variances (σ²_start, σ²_end) for a case and form.
@@ -68,28 +102,39 @@ pub fn run_trials(
     trials: usize,
     bar: &ProgressBar,
 ) -> Result<Vec<Trial>, String> {
-    let mut out = Vec::with_capacity(trials);
-    for t in 0..trials as u64 {
-        let mut power =
-            Power::new(*model, initial.clone(), *settings, seed + t).map_err(|e| e.to_string())?;
-        while !power.is_finished() {
-            let pending = power.pending();
-            let episode = settings.episode;
-            let returns: Vec<f64> = pending
-                .into_par_iter()
-                .map(|w| episode_return(model, initial, &episode, w))
-                .collect();
-            if power.submit(&returns).is_some() {
-                bar.inc(1);
-            }
+    (0..trials as u64)
+        .map(|t| run_trial(model, initial, settings, seed + t, bar))
+        .collect()
+}
+
+/// One trial of PoWER from `initial` with the random stream of `seed`.
+pub fn run_trial(
+    model: &Swm,
+    initial: &Policy,
+    settings: &PowerSettings,
+    seed: u64,
+    bar: &ProgressBar,
+) -> Result<Trial, String> {
+    let mut power =
+        Power::new(*model, initial.clone(), *settings, seed).map_err(|e| e.to_string())?;
+    while !power.is_finished() {
+        let pending = power.pending();
+        let episode = settings.episode;
+        let returns: Vec<f64> = pending
+            .into_par_iter()
+            .map(|w| episode_return(model, initial, &episode, w))
+            .collect();
+        if power.submit(&returns).is_some() {
+            bar.inc(1);
         }
-        let (best, best_return) = power.best();
-        out.push(Trial {
-            seed: seed + t,
-            returns: power.returns().to_vec(),
-            best_return,
-            best_policy: best.clone(),
-        });
     }
-    Ok(out)
+    let (best, best_return) = power.best();
+    Ok(Trial {
+        seed,
+        returns: power.returns().to_vec(),
+        best_return,
+        best_policy: best.clone(),
+        best_iteration: power.best_iteration(),
+        best_updated: power.best_updated().map(|(p, j, i)| (p.clone(), j, i)),
+    })
 }

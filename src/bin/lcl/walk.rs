@@ -1,10 +1,10 @@
 //! `lcl walk`: N steps from a start state, optionally disturbed at step 1.
 
 use clap::Args;
-use limit_cycle_lab::sim::{Walk, walk};
+use limit_cycle_lab::sim::{Walk, walk_disturbed};
 use serde_json::json;
 
-use crate::args::{WalkerArgs, controller_of, fmt_state, model_and_policy, parse_finite};
+use crate::args::{WalkerArgs, fmt_state, parse_finite};
 use crate::error::CliResult;
 use crate::limits::{MAX_WALK_STEPS, count};
 use crate::output::{Out, OutputError};
@@ -17,22 +17,21 @@ pub struct WalkArgs {
     /// Number of steps, 0 to 100000.
     #[arg(long, default_value_t = 10, value_parser = count::<0, MAX_WALK_STEPS>, allow_hyphen_values = true)]
     pub steps: usize,
-    /// Velocity disturbance at step 1: θ̇ ← θ̇(1 − MAG), a fraction; negative is faster.
+    /// Velocity disturbance at step 1: θ̇ ← θ̇(1 − MAG) (φ̇ with --disturb phi-dot), a fraction; negative is faster.
     #[arg(long, default_value_t = 0.0, value_parser = parse_finite, allow_hyphen_values = true)]
     pub disturbance: f64,
 }
 
 /// Runs `lcl walk`.
 pub fn run(a: &WalkArgs, out: &mut Out) -> CliResult {
-    let (model, policy) = model_and_policy(&a.walker.model, a.walker.policy.as_deref())?;
-    let controller = controller_of(policy.as_ref());
+    let (model, walker) = a.walker.walker()?;
     let start = a.walker.start();
-    let w = walk(
+    let w = walk_disturbed(
         &model,
-        controller,
+        walker.controller(),
         start,
         a.steps,
-        a.disturbance,
+        (a.walker.disturb, a.disturbance),
         &a.walker.model.options(),
     )
     .map_err(|e| e.to_string())?;

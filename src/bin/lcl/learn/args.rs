@@ -49,12 +49,36 @@ pub struct LearnArgs {
     /// Reward weights: listing (default, Policy_Eval.m) or paper (eq. 17).
     #[arg(long, default_value = "listing", value_parser = parse_reward)]
     pub reward: RewardSet,
+    /// Start PoWER from the fitted policy (`fit`, the listing's
+    /// `prior_knowledge = 1`) or from zero weights on its basis (`zero`,
+    /// `prior_knowledge = 0`).
+    #[arg(long, value_enum, default_value_t = Start::Fit)]
+    pub from: Start,
     /// Write the best policy of the best trial here (checked before the work).
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
     /// Print JSON instead of a summary (no progress bar).
     #[arg(long)]
     pub json: bool,
+}
+
+/// Where learning starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Start {
+    /// The fitted policy (inverse dynamics + least squares).
+    Fit,
+    /// Zero weights on the fitted policy's basis: no torque.
+    Zero,
+}
+
+impl Start {
+    /// The name in JSON.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Self::Fit => "fit",
+            Self::Zero => "zero",
+        }
+    }
 }
 
 /// The forms to learn.

@@ -14,7 +14,7 @@ use limit_cycle_lab::synthesis::provenance::fit_provenance;
 use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 use serde_json::{Value, json};
 
-use super::args::LearnArgs;
+use super::args::{LearnArgs, Start};
 use crate::out_file::write_out;
 use crate::trials::{Trial, progress, run_trials};
 
@@ -40,9 +40,15 @@ pub fn learn_form(
 ) -> Result<FormRun, String> {
     let t0 = Instant::now();
     let fit_settings = FitSettings::default();
-    let initial = fit_policy(data, &params, param, &fit_settings)
+    let fitted = fit_policy(data, &params, param, &fit_settings)
         .map_err(|e| e.to_string())?
         .policy;
+    let initial = match a.from {
+        Start::Fit => fitted,
+        Start::Zero => fitted
+            .with_weights(vec![0.0; fitted.weights().len()])
+            .map_err(|e| e.to_string())?,
+    };
     let model = Swm::new(params).map_err(|e| e.to_string())?;
     let bar = progress(
         (a.trials * a.iterations) as u64,
@@ -54,7 +60,7 @@ pub fn learn_form(
     let (mean, std) = mean_std(&trials.iter().map(|t| t.returns.clone()).collect::<Vec<_>>());
     let file_of = |t: &Trial| {
         let mut prov = fit_provenance(case, &fit_settings, data);
-        prov.insert("learning".into(), json!({"algorithm": "PoWER", "seed": t.seed, "settings": settings, "best_return": t.best_return}));
+        prov.insert("learning".into(), json!({"algorithm": "PoWER", "seed": t.seed, "settings": settings, "best_return": t.best_return, "from": a.from.as_str()}));
         PolicyFile::new(&t.best_policy, params, prov)
     };
     let best = trials
@@ -72,7 +78,7 @@ pub fn learn_form(
         })
         .collect();
     let json = json!({
-        "case": case.as_str(), "param": param.as_str(), "iterations": a.iterations,
+        "case": case.as_str(), "param": param.as_str(), "iterations": a.iterations, "from": a.from.as_str(),
         "settings": settings, "trials": trials_json, "mean": mean, "std": std,
         "seconds": t0.elapsed().as_secs_f64(),
     });

@@ -29,10 +29,15 @@ pub fn print(
         .collect();
     writeln!(
         out,
-        "{}: {} trial(s) × {} iterations, {}, {:?} reward; noise-free return mean ± std",
+        "{}: {} trial(s) × {} iterations from the {} policy, {}, {:?} reward; noise-free return mean ± std",
         case.as_str(),
         a.trials,
         a.iterations,
+        if a.from == super::args::Start::Zero {
+            "zero"
+        } else {
+            "fitted"
+        },
         variances.join(", "),
         a.reward
     )?;

@@ -1,72 +1,99 @@
-//! The rows of `lcl reproduce`: per case and form, the fitted policy and the
-//! learned one, measured by the Table 1 criteria.
+//! The rows of `lcl reproduce` from its units: per case and form the fitted
+//! policy and the learned one (the best trial, with the mean ± std over the
+//! trials), then the case's virtual-gravity row; each beside the thesis'.
 
-use limit_cycle_lab::benchmark::thesis_table::{ThesisRow, thesis_row};
-use limit_cycle_lab::benchmark::{Criteria, criteria};
-use limit_cycle_lab::control::PolicyForm;
-use limit_cycle_lab::learn::PowerSettings;
-use limit_cycle_lab::model::{Case, Swm};
-use limit_cycle_lab::sim::StepOptions;
-use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
+use limit_cycle_lab::benchmark::thesis_table::thesis_row;
+use limit_cycle_lab::model::Case;
+use serde_json::{Map, Value, json};
 
-use crate::trials::{paper_variances, progress, run_trials};
+use super::over_trials::over_trials;
+use super::units::{FORMS, Unit, layout};
+use crate::part::Units;
 
-/// One row of the table: a policy's criteria beside the thesis' values.
-pub struct Row {
-    pub case: Case,
-    pub param: PolicyForm,
-    /// "initial" or "learned".
-    pub policy: &'static str,
-    pub ours: Criteria,
-    pub thesis: Option<ThesisRow>,
+/// A row's JSON: the criteria (the old fields keep their meaning: `walks`,
+/// `energy_bound` and `work` are from x0), `walks_10`, and the thesis' row.
+fn row(case: Case, param: &str, policy: &str, unit: &Value, thesis: Value) -> Map<String, Value> {
+    let c = &unit["criteria"];
+    let mut m = Map::new();
+    m.insert("case".into(), json!(case.as_str()));
+    m.insert("param".into(), json!(param));
+    m.insert("policy".into(), json!(policy));
+    for key in [
+        "walks",
+        "energy_bound",
+        "pf_budget",
+        "work",
+        "max_velocity_disturbance",
+        "limit_cycle",
+        "lc",
+        "retries",
+    ] {
+        m.insert(key.into(), c[key].clone());
+    }
+    m.insert("walks_10".into(), c["walks"].clone());
+    m.insert("thesis".into(), thesis);
+    m
 }
 
-/// The run's size: trials × iterations per learned row.
-pub struct Size {
-    pub trials: usize,
-    pub iterations: usize,
+/// Table 1's printed row as JSON, or null.
+fn thesis(case: Case, param: limit_cycle_lab::control::PolicyForm, learned: bool) -> Value {
+    thesis_row(case, param, learned).map_or(Value::Null, |t| {
+        json!({"walks": t.walks, "energy_bound": t.energy_bound, "work": t.work,
+            "max_velocity_disturbance": t.max_velocity_disturbance})
+    })
 }
 
-/// The twelve rows: per case and form, the fitted policy and the learned one.
-pub fn rows(size: &Size, quiet: bool) -> Result<Vec<Row>, String> {
-    let data = TrainingData::generate().map_err(|e| e.to_string())?;
-    let options = StepOptions::default();
-    let bar = progress(
-        (Case::THESIS.len() * 2 * size.trials * size.iterations) as u64,
-        quiet,
-        "Table 1",
-    );
+/// The rows, in Table 1's order.
+pub fn rows(all: &Units) -> Vec<Value> {
+    let trials = all.config["trials"].as_u64().unwrap_or(0) as usize;
+    let layout = layout(trials);
+    let at = |unit: Unit| {
+        let u = layout.iter().position(|x| *x == unit).unwrap_or(usize::MAX);
+        all.units.get(&u).unwrap_or(&Value::Null)
+    };
     let mut rows = Vec::new();
     for case in Case::THESIS {
-        let target = case.params().ok_or("case without model")?;
-        let model = Swm::new(target).map_err(|e| e.to_string())?;
-        for param in [PolicyForm::Unconstrained, PolicyForm::Pf] {
-            let initial = fit_policy(&data, &target, param, &FitSettings::default())
-                .map_err(|e| e.to_string())?
-                .policy;
-            let (vs, ve) = paper_variances(case, param);
-            let settings = PowerSettings {
-                iterations: size.iterations,
-                variance_start: vs,
-                variance_end: ve,
-                ..PowerSettings::default()
-            };
-            let runs = run_trials(&model, &initial, &settings, 0, size.trials, &bar)?;
-            let best = runs
+        for param in FORMS {
+            let initial = at(Unit::Initial(case, param));
+            rows.push(Value::Object(row(
+                case,
+                param.as_str(),
+                "initial",
+                initial,
+                thesis(case, param, false),
+            )));
+            let units: Vec<&Value> = (0..trials)
+                .map(|t| at(Unit::Trial(case, param, t)))
+                .collect();
+            // The last of equal returns, as `max_by` (and the listing's sorted last row).
+            let best = units
                 .iter()
-                .max_by(|x, y| x.best_return.total_cmp(&y.best_return))
-                .ok_or("no trial")?;
-            for (policy, p) in [("initial", &initial), ("learned", &best.best_policy)] {
-                rows.push(Row {
-                    case,
-                    param,
-                    policy,
-                    ours: criteria(&model, Some(p), 10, &options),
-                    thesis: thesis_row(case, param, policy == "learned"),
-                });
+                .copied()
+                .max_by(|a, b| {
+                    let j = |v: &Value| v["return"].as_f64().unwrap_or(f64::NEG_INFINITY);
+                    j(a).total_cmp(&j(b))
+                })
+                .unwrap_or(&Value::Null);
+            let mut m = row(
+                case,
+                param.as_str(),
+                "learned",
+                best,
+                thesis(case, param, true),
+            );
+            for key in ["trial", "seed", "iteration", "return"] {
+                m.insert(key.into(), best[key].clone());
             }
+            m.insert("over_trials".into(), over_trials(&units));
+            rows.push(Value::Object(m));
         }
+        let vg = at(Unit::VirtualGravity(case));
+        let mut m = row(case, "virtual-gravity", "virtual-gravity", vg, Value::Null);
+        m.insert(
+            "virtual_slope".into(),
+            all.config["virtual_gravity"].clone(),
+        );
+        rows.push(Value::Object(m));
     }
-    bar.finish_and_clear();
-    Ok(rows)
+    rows
 }

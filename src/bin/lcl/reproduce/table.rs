@@ -1,74 +1,127 @@
-//! The output of `lcl reproduce`: JSON, or a Markdown table with the thesis'
-//! value in parentheses after ours.
+//! The Markdown output of `lcl reproduce`: Table 1 with the thesis' value in
+//! parentheses after ours (its "walks", energy bound and work read on the
+//! limit cycle; the x0 figures beside them), then the learned rows' mean ± std
+//! over the trials.
 
-use limit_cycle_lab::benchmark::thesis_table::{ThesisRow, cell};
-use serde_json::{Value, json};
+use limit_cycle_lab::benchmark::thesis_table::cell;
+use serde_json::Value;
 
-use super::rows::{Row, Size};
 use crate::output::{Out, OutputError};
 
-/// The rows as the JSON document of `lcl reproduce --json`.
-pub fn json(rows: &[Row], size: &Size, quick: bool, seconds: f64) -> Value {
-    let items: Vec<Value> = rows
-        .iter()
-        .map(|r| {
-            let c = &r.ours;
-            json!({
-                "case": r.case.as_str(), "param": r.param.as_str(), "policy": r.policy,
-                "walks": c.walks, "energy_bound": c.energy_bound, "pf_budget": c.pf_budget,
-                "work": c.work, "max_velocity_disturbance": c.max_velocity_disturbance,
-                "thesis": r.thesis.as_ref().map(|t| json!({"walks": t.walks, "energy_bound": t.energy_bound, "work": t.work, "max_velocity_disturbance": t.max_velocity_disturbance})),
-            })
-        })
-        .collect();
-    json!({"quick": quick, "trials": size.trials, "iterations": size.iterations, "rows": items, "seconds": seconds})
+/// A number of a JSON value as a cell ("–" for null).
+fn num(v: &Value, digits: usize) -> String {
+    cell(v.as_f64(), digits)
 }
 
-/// Writes the rows as a Markdown table.
+/// "yes", "no" or "–".
+fn yes_no(v: &Value) -> &'static str {
+    match v.as_bool() {
+        Some(true) => "yes",
+        Some(false) => "no",
+        None => "–",
+    }
+}
+
+/// Where a row's policy came from: "fit", "trial 3, it. 17" or "γ_v = 0.004".
+fn origin(r: &Value) -> String {
+    match r["policy"].as_str() {
+        Some("learned") => format!("trial {}, it. {}", r["trial"], r["iteration"]),
+        Some("virtual-gravity") => format!("γ_v = {}", r["virtual_slope"]),
+        _ => "fit".into(),
+    }
+}
+
+/// Writes Table 1 and the over-trials table.
 pub fn print(
-    rows: &[Row],
-    size: &Size,
-    quick: bool,
+    rows: &[Value],
+    config: &Value,
     seconds: f64,
     out: &mut Out,
 ) -> Result<(), OutputError> {
-    if quick {
+    if config["quick"] == true {
         writeln!(
             out,
             "Quick run: {} trials × {} iterations per learned row (the full run uses 10 × 30).\n",
-            size.trials, size.iterations
+            config["trials"], config["iterations"]
         )?;
     }
     writeln!(
         out,
-        "| case | form | policy | walks (thesis) | energy bound J (thesis) | PF budget J | work J (thesis) | max vel. disturbance (thesis) |"
+        "| case | form | policy | from | limit cycle (thesis walks) | LC energy bound J (thesis) | LC work J (thesis) | LC impact loss J | LC max abs λ | walks 10 steps | x0 energy bound J | x0 work J | PF budget J | max vel. disturbance (thesis) | retries |"
     )?;
-    writeln!(out, "|---|---|---|---|---|---|---|---|")?;
-    let yes_no = |b: bool| if b { "yes" } else { "no" };
+    writeln!(out, "|{}", "---|".repeat(15))?;
     for r in rows {
-        let c = &r.ours;
-        let t = |f: fn(&ThesisRow) -> Option<f64>, d: usize| {
-            r.thesis.as_ref().map_or("–".into(), |row| cell(f(row), d))
-        };
+        let t = &r["thesis"];
+        let lc = &r["lc"];
         writeln!(
             out,
-            "| {} | {} | {} | {} ({}) | {} ({}) | {} | {} ({}) | {} ({}) |",
-            r.case.as_str(),
-            r.param.as_str(),
-            r.policy,
-            yes_no(c.walks),
-            r.thesis.as_ref().map_or("–", |row| yes_no(row.walks)),
-            cell(c.energy_bound, 4),
-            t(|row| row.energy_bound, 4),
-            cell(c.pf_budget, 4),
-            cell(c.work, 4),
-            t(|row| row.work, 4),
-            cell(c.max_velocity_disturbance, 2),
-            t(|row| row.max_velocity_disturbance, 2),
+            "| {} | {} | {} | {} | {} ({}) | {} ({}) | {} ({}) | {} | {} | {} | {} | {} | {} | {} ({}) | {} |",
+            r["case"].as_str().unwrap_or(""),
+            r["param"].as_str().unwrap_or(""),
+            r["policy"].as_str().unwrap_or(""),
+            origin(r),
+            yes_no(&r["limit_cycle"]),
+            yes_no(&t["walks"]),
+            num(&lc["energy_bound"], 4),
+            num(&t["energy_bound"], 4),
+            num(&lc["work"], 4),
+            num(&t["work"], 4),
+            num(&lc["impact_loss"], 4),
+            num(&lc["spectral_radius"], 3),
+            yes_no(&r["walks_10"]),
+            num(&r["energy_bound"], 4),
+            num(&r["work"], 4),
+            num(&r["pf_budget"], 4),
+            num(&r["max_velocity_disturbance"], 2),
+            num(&t["max_velocity_disturbance"], 2),
+            r["retries"],
         )?;
     }
+    print_over_trials(rows, config, out)?;
     writeln!(
         out,
-        "\n{seconds:.1} s. Work is the physical ∫(τ_θ θ̇ + τ_φ φ̇) dt over step 1; disturbance is the fraction in θ̇ ← θ̇(1 − mag)."
+        "\n{seconds:.1} s. Learned: the best trial's {} policy (`--select`). Work is the physical ∫(τ_θ θ̇ + τ_φ φ̇) dt over one step (LC: on the limit cycle, tight tolerances; x0: step 1); disturbance is the fraction in θ̇ ← θ̇(1 − mag).",
+        config["select"].as_str().unwrap_or("")
     )
+}
+
+/// The learned rows' mean ± std over the trials.
+fn print_over_trials(rows: &[Value], config: &Value, out: &mut Out) -> Result<(), OutputError> {
+    writeln!(
+        out,
+        "\nLearned policies, mean ± std over the {} trials:\n",
+        config["trials"]
+    )?;
+    let keys = [
+        ("limit_cycle", 2),
+        ("lc_energy_bound", 4),
+        ("lc_work", 4),
+        ("lc_spectral_radius", 3),
+        ("walks_10", 2),
+        ("max_velocity_disturbance", 3),
+        ("return", 3),
+        ("iteration", 1),
+    ];
+    writeln!(
+        out,
+        "| case | form | limit cycle | LC energy bound J | LC work J | LC max abs λ | walks 10 steps | max vel. disturbance | return | iteration |"
+    )?;
+    writeln!(out, "|{}", "---|".repeat(10))?;
+    for r in rows.iter().filter(|r| r["policy"] == "learned") {
+        let cells: Vec<String> = keys
+            .iter()
+            .map(|(k, d)| {
+                let s = &r["over_trials"][*k];
+                format!("{} ± {}", num(&s["mean"], *d), num(&s["std"], *d))
+            })
+            .collect();
+        writeln!(
+            out,
+            "| {} | {} | {} |",
+            r["case"].as_str().unwrap_or(""),
+            r["param"].as_str().unwrap_or(""),
+            cells.join(" | ")
+        )?;
+    }
+    Ok(())
 }

@@ -1,14 +1,24 @@
 //! One point of `lcl sweep`: seeded trials at one case, form, reward set and
-//! σ²_start, summarised as means over the trials.
+//! σ²_start; one trial is a unit, and the point's row is the means over them.
 
 use indicatif::ProgressBar;
+use limit_cycle_lab::benchmark::limit_cycle_from_x0;
 use limit_cycle_lab::control::{Policy, PolicyForm};
 use limit_cycle_lab::learn::reward::{RewardSet, RewardWeights};
 use limit_cycle_lab::learn::{EpisodeSettings, PowerSettings, rollout};
 use limit_cycle_lab::model::{Case, Swm};
+use limit_cycle_lab::sim::StepOptions;
 use serde_json::{Value, json};
 
-use crate::trials::run_trials;
+use crate::trials::{Select, run_trial};
+
+/// σ²_start values of the sweep; σ²_end = σ²_start × 1e-5 (computed as σ²_start / 1e5,
+/// which gives the round values 1e-10 … 1e-15).
+pub const VARIANCES: [f64; 6] = [1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10];
+/// The cases, forms and reward sets of the sweep.
+const CASES: [Case; 2] = [Case::SlopeModified, Case::MassModified];
+const FORMS: [PolicyForm; 2] = [PolicyForm::Unconstrained, PolicyForm::Pf];
+const REWARDS: [RewardSet; 2] = [RewardSet::Listing, RewardSet::Paper];
 
 /// Where in the sweep.
 pub struct Point {
@@ -18,18 +28,36 @@ pub struct Point {
     pub variance_start: f64,
 }
 
+/// The sweep's points in order: case, form, reward set, σ²_start.
+pub fn points() -> Vec<Point> {
+    let mut v = Vec::new();
+    for case in CASES {
+        for param in FORMS {
+            for reward in REWARDS {
+                for variance_start in VARIANCES {
+                    v.push(Point {
+                        case,
+                        param,
+                        reward,
+                        variance_start,
+                    });
+                }
+            }
+        }
+    }
+    v
+}
+
 impl Point {
-    /// Runs the point's trials (seeds 0..trials, `iterations` each) from
-    /// `initial` and returns its JSON row.
-    pub fn run(
-        &self,
-        model: &Swm,
-        initial: &Policy,
-        (trials, iterations): (usize, usize),
-        bar: &ProgressBar,
-    ) -> Result<Value, String> {
+    /// The fitted policy this point learns from: (case, form).
+    pub fn key(&self) -> (&'static str, &'static str) {
+        (self.case.as_str(), self.param.as_str())
+    }
+
+    /// The point's PoWER settings.
+    fn settings(&self, iterations: usize) -> PowerSettings {
         let vs = self.variance_start;
-        let settings = PowerSettings {
+        PowerSettings {
             iterations,
             variance_start: vs,
             variance_end: vs / 1e5,
@@ -38,19 +66,52 @@ impl Point {
                 ..EpisodeSettings::default()
             },
             ..PowerSettings::default()
-        };
-        let trials = run_trials(model, initial, &settings, 0, trials, bar)?;
-        let n = trials.len() as f64;
-        let mean = |f: &dyn Fn(&crate::trials::Trial) -> f64| trials.iter().map(f).sum::<f64>() / n;
-        let final_mean = mean(&|t| *t.returns.last().unwrap_or(&0.0));
-        let best_mean = mean(&|t| t.best_return);
-        let work = mean(&|t| rollout(model, &t.best_policy, &settings.episode).work_per_step);
-        let initial_return = trials.first().map_or(0.0, |t| t.returns[0]);
+        }
+    }
+
+    /// Trial `seed` of the point from `initial`: its unit result.
+    pub fn unit(
+        &self,
+        model: &Swm,
+        initial: &Policy,
+        seed: u64,
+        iterations: usize,
+        bar: &ProgressBar,
+    ) -> Result<Value, String> {
+        let settings = self.settings(iterations);
+        let t = run_trial(model, initial, &settings, seed, bar)?;
+        let work = rollout(model, &t.best_policy, &settings.episode).work_per_step;
+        let (updated, updated_return, _) = Select::Updated.pick(&t);
+        let options = StepOptions::thesis_with_retry();
+        let cycle = limit_cycle_from_x0(model, updated, 10, &options)
+            .map_err(|e| e.to_string())?
+            .is_some();
         Ok(json!({
+            "initial_return": t.returns.first().copied().unwrap_or(0.0), "final_return": *t.returns.last().unwrap_or(&0.0),
+            "best_return": t.best_return, "best_updated_return": updated_return,
+            "work_per_step": work, "limit_cycle": cycle,
+        }))
+    }
+
+    /// The point's row: means over its trials' units, in trial order.
+    pub fn summary(&self, units: &[&Value]) -> Value {
+        let n = units.len() as f64;
+        let mean = |key: &str| {
+            units
+                .iter()
+                .map(|u| u[key].as_f64().unwrap_or(0.0))
+                .sum::<f64>()
+                / n
+        };
+        let vs = self.variance_start;
+        let cycles = units.iter().filter(|u| u["limit_cycle"] == true).count();
+        json!({
             "case": self.case.as_str(), "param": self.param.as_str(), "reward": self.reward,
             "variance_start": vs, "variance_end": vs / 1e5,
-            "initial_return": initial_return, "mean_final_return": final_mean,
-            "mean_best_return": best_mean, "mean_work_per_step": work,
-        }))
+            "initial_return": units.first().and_then(|u| u["initial_return"].as_f64()).unwrap_or(0.0),
+            "mean_final_return": mean("final_return"),
+            "mean_best_return": mean("best_return"), "mean_work_per_step": mean("work_per_step"),
+            "mean_best_updated_return": mean("best_updated_return"), "limit_cycles": cycles,
+        })
     }
 }
