@@ -45,7 +45,9 @@ pub fn criteria(
     options: &StepOptions,
 ) -> Criteria {
     let q0 = [State::THESIS_X0.theta, State::THESIS_X0.phi];
-    let budget = policy.and_then(|p| p.pf_budget(q0, 40)).map(|b| b.0);
+    let budget = policy
+        .and_then(|p| crate::control::pf_budget::pf_budget(p, q0, 40))
+        .map(|b| b.0);
     match policy {
         Some(p) => criteria_of(model, p, budget, steps, options),
         None => criteria_of(model, &Passive, budget, steps, options),

@@ -5,6 +5,7 @@
 //! listing's comparison controller, virtual gravity.
 
 pub mod centers;
+pub mod pf_budget;
 pub mod policy;
 pub mod rbf;
 pub mod virtual_gravity;
