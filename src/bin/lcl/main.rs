@@ -11,6 +11,8 @@ mod bench;
 #[cfg(not(target_arch = "wasm32"))]
 mod error;
 #[cfg(not(target_arch = "wasm32"))]
+mod figures;
+#[cfg(not(target_arch = "wasm32"))]
 mod fit;
 #[cfg(not(target_arch = "wasm32"))]
 mod gait;
@@ -83,6 +85,8 @@ enum Command {
     Rescue(rescue::RescueArgs),
     /// Combine the parts of a sharded sweep or reproduce into its output.
     Merge(merge::MergeArgs),
+    /// Write the thesis' figures as SVG files, with an index.json.
+    Figures(figures::FiguresArgs),
     /// Benchmarks of the core (median over repetitions).
     Bench(bench::BenchArgs),
 }
@@ -101,6 +105,7 @@ impl Command {
             Self::Sweep(a) => sweep::run(a, out),
             Self::Rescue(a) => rescue::run(a, out),
             Self::Merge(a) => merge::run(a, out),
+            Self::Figures(a) => figures::run(a, out),
             Self::Bench(a) => bench::run(a, out),
         }
     }

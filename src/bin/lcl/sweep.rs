@@ -5,6 +5,7 @@
 #![allow(clippy::disallowed_methods)] // the CLI may read the clock to report seconds
 
 mod point;
+pub use point::VARIANCES;
 mod table;
 
 use std::collections::BTreeMap;
