@@ -14,6 +14,6 @@ mod stride_map;
 pub use continuation::{GaitTracker, passive_gait};
 pub use error::GaitError;
 pub use fixed_point::FixedPoint;
-pub use robustness::{Robustness, RobustnessError, robustness};
+pub use robustness::{Robustness, RobustnessError, robustness, robustness_of};
 pub use search::{FixedPointSearch, find_fixed_point};
 pub use stride_map::{stride_map, stride_map_jacobian};
