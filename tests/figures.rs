@@ -2,6 +2,7 @@
 //! parses as XML, has a title naming its thesis figure, labelled axes, a
 //! legend and plotted data (a polyline of many points or many dots).
 
+#![cfg(not(target_arch = "wasm32"))]
 #![allow(clippy::disallowed_methods)] // a test may start the binary
 
 use std::process::Command;
