@@ -41,7 +41,7 @@ step "core builds and tests without the app (cargo test --no-default-features)"
 cargo test --no-default-features
 
 step "the app's logic natively (AppState, actions, lessons, layout, parsers)"
-cargo test --test app_logic --test app_fuzz --test app_layout --test app_lessons --test app_walker --test app_cycle_slices \
+cargo test --test app_logic --test app_fuzz --test app_layout --test app_lessons --test app_walker --test app_cycle_slices --test app_controllers \
     --test frame_budget
 
 step "examples (${EXAMPLES[*]})"

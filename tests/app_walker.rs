@@ -105,7 +105,7 @@ fn heel_strikes_grow_by_one_per_stride_and_are_the_section_points() {
     );
     for n in 1..=70 {
         play_strides(&mut sim, 1);
-        assert_eq!(sim.strides_done(), n);
+        assert_eq!(sim.steps(), n);
         assert_eq!(sim.heel_strikes().len(), (n + 1).min(MAX_HEEL_STRIKES));
         assert_eq!(sim.first_heel_strike_index(), (n + 1).saturating_sub(64));
         let t = sim.time_since_heel_strike().expect("after a heel strike");
@@ -138,7 +138,7 @@ fn a_push_is_recorded_with_its_stride() {
     let mut sim = walker();
     play_strides(&mut sim, 3);
     assert_eq!(sim.last_push_stride(), None);
-    sim.push(-0.05);
+    sim.push(limit_cycle_lab::sim::DisturbanceKind::ThetaDot, -0.05);
     play_strides(&mut sim, 1);
     assert_eq!(sim.last_push_stride(), Some(4));
     let pushed = sim.history().last().expect("record");

@@ -3,6 +3,7 @@
 //! [`Lab::frame`] (the work of one frame). Plain Rust, tested natively; the
 //! browser shell draws it and turns clicks, keys, commands and files into actions.
 
+use crate::app::jobs::ControlRef;
 use crate::app::lessons::{LESSON_COUNT, LessonState, Mode};
 use crate::app::state::{self, Action, AppState, Effect, Resources, share};
 use crate::app::update::{files, fit, learning, lessons, model, resets};
@@ -45,7 +46,10 @@ impl Lab {
             | Action::OneStride
             | Action::ResetWalker
             | Action::Push
-            | Action::SetPush(_) => self.apply_walker(a),
+            | Action::SetPush(_)
+            | Action::SetPushKind(_)
+            | Action::VirtualGravity
+            | Action::SetVirtualSlope(_) => self.apply_walker(a),
             Action::ExportPolicy
             | Action::ExportCurve { .. }
             | Action::Import(_)
@@ -79,7 +83,10 @@ impl Lab {
             Action::SetSpeed(v) => s.playback.speed = v,
             Action::OneStride => s.walker.one_stride(),
             Action::ResetWalker => s.walker.reset(),
-            Action::Push => s.walker.push(s.push),
+            Action::Push => s.walker.push(s.push_kind, s.push),
+            Action::SetPushKind(kind) => s.push_kind = kind,
+            Action::VirtualGravity => resets::go_virtual_gravity(s),
+            Action::SetVirtualSlope(v) => resets::set_virtual_slope(s, v),
             Action::SetPush(v) => s.push = v,
             _ => {}
         }
@@ -250,7 +257,9 @@ impl Lab {
 fn measure_table(s: &mut AppState) {
     let learned = s.learning.job.is_some();
     let case = state::case_of(s.walker.params());
-    if let Some(p) = s.walker.policy() {
-        s.table.measure(s.walker.model(), case, p, learned);
+    match s.walker.control() {
+        ControlRef::Policy(p) => s.table.measure(s.walker.model(), case, p, learned),
+        ControlRef::VirtualGravity(v) => s.table.measure_virtual_gravity(s.walker.model(), case, v),
+        ControlRef::Passive => {}
     }
 }

@@ -1,7 +1,7 @@
 //! What the app reports about itself: the `lcl_status()` snapshot built from
 //! the lab at the end of every frame, and the diagnostics' one-line summaries.
 
-use crate::app::jobs::{FitJob, LearnJob};
+use crate::app::jobs::{ControlRef, FitJob, LearnJob};
 use crate::app::lab::Lab;
 use crate::app::lessons::{LESSON_COUNT, Mode};
 use crate::app::state::{Drawn, LessonStatus, Status, WalkerStatus, case_of};
@@ -30,12 +30,13 @@ pub fn learning_line(lab: &Lab) -> String {
     }
 }
 
-/// The controller's name: "passive", "pf" or "unconstrained".
+/// The controller's name: "passive", "pf", "unconstrained" or "virtual-gravity".
 pub fn controller_name(lab: &Lab) -> &'static str {
-    lab.state
-        .walker
-        .policy()
-        .map_or("passive", |p| p.form().as_str())
+    match lab.state.walker.control() {
+        ControlRef::Passive => "passive",
+        ControlRef::Policy(p) => p.form().as_str(),
+        ControlRef::VirtualGravity(_) => "virtual-gravity",
+    }
 }
 
 /// The status of `lab` now (the layout is added by the page).

@@ -3,9 +3,9 @@
 
 use super::attractor::Attractor;
 use super::attractor_search::AttractorSearch;
+use super::control::ControlRef;
 use super::refresh::{CacheKey, Refresh};
 use super::work_budget::WorkBudget;
-use crate::control::Policy;
 use crate::model::Swm;
 
 /// The attractor of the last model and policy asked for.
@@ -25,18 +25,23 @@ impl AttractorCache {
     /// [`super::SETTLE_CALLS`] calls.
     /// `None` only when the walk cannot be simulated ([`Self::error`]); a
     /// fall is an attractor with `fall` set and no period.
-    pub fn get(&mut self, model: &Swm, policy: Option<&Policy>) -> Option<&Attractor> {
+    pub fn get<'a>(
+        &mut self,
+        model: &Swm,
+        policy: impl Into<ControlRef<'a>>,
+    ) -> Option<&Attractor> {
         self.get_within(model, policy, &WorkBudget::UNLIMITED)
     }
 
     /// As [`Self::get`], walking only until `budget` runs out (at least one
     /// stride); see [`super::CycleCache::get_within`].
-    pub fn get_within(
+    pub fn get_within<'a>(
         &mut self,
         model: &Swm,
-        policy: Option<&Policy>,
+        policy: impl Into<ControlRef<'a>>,
         budget: &WorkBudget,
     ) -> Option<&Attractor> {
+        let policy = policy.into();
         let due = self.refresh.due(model, policy);
         if let (None, Some(settled)) = (&self.work, due) {
             let search = AttractorSearch::new(model, policy, settled);
@@ -46,7 +51,7 @@ impl AttractorCache {
             && let Some(result) = search.run(budget)
         {
             // The tight check waits until the policy rests: the last result meanwhile.
-            let keep = result.is_err() && !*settled && search.policy().is_some();
+            let keep = result.is_err() && !*settled && !search.control().is_passive();
             let keep = keep && self.result.is_some();
             let current = self.refresh.is_asked(key);
             if !keep {

@@ -4,13 +4,13 @@
 //! walker falls, or [`MAX_TRANSIENT`] strides came before the record.
 
 use super::attractor::{Attractor, MAX_TRANSIENT, PERIOD_TOLERANCE, period_of};
+use super::control::{Control, ControlRef};
 use super::gait_job::{BIFURCATION_RECORDED, BIFURCATION_TRANSIENT};
 use super::period_one::period_one;
 use super::work_budget::WorkBudget;
-use crate::control::Policy;
 use crate::integrate::Tolerances;
 use crate::model::{State, Swm};
-use crate::sim::{self, Controller, Passive, StepOptions};
+use crate::sim::{self, Controller, StepOptions};
 
 /// Relative θ̇ change of the passive start, as the bifurcation diagram.
 const START_PERTURBATION: f64 = 1e-3;
@@ -84,25 +84,25 @@ impl SettleWalk {
 #[derive(Clone, Debug)]
 pub struct AttractorSearch {
     model: Swm,
-    policy: Option<Policy>,
+    control: Control,
     allow_tight: bool,
     walk: Option<SettleWalk>,
 }
 
 impl AttractorSearch {
-    /// A search at `model` under `policy` (passive for `None`).
-    pub fn new(model: &Swm, policy: Option<&Policy>, allow_tight: bool) -> Self {
+    /// A search at `model` under `control`.
+    pub fn new<'a>(model: &Swm, control: impl Into<ControlRef<'a>>, allow_tight: bool) -> Self {
         Self {
             model: *model,
-            policy: policy.cloned(),
+            control: control.into().to_owned(),
             allow_tight,
             walk: None,
         }
     }
 
-    /// The policy walked under.
-    pub fn policy(&self) -> Option<&Policy> {
-        self.policy.as_ref()
+    /// The controller walked under.
+    pub fn control(&self) -> ControlRef<'_> {
+        self.control.as_ref()
     }
 
     /// Strides until `budget` runs out (at least one): `None` while the
@@ -120,23 +120,25 @@ impl AttractorSearch {
 
     fn next_stride(&mut self) -> Option<Result<Attractor, String>> {
         let thesis = StepOptions::default();
+        let control = self.control.as_ref();
         let walk = self.walk.get_or_insert_with(|| {
-            let start = match &self.policy {
-                Some(_) => State::THESIS_X0,
-                None => match period_one(&self.model, None, false) {
+            let start = if control.is_passive() {
+                match period_one(&self.model, ControlRef::Passive, false) {
                     Ok((fp, _)) => State {
                         theta_dot: fp.state.theta_dot * (1.0 - START_PERTURBATION),
                         ..fp.state
                     },
                     Err(_) => State::THESIS_X0,
-                },
+                }
+            } else {
+                State::THESIS_X0
             };
             SettleWalk::new(start, thesis)
         });
-        let Some(policy) = &self.policy else {
-            return walk.next_stride(&self.model, &Passive);
-        };
-        let quick = walk.next_stride(&self.model, policy)?;
+        if control.is_passive() {
+            return walk.next_stride(&self.model, control.controller());
+        }
+        let quick = walk.next_stride(&self.model, control.controller())?;
         let tight = walk.options.tolerances == Tolerances::TIGHT;
         match quick {
             Ok(a) if tight || a.period == Some(1) || a.fall.is_some() => Some(Ok(a)),
@@ -156,7 +158,7 @@ impl AttractorSearch {
 impl Attractor {
     /// Walks `model` under `policy` and records its heel strikes, with the
     /// tight-tolerance check under a policy (see [`Self::compute_with`]).
-    pub fn compute(model: &Swm, policy: Option<&Policy>) -> Result<Self, String> {
+    pub fn compute<'a>(model: &Swm, policy: impl Into<ControlRef<'a>>) -> Result<Self, String> {
         Self::compute_with(model, policy, true)
     }
 
@@ -165,9 +167,9 @@ impl Attractor {
     /// tolerances decides (a PF's heel strikes can carry ~10⁻³ rad of
     /// integrator jitter at the thesis', which even looks periodic: period 4
     /// for the slope-modified PF). Without `allow_tight` that case is an error.
-    pub fn compute_with(
+    pub fn compute_with<'a>(
         model: &Swm,
-        policy: Option<&Policy>,
+        policy: impl Into<ControlRef<'a>>,
         allow_tight: bool,
     ) -> Result<Self, String> {
         let mut search = AttractorSearch::new(model, policy, allow_tight);

@@ -5,13 +5,13 @@
 //! when the model or the policy (form and weights) changes, a few strides
 //! per frame within the frame's budget.
 
+use super::control::ControlRef;
 use super::period_one::{PeriodOneSearch, period_one};
 use super::refresh::{CacheKey, Refresh};
 use super::work_budget::WorkBudget;
-use crate::control::Policy;
 use crate::gait::FixedPoint;
 use crate::model::{State, Swm};
-use crate::sim::{self, Controller, Passive, Sample, StepOptions, StepOutcome};
+use crate::sim::{self, Sample, StepOptions, StepOutcome};
 
 /// Sample interval of the cycle's drawn orbit, s.
 pub const ORBIT_SAMPLE_DT: f64 = 0.01;
@@ -34,16 +34,17 @@ pub struct Cycle {
 impl Cycle {
     /// The period-one gait of `model` under `policy` (passive for `None`),
     /// with the tight-tolerance retry for a policy (see the module doc).
-    pub fn compute(model: &Swm, policy: Option<&Policy>) -> Result<Self, String> {
+    pub fn compute<'a>(model: &Swm, policy: impl Into<ControlRef<'a>>) -> Result<Self, String> {
         Self::compute_with(model, policy, true)
     }
 
     /// As [`Self::compute`]; `retry_tight` false skips the tight retry.
-    pub fn compute_with(
+    pub fn compute_with<'a>(
         model: &Swm,
-        policy: Option<&Policy>,
+        policy: impl Into<ControlRef<'a>>,
         retry_tight: bool,
     ) -> Result<Self, String> {
+        let policy = policy.into();
         let (fixed_point, options) = period_one(model, policy, retry_tight)?;
         Self::from_fixed_point(model, policy, fixed_point, options)
     }
@@ -51,14 +52,11 @@ impl Cycle {
     /// The cycle through `fixed_point`, found with `options`: its step sampled.
     pub fn from_fixed_point(
         model: &Swm,
-        policy: Option<&Policy>,
+        control: ControlRef<'_>,
         fixed_point: FixedPoint,
         options: StepOptions,
     ) -> Result<Self, String> {
-        let controller: &dyn Controller = match policy {
-            Some(p) => p,
-            None => &Passive,
-        };
+        let controller = control.controller();
         let options = StepOptions {
             sample_dt: Some(ORBIT_SAMPLE_DT),
             ..options
@@ -100,7 +98,7 @@ impl CycleCache {
     /// ([`Self::is_current`] tells). The tight retry under a policy (~30 ms)
     /// waits until the policy has not changed for [`SETTLE_CALLS`] calls.
     /// An unstable cycle is returned too: `fixed_point.stable()` tells.
-    pub fn get(&mut self, model: &Swm, policy: Option<&Policy>) -> Option<&Cycle> {
+    pub fn get<'a>(&mut self, model: &Swm, policy: impl Into<ControlRef<'a>>) -> Option<&Cycle> {
         self.get_within(model, policy, &WorkBudget::UNLIMITED)
     }
 
@@ -108,12 +106,13 @@ impl CycleCache {
     /// one stride): a computation goes on over later calls, for the model
     /// and policy it started with, and its result then counts as current
     /// only if they have not changed since.
-    pub fn get_within(
+    pub fn get_within<'a>(
         &mut self,
         model: &Swm,
-        policy: Option<&Policy>,
+        policy: impl Into<ControlRef<'a>>,
         budget: &WorkBudget,
     ) -> Option<&Cycle> {
+        let policy = policy.into();
         let due = self.refresh.due(model, policy);
         if let (None, Some(settled)) = (&self.work, due) {
             let search = PeriodOneSearch::new(model, policy, settled);
@@ -123,10 +122,10 @@ impl CycleCache {
             && let Some(found) = search.run(budget)
         {
             let result = found.and_then(|(fp, options)| {
-                Cycle::from_fixed_point(search.model(), search.policy(), fp, options)
+                Cycle::from_fixed_point(search.model(), search.control(), fp, options)
             });
             // A quick failure under a changing policy keeps the last cycle.
-            let keep = result.is_err() && !*settled && search.policy().is_some();
+            let keep = result.is_err() && !*settled && !search.control().is_passive();
             let keep = keep && self.result.is_some();
             let current = self.refresh.is_asked(key);
             if !keep {

@@ -6,6 +6,7 @@
 mod attractor;
 mod attractor_cache;
 mod attractor_search;
+mod control;
 mod cycle;
 mod fit_job;
 mod frame_budget;
@@ -23,6 +24,7 @@ mod worker_link;
 pub use attractor::{Attractor, MAX_TRANSIENT, PERIOD_TOLERANCE, PERIODS, period_of};
 pub use attractor_cache::AttractorCache;
 pub use attractor_search::AttractorSearch;
+pub use control::{Control, ControlRef};
 pub use cycle::{Cycle, CycleCache, ORBIT_SAMPLE_DT};
 pub use fit_job::{FitJob, FitStep, PROGRESS_TOTAL};
 pub use frame_budget::{FAST_BUDGET_MS, FAST_MAX_BUDGET_MS, FRAME_BUDGET_MS, FrameBudget};

@@ -1,14 +1,15 @@
 //! The period-one fixed point of the walker's model under its controller, a
 //! stride at a time ([`PeriodOneSearch`]) so that a frame of the page can
 //! stop at its budget. Passive: the long-period gait by continuation
-//! ([`passive_gait`], NOTES.md "Which gait"). With a policy: Newton
+//! ([`passive_gait`], NOTES.md "Which gait"). With a policy (or virtual
+//! gravity): Newton
 //! ([`FixedPointSearch`]) from the state after walking 10 steps from x0, as
 //! the thesis does, at the thesis tolerances (as the walker on screen), and
 //! again at tight ones where that fails (a PF on flat ground jitters by
 //! ~10⁻³ rad per stride at the thesis', too rough for Newton; see `lcl bench`).
 
+use super::control::{Control, ControlRef};
 use super::work_budget::WorkBudget;
-use crate::control::Policy;
 use crate::gait::{FixedPoint, FixedPointSearch, passive_gait};
 use crate::integrate::Tolerances;
 use crate::model::{State, Swm};
@@ -36,32 +37,34 @@ enum Phase {
 #[derive(Clone, Debug)]
 pub struct PeriodOneSearch {
     model: Swm,
-    policy: Option<Policy>,
+    control: Control,
     retry_tight: bool,
     phase: Phase,
 }
 
 impl PeriodOneSearch {
-    /// A search for `model` under `policy` (passive for `None`); under a
-    /// policy, `retry_tight` retries at tight tolerances when Newton fails.
-    pub fn new(model: &Swm, policy: Option<&Policy>, retry_tight: bool) -> Self {
+    /// A search for `model` under `control`; under a controller,
+    /// `retry_tight` retries at tight tolerances when Newton fails.
+    pub fn new<'a>(model: &Swm, control: impl Into<ControlRef<'a>>, retry_tight: bool) -> Self {
+        let control = control.into();
         Self {
             model: *model,
-            policy: policy.cloned(),
+            control: control.to_owned(),
             retry_tight,
-            phase: match policy {
-                None => Phase::Passive,
-                Some(_) => Phase::Settle {
+            phase: if control.is_passive() {
+                Phase::Passive
+            } else {
+                Phase::Settle {
                     walked: 0,
                     last: None,
-                },
+                }
             },
         }
     }
 
-    /// The policy searched under.
-    pub fn policy(&self) -> Option<&Policy> {
-        self.policy.as_ref()
+    /// The controller searched under.
+    pub fn control(&self) -> ControlRef<'_> {
+        self.control.as_ref()
     }
 
     /// The model searched on.
@@ -92,9 +95,7 @@ impl PeriodOneSearch {
             let fp = passive_gait(*self.model.params(), thesis).map_err(|e| e.to_string());
             return Some(fp.map(|fp| (fp, thesis)));
         }
-        let Some(policy) = &self.policy else {
-            return Some(Err("no policy to search under".to_owned()));
-        };
+        let policy = self.control.as_ref().controller();
         match &mut self.phase {
             Phase::Passive => None,
             Phase::Settle { walked, last } => {
@@ -136,11 +137,12 @@ impl PeriodOneSearch {
     }
 }
 
-/// The period-one fixed point of `model` under `policy` and the step options
+/// The period-one fixed point of `model` under `policy` (or any
+/// [`ControlRef`]) and the step options
 /// it was found with, in one go (see the module doc).
-pub fn period_one(
+pub fn period_one<'a>(
     model: &Swm,
-    policy: Option<&Policy>,
+    policy: impl Into<ControlRef<'a>>,
     retry_tight: bool,
 ) -> Result<(FixedPoint, StepOptions), String> {
     let mut search = PeriodOneSearch::new(model, policy, retry_tight);

@@ -2,7 +2,8 @@
 //! change, at most every [`REFRESH_CALLS`] calls, and with the slow
 //! tight-tolerance check only once they have rested [`SETTLE_CALLS`] calls.
 
-use crate::control::{Policy, PolicyForm};
+use super::control::ControlRef;
+use crate::control::PolicyForm;
 use crate::model::{Swm, SwmParams};
 
 /// Calls between two computations of a cache (1/3 s at 60 frames/s).
@@ -15,15 +16,18 @@ pub const SETTLE_CALLS: usize = 120;
 #[derive(Clone, Debug, PartialEq)]
 pub(super) struct CacheKey {
     params: SwmParams,
-    /// Form, number of centres and weights of the policy; `None` passive.
+    /// Form, number of centres and weights of the policy; `None` without one.
     policy: Option<(PolicyForm, usize, Vec<f64>)>,
+    /// The virtual slope of a virtual-gravity controller, rad.
+    virtual_slope: Option<f64>,
 }
 
 impl CacheKey {
-    /// True when `model` and `policy` are what this key was made of.
-    fn matches(&self, model: &Swm, policy: Option<&Policy>) -> bool {
+    /// True when `model` and `control` are what this key was made of.
+    fn matches(&self, model: &Swm, control: ControlRef<'_>) -> bool {
         *model.params() == self.params
-            && match (&self.policy, policy) {
+            && self.virtual_slope == virtual_slope(control)
+            && match (&self.policy, control.policy()) {
                 (None, None) => true,
                 (Some((form, n, w)), Some(p)) => {
                     *form == p.form() && *n == p.basis().len() && w[..] == *p.weights()
@@ -32,11 +36,21 @@ impl CacheKey {
             }
     }
 
-    pub(super) fn of(model: &Swm, policy: Option<&Policy>) -> Self {
+    pub(super) fn of(model: &Swm, control: ControlRef<'_>) -> Self {
         Self {
             params: *model.params(),
-            policy: policy.map(|p| (p.form(), p.basis().len(), p.weights().to_vec())),
+            policy: control
+                .policy()
+                .map(|p| (p.form(), p.basis().len(), p.weights().to_vec())),
+            virtual_slope: virtual_slope(control),
         }
+    }
+}
+
+fn virtual_slope(control: ControlRef<'_>) -> Option<f64> {
+    match control {
+        ControlRef::VirtualGravity(v) => Some(v.virtual_slope()),
+        _ => None,
     }
 }
 
@@ -57,7 +71,7 @@ impl Refresh {
     /// Notes a call for `model` and `policy`; `Some(settled)` when a
     /// computation is due, `settled` when they have not changed for
     /// [`SETTLE_CALLS`] calls (or nothing was computed yet).
-    pub(super) fn due(&mut self, model: &Swm, policy: Option<&Policy>) -> Option<bool> {
+    pub(super) fn due(&mut self, model: &Swm, policy: ControlRef<'_>) -> Option<bool> {
         self.since_compute = self.since_compute.saturating_add(1);
         if self
             .asked

@@ -19,5 +19,5 @@ pub fn analysis_sections_ui(ui: &mut egui::Ui, lab: &Lab, actions: &mut Vec<Acti
     let points = scanned.or(lab.res.training.as_ref().map(|t| t.points.as_slice()));
     basin_section_ui(ui, points.unwrap_or(&[]), s.walker.start(), actions);
     gait_section_ui(ui, &s.gait, s.walker.params().slope, actions);
-    table_section_ui(ui, &s.table, s.walker.policy().is_some(), actions);
+    table_section_ui(ui, &s.table, !s.walker.control().is_passive(), actions);
 }

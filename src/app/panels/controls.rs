@@ -13,6 +13,7 @@ use crate::app::state::{Action, AppState, settings};
 use crate::app::update::resets::can_reset_policy;
 use crate::app::web::status::record_rect;
 use crate::control::PolicyForm;
+use crate::sim::DisturbanceKind;
 
 /// Draws the section; the requests go to `actions`. The model-change notice
 /// sits right below the model sliders, so what it adds never moves the
@@ -81,7 +82,41 @@ fn playback_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
             actions.push(Action::SetPush(push));
         }
     });
-    ui.label(RichText::new("push: dθ/dt ← dθ/dt(1 − mag), negative = faster").small());
+    let mut kind = s.push_kind;
+    ui.horizontal(|ui| {
+        ui.radio_value(&mut kind, DisturbanceKind::ThetaDot, "stance leg dθ/dt")
+            .on_hover_text(help::PUSH_KIND);
+        ui.radio_value(&mut kind, DisturbanceKind::PhiDot, "swing leg dφ/dt")
+            .on_hover_text(help::PUSH_KIND);
+    });
+    if kind != s.push_kind {
+        actions.push(Action::SetPushKind(kind));
+    }
+    ui.label(RichText::new("push: the velocity ← itself × (1 − mag), negative = faster").small());
+}
+
+/// Virtual gravity: its button and its slope slider.
+fn virtual_gravity_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
+    ui.horizontal(|ui| {
+        if ui
+            .button("virtual gravity")
+            .on_hover_text(help::VIRTUAL_GRAVITY)
+            .clicked()
+        {
+            actions.push(Action::VirtualGravity);
+        }
+        let mut gamma = s.virtual_slope;
+        let r = ui
+            .add(
+                Slider::new(&mut gamma, settings::VIRTUAL_SLOPE_RANGE)
+                    .text("γ_v (rad)")
+                    .max_decimals(4),
+            )
+            .on_hover_text(help::VIRTUAL_GRAVITY);
+        if r.changed() {
+            actions.push(Action::SetVirtualSlope(gamma));
+        }
+    });
 }
 
 fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
@@ -121,6 +156,7 @@ fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
             actions.push(Action::ResetPolicy);
         }
     });
+    virtual_gravity_ui(ui, s, actions);
     if let Some((stage, (done, total))) = fitting {
         let f = if total > 0 {
             done as f32 / total as f32

@@ -28,6 +28,14 @@ pub const RESET: &str = "Puts the walker back at the thesis' start state x0 = (0
 pub const PUSH: &str = "Disturbs the next stride's start velocity, dθ/dt ← dθ/dt(1 − mag), as in the thesis' \
     robustness test (Section 5.3). Within the basin of attraction the walker returns to its limit \
     cycle (Section 1-1-1); the passive walker survives about −0.05.";
+/// Which velocity a push scales.
+pub const PUSH_KIND: &str = "Push the stance leg (dθ/dt, the thesis' Section 5.3 disturbance) or the \
+    swing leg (dφ/dt, the listing's disturbance 4).";
+/// The virtual-gravity button and slider.
+pub const VIRTUAL_GRAVITY: &str = "The classic baseline (Asano & Yamakita 2001; the thesis' \
+    listing): the hip and ankle torques equal gravity's pull tilted to a virtual slope γ_v, so on \
+    flat ground the walker walks exactly as the passive walker does down the slope γ_v. No fit \
+    and no learning: compare its Table 1 row with the learned policies'.";
 /// The fit form radio.
 pub const FORM_PF: &str = "Potential-field form: τ = −∇ψ with ψ a weighted sum of RBFs. A potential \
     field stores energy but cannot add any around a closed path, so it bounds the walker's energy \

@@ -3,11 +3,14 @@
 
 use egui::Ui;
 
-use crate::app::state::{Action, TableRows};
+use crate::app::state::{Action, RowKey, TableRows};
 use crate::app::web::status::record_section;
+use crate::benchmark::Criteria;
 use crate::benchmark::thesis_table::{cell, thesis_row};
+use crate::control::PolicyForm;
+use crate::model::Case;
 
-/// The "Table 1" section; `has_policy` whether the walker has one to measure.
+/// The "Table 1" section; `has_policy` whether the walker has a controller to measure.
 pub fn table_section_ui(
     ui: &mut Ui,
     table: &TableRows,
@@ -17,11 +20,14 @@ pub fn table_section_ui(
     let shown = egui::CollapsingHeader::new("Table 1")
         .show(ui, |ui| {
             let measure = ui
-                .add_enabled(has_policy, egui::Button::new("measure walker's policy"))
-                .on_disabled_hover_text("The walker is passive: fit or import a policy first.")
+                .add_enabled(has_policy, egui::Button::new("measure walker's controller"))
+                .on_disabled_hover_text(
+                    "The walker is passive: fit or import a policy, or use virtual gravity, first.",
+                )
                 .on_hover_text(
-                    "Energy bound (max E over step 1), PF budget, actuator work and the max velocity \
-                     disturbance of the current policy, beside the thesis' Table 1 (Section 6.4).",
+                    "Whether it reaches a limit cycle, the energy bound and work of one step on \
+                     that cycle, and from x0 the energy bound, work, PF budget and the largest \
+                     velocity disturbance it survives, beside the thesis' Table 1 (Section 6.4).",
                 );
             if measure.clicked() {
                 actions.push(Action::MeasureTable);
@@ -33,30 +39,57 @@ pub fn table_section_ui(
                 ui.label("Fit (and learn), then measure: each row shows ours (thesis).");
                 return;
             }
-            // One row per measured policy, ours (thesis), in two short lines to fit the panel.
-            for ((case_s, param_s, policy_s), (case, param, learned, c)) in &table.rows {
-                let th = thesis_row(*case, *param, *learned);
-                let t = |v: Option<Option<f64>>, d| v.map_or("–".to_string(), |x| cell(x, d));
-                ui.strong(format!(
-                    "{case_s} {param_s} {policy_s}: walks {} ({})",
-                    if c.walks { "yes" } else { "no" },
-                    th.map_or("–", |r| if r.walks { "yes" } else { "no" })
-                ));
-                ui.label(format!(
-                    "E bound {} ({}) J · work {} ({}) J · max dist. {} ({}) · PF budget {} J",
-                    cell(c.energy_bound, 4),
-                    t(th.map(|r| r.energy_bound), 4),
-                    cell(c.work, 4),
-                    t(th.map(|r| r.work), 4),
-                    cell(c.max_velocity_disturbance, 2),
-                    t(th.map(|r| r.max_velocity_disturbance), 2),
-                    cell(c.pf_budget, 4)
-                ));
+            // One row per measured controller, ours (thesis), in short lines to fit the panel.
+            for ((case_s, form_s, origin_s), (case, policy, c)) in &table.rows {
+                row_ui(ui, (case_s, form_s, origin_s), *case, *policy, c);
             }
-            ui.small("Work is the physical ∫τ·dq/dt dt over step 1; the thesis' column is ≈ 120× larger (see RESULTS.md).");
+            ui.small(
+                "\"Limit cycle\" is Table 1's \"walks\": a stable period-one gait is reached. \
+                 Work is the physical ∫τ·dq/dt dt over one step; on a flat-ground cycle it equals \
+                 the heel strike's loss. The thesis' work column is ≈ 120× larger (see RESULTS.md).",
+            );
         });
     record_section("table", &shown);
     shown.header_response.on_hover_text(
         "The thesis' benchmarking criteria for the policies you fit and learn, beside its Table 1.",
     );
+}
+
+/// One measured row: ours, with the thesis' value in brackets.
+fn row_ui(
+    ui: &mut Ui,
+    (case_s, form_s, origin_s): RowKey,
+    case: Case,
+    policy: Option<(PolicyForm, bool)>,
+    c: &Criteria,
+) {
+    let th = policy.and_then(|(form, learned)| thesis_row(case, form, learned));
+    let t = |v: Option<Option<f64>>, d| v.map_or("–".to_string(), |x| cell(x, d));
+    let yes = |b: bool| if b { "yes" } else { "no" };
+    ui.strong(format!(
+        "{case_s} {form_s} {origin_s}: limit cycle {} ({}) · walks 10 steps {}",
+        yes(c.limit_cycle),
+        th.map_or("–", |r| yes(r.walks)),
+        yes(c.walks),
+    ));
+    match &c.lc {
+        Some(lc) => ui.label(format!(
+            "on the cycle: E bound {} J · work {} J · heel-strike loss {} J · |λ| {}",
+            cell(Some(lc.energy_bound), 4),
+            cell(Some(lc.work), 4),
+            cell(Some(lc.impact_loss), 4),
+            cell(lc.spectral_radius, 3),
+        )),
+        None => ui.label("on the cycle: no stable period-one cycle reached"),
+    };
+    ui.label(format!(
+        "from x0: E bound {} ({}) J · work {} ({}) J · max dist. {} ({}) · PF budget {} J",
+        cell(c.energy_bound, 4),
+        t(th.map(|r| r.energy_bound), 4),
+        cell(c.work, 4),
+        t(th.map(|r| r.work), 4),
+        cell(c.max_velocity_disturbance, 2),
+        t(th.map(|r| r.max_velocity_disturbance), 2),
+        cell(c.pf_budget, 4)
+    ));
 }

@@ -10,6 +10,7 @@ use super::view::{PhaseLayers, WalkerView};
 use crate::app::lessons::Mode;
 use crate::control::PolicyForm;
 use crate::model::{Case, State};
+use crate::sim::DisturbanceKind;
 
 /// What a picked file is for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -42,8 +43,14 @@ pub enum Action {
     ResetWalker,
     /// Push the next stride by the push setting.
     Push,
-    /// The push magnitude, a fraction of θ̇.
+    /// The push magnitude, a fraction of θ̇ (or φ̇).
     SetPush(f64),
+    /// Which velocity a push scales.
+    SetPushKind(DisturbanceKind),
+    /// Virtual gravity at the virtual-slope setting as the controller.
+    VirtualGravity,
+    /// The virtual slope γ_v, rad (applied at once when virtual gravity is in use).
+    SetVirtualSlope(f64),
     /// The form of the next fit.
     SetForm(PolicyForm),
     /// Fit the initial policy of the selected form (Section 2, 4.2).

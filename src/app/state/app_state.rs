@@ -14,6 +14,9 @@ use crate::app::jobs::{AttractorCache, CycleCache, FitJob, GaitJob, LearnJob, Sc
 use crate::app::walker::{Playback, WalkerSim};
 use crate::control::{Policy, PolicyForm};
 use crate::model::{Case, State, Swm};
+use crate::sim::DisturbanceKind;
+
+use super::settings;
 
 /// Where a policy came from (written into exports).
 pub type Provenance = Map<String, Value>;
@@ -25,8 +28,12 @@ pub struct AppState {
     pub walker: WalkerSim,
     /// Play/pause and speed.
     pub playback: Playback,
-    /// Push magnitude, a fraction of θ̇.
+    /// Push magnitude, a fraction of θ̇ (or φ̇).
     pub push: f64,
+    /// Which velocity a push scales: the stance leg's θ̇ or the swing leg's φ̇.
+    pub push_kind: DisturbanceKind,
+    /// The virtual-gravity controller's slope γ_v, rad.
+    pub virtual_slope: f64,
     /// Fitting and the walker's policy.
     pub policy: PolicyState,
     /// Learning runs.
@@ -61,6 +68,8 @@ impl Default for AppState {
             walker: WalkerSim::new(flat.unwrap_or_else(Swm::reference), State::THESIS_X0),
             playback: Playback::default(),
             push: -0.05,
+            push_kind: DisturbanceKind::ThetaDot,
+            virtual_slope: settings::VIRTUAL_SLOPE_DEFAULT,
             policy: PolicyState::default(),
             learning: LearningState::default(),
             notes: Notes::default(),

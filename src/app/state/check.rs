@@ -17,6 +17,7 @@ pub fn check(a: &Action) -> Result<(), String> {
             Ok(())
         }
         Action::SetPush(v) => settings::push(*v).map(drop),
+        Action::SetVirtualSlope(v) => settings::virtual_slope(*v).map(drop),
         Action::SetSpeed(v) => settings::speed(*v).map(drop),
         Action::SetVariance(v) => settings::variance(*v).map(drop),
         Action::SetLearnSettings(s) => s.validate(),

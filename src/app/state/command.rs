@@ -9,6 +9,7 @@ use super::settings;
 use crate::app::lessons::{LessonState, Mode};
 use crate::control::PolicyForm;
 use crate::model::{Case, State};
+use crate::sim::DisturbanceKind;
 
 /// `"lesson": i`, a lesson index (0-based); out of range is refused, not clamped.
 fn lesson(set: &Map<String, Value>) -> Result<Option<usize>, String> {
@@ -42,6 +43,10 @@ pub struct SetRequest {
     pub lesson: Option<usize>,
     /// Lessons or lab.
     pub mode: Option<Mode>,
+    /// The virtual-gravity slope γ_v, rad.
+    pub virtual_slope: Option<f64>,
+    /// Which velocity a push scales.
+    pub push_kind: Option<DisturbanceKind>,
 }
 
 /// Longest command accepted, bytes.
@@ -89,10 +94,13 @@ fn parse_action(a: &Value) -> Result<Vec<Action>, String> {
         Some("stride") => Action::OneStride,
         Some("lesson_next") => Action::LessonNext,
         Some("lesson_prev") => Action::LessonPrev,
+        Some("passive") => Action::Passive,
+        Some("virtual_gravity") => Action::VirtualGravity,
         _ => {
             return Err(format!(
                 "unknown action {}: expected learn, pause, iterate, fit, reset, reset_policy, \
-             reset_all, push, stride, lesson_next, lesson_prev or start_from",
+             reset_all, push, stride, lesson_next, lesson_prev, passive, virtual_gravity or \
+             start_from",
                 short_json(a)
             ));
         }
@@ -157,7 +165,7 @@ fn parse_start_from(obj: &Map<String, Value>) -> Result<Vec<Action>, String> {
 }
 
 fn parse_set(set: &Map<String, Value>) -> Result<SetRequest, String> {
-    const KEYS: [&str; 8] = [
+    const KEYS: [&str; 10] = [
         "slope",
         "foot_mass",
         "variance",
@@ -166,10 +174,13 @@ fn parse_set(set: &Map<String, Value>) -> Result<SetRequest, String> {
         "fast",
         "lesson",
         "mode",
+        "virtual_slope",
+        "push_kind",
     ];
     if let Some(k) = set.keys().find(|k| !KEYS.contains(&k.as_str())) {
         return Err(format!(
-            "unknown setting {:?}: expected slope, foot_mass, variance, param, case, fast, lesson or mode",
+            "unknown setting {:?}: expected slope, foot_mass, variance, param, case, fast, \
+             lesson, mode, virtual_slope or push_kind",
             settings::short(k)
         ));
     }
@@ -194,6 +205,12 @@ fn parse_set(set: &Map<String, Value>) -> Result<SetRequest, String> {
         fast,
         lesson: lesson(set)?,
         mode: text(set, "mode")?.map(Mode::parse).transpose()?,
+        virtual_slope: number(set, "virtual_slope")?
+            .map(settings::virtual_slope)
+            .transpose()?,
+        push_kind: text(set, "push_kind")?
+            .map(|k| DisturbanceKind::parse(k).map_err(|e| e.to_string()))
+            .transpose()?,
     })
 }
 
@@ -222,6 +239,12 @@ impl SetRequest {
         }
         if let Some(mode) = self.mode {
             out.push(Action::SetMode(mode));
+        }
+        if let Some(v) = self.virtual_slope {
+            out.push(Action::SetVirtualSlope(v));
+        }
+        if let Some(kind) = self.push_kind {
+            out.push(Action::SetPushKind(kind));
         }
         if let Some(i) = self.lesson {
             out.push(Action::SetMode(Mode::Lessons));

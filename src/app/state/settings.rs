@@ -17,6 +17,12 @@ pub const SLOPE_RANGE: RangeInclusive<f64> = -0.01..=0.02;
 pub const FOOT_MASS_RANGE: RangeInclusive<f64> = 1e-4..=0.2;
 /// Push range, a fraction of θ̇ (θ̇ ← θ̇(1 − mag)).
 pub const PUSH_RANGE: RangeInclusive<f64> = -0.3..=0.3;
+/// The virtual-gravity slider's range γ_v, rad (inside the core's
+/// [`crate::control::virtual_gravity::VIRTUAL_SLOPE`]).
+pub const VIRTUAL_SLOPE_RANGE: RangeInclusive<f64> = -0.01..=0.03;
+/// γ_v at first: the reference slope, so on flat ground the walker walks
+/// the reference passive gait.
+pub const VIRTUAL_SLOPE_DEFAULT: f64 = 0.004;
 /// Playback speed range, × real time.
 pub const SPEED_RANGE: RangeInclusive<f64> = 0.1..=4.0;
 /// Exploration-variance slider range σ².
@@ -82,6 +88,14 @@ pub fn foot_mass(v: f64) -> Result<f64, String> {
 /// Push magnitude, a fraction of θ̇.
 pub fn push(v: f64) -> Result<f64, String> {
     in_range("push", "", v, &PUSH_RANGE)
+}
+
+/// The virtual slope γ_v, rad: the core's limit first, then the slider's range.
+pub fn virtual_slope(v: f64) -> Result<f64, String> {
+    crate::control::virtual_gravity::VIRTUAL_SLOPE
+        .check(v)
+        .map_err(|e| e.to_string())?;
+    in_range("virtual slope", "rad", v, &VIRTUAL_SLOPE_RANGE)
 }
 
 /// Playback speed, × real time.

@@ -1,19 +1,24 @@
 //! Table 1 in the page: the criteria measured so far for the walker's
-//! policies, one row per case, form and origin, shown beside the thesis'
-//! (Section 6.4).
+//! controllers, one row per case, form and origin (and virtual gravity, the
+//! listing's comparison controller), shown beside the thesis' (Section 6.4).
 
 use std::collections::BTreeMap;
 
-use crate::benchmark::{Criteria, criteria};
-use crate::control::{Policy, PolicyForm};
+use crate::benchmark::{Criteria, criteria, criteria_of};
+use crate::control::{Policy, PolicyForm, VirtualGravity};
 use crate::model::{Case, Swm};
 use crate::sim::StepOptions;
 
-/// (case, form, "initial" | "learned"): the key, sorted as Table 1 is.
+/// (case, form or "virtual-gravity", "initial" | "learned" | "baseline"):
+/// the key, sorted as Table 1 is.
 pub type RowKey = (&'static str, &'static str, &'static str);
 
-/// A measured row: case, form, learned, and our criteria.
-pub type Row = (Case, PolicyForm, bool, Criteria);
+/// A measured row: case, the policy's form and whether it was learned
+/// (`None` for virtual gravity), and our criteria.
+pub type Row = (Case, Option<(PolicyForm, bool)>, Criteria);
+
+/// Steps walked from x0 ("walks 10 steps").
+const STEPS: usize = 10;
 
 /// The measured rows.
 #[derive(Debug, Default)]
@@ -28,15 +33,35 @@ impl TableRows {
     /// Measures `policy` on `model` (case `case`; `learned` if it came from
     /// learning) and keeps the row.
     pub fn measure(&mut self, model: &Swm, case: Case, policy: &Policy, learned: bool) {
-        if case == Case::Custom {
-            self.note =
-                Some("Table 1 has rows for the three thesis cases only: pick a preset.".into());
+        if !self.thesis_case(case) {
             return;
         }
-        let c = criteria(model, Some(policy), 10, &StepOptions::default());
+        let c = criteria(
+            model,
+            Some(policy),
+            STEPS,
+            &StepOptions::thesis_with_retry(),
+        );
         let origin = if learned { "learned" } else { "initial" };
         let key = (case.as_str(), policy.form().as_str(), origin);
-        self.rows.insert(key, (case, policy.form(), learned, c));
-        self.note = None;
+        self.rows
+            .insert(key, (case, Some((policy.form(), learned)), c));
+    }
+
+    /// Measures virtual gravity `vg` on `model` (case `case`) and keeps the row.
+    pub fn measure_virtual_gravity(&mut self, model: &Swm, case: Case, vg: &VirtualGravity) {
+        if !self.thesis_case(case) {
+            return;
+        }
+        let c = criteria_of(model, vg, None, STEPS, &StepOptions::thesis_with_retry());
+        let key = (case.as_str(), "virtual-gravity", "baseline");
+        self.rows.insert(key, (case, None, c));
+    }
+
+    /// True for the thesis' three cases; otherwise a note says why not.
+    fn thesis_case(&mut self, case: Case) -> bool {
+        self.note = (case == Case::Custom)
+            .then(|| "Table 1 has rows for the three thesis cases only: pick a preset.".to_owned());
+        self.note.is_none()
     }
 }

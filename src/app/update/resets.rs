@@ -3,6 +3,7 @@
 //! runs. ("Reset all" is `AppState::default()`.)
 
 use super::runs::retire_learning;
+use crate::app::jobs::ControlRef;
 use crate::app::state::AppState;
 use crate::control::Policy;
 
@@ -36,4 +37,27 @@ pub fn go_passive(s: &mut AppState) {
     retire_learning(s);
     s.walker.set_policy(None);
     s.notes.model_change = None;
+}
+
+/// Virtual gravity at `s.virtual_slope` as the controller (a learning run is
+/// retired); the walker starts again from x0.
+pub fn go_virtual_gravity(s: &mut AppState) {
+    retire_learning(s);
+    s.notes.model_change = None;
+    match s.walker.set_virtual_gravity(s.virtual_slope) {
+        Ok(()) => {
+            s.walker.reset();
+            s.policy.fit_note = None;
+        }
+        Err(e) => s.policy.fit_note = Some(format!("virtual gravity: {e}")),
+    }
+}
+
+/// The virtual slope γ_v (checked by [`crate::app::state::check`]); applied
+/// at once when virtual gravity is in use.
+pub fn set_virtual_slope(s: &mut AppState, v: f64) {
+    s.virtual_slope = v;
+    if matches!(s.walker.control(), ControlRef::VirtualGravity(_)) {
+        go_virtual_gravity(s);
+    }
 }

@@ -2,37 +2,35 @@
 //! by the core, with the sampled trajectory kept for playback and plots.
 //!
 //! The driver holds no physics of its own: strides come from
-//! [`crate::sim::step`], pushes from [`crate::sim::apply_disturbance`], foot
+//! [`crate::sim::step`], pushes from [`crate::sim::apply_disturbance_to`], foot
 //! positions from [`crate::model::kinematics::positions`]. The last strides
 //! and heel strikes are kept in a [`History`] for the teaching plots.
 
-use std::collections::VecDeque;
-
+use super::footprints::Footprints;
 use super::history::{History, StrideRecord};
 use super::stride::{SAMPLE_DT, Stride};
-use crate::control::Policy;
+use crate::app::jobs::{Control, ControlRef};
+use crate::control::{Policy, VirtualGravity};
 use crate::model::kinematics::{self, SWING_FOOT};
 use crate::model::{State, Swm, SwmParams};
-use crate::sim::{self, Controller, Passive};
-/// Footprints kept for drawing.
-pub const MAX_FOOTPRINTS: usize = 64;
+use crate::sim::{self, DisturbanceKind};
 
 /// The walker and its playback position.
 #[derive(Debug)]
 pub struct WalkerSim {
     model: Swm,
-    policy: Option<Policy>,
+    control: Control,
     start: State,
     /// Start state of the next stride to simulate.
     next: State,
-    push: Option<f64>,
+    push: Option<(DisturbanceKind, f64)>,
     stride: Option<Stride>,
     /// Playback time inside the current stride, s.
     clock: f64,
     /// Simulated time at the start of the current stride, s.
     stride_start_time: f64,
     steps: usize,
-    footprints: VecDeque<f64>,
+    footprints: Footprints,
     history: History,
     error: Option<String>,
 }
@@ -42,7 +40,7 @@ impl WalkerSim {
     pub fn new(model: Swm, start: State) -> Self {
         let mut sim = Self {
             model,
-            policy: None,
+            control: Control::Passive,
             start,
             next: start,
             push: None,
@@ -50,7 +48,7 @@ impl WalkerSim {
             clock: 0.0,
             stride_start_time: 0.0,
             steps: 0,
-            footprints: VecDeque::new(),
+            footprints: Footprints::default(),
             history: History::default(),
             error: None,
         };
@@ -66,8 +64,7 @@ impl WalkerSim {
         self.clock = 0.0;
         self.stride_start_time = 0.0;
         self.steps = 0;
-        self.footprints.clear();
-        self.footprints.push_back(0.0);
+        self.footprints.reset();
         self.history.clear();
         self.error = None;
         self.simulate_next(0.0);
@@ -100,6 +97,10 @@ impl WalkerSim {
     /// Replaces the model (validated by the core); applies from the next stride.
     pub fn set_params(&mut self, params: SwmParams) -> Result<(), String> {
         let model = Swm::new(params).map_err(|e| e.to_string())?;
+        if let Control::VirtualGravity(v) = &self.control {
+            let v = VirtualGravity::new(&model, v.virtual_slope()).map_err(|e| e.to_string())?;
+            self.control = Control::VirtualGravity(v);
+        }
         self.model = model;
         Ok(())
     }
@@ -114,20 +115,33 @@ impl WalkerSim {
         &self.model
     }
 
-    /// Sets (or clears) the controller; applies from the next stride.
+    /// Sets a policy as the controller (`None`: passive); applies from the next stride.
     pub fn set_policy(&mut self, policy: Option<Policy>) {
-        self.policy = policy;
+        self.control = policy.map_or(Control::Passive, Control::Policy);
     }
 
-    /// The controller in use, `None` for the passive walker.
+    /// Virtual gravity of slope `gamma_v` (rad) as the controller, or an
+    /// error naming the range; applies from the next stride.
+    pub fn set_virtual_gravity(&mut self, gamma_v: f64) -> Result<(), String> {
+        let v = VirtualGravity::new(&self.model, gamma_v).map_err(|e| e.to_string())?;
+        self.control = Control::VirtualGravity(v);
+        Ok(())
+    }
+
+    /// The policy in use, `None` for the passive walker and virtual gravity.
     pub fn policy(&self) -> Option<&Policy> {
-        self.policy.as_ref()
+        self.control.as_ref().policy()
     }
 
-    /// Disturbs the next stride's start: θ̇ ← θ̇(1 − mag).
-    pub fn push(&mut self, mag: f64) {
+    /// The controller in use.
+    pub fn control(&self) -> ControlRef<'_> {
+        self.control.as_ref()
+    }
+
+    /// Disturbs the next stride's start: θ̇ (or φ̇) ← itself × (1 − mag).
+    pub fn push(&mut self, kind: DisturbanceKind, mag: f64) {
         if mag.is_finite() {
-            self.push = Some(mag);
+            self.push = Some((kind, mag));
         }
     }
 
@@ -186,23 +200,17 @@ impl WalkerSim {
         let end = stride.samples.last().map_or(self.next, |s| s.state);
         let ahead = kinematics::positions(self.model.params(), end.theta, end.phi)[SWING_FOOT][0];
         let x = stride.stance_x + ahead;
-        self.footprints.push_back(x);
-        while self.footprints.len() > MAX_FOOTPRINTS {
-            self.footprints.pop_front();
-        }
+        self.footprints.put(x);
     }
 
     fn simulate_next(&mut self, clock: f64) {
         let mut start = self.next;
         let push = self.push.take();
-        if let Some(mag) = push {
-            start = sim::apply_disturbance(start, mag);
+        if let Some((kind, mag)) = push {
+            start = sim::apply_disturbance_to(start, kind, mag);
         }
-        let controller: &dyn Controller = match &self.policy {
-            Some(p) => p,
-            None => &Passive,
-        };
-        let stance_x = self.footprints.back().copied().unwrap_or(0.0);
+        let controller = self.control.as_ref().controller();
+        let stance_x = self.footprints.last();
         let stride = match Stride::simulate(&self.model, controller, start, stance_x) {
             Ok(s) => s,
             Err(e) => {
@@ -248,11 +256,6 @@ impl WalkerSim {
     /// Completed strides (heel strikes played) since the last reset; also
     /// the index of the stride now playing.
     pub fn steps(&self) -> usize {
-        self.steps
-    }
-
-    /// Completed strides since the last reset (the same as [`Self::steps`]).
-    pub fn strides_done(&self) -> usize {
         self.steps
     }
 
@@ -316,7 +319,7 @@ impl WalkerSim {
 
     /// Stance-foot positions along the slope, m, oldest first.
     pub fn footprints(&self) -> impl Iterator<Item = f64> + '_ {
-        self.footprints.iter().copied()
+        self.footprints.iter()
     }
 
     /// (θ, φ) of the last strides, oldest first.

@@ -1,0 +1,125 @@
+//! The app's third controller and its swing-leg push, natively: virtual
+//! gravity (Asano & Yamakita 2001) makes the flat-ground walker walk the
+//! passive gait of the virtual slope, its Table 1 row says so, a push can
+//! scale φ̇ instead of θ̇, and scripts reach both through `lcl_command`.
+#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
+
+use limit_cycle_lab::app::jobs::{ControlRef, Cycle};
+use limit_cycle_lab::app::lab::Lab;
+use limit_cycle_lab::app::startup;
+use limit_cycle_lab::app::state::{Action, Resources, command};
+use limit_cycle_lab::gait::passive_gait;
+use limit_cycle_lab::model::{Case, SwmParams};
+use limit_cycle_lab::sim::{DisturbanceKind, StepOptions};
+
+fn clock() -> f64 {
+    0.0
+}
+
+fn lab() -> Lab {
+    let (res, error) = Resources::new(clock);
+    let mut lab = Lab::new(res, error);
+    startup::start(&mut lab, None, "?mode=lab");
+    lab
+}
+
+#[test]
+fn virtual_gravity_walks_flat_ground_as_the_passive_walker_walks_its_slope() {
+    let mut lab = lab();
+    assert_eq!(
+        lab.state.walker.params().slope,
+        0.0,
+        "the lab opens on flat ground"
+    );
+    lab.apply(Action::VirtualGravity);
+    assert!(matches!(
+        lab.state.walker.control(),
+        ControlRef::VirtualGravity(_)
+    ));
+    for _ in 0..20 {
+        lab.apply(Action::OneStride);
+    }
+    assert!(
+        !lab.state.walker.is_fallen(),
+        "virtual gravity keeps walking"
+    );
+    assert_eq!(lab.state.walker.steps(), 20);
+    // Its cycle is the passive cycle on the virtual slope (0.004 rad at first).
+    let model = *lab.state.walker.model();
+    let cycle = Cycle::compute(&model, lab.state.walker.control()).expect("a cycle");
+    let downhill = SwmParams {
+        slope: 0.004,
+        ..*model.params()
+    };
+    let passive = passive_gait(downhill, StepOptions::default()).expect("passive gait");
+    let d = (cycle.fixed_point.state.theta - passive.state.theta).abs();
+    assert!(d < 1e-6, "θ* differs by {d} rad");
+    assert!((cycle.fixed_point.step_time - passive.step_time).abs() < 1e-6);
+}
+
+#[test]
+fn the_virtual_slope_is_checked_and_applied_at_once() {
+    let mut lab = lab();
+    lab.apply(Action::VirtualGravity);
+    lab.apply(Action::SetVirtualSlope(0.01));
+    let ControlRef::VirtualGravity(v) = lab.state.walker.control() else {
+        panic!("virtual gravity in use");
+    };
+    assert_eq!(v.virtual_slope(), 0.01);
+    lab.apply(Action::SetVirtualSlope(0.9));
+    assert_eq!(lab.state.virtual_slope, 0.01, "refused");
+    let note = lab.state.notes.error.clone().unwrap_or_default();
+    assert!(note.contains("0.9") && note.contains("rad"), "{note}");
+    let e = command::parse(r#"{"set":{"virtual_slope":2}}"#).expect_err("out of range");
+    assert!(e.contains("virtual slope"), "{e}");
+    // A model change keeps the controller, now for the new model.
+    lab.apply(Action::Preset(Case::Reference));
+    assert!(matches!(
+        lab.state.walker.control(),
+        ControlRef::VirtualGravity(_)
+    ));
+    lab.apply(Action::Passive);
+    assert!(lab.state.walker.control().is_passive());
+}
+
+#[test]
+fn a_swing_leg_push_scales_phi_dot_only() {
+    let mut lab = lab();
+    lab.apply(Action::Preset(Case::Reference));
+    lab.apply(Action::ResetWalker);
+    lab.apply(Action::OneStride);
+    lab.apply(Action::OneStride);
+    let unpushed = *lab.state.walker.heel_strikes().last().expect("a start");
+    let actions = command::parse(r#"{"set":{"push_kind":"phi-dot"}}"#).expect("valid");
+    lab.apply_all(actions);
+    assert_eq!(lab.state.push_kind, DisturbanceKind::PhiDot);
+    lab.apply(Action::SetPush(-0.2));
+    lab.apply(Action::ResetWalker);
+    lab.apply(Action::OneStride);
+    lab.apply(Action::Push);
+    lab.apply(Action::OneStride);
+    let pushed = *lab.state.walker.heel_strikes().last().expect("a start");
+    assert_eq!(pushed.theta, unpushed.theta);
+    assert_eq!(pushed.theta_dot, unpushed.theta_dot, "θ̇ untouched");
+    assert_eq!(pushed.phi_dot, unpushed.phi_dot * 1.2, "φ̇ ← φ̇ (1 − mag)");
+    assert!(command::parse(r#"{"set":{"push_kind":"knee"}}"#).is_err());
+}
+
+#[test]
+fn table_one_gets_a_virtual_gravity_row_with_its_limit_cycle() {
+    let mut lab = lab();
+    lab.apply(Action::VirtualGravity);
+    lab.apply(Action::MeasureTable);
+    let (_, policy, c) = lab
+        .state
+        .table
+        .rows
+        .get(&("slope-modified", "virtual-gravity", "baseline"))
+        .expect("a virtual-gravity row");
+    assert!(policy.is_none());
+    assert!(c.walks && c.limit_cycle, "{c:?}");
+    let lc = c.lc.as_ref().expect("its cycle");
+    // Flat ground: the work of a step on the cycle pays for the heel strike.
+    let rel = (lc.work - lc.impact_loss).abs() / lc.impact_loss;
+    assert!(rel < 1e-3, "work {} J, loss {} J", lc.work, lc.impact_loss);
+}
