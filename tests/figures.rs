@@ -46,7 +46,7 @@ fn every_figure_is_an_svg_with_plotted_data_and_an_index_entry() {
         .map(|f| f.split('(').next().unwrap_or(f))
         .collect();
     for fig in [
-        "Fig. 2", "Fig. 4", "Fig. 5", "Fig. 9", "Fig. 13", "Fig. 15", "ours",
+        "Fig. 2", "Fig. 3", "Fig. 4", "Fig. 5", "Fig. 9", "Fig. 13", "Fig. 15", "ours",
     ] {
         assert!(thesis.contains(fig), "{fig} missing from {thesis:?}");
     }

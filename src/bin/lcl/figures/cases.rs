@@ -15,7 +15,7 @@ use crate::trials::{Select, Trial, paper_variances, run_trials};
 
 const T_AXIS: &str = "t (s)";
 
-/// Fig. 2, Fig. 4 and the bifurcation diagram.
+/// Figs. 2, 3 and 4 and the bifurcation diagram.
 pub fn passive(w: &mut Writer, s: &Settings) -> Result<(), String> {
     let data = TrainingData::generate().map_err(|e| e.to_string())?;
     let title = "Fig. 2: basin of attraction scan, γ = 0.004 rad (φ = 2θ, φ̇ = 0)";
@@ -35,6 +35,14 @@ pub fn passive(w: &mut Writer, s: &Settings) -> Result<(), String> {
         title,
         [T_AXIS, "angle (rad)"],
         data::joints(&walk),
+    )?;
+    let title = "Fig. 3: RBF centre locations on the reference step, support radius 10°";
+    w.figure(
+        "fig03_centres.svg",
+        "Fig. 3",
+        title,
+        ["θ (rad)", "φ (rad)"],
+        data::centers(&data),
     )?;
     let (step, _) = data::cycle_step(&model, &Passive)?;
     let title = "Fig. 4: energy of the SWM over one limit-cycle step, γ = 0.004 rad";

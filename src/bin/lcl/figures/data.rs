@@ -3,6 +3,7 @@
 
 use limit_cycle_lab::benchmark::limit_cycle_from_x0;
 use limit_cycle_lab::control::Policy;
+use limit_cycle_lab::control::centers::{BasisSettings, select_centers};
 use limit_cycle_lab::gait::passive_gait;
 use limit_cycle_lab::math::contour::{Grid, levels, marching_squares};
 use limit_cycle_lab::model::{State, Swm, SwmParams};
@@ -41,6 +42,34 @@ pub fn basin(data: &TrainingData) -> Vec<Series> {
         Series::new(label, Kind::Points, pts)
     })
     .collect()
+}
+
+/// Fig. 3: the reference step's (θ, φ) path, the RBF centres the fit selects
+/// on it (Section 5.1) and each centre's support circle of radius 10°.
+pub fn centers(data: &TrainingData) -> Vec<Series> {
+    let basis = BasisSettings::default();
+    let chosen = select_centers(&data.reference_path, basis.n_centers);
+    let path = data.reference_path.iter().map(|p| (p[0], p[1])).collect();
+    let centres = chosen.iter().map(|c| (c[0], c[1])).collect();
+    const SIDES: usize = 24;
+    let r = basis.support_radius;
+    let at = |c: &[f64; 2], k: usize| {
+        let a = std::f64::consts::TAU * k as f64 / SIDES as f64;
+        (c[0] + r * a.cos(), c[1] + r * a.sin())
+    };
+    let circles = chosen
+        .iter()
+        .flat_map(|c| (0..SIDES).flat_map(move |k| [at(c, k), at(c, k + 1)]))
+        .collect();
+    vec![
+        Series::new("support radius 10° of each centre", Kind::Segments, circles),
+        Series::new("reference limit-cycle step (θ, φ)", Kind::Line, path),
+        Series::new(
+            format!("{} RBF centres (grid 0.05 × 0.1 rad)", chosen.len()),
+            Kind::Points,
+            centres,
+        ),
+    ]
 }
 
 /// The samples of a walk of `steps` steps from `start`, times from the walk's start.

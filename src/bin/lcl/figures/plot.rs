@@ -2,6 +2,7 @@
 //! as `<text>` and needs no system fonts.
 
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// How a series is drawn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -70,14 +71,22 @@ fn err(e: impl std::fmt::Display) -> String {
     format!("drawing an SVG: {e}")
 }
 
+/// The chart's size in px; the legend goes below it, one row per series, so
+/// it never covers the data.
+const CHART_PX: (u32, u32) = (820, 560);
+/// Height of one legend row, px.
+const LEGEND_ROW_PX: u32 = 20;
+
 /// Writes `chart` as an SVG file at `path`.
 pub fn draw(path: &std::path::Path, chart: &Chart) -> Result<(), String> {
     let all = || chart.series.iter().flat_map(|s| s.points.iter());
     let xr = range(all().map(|p| p.0)).ok_or_else(|| format!("{}: no data", chart.title))?;
     let yr = range(all().map(|p| p.1)).ok_or_else(|| format!("{}: no data", chart.title))?;
-    let root = SVGBackend::new(path, (820, 560)).into_drawing_area();
+    let legend_px = 10 + LEGEND_ROW_PX * chart.series.len() as u32;
+    let root = SVGBackend::new(path, (CHART_PX.0, CHART_PX.1 + legend_px)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
-    let mut c = ChartBuilder::on(&root)
+    let (plot_area, legend_area) = root.split_vertically(CHART_PX.1);
+    let mut c = ChartBuilder::on(&plot_area)
         .caption(&chart.title, ("sans-serif", 17))
         .margin(14)
         .x_label_area_size(46)
@@ -91,7 +100,7 @@ pub fn draw(path: &std::path::Path, chart: &Chart) -> Result<(), String> {
         .map_err(err)?;
     for (i, s) in chart.series.iter().enumerate() {
         let color = Palette99::pick(i).to_rgba();
-        let anno = match s.kind {
+        match s.kind {
             Kind::Line => c.draw_series(LineSeries::new(
                 s.points.iter().copied(),
                 color.stroke_width(2),
@@ -106,14 +115,27 @@ pub fn draw(path: &std::path::Path, chart: &Chart) -> Result<(), String> {
             ),
         }
         .map_err(err)?;
-        anno.label(s.label.as_str()).legend(move |(x, y)| {
-            PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-        });
+        legend_row(&legend_area, i, s, color).map_err(err)?;
     }
-    c.configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)?;
     root.present().map_err(err)
+}
+
+/// Row `i` of the legend below the chart: the series' mark and its label.
+fn legend_row<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    i: usize,
+    s: &Series,
+    color: RGBAColor,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let y = 10 + (LEGEND_ROW_PX as i32) * i as i32;
+    let x = 90;
+    match s.kind {
+        Kind::Points => area.draw(&Circle::new((x + 12, y), 3, color.filled()))?,
+        Kind::Line | Kind::Segments => area.draw(&PathElement::new(
+            vec![(x, y), (x + 24, y)],
+            color.stroke_width(2),
+        ))?,
+    }
+    let style = TextStyle::from(("sans-serif", 14)).pos(Pos::new(HPos::Left, VPos::Center));
+    area.draw(&Text::new(s.label.clone(), (x + 34, y), style))
 }
