@@ -123,3 +123,25 @@ fn table_one_gets_a_virtual_gravity_row_with_its_limit_cycle() {
     let rel = (lc.work - lc.impact_loss).abs() / lc.impact_loss;
     assert!(rel < 1e-3, "work {} J, loss {} J", lc.work, lc.impact_loss);
 }
+
+#[test]
+fn the_push_kind_and_virtual_slope_are_kept_across_reloads() {
+    use limit_cycle_lab::app::state::persist::Saved;
+    let mut lab = lab();
+    lab.apply(Action::SetPushKind(DisturbanceKind::PhiDot));
+    lab.apply(Action::SetVirtualSlope(0.01));
+    let stored = serde_json::to_string(&Saved::of(&lab.state)).expect("json");
+    let mut reloaded = self::lab();
+    let saved: Saved = serde_json::from_str(&stored).expect("parses");
+    reloaded.apply_all(saved.actions());
+    assert_eq!(reloaded.state.push_kind, DisturbanceKind::PhiDot);
+    assert_eq!(reloaded.state.virtual_slope, 0.01);
+    // Settings stored before these keys existed still load, with the defaults.
+    let mut old: serde_json::Value = serde_json::from_str(&stored).expect("json");
+    let map = old.as_object_mut().expect("an object");
+    map.remove("push_kind");
+    map.remove("virtual_slope");
+    let saved: Saved = serde_json::from_value(old).expect("old settings load");
+    assert_eq!(saved.push_kind, DisturbanceKind::ThetaDot);
+    assert_eq!(saved.virtual_slope, 0.004);
+}

@@ -2,7 +2,7 @@
 //! listing (`integration_sequence_fun`, lines 27–36) at the start of step 1:
 //! of the stance leg's θ̇ (`disturbance.which = 1`) or the hip's φ̇ (`which = 4`).
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::model::{State, Swm};
 use crate::sim::{Controller, Fall, HeelStrike, SimError, StepOptions, StepOutcome, step};
@@ -35,7 +35,7 @@ impl Walk {
 }
 
 /// Which velocity a disturbance scales (the listing's `par.disturbance.which`).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum DisturbanceKind {
     /// The stance leg's θ̇ (`which = 1`), Section 5.3's disturbance.

@@ -10,6 +10,7 @@ use super::app_state::AppState;
 use super::learn_settings::LearnSettings;
 use crate::control::PolicyForm;
 use crate::learn::PowerSettings;
+use crate::sim::DisturbanceKind;
 
 /// Storage key of the settings.
 pub const KEY: &str = "limit-cycle-lab/settings/v1";
@@ -37,10 +38,20 @@ pub struct Saved {
     /// "Learn fast, draw less".
     #[serde(default)]
     pub fast: bool,
+    /// Which velocity a push scales (absent in older stored settings: θ̇).
+    #[serde(default)]
+    pub push_kind: DisturbanceKind,
+    /// The virtual-gravity slope γ_v, rad.
+    #[serde(default = "virtual_slope_default")]
+    pub virtual_slope: f64,
 }
 
 fn one() -> usize {
     1
+}
+
+fn virtual_slope_default() -> f64 {
+    super::settings::VIRTUAL_SLOPE_DEFAULT
 }
 
 impl Saved {
@@ -57,6 +68,8 @@ impl Saved {
             seed: l.seed,
             trials: l.trials,
             fast: l.fast,
+            push_kind: s.push_kind,
+            virtual_slope: s.virtual_slope,
         }
     }
 
@@ -74,6 +87,8 @@ impl Saved {
                 foot_mass: Some(self.foot_mass),
             },
             Action::SetPush(self.push),
+            Action::SetPushKind(self.push_kind),
+            Action::SetVirtualSlope(self.virtual_slope),
             Action::SetForm(self.param),
             Action::SetLearnSettings(learn),
         ]
