@@ -1,7 +1,9 @@
 //! The layout rules of ARCHITECTURE.md, checked on the source tree:
 //! - a core module imports only its own layer and the layers below it (the
 //!   order of `src/lib.rs`), and never the app;
-//! - no two files import each other, directly or through a longer cycle.
+//! - no two files import each other, directly or through a longer cycle;
+//! - ARCHITECTURE.md names every `.rs` file of `src/` as `src/<path>`, and
+//!   names no `src/….rs` path that is not a file.
 //!
 //! Imports are read from `use` trees and inline `crate::`/`super::`/`self::`
 //! paths outside comments; a path into a folder's `mod.rs` that names one of
@@ -10,8 +12,11 @@
 
 #[path = "architecture/imports.rs"]
 mod imports;
+#[path = "architecture/listing.rs"]
+mod listing;
 
 use imports::{Tree, cycles, layer_violations};
+use listing::{listing_errors, source_files};
 
 /// The core's layers, lowest first (as declared in `src/lib.rs`).
 const LAYERS: [&str; 11] = [
@@ -193,4 +198,45 @@ fn the_checks_can_fail() {
     );
     assert!(cycles(&tree).is_empty());
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// ARCHITECTURE.md lists every source file (a row, or a folder's row that
+/// names it), and only files that exist.
+#[test]
+fn architecture_md_lists_every_source_file() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let doc = std::fs::read_to_string(root.join("ARCHITECTURE.md")).expect("read ARCHITECTURE.md");
+    let files = source_files(&root.join("src")).expect("walk src/");
+    assert!(files.contains("src/lib.rs"), "{files:?}");
+    let errors = listing_errors(&doc, &files);
+    assert!(
+        errors.is_empty(),
+        "ARCHITECTURE.md and src/ disagree:\n{}",
+        errors.join("\n")
+    );
+}
+
+/// The listing check finds what it must: an unlisted file, a listed path
+/// that does not exist, and no false alarm for a folder, a path inside a
+/// longer one or a path at the end of a sentence.
+#[test]
+fn the_listing_check_can_fail() {
+    let files: std::collections::BTreeSet<String> = ["src/lib.rs", "src/a/mod.rs", "src/a/b.rs"]
+        .map(String::from)
+        .into();
+    let doc = "| `src/lib.rs` | root |\n| `src/a/` (`src/a/mod.rs`) | a |\n\
+               | `src/a/gone.rs` | moved |\nSee tests/src/x.rs and src/a/b.rs.\n";
+    let errors = listing_errors(doc, &files);
+    assert_eq!(
+        errors,
+        ["src/a/gone.rs is named in ARCHITECTURE.md but does not exist"],
+        "{errors:?}"
+    );
+    let errors = listing_errors(&doc.replace("src/a/b.rs", "b.rs"), &files);
+    assert!(
+        errors
+            .iter()
+            .any(|e| e.starts_with("src/a/b.rs is not listed")),
+        "{errors:?}"
+    );
 }
