@@ -7,7 +7,7 @@
 use limit_cycle_lab::app::jobs::{ControlRef, Cycle};
 use limit_cycle_lab::app::lab::Lab;
 use limit_cycle_lab::app::startup;
-use limit_cycle_lab::app::state::{Action, Resources, command};
+use limit_cycle_lab::app::state::{Action, Measured, Resources, command};
 use limit_cycle_lab::gait::passive_gait;
 use limit_cycle_lab::model::{Case, SwmParams};
 use limit_cycle_lab::sim::{DisturbanceKind, StepOptions};
@@ -55,6 +55,31 @@ fn virtual_gravity_walks_flat_ground_as_the_passive_walker_walks_its_slope() {
     let d = (cycle.fixed_point.state.theta - passive.state.theta).abs();
     assert!(d < 1e-6, "θ* differs by {d} rad");
     assert!((cycle.fixed_point.step_time - passive.step_time).abs() < 1e-6);
+}
+
+#[test]
+fn the_pictures_show_the_cycle_of_virtual_gravity() {
+    let mut lab = lab();
+    lab.res.cycle_shown = true;
+    lab.apply(Action::VirtualGravity);
+    for _ in 0..200 {
+        lab.frame(1.0 / 60.0);
+        if lab.state.cycle.last().is_some() && !lab.state.cycle.is_working() {
+            break;
+        }
+    }
+    let cycle = lab.state.cycle.last().expect("the cycle is drawn");
+    let model = *lab.state.walker.model();
+    let downhill = SwmParams {
+        slope: 0.004,
+        ..*model.params()
+    };
+    let passive = passive_gait(downhill, StepOptions::default()).expect("passive gait");
+    let d = (cycle.fixed_point.state.theta - passive.state.theta).abs();
+    assert!(
+        d < 1e-6,
+        "the drawn cycle is virtual gravity's: θ* differs by {d} rad"
+    );
 }
 
 #[test]
@@ -110,13 +135,13 @@ fn table_one_gets_a_virtual_gravity_row_with_its_limit_cycle() {
     let mut lab = lab();
     lab.apply(Action::VirtualGravity);
     lab.apply(Action::MeasureTable);
-    let (_, policy, c) = lab
+    let (_, measured, c) = lab
         .state
         .table
         .rows
         .get(&("slope-modified", "virtual-gravity", "baseline"))
         .expect("a virtual-gravity row");
-    assert!(policy.is_none());
+    assert_eq!(*measured, Measured::VirtualGravity { slope_rad: 0.004 });
     assert!(c.walks && c.limit_cycle, "{c:?}");
     let lc = c.lc.as_ref().expect("its cycle");
     // Flat ground: the work of a step on the cycle pays for the heel strike.
@@ -144,4 +169,23 @@ fn the_push_kind_and_virtual_slope_are_kept_across_reloads() {
     let saved: Saved = serde_json::from_value(old).expect("old settings load");
     assert_eq!(saved.push_kind, DisturbanceKind::ThetaDot);
     assert_eq!(saved.virtual_slope, 0.004);
+}
+
+#[test]
+fn choosing_virtual_gravity_during_a_fit_drops_the_fit_and_the_learning_it_waits_for() {
+    let mut lab = lab();
+    lab.apply(Action::Learn);
+    assert!(
+        lab.state.policy.fit.is_some(),
+        "learning without a policy fits first"
+    );
+    lab.apply(Action::VirtualGravity);
+    for _ in 0..600 {
+        lab.frame(1.0 / 60.0);
+    }
+    assert!(
+        matches!(lab.state.walker.control(), ControlRef::VirtualGravity(_)),
+        "the fit did not replace the student's choice"
+    );
+    assert!(lab.state.learning.job.is_none(), "no learning started");
 }

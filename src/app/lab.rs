@@ -253,7 +253,7 @@ impl Lab {
     }
 }
 
-/// Measures Table 1's criteria of the walker's policy, if it has one.
+/// Measures Table 1's criteria of the walker's controller: its policy or virtual gravity.
 fn measure_table(s: &mut AppState) {
     let learned = s.learning.job.is_some();
     let case = state::case_of(s.walker.params());

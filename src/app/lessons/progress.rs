@@ -31,8 +31,10 @@ pub struct Observation<'a> {
     pub slope: f64,
     /// Foot mass, kg.
     pub foot_mass: f64,
-    /// The walker's controller form (`None`: passive).
+    /// The walker's policy form (`None`: no policy).
     pub form: Option<PolicyForm>,
+    /// Virtual gravity drives the walker (then it is not passive either).
+    pub virtual_gravity: bool,
     /// Completed strides since the walker's last reset.
     pub steps: usize,
     /// The walker fell.
@@ -49,6 +51,13 @@ pub struct Observation<'a> {
     pub energy_max: Option<f64>,
     /// The learning run's initial and best noise-free returns.
     pub returns: Option<(f64, f64)>,
+}
+
+impl Observation<'_> {
+    /// No torque acts: neither a policy nor virtual gravity.
+    pub fn is_passive(&self) -> bool {
+        self.form.is_none() && !self.virtual_gravity
+    }
 }
 
 /// The evidence for the open lesson's task.
@@ -114,7 +123,7 @@ impl TaskProgress {
     }
 
     fn passive_walker(&mut self, o: &Observation<'_>) -> bool {
-        if o.form.is_none() {
+        if o.is_passive() {
             if !o.fallen && o.steps.saturating_sub(self.steps_at_change) >= WALK_STEPS {
                 self.walked_on.get_or_insert(o.slope);
             }
@@ -156,7 +165,7 @@ impl TaskProgress {
     }
 
     fn stability(&mut self, o: &Observation<'_>) -> bool {
-        if o.form.is_none()
+        if o.is_passive()
             && DOUBLING_SLOPES.contains(&o.slope)
             && o.attractor_period.is_some_and(|p| p >= 2)
         {

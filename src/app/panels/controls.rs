@@ -7,6 +7,7 @@ use egui::{ProgressBar, RichText, Slider, Ui};
 use super::help;
 use super::model::model_ui;
 use super::model_change::model_change_ui;
+use crate::app::jobs::ControlRef;
 use crate::app::lab::Lab;
 use crate::app::report::controller_name;
 use crate::app::state::{Action, AppState, settings};
@@ -122,7 +123,13 @@ fn virtual_gravity_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
 fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
     let s = &lab.state;
     ui.label(RichText::new("Controller").strong());
-    ui.label(format!("walker uses: {}", controller_name(lab)));
+    match s.walker.control() {
+        ControlRef::VirtualGravity(v) => ui.label(format!(
+            "walker uses: virtual gravity, γ_v = {} rad",
+            v.virtual_slope()
+        )),
+        _ => ui.label(format!("walker uses: {}", controller_name(lab))),
+    };
     let mut form = s.policy.form;
     ui.horizontal(|ui| {
         ui.radio_value(&mut form, PolicyForm::Pf, "potential field")

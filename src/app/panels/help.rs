@@ -25,17 +25,19 @@ pub const ONE_STRIDE: &str = "Skips to the start of the next stride (key: S). Th
 pub const RESET: &str = "Puts the walker back at the thesis' start state x0 = (0.1534, 0.3068, −0.4942, \
     −0.0231), step 0, and keeps the model and the controller.";
 /// Push button and slider.
-pub const PUSH: &str = "Disturbs the next stride's start velocity, dθ/dt ← dθ/dt(1 − mag), as in the thesis' \
-    robustness test (Section 5.3). Within the basin of attraction the walker returns to its limit \
-    cycle (Section 1-1-1); the passive walker survives about −0.05.";
+pub const PUSH: &str = "Disturbs the next stride's start velocity, dθ/dt ← dθ/dt(1 − mag) (or dφ/dt, \
+    see the push kind), as in the thesis' robustness test (Section 5.3). Within the basin of \
+    attraction the walker returns to its limit cycle (Section 1-1-1); pushed on dθ/dt, the passive \
+    walker survives about −0.05.";
 /// Which velocity a push scales.
 pub const PUSH_KIND: &str = "Push the stance leg (dθ/dt, the thesis' Section 5.3 disturbance) or the \
-    swing leg (dφ/dt, the listing's disturbance 4).";
+    swing leg (dφ/dt, the other disturbance of the thesis' MATLAB code, Appendix D).";
 /// The virtual-gravity button and slider.
-pub const VIRTUAL_GRAVITY: &str = "The classic baseline (Asano & Yamakita 2001; the thesis' \
-    listing): the hip and ankle torques equal gravity's pull tilted to a virtual slope γ_v, so on \
-    flat ground the walker walks exactly as the passive walker does down the slope γ_v. No fit \
-    and no learning: compare its Table 1 row with the learned policies'.";
+pub const VIRTUAL_GRAVITY: &str = "The classic baseline (Asano & Yamakita 2001; the thesis' MATLAB \
+    code): hip and ankle torques that turn gravity's pull on this slope into its pull on a virtual \
+    slope γ_v, so on any ground the walker walks exactly as the passive walker does down γ_v. No \
+    fit and no learning: compare its Table 1 row with the learned policies'. The γ_v slider acts \
+    while virtual gravity drives the walker, from its next stride.";
 /// The fit form radio.
 pub const FORM_PF: &str = "Potential-field form: τ = −∇ψ with ψ a weighted sum of RBFs. A potential \
     field stores energy but cannot add any around a closed path, so it bounds the walker's energy \

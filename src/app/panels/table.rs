@@ -3,55 +3,63 @@
 
 use egui::Ui;
 
-use crate::app::state::{Action, RowKey, TableRows};
+use crate::app::state::{Action, Measured, RowKey, TableRows};
 use crate::app::web::status::record_section;
 use crate::benchmark::Criteria;
 use crate::benchmark::thesis_table::{cell, thesis_row};
-use crate::control::PolicyForm;
 use crate::model::Case;
 
-/// The "Table 1" section; `has_policy` whether the walker has a controller to measure.
+/// The "Table 1" section; `has_controller` whether the walker has a
+/// controller to measure (a policy or virtual gravity).
 pub fn table_section_ui(
     ui: &mut Ui,
     table: &TableRows,
-    has_policy: bool,
+    has_controller: bool,
     actions: &mut Vec<Action>,
 ) {
-    let shown = egui::CollapsingHeader::new("Table 1")
-        .show(ui, |ui| {
-            let measure = ui
-                .add_enabled(has_policy, egui::Button::new("measure walker's controller"))
-                .on_disabled_hover_text(
-                    "The walker is passive: fit or import a policy, or use virtual gravity, first.",
-                )
-                .on_hover_text(
-                    "Whether it reaches a limit cycle, the energy bound and work of one step on \
+    let shown = egui::CollapsingHeader::new("Table 1").show(ui, |ui| {
+        let measure = ui
+            .add_enabled(
+                has_controller,
+                egui::Button::new("measure walker's controller"),
+            )
+            .on_disabled_hover_text(
+                "The walker is passive: fit or import a policy, or use virtual gravity, first.",
+            )
+            .on_hover_text(
+                "Whether it reaches a limit cycle, the energy bound and work of one step on \
                      that cycle, and from x0 the energy bound, work, PF budget and the largest \
                      velocity disturbance it survives, beside the thesis' Table 1 (Section 6.4).",
-                );
-            if measure.clicked() {
-                actions.push(Action::MeasureTable);
-            }
-            if let Some(n) = &table.note {
-                ui.label(n);
-            }
-            if table.rows.is_empty() {
-                ui.label("Fit (and learn), then measure: each row shows ours (thesis).");
-                return;
-            }
-            // One row per measured controller, ours (thesis), in short lines to fit the panel.
-            for ((case_s, form_s, origin_s), (case, policy, c)) in &table.rows {
-                row_ui(ui, (case_s, form_s, origin_s), *case, *policy, c);
-            }
-            ui.small(
-                "\"Limit cycle\" is Table 1's \"walks\": a stable period-one gait is reached. \
-                 Work is the physical ∫τ·dq/dt dt over one step; on a flat-ground cycle it equals \
-                 the heel strike's loss. The thesis' work column is ≈ 120× larger (see RESULTS.md).",
             );
-        });
+        if measure.clicked() {
+            actions.push(Action::MeasureTable);
+        }
+        if let Some(n) = &table.note {
+            ui.label(n);
+        }
+        if table.rows.is_empty() {
+            ui.label(
+                "Fit (and learn) a policy, or use virtual gravity, then measure: each row \
+                     shows ours (thesis).",
+            );
+            return;
+        }
+        // One row per measured controller, ours (thesis), in short lines to fit the panel.
+        for ((case_s, form_s, origin_s), (case, measured, c)) in &table.rows {
+            row_ui(ui, (case_s, form_s, origin_s), *case, *measured, c);
+        }
+        ui.small(
+            "\"Limit cycle\" is Table 1's \"walks\": a stable period-one gait is reached \
+                 (|λ|max, the stride map's largest eigenvalue, below 1). Work is the physical \
+                 ∫τ·dq/dt dt over one step; on a flat-ground cycle it equals the heel strike's \
+                 loss. The thesis' work column is ≈ 120× larger (see RESULTS.md). Max dist. is \
+                 the largest push on dθ/dt it survives.",
+        );
+    });
     record_section("table", &shown);
     shown.header_response.on_hover_text(
-        "The thesis' benchmarking criteria for the policies you fit and learn, beside its Table 1.",
+        "The thesis' benchmarking criteria for the policies you fit and learn, and for virtual \
+         gravity, beside its Table 1.",
     );
 }
 
@@ -60,21 +68,29 @@ fn row_ui(
     ui: &mut Ui,
     (case_s, form_s, origin_s): RowKey,
     case: Case,
-    policy: Option<(PolicyForm, bool)>,
+    measured: Measured,
     c: &Criteria,
 ) {
-    let th = policy.and_then(|(form, learned)| thesis_row(case, form, learned));
+    let (th, controller) = match measured {
+        Measured::Policy { form, learned } => (
+            thesis_row(case, form, learned),
+            format!("{form_s} {origin_s}"),
+        ),
+        Measured::VirtualGravity { slope_rad } => {
+            (None, format!("virtual gravity γ_v = {slope_rad} rad"))
+        }
+    };
     let t = |v: Option<Option<f64>>, d| v.map_or("–".to_string(), |x| cell(x, d));
     let yes = |b: bool| if b { "yes" } else { "no" };
     ui.strong(format!(
-        "{case_s} {form_s} {origin_s}: limit cycle {} ({}) · walks 10 steps {}",
+        "{case_s} {controller}: limit cycle {} ({}) · walks 10 steps {}",
         yes(c.limit_cycle),
         th.map_or("–", |r| yes(r.walks)),
         yes(c.walks),
     ));
     match &c.lc {
         Some(lc) => ui.label(format!(
-            "on the cycle: E bound {} J · work {} J · heel-strike loss {} J · |λ| {}",
+            "on the cycle: E bound {} J · work {} J · heel-strike loss {} J · |λ|max {}",
             cell(Some(lc.energy_bound), 4),
             cell(Some(lc.work), 4),
             cell(Some(lc.impact_loss), 4),

@@ -209,7 +209,7 @@ fn parse_set(set: &Map<String, Value>) -> Result<SetRequest, String> {
             .map(settings::virtual_slope)
             .transpose()?,
         push_kind: text(set, "push_kind")?
-            .map(|k| DisturbanceKind::parse(k).map_err(|e| e.to_string()))
+            .map(settings::push_kind)
             .transpose()?,
     })
 }

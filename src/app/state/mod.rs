@@ -29,7 +29,7 @@ pub use resources::Resources;
 pub use runs::{MAX_RUNS, Run, Runs, label};
 pub use share_learn::LearnPatch;
 pub use status::{Drawn, LessonStatus, Status, WalkerStatus};
-pub use table::{Row, RowKey, TableRows};
+pub use table::{Measured, Row, RowKey, TableRows};
 pub use view::{PhaseLayers, WalkerView};
 
 use crate::model::{Case, SwmParams};

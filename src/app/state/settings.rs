@@ -10,12 +10,13 @@ use std::ops::RangeInclusive;
 use crate::control::PolicyForm;
 use crate::model::Case;
 use crate::model::limits;
+use crate::sim::DisturbanceKind;
 
 /// Slope slider range, rad.
 pub const SLOPE_RANGE: RangeInclusive<f64> = -0.01..=0.02;
 /// Foot-mass slider range, kg.
 pub const FOOT_MASS_RANGE: RangeInclusive<f64> = 1e-4..=0.2;
-/// Push range, a fraction of θ̇ (θ̇ ← θ̇(1 − mag)).
+/// Push range, a fraction of θ̇ or φ̇ (θ̇ ← θ̇(1 − mag)).
 pub const PUSH_RANGE: RangeInclusive<f64> = -0.3..=0.3;
 /// The virtual-gravity slider's range γ_v, rad (inside the core's
 /// [`crate::control::virtual_gravity::VIRTUAL_SLOPE`]).
@@ -136,6 +137,12 @@ pub fn form(s: &str) -> Result<PolicyForm, String> {
         "unconstrained" => Ok(PolicyForm::Unconstrained),
         other => Err(format!("param {other:?}: expected pf or unconstrained")),
     }
+}
+
+/// Which velocity a push scales: "theta-dot" or "phi-dot".
+pub fn push_kind(s: &str) -> Result<DisturbanceKind, String> {
+    DisturbanceKind::parse(s)
+        .map_err(|_| format!("push_kind {:?}: expected theta-dot or phi-dot", short(s)))
 }
 
 /// One of the three thesis cases.

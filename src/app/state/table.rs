@@ -10,12 +10,29 @@ use crate::model::{Case, Swm};
 use crate::sim::StepOptions;
 
 /// (case, form or "virtual-gravity", "initial" | "learned" | "baseline"):
-/// the key, sorted as Table 1 is.
+/// the key, sorted as Table 1 is (one virtual-gravity row per case: the
+/// last γ_v measured).
 pub type RowKey = (&'static str, &'static str, &'static str);
 
-/// A measured row: case, the policy's form and whether it was learned
-/// (`None` for virtual gravity), and our criteria.
-pub type Row = (Case, Option<(PolicyForm, bool)>, Criteria);
+/// The controller a row measured.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Measured {
+    /// A policy of `form`: learned, or the initial fit or import.
+    Policy {
+        /// Its form.
+        form: PolicyForm,
+        /// It came from learning.
+        learned: bool,
+    },
+    /// Virtual gravity of slope `slope_rad` (rad).
+    VirtualGravity {
+        /// The virtual slope γ_v, rad.
+        slope_rad: f64,
+    },
+}
+
+/// A measured row: case, controller and our criteria.
+pub type Row = (Case, Measured, Criteria);
 
 /// Steps walked from x0 ("walks 10 steps").
 const STEPS: usize = 10;
@@ -44,8 +61,9 @@ impl TableRows {
         );
         let origin = if learned { "learned" } else { "initial" };
         let key = (case.as_str(), policy.form().as_str(), origin);
+        let form = policy.form();
         self.rows
-            .insert(key, (case, Some((policy.form(), learned)), c));
+            .insert(key, (case, Measured::Policy { form, learned }, c));
     }
 
     /// Measures virtual gravity `vg` on `model` (case `case`) and keeps the row.
@@ -55,7 +73,9 @@ impl TableRows {
         }
         let c = criteria_of(model, vg, None, STEPS, &StepOptions::thesis_with_retry());
         let key = (case.as_str(), "virtual-gravity", "baseline");
-        self.rows.insert(key, (case, None, c));
+        let slope_rad = vg.virtual_slope();
+        self.rows
+            .insert(key, (case, Measured::VirtualGravity { slope_rad }, c));
     }
 
     /// True for the thesis' three cases; otherwise a note says why not.

@@ -2,7 +2,7 @@
 //! evidence for its task each frame, and starting the walker from a chosen
 //! state or scanning the basin for the lesson on Fig. 2.
 
-use crate::app::jobs::{ScanJob, WorkBudget};
+use crate::app::jobs::{ControlRef, ScanJob, WorkBudget};
 use crate::app::lessons::{Lesson, LessonState, Mode, Start, progress::Observation};
 use crate::app::state::{Action, AppState, Resources, WalkerView, case_of};
 use crate::model::State;
@@ -83,11 +83,11 @@ pub fn refresh_cycle(s: &mut AppState, lessons: &LessonState, shown: bool, clock
     if !(shown || task_needs) {
         return;
     }
-    let (model, policy) = (*s.walker.model(), s.walker.policy());
+    let (model, control) = (*s.walker.model(), s.walker.control());
     let budget = WorkBudget::from_now(clock, CYCLE_BUDGET_MS);
-    s.cycle.get_within(&model, policy, &budget);
+    s.cycle.get_within(&model, control, &budget);
     if shown || lessons.index == 2 {
-        s.attractor.get_within(&model, policy, &budget);
+        s.attractor.get_within(&model, control, &budget);
     }
 }
 
@@ -121,6 +121,7 @@ pub fn observe(lessons: &mut LessonState, s: &AppState) {
         slope: p.slope,
         foot_mass: p.foot_mass,
         form: s.walker.policy().map(|p| p.form()),
+        virtual_gravity: matches!(s.walker.control(), ControlRef::VirtualGravity(_)),
         steps: s.walker.steps(),
         fallen: s.walker.is_fallen(),
         heel_strikes: s.walker.heel_strikes(),

@@ -6,6 +6,7 @@ mod footprints;
 mod history;
 mod playback;
 mod sim;
+mod stepping;
 mod stride;
 
 pub use fall_words::fall_words;

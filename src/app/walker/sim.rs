@@ -4,35 +4,35 @@
 //! The driver holds no physics of its own: strides come from
 //! [`crate::sim::step`], pushes from [`crate::sim::apply_disturbance_to`], foot
 //! positions from [`crate::model::kinematics::positions`]. The last strides
-//! and heel strikes are kept in a [`History`] for the teaching plots.
+//! and heel strikes are kept in a [`History`] for the teaching plots. How it
+//! steps is in `stepping.rs`.
 
 use super::footprints::Footprints;
 use super::history::{History, StrideRecord};
-use super::stride::{SAMPLE_DT, Stride};
+use super::stride::Stride;
 use crate::app::jobs::{Control, ControlRef};
 use crate::control::{Policy, VirtualGravity};
-use crate::model::kinematics::{self, SWING_FOOT};
 use crate::model::{State, Swm, SwmParams};
-use crate::sim::{self, DisturbanceKind};
+use crate::sim::DisturbanceKind;
 
 /// The walker and its playback position.
 #[derive(Debug)]
 pub struct WalkerSim {
-    model: Swm,
-    control: Control,
-    start: State,
+    pub(super) model: Swm,
+    pub(super) control: Control,
+    pub(super) start: State,
     /// Start state of the next stride to simulate.
-    next: State,
-    push: Option<(DisturbanceKind, f64)>,
-    stride: Option<Stride>,
+    pub(super) next: State,
+    pub(super) push: Option<(DisturbanceKind, f64)>,
+    pub(super) stride: Option<Stride>,
     /// Playback time inside the current stride, s.
-    clock: f64,
+    pub(super) clock: f64,
     /// Simulated time at the start of the current stride, s.
-    stride_start_time: f64,
-    steps: usize,
-    footprints: Footprints,
-    history: History,
-    error: Option<String>,
+    pub(super) stride_start_time: f64,
+    pub(super) steps: usize,
+    pub(super) footprints: Footprints,
+    pub(super) history: History,
+    pub(super) error: Option<String>,
 }
 
 impl WalkerSim {
@@ -148,86 +148,6 @@ impl WalkerSim {
     /// True when a push waits for the next stride.
     pub fn push_pending(&self) -> bool {
         self.push.is_some()
-    }
-
-    /// Advances the playback clock by `dt` seconds of simulated time. Simulates
-    /// at most one new stride per call, so a frame's work stays one stride.
-    pub fn advance(&mut self, dt: f64) {
-        if !(dt.is_finite() && dt > 0.0) || self.is_fallen() || self.error.is_some() {
-            return;
-        }
-        self.clock += dt;
-        let (duration, falls) = self
-            .stride
-            .as_ref()
-            .map_or((0.0, false), |s| (s.duration, s.fall.is_some()));
-        if falls {
-            // Play the fall to its end and stay there.
-            self.clock = self.clock.min(duration);
-        } else if self.clock >= duration {
-            let carry = (self.clock - duration).min(SAMPLE_DT);
-            self.finish_stride();
-            self.simulate_next(carry);
-        }
-    }
-
-    /// Skips the rest of the current stride and shows the start of the next.
-    pub fn one_stride(&mut self) {
-        if self.error.is_some() {
-            return;
-        }
-        if let Some(s) = &self.stride
-            && s.fall.is_some()
-        {
-            self.clock = s.duration;
-            return;
-        }
-        self.finish_stride();
-        self.simulate_next(0.0);
-    }
-
-    fn finish_stride(&mut self) {
-        let Some(stride) = &self.stride else {
-            return;
-        };
-        if stride.fall.is_some() {
-            self.clock = stride.duration;
-            return;
-        }
-        self.stride_start_time += stride.duration;
-        self.steps += 1;
-        self.history.finish();
-        let end = stride.samples.last().map_or(self.next, |s| s.state);
-        let ahead = kinematics::positions(self.model.params(), end.theta, end.phi)[SWING_FOOT][0];
-        let x = stride.stance_x + ahead;
-        self.footprints.put(x);
-    }
-
-    fn simulate_next(&mut self, clock: f64) {
-        let mut start = self.next;
-        let push = self.push.take();
-        if let Some((kind, mag)) = push {
-            start = sim::apply_disturbance_to(start, kind, mag);
-        }
-        let controller = self.control.as_ref().controller();
-        let stance_x = self.footprints.last();
-        let stride = match Stride::simulate(&self.model, controller, start, stance_x) {
-            Ok(s) => s,
-            Err(e) => {
-                self.error = Some(e.to_string());
-                return;
-            }
-        };
-        if let Some(next) = stride.next {
-            self.next = next;
-        }
-        let strike = stride.end.zip(stride.next);
-        let samples = stride.samples.clone();
-        let pushed = push.is_some();
-        self.history
-            .begin(self.steps, start, pushed, samples, strike);
-        self.clock = clock.min(stride.duration);
-        self.stride = Some(stride);
     }
 
     /// The current stride, if one could be simulated.

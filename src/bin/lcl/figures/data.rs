@@ -3,7 +3,7 @@
 
 use limit_cycle_lab::benchmark::limit_cycle_from_x0;
 use limit_cycle_lab::control::Policy;
-use limit_cycle_lab::control::centers::{BasisSettings, select_centers};
+use limit_cycle_lab::control::centers::{BasisSettings, GRID_PHI, GRID_THETA, select_centers};
 use limit_cycle_lab::gait::passive_gait;
 use limit_cycle_lab::math::contour::{Grid, levels, marching_squares};
 use limit_cycle_lab::model::{State, Swm, SwmParams};
@@ -62,10 +62,20 @@ pub fn centers(data: &TrainingData) -> Vec<Series> {
         .flat_map(|c| (0..SIDES).flat_map(move |k| [at(c, k), at(c, k + 1)]))
         .collect();
     vec![
-        Series::new("support radius 10° of each centre", Kind::Segments, circles),
+        Series::new(
+            format!(
+                "support radius {}° of each centre (a circle in rad; the axes' scales differ)",
+                r.to_degrees().round()
+            ),
+            Kind::Segments,
+            circles,
+        ),
         Series::new("reference limit-cycle step (θ, φ)", Kind::Line, path),
         Series::new(
-            format!("{} RBF centres (grid 0.05 × 0.1 rad)", chosen.len()),
+            format!(
+                "{} RBF centres (grid {GRID_THETA} × {GRID_PHI} rad)",
+                chosen.len()
+            ),
             Kind::Points,
             centres,
         ),
