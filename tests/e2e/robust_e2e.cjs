@@ -87,7 +87,12 @@ async function bigImportStaysResponsive(browser, errors) {
   const { page, context } = await newPage(browser, base + '?mode=lab&workers=0', errors);
   await clickLayout(page, check, 'files_header');
   await waitStatus(page, check, 'files section opens', 5000, (x) => x.layout.import_policy_button !== undefined);
-  await page.waitForTimeout(1500);
+  // The work window (the last 120 frames) still holds the page's first
+  // frames, which lay out every font and panel once; wait until they have
+  // left it, so the figure below is the import's.
+  await waitStatus(page, check, 'the first frames have left the work window', 30000,
+    (x) => x.work_ms_max !== null && x.work_ms_max <= 50);
+  const before = (await status(page)).work_ms_max;
   const text = bigPolicy(2000);
   const [chooser] = await Promise.all([
     page.waitForEvent('filechooser', { timeout: 10000 }),
@@ -113,7 +118,10 @@ async function bigImportStaysResponsive(browser, errors) {
     'importing it blocks no frame for more than ~50 ms', answered && `${answered.workMax} ms`);
   check(longest < 1000, 'lcl_status() is answered throughout', `${longest} ms at most`);
   figures.import_2000_centres_ms = answered && answered.ms;
+  // The window's longest frame before the import, and after it: when the
+  // second is larger, an import frame set it.
   figures.import_2000_centres_longest_frame_work_ms = answered && answered.workMax;
+  figures.import_2000_centres_window_work_ms_before = before;
   await context.close();
 }
 
@@ -124,7 +132,11 @@ async function soak(errors) {
       '--disable-background-networking', '--disable-component-update', '--disable-sync',
       '--enable-precise-memory-info', '--js-flags=--expose-gc'],
   });
-  const { page, context } = await newPage(browser, base + '?case=slope-modified&param=pf&iterations=500&autostart=learn', errors);
+  // The page's largest batch, so its most iterations (500) outlast the soak
+  // (batches of 100 ran about 25 iterations a second here). The page reserves
+  // a trial's learning curve when it starts, so after warm-up any growth of
+  // wasm memory is something kept per iteration.
+  const { page, context } = await newPage(browser, base + '?case=slope-modified&param=pf&batch=1000&iterations=500&autostart=learn', errors);
   await waitStatus(page, check, 'soak: learning starts', 90000, (x) => x.learning && x.iteration >= 2);
   const sample = async () => {
     const s = await status(page);

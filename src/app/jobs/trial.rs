@@ -25,19 +25,25 @@ pub struct Trial {
     pub spent_ms: f64,
 }
 
+/// Curve points reserved when a trial starts (its whole curve, up to this
+/// many iterations), so the curve is not reallocated as learning goes on.
+const CURVE_RESERVE: usize = 1 << 16;
+
 impl Trial {
     /// Trial `seed` starting at `power`'s initial policy (curve point 0).
     pub fn new(seed: u64, power: Power) -> Self {
         let j0 = power.noise_free_return();
+        let mut curve = Vec::with_capacity(power.settings().iterations.min(CURVE_RESERVE) + 1);
+        curve.push(CurvePoint {
+            iteration: 0,
+            noise_free_return: j0,
+            batch_mean: None,
+            best_return: j0,
+        });
         Self {
             seed,
             power,
-            curve: vec![CurvePoint {
-                iteration: 0,
-                noise_free_return: j0,
-                batch_mean: None,
-                best_return: j0,
-            }],
+            curve,
             spent_ms: 0.0,
         }
     }

@@ -96,7 +96,8 @@ fn playback_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
     ui.label(RichText::new("push: the velocity ← itself × (1 − mag), negative = faster").small());
 }
 
-/// Virtual gravity: its button and its slope slider.
+/// Virtual gravity: its button, then its slope slider on a line of its own
+/// (both on one line do not fit the side panel).
 fn virtual_gravity_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
     ui.horizontal(|ui| {
         if ui
@@ -106,18 +107,19 @@ fn virtual_gravity_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
         {
             actions.push(Action::VirtualGravity);
         }
-        let mut gamma = s.virtual_slope;
-        let r = ui
-            .add(
-                Slider::new(&mut gamma, settings::VIRTUAL_SLOPE_RANGE)
-                    .text("γ_v (rad)")
-                    .max_decimals(4),
-            )
-            .on_hover_text(help::VIRTUAL_GRAVITY);
-        if r.changed() {
-            actions.push(Action::SetVirtualSlope(gamma));
-        }
+        ui.label(RichText::new("the classic baseline").small());
     });
+    let mut gamma = s.virtual_slope;
+    let r = ui
+        .add(
+            Slider::new(&mut gamma, settings::VIRTUAL_SLOPE_RANGE)
+                .text("γ_v (rad)")
+                .max_decimals(4),
+        )
+        .on_hover_text(help::VIRTUAL_GRAVITY);
+    if r.changed() {
+        actions.push(Action::SetVirtualSlope(gamma));
+    }
 }
 
 fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {

@@ -246,7 +246,9 @@ impl eframe::App for App {
             &mut self.top,
             &mut self.plots,
         ));
+        let t = now_ms();
         self.apply(arrived);
+        status::record_time("apply", now_ms() - t);
         let t = now_ms();
         self.lab.frame(f64::from(ctx.input(|i| i.stable_dt)));
         status::record_time("lab_frame", now_ms() - t);
