@@ -5,7 +5,7 @@
 //! least 250 px wide, and the walker given real room.
 #![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
-use limit_cycle_lab::app::layout::{MIN_PLOT_WIDTH, Plan, Rect, Want, plan};
+use limit_cycle_lab::app::layout::{self, MIN_PLOT_WIDTH, Plan, Rect, Want, plan};
 use limit_cycle_lab::app::lessons::{LAB_PLOTS, LESSONS, Mode, Plot};
 
 const SCREENS: [(f32, f32); 5] = [
@@ -112,6 +112,11 @@ fn narrow_screens_stack_and_wide_ones_sit_side_by_side() {
         "the sheet starts closed"
     );
     assert_eq!(phone.plots.len(), 1, "one plot at a time, with tabs");
+    // The lab's six tabs do not fit one row at 390 px: the strip has two.
+    let tabs = phone.tabs.expect("tabs");
+    assert!(tabs.h >= 2.0 * layout::TABS, "tab strip {} px high", tabs.h);
+    let laptop_tabs = plan(&want(1400.0, 1000.0, Mode::Lab, false)).tabs;
+    assert!(laptop_tabs.is_none_or(|t| t.h == layout::TABS));
     let open = plan(&want(390.0, 844.0, Mode::Lab, true));
     assert!(open.controls.is_some() && open.plots.is_empty());
     let laptop = plan(&want(1400.0, 1000.0, Mode::Lab, false));

@@ -79,8 +79,12 @@ pub const NARROW_BELOW: f32 = 900.0;
 pub const TOP_BAR: f32 = 44.0;
 /// Height of the playback bar at the bottom centre, px.
 pub const BOTTOM_BAR: f32 = 48.0;
-/// Height of a plot's tab strip, px.
+/// Height of one row of the plots' tab strip, px.
 pub const TABS: f32 = 36.0;
+/// A tab's width estimate: px per character of its label, plus its padding
+/// and the gap to the next tab (egui's default font at the touch size).
+const TAB_PX_PER_CHAR: f32 = 7.0;
+const TAB_PAD_PX: f32 = 12.0;
 /// Width of the lab's controls panel on wide screens, px.
 pub const CONTROLS_WIDTH: f32 = 300.0;
 
@@ -183,6 +187,16 @@ fn narrow_regions(want: &Want<'_>, middle: Rect, plan: &mut Plan) -> Option<Rect
     }
 }
 
+/// Rows the tab strip needs at `width` px, so a wrapped tab is not cut off.
+fn tab_rows(plots: &[Plot], width: f32) -> f32 {
+    let chars = |p: &Plot| p.label().chars().count() as f32;
+    let total: f32 = plots
+        .iter()
+        .map(|p| chars(p) * TAB_PX_PER_CHAR + TAB_PAD_PX)
+        .sum();
+    (total / (width - 8.0).max(1.0)).ceil().max(1.0)
+}
+
 /// As many plots side by side as fit at [`MIN_PLOT_WIDTH`]; tabs for the rest.
 fn place_plots(want: &Want<'_>, area: Rect, plan: &mut Plan) {
     let n = want.plots.len();
@@ -191,7 +205,7 @@ fn place_plots(want: &Want<'_>, area: Rect, plan: &mut Plan) {
     }
     let fit = ((area.w / MIN_PLOT_WIDTH).floor() as usize).clamp(1, n);
     let row = if fit < n {
-        let (tabs, row) = area.split_top(TABS);
+        let (tabs, row) = area.split_top(TABS * tab_rows(want.plots, area.w));
         plan.tabs = Some(tabs);
         row
     } else {
