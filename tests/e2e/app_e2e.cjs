@@ -156,8 +156,15 @@ async function main() {
   s = w.s;
   if (w.ok) check(true, 'iteration grows', `${s.iteration} iterations`);
   check(s.param === 'pf', 'the default form is PF', s.param);
-  check(s.drawn.phase_arrows > 0, 'τ(q) arrows drawn', s.drawn.phase_arrows);
-  check(s.drawn.contour_lines > 0, 'ψ contours drawn', s.drawn.contour_lines);
+  // The overlay of a new basis is built in slices of the frames (1.5 ms each),
+  // so it may appear a little after learning has started.
+  const drawnOverlay = await waitStatus(page, 'τ(q) arrows and ψ contours drawn', 20000,
+    (x) => x.drawn.phase_arrows > 0 && x.drawn.contour_lines > 0);
+  if (drawnOverlay.ok) {
+    check(true, 'τ(q) arrows drawn', drawnOverlay.s.drawn.phase_arrows);
+    check(true, 'ψ contours drawn', `${drawnOverlay.s.drawn.contour_lines} after ${drawnOverlay.ms} ms`);
+    figures.overlay_after_learning_started_ms = drawnOverlay.ms;
+  }
   check(s.drawn.curve_points > 0, 'learning curve drawn', s.drawn.curve_points);
   check(typeof s.frame_ms_p95 === 'number', 'frame_ms_p95 reported', s.frame_ms_p95);
   check(typeof s.power_iteration_ms === 'number', 'power_iteration_ms reported', s.power_iteration_ms);
