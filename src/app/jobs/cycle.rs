@@ -7,7 +7,7 @@
 
 use super::control::ControlRef;
 use super::period_one::{PeriodOneSearch, period_one};
-use super::refresh::{CacheKey, Refresh};
+use super::sliced_cache::{CacheJob, SlicedCache};
 use super::work_budget::WorkBudget;
 use crate::gait::FixedPoint;
 use crate::model::{State, Swm};
@@ -82,83 +82,29 @@ impl Cycle {
     }
 }
 
-/// The cycle of the last model and policy asked for.
-#[derive(Debug, Default)]
-pub struct CycleCache {
-    refresh: Refresh,
-    result: Option<Result<Cycle, String>>,
-    /// The computation under way, for the key it was started for.
-    work: Option<(CacheKey, bool, PeriodOneSearch)>,
-}
+/// The period-one search, ending in the sampled cycle.
+#[derive(Debug)]
+pub struct CycleJob(PeriodOneSearch);
 
-impl CycleCache {
-    /// The period-one cycle of `model` under `policy`; `None` when there is
-    /// none (see [`Self::error`]). Recomputed only when they changed, at most
-    /// every [`REFRESH_CALLS`] calls; meanwhile the last result is returned
-    /// ([`Self::is_current`] tells). The tight retry under a policy (~30 ms)
-    /// waits until the policy has not changed for [`SETTLE_CALLS`] calls.
-    /// An unstable cycle is returned too: `fixed_point.stable()` tells.
-    pub fn get<'a>(&mut self, model: &Swm, policy: impl Into<ControlRef<'a>>) -> Option<&Cycle> {
-        self.get_within(model, policy, &WorkBudget::UNLIMITED)
+impl CacheJob for CycleJob {
+    type Output = Cycle;
+
+    fn start(model: &Swm, control: ControlRef<'_>, settled: bool) -> Self {
+        Self(PeriodOneSearch::new(model, control, settled))
     }
 
-    /// As [`Self::get`], computing only until `budget` runs out (at least
-    /// one stride): a computation goes on over later calls, for the model
-    /// and policy it started with, and its result then counts as current
-    /// only if they have not changed since.
-    pub fn get_within<'a>(
-        &mut self,
-        model: &Swm,
-        policy: impl Into<ControlRef<'a>>,
-        budget: &WorkBudget,
-    ) -> Option<&Cycle> {
-        let policy = policy.into();
-        let due = self.refresh.due(model, policy);
-        if let (None, Some(settled)) = (&self.work, due) {
-            let search = PeriodOneSearch::new(model, policy, settled);
-            self.work = Some((CacheKey::of(model, policy), settled, search));
-        }
-        if let Some((key, settled, search)) = &mut self.work
-            && let Some(found) = search.run(budget)
-        {
-            let result = found.and_then(|(fp, options)| {
-                Cycle::from_fixed_point(search.model(), search.control(), fp, options)
-            });
-            // A quick failure under a changing policy keeps the last cycle.
-            let keep = result.is_err() && !*settled && !search.control().is_passive();
-            let keep = keep && self.result.is_some();
-            let current = self.refresh.is_asked(key);
-            if !keep {
-                self.result = Some(result);
-            }
-            self.refresh.computed(!keep && current);
-            self.work = None;
-        }
-        self.result.as_ref()?.as_ref().ok()
+    fn run(&mut self, budget: &WorkBudget) -> Option<Result<Cycle, String>> {
+        let found = self.0.run(budget)?;
+        let (model, control) = (self.0.model(), self.0.control());
+        Some(found.and_then(|(fp, options)| Cycle::from_fixed_point(model, control, fp, options)))
     }
 
-    /// True while a computation is under way.
-    pub fn is_working(&self) -> bool {
-        self.work.is_some()
-    }
-
-    /// The last result, without computing anything.
-    pub fn last(&self) -> Option<&Cycle> {
-        self.result.as_ref()?.as_ref().ok()
-    }
-
-    /// Why the last result has no cycle.
-    pub fn error(&self) -> Option<&str> {
-        self.result.as_ref()?.as_ref().err().map(String::as_str)
-    }
-
-    /// True when the result belongs to the last model and policy asked for.
-    pub fn is_current(&self) -> bool {
-        self.refresh.is_current()
-    }
-
-    /// How many times a cycle was computed.
-    pub fn computations(&self) -> usize {
-        self.refresh.computations()
+    fn control(&self) -> ControlRef<'_> {
+        self.0.control()
     }
 }
+
+/// The cycle of the last model and controller asked for (an unstable cycle
+/// too: `fixed_point.stable()` tells); the tight retry under a policy
+/// (~30 ms) waits until the policy has settled.
+pub type CycleCache = SlicedCache<CycleJob>;

@@ -16,6 +16,7 @@ mod period_one;
 mod refresh;
 mod remote;
 mod scan_job;
+mod sliced_cache;
 mod trial;
 mod trials;
 mod work_budget;
@@ -25,7 +26,7 @@ pub use attractor::{Attractor, MAX_TRANSIENT, PERIOD_TOLERANCE, PERIODS, period_
 pub use attractor_cache::AttractorCache;
 pub use attractor_search::AttractorSearch;
 pub use control::{Control, ControlRef};
-pub use cycle::{Cycle, CycleCache, ORBIT_SAMPLE_DT};
+pub use cycle::{Cycle, CycleCache, CycleJob, ORBIT_SAMPLE_DT};
 pub use fit_job::{FitJob, FitStep, PROGRESS_TOTAL};
 pub use frame_budget::{FAST_BUDGET_MS, FAST_MAX_BUDGET_MS, FRAME_BUDGET_MS, FrameBudget};
 pub use gait_job::{
@@ -35,6 +36,7 @@ pub use learn_job::LearnJob;
 pub use period_one::{PeriodOneSearch, period_one};
 pub use refresh::{REFRESH_CALLS, SETTLE_CALLS};
 pub use scan_job::ScanJob;
+pub use sliced_cache::{CacheJob, SlicedCache};
 pub use trial::CurvePoint;
 pub use work_budget::WorkBudget;
 pub use worker_link::{Incoming, MAX_WORKERS, WorkerLink, WorkerMessage};
