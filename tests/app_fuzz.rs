@@ -25,7 +25,7 @@ fn timed<T>(f: impl FnOnce() -> T) -> (T, Duration) {
 }
 
 /// Keys the parsers know, so random input reaches their checks.
-const KEYS: [&str; 24] = [
+const KEYS: [&str; 30] = [
     "action",
     "set",
     "slope",
@@ -50,6 +50,12 @@ const KEYS: [&str; 24] = [
     "horizon",
     "trials",
     "learn",
+    "virtual_slope",
+    "push_kind",
+    "virtual_gravity",
+    "passive",
+    "lesson",
+    "mode",
 ];
 
 fn leaf() -> impl Strategy<Value = Value> {
