@@ -135,7 +135,8 @@ async fn app_starts_on_a_canvas_and_a_learning_iteration_advances() {
 fn the_worker_exports_run_a_split_batch_like_one_power() {
     use limit_cycle_lab::app::jobs::WorkerMessage;
     use limit_cycle_lab::app::{
-        lcl_worker_compute, lcl_worker_receive, lcl_worker_setup, lcl_worker_target,
+        lcl_worker_completed, lcl_worker_compute, lcl_worker_receive, lcl_worker_setup,
+        lcl_worker_target,
     };
     use limit_cycle_lab::control::rbf::RbfBasis;
     use limit_cycle_lab::control::{Policy, PolicyForm};
@@ -197,14 +198,19 @@ fn the_worker_exports_run_a_split_batch_like_one_power() {
         "",
         "a failed setup leaves nothing to run"
     );
-    // The observer: the page's own copy completes both iterations from the shares.
-    let mut trials = vec![Power::new(model, policy, settings, 21).expect("power")];
-    let mut collector = limit_cycle_lab::learn::split::Collector::new(2);
+    // Worker 0 keeps what it completes for the page: set up again and given
+    // every share, it has completed both iterations; the page's own copy adopts them.
+    assert_eq!(lcl_worker_setup(&setup(0)), "");
     for m in &sent {
-        let msg: WorkerMessage = serde_json::from_str(m).expect("message");
-        collector
-            .receive(&mut trials, msg.share.expect("share"), &mut Vec::new())
-            .expect("receive");
+        assert_eq!(lcl_worker_receive(m), "");
+    }
+    let out = lcl_worker_completed();
+    let msg: WorkerMessage = serde_json::from_str(&out).expect("completed iterations");
+    assert_eq!(msg.completed.len(), settings.iterations);
+    assert_eq!(lcl_worker_completed(), "", "each is sent once");
+    let mut trials = vec![Power::new(model, policy, settings, 21).expect("power")];
+    for c in msg.completed {
+        c.adopt_into(&mut trials).expect("adopt");
     }
     let bits = |p: &Power| p.returns().iter().map(|v| v.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&trials[0]), bits(&reference));

@@ -1,15 +1,15 @@
 //! A PoWER run split among participants (the page's web workers) gives the
 //! same curves and policies as one `Power` per trial, whatever the number of
-//! participants and the order in which their messages arrive; bad shares are
-//! reported as errors.
+//! participants and the order in which their messages arrive; the observer
+//! (the page) adopts participant 0's completed iterations and can go on alone
+//! from any of them with the same result; bad shares and completions are errors.
 #![cfg(not(target_arch = "wasm32"))]
 
 use std::collections::VecDeque;
 
 use limit_cycle_lab::control::{Policy, PolicyForm};
-use limit_cycle_lab::learn::split::{
-    Collector, Share, SplitError, SplitRun, new_trials, share_range,
-};
+use limit_cycle_lab::learn::split::{Collector, Completed, Share, SplitError, share_range};
+use limit_cycle_lab::learn::split_run::{SplitRun, new_trials};
 use limit_cycle_lab::learn::{IterReport, Power, PowerSettings};
 use limit_cycle_lab::model::{Case, Swm};
 use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
@@ -58,36 +58,42 @@ fn bits(p: &Power) -> Bits {
 }
 
 /// Runs `count` participants and an observer to the end; `pick` chooses which
-/// queued message to deliver next (a stand-in for message timing).
+/// queued message to deliver next (a stand-in for message timing). The
+/// observer adopts participant 0's completions, which arrive in the order
+/// sent (one worker's messages to the page keep their order).
 fn run_split(count: usize, trials: usize, mut pick: impl FnMut(usize) -> usize) -> Vec<Vec<Bits>> {
     let (model, initial, settings) = setup();
     let make = || new_trials(model, &initial, settings, 11, trials).expect("trials");
     let mut parts: Vec<SplitRun> = (0..count)
         .map(|k| SplitRun::new(make(), k, count).expect("participant"))
         .collect();
+    parts[0].report_completions();
     for p in &mut parts {
         p.set_target(settings.iterations);
     }
     let mut observer = make();
-    let mut collector = Collector::new(count);
-    // (recipient, share); recipient == count is the observer.
+    // (recipient, share) between participants; participant 0's completions for the observer.
     let mut queue: VecDeque<(usize, Share)> = VecDeque::new();
+    let mut to_observer: VecDeque<Completed> = VecDeque::new();
     loop {
         let mut progressed = false;
         for (k, p) in parts.iter_mut().enumerate() {
             if let Some(share) = p.compute_next().expect("compute") {
-                for r in (0..=count).filter(|&r| r != k) {
+                for r in (0..count).filter(|&r| r != k) {
                     queue.push_back((r, share.clone()));
                 }
                 progressed = true;
             }
         }
-        if !queue.is_empty() {
-            let i = pick(queue.len()) % queue.len();
-            let (to, share) = queue.remove(i).expect("message");
-            if to == count {
-                collect(&mut collector, &mut observer, share).expect("observer");
+        to_observer.extend(parts[0].take_completed());
+        let n = queue.len() + usize::from(!to_observer.is_empty());
+        if n > 0 {
+            let i = pick(n) % n;
+            if i == queue.len() {
+                let c = to_observer.pop_front().expect("completion");
+                c.adopt_into(&mut observer).expect("observer");
             } else {
+                let (to, share) = queue.remove(i).expect("message");
                 parts[to].receive(share).expect("participant");
             }
             progressed = true;
@@ -108,6 +114,52 @@ fn run_split(count: usize, trials: usize, mut pick: impl FnMut(usize) -> usize) 
         .collect()
 }
 
+/// Each trial run by itself to the end.
+fn reference(trials: usize) -> Vec<Bits> {
+    let (model, initial, settings) = setup();
+    new_trials(model, &initial, settings, 11, trials)
+        .expect("trials")
+        .into_iter()
+        .map(|mut p| {
+            while p.next_iter().is_some() {}
+            bits(&p)
+        })
+        .collect()
+}
+
+/// Participant 0 of `count`, run by itself with its peers' shares fed
+/// straight back, up to `stop` iterations of every trial; its completions.
+fn completions(count: usize, trials: usize, stop: usize) -> Vec<Completed> {
+    let (model, initial, settings) = setup();
+    let make = || new_trials(model, &initial, settings, 11, trials).expect("trials");
+    let mut parts: Vec<SplitRun> = (0..count)
+        .map(|k| SplitRun::new(make(), k, count).expect("participant"))
+        .collect();
+    parts[0].report_completions();
+    for p in &mut parts {
+        p.set_target(stop);
+    }
+    let mut out = Vec::new();
+    loop {
+        let shares: Vec<(usize, Share)> = parts
+            .iter_mut()
+            .enumerate()
+            .filter_map(|(k, p)| p.compute_next().expect("compute").map(|s| (k, s)))
+            .collect();
+        if shares.is_empty() {
+            break;
+        }
+        for (k, share) in shares {
+            for (r, p) in parts.iter_mut().enumerate().filter(|(r, _)| *r != k) {
+                p.receive(share.clone())
+                    .unwrap_or_else(|e| panic!("{r}: {e}"));
+            }
+        }
+        out.extend(parts[0].take_completed());
+    }
+    out
+}
+
 #[test]
 fn shares_cover_the_batch_in_order() {
     for batch in [1, 7, 100] {
@@ -122,15 +174,7 @@ fn shares_cover_the_batch_in_order() {
 
 #[test]
 fn a_split_run_equals_one_power_per_trial() {
-    let (model, initial, settings) = setup();
-    let reference: Vec<_> = new_trials(model, &initial, settings, 11, 2)
-        .expect("trials")
-        .into_iter()
-        .map(|mut p| {
-            while p.next_iter().is_some() {}
-            bits(&p)
-        })
-        .collect();
+    let reference = reference(2);
     // In order, last-first, and a scrambled order; 1, 2 and 3 participants.
     let mut seed = 7u64;
     let mut scramble = move |n: usize| {
@@ -277,4 +321,93 @@ fn a_participant_built_from_its_json_setup_runs_the_same_trials() {
     }
     let wrong_index = json.replace("\"index\":0", "\"index\":4");
     assert!(SplitSetup::build(&wrong_index).is_err());
+}
+
+#[test]
+fn an_observer_goes_on_alone_from_any_adopted_iteration() {
+    // The page's fall-back: the workers stop after `stop` iterations and the
+    // page learns the rest by itself, from its adopted copy.
+    let (model, initial, settings) = setup();
+    let expected = reference(2);
+    for count in [1, 2] {
+        for stop in 0..=settings.iterations {
+            let mut observer = new_trials(model, &initial, settings, 11, 2).expect("trials");
+            let sent = completions(count, 2, stop);
+            assert_eq!(sent.len(), 2 * stop, "{count} participants, stop {stop}");
+            for c in sent {
+                let json = serde_json::to_string(&c).expect("json");
+                let c: Completed = serde_json::from_str(&json).expect("parsed");
+                c.adopt_into(&mut observer).expect("adopt");
+            }
+            for p in &mut observer {
+                while p.next_iter().is_some() {}
+            }
+            let got: Vec<Bits> = observer.iter().map(bits).collect();
+            assert_eq!(got, expected, "{count} participants, alone after {stop}");
+        }
+    }
+}
+
+#[test]
+fn completions_that_do_not_fit_are_errors_and_change_nothing() {
+    let (model, initial, settings) = setup();
+    let sent = completions(1, 1, 2);
+    let (first, second) = (sent[0].clone(), sent[1].clone());
+    let fresh = || new_trials(model, &initial, settings, 11, 1).expect("trials");
+    let bad = [
+        ("out of order", second.clone()),
+        (
+            "unknown trial",
+            Completed {
+                trial: 1,
+                ..first.clone()
+            },
+        ),
+        (
+            "other prior return",
+            Completed {
+                prior_return: first.prior_return + 1e-12,
+                ..first.clone()
+            },
+        ),
+        (
+            "NaN weight",
+            Completed {
+                weights: vec![f64::NAN; first.weights.len()],
+                ..first.clone()
+            },
+        ),
+        (
+            "too few weights",
+            Completed {
+                weights: vec![0.0],
+                ..first.clone()
+            },
+        ),
+    ];
+    for (what, c) in bad {
+        let mut trials = fresh();
+        let before = bits(&trials[0]);
+        let e = c.adopt_into(&mut trials).expect_err(what);
+        assert!(!e.to_string().is_empty());
+        assert_eq!(bits(&trials[0]), before, "{what} changed the trial");
+        assert_eq!(trials[0].iteration(), 0, "{what}");
+    }
+    let mut report = first.report.clone();
+    report.variance *= 2.0;
+    let mut trials = fresh();
+    let e = Completed {
+        report,
+        ..first.clone()
+    }
+    .adopt_into(&mut trials)
+    .expect_err("other variance");
+    assert!(e.to_string().contains("disagrees"), "{e}");
+    let mut trials = fresh();
+    first.adopt_into(&mut trials).expect("in order");
+    second
+        .clone()
+        .adopt_into(&mut trials)
+        .expect("then the next");
+    assert!(second.adopt_into(&mut trials).is_err(), "twice");
 }

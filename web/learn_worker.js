@@ -1,12 +1,16 @@
 // A web worker that runs a share of every PoWER batch for the page
-// (src/app/worker_pool.rs starts it; src/app/worker_entry.rs is its Rust side).
-// It loads the page's own wasm module, sent as a compiled WebAssembly.Module,
-// through the page's wasm-bindgen glue, and talks to the other workers over
-// MessagePorts, so a batch never waits for the page's frames.
+// (src/app/web/worker_pool.rs starts it; src/app/web/worker_entry.rs is its
+// Rust side). It loads the page's own wasm module, sent as a compiled
+// WebAssembly.Module, through the page's wasm-bindgen glue, and talks to the
+// other workers over MessagePorts, so a batch never waits for the page's
+// frames. Worker 0 sends the page each iteration it completes.
 let wasm = null;
 let peers = [];
-// When this worker last sent a share (ms); null after a setup or target change.
+// When this worker last sent the page completed iterations (ms); null after a
+// setup or target change.
 let last = null;
+// Time spent computing shares since then, ms.
+let busy = 0;
 let queued = false;
 
 // Yields to the event loop between shares (a MessageChannel, not setTimeout,
@@ -27,15 +31,24 @@ function fail(err) {
   postMessage({ failed: String((err && err.message) || err) });
 }
 
+// Sends the page the iterations completed since the last call, if any.
+function sendCompleted() {
+  const done = wasm.lcl_worker_completed();
+  if (done === "") return;
+  const now = performance.now();
+  postMessage({ msg: done, busy, interval: last === null ? -1 : now - last });
+  busy = 0;
+  last = now;
+}
+
 function work() {
   try {
     const t0 = performance.now();
     const msg = wasm.lcl_worker_compute();
     if (msg === "") return;
-    const t1 = performance.now();
+    busy += performance.now() - t0;
     for (const p of peers) p.postMessage(msg);
-    postMessage({ msg, busy: t1 - t0, interval: last === null ? -1 : t1 - last });
-    last = t1;
+    sendCompleted();
     kick();
   } catch (err) {
     fail(err);
@@ -46,6 +59,7 @@ function fromPeer(ev) {
   try {
     const reply = wasm.lcl_worker_receive(ev.data);
     if (reply !== "") postMessage({ msg: reply });
+    sendCompleted();
     kick();
   } catch (err) {
     fail(err);
@@ -65,6 +79,7 @@ onmessage = async (e) => {
       for (const p of peers) p.onmessage = fromPeer;
       postMessage({ setup: wasm.lcl_worker_setup(m.setup) });
       last = null;
+      busy = 0;
       kick();
     } else if (m.target !== undefined) {
       wasm.lcl_worker_target(m.generation, m.target);

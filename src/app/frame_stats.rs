@@ -17,11 +17,14 @@ pub struct FrameStats {
     work: VecDeque<f64>,
     /// When the first frame's update ended (`performance.now()`), ms.
     first_frame_ms: Option<f64>,
+    /// Frames recorded since the start.
+    count: u64,
 }
 
 impl FrameStats {
     /// Records a frame that started at `now_ms`.
     pub fn tick(&mut self, now_ms: f64) {
+        self.count += 1;
         if let Some(last) = self.last_ms {
             let dt = now_ms - last;
             if dt.is_finite() && dt >= 0.0 {
@@ -32,6 +35,12 @@ impl FrameStats {
             }
         }
         self.last_ms = Some(now_ms);
+    }
+
+    /// Frames since the start: a test waits [`WINDOW`] of them for a window
+    /// that holds only what it asked for.
+    pub fn count(&self) -> u64 {
+        self.count
     }
 
     /// When the first frame's update ended, ms after navigation start.

@@ -33,8 +33,8 @@ mod web;
 pub use shell::App;
 #[cfg(target_arch = "wasm32")]
 pub use web::{
-    lcl_command, lcl_status, lcl_worker_compute, lcl_worker_receive, lcl_worker_setup,
-    lcl_worker_target, start,
+    lcl_command, lcl_status, lcl_worker_completed, lcl_worker_compute, lcl_worker_receive,
+    lcl_worker_setup, lcl_worker_target, start,
 };
 
 /// The page title, also shown as the heading.

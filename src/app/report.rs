@@ -84,6 +84,7 @@ pub fn status(lab: &Lab) -> Status {
             .error
             .clone()
             .or_else(|| sim.error().map(str::to_owned)),
+        frames: lab.res.frames.count(),
         frame_ms_p95: lab.res.frames.p95(),
         work_ms_p95: lab.res.frames.work_p95(),
         work_ms_max: lab.res.frames.work_max(),

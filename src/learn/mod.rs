@@ -7,13 +7,15 @@ pub mod episode;
 pub mod noise;
 pub mod power;
 pub mod power_settings;
+pub mod power_update;
 pub mod reward;
 pub mod split;
+pub mod split_run;
 pub mod split_setup;
 pub mod trials;
 
 pub use curve_file::{CurveFile, CurveFileError, TrialCurve};
 pub use episode::{Episode, EpisodeSettings, rollout};
-pub use power::{IterReport, Power};
+pub use power::{AdoptError, IterReport, Power};
 pub use power_settings::{PowerError, PowerSettings};
 pub use reward::{RewardSet, RewardWeights};

@@ -39,6 +39,21 @@ impl Gaussian {
         self.spare = Some(radius * s);
         radius * c
     }
+
+    /// Moves on as `count` calls of [`sample`](Self::sample) would, without
+    /// computing them: each Box–Muller pair takes two `u64`, four of ChaCha's
+    /// 32-bit words, so whole pairs are a jump of the stream's word position.
+    pub fn skip(&mut self, count: u64) {
+        let mut left = count;
+        if left > 0 && self.spare.take().is_some() {
+            left -= 1;
+        }
+        let pairs = u128::from(left / 2);
+        self.rng.set_word_pos(self.rng.get_word_pos() + 4 * pairs);
+        if left % 2 == 1 {
+            self.sample();
+        }
+    }
 }
 
 #[cfg(test)]
@@ -63,5 +78,25 @@ mod tests {
                 .all(|&x| x.to_bits() == again.sample().to_bits())
         );
         assert_ne!(Gaussian::new(8).sample(), xs[0]);
+    }
+
+    #[test]
+    fn skipping_equals_sampling() {
+        // Odd and even counts, a spare held or not, and jumps across ChaCha's blocks.
+        for (before, count) in [(0, 0), (0, 1), (1, 1), (1, 2), (0, 7), (3, 64), (5, 1001)] {
+            let (mut drawn, mut skipped) = (Gaussian::new(3), Gaussian::new(3));
+            for _ in 0..before {
+                drawn.sample();
+                skipped.sample();
+            }
+            for _ in 0..count {
+                drawn.sample();
+            }
+            skipped.skip(count);
+            for k in 0..5 {
+                let (a, b) = (drawn.sample(), skipped.sample());
+                assert_eq!(a.to_bits(), b.to_bits(), "{before}+{count}, sample {k}");
+            }
+        }
     }
 }

@@ -6,17 +6,21 @@
 //! noise-free episode. [`Power::advance`] does at most a budget of episodes, so a
 //! UI frame can do a slice; [`Power::next_iter`] finishes an iteration.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::control::Policy;
 use crate::learn::episode::{episode_return, rollout};
 use crate::learn::noise::Gaussian;
 use crate::learn::power_settings::{PowerError, PowerSettings};
+pub use crate::learn::power_update::power_update;
+
+mod adopt;
 use crate::math;
 use crate::model::Swm;
+pub use adopt::AdoptError;
 
 /// What one iteration produced.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct IterReport {
     /// Iteration number (1-based).
     pub iteration: usize,
@@ -252,33 +256,35 @@ impl Power {
         if let Ok(p) = self.policy.with_weights(w) {
             self.policy = p;
         }
+        let j = rollout(&self.model, &self.policy, &self.settings.episode).ret;
+        let n = self.batch_returns.len().max(1) as f64;
+        let batch_mean = self.batch_returns.iter().sum::<f64>() / n;
+        let batch_best = self.batch_returns.iter().copied().fold(0.0, f64::max);
+        self.perturbations.clear();
+        self.record(variance, j, batch_mean, batch_best)
+    }
+
+    /// Ends the iteration with the updated policy in place and its noise-free return `j`.
+    fn record(&mut self, variance: f64, j: f64, batch_mean: f64, batch_best: f64) -> IterReport {
         self.iteration += 1;
-        self.noise_free_return = rollout(&self.model, &self.policy, &self.settings.episode).ret;
-        if self.noise_free_return > self.best_return {
-            self.best_return = self.noise_free_return;
+        self.noise_free_return = j;
+        if j > self.best_return {
+            self.best_return = j;
             self.best = self.policy.clone();
             self.best_iteration = self.iteration;
         }
-        if self
-            .best_updated
-            .as_ref()
-            .is_none_or(|(_, j, _)| self.noise_free_return > *j)
-        {
-            let j = self.noise_free_return;
+        if self.best_updated.as_ref().is_none_or(|(_, b, _)| j > *b) {
             self.best_updated = Some((self.policy.clone(), j, self.iteration));
         }
-        self.returns.push(self.noise_free_return);
-        let n = self.batch_returns.len().max(1) as f64;
-        let report = IterReport {
+        self.returns.push(j);
+        IterReport {
             iteration: self.iteration,
             variance,
-            noise_free_return: self.noise_free_return,
-            batch_mean: self.batch_returns.iter().sum::<f64>() / n,
-            batch_best: self.batch_returns.iter().copied().fold(0.0, f64::max),
+            noise_free_return: j,
+            batch_mean,
+            batch_best,
             best_return: self.best_return,
-        };
-        self.perturbations.clear();
-        report
+        }
     }
 }
 
@@ -286,21 +292,4 @@ impl AsMut<Power> for Power {
     fn as_mut(&mut self) -> &mut Power {
         self
     }
-}
-
-/// The PoWER step Σ εᵢ Jᵢ / (Σ Jᵢ + 1e-10) over the `elite` highest returns
-/// (ties broken by lower index), listing D-3-3.
-pub fn power_update(perturbations: &[Vec<f64>], returns: &[f64], elite: usize) -> Vec<f64> {
-    let n = perturbations.first().map_or(0, Vec::len);
-    let mut order: Vec<usize> = (0..returns.len().min(perturbations.len())).collect();
-    order.sort_by(|&a, &b| returns[b].total_cmp(&returns[a]).then(a.cmp(&b)));
-    let mut num = vec![0.0; n];
-    let mut den = 0.0;
-    for &i in order.iter().take(elite) {
-        for (acc, e) in num.iter_mut().zip(&perturbations[i]) {
-            *acc += e * returns[i];
-        }
-        den += returns[i];
-    }
-    num.iter().map(|v| v / (den + 1e-10)).collect()
 }

@@ -6,8 +6,10 @@
 //! k runs only its share of each batch, episodes `share_range(k)`, and sends
 //! the returns to the others; whoever holds all shares of an iteration submits
 //! them in order and so makes the same update. An observer (the page's main
-//! thread) runs no batch episodes: it completes the iterations from the shares
-//! (the update and the noise-free episode).
+//! thread) runs no episodes: participant 0 sends it each iteration it
+//! completed ([`Completed`]), which the observer adopts into its own copy
+//! ([`Power::adopt`]), so it can go on alone from there. A [`Collector`]
+//! completes iterations from the shares.
 //! No clock, no threads: the messages are carried by the caller.
 
 use std::collections::BTreeMap;
@@ -15,10 +17,8 @@ use std::ops::Range;
 
 use serde::{Deserialize, Serialize};
 
-use crate::control::Policy;
-use crate::learn::PowerError;
-use crate::learn::episode::episode_return;
 use crate::learn::power::{IterReport, Power};
+use crate::learn::{AdoptError, PowerError};
 
 /// A share or a participant that does not fit the run.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -75,6 +75,9 @@ pub enum SplitError {
     /// The learning settings make no run.
     #[error(transparent)]
     Power(#[from] PowerError),
+    /// A completed iteration does not fit the observer's copy.
+    #[error(transparent)]
+    Adopt(#[from] AdoptError),
 }
 
 /// One participant's returns for its share of a batch.
@@ -91,6 +94,60 @@ pub struct Share {
     /// The trial's noise-free return before this iteration, as the sender
     /// computed it (a check that all participants agree).
     pub prior_return: f64,
+}
+
+/// An iteration a participant completed, sent to an observer (the page),
+/// which adopts it ([`Power::adopt`]) instead of completing it from the shares.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Completed {
+    /// Trial index.
+    pub trial: usize,
+    /// The participant that completed it.
+    pub from: usize,
+    /// The trial's noise-free return before the iteration (a check that both copies agree).
+    pub prior_return: f64,
+    /// The policy's weights after the update.
+    pub weights: Vec<f64>,
+    /// The iteration's report.
+    pub report: IterReport,
+}
+
+impl Completed {
+    /// What trial `t` of `power` just completed, as its participant `from` sends it.
+    pub fn of(t: usize, from: usize, power: &Power, report: IterReport) -> Self {
+        let returns = power.returns();
+        Self {
+            trial: t,
+            from,
+            prior_return: returns[returns.len().saturating_sub(2)],
+            weights: power.policy().weights().to_vec(),
+            report,
+        }
+    }
+
+    /// Adopts the iteration into the observer's copy of its trial; the
+    /// trial and its report. A trial or prior return that does not fit is an error.
+    pub fn adopt_into<T: AsMut<Power>>(
+        self,
+        trials: &mut [T],
+    ) -> Result<(usize, IterReport), SplitError> {
+        let power = trials
+            .get_mut(self.trial)
+            .ok_or(SplitError::UnknownTrial(self.trial))?
+            .as_mut();
+        let ours = power.noise_free_return();
+        if self.prior_return.to_bits() != ours.to_bits() {
+            return Err(SplitError::Disagrees {
+                participant: self.from,
+                trial: self.trial,
+                iteration: self.report.iteration,
+                theirs: self.prior_return,
+                ours,
+            });
+        }
+        let report = power.adopt(self.weights, &self.report)?;
+        Ok((self.trial, report))
+    }
 }
 
 /// Episodes of a batch of `batch` that participant `k` of `count` runs: contiguous, in order.
@@ -145,6 +202,17 @@ impl Collector {
         share: Share,
         done: &mut Vec<(usize, IterReport)>,
     ) -> Result<(), SplitError> {
+        self.receive_each(trials, share, |t, r, _| done.push((t, r)))
+    }
+
+    /// As [`Self::receive`], calling `on_done(trial, report, power)` after
+    /// each completed iteration, with the trial as that iteration left it.
+    pub fn receive_each<T: AsMut<Power>>(
+        &mut self,
+        trials: &mut [T],
+        share: Share,
+        mut on_done: impl FnMut(usize, IterReport, &Power),
+    ) -> Result<(), SplitError> {
         let Some(power) = trials.get_mut(share.trial).map(AsMut::as_mut) else {
             return Err(SplitError::UnknownTrial(share.trial));
         };
@@ -171,7 +239,7 @@ impl Collector {
             .or_insert_with(|| vec![None; self.count]);
         slot[share.from] = Some((share.returns, share.prior_return));
         while let Some(r) = self.complete(trials, share.trial)? {
-            done.push((share.trial, r));
+            on_done(share.trial, r, trials[share.trial].as_mut());
         }
         Ok(())
     }
@@ -212,103 +280,4 @@ impl Collector {
         let returns: Vec<f64> = shares.into_iter().flat_map(|s| s.0).collect();
         Ok(power.submit(&returns))
     }
-}
-
-/// One participant of a split run: its copy of the trials and its share index.
-#[derive(Debug)]
-pub struct SplitRun {
-    index: usize,
-    trials: Vec<Power>,
-    collector: Collector,
-    /// Do not start shares of iterations beyond this one.
-    target: usize,
-}
-
-impl SplitRun {
-    /// Participant `index` of `count`, holding `trials`; starts paused (target 0).
-    pub fn new(trials: Vec<Power>, index: usize, count: usize) -> Result<Self, SplitError> {
-        if index >= count.max(1) {
-            return Err(SplitError::BadIndex { index, count });
-        }
-        if trials.is_empty() {
-            return Err(SplitError::NoTrials);
-        }
-        Ok(Self {
-            index,
-            trials,
-            collector: Collector::new(count),
-            target: 0,
-        })
-    }
-
-    /// Run shares of iterations up to `iteration` (0 pauses).
-    pub fn set_target(&mut self, iteration: usize) {
-        self.target = iteration;
-    }
-
-    /// The trials as this participant holds them.
-    pub fn trials(&self) -> &[Power] {
-        &self.trials
-    }
-
-    /// The next (trial, iteration) whose share this participant still owes:
-    /// the trial with the fewest completed iterations, lowest index first.
-    fn next_job(&self) -> Option<(usize, usize)> {
-        let mut order: Vec<usize> = (0..self.trials.len()).collect();
-        order.sort_by_key(|&t| (self.trials[t].iteration(), t));
-        order.into_iter().find_map(|t| {
-            let p = &self.trials[t];
-            let i = p.iteration() + 1;
-            (!p.is_finished() && i <= self.target && !self.collector.has(t, i, self.index))
-                .then_some((t, i))
-        })
-    }
-
-    /// Runs this participant's next share, if any is due, and returns it to be
-    /// sent to every other participant; it is also recorded here.
-    pub fn compute_next(&mut self) -> Result<Option<Share>, SplitError> {
-        let Some((t, iteration)) = self.next_job() else {
-            return Ok(None);
-        };
-        let power = &mut self.trials[t];
-        let range = share_range(power.settings().batch, self.index, self.collector.count());
-        let weights = power.pending();
-        let (model, settings, policy) = (*power.model(), power.settings().episode, power.policy());
-        let returns = weights
-            .into_iter()
-            .skip(range.start)
-            .take(range.len())
-            .map(|w| episode_return(&model, policy, &settings, w))
-            .collect();
-        let share = Share {
-            trial: t,
-            iteration,
-            from: self.index,
-            returns,
-            prior_return: power.noise_free_return(),
-        };
-        self.collector
-            .receive(&mut self.trials, share.clone(), &mut Vec::new())?;
-        Ok(Some(share))
-    }
-
-    /// Records another participant's share; returns the iterations it completed.
-    pub fn receive(&mut self, share: Share) -> Result<Vec<(usize, IterReport)>, SplitError> {
-        let mut done = Vec::new();
-        self.collector.receive(&mut self.trials, share, &mut done)?;
-        Ok(done)
-    }
-}
-
-/// Builds a participant's trials: trial t from `initial` with seed `seed + t`.
-pub fn new_trials(
-    model: crate::model::Swm,
-    initial: &Policy,
-    settings: crate::learn::PowerSettings,
-    seed: u64,
-    trials: usize,
-) -> Result<Vec<Power>, PowerError> {
-    (0..trials.max(1) as u64)
-        .map(|t| Power::new(model, initial.clone(), settings, seed.wrapping_add(t)))
-        .collect()
 }

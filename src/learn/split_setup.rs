@@ -7,7 +7,8 @@ use serde::{Deserialize, Serialize};
 use crate::control::Policy;
 use crate::learn::PowerError;
 use crate::learn::PowerSettings;
-use crate::learn::split::{SplitError, SplitRun, new_trials};
+use crate::learn::split::SplitError;
+use crate::learn::split_run::{SplitRun, new_trials};
 use crate::model::{ModelError, Swm};
 use crate::synthesis::policy_file::{PolicyFile, PolicyFileError};
 

@@ -111,6 +111,15 @@ async function shot(browser, page, name, rect) {
   return st;
 }
 
+/// Waits until the last 120 frames (the status' window) were all drawn while
+/// learning runs in web workers; that window's status, or null.
+async function learningWindow(page, what) {
+  const f0 = (await status(page)).frames;
+  const w = await waitStatus(page, `120 frames of ${what}`, 120000, (x) => x.frames >= f0 + 120);
+  const ok = w.ok && w.s.learning && w.s.workers >= 1 && w.s.workers_note === null;
+  return check(ok, `${what} all through the status window`, ok ? `work_ms_p95 ${w.s.work_ms_p95}` : JSON.stringify(w.s).slice(0, 300)) ? w.s : null;
+}
+
 async function newPage(browser, url, errors) {
   const context = await browser.newContext({ viewport: VIEWPORT, acceptDownloads: true });
   const page = await context.newPage();
@@ -156,7 +165,7 @@ async function main() {
   s = w.s;
   if (w.ok) check(true, 'iteration grows', `${s.iteration} iterations`);
   check(s.param === 'pf', 'the default form is PF', s.param);
-  // The overlay of a new basis is built in slices of the frames (1.5 ms each),
+  // The overlay of a new basis is built in slices of the frames (1 ms each),
   // so it may appear a little after learning has started.
   const drawnOverlay = await waitStatus(page, 'τ(q) arrows and ψ contours drawn', 20000,
     (x) => x.drawn.phase_arrows > 0 && x.drawn.contour_lines > 0);
@@ -343,15 +352,22 @@ async function main() {
   }
   await timed.context.close();
 
-  // The same learning in web workers (the default), normal and fast mode.
-  const worked = await newPage(browser, base + '?case=slope-modified&param=unconstrained&iterations=200&autostart=learn', errors);
+  // The same learning in web workers (the default), normal and fast mode; a
+  // batch of 300 so that 500 iterations outlast the status' 120-frame window.
+  const worked = await newPage(browser, base + '?case=slope-modified&param=unconstrained&batch=300&iterations=500&autostart=learn', errors);
   w = await waitStatus(worked.page, 'learning in web workers', 120000, (x) => x.iteration >= 10);
   if (check(w.ok && w.s.workers >= 1 && w.s.workers_note === null, 'learning runs in web workers',
     `${w.s.workers} workers, note ${w.s.workers_note}`)) {
     figures.workers = w.s.workers;
-    figures.power_iteration_ms_workers = w.s.power_iteration_ms;
-    figures.frame_ms_p95_workers_headless = w.s.frame_ms_p95;
-    figures.work_ms_p95_workers = w.s.work_ms_p95;
+    // This window still holds the page's start and the fit (8 ms slices).
+    figures.work_ms_p95_workers_with_fit = w.s.work_ms_p95;
+    const steady = await learningWindow(worked.page, 'learning in web workers');
+    if (steady) {
+      figures.power_iteration_ms_workers = steady.power_iteration_ms;
+      figures.frame_ms_p95_workers_headless = steady.frame_ms_p95;
+      figures.work_ms_p95_workers = steady.work_ms_p95;
+      figures.work_ms_max_workers = steady.work_ms_max;
+    }
   }
   check((await command(worked.page, { set: { fast: true } })) === 'ok', 'fast mode command accepted (workers)');
   const wit0 = (await status(worked.page)).iteration;
@@ -363,6 +379,20 @@ async function main() {
     figures.frame_ms_p95_workers_fast_mode_headless = w.s.frame_ms_p95;
   }
   await worked.context.close();
+
+  // The lab's own default (PF on flat ground, slope-modified), learning in a
+  // worker: the overlay (ψ contours, τ arrows) is rebuilt as the policy changes.
+  const labDefault = await newPage(browser, base + '?mode=lab&autostart=learn&batch=300&iterations=500', errors);
+  w = await waitStatus(labDefault.page, 'the lab default learns in web workers', 120000, (x) => x.iteration >= 5);
+  if (w.ok) {
+    const steady = await learningWindow(labDefault.page, 'the lab default learning');
+    if (steady) {
+      figures.work_ms_p95_workers_lab_default = steady.work_ms_p95;
+      figures.work_ms_max_workers_lab_default = steady.work_ms_max;
+      figures.frame_ms_p95_workers_lab_default_headless = steady.frame_ms_p95;
+    }
+  }
+  await labDefault.context.close();
 
   // Web workers learn exactly what the page learns by itself: two trials, five
   // iterations, with two workers and with none; the returns must agree to the bit.

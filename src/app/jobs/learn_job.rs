@@ -12,7 +12,7 @@ use super::trial::{CurvePoint, Trial};
 use super::trials::Trials;
 use super::worker_link::WorkerLink;
 use crate::control::Policy;
-use crate::learn::split::new_trials;
+use crate::learn::split_run::new_trials;
 use crate::learn::split_setup::RunStart;
 use crate::learn::{IterReport, Power, PowerSettings, TrialCurve};
 use crate::model::Swm;

@@ -1,21 +1,21 @@
 //! The page's side of learning in web workers: sends each worker its setup,
-//! tells them how far to run, and completes the page's own copy of the trials
-//! from the shares they send ([`crate::learn::split::Collector`]), so the
-//! page's curves and policies are the same as when it learns by itself.
+//! tells them how far to run, and adopts into the page's own copy of the
+//! trials each iteration worker 0 completed ([`crate::learn::split::Completed`]),
+//! so the page's curves and policies are the same as when it learns by
+//! itself, and it can go on alone from any of them. The page runs no episode.
 
 use std::rc::Rc;
 
 use super::worker_link::{WorkerLink, WorkerMessage};
-use crate::learn::split::Collector;
 use crate::learn::split_setup::{RunStart, SplitSetup};
 use crate::learn::{IterReport, Power};
 
-/// The page's time for folding in shares per frame, ms; in "learn fast,
-/// draw less" the page draws rarely and takes [`SHARES_FAST_MS`].
-const SHARES_MS: f64 = 2.0;
+/// The page's time for adopting completed iterations per frame, ms; in
+/// "learn fast, draw less" the page draws rarely and takes [`ADOPT_FAST_MS`].
+const ADOPT_MS: f64 = 1.0;
 /// The same in "learn fast, draw less", ms.
-const SHARES_FAST_MS: f64 = 40.0;
-/// Share intervals kept for the median.
+const ADOPT_FAST_MS: f64 = 40.0;
+/// Iteration intervals kept for the median.
 const TIMED: usize = 20;
 /// How long the workers may take to load before the page learns by itself, ms.
 const START_LIMIT_MS: f64 = 15_000.0;
@@ -26,13 +26,12 @@ pub struct Remote {
     /// Messages received and not yet folded in (oldest first).
     inbox: std::collections::VecDeque<super::worker_link::Incoming>,
     generation: u32,
-    collector: Collector,
     /// The setups, until they are sent (the workers may still be loading).
     setups: Option<Vec<String>>,
     target: usize,
-    /// Intervals between worker 0's shares while it ran without pause, ms.
+    /// Time per iteration between worker 0's messages while it ran without pause, ms.
     intervals: Vec<f64>,
-    /// Worker time of each of the last shares, ms, for the CPU cost per iteration.
+    /// Worker 0's time per iteration on its shares, ms, for the CPU cost per iteration.
     busy: Vec<f64>,
     /// Episodes completed by the last poll.
     last_episodes: usize,
@@ -52,7 +51,6 @@ impl Remote {
             pool,
             inbox: std::collections::VecDeque::new(),
             generation,
-            collector: Collector::new(count),
             setups: Some(setups),
             target: 0,
             intervals: Vec::new(),
@@ -87,12 +85,12 @@ impl Remote {
         self.setups.is_some()
     }
 
-    /// Sends the setups once the workers are ready, then completes the
-    /// iterations whose shares have all arrived, adding them to `done`. An
+    /// Sends the setups once the workers are ready, then adopts the
+    /// iterations worker 0 completed, adding them to `done`. An
     /// error means the workers cannot go on (the page then learns by itself
     /// from where it is); `done` still holds what completed before it.
     /// `clock` is a millisecond clock (for the start-up time limit and the
-    /// frame's time for shares); `fast` is "learn fast, draw less".
+    /// frame's time for adopting); `fast` is "learn fast, draw less".
     pub fn poll<T: AsMut<Power>>(
         &mut self,
         trials: &mut [T],
@@ -118,7 +116,7 @@ impl Remote {
             self.pool.set_target(self.generation, self.target);
         }
         let before = done.len();
-        let budget = if fast { SHARES_FAST_MS } else { SHARES_MS };
+        let budget = if fast { ADOPT_FAST_MS } else { ADOPT_MS };
         let result = self.receive_all(trials, done, now_ms + budget, clock);
         self.last_episodes = done[before..]
             .iter()
@@ -127,10 +125,10 @@ impl Remote {
         result
     }
 
-    /// Takes the workers' messages and folds in their shares, oldest first,
-    /// until `until_ms` ([`SHARES_MS`] of the frame, or more in fast mode); the rest
-    /// wait for the next frame, so a burst of completed iterations never
-    /// holds up the drawing.
+    /// Takes the workers' messages and adopts their completed iterations,
+    /// oldest first, until `until_ms` ([`ADOPT_MS`] of the frame, or more in
+    /// fast mode); the rest wait for the next frame, so a burst of completed
+    /// iterations never holds up the drawing.
     fn receive_all<T: AsMut<Power>>(
         &mut self,
         trials: &mut [T],
@@ -152,28 +150,26 @@ impl Remote {
             if let Some(e) = msg.error {
                 return Err(format!("web worker {}: {e}", m.worker));
             }
-            let Some(share) = msg.share else { continue };
-            if m.worker == 0
-                && let Some(dt) = m.interval_ms
-            {
-                push_capped(&mut self.intervals, dt);
+            let n = msg.completed.len().max(1) as f64;
+            if let Some(dt) = m.interval_ms {
+                push_capped(&mut self.intervals, dt / n);
             }
-            push_capped(&mut self.busy, m.busy_ms);
-            self.collector
-                .receive(trials, share, done)
-                .map_err(|e| e.to_string())?;
+            push_capped(&mut self.busy, m.busy_ms / n);
+            for c in msg.completed {
+                done.push(c.adopt_into(trials).map_err(|e| e.to_string())?);
+            }
         }
         Ok(())
     }
 
     /// Median wall time of one iteration while the workers run, ms: the
-    /// interval between worker 0's shares (each share is one iteration's part).
+    /// interval between worker 0's completed iterations.
     pub fn iteration_ms(&self) -> Option<f64> {
         crate::math::stats::median(&self.intervals)
     }
 
-    /// Worker time on one iteration's batch episodes (all workers' shares), ms;
-    /// the update and the noise-free episode each worker also runs are not in it.
+    /// Worker time on one iteration's batch episodes (worker 0's share times
+    /// the workers), ms; the update and the noise-free episode are not in it.
     pub fn iteration_cpu_ms(&self) -> Option<f64> {
         (!self.busy.is_empty())
             .then(|| self.busy.iter().sum::<f64>() / self.busy.len() as f64 * self.workers() as f64)

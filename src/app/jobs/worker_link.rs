@@ -5,7 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::learn::split::Share;
+use crate::learn::split::{Completed, Share};
 
 /// Most workers the page starts.
 pub const MAX_WORKERS: usize = 8;
@@ -15,23 +15,27 @@ pub const MAX_WORKERS: usize = 8;
 pub struct Incoming {
     /// Which worker sent it.
     pub worker: usize,
-    /// A [`WorkerMessage`] as JSON (a share or an error).
+    /// A [`WorkerMessage`] as JSON (completed iterations or an error).
     pub json: String,
-    /// Time the worker spent on the share, ms.
+    /// Time the worker spent on its shares of these iterations, ms.
     pub busy_ms: f64,
-    /// Time since that worker's previous share, ms (`None` after a pause).
+    /// Time since that worker's previous message, ms (`None` after a pause).
     pub interval_ms: Option<f64>,
 }
 
-/// What a worker sends to the page and to its peers, as JSON.
+/// What a worker sends to its peers (a share) and to the page (completed
+/// iterations), as JSON.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WorkerMessage {
     /// The run (setup) it belongs to.
     pub generation: u32,
-    /// The returns of a share, or
+    /// The returns of a share, for the peers, or
     #[serde(default)]
     pub share: Option<Share>,
+    /// the iterations worker 0 completed, oldest first, for the page, or
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub completed: Vec<Completed>,
     /// why the worker stopped.
     #[serde(default)]
     pub error: Option<String>,

@@ -167,6 +167,11 @@ impl App {
             };
             region_ui(ui, r, "plot_tabs", |ui| self.plots.tabs_ui(ui, plots));
         }
+        let shown: Vec<Plot> = plan.plots.iter().map(|(p, _)| *p).collect();
+        let t = now_ms();
+        self.plots.prepare(&self.lab, &shown);
+        status::record_time("overlay", now_ms() - t);
+        let lab = &self.lab;
         for (plot, r) in &plan.plots {
             region_ui(ui, *r, plot.layout_name(), |ui| {
                 self.plots.plot_ui(ui, *plot, lab, &mut actions, &mut drawn);

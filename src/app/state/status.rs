@@ -93,6 +93,8 @@ pub struct Status {
     pub walker: WalkerStatus,
     /// The last error message, if any.
     pub error: Option<String>,
+    /// Frames drawn since the page opened.
+    pub frames: u64,
     /// 95th percentile of the last 120 frame intervals, ms.
     pub frame_ms_p95: Option<f64>,
     /// 95th percentile of the app's own work per frame (`App::ui`), ms.

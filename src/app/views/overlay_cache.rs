@@ -22,7 +22,7 @@ const STILL_MS: f64 = 1000.0;
 /// ψ evaluations of the budget scan between two looks at the clock.
 const BUDGET_POINTS_PER_SLICE: usize = 64;
 /// The overlay's and the budget scan's work per call, ms.
-pub const SLICE_MS: f64 = 1.5;
+pub const SLICE_MS: f64 = 1.0;
 
 /// What an overlay was computed for: the policy's form and weights, its basis
 /// (by identity: copies share it) and the plot's box.
@@ -85,19 +85,19 @@ pub struct OverlayCache {
 }
 
 impl OverlayCache {
-    /// The overlay of `policy` over `lo`..`hi` (`None` without a policy, and
-    /// while a new policy's first overlay is built), with `clock` in ms:
-    /// builds and scans for at most [`SLICE_MS`] per call.
-    pub fn get(
+    /// Brings the overlay towards `policy` over `lo`..`hi`, with `clock` in
+    /// ms: builds and scans for at most [`SLICE_MS`]. Called once a frame
+    /// whichever plots show it.
+    pub fn advance(
         &mut self,
         policy: Option<&Policy>,
         lo: [f64; 2],
         hi: [f64; 2],
         clock: fn() -> f64,
-    ) -> Option<&Overlay> {
+    ) {
         let Some(policy) = policy else {
             *self = Self::default();
-            return None;
+            return;
         };
         let now_ms = clock();
         let budget = WorkBudget::from_now(clock, SLICE_MS);
@@ -127,6 +127,12 @@ impl OverlayCache {
         if self.key.as_ref().is_some_and(|k| k.matches(policy, lo, hi)) {
             self.advance_budget(policy, &budget);
         }
+    }
+
+    /// The overlay to draw for `policy`: the last one built on its basis
+    /// (`None` without a policy, and while a new basis' first overlay is built).
+    pub fn shown(&self, policy: Option<&Policy>) -> Option<&Overlay> {
+        let policy = policy?;
         let shown = self.key.as_ref().is_some_and(|k| k.same_basis(policy));
         self.overlay.as_ref().filter(|_| shown)
     }

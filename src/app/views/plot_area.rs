@@ -25,6 +25,19 @@ pub struct PlotArea {
 }
 
 impl PlotArea {
+    /// This frame's slice of the policy's overlay, when one of `shown`
+    /// draws it (the (θ, φ) field, or the energy plot's PF budget).
+    pub fn prepare(&mut self, lab: &Lab, shown: &[Plot]) {
+        if shown
+            .iter()
+            .any(|p| matches!(p, Plot::Field | Plot::Energy))
+        {
+            let (lo, hi) = phase_range(&lab.res.reference_path);
+            let policy = lab.state.walker.policy();
+            self.overlay.advance(policy, lo, hi, lab.res.clock);
+        }
+    }
+
     /// The tab strip over `plots`: a click brings that plot first.
     pub fn tabs_ui(&mut self, ui: &mut Ui, plots: &[Plot]) {
         ui.horizontal_wrapped(|ui| {
@@ -94,8 +107,6 @@ impl PlotArea {
             }
             Plot::Field => self.field_ui(ui, lab, height, actions, drawn),
             Plot::Energy => {
-                let (lo, hi) = phase_range(&lab.res.reference_path);
-                self.overlay.get(s.walker.policy(), lo, hi, lab.res.clock);
                 let budget = self.overlay.budget(s.walker.policy());
                 plots::energy_plot_ui(ui, &s.walker, budget, height);
             }
@@ -120,7 +131,7 @@ impl PlotArea {
     ) {
         let s = &lab.state;
         let (lo, hi) = phase_range(&lab.res.reference_path);
-        let overlay = self.overlay.get(s.walker.policy(), lo, hi, lab.res.clock);
+        let overlay = self.overlay.shown(s.walker.policy());
         let input = PhaseInputs {
             sim: &s.walker,
             reference: &lab.res.reference_path,

@@ -14,7 +14,8 @@ use wasm_bindgen::prelude::*;
 
 use crate::app::shell::App;
 pub use worker_entry::{
-    lcl_worker_compute, lcl_worker_receive, lcl_worker_setup, lcl_worker_target,
+    lcl_worker_completed, lcl_worker_compute, lcl_worker_receive, lcl_worker_setup,
+    lcl_worker_target,
 };
 
 /// The canvas eframe draws on.

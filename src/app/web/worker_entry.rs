@@ -7,7 +7,8 @@ use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
 
 use crate::app::jobs::WorkerMessage;
-use crate::learn::split::{Share, SplitRun};
+use crate::learn::split::Share;
+use crate::learn::split_run::SplitRun;
 use crate::learn::split_setup::SplitSetup;
 
 thread_local! {
@@ -18,16 +19,21 @@ fn reply(generation: u32, share: Option<Share>, error: Option<String>) -> String
     serde_json::to_string(&WorkerMessage {
         generation,
         share,
+        completed: Vec::new(),
         error,
     })
     .unwrap_or_default()
 }
 
-/// Builds this worker's participant from a [`SplitSetup`] JSON; "" or an error.
+/// Builds this worker's participant from a [`SplitSetup`] JSON; "" or an
+/// error. Worker 0 keeps the iterations it completes for the page.
 #[wasm_bindgen]
 pub fn lcl_worker_setup(json: &str) -> String {
     match SplitSetup::build(json) {
-        Ok((setup, run)) => {
+        Ok((setup, mut run)) => {
+            if setup.index == 0 {
+                run.report_completions();
+            }
             RUN.with(|r| *r.borrow_mut() = Some((setup.generation, run)));
             String::new()
         }
@@ -87,5 +93,28 @@ pub fn lcl_worker_receive(json: &str) -> String {
             },
             _ => String::new(),
         }
+    })
+}
+
+/// The iterations worker 0 completed since the last call, as a
+/// [`WorkerMessage`] JSON for the page; "" when there are none (and on other workers).
+#[wasm_bindgen]
+pub fn lcl_worker_completed() -> String {
+    RUN.with(|r| {
+        let mut slot = r.borrow_mut();
+        let Some((generation, run)) = slot.as_mut() else {
+            return String::new();
+        };
+        let completed = run.take_completed();
+        if completed.is_empty() {
+            return String::new();
+        }
+        serde_json::to_string(&WorkerMessage {
+            generation: *generation,
+            share: None,
+            completed,
+            error: None,
+        })
+        .unwrap_or_default()
     })
 }
