@@ -30,7 +30,8 @@ pub fn lesson_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
             f.size = size;
         }
     }
-    style.spacing.slider_width = (width - 150.0).clamp(100.0, 240.0);
+    // Room beside the slider for its value box and a label like "slope γ (rad)".
+    style.spacing.slider_width = (width - 200.0).clamp(80.0, 240.0);
     ui.label(
         RichText::new(format!("Lesson {} of {LESSON_COUNT}", i + 1))
             .small()
