@@ -391,6 +391,11 @@ async function main() {
       figures.work_ms_max_workers_lab_default = steady.work_ms_max;
       figures.frame_ms_p95_workers_lab_default_headless = steady.frame_ms_p95;
     }
+    // With the ψ heatmap on: one texture made per overlay, not a tile per node each frame.
+    await clickLayout(labDefault.page, 'heatmap_checkbox');
+    const heat = await waitStatus(labDefault.page, 'ψ heatmap drawn while learning', 5000, (x) => x.drawn.heatmap_tiles > 0);
+    const withHeat = heat.ok ? await learningWindow(labDefault.page, 'the lab default learning with the ψ heatmap') : null;
+    if (withHeat) figures.work_ms_p95_workers_lab_heatmap = withHeat.work_ms_p95;
   }
   await labDefault.context.close();
 

@@ -7,6 +7,7 @@
 mod angle_marks;
 mod basin_plot;
 mod bifurcation_plot;
+mod heat_image;
 mod help;
 mod overlay;
 mod overlay_cache;

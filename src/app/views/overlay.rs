@@ -35,6 +35,8 @@ pub struct Overlay {
     pub max_torque: f64,
     /// ψ sampled on the contour grid, for the heatmap (PF form only), J.
     pub psi: Option<Grid>,
+    /// Which build this is (the cache numbers them), for what is made of it once.
+    pub id: u64,
 }
 
 /// An overlay being computed for one policy and box: the arrow grid's
@@ -159,6 +161,7 @@ impl OverlayBuild {
             radius: self.policy.basis().radius(),
             max_torque,
             psi,
+            id: 0,
         }
     }
 }

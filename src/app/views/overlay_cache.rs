@@ -82,6 +82,8 @@ pub struct OverlayCache {
     budget: Option<f64>,
     /// The overlay being built, and whether its policy was changing then.
     build: Option<(OverlayBuild, bool)>,
+    /// Overlays built so far (each gets the next number as its id).
+    built: u64,
 }
 
 impl OverlayCache {
@@ -96,7 +98,10 @@ impl OverlayCache {
         clock: fn() -> f64,
     ) {
         let Some(policy) = policy else {
-            *self = Self::default();
+            *self = Self {
+                built: self.built,
+                ..Self::default()
+            };
             return;
         };
         let now_ms = clock();
@@ -151,7 +156,11 @@ impl OverlayCache {
         } else {
             PRECISE_BUDGET
         };
-        self.overlay = Some(overlay);
+        self.built += 1;
+        self.overlay = Some(Overlay {
+            id: self.built,
+            ..overlay
+        });
         self.key = Some(Key::of(&policy, lo, hi));
         self.built_ms = now_ms;
         self.scan = PfBudgetScan::new(&policy, resolution).map(|s| (s, !changing));

@@ -3,15 +3,15 @@
 //! and optionally the RBF centres with their supports.
 
 use egui::{Color32, Ui};
-use egui_plot::{Arrows, Heatmap, Line, MarkerShape, PlotPoint, PlotPoints, Points};
+use egui_plot::{Arrows, Line, MarkerShape, PlotImage, PlotPoint, PlotPoints, Points};
 
+use super::heat_image::{HEAT, HeatImage};
 use super::help;
 use super::overlay::Overlay;
 use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
 use crate::app::state::PhaseLayers;
 use crate::app::walker::WalkerSim;
 use crate::app::web::status::record_rect;
-use crate::math::contour::Grid;
 
 const REFERENCE: Color32 = Color32::from_gray(140);
 const WALKER: Color32 = Color32::from_rgb(120, 180, 255);
@@ -19,12 +19,6 @@ const FIELD: Color32 = Color32::from_rgb(120, 200, 120);
 const CONTOUR: Color32 = Color32::from_rgb(200, 150, 255);
 const BASIS: Color32 = Color32::from_rgba_premultiplied(90, 70, 30, 90);
 const CENTRE: Color32 = Color32::from_rgb(230, 180, 80);
-/// The ψ heatmap's palette, low to high.
-const HEAT: [Color32; 3] = [
-    Color32::from_rgb(20, 30, 70),
-    Color32::from_rgb(150, 60, 140),
-    Color32::from_rgb(250, 200, 90),
-];
 /// Polygon corners per support circle.
 const CIRCLE_CORNERS: usize = 32;
 
@@ -56,6 +50,8 @@ pub struct PhaseInputs<'a> {
     pub range: ([f64; 2], [f64; 2]),
     /// Plot height, px.
     pub height: f32,
+    /// The ψ heatmap's texture, when the layer is on.
+    pub heat: Option<HeatImage>,
 }
 
 fn circle(c: [f64; 2], r: f64) -> Vec<[f64; 2]> {
@@ -65,28 +61,6 @@ fn circle(c: [f64; 2], r: f64) -> Vec<[f64; 2]> {
             [c[0] + r * a.cos(), c[1] + r * a.sin()]
         })
         .collect()
-}
-
-/// ψ as heatmap tiles centred on the grid nodes (NaN drawn as the lowest value).
-fn psi_heatmap(g: &Grid) -> Option<Heatmap> {
-    let (lo, hi) = g.range()?;
-    let values = g
-        .values
-        .iter()
-        .map(|v| if v.is_finite() { *v } else { lo })
-        .collect();
-    Some(
-        Heatmap::new(values, g.nx)
-            .range(lo, hi.max(lo + f64::EPSILON))
-            .palette(&HEAT)
-            .show_labels(false)
-            .tile_size(g.step[0] as f32, g.step[1] as f32)
-            .at(PlotPoint::new(
-                g.origin[0] - 0.5 * g.step[0],
-                g.origin[1] - 0.5 * g.step[1],
-            ))
-            .name("ψ heatmap (dark low, light high)"),
-    )
 }
 
 /// Draws the phase portrait; `layers` may be changed by its checkboxes.
@@ -147,20 +121,8 @@ fn phase_body_ui(
     let n = strides.len();
     let (lo, hi) = input.range;
     let show_basis = layers.basis;
-    let heat = if layers.heatmap {
-        overlay
-            .as_ref()
-            .and_then(|o| o.psi.as_ref())
-            .and_then(psi_heatmap)
-    } else {
-        None
-    };
-    if heat.is_some() {
-        drawn.heatmap_tiles = overlay
-            .as_ref()
-            .and_then(|o| o.psi.as_ref())
-            .map_or(0, |g| g.values.len());
-    }
+    let heat = input.heat.filter(|_| layers.heatmap);
+    drawn.heatmap_tiles = heat.map_or(0, |h| h.tiles);
     small_plot("phase", input.height - key_height)
         .x_axis_label("θ (rad)")
         .y_axis_label("φ (rad)")
@@ -170,7 +132,12 @@ fn phase_body_ui(
         .include_y(hi[1])
         .show(ui, move |plot| {
             if let Some(h) = heat {
-                plot.heatmap(h);
+                let size = egui::vec2(h.size[0] as f32, h.size[1] as f32);
+                let center = PlotPoint::new(h.center[0], h.center[1]);
+                plot.image(
+                    PlotImage::new("ψ heatmap (dark low, light high)", h.texture, center, size)
+                        .allow_hover(false),
+                );
             }
             if let Some(o) = overlay {
                 overlay_items(plot, o, show_basis);

@@ -6,6 +6,7 @@ use egui::Ui;
 
 use super::basin_plot::basin_plot_ui;
 use super::bifurcation_plot::bifurcation_plot_ui;
+use super::heat_image::HeatTexture;
 use super::overlay_cache::OverlayCache;
 use super::phase_plot::{PhaseInputs, phase_plot_ui, phase_range};
 use super::plots::{self, CurveExtras};
@@ -20,6 +21,7 @@ use crate::app::state::{Action, Drawn, Runs};
 #[derive(Debug, Default)]
 pub struct PlotArea {
     overlay: OverlayCache,
+    heat: HeatTexture,
     /// The plot the tab strip starts at.
     pub first: usize,
 }
@@ -132,12 +134,16 @@ impl PlotArea {
         let s = &lab.state;
         let (lo, hi) = phase_range(&lab.res.reference_path);
         let overlay = self.overlay.shown(s.walker.policy());
+        let heat = overlay
+            .filter(|_| s.layers.heatmap)
+            .and_then(|o| self.heat.get(ui.ctx(), o));
         let input = PhaseInputs {
             sim: &s.walker,
             reference: &lab.res.reference_path,
             overlay,
             range: (lo, hi),
             height,
+            heat,
         };
         let mut layers = s.layers;
         let phase = phase_plot_ui(ui, input, &mut layers);
