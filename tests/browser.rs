@@ -208,11 +208,32 @@ fn the_worker_exports_run_a_split_batch_like_one_power() {
     let msg: WorkerMessage = serde_json::from_str(&out).expect("completed iterations");
     assert_eq!(msg.completed.len(), settings.iterations);
     assert_eq!(lcl_worker_completed(), "", "each is sent once");
-    let mut trials = vec![Power::new(model, policy, settings, 21).expect("power")];
+    let mut trials = vec![Power::new(model, policy.clone(), settings, 21).expect("power")];
     for c in msg.completed {
         c.adopt_into(&mut trials).expect("adopt");
     }
     let bits = |p: &Power| p.returns().iter().map(|v| v.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&trials[0]), bits(&reference));
     assert_eq!(trials[0].policy().weights(), reference.policy().weights());
+
+    // A peer that started from another return: worker 0 finds it when its own
+    // share completes the batch, and tells the page (not only the peers).
+    let theirs: WorkerMessage = serde_json::from_str(&sent[1]).expect("worker 1's share");
+    let mut share = theirs.share.expect("share");
+    share.prior_return += 1e-9;
+    let off = serde_json::to_string(&WorkerMessage {
+        share: Some(share),
+        ..theirs
+    })
+    .expect("json");
+    assert_eq!(lcl_worker_setup(&setup(0)), "");
+    assert_eq!(lcl_worker_receive(&off), "", "held until the batch is full");
+    lcl_worker_target(1, 1);
+    assert_eq!(lcl_worker_compute(), "", "nothing for the peers");
+    let why: WorkerMessage = serde_json::from_str(&lcl_worker_completed()).expect("for the page");
+    assert!(
+        why.error.is_some_and(|e| e.contains("disagrees")),
+        "the page hears why"
+    );
+    assert_eq!(lcl_worker_completed(), "", "once");
 }

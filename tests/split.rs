@@ -47,14 +47,49 @@ fn collect(
     c.receive(trials, share, &mut done).map(|()| done)
 }
 
-/// A trial's noise-free returns and final weights, as bits.
-type Bits = (Vec<u64>, Vec<u64>);
+/// A PF policy of 5 centres on the reference slope (where the passive walker
+/// walks, so every perturbation counts), batch 7: 35 normals a batch, so the
+/// Box–Muller spare carries across iterations.
+fn setup_pf() -> Setup {
+    use limit_cycle_lab::control::rbf::RbfBasis;
+    let centers = vec![
+        [0.15, 0.3],
+        [0.1, 0.2],
+        [0.0, 0.0],
+        [-0.1, -0.2],
+        [-0.15, -0.3],
+    ];
+    let basis = RbfBasis::new(centers, 1.0 / 0.1745).expect("basis");
+    let initial =
+        Policy::new(PolicyForm::Pf, basis, vec![1e-5, -2e-5, 0.0, 2e-5, -1e-5]).expect("policy");
+    let model = Swm::reference();
+    let settings = PowerSettings {
+        batch: 7,
+        elite: 3,
+        iterations: 3,
+        variance_start: 1e-9,
+        variance_end: 1e-10,
+        ..PowerSettings::default()
+    };
+    (model, initial, settings)
+}
+
+type Setup = (Swm, Policy, PowerSettings);
+
+/// A trial's noise-free returns, final weights, best return and policy and
+/// the best updated one with their iterations, as bits.
+type Bits = (Vec<u64>, Vec<u64>, Vec<u64>);
 
 fn bits(p: &Power) -> Bits {
-    (
-        p.returns().iter().map(|v| v.to_bits()).collect(),
-        p.policy().weights().iter().map(|v| v.to_bits()).collect(),
-    )
+    let f = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    let (best, j) = p.best();
+    let mut extra = f(best.weights());
+    extra.extend([j.to_bits(), p.best_iteration() as u64]);
+    if let Some((b, j, i)) = p.best_updated() {
+        extra.extend(f(b.weights()));
+        extra.extend([j.to_bits(), i as u64]);
+    }
+    (f(p.returns()), f(p.policy().weights()), extra)
 }
 
 /// Runs `count` participants and an observer to the end; `pick` chooses which
@@ -115,8 +150,8 @@ fn run_split(count: usize, trials: usize, mut pick: impl FnMut(usize) -> usize) 
 }
 
 /// Each trial run by itself to the end.
-fn reference(trials: usize) -> Vec<Bits> {
-    let (model, initial, settings) = setup();
+fn reference(setup: &Setup, trials: usize) -> Vec<Bits> {
+    let (model, initial, settings) = setup.clone();
     new_trials(model, &initial, settings, 11, trials)
         .expect("trials")
         .into_iter()
@@ -129,8 +164,8 @@ fn reference(trials: usize) -> Vec<Bits> {
 
 /// Participant 0 of `count`, run by itself with its peers' shares fed
 /// straight back, up to `stop` iterations of every trial; its completions.
-fn completions(count: usize, trials: usize, stop: usize) -> Vec<Completed> {
-    let (model, initial, settings) = setup();
+fn completions(setup: &Setup, count: usize, trials: usize, stop: usize) -> Vec<Completed> {
+    let (model, initial, settings) = setup.clone();
     let make = || new_trials(model, &initial, settings, 11, trials).expect("trials");
     let mut parts: Vec<SplitRun> = (0..count)
         .map(|k| SplitRun::new(make(), k, count).expect("participant"))
@@ -174,7 +209,7 @@ fn shares_cover_the_batch_in_order() {
 
 #[test]
 fn a_split_run_equals_one_power_per_trial() {
-    let reference = reference(2);
+    let reference = reference(&setup(), 2);
     // In order, last-first, and a scrambled order; 1, 2 and 3 participants.
     let mut seed = 7u64;
     let mut scramble = move |n: usize| {
@@ -326,34 +361,44 @@ fn a_participant_built_from_its_json_setup_runs_the_same_trials() {
 #[test]
 fn an_observer_goes_on_alone_from_any_adopted_iteration() {
     // The page's fall-back: the workers stop after `stop` iterations and the
-    // page learns the rest by itself, from its adopted copy.
-    let (model, initial, settings) = setup();
-    let expected = reference(2);
-    for count in [1, 2] {
-        for stop in 0..=settings.iterations {
-            let mut observer = new_trials(model, &initial, settings, 11, 2).expect("trials");
-            let sent = completions(count, 2, stop);
-            assert_eq!(sent.len(), 2 * stop, "{count} participants, stop {stop}");
-            for c in sent {
-                let json = serde_json::to_string(&c).expect("json");
-                let c: Completed = serde_json::from_str(&json).expect("parsed");
-                c.adopt_into(&mut observer).expect("adopt");
+    // page learns the rest by itself, from its adopted copy. Unconstrained,
+    // and PF with an odd number of normals a batch.
+    for setup in [setup(), setup_pf()] {
+        let (model, initial, settings) = setup.clone();
+        let expected = reference(&setup, 2);
+        for count in [1, 2] {
+            for stop in 0..=settings.iterations {
+                let mut observer = new_trials(model, &initial, settings, 11, 2).expect("trials");
+                let sent = completions(&setup, count, 2, stop);
+                assert_eq!(sent.len(), 2 * stop, "{count} participants, stop {stop}");
+                for c in sent {
+                    let json = serde_json::to_string(&c).expect("json");
+                    let c: Completed = serde_json::from_str(&json).expect("parsed");
+                    c.adopt_into(&mut observer).expect("adopt");
+                }
+                for p in &mut observer {
+                    while p.next_iter().is_some() {}
+                }
+                let got: Vec<Bits> = observer.iter().map(bits).collect();
+                let form = initial.form().as_str();
+                assert_eq!(
+                    got, expected,
+                    "{form}, {count} participants, alone after {stop}"
+                );
             }
-            for p in &mut observer {
-                while p.next_iter().is_some() {}
-            }
-            let got: Vec<Bits> = observer.iter().map(bits).collect();
-            assert_eq!(got, expected, "{count} participants, alone after {stop}");
         }
     }
 }
 
 #[test]
 fn completions_that_do_not_fit_are_errors_and_change_nothing() {
-    let (model, initial, settings) = setup();
-    let sent = completions(1, 1, 2);
+    let setup = setup_pf();
+    let (model, initial, settings) = setup.clone();
+    let sent = completions(&setup, 1, 1, 2);
     let (first, second) = (sent[0].clone(), sent[1].clone());
     let fresh = || new_trials(model, &initial, settings, 11, 1).expect("trials");
+    let mut report = first.report.clone();
+    report.variance *= 2.0;
     let bad = [
         ("out of order", second.clone()),
         (
@@ -384,25 +429,28 @@ fn completions_that_do_not_fit_are_errors_and_change_nothing() {
                 ..first.clone()
             },
         ),
+        (
+            "other variance",
+            Completed {
+                report,
+                ..first.clone()
+            },
+        ),
     ];
+    let expected = reference(&setup, 1);
     for (what, c) in bad {
         let mut trials = fresh();
         let before = bits(&trials[0]);
         let e = c.adopt_into(&mut trials).expect_err(what);
         assert!(!e.to_string().is_empty());
         assert_eq!(bits(&trials[0]), before, "{what} changed the trial");
-        assert_eq!(trials[0].iteration(), 0, "{what}");
+        // Nothing else changed either (the noise stream): the good ones still
+        // fit, and the run ends as if the bad one never came.
+        first.clone().adopt_into(&mut trials).expect(what);
+        second.clone().adopt_into(&mut trials).expect(what);
+        while trials[0].next_iter().is_some() {}
+        assert_eq!(vec![bits(&trials[0])], expected, "after {what}");
     }
-    let mut report = first.report.clone();
-    report.variance *= 2.0;
-    let mut trials = fresh();
-    let e = Completed {
-        report,
-        ..first.clone()
-    }
-    .adopt_into(&mut trials)
-    .expect_err("other variance");
-    assert!(e.to_string().contains("disagrees"), "{e}");
     let mut trials = fresh();
     first.adopt_into(&mut trials).expect("in order");
     second

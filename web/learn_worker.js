@@ -31,7 +31,7 @@ function fail(err) {
   postMessage({ failed: String((err && err.message) || err) });
 }
 
-// Sends the page the iterations completed since the last call, if any.
+// Sends the page the iterations completed since the last call (or an error), if any.
 function sendCompleted() {
   const done = wasm.lcl_worker_completed();
   if (done === "") return;
@@ -45,11 +45,13 @@ function work() {
   try {
     const t0 = performance.now();
     const msg = wasm.lcl_worker_compute();
-    if (msg === "") return;
-    busy += performance.now() - t0;
-    for (const p of peers) p.postMessage(msg);
+    if (msg !== "") {
+      busy += performance.now() - t0;
+      for (const p of peers) p.postMessage(msg);
+    }
+    // Completed iterations, or why this worker cannot go on.
     sendCompleted();
-    kick();
+    if (msg !== "") kick();
   } catch (err) {
     fail(err);
   }

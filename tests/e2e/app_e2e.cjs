@@ -415,8 +415,9 @@ async function main() {
   check(finals[0] && finals[1] && finals[0][1] === finals[1][1] && finals[0][2] === finals[1][2],
     'web workers give the same returns as the page alone', JSON.stringify(finals));
 
-  // A worker that fails after three shares: the page goes on by itself from the
-  // last complete iteration, says so, and ends with the same returns.
+  // A worker that fails on its fifth call for a share (after three or four
+  // shares of the two trials): the page keeps the iterations it adopted, goes
+  // on by itself from there, says so, and ends with the same returns.
   const failing = {};
   failing.context = await browser.newContext({ viewport: VIEWPORT });
   failing.page = await failing.context.newPage();
@@ -426,10 +427,16 @@ async function main() {
     .replace('const msg = wasm.lcl_worker_compute();',
       "if (--sharesLeft < 0) throw new Error('e2e: the worker stops'); const msg = wasm.lcl_worker_compute();");
   await failing.page.route('**/learn_worker.js', (route) => route.fulfill({
-    contentType: 'text/javascript', body: 'let sharesLeft = 3;\n' + script }));
+    contentType: 'text/javascript', body: 'let sharesLeft = 4;\n' + script }));
   await failing.page.goto(base + '?case=slope-modified&param=pf&seed=9&trials=2&iterations=5&autostart=learn&workers=1');
   await failing.page.waitForFunction(
     () => window.wasmBindings && JSON.parse(window.wasmBindings.lcl_status()).ready, null, { timeout: 30000 });
+  const noted = await waitStatus(failing.page, 'the worker failure noted', 60000, (x) => x.workers_note !== null);
+  if (noted.ok) {
+    check(noted.s.iteration >= 1, 'iterations the worker completed are kept when it fails',
+      `iteration ${noted.s.iteration} when the failure was noted`);
+    figures.fallback_from_iteration = noted.s.iteration;
+  }
   w = await waitStatus(failing.page, 'learning after a worker failure', 120000,
     (x) => x.iteration >= 5 && !x.learning);
   if (check(w.ok && typeof w.s.workers_note === 'string' && w.s.workers_note.includes('the worker stops') && w.s.workers === 0,

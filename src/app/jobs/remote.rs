@@ -101,6 +101,10 @@ impl Remote {
         let now_ms = clock();
         self.last_episodes = 0;
         if let Some(why) = self.pool.failure() {
+            // What arrived before the failure is kept: the page goes on from there.
+            if self.setups.is_none() {
+                self.receive_all(trials, done, f64::INFINITY, clock)?;
+            }
             return Err(why);
         }
         if self.setups.is_some() {

@@ -1,10 +1,15 @@
 //! The page around the app: a millisecond clock and the URL.
 
+thread_local! {
+    /// The page's `performance` object, looked up once: the work budgets
+    /// read the clock after every few evaluations.
+    static PERFORMANCE: Option<web_sys::Performance> =
+        web_sys::window().and_then(|w| w.performance());
+}
+
 /// A millisecond clock (`performance.now()`), 0 where there is none.
 pub fn now_ms() -> f64 {
-    web_sys::window()
-        .and_then(|w| w.performance())
-        .map_or(0.0, |p| p.now())
+    PERFORMANCE.with(|p| p.as_ref().map_or(0.0, web_sys::Performance::now))
 }
 
 /// The page URL's query string (`?…`), empty where there is none.

@@ -13,6 +13,8 @@ use crate::learn::split_setup::SplitSetup;
 
 thread_local! {
     static RUN: RefCell<Option<(u32, SplitRun)>> = const { RefCell::new(None) };
+    /// Why this worker's run cannot go on, for the page (the peers ignore errors).
+    static FAILED: RefCell<Option<String>> = const { RefCell::new(None) };
 }
 
 fn reply(generation: u32, share: Option<Share>, error: Option<String>) -> String {
@@ -31,6 +33,7 @@ fn reply(generation: u32, share: Option<Share>, error: Option<String>) -> String
 pub fn lcl_worker_setup(json: &str) -> String {
     match SplitSetup::build(json) {
         Ok((setup, mut run)) => {
+            FAILED.with(|f| *f.borrow_mut() = None);
             if setup.index == 0 {
                 run.report_completions();
             }
@@ -57,7 +60,9 @@ pub fn lcl_worker_target(generation: u32, iteration: usize) {
     });
 }
 
-/// Runs this worker's next due share: its [`WorkerMessage`] JSON, or "" when nothing is due.
+/// Runs this worker's next due share: its [`WorkerMessage`] JSON for the
+/// peers, or "" when nothing is due. An error is kept for the page
+/// ([`lcl_worker_completed`]).
 #[wasm_bindgen]
 pub fn lcl_worker_compute() -> String {
     RUN.with(|r| {
@@ -68,7 +73,11 @@ pub fn lcl_worker_compute() -> String {
         match run.compute_next() {
             Ok(Some(share)) => reply(*generation, Some(share), None),
             Ok(None) => String::new(),
-            Err(e) => reply(*generation, None, Some(e.to_string())),
+            Err(e) => {
+                let why = reply(*generation, None, Some(e.to_string()));
+                FAILED.with(|f| *f.borrow_mut() = Some(why));
+                String::new()
+            }
         }
     })
 }
@@ -96,10 +105,14 @@ pub fn lcl_worker_receive(json: &str) -> String {
     })
 }
 
-/// The iterations worker 0 completed since the last call, as a
-/// [`WorkerMessage`] JSON for the page; "" when there are none (and on other workers).
+/// What the page should have since the last call, as a [`WorkerMessage`]
+/// JSON: why this worker failed, or the iterations worker 0 completed; ""
+/// when there is nothing (on the other workers, unless they failed).
 #[wasm_bindgen]
 pub fn lcl_worker_completed() -> String {
+    if let Some(why) = FAILED.with(|f| f.borrow_mut().take()) {
+        return why;
+    }
     RUN.with(|r| {
         let mut slot = r.borrow_mut();
         let Some((generation, run)) = slot.as_mut() else {
