@@ -97,16 +97,10 @@ fn bits(p: &Power) -> Bits {
 /// observer adopts participant 0's completions, which arrive in the order
 /// sent (one worker's messages to the page keep their order).
 fn run_split(count: usize, trials: usize, mut pick: impl FnMut(usize) -> usize) -> Vec<Vec<Bits>> {
-    let (model, initial, settings) = setup();
-    let make = || new_trials(model, &initial, settings, 11, trials).expect("trials");
-    let mut parts: Vec<SplitRun> = (0..count)
-        .map(|k| SplitRun::new(make(), k, count).expect("participant"))
-        .collect();
-    parts[0].report_completions();
-    for p in &mut parts {
-        p.set_target(settings.iterations);
-    }
-    let mut observer = make();
+    let setup = setup();
+    let (model, initial, settings) = setup.clone();
+    let mut parts = participants(&setup, count, trials, settings.iterations);
+    let mut observer = new_trials(model, &initial, settings, 11, trials).expect("trials");
     // (recipient, share) between participants; participant 0's completions for the observer.
     let mut queue: VecDeque<(usize, Share)> = VecDeque::new();
     let mut to_observer: VecDeque<Completed> = VecDeque::new();
@@ -149,6 +143,23 @@ fn run_split(count: usize, trials: usize, mut pick: impl FnMut(usize) -> usize) 
         .collect()
 }
 
+/// `count` participants holding `trials` trials (seed 11), to run up to
+/// `target`; participant 0 keeps its completions for an observer.
+fn participants(setup: &Setup, count: usize, trials: usize, target: usize) -> Vec<SplitRun> {
+    let (model, initial, settings) = setup.clone();
+    let mut parts: Vec<SplitRun> = (0..count)
+        .map(|k| {
+            let held = new_trials(model, &initial, settings, 11, trials).expect("trials");
+            SplitRun::new(held, k, count).expect("participant")
+        })
+        .collect();
+    parts[0].report_completions();
+    for p in &mut parts {
+        p.set_target(target);
+    }
+    parts
+}
+
 /// Each trial run by itself to the end.
 fn reference(setup: &Setup, trials: usize) -> Vec<Bits> {
     let (model, initial, settings) = setup.clone();
@@ -165,15 +176,7 @@ fn reference(setup: &Setup, trials: usize) -> Vec<Bits> {
 /// Participant 0 of `count`, run by itself with its peers' shares fed
 /// straight back, up to `stop` iterations of every trial; its completions.
 fn completions(setup: &Setup, count: usize, trials: usize, stop: usize) -> Vec<Completed> {
-    let (model, initial, settings) = setup.clone();
-    let make = || new_trials(model, &initial, settings, 11, trials).expect("trials");
-    let mut parts: Vec<SplitRun> = (0..count)
-        .map(|k| SplitRun::new(make(), k, count).expect("participant"))
-        .collect();
-    parts[0].report_completions();
-    for p in &mut parts {
-        p.set_target(stop);
-    }
+    let mut parts = participants(setup, count, trials, stop);
     let mut out = Vec::new();
     loop {
         let shares: Vec<(usize, Share)> = parts
