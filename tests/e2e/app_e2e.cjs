@@ -353,8 +353,9 @@ async function main() {
   await timed.context.close();
 
   // The same learning in web workers (the default), normal and fast mode; a
-  // batch of 300 so that 500 iterations outlast the status' 120-frame window.
-  const worked = await newPage(browser, base + '?case=slope-modified&param=unconstrained&batch=300&iterations=500&autostart=learn', errors);
+  // batch of 1000 so that 500 iterations (about 50 s) outlast the status'
+  // 120-frame windows (7–10 s each here) with room to spare on a slower machine.
+  const worked = await newPage(browser, base + '?case=slope-modified&param=unconstrained&batch=1000&iterations=500&autostart=learn', errors);
   w = await waitStatus(worked.page, 'learning in web workers', 120000, (x) => x.iteration >= 10);
   if (check(w.ok && w.s.workers >= 1 && w.s.workers_note === null, 'learning runs in web workers',
     `${w.s.workers} workers, note ${w.s.workers_note}`)) {
@@ -382,7 +383,7 @@ async function main() {
 
   // The lab's own default (PF on flat ground, slope-modified), learning in a
   // worker: the overlay (ψ contours, τ arrows) is rebuilt as the policy changes.
-  const labDefault = await newPage(browser, base + '?mode=lab&autostart=learn&batch=300&iterations=500', errors);
+  const labDefault = await newPage(browser, base + '?mode=lab&autostart=learn&batch=1000&iterations=500', errors);
   w = await waitStatus(labDefault.page, 'the lab default learns in web workers', 120000, (x) => x.iteration >= 5);
   if (w.ok) {
     const steady = await learningWindow(labDefault.page, 'the lab default learning');
