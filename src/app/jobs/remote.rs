@@ -172,8 +172,9 @@ impl Remote {
         crate::math::stats::median(&self.intervals)
     }
 
-    /// Worker time on one iteration's batch episodes (worker 0's share times
-    /// the workers), ms; the update and the noise-free episode are not in it.
+    /// Worker time on one iteration, ms: worker 0's time on its share times
+    /// the workers (with the update and the noise-free episode when its own
+    /// share was the last of the batch, as with one worker).
     pub fn iteration_cpu_ms(&self) -> Option<f64> {
         (!self.busy.is_empty())
             .then(|| self.busy.iter().sum::<f64>() / self.busy.len() as f64 * self.workers() as f64)

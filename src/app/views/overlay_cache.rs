@@ -24,13 +24,11 @@ const BUDGET_POINTS_PER_SLICE: usize = 64;
 /// The overlay's and the budget scan's work per call, ms.
 pub const SLICE_MS: f64 = 1.0;
 
-/// What an overlay was computed for: the policy's form and weights, its basis
-/// (by identity: copies share it) and the plot's box.
+/// What an overlay was computed for: the policy (holding it keeps its basis
+/// alive, so a new basis can never come to the same address) and the plot's box.
 #[derive(Clone, Debug, PartialEq)]
 struct Key {
-    form: PolicyForm,
-    weights: Vec<f64>,
-    basis: usize,
+    policy: Policy,
     lo: [f64; 2],
     hi: [f64; 2],
 }
@@ -38,24 +36,28 @@ struct Key {
 impl Key {
     fn of(policy: &Policy, lo: [f64; 2], hi: [f64; 2]) -> Self {
         Self {
-            form: policy.form(),
-            weights: policy.weights().to_vec(),
-            basis: std::ptr::from_ref(policy.basis()) as usize,
+            policy: policy.clone(),
             lo,
             hi,
         }
     }
 
     fn same_basis(&self, policy: &Policy) -> bool {
-        self.form == policy.form() && self.basis == std::ptr::from_ref(policy.basis()) as usize
+        same_basis(&self.policy, policy)
     }
 
     fn matches(&self, policy: &Policy, lo: [f64; 2], hi: [f64; 2]) -> bool {
         self.same_basis(policy)
             && self.lo == lo
             && self.hi == hi
-            && self.weights == policy.weights()
+            && self.policy.weights() == policy.weights()
     }
+}
+
+/// The same form on the same basis (by identity: copies share it; both
+/// policies are alive, so their bases are too).
+fn same_basis(a: &Policy, b: &Policy) -> bool {
+    a.form() == b.form() && std::ptr::eq(a.basis(), b.basis())
 }
 
 /// The PF budget of the cached policy: its scan, or the value once done.
@@ -114,7 +116,7 @@ impl OverlayCache {
         let stale_build = self
             .build
             .as_ref()
-            .is_some_and(|(b, _)| !Key::of(b.policy(), lo, hi).same_basis(policy));
+            .is_some_and(|(b, _)| !same_basis(b.policy(), policy));
         if stale_build {
             self.build = None;
         }
