@@ -12,11 +12,11 @@ use crate::control::Policy;
 use crate::learn::episode::{episode_return, rollout};
 use crate::learn::noise::Gaussian;
 use crate::learn::power_settings::{PowerError, PowerSettings};
-pub use crate::learn::power_update::power_update;
-
-mod adopt;
 use crate::math;
 use crate::model::Swm;
+
+mod adopt;
+pub use crate::learn::power_update::power_update;
 pub use adopt::AdoptError;
 
 /// What one iteration produced.

@@ -18,13 +18,16 @@ thread_local! {
 }
 
 fn reply(generation: u32, share: Option<Share>, error: Option<String>) -> String {
-    serde_json::to_string(&WorkerMessage {
+    message(WorkerMessage {
         generation,
         share,
         completed: Vec::new(),
         error,
     })
-    .unwrap_or_default()
+}
+
+fn message(m: WorkerMessage) -> String {
+    serde_json::to_string(&m).unwrap_or_default()
 }
 
 /// Builds this worker's participant from a [`SplitSetup`] JSON; "" or an
@@ -122,12 +125,11 @@ pub fn lcl_worker_completed() -> String {
         if completed.is_empty() {
             return String::new();
         }
-        serde_json::to_string(&WorkerMessage {
+        message(WorkerMessage {
             generation: *generation,
             share: None,
             completed,
             error: None,
         })
-        .unwrap_or_default()
     })
 }
