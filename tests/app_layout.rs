@@ -124,3 +124,21 @@ fn narrow_screens_stack_and_wide_ones_sit_side_by_side() {
     assert_eq!(laptop.plots.len(), 4);
     assert_eq!(laptop.plots[0].0, Plot::Field);
 }
+
+#[test]
+fn the_speed_slider_is_in_one_place_the_bar_where_it_has_room() {
+    for (w, h) in SCREENS {
+        let p = plan(&Want {
+            width: w,
+            height: h,
+            mode: Mode::Lab,
+            plots: &LAB_PLOTS,
+            first_plot: 0,
+            sheet_open: true,
+        });
+        let room = p.bottom_bar.w >= layout::SPEED_IN_BAR_FROM;
+        assert_eq!(p.speed_in_bar, room, "at {w}×{h}");
+        // Wide screens have the bar's slider; the phone's is in the controls sheet.
+        assert_eq!(p.speed_in_bar, w >= 900.0, "at {w}×{h}");
+    }
+}

@@ -75,6 +75,9 @@ impl Rect {
 pub const MIN_PLOT_WIDTH: f32 = 250.0;
 /// Below this width the page stacks its regions (phone, narrow tablet), px.
 pub const NARROW_BELOW: f32 = 900.0;
+/// The playback bar carries the speed slider from this width on (else the
+/// lab's controls carry it), px.
+pub const SPEED_IN_BAR_FROM: f32 = 600.0;
 /// Height of the top bar (title, mode, lessons, help), px.
 pub const TOP_BAR: f32 = 44.0;
 /// Height of the playback bar at the bottom centre, px.
@@ -114,6 +117,9 @@ pub struct Plan {
     pub top_bar: Rect,
     /// Play, stride, reset, speed; bottom centre.
     pub bottom_bar: Rect,
+    /// The playback bar has room for the speed slider; the lab's controls
+    /// carry it only when it does not (one place for each control).
+    pub speed_in_bar: bool,
     /// The lesson (lessons mode).
     pub lesson: Option<Rect>,
     /// The lab's controls (a side panel, or the open sheet on narrow screens).
@@ -136,6 +142,7 @@ pub fn plan(want: &Want<'_>) -> Plan {
         narrow,
         top_bar,
         bottom_bar: bottom,
+        speed_in_bar: bottom.w >= SPEED_IN_BAR_FROM,
         ..Plan::default()
     };
     let content = if narrow {

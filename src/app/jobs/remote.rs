@@ -193,7 +193,8 @@ impl Remote {
         }
         match (self.iteration_ms(), self.iteration_cpu_ms()) {
             (Some(wall), Some(cpu)) => {
-                format!("{workers}: {wall:.1} ms/iteration ({cpu:.1} ms CPU)")
+                // Whole ms: a figure that changes every iteration cannot be read.
+                format!("{workers}: {wall:.0} ms/iteration ({cpu:.0} ms CPU)")
             }
             _ => format!("in {workers}"),
         }

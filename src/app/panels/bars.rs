@@ -4,6 +4,7 @@
 
 use egui::{RichText, Ui};
 
+use super::help;
 use super::reset_all::ResetAllButton;
 use crate::app::lab::Lab;
 use crate::app::lessons::{LESSON_COUNT, LESSONS, Mode};
@@ -114,19 +115,20 @@ fn lesson_dots_ui(ui: &mut Ui, lab: &Lab, narrow: bool, actions: &mut Vec<Action
     }
 }
 
-/// The playback bar: play/pause, one stride, reset walker and speed in the
-/// centre; "reset all" at the right end.
+/// The playback bar: play/pause, one stride, reset walker and (with
+/// `with_speed`, where it has room) speed in the centre; "reset all" at the
+/// right end.
 pub fn playback_bar_ui(
     ui: &mut Ui,
     lab: &Lab,
     reset_all: &mut ResetAllButton,
+    with_speed: bool,
     actions: &mut Vec<Action>,
 ) {
     let s = &lab.state;
     ui.horizontal_centered(|ui| {
         let width = ui.available_width();
-        let roomy = width > 600.0;
-        ui.add_space((0.5 * width - if roomy { 190.0 } else { 150.0 }).max(0.0));
+        ui.add_space((0.5 * width - if with_speed { 190.0 } else { 150.0 }).max(0.0));
         let play = if s.playback.playing {
             "pause"
         } else {
@@ -134,21 +136,17 @@ pub fn playback_bar_ui(
         };
         let b = ui
             .button(RichText::new(play).strong())
-            .on_hover_text("Play or pause (space).");
+            .on_hover_text(help::PLAY);
         record_rect("play_button", b.rect);
         if b.clicked() {
             actions.push(Action::TogglePlay);
         }
-        let b = ui
-            .button("step")
-            .on_hover_text("Skip to the next stride (S).");
+        let b = ui.button("step").on_hover_text(help::ONE_STRIDE);
         record_rect("stride_button", b.rect);
         if b.clicked() {
             actions.push(Action::OneStride);
         }
-        let b = ui
-            .button("reset")
-            .on_hover_text("The walker back to its start (R).");
+        let b = ui.button("reset").on_hover_text(help::RESET);
         record_rect("reset_button", b.rect);
         if b.clicked() {
             actions.push(Action::ResetWalker);
@@ -158,12 +156,7 @@ pub fn playback_bar_ui(
             .logarithmic(true)
             .max_decimals(1)
             .suffix("×");
-        if roomy
-            && ui
-                .add(slider)
-                .on_hover_text("Playback speed (the physics does not change).")
-                .changed()
-        {
+        if with_speed && ui.add(slider).on_hover_text(help::SPEED).changed() {
             actions.push(Action::SetSpeed(speed));
         }
         ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {

@@ -2,75 +2,68 @@
 //! playback and push, the fit and the learning run. It reads the lab and
 //! sends [`Action`]s; the lab applies them.
 
-use egui::{ProgressBar, RichText, Slider, Ui};
+use egui::{RichText, Slider, Ui};
 
 use super::help;
 use super::model::model_ui;
 use super::model_change::model_change_ui;
-use crate::app::jobs::ControlRef;
+use crate::app::jobs::{ControlRef, LearnJob};
 use crate::app::lab::Lab;
 use crate::app::report::controller_name;
+use crate::app::shown::Shown;
 use crate::app::state::{Action, AppState, settings};
 use crate::app::update::resets::can_reset_policy;
+use crate::app::views::{figure_label_ui, figure_progress_ui};
 use crate::app::web::status::record_rect;
 use crate::control::PolicyForm;
 use crate::sim::DisturbanceKind;
 
+/// What the learning section shows of the run, refreshed at a readable rate.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LearnFigures {
+    /// (done, of).
+    iteration: (usize, usize),
+    /// Trial 0's noise-free return and its best.
+    returns: (f64, f64),
+    /// Where learning runs and how fast.
+    pace: String,
+}
+
 /// Draws the section; the requests go to `actions`. The model-change notice
 /// sits right below the model sliders, so what it adds never moves the
 /// sliders while they are dragged.
-pub fn controls_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+pub fn controls_ui(
+    ui: &mut Ui,
+    lab: &Lab,
+    with_speed: bool,
+    shown: &mut Shown<LearnFigures>,
+    actions: &mut Vec<Action>,
+) {
     let s = &lab.state;
     model_ui(ui, *s.walker.params(), actions);
     if let Some(change) = &s.notes.model_change {
         egui::Frame::group(ui.style()).show(ui, |ui| model_change_ui(ui, change, actions));
     }
     ui.separator();
-    playback_ui(ui, s, actions);
+    playback_ui(ui, s, with_speed, actions);
     ui.separator();
     fit_ui(ui, lab, actions);
     ui.separator();
-    learn_ui(ui, lab, actions);
+    learn_ui(ui, lab, shown, actions);
     if let Some(err) = s.notes.error.as_deref().or_else(|| s.walker.error()) {
         ui.separator();
         ui.colored_label(egui::Color32::from_rgb(255, 110, 110), err);
     }
 }
 
-fn playback_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
+/// The walker's push, and its speed `with_speed`; play, step and reset (and
+/// the speed where it has room) are in the playback bar: one place for each,
+/// as in PhET's sims.
+fn playback_ui(ui: &mut Ui, s: &AppState, with_speed: bool, actions: &mut Vec<Action>) {
     ui.label(RichText::new("Walker").strong());
-    let mut speed = s.playback.speed;
-    let r = ui
-        .add(
-            Slider::new(&mut speed, settings::SPEED_RANGE)
-                .logarithmic(true)
-                .text("speed (×)")
-                .max_decimals(2),
-        )
-        .on_hover_text(help::SPEED);
-    if r.changed() {
-        actions.push(Action::SetSpeed(speed));
+    if with_speed {
+        speed_ui(ui, s, actions);
     }
-    ui.horizontal(|ui| {
-        let label = if s.playback.playing { "pause" } else { "play" };
-        if ui.button(label).on_hover_text(help::PLAY).clicked() {
-            actions.push(Action::TogglePlay);
-        }
-        if ui
-            .button("one stride")
-            .on_hover_text(help::ONE_STRIDE)
-            .clicked()
-        {
-            actions.push(Action::OneStride);
-        }
-        if ui
-            .button("reset walker")
-            .on_hover_text(help::RESET)
-            .clicked()
-        {
-            actions.push(Action::ResetWalker);
-        }
-    });
     ui.horizontal(|ui| {
         if ui.button("push").on_hover_text(help::PUSH).clicked() {
             actions.push(Action::Push);
@@ -94,6 +87,22 @@ fn playback_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
         actions.push(Action::SetPushKind(kind));
     }
     ui.label(RichText::new("push: the velocity ← itself × (1 − mag), negative = faster").small());
+}
+
+/// The playback speed slider.
+fn speed_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
+    let mut speed = s.playback.speed;
+    let r = ui
+        .add(
+            Slider::new(&mut speed, settings::SPEED_RANGE)
+                .logarithmic(true)
+                .text("speed (×)")
+                .max_decimals(2),
+        )
+        .on_hover_text(help::SPEED);
+    if r.changed() {
+        actions.push(Action::SetSpeed(speed));
+    }
 }
 
 /// Virtual gravity: its button, then its slope slider on a line of its own
@@ -172,14 +181,14 @@ fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
         } else {
             0.0
         };
-        ui.add(ProgressBar::new(f).text(format!("{stage}, {:.0} %", 100.0 * f)));
+        figure_progress_ui(ui, f, &format!("{stage}, {:.0} %", 100.0 * f));
     }
     if let Some(note) = &s.policy.fit_note {
         ui.label(RichText::new(note).small());
     }
 }
 
-fn learn_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+fn learn_ui(ui: &mut Ui, lab: &Lab, shown: &mut Shown<LearnFigures>, actions: &mut Vec<Action>) {
     let s = &lab.state;
     let job = s.learning.job.as_ref();
     let passive = s.walker.policy().is_none();
@@ -230,14 +239,7 @@ fn learn_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
         }
         None => {}
         Some(l) => {
-            let (i, n) = l.iteration();
-            ui.add(ProgressBar::new(l.iteration_progress()).text(format!("iteration {i}/{n}")));
-            let (now, best) = l.returns();
-            ui.label(format!(
-                "return {now:.4}   best {best:.4}\nσ² = {:.1e}   {}",
-                l.variance(),
-                l.pace()
-            ));
+            run_figures_ui(ui, l, shown, (lab.res.clock)());
             let warn = ui.visuals().warn_fg_color;
             if l.curve().last().and_then(|p| p.batch_mean) == Some(0.0) {
                 ui.label(
@@ -251,4 +253,29 @@ fn learn_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
             }
         }
     }
+}
+
+/// The run's progress, returns, σ² and pace, at a readable rate (`now_ms`:
+/// the lab's clock).
+fn run_figures_ui(ui: &mut Ui, l: &LearnJob, shown: &mut Shown<LearnFigures>, now_ms: f64) {
+    let latest = LearnFigures {
+        iteration: l.iteration(),
+        returns: l.returns(),
+        pace: l.pace(),
+    };
+    let (f, due_in_ms) = shown.refresh(latest, now_ms);
+    if let Some(ms) = due_in_ms {
+        ui.ctx()
+            .request_repaint_after(std::time::Duration::from_secs_f64(ms.max(0.0) / 1e3));
+    }
+    let ((i, n), (now, best)) = (f.iteration, f.returns);
+    figure_progress_ui(ui, l.iteration_progress(), &format!("iteration {i}/{n}"));
+    let body = egui::TextStyle::Body;
+    figure_label_ui(
+        ui,
+        &format!("return {now:.4}   best {best:.4}"),
+        body.clone(),
+    );
+    figure_label_ui(ui, &format!("σ² = {:.1e}", l.variance()), body);
+    figure_label_ui(ui, &f.pace, egui::TextStyle::Small);
 }

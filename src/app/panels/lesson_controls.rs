@@ -2,12 +2,13 @@
 //! slope, a push, the fit and its form, learning and σ², and the basin scan's
 //! progress. Each sends the same [`Action`] as its twin in the lab.
 
-use egui::{ProgressBar, RichText, Slider, Ui};
+use egui::{RichText, Slider, Ui};
 
 use super::help;
 use crate::app::lab::Lab;
 use crate::app::lessons::Control;
 use crate::app::state::{Action, settings};
+use crate::app::views::figure_progress_ui;
 use crate::app::web::status::record_rect;
 use crate::control::PolicyForm;
 
@@ -80,8 +81,10 @@ fn scan_ui(ui: &mut Ui, lab: &Lab) {
     match (&lab.state.scan, &lab.res.training) {
         (Some(job), _) => {
             let n = job.scanned().len();
-            ui.add(
-                ProgressBar::new(n as f32 / 1281.0).text(format!("scanning: {n} of 1281 starts")),
+            figure_progress_ui(
+                ui,
+                n as f32 / 1281.0,
+                &format!("scanning: {n} of 1281 starts"),
             );
         }
         (None, Some(_)) => {
@@ -126,7 +129,7 @@ fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
     if let Some(job) = fit {
         let (done, total) = job.progress();
         let f = done as f32 / total.max(1) as f32;
-        ui.add(ProgressBar::new(f).text(format!("{}, {:.0} %", job.stage(), 100.0 * f)));
+        figure_progress_ui(ui, f, &format!("{}, {:.0} %", job.stage(), 100.0 * f));
     } else if let Some(note) = &lab.state.policy.fit_note {
         ui.label(RichText::new(note).small());
     }
@@ -149,7 +152,11 @@ fn learn_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
     }
     if let Some(j) = job {
         let (i, n) = j.iteration();
-        ui.add(ProgressBar::new(i as f32 / n.max(1) as f32).text(format!("iteration {i} of {n}")));
+        figure_progress_ui(
+            ui,
+            i as f32 / n.max(1) as f32,
+            &format!("iteration {i} of {n}"),
+        );
         let (now, best) = j.returns();
         let first = j.curve().first().map_or(now, |c| c.noise_free_return);
         ui.label(format!(

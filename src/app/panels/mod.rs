@@ -23,6 +23,7 @@ mod table;
 
 use crate::app::lab::Lab;
 use crate::app::report::{drawn_line, learning_line};
+use crate::app::shown::Shown;
 use crate::app::state::Action;
 use crate::app::web::status::record_rect;
 
@@ -33,24 +34,39 @@ pub use reset_all::ResetAllButton;
 
 /// The lab's controls: every section of the dashboard, scrolled.
 #[derive(Debug, Default)]
-pub struct SidePanel;
+pub struct SidePanel {
+    /// The learning figures on screen.
+    learning: Shown<controls::LearnFigures>,
+}
 
 impl SidePanel {
-    /// Draws the sections in `ui` (the layout's controls region); the
-    /// requests go to `actions`.
-    pub fn ui(&mut self, ui: &mut egui::Ui, lab: &Lab, actions: &mut Vec<Action>) {
+    /// Draws the sections in `ui` (the layout's controls region), with the
+    /// speed slider `with_speed`; the requests go to `actions`.
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        lab: &Lab,
+        with_speed: bool,
+        actions: &mut Vec<Action>,
+    ) {
         record_rect("controls", ui.max_rect());
         egui::ScrollArea::vertical()
             .auto_shrink([false, false])
             .show(ui, |ui| {
                 // Only what the scroll area shows counts as on screen.
                 crate::app::web::status::set_clip(ui.clip_rect());
-                self.sections_ui(ui, lab, actions);
+                self.sections_ui(ui, lab, with_speed, actions);
             });
     }
 
-    fn sections_ui(&mut self, ui: &mut egui::Ui, lab: &Lab, actions: &mut Vec<Action>) {
-        controls::controls_ui(ui, lab, actions);
+    fn sections_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        lab: &Lab,
+        with_speed: bool,
+        actions: &mut Vec<Action>,
+    ) {
+        controls::controls_ui(ui, lab, with_speed, &mut self.learning, actions);
         learn_settings::learn_settings_ui(ui, &lab.state.learning.settings, actions);
         ui.separator();
         files::files_section_ui(ui, lab, actions);

@@ -64,7 +64,7 @@ impl App {
         lab.res.workers = workers.clone().map(|w| w as Rc<dyn WorkerLink>);
         Self {
             lab,
-            side: SidePanel,
+            side: SidePanel::default(),
             top: TopBar::default(),
             reset_all: ResetAllButton::default(),
             plots: PlotArea::default(),
@@ -142,13 +142,22 @@ impl App {
             self.top.ui(ui, lab, sheet, &mut actions);
         });
         region_ui(ui, plan.bottom_bar, "playback_bar", |ui| {
-            playback_bar_ui(ui, lab, &mut self.reset_all, &mut actions);
+            playback_bar_ui(
+                ui,
+                lab,
+                &mut self.reset_all,
+                plan.speed_in_bar,
+                &mut actions,
+            );
         });
         if let Some(r) = plan.lesson {
             region_ui(ui, r, "lesson", |ui| lesson_ui(ui, lab, &mut actions));
         }
         if let Some(r) = plan.controls {
-            region_ui(ui, r, "controls", |ui| self.side.ui(ui, lab, &mut actions));
+            let with_speed = !plan.speed_in_bar;
+            region_ui(ui, r, "controls", |ui| {
+                self.side.ui(ui, lab, with_speed, &mut actions);
+            });
         }
         region_ui(ui, plan.walker, "walker", |ui| {
             notice_strip_ui(ui, lab, &mut actions);

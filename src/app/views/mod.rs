@@ -7,6 +7,7 @@
 mod angle_marks;
 mod basin_plot;
 mod bifurcation_plot;
+mod figure_text;
 mod heat_image;
 mod help;
 mod overlay;
@@ -17,9 +18,11 @@ mod plot_key;
 pub mod plots;
 mod portrait;
 mod return_map;
+mod walker_caption;
 mod walker_view;
 
 pub use basin_plot::basin_plot_ui;
 pub use bifurcation_plot::bifurcation_plot_ui;
+pub use figure_text::{figure_label_ui, figure_progress_ui};
 pub use plot_area::PlotArea;
 pub use walker_view::{WalkerViewOptions, walker_ui};

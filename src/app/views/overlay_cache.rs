@@ -12,7 +12,7 @@ use crate::model::State;
 
 /// While the policy keeps changing (learning), the overlay is rebuilt at
 /// most this often, ms; a still policy is drawn as it is at once.
-const REBUILD_EVERY_MS: f64 = 500.0;
+const REBUILD_EVERY_MS: f64 = 1000.0;
 /// `pf_budget`'s grid per support radius for a still policy (the Table 1 reading).
 const PRECISE_BUDGET: usize = 40;
 /// Its grid while the policy changes: 16× fewer ψ evaluations.
@@ -22,7 +22,7 @@ const STILL_MS: f64 = 1000.0;
 /// ψ evaluations of the budget scan between two looks at the clock.
 const BUDGET_POINTS_PER_SLICE: usize = 64;
 /// The overlay's and the budget scan's work per call, ms.
-pub const SLICE_MS: f64 = 1.0;
+pub const SLICE_MS: f64 = 0.3;
 
 /// What an overlay was computed for: the policy (holding it keeps its basis
 /// alive, so a new basis can never come to the same address) and the plot's box.

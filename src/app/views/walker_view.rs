@@ -7,11 +7,12 @@
 //! up), `world_from_slope`; the world is mapped to pixels following the hip,
 //! `screen_from_world`. Positions come from the core's kinematics (B-5).
 
-use egui::{Align2, Color32, FontId, Galley, Painter, Pos2, Rect, Sense, Shape, Stroke, Ui, vec2};
+use egui::{Color32, FontId, Galley, Painter, Pos2, Rect, Sense, Shape, Stroke, Ui, vec2};
 use glam::{DAffine2, DVec2};
 use std::sync::Arc;
 
-use super::angle_marks::{THETA, draw_angle_marks};
+use super::angle_marks::draw_angle_marks;
+use super::walker_caption::{Caption, draw_caption};
 use crate::app::walker::{WalkerSim, fall_words};
 use crate::math;
 use crate::model::kinematics::{self, HIP, STANCE_FOOT, SWING_FOOT};
@@ -39,8 +40,6 @@ const FLASH_S: f64 = 0.2;
 const HIP_RADIUS: f64 = 0.06;
 /// Smallest drawn foot radius, px.
 const MIN_FOOT_PX: f32 = 3.0;
-/// Narrower views get smaller text and no gravity arrow, px.
-const NARROW_PX: f32 = 600.0;
 /// Ground drawn this many leg lengths either side of the hip.
 const GROUND_HALF_WIDTH: f64 = 8.0;
 
@@ -130,7 +129,18 @@ pub fn walker_ui(ui: &mut Ui, sim: &WalkerSim, controller: &str, options: Walker
     let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 0.0, BACKGROUND);
-    let text_bottom = overlay_text(&painter, rect, sim, controller, options);
+    let p = sim.params();
+    let caption = Caption {
+        time_s: sim.time(),
+        steps: sim.steps(),
+        controller,
+        slope: p.slope,
+        foot_mass: p.foot_mass,
+        slope_drawn_factor: (options.exaggerate_slope && p.slope != 0.0)
+            .then(|| drawn_slope(p.slope, options) / p.slope),
+        push_pending: sim.push_pending(),
+    };
+    let text_bottom = draw_caption(&painter, rect, &caption);
     let s = scene(rect, text_bottom, sim, options);
     draw_ground(&painter, &s, sim);
     let marks = options.mark_angles.then(|| {
@@ -181,76 +191,6 @@ fn draw_body(painter: &Painter, s: &Scene) {
     painter.circle_filled(s.swing, s.foot_r, SWING);
 }
 
-/// The status lines in the top left; returns their bottom, px.
-fn overlay_text(
-    painter: &Painter,
-    rect: Rect,
-    sim: &WalkerSim,
-    controller: &str,
-    options: WalkerViewOptions,
-) -> f32 {
-    let p = sim.params();
-    let narrow = rect.width() < NARROW_PX;
-    let (big, small) = if narrow { (13.0, 11.0) } else { (16.0, 13.0) };
-    let (gap, slope) = if narrow {
-        (" · ", "γ")
-    } else {
-        ("    ", "slope γ")
-    };
-    let (t, n) = (sim.time(), sim.steps());
-    let mut lines = vec![
-        (
-            format!("t = {t:.2} s{gap}steps: {n}{gap}{controller}"),
-            big,
-            Color32::LIGHT_GRAY,
-        ),
-        (
-            format!(
-                "{slope} = {:.4} rad{gap}m_f = {:.4} kg",
-                p.slope, p.foot_mass
-            ),
-            small,
-            Color32::GRAY,
-        ),
-    ];
-    if options.exaggerate_slope && p.slope != 0.0 {
-        let factor = drawn_slope(p.slope, options) / p.slope;
-        lines.push((format!("slope drawn ×{factor:.0}"), small, THETA));
-    }
-    if sim.push_pending() {
-        lines.push(("push on the next stride".to_owned(), small + 1.0, HIP_FILL));
-    }
-    let mut y = rect.top() + 8.0;
-    for (text, size, color) in lines {
-        let wrap = (rect.width() - 20.0).max(40.0);
-        let galley = painter.layout(text, FontId::proportional(size), color, wrap);
-        let h = galley.size().y;
-        painter.galley(egui::pos2(rect.left() + 10.0, y), galley, color);
-        y += h + 2.0;
-    }
-    if !narrow {
-        draw_gravity(painter, rect, rect.top() + 4.0);
-    }
-    y
-}
-
-/// A small "g" arrow straight down in the top right: the slope is tilted against it.
-fn draw_gravity(painter: &Painter, rect: Rect, top: f32) {
-    let x = rect.right() - 22.0;
-    let (a, b) = (egui::pos2(x, top + 6.0), egui::pos2(x, top + 40.0));
-    let stroke = Stroke::new(2.0, Color32::GRAY);
-    painter.line_segment([a, b], stroke);
-    painter.line_segment([b, b + vec2(-5.0, -8.0)], stroke);
-    painter.line_segment([b, b + vec2(5.0, -8.0)], stroke);
-    painter.text(
-        a + vec2(-8.0, 10.0),
-        Align2::RIGHT_CENTER,
-        "g",
-        FontId::proportional(14.0),
-        Color32::GRAY,
-    );
-}
-
 /// The fall or error banner, wrapped to fit, where it covers neither the
 /// walker's `body` nor the status lines above `text_bottom`: under the
 /// ground at the hip (`ground_y`), else above the walker, else beside it.
@@ -274,7 +214,7 @@ fn banner(
     };
     let layout = |wrap: f32| {
         let wrap = wrap.max(60.0);
-        let hint = "press “reset walker” to start again".to_owned();
+        let hint = "press “reset” (R) to start again".to_owned();
         (
             painter.layout(text.clone(), FontId::proportional(size), FELL, wrap),
             painter.layout(hint, FontId::proportional(small), Color32::LIGHT_GRAY, wrap),

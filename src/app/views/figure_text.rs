@@ -1,0 +1,89 @@
+//! One line of text with figures that change (a clock, an iteration count,
+//! returns), drawn so that a change does not make egui shape the line anew:
+//! egui caches a laid-out text by its whole string, and shaping (with
+//! kerning) a changed line is among the costliest things a frame does. The
+//! line is cut into runs of digits and runs of other characters; the others
+//! are laid out whole (cached while they stay the same), the digits one at a
+//! time from ten galleys asked for every time (egui's cache drops what a
+//! frame did not use). Runs lose their kerning against each other, which
+//! figures do not need, and digits share one advance width.
+
+use std::sync::Arc;
+
+use egui::{Color32, FontId, Galley, Painter, Pos2, Response, Sense, Ui, Vec2, vec2};
+
+/// A line cut into cached galleys, each with its offset from the line's start.
+pub struct FigureText {
+    parts: Vec<(f32, Arc<Galley>)>,
+    /// The line's width and height, px.
+    pub size: Vec2,
+}
+
+impl FigureText {
+    /// Lays out `text` in `font` and `color` as runs.
+    pub fn new(painter: &Painter, text: &str, font: &FontId, color: Color32) -> Self {
+        let galley = |s: String| painter.layout_no_wrap(s, font.clone(), color);
+        let digits: Vec<Arc<Galley>> = ('0'..='9').map(|d| galley(d.to_string())).collect();
+        let mut parts = Vec::new();
+        let mut x = 0.0;
+        let mut height: f32 = 0.0;
+        let mut push = |g: Arc<Galley>| {
+            let size = g.size();
+            parts.push((x, g));
+            x += size.x;
+            height = height.max(size.y);
+        };
+        let mut run = String::new();
+        for ch in text.chars() {
+            match ch.to_digit(10) {
+                Some(d) => {
+                    if !run.is_empty() {
+                        push(galley(std::mem::take(&mut run)));
+                    }
+                    push(digits[d as usize].clone());
+                }
+                None => run.push(ch),
+            }
+        }
+        if !run.is_empty() {
+            push(galley(run));
+        }
+        Self {
+            parts,
+            size: vec2(x, height),
+        }
+    }
+
+    /// Paints the line with its top left at `at`.
+    pub fn paint(self, painter: &Painter, at: Pos2, color: Color32) {
+        for (x, g) in self.parts {
+            painter.galley(at + vec2(x, 0.0), g, color);
+        }
+    }
+}
+
+/// A label of one line in `style`, like `ui.label`; a line wider than the
+/// space left is an ordinary label instead, wrapped (and shaped) by egui.
+pub fn figure_label_ui(ui: &mut Ui, text: &str, style: egui::TextStyle) -> Response {
+    let font = style.resolve(ui.style());
+    let color = ui.visuals().text_color();
+    let line = FigureText::new(ui.painter(), text, &font, color);
+    if line.size.x > ui.available_width() {
+        return ui.label(egui::RichText::new(text).text_style(style));
+    }
+    let (rect, response) = ui.allocate_exact_size(line.size, Sense::hover());
+    line.paint(ui.painter(), rect.min, color);
+    response
+}
+
+/// A progress bar with `text` over it as egui's own, but as a [`FigureText`]:
+/// a count that changes is not shaped anew.
+pub fn figure_progress_ui(ui: &mut Ui, fraction: f32, text: &str) -> Response {
+    let bar = ui.add(egui::ProgressBar::new(fraction));
+    let font = egui::TextStyle::Button.resolve(ui.style());
+    let color = ui.visuals().text_color();
+    let line = FigureText::new(ui.painter(), text, &font, color);
+    let at = bar.rect.left_center() + vec2(ui.spacing().item_spacing.x, -0.5 * line.size.y);
+    line.paint(ui.painter(), at, color);
+    bar
+}

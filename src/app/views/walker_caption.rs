@@ -1,0 +1,119 @@
+//! The walker view's status lines in its top left (time, steps, controller,
+//! slope and foot mass, notes) and the gravity arrow in its top right.
+//!
+//! The clock changes every frame: it is a [`FigureText`] in a slot as wide
+//! as its digits allow, so neither it nor the rest of its line is laid out
+//! anew as it runs, and nothing shifts.
+
+use egui::{Align2, Color32, FontId, Painter, Rect, Stroke, vec2};
+
+use super::figure_text::FigureText;
+
+/// Narrower views get smaller text and no gravity arrow, px.
+pub const NARROW_PX: f32 = 600.0;
+
+/// What the lines say.
+pub struct Caption<'a> {
+    /// Simulated time, s.
+    pub time_s: f64,
+    pub steps: usize,
+    /// The controller's name.
+    pub controller: &'a str,
+    /// rad.
+    pub slope: f64,
+    /// kg.
+    pub foot_mass: f64,
+    /// How much steeper the slope is drawn, when it is exaggerated.
+    pub slope_drawn_factor: Option<f64>,
+    /// A push is due at the next heel strike.
+    pub push_pending: bool,
+}
+
+/// Colour of the "slope drawn ×n" note (θ's, as it is the slope's angle).
+const SLOPE_NOTE: Color32 = super::angle_marks::THETA;
+/// Colour of the push note (the hip's).
+const PUSH_NOTE: Color32 = Color32::from_rgb(255, 190, 80);
+
+/// Draws the lines; returns their bottom, px.
+pub fn draw_caption(painter: &Painter, rect: Rect, c: &Caption<'_>) -> f32 {
+    let narrow = rect.width() < NARROW_PX;
+    let (big, small) = if narrow { (13.0, 11.0) } else { (16.0, 13.0) };
+    let (gap, slope) = if narrow {
+        (" · ", "γ")
+    } else {
+        ("    ", "slope γ")
+    };
+    let wrap = (rect.width() - 20.0).max(40.0);
+    let left = rect.left() + 10.0;
+    let mut y = rect.top() + 8.0;
+    let clock = format!("t = {:.2} s", c.time_s);
+    let rest = format!("{gap}steps: {}{gap}{}", c.steps, c.controller);
+    y += clock_line_ui(painter, egui::pos2(left, y), wrap, &clock, rest, big) + 2.0;
+    let mut lines = vec![(
+        format!(
+            "{slope} = {:.4} rad{gap}m_f = {:.4} kg",
+            c.slope, c.foot_mass
+        ),
+        small,
+        Color32::GRAY,
+    )];
+    if let Some(factor) = c.slope_drawn_factor {
+        lines.push((format!("slope drawn ×{factor:.0}"), small, SLOPE_NOTE));
+    }
+    if c.push_pending {
+        lines.push(("push on the next stride".to_owned(), small + 1.0, PUSH_NOTE));
+    }
+    for (text, size, color) in lines {
+        let galley = painter.layout(text, FontId::proportional(size), color, wrap);
+        let h = galley.size().y;
+        painter.galley(egui::pos2(left, y), galley, color);
+        y += h + 2.0;
+    }
+    if !narrow {
+        draw_gravity(painter, rect, rect.top() + 4.0);
+    }
+    y
+}
+
+/// The clock ([`FigureText`]: never shaped anew as it runs), then `rest`
+/// after a slot as wide as the clock with every digit a 0, so that nothing
+/// shifts; returns the height, px.
+fn clock_line_ui(
+    painter: &Painter,
+    at: egui::Pos2,
+    wrap: f32,
+    clock: &str,
+    rest: String,
+    size: f32,
+) -> f32 {
+    let color = Color32::LIGHT_GRAY;
+    let font = FontId::proportional(size);
+    let template: String = clock
+        .chars()
+        .map(|ch| if ch.is_ascii_digit() { '0' } else { ch })
+        .collect();
+    let slot_w = FigureText::new(painter, &template, &font, color).size.x;
+    let clock = FigureText::new(painter, clock, &font, color);
+    let rest = painter.layout(rest, font, color, (wrap - slot_w).max(20.0));
+    let h = clock.size.y.max(rest.size().y);
+    clock.paint(painter, at, color);
+    painter.galley(at + vec2(slot_w, 0.0), rest, color);
+    h
+}
+
+/// A small "g" arrow straight down in the top right: the slope is tilted against it.
+fn draw_gravity(painter: &Painter, rect: Rect, top: f32) {
+    let x = rect.right() - 22.0;
+    let (a, b) = (egui::pos2(x, top + 6.0), egui::pos2(x, top + 40.0));
+    let stroke = Stroke::new(2.0, Color32::GRAY);
+    painter.line_segment([a, b], stroke);
+    painter.line_segment([b, b + vec2(-5.0, -8.0)], stroke);
+    painter.line_segment([b, b + vec2(5.0, -8.0)], stroke);
+    painter.text(
+        a + vec2(-8.0, 10.0),
+        Align2::RIGHT_CENTER,
+        "g",
+        FontId::proportional(14.0),
+        Color32::GRAY,
+    );
+}
