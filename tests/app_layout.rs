@@ -126,19 +126,23 @@ fn narrow_screens_stack_and_wide_ones_sit_side_by_side() {
 }
 
 #[test]
-fn the_speed_slider_is_in_one_place_the_bar_where_it_has_room() {
-    for (w, h) in SCREENS {
-        let p = plan(&Want {
-            width: w,
-            height: h,
-            mode: Mode::Lab,
+fn the_speed_slider_is_in_the_bar_where_it_has_room() {
+    let at = |width, mode| {
+        plan(&Want {
+            width,
+            height: 1024.0,
+            mode,
             plots: &LAB_PLOTS,
             first_plot: 0,
             sheet_open: true,
-        });
-        let room = p.bottom_bar.w >= layout::SPEED_IN_BAR_FROM;
-        assert_eq!(p.speed_in_bar, room, "at {w}×{h}");
-        // Wide screens have the bar's slider; the phone's is in the controls sheet.
-        assert_eq!(p.speed_in_bar, w >= 900.0, "at {w}×{h}");
+        })
+    };
+    for mode in [Mode::Lab, Mode::Lessons] {
+        // The phone: no room in the bar, so the controls (or the lesson) carry it.
+        assert!(!at(390.0, mode).speed_in_bar);
+        // A portrait tablet stacks its regions, yet its bar has room.
+        let tablet = at(768.0, mode);
+        assert!(tablet.narrow && tablet.speed_in_bar);
+        assert!(at(1024.0, mode).speed_in_bar && at(1400.0, mode).speed_in_bar);
     }
 }

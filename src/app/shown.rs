@@ -1,7 +1,6 @@
-//! Figures shown at a readable rate. A figure that changes with every
-//! learning iteration (ten times a second) cannot be read, and egui lays a
-//! text out anew each time it changes; it is refreshed at most every
-//! [`SHOWN_EVERY_MS`].
+//! Figures shown at a readable rate: one that changes with every learning
+//! iteration, many times a second, cannot be read. It is refreshed at most
+//! every [`SHOWN_EVERY_MS`].
 
 /// Shortest time between two refreshes of a shown figure, ms.
 pub const SHOWN_EVERY_MS: f64 = 250.0;

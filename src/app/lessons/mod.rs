@@ -113,7 +113,7 @@ pub const LAB_PLOTS: [Plot; 6] = [
 pub enum Control {
     /// The slope slider.
     Slope,
-    /// Playback speed.
+    /// Playback speed (in the playback bar where it has room, else with the lesson).
     Speed,
     /// The push button and its magnitude.
     Push,

@@ -1,5 +1,6 @@
 //! The controls section of the side panel: the model sliders and presets,
-//! playback and push, the fit and the learning run. It reads the lab and
+//! the push (and the speed where the playback bar has no room), the fit and
+//! the learning run. It reads the lab and
 //! sends [`Action`]s; the lab applies them.
 
 use egui::{RichText, Slider, Ui};
@@ -25,6 +26,8 @@ pub struct LearnFigures {
     iteration: (usize, usize),
     /// Trial 0's noise-free return and its best.
     returns: (f64, f64),
+    /// This iteration's exploration variance σ².
+    variance: f64,
     /// Where learning runs and how fast.
     pace: String,
 }
@@ -90,7 +93,7 @@ fn playback_ui(ui: &mut Ui, s: &AppState, with_speed: bool, actions: &mut Vec<Ac
 }
 
 /// The playback speed slider.
-fn speed_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
+pub(super) fn speed_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
     let mut speed = s.playback.speed;
     let r = ui
         .add(
@@ -261,6 +264,7 @@ fn run_figures_ui(ui: &mut Ui, l: &LearnJob, shown: &mut Shown<LearnFigures>, no
     let latest = LearnFigures {
         iteration: l.iteration(),
         returns: l.returns(),
+        variance: l.variance(),
         pace: l.pace(),
     };
     let (f, due_in_ms) = shown.refresh(latest, now_ms);
@@ -269,13 +273,19 @@ fn run_figures_ui(ui: &mut Ui, l: &LearnJob, shown: &mut Shown<LearnFigures>, no
             .request_repaint_after(std::time::Duration::from_secs_f64(ms.max(0.0) / 1e3));
     }
     let ((i, n), (now, best)) = (f.iteration, f.returns);
-    figure_progress_ui(ui, l.iteration_progress(), &format!("iteration {i}/{n}"));
+    // With workers the bar counts iterations: the shown ones, as its text does.
+    let fill = if l.workers() > 0 {
+        i as f32 / n.max(1) as f32
+    } else {
+        l.iteration_progress()
+    };
+    figure_progress_ui(ui, fill, &format!("iteration {i}/{n}"));
     let body = egui::TextStyle::Body;
     figure_label_ui(
         ui,
         &format!("return {now:.4}   best {best:.4}"),
         body.clone(),
     );
-    figure_label_ui(ui, &format!("σ² = {:.1e}", l.variance()), body);
+    figure_label_ui(ui, &format!("σ² = {:.1e}", f.variance), body);
     figure_label_ui(ui, &f.pace, egui::TextStyle::Small);
 }

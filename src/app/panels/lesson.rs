@@ -12,8 +12,9 @@ use crate::app::web::status::record_rect;
 const DONE: egui::Color32 = egui::Color32::from_rgb(120, 210, 120);
 const TODO: egui::Color32 = egui::Color32::from_rgb(230, 190, 90);
 
-/// Draws the lesson; requests go to `actions`.
-pub fn lesson_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+/// Draws the lesson, with the speed slider `with_speed` (when the playback
+/// bar has no room for it); requests go to `actions`.
+pub fn lesson_ui(ui: &mut Ui, lab: &Lab, with_speed: bool, actions: &mut Vec<Action>) {
     let lessons = &lab.lessons;
     let lesson = lessons.lesson();
     let i = lessons.index;
@@ -46,7 +47,7 @@ pub fn lesson_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
             crate::app::web::status::set_clip(ui.clip_rect());
             // On a narrow screen the task comes first: there is little room to scroll.
             if narrow {
-                task_ui(ui, lab, actions);
+                task_ui(ui, lab, with_speed, actions);
                 ui.add_space(6.0);
             }
             for p in lesson.paragraphs {
@@ -65,7 +66,7 @@ pub fn lesson_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
             );
             if !narrow {
                 ui.add_space(6.0);
-                task_ui(ui, lab, actions);
+                task_ui(ui, lab, with_speed, actions);
             }
         });
     crate::app::web::status::set_clip(ui.clip_rect());
@@ -73,7 +74,7 @@ pub fn lesson_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
 }
 
 /// The task card: the task, its tick, what the page saw so far, the controls.
-fn task_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+fn task_ui(ui: &mut Ui, lab: &Lab, with_speed: bool, actions: &mut Vec<Action>) {
     let lessons = &lab.lessons;
     let done = lessons.is_done(lessons.index);
     let card = egui::Frame::group(ui.style()).show(ui, |ui| {
@@ -94,7 +95,7 @@ fn task_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
             ui.label(RichText::new("Done! Go on with Next, or keep exploring.").color(DONE));
         }
         ui.add_space(4.0);
-        lesson_controls_ui(ui, lab, actions);
+        lesson_controls_ui(ui, lab, with_speed, actions);
     });
     record_rect("lesson_task", card.response.rect.intersect(ui.clip_rect()));
 }

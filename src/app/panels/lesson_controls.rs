@@ -4,16 +4,18 @@
 
 use egui::{RichText, Slider, Ui};
 
+use super::controls::speed_ui;
 use super::help;
 use crate::app::lab::Lab;
 use crate::app::lessons::Control;
 use crate::app::state::{Action, settings};
-use crate::app::views::figure_progress_ui;
+use crate::app::views::{figure_label_ui, figure_progress_ui};
 use crate::app::web::status::record_rect;
 use crate::control::PolicyForm;
 
-/// The open lesson's controls.
-pub fn lesson_controls_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+/// The open lesson's controls; its speed slider only `with_speed` (the
+/// playback bar has it where there is room).
+pub fn lesson_controls_ui(ui: &mut Ui, lab: &Lab, with_speed: bool, actions: &mut Vec<Action>) {
     for c in lab.lessons.lesson().controls {
         match c {
             Control::Slope => slope_ui(ui, lab, actions),
@@ -23,6 +25,7 @@ pub fn lesson_controls_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
             Control::Fit => fit_ui(ui, lab, actions),
             Control::Learn => learn_ui(ui, lab, actions),
             Control::Variance => variance_ui(ui, lab, actions),
+            Control::Speed if with_speed => speed_ui(ui, &lab.state, actions),
             Control::Speed => {}
         }
     }
@@ -159,9 +162,11 @@ fn learn_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
         );
         let (now, best) = j.returns();
         let first = j.curve().first().map_or(now, |c| c.noise_free_return);
-        ui.label(format!(
-            "return {now:.3} (started at {first:.3}, best {best:.3})"
-        ));
+        figure_label_ui(
+            ui,
+            &format!("return {now:.3} (started at {first:.3}, best {best:.3})"),
+            egui::TextStyle::Body,
+        );
     } else if lab.state.walker.policy().is_none() {
         ui.label(RichText::new("Learn fits a controller first.").small());
     }

@@ -38,6 +38,8 @@ pub struct App {
     plots: PlotArea,
     /// On a narrow screen, the lab's controls sheet is open.
     sheet_open: bool,
+    /// The plots' overlay has more slices to build or scan.
+    overlay_working: bool,
     /// The page's workers, also held by the lab's resources (to set their wake-up).
     workers: Option<Rc<worker_pool::WorkerPool>>,
     /// For waking the app from callbacks (file dialog) and copying text.
@@ -69,6 +71,7 @@ impl App {
             reset_all: ResetAllButton::default(),
             plots: PlotArea::default(),
             sheet_open: false,
+            overlay_working: false,
             workers,
             ctx: cc.egui_ctx.clone(),
         }
@@ -151,7 +154,10 @@ impl App {
             );
         });
         if let Some(r) = plan.lesson {
-            region_ui(ui, r, "lesson", |ui| lesson_ui(ui, lab, &mut actions));
+            let with_speed = !plan.speed_in_bar;
+            region_ui(ui, r, "lesson", |ui| {
+                lesson_ui(ui, lab, with_speed, &mut actions)
+            });
         }
         if let Some(r) = plan.controls {
             let with_speed = !plan.speed_in_bar;
@@ -178,7 +184,7 @@ impl App {
         }
         let shown: Vec<Plot> = plan.plots.iter().map(|(p, _)| *p).collect();
         let t = now_ms();
-        self.plots.prepare(&self.lab, &shown);
+        self.overlay_working = self.plots.prepare(&self.lab, &shown);
         status::record_time("overlay", now_ms() - t);
         let lab = &self.lab;
         for (plot, r) in &plan.plots {
@@ -212,7 +218,7 @@ impl App {
         }
         if draw_less {
             ctx.request_repaint_after(FAST_FRAME_INTERVAL);
-        } else if self.lab.is_busy() {
+        } else if self.lab.is_busy() || self.overlay_working {
             ctx.request_repaint();
         }
     }

@@ -10,6 +10,9 @@ use crate::model::State;
 
 /// θ's colour (also the walker view's slope note).
 pub const THETA: Color32 = Color32::from_rgb(250, 220, 110);
+/// The hip mass's fill (also the walker view's push note); here beside the
+/// angles' colours, so the walker view and its caption share one palette.
+pub const HIP_FILL: Color32 = Color32::from_rgb(255, 190, 80);
 /// φ's colour.
 const PHI: Color32 = Color32::from_rgb(200, 150, 255);
 /// Shorter legs get angle names without values, px.

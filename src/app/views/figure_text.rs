@@ -2,19 +2,21 @@
 //! returns), drawn so that a change does not make egui shape the line anew:
 //! egui caches a laid-out text by its whole string, and shaping (with
 //! kerning) a changed line is among the costliest things a frame does. The
-//! line is cut into runs of digits and runs of other characters; the others
-//! are laid out whole (cached while they stay the same), the digits one at a
-//! time from ten galleys asked for every time (egui's cache drops what a
-//! frame did not use). Runs lose their kerning against each other, which
-//! figures do not need, and digits share one advance width.
+//! line is cut into runs of ASCII digits and runs of other characters; the
+//! others are laid out whole (cached while they stay the same), the digits
+//! one at a time from ten galleys asked for every time (egui's cache drops
+//! what a frame did not use). Runs lose their kerning against each other,
+//! which figures do not need; the default font's digits share one width.
 
 use std::sync::Arc;
 
-use egui::{Color32, FontId, Galley, Painter, Pos2, Response, Sense, Ui, Vec2, vec2};
+use egui::{Color32, FontId, Galley, Painter, Pos2, Response, Role, Sense, Ui, Vec2, WidgetInfo};
+use egui::{TextStyle, vec2};
 
 /// A line cut into cached galleys, each with its offset from the line's start.
 pub struct FigureText {
     parts: Vec<(f32, Arc<Galley>)>,
+    color: Color32,
     /// The line's width and height, px.
     pub size: Vec2,
 }
@@ -50,21 +52,22 @@ impl FigureText {
         }
         Self {
             parts,
+            color,
             size: vec2(x, height),
         }
     }
 
     /// Paints the line with its top left at `at`.
-    pub fn paint(self, painter: &Painter, at: Pos2, color: Color32) {
+    pub fn paint(self, painter: &Painter, at: Pos2) {
         for (x, g) in self.parts {
-            painter.galley(at + vec2(x, 0.0), g, color);
+            painter.galley(at + vec2(x, 0.0), g, self.color);
         }
     }
 }
 
 /// A label of one line in `style`, like `ui.label`; a line wider than the
 /// space left is an ordinary label instead, wrapped (and shaped) by egui.
-pub fn figure_label_ui(ui: &mut Ui, text: &str, style: egui::TextStyle) -> Response {
+pub fn figure_label_ui(ui: &mut Ui, text: &str, style: TextStyle) -> Response {
     let font = style.resolve(ui.style());
     let color = ui.visuals().text_color();
     let line = FigureText::new(ui.painter(), text, &font, color);
@@ -72,18 +75,31 @@ pub fn figure_label_ui(ui: &mut Ui, text: &str, style: egui::TextStyle) -> Respo
         return ui.label(egui::RichText::new(text).text_style(style));
     }
     let (rect, response) = ui.allocate_exact_size(line.size, Sense::hover());
-    line.paint(ui.painter(), rect.min, color);
+    response.widget_info(|| WidgetInfo::labeled(Role::Label, ui.is_enabled(), text));
+    line.paint(ui.painter(), rect.min);
     response
 }
 
-/// A progress bar with `text` over it as egui's own, but as a [`FigureText`]:
-/// a count that changes is not shaped anew.
+/// A progress bar with `text` over it, placed, coloured and clipped as
+/// egui's own, but drawn as a [`FigureText`]: a count that changes is not
+/// shaped anew.
 pub fn figure_progress_ui(ui: &mut Ui, fraction: f32, text: &str) -> Response {
     let bar = ui.add(egui::ProgressBar::new(fraction));
-    let font = egui::TextStyle::Button.resolve(ui.style());
-    let color = ui.visuals().text_color();
+    bar.widget_info(|| {
+        let mut info = WidgetInfo::labeled(Role::ProgressIndicator, ui.is_enabled(), text);
+        info.value = Some((f64::from(fraction) * 100.0).floor());
+        info
+    });
+    if !ui.is_rect_visible(bar.rect) {
+        return bar;
+    }
+    let font = TextStyle::Button.resolve(ui.style());
+    let visuals = ui.visuals();
+    let color = visuals
+        .override_text_color
+        .unwrap_or(visuals.selection.stroke.color);
     let line = FigureText::new(ui.painter(), text, &font, color);
     let at = bar.rect.left_center() + vec2(ui.spacing().item_spacing.x, -0.5 * line.size.y);
-    line.paint(ui.painter(), at, color);
+    line.paint(&ui.painter().with_clip_rect(bar.rect), at);
     bar
 }

@@ -136,6 +136,12 @@ impl OverlayCache {
         }
     }
 
+    /// An overlay is being built or its budget scanned: more frames will
+    /// change it, even with nothing else running.
+    pub fn is_working(&self) -> bool {
+        self.build.is_some() || self.scan.is_some()
+    }
+
     /// The overlay to draw for `policy`: the last one built on its basis
     /// (`None` without a policy, and while a new basis' first overlay is built).
     pub fn shown(&self, policy: Option<&Policy>) -> Option<&Overlay> {

@@ -28,16 +28,19 @@ pub struct PlotArea {
 
 impl PlotArea {
     /// This frame's slice of the policy's overlay, when one of `shown`
-    /// draws it (the (θ, φ) field, or the energy plot's PF budget).
-    pub fn prepare(&mut self, lab: &Lab, shown: &[Plot]) {
-        if shown
+    /// draws it (the (θ, φ) field, or the energy plot's PF budget); true
+    /// while it has more to do (the next frame should come soon).
+    pub fn prepare(&mut self, lab: &Lab, shown: &[Plot]) -> bool {
+        if !shown
             .iter()
             .any(|p| matches!(p, Plot::Field | Plot::Energy))
         {
-            let (lo, hi) = phase_range(&lab.res.reference_path);
-            let policy = lab.state.walker.policy();
-            self.overlay.advance(policy, lo, hi, lab.res.clock);
+            return false;
         }
+        let (lo, hi) = phase_range(&lab.res.reference_path);
+        let policy = lab.state.walker.policy();
+        self.overlay.advance(policy, lo, hi, lab.res.clock);
+        self.overlay.is_working()
     }
 
     /// The tab strip over `plots`: a click brings that plot first.

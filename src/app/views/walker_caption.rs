@@ -1,9 +1,8 @@
 //! The walker view's status lines in its top left (time, steps, controller,
 //! slope and foot mass, notes) and the gravity arrow in its top right.
 //!
-//! The clock changes every frame: it is a [`FigureText`] in a slot as wide
-//! as its digits allow, so neither it nor the rest of its line is laid out
-//! anew as it runs, and nothing shifts.
+//! The clock changes every frame: it is a [`FigureText`], so neither it nor
+//! the rest of its line is laid out anew as it runs.
 
 use egui::{Align2, Color32, FontId, Painter, Rect, Stroke, vec2};
 
@@ -32,7 +31,7 @@ pub struct Caption<'a> {
 /// Colour of the "slope drawn ×n" note (θ's, as it is the slope's angle).
 const SLOPE_NOTE: Color32 = super::angle_marks::THETA;
 /// Colour of the push note (the hip's).
-const PUSH_NOTE: Color32 = Color32::from_rgb(255, 190, 80);
+const PUSH_NOTE: Color32 = super::angle_marks::HIP_FILL;
 
 /// Draws the lines; returns their bottom, px.
 pub fn draw_caption(painter: &Painter, rect: Rect, c: &Caption<'_>) -> f32 {
@@ -48,7 +47,7 @@ pub fn draw_caption(painter: &Painter, rect: Rect, c: &Caption<'_>) -> f32 {
     let mut y = rect.top() + 8.0;
     let clock = format!("t = {:.2} s", c.time_s);
     let rest = format!("{gap}steps: {}{gap}{}", c.steps, c.controller);
-    y += clock_line_ui(painter, egui::pos2(left, y), wrap, &clock, rest, big) + 2.0;
+    y += draw_clock_line(painter, egui::pos2(left, y), wrap, &clock, rest, big) + 2.0;
     let mut lines = vec![(
         format!(
             "{slope} = {:.4} rad{gap}m_f = {:.4} kg",
@@ -75,10 +74,9 @@ pub fn draw_caption(painter: &Painter, rect: Rect, c: &Caption<'_>) -> f32 {
     y
 }
 
-/// The clock ([`FigureText`]: never shaped anew as it runs), then `rest`
-/// after a slot as wide as the clock with every digit a 0, so that nothing
-/// shifts; returns the height, px.
-fn clock_line_ui(
+/// The clock (a [`FigureText`]: never shaped anew as it runs), then `rest`
+/// after it; returns the height, px.
+fn draw_clock_line(
     painter: &Painter,
     at: egui::Pos2,
     wrap: f32,
@@ -88,16 +86,12 @@ fn clock_line_ui(
 ) -> f32 {
     let color = Color32::LIGHT_GRAY;
     let font = FontId::proportional(size);
-    let template: String = clock
-        .chars()
-        .map(|ch| if ch.is_ascii_digit() { '0' } else { ch })
-        .collect();
-    let slot_w = FigureText::new(painter, &template, &font, color).size.x;
     let clock = FigureText::new(painter, clock, &font, color);
-    let rest = painter.layout(rest, font, color, (wrap - slot_w).max(20.0));
+    let clock_w = clock.size.x;
+    let rest = painter.layout(rest, font, color, (wrap - clock_w).max(20.0));
     let h = clock.size.y.max(rest.size().y);
-    clock.paint(painter, at, color);
-    painter.galley(at + vec2(slot_w, 0.0), rest, color);
+    clock.paint(painter, at);
+    painter.galley(at + vec2(clock_w, 0.0), rest, color);
     h
 }
 

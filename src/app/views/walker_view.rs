@@ -11,7 +11,7 @@ use egui::{Color32, FontId, Galley, Painter, Pos2, Rect, Sense, Shape, Stroke, U
 use glam::{DAffine2, DVec2};
 use std::sync::Arc;
 
-use super::angle_marks::draw_angle_marks;
+use super::angle_marks::{HIP_FILL, draw_angle_marks};
 use super::walker_caption::{Caption, draw_caption};
 use crate::app::walker::{WalkerSim, fall_words};
 use crate::math;
@@ -48,7 +48,6 @@ const EARTH: Color32 = Color32::from_rgb(52, 46, 38);
 const GROUND: Color32 = Color32::from_rgb(150, 135, 105);
 const STANCE: Color32 = Color32::from_rgb(230, 230, 230);
 const SWING: Color32 = Color32::from_rgb(120, 180, 255);
-const HIP_FILL: Color32 = Color32::from_rgb(255, 190, 80);
 const FOOTPRINT: Color32 = Color32::from_rgb(190, 170, 125);
 const FELL: Color32 = Color32::from_rgb(255, 80, 80);
 const FLASH: Color32 = Color32::from_rgb(255, 240, 200);
