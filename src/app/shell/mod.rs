@@ -153,14 +153,14 @@ impl App {
                 &mut actions,
             );
         });
+        // The speed slider goes with the lesson or the controls where the bar has no room.
+        let with_speed = !plan.speed_in_bar;
         if let Some(r) = plan.lesson {
-            let with_speed = !plan.speed_in_bar;
             region_ui(ui, r, "lesson", |ui| {
                 lesson_ui(ui, lab, with_speed, &mut actions)
             });
         }
         if let Some(r) = plan.controls {
-            let with_speed = !plan.speed_in_bar;
             region_ui(ui, r, "controls", |ui| {
                 self.side.ui(ui, lab, with_speed, &mut actions);
             });

@@ -84,7 +84,5 @@ fn palette(t: f64) -> Color32 {
     let x = t.clamp(0.0, 1.0) * (HEAT.len() - 1) as f64;
     let k = (x.floor() as usize).min(HEAT.len() - 2);
     let f = (x - k as f64) as f32;
-    let (a, b) = (HEAT[k], HEAT[k + 1]);
-    let mix = |p: u8, q: u8| (f32::from(p) + f * (f32::from(q) - f32::from(p))).round() as u8;
-    Color32::from_rgb(mix(a.r(), b.r()), mix(a.g(), b.g()), mix(a.b(), b.b()))
+    HEAT[k].lerp_to_gamma(HEAT[k + 1], f)
 }

@@ -7,34 +7,26 @@
 use egui::{Align2, Color32, FontId, Painter, Rect, Stroke, vec2};
 
 use super::figure_text::FigureText;
+use crate::app::walker::WalkerSim;
 
 /// Narrower views get smaller text and no gravity arrow, px.
 pub const NARROW_PX: f32 = 600.0;
-
-/// What the lines say.
-pub struct Caption<'a> {
-    /// Simulated time, s.
-    pub time_s: f64,
-    pub steps: usize,
-    /// The controller's name.
-    pub controller: &'a str,
-    /// rad.
-    pub slope: f64,
-    /// kg.
-    pub foot_mass: f64,
-    /// How much steeper the slope is drawn, when it is exaggerated.
-    pub slope_drawn_factor: Option<f64>,
-    /// A push is due at the next heel strike.
-    pub push_pending: bool,
-}
 
 /// Colour of the "slope drawn ×n" note (θ's, as it is the slope's angle).
 const SLOPE_NOTE: Color32 = super::angle_marks::THETA;
 /// Colour of the push note (the hip's).
 const PUSH_NOTE: Color32 = super::angle_marks::HIP_FILL;
 
-/// Draws the lines; returns their bottom, px.
-pub fn draw_caption(painter: &Painter, rect: Rect, c: &Caption<'_>) -> f32 {
+/// Draws the lines for `sim` under `controller`, noting how much steeper the
+/// slope is drawn when it is exaggerated; returns their bottom, px.
+pub fn draw_caption(
+    painter: &Painter,
+    rect: Rect,
+    sim: &WalkerSim,
+    controller: &str,
+    slope_drawn_factor: Option<f64>,
+) -> f32 {
+    let p = sim.params();
     let narrow = rect.width() < NARROW_PX;
     let (big, small) = if narrow { (13.0, 11.0) } else { (16.0, 13.0) };
     let (gap, slope) = if narrow {
@@ -45,21 +37,21 @@ pub fn draw_caption(painter: &Painter, rect: Rect, c: &Caption<'_>) -> f32 {
     let wrap = (rect.width() - 20.0).max(40.0);
     let left = rect.left() + 10.0;
     let mut y = rect.top() + 8.0;
-    let clock = format!("t = {:.2} s", c.time_s);
-    let rest = format!("{gap}steps: {}{gap}{}", c.steps, c.controller);
+    let clock = format!("t = {:.2} s", sim.time());
+    let rest = format!("{gap}steps: {}{gap}{controller}", sim.steps());
     y += draw_clock_line(painter, egui::pos2(left, y), wrap, &clock, rest, big) + 2.0;
     let mut lines = vec![(
         format!(
             "{slope} = {:.4} rad{gap}m_f = {:.4} kg",
-            c.slope, c.foot_mass
+            p.slope, p.foot_mass
         ),
         small,
         Color32::GRAY,
     )];
-    if let Some(factor) = c.slope_drawn_factor {
+    if let Some(factor) = slope_drawn_factor {
         lines.push((format!("slope drawn ×{factor:.0}"), small, SLOPE_NOTE));
     }
-    if c.push_pending {
+    if sim.push_pending() {
         lines.push(("push on the next stride".to_owned(), small + 1.0, PUSH_NOTE));
     }
     for (text, size, color) in lines {

@@ -12,7 +12,7 @@ use glam::{DAffine2, DVec2};
 use std::sync::Arc;
 
 use super::angle_marks::{HIP_FILL, draw_angle_marks};
-use super::walker_caption::{Caption, draw_caption};
+use super::walker_caption::draw_caption;
 use crate::app::walker::{WalkerSim, fall_words};
 use crate::math;
 use crate::model::kinematics::{self, HIP, STANCE_FOOT, SWING_FOOT};
@@ -129,17 +129,9 @@ pub fn walker_ui(ui: &mut Ui, sim: &WalkerSim, controller: &str, options: Walker
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 0.0, BACKGROUND);
     let p = sim.params();
-    let caption = Caption {
-        time_s: sim.time(),
-        steps: sim.steps(),
-        controller,
-        slope: p.slope,
-        foot_mass: p.foot_mass,
-        slope_drawn_factor: (options.exaggerate_slope && p.slope != 0.0)
-            .then(|| drawn_slope(p.slope, options) / p.slope),
-        push_pending: sim.push_pending(),
-    };
-    let text_bottom = draw_caption(&painter, rect, &caption);
+    let factor = (options.exaggerate_slope && p.slope != 0.0)
+        .then(|| drawn_slope(p.slope, options) / p.slope);
+    let text_bottom = draw_caption(&painter, rect, sim, controller, factor);
     let s = scene(rect, text_bottom, sim, options);
     draw_ground(&painter, &s, sim);
     let marks = options.mark_angles.then(|| {
