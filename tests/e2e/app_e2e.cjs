@@ -288,7 +288,9 @@ async function main() {
   }
   await shot(browser, shared.page, 'page-share-link-trials');
 
-  // The learning curve of both trials as CSV, through the download.
+  // The learning curve of both trials as CSV, through the download, once the
+  // 4-iteration run has finished, so the sections above the button no longer change.
+  const finished = await waitStatus(shared.page, 'the 4-iteration run finishes', 120000, (x) => x.iteration >= 4 && !x.learning);
   await clickLayout(shared.page, 'files_header');
   await waitStatus(shared.page, 'files section opens', 5000, (x) => x.layout.export_curve_csv_button !== undefined);
   const [csvDownload] = await Promise.all([
@@ -304,8 +306,7 @@ async function main() {
   check(csvLines.length - 1 >= 2 * 2, 'the CSV has rows for both trials', `${csvLines.length - 1} rows at iteration ${it}`);
 
   // A finished run: L starts a new one from the learned policy and keeps the old one.
-  w = await waitStatus(shared.page, 'the 4-iteration run finishes', 120000, (x) => x.iteration >= 4 && !x.learning);
-  if (w.ok) {
+  if (finished.ok) {
     await shared.page.mouse.click(800, 300);
     await shared.page.keyboard.press('l');
     const again = await waitStatus(shared.page, 'L after a finished run learns more', 10000, (x) => x.learning && x.earlier_runs >= 1);

@@ -15,6 +15,7 @@ mod overlay_cache;
 mod phase_plot;
 mod plot_area;
 mod plot_key;
+mod plot_segments;
 pub mod plots;
 mod portrait;
 mod return_map;

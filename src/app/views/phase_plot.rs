@@ -3,11 +3,12 @@
 //! and optionally the RBF centres with their supports.
 
 use egui::{Color32, Ui};
-use egui_plot::{Arrows, Line, MarkerShape, PlotImage, PlotPoint, PlotPoints, Points};
+use egui_plot::{Line, MarkerShape, PlotImage, PlotPoint, PlotPoints, Points};
 
 use super::heat_image::{HEAT, HeatImage};
 use super::help;
 use super::overlay::Overlay;
+use super::plot_segments::Segments;
 use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
 use crate::app::state::PhaseLayers;
 use crate::app::walker::WalkerSim;
@@ -108,13 +109,13 @@ fn phase_body_ui(
 ) -> PhaseDrawn {
     let strides: Vec<Vec<[f64; 2]>> = input.sim.phase_history().map(<[_]>::to_vec).collect();
     let reference = input.reference.to_vec();
-    let overlay = input.overlay.cloned();
+    let overlay = input.overlay;
     let mut drawn = PhaseDrawn {
         trail_points: strides.iter().map(Vec::len).sum(),
         reference_points: reference.len(),
         ..PhaseDrawn::default()
     };
-    if let Some(o) = &overlay {
+    if let Some(o) = overlay {
         drawn.arrows = o.origins.len();
         drawn.contour_segments = o.contours.len();
     }
@@ -160,7 +161,7 @@ fn phase_body_ui(
 }
 
 /// The policy's layers: RBF supports and centres, ψ contours, τ(q) arrows.
-fn overlay_items(plot: &mut egui_plot::PlotUi<'_>, o: Overlay, show_basis: bool) {
+fn overlay_items<'a>(plot: &mut egui_plot::PlotUi<'a>, o: &'a Overlay, show_basis: bool) {
     if show_basis {
         for c in &o.centers {
             plot.line(
@@ -177,21 +178,9 @@ fn overlay_items(plot: &mut egui_plot::PlotUi<'_>, o: Overlay, show_basis: bool)
         );
     }
     if !o.contours.is_empty() {
-        // Arrows without tips are plain segments: one item for all.
-        let (a, b): (Vec<[f64; 2]>, Vec<[f64; 2]>) =
-            o.contours.iter().map(|s| (s[0], s[1])).unzip();
-        plot.arrows(
-            Arrows::new("ψ contours", a, b)
-                .tip_length(0.0)
-                .color(CONTOUR),
-        );
+        plot.add(Segments::pairs("ψ contours", &o.contours, CONTOUR));
     }
-    let name = format!("τ(q), longest {:.2e} N·m", o.max_torque);
-    plot.arrows(
-        Arrows::new(name, o.origins, o.tips)
-            .tip_length(4.0)
-            .color(FIELD),
-    );
+    plot.add(Segments::arrows("τ(q)", &o.origins, &o.tips, FIELD, 4.0));
 }
 
 /// The phase plot's key: the layers drawn.
