@@ -13,6 +13,13 @@ pub struct Shown<T> {
 }
 
 impl<T: Clone + PartialEq> Shown<T> {
+    /// Takes `latest` at once (when it stopped changing, it is the one to read).
+    pub fn take(&mut self, latest: T, now_ms: f64) -> T {
+        self.value = Some(latest.clone());
+        self.at_ms = now_ms;
+        latest
+    }
+
     /// Takes `latest` if the shown value is at least [`SHOWN_EVERY_MS`] old
     /// (or there is none); returns the value to show, and how many ms until
     /// `latest` is due when the one shown differs from it (for a repaint then).
@@ -25,11 +32,7 @@ impl<T: Clone + PartialEq> Shown<T> {
                 let wait = (*shown != latest).then_some(SHOWN_EVERY_MS - age);
                 (shown.clone(), wait)
             }
-            _ => {
-                self.value = Some(latest.clone());
-                self.at_ms = now_ms;
-                (latest, None)
-            }
+            _ => (self.take(latest, now_ms), None),
         }
     }
 }
@@ -48,5 +51,8 @@ mod tests {
         // A clock that went backwards takes the latest at once.
         assert_eq!(s.refresh(4, 10.0), (4, None));
         assert_eq!(s.refresh(5, f64::NAN), (5, None));
+        // Taken at once, and fresh from then on.
+        assert_eq!(s.take(6, 2000.0), 6);
+        assert_eq!(s.refresh(7, 2100.0), (6, Some(150.0)));
     }
 }

@@ -8,29 +8,18 @@ use egui::{RichText, Slider, Ui};
 use super::help;
 use super::model::model_ui;
 use super::model_change::model_change_ui;
-use crate::app::jobs::{ControlRef, LearnJob};
+use super::run_figures::{
+    LearnFigures, fit_progress_ui, learn_figures, learn_lines_ui, learn_progress_ui,
+};
+use crate::app::jobs::ControlRef;
 use crate::app::lab::Lab;
 use crate::app::report::controller_name;
 use crate::app::shown::Shown;
 use crate::app::state::{Action, AppState, settings};
 use crate::app::update::resets::can_reset_policy;
-use crate::app::views::{figure_label_ui, figure_progress_ui};
 use crate::app::web::status::record_rect;
 use crate::control::PolicyForm;
 use crate::sim::DisturbanceKind;
-
-/// What the learning section shows of the run, refreshed at a readable rate.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct LearnFigures {
-    /// (done, of).
-    iteration: (usize, usize),
-    /// Trial 0's noise-free return and its best.
-    returns: (f64, f64),
-    /// This iteration's exploration variance σ².
-    variance: f64,
-    /// Where learning runs and how fast.
-    pace: String,
-}
 
 /// Draws the section; the requests go to `actions`. The model-change notice
 /// sits right below the model sliders, so what it adds never moves the
@@ -154,7 +143,7 @@ fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
     if form != s.policy.form {
         actions.push(Action::SetForm(form));
     }
-    let fitting = s.policy.fit.as_ref().map(|f| (f.stage(), f.progress()));
+    let fitting = s.policy.fit.as_ref();
     ui.horizontal(|ui| {
         let busy = fitting.is_some();
         if ui
@@ -178,13 +167,8 @@ fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
         }
     });
     virtual_gravity_ui(ui, s, actions);
-    if let Some((stage, (done, total))) = fitting {
-        let f = if total > 0 {
-            done as f32 / total as f32
-        } else {
-            0.0
-        };
-        figure_progress_ui(ui, f, &format!("{stage}, {:.0} %", 100.0 * f));
+    if let Some(job) = fitting {
+        fit_progress_ui(ui, job);
     }
     if let Some(note) = &s.policy.fit_note {
         ui.label(RichText::new(note).small());
@@ -242,7 +226,9 @@ fn learn_ui(ui: &mut Ui, lab: &Lab, shown: &mut Shown<LearnFigures>, actions: &m
         }
         None => {}
         Some(l) => {
-            run_figures_ui(ui, l, shown, (lab.res.clock)());
+            let figures = learn_figures(ui, l, shown, (lab.res.clock)());
+            learn_progress_ui(ui, l, &figures);
+            learn_lines_ui(ui, &figures);
             let warn = ui.visuals().warn_fg_color;
             if l.curve().last().and_then(|p| p.batch_mean) == Some(0.0) {
                 ui.label(
@@ -256,36 +242,4 @@ fn learn_ui(ui: &mut Ui, lab: &Lab, shown: &mut Shown<LearnFigures>, actions: &m
             }
         }
     }
-}
-
-/// The run's progress, returns, σ² and pace, at a readable rate (`now_ms`:
-/// the lab's clock).
-fn run_figures_ui(ui: &mut Ui, l: &LearnJob, shown: &mut Shown<LearnFigures>, now_ms: f64) {
-    let latest = LearnFigures {
-        iteration: l.iteration(),
-        returns: l.returns(),
-        variance: l.variance(),
-        pace: l.pace(),
-    };
-    let (f, due_in_ms) = shown.refresh(latest, now_ms);
-    if let Some(ms) = due_in_ms {
-        ui.ctx()
-            .request_repaint_after(std::time::Duration::from_secs_f64(ms.max(0.0) / 1e3));
-    }
-    let ((i, n), (now, best)) = (f.iteration, f.returns);
-    // With workers the bar counts iterations: the shown ones, as its text does.
-    let fill = if l.workers() > 0 {
-        i as f32 / n.max(1) as f32
-    } else {
-        l.iteration_progress()
-    };
-    figure_progress_ui(ui, fill, &format!("iteration {i}/{n}"));
-    let body = egui::TextStyle::Body;
-    figure_label_ui(
-        ui,
-        &format!("return {now:.4}   best {best:.4}"),
-        body.clone(),
-    );
-    figure_label_ui(ui, &format!("σ² = {:.1e}", f.variance), body);
-    figure_label_ui(ui, &f.pace, egui::TextStyle::Small);
 }

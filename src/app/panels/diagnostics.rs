@@ -1,10 +1,12 @@
 //! The collapsible "diagnostics" section: frame timing, where learning runs,
 //! and what the plots drew (also in `lcl_status()`).
 
-use crate::app::frame_stats::FrameStats;
+use crate::app::lab::Lab;
+use crate::app::report::{drawn_line, learning_line};
 
-/// The collapsible "diagnostics" section.
-pub fn diagnostics_ui(ui: &mut egui::Ui, stats: &FrameStats, drawn: &str, learning: &str) {
+/// The collapsible "diagnostics" section; its lines are made only when it is open.
+pub fn diagnostics_ui(ui: &mut egui::Ui, lab: &Lab) {
+    let stats = &lab.res.frames;
     let shown = egui::CollapsingHeader::new("diagnostics")
         .default_open(false)
         .show(ui, |ui| {
@@ -27,11 +29,11 @@ pub fn diagnostics_ui(ui: &mut egui::Ui, stats: &FrameStats, drawn: &str, learni
                 "Time spent in the app's update per frame; the rest of a frame interval is \
                  egui's tessellation and the browser's WebGL painting (slow without a GPU).",
             );
-            ui.label(learning).on_hover_text(
+            ui.label(learning_line(lab)).on_hover_text(
                 "Learning runs in web workers beside the drawing (workers=N in the URL sets \
                  how many; workers=0 runs it in slices of the page's own frames).",
             );
-            ui.label(egui::RichText::new(drawn).small());
+            ui.label(egui::RichText::new(drawn_line(&lab.res.drawn)).small());
         });
     crate::app::web::status::record_section("diagnostics", &shown);
     shown

@@ -4,8 +4,10 @@
 use egui::{RichText, Ui};
 
 use super::lesson_controls::lesson_controls_ui;
+use super::run_figures::LearnFigures;
 use crate::app::lab::Lab;
 use crate::app::lessons::{LESSON_COUNT, TaskProgress, progress};
+use crate::app::shown::Shown;
 use crate::app::state::Action;
 use crate::app::web::status::record_rect;
 
@@ -13,8 +15,14 @@ const DONE: egui::Color32 = egui::Color32::from_rgb(120, 210, 120);
 const TODO: egui::Color32 = egui::Color32::from_rgb(230, 190, 90);
 
 /// Draws the lesson, with the speed slider `with_speed` (when the playback
-/// bar has no room for it); requests go to `actions`.
-pub fn lesson_ui(ui: &mut Ui, lab: &Lab, with_speed: bool, actions: &mut Vec<Action>) {
+/// bar has no room for it) and the run's figures as `shown`; requests go to `actions`.
+pub fn lesson_ui(
+    ui: &mut Ui,
+    lab: &Lab,
+    with_speed: bool,
+    shown: &mut Shown<LearnFigures>,
+    actions: &mut Vec<Action>,
+) {
     let lessons = &lab.lessons;
     let lesson = lessons.lesson();
     let i = lessons.index;
@@ -47,7 +55,7 @@ pub fn lesson_ui(ui: &mut Ui, lab: &Lab, with_speed: bool, actions: &mut Vec<Act
             crate::app::web::status::set_clip(ui.clip_rect());
             // On a narrow screen the task comes first: there is little room to scroll.
             if narrow {
-                task_ui(ui, lab, with_speed, actions);
+                task_ui(ui, lab, with_speed, shown, actions);
                 ui.add_space(6.0);
             }
             for p in lesson.paragraphs {
@@ -66,7 +74,7 @@ pub fn lesson_ui(ui: &mut Ui, lab: &Lab, with_speed: bool, actions: &mut Vec<Act
             );
             if !narrow {
                 ui.add_space(6.0);
-                task_ui(ui, lab, with_speed, actions);
+                task_ui(ui, lab, with_speed, shown, actions);
             }
         });
     crate::app::web::status::set_clip(ui.clip_rect());
@@ -74,7 +82,13 @@ pub fn lesson_ui(ui: &mut Ui, lab: &Lab, with_speed: bool, actions: &mut Vec<Act
 }
 
 /// The task card: the task, its tick, what the page saw so far, the controls.
-fn task_ui(ui: &mut Ui, lab: &Lab, with_speed: bool, actions: &mut Vec<Action>) {
+fn task_ui(
+    ui: &mut Ui,
+    lab: &Lab,
+    with_speed: bool,
+    shown: &mut Shown<LearnFigures>,
+    actions: &mut Vec<Action>,
+) {
     let lessons = &lab.lessons;
     let done = lessons.is_done(lessons.index);
     let card = egui::Frame::group(ui.style()).show(ui, |ui| {
@@ -95,7 +109,7 @@ fn task_ui(ui: &mut Ui, lab: &Lab, with_speed: bool, actions: &mut Vec<Action>) 
             ui.label(RichText::new("Done! Go on with Next, or keep exploring.").color(DONE));
         }
         ui.add_space(4.0);
-        lesson_controls_ui(ui, lab, with_speed, actions);
+        lesson_controls_ui(ui, lab, with_speed, shown, actions);
     });
     record_rect("lesson_task", card.response.rect.intersect(ui.clip_rect()));
 }

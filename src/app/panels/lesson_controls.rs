@@ -6,16 +6,24 @@ use egui::{RichText, Slider, Ui};
 
 use super::controls::speed_ui;
 use super::help;
+use super::run_figures::{LearnFigures, fit_progress_ui, learn_figures, learn_progress_ui};
 use crate::app::lab::Lab;
 use crate::app::lessons::Control;
+use crate::app::shown::Shown;
 use crate::app::state::{Action, settings};
 use crate::app::views::{figure_label_ui, figure_progress_ui};
 use crate::app::web::status::record_rect;
 use crate::control::PolicyForm;
 
 /// The open lesson's controls; its speed slider only `with_speed` (the
-/// playback bar has it where there is room).
-pub fn lesson_controls_ui(ui: &mut Ui, lab: &Lab, with_speed: bool, actions: &mut Vec<Action>) {
+/// playback bar has it where there is room); `shown`: the run's figures on screen.
+pub fn lesson_controls_ui(
+    ui: &mut Ui,
+    lab: &Lab,
+    with_speed: bool,
+    shown: &mut Shown<LearnFigures>,
+    actions: &mut Vec<Action>,
+) {
     for c in lab.lessons.lesson().controls {
         match c {
             Control::Slope => slope_ui(ui, lab, actions),
@@ -23,7 +31,7 @@ pub fn lesson_controls_ui(ui: &mut Ui, lab: &Lab, with_speed: bool, actions: &mu
             Control::ScanBasin => scan_ui(ui, lab),
             Control::Form => form_ui(ui, lab, actions),
             Control::Fit => fit_ui(ui, lab, actions),
-            Control::Learn => learn_ui(ui, lab, actions),
+            Control::Learn => learn_ui(ui, lab, shown, actions),
             Control::Variance => variance_ui(ui, lab, actions),
             Control::Speed if with_speed => speed_ui(ui, &lab.state, actions),
             Control::Speed => {}
@@ -130,15 +138,13 @@ fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
         actions.push(Action::Fit);
     }
     if let Some(job) = fit {
-        let (done, total) = job.progress();
-        let f = done as f32 / total.max(1) as f32;
-        figure_progress_ui(ui, f, &format!("{}, {:.0} %", job.stage(), 100.0 * f));
+        fit_progress_ui(ui, job);
     } else if let Some(note) = &lab.state.policy.fit_note {
         ui.label(RichText::new(note).small());
     }
 }
 
-fn learn_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+fn learn_ui(ui: &mut Ui, lab: &Lab, shown: &mut Shown<LearnFigures>, actions: &mut Vec<Action>) {
     let job = lab.state.learning.job.as_ref();
     let running = job.is_some_and(|j| j.is_running());
     let label = if running { "pause learning" } else { "Learn" };
@@ -154,14 +160,9 @@ fn learn_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
         actions.push(Action::ToggleLearn);
     }
     if let Some(j) = job {
-        let (i, n) = j.iteration();
-        figure_progress_ui(
-            ui,
-            i as f32 / n.max(1) as f32,
-            &format!("iteration {i} of {n}"),
-        );
-        let (now, best) = j.returns();
-        let first = j.curve().first().map_or(now, |c| c.noise_free_return);
+        let figures = learn_figures(ui, j, shown, (lab.res.clock)());
+        learn_progress_ui(ui, j, &figures);
+        let (first, (now, best)) = (figures.first, figures.returns);
         figure_label_ui(
             ui,
             &format!("return {now:.3} (started at {first:.3}, best {best:.3})"),

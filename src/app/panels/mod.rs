@@ -18,11 +18,11 @@ mod model;
 mod model_change;
 mod overlays;
 mod reset_all;
+mod run_figures;
 mod share;
 mod table;
 
 use crate::app::lab::Lab;
-use crate::app::report::{drawn_line, learning_line};
 use crate::app::shown::Shown;
 use crate::app::state::Action;
 use crate::app::web::status::record_rect;
@@ -31,57 +31,45 @@ pub use bars::{TopBar, playback_bar_ui};
 pub use lesson::lesson_ui;
 pub use overlays::{keys_ui, teacher_notes_ui};
 pub use reset_all::ResetAllButton;
+pub use run_figures::LearnFigures;
 
-/// The lab's controls: every section of the dashboard, scrolled.
-#[derive(Debug, Default)]
-pub struct SidePanel {
-    /// The learning figures on screen.
-    learning: Shown<controls::LearnFigures>,
+/// The lab's controls: every section of the dashboard, scrolled, with the
+/// speed slider `with_speed` and the run's figures as `shown`; the requests
+/// go to `actions`.
+pub fn side_panel_ui(
+    ui: &mut egui::Ui,
+    lab: &Lab,
+    with_speed: bool,
+    shown: &mut Shown<LearnFigures>,
+    actions: &mut Vec<Action>,
+) {
+    record_rect("controls", ui.max_rect());
+    egui::ScrollArea::vertical()
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
+            // Only what the scroll area shows counts as on screen.
+            crate::app::web::status::set_clip(ui.clip_rect());
+            sections_ui(ui, lab, with_speed, shown, actions);
+        });
 }
 
-impl SidePanel {
-    /// Draws the sections in `ui` (the layout's controls region), with the
-    /// speed slider `with_speed`; the requests go to `actions`.
-    pub fn ui(
-        &mut self,
-        ui: &mut egui::Ui,
-        lab: &Lab,
-        with_speed: bool,
-        actions: &mut Vec<Action>,
-    ) {
-        record_rect("controls", ui.max_rect());
-        egui::ScrollArea::vertical()
-            .auto_shrink([false, false])
-            .show(ui, |ui| {
-                // Only what the scroll area shows counts as on screen.
-                crate::app::web::status::set_clip(ui.clip_rect());
-                self.sections_ui(ui, lab, with_speed, actions);
-            });
-    }
-
-    fn sections_ui(
-        &mut self,
-        ui: &mut egui::Ui,
-        lab: &Lab,
-        with_speed: bool,
-        actions: &mut Vec<Action>,
-    ) {
-        controls::controls_ui(ui, lab, with_speed, &mut self.learning, actions);
-        learn_settings::learn_settings_ui(ui, &lab.state.learning.settings, actions);
-        ui.separator();
-        files::files_section_ui(ui, lab, actions);
-        ui.separator();
-        analysis::analysis_sections_ui(ui, lab, actions);
-        ui.separator();
-        share::share_ui(ui, lab.state.notes.share_link.as_deref(), actions);
-        ui.separator();
-        diagnostics::diagnostics_ui(
-            ui,
-            &lab.res.frames,
-            &drawn_line(&lab.res.drawn),
-            &learning_line(lab),
-        );
-    }
+fn sections_ui(
+    ui: &mut egui::Ui,
+    lab: &Lab,
+    with_speed: bool,
+    shown: &mut Shown<LearnFigures>,
+    actions: &mut Vec<Action>,
+) {
+    controls::controls_ui(ui, lab, with_speed, shown, actions);
+    learn_settings::learn_settings_ui(ui, &lab.state.learning.settings, actions);
+    ui.separator();
+    files::files_section_ui(ui, lab, actions);
+    ui.separator();
+    analysis::analysis_sections_ui(ui, lab, actions);
+    ui.separator();
+    share::share_ui(ui, lab.state.notes.share_link.as_deref(), actions);
+    ui.separator();
+    diagnostics::diagnostics_ui(ui, lab);
 }
 
 /// The notice about ignored link settings, as a strip; "dismiss" closes it.

@@ -16,9 +16,10 @@ use crate::app::lab::Lab;
 use crate::app::layout::{self, Plan, Want};
 use crate::app::lessons::{LAB_PLOTS, LessonState, Mode, Plot};
 use crate::app::panels::{
-    ResetAllButton, SidePanel, TopBar, keys_ui, lesson_ui, notice_strip_ui, playback_bar_ui,
-    teacher_notes_ui,
+    LearnFigures, ResetAllButton, TopBar, keys_ui, lesson_ui, notice_strip_ui, playback_bar_ui,
+    side_panel_ui, teacher_notes_ui,
 };
+use crate::app::shown::Shown;
 use crate::app::state::persist::{KEY, LESSONS_KEY, Saved};
 use crate::app::state::{Action, Drawn, Effect, Resources};
 use crate::app::views::{PlotArea, WalkerViewOptions, walker_ui};
@@ -32,7 +33,8 @@ const FAST_FRAME_INTERVAL: std::time::Duration = std::time::Duration::from_milli
 /// The app in the page.
 pub struct App {
     lab: Lab,
-    side: SidePanel,
+    /// The learning run's figures on screen (the lab's controls or the lesson).
+    learn_figures: Shown<LearnFigures>,
     top: TopBar,
     reset_all: ResetAllButton,
     plots: PlotArea,
@@ -66,7 +68,7 @@ impl App {
         lab.res.workers = workers.clone().map(|w| w as Rc<dyn WorkerLink>);
         Self {
             lab,
-            side: SidePanel::default(),
+            learn_figures: Shown::default(),
             top: TopBar::default(),
             reset_all: ResetAllButton::default(),
             plots: PlotArea::default(),
@@ -157,12 +159,12 @@ impl App {
         let with_speed = !plan.speed_in_bar;
         if let Some(r) = plan.lesson {
             region_ui(ui, r, "lesson", |ui| {
-                lesson_ui(ui, lab, with_speed, &mut actions)
+                lesson_ui(ui, lab, with_speed, &mut self.learn_figures, &mut actions)
             });
         }
         if let Some(r) = plan.controls {
             region_ui(ui, r, "controls", |ui| {
-                self.side.ui(ui, lab, with_speed, &mut actions);
+                side_panel_ui(ui, lab, with_speed, &mut self.learn_figures, &mut actions);
             });
         }
         region_ui(ui, plan.walker, "walker", |ui| {
