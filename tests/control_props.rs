@@ -27,7 +27,10 @@ proptest! {
     fn pf_torque_is_minus_the_gradient_of_psi(theta in -0.3f64..0.35, phi in -0.8f64..0.5, seed in 0u64..20) {
         let p = pf_policy(seed);
         let q = [theta, phi];
-        let h = 1e-6;
+        // Central differences err by h²/6 · ψ''', and ψ''' reaches 1e8 in the
+        // normalized basis' tails (seed 2, θ = 0.32): h = 1e-6 errs by 2e-5
+        // there, h = 1e-7 by 2e-7; rounding, ε·|ψ|/h, stays near 1e-9.
+        let h = 1e-7;
         let psi = |q: [f64; 2]| p.potential(q);
         if let (Some(xp), Some(xm), Some(yp), Some(ym)) =
             (psi([q[0] + h, q[1]]), psi([q[0] - h, q[1]]), psi([q[0], q[1] + h]), psi([q[0], q[1] - h]))
