@@ -293,8 +293,14 @@ async function main() {
   const finished = await waitStatus(shared.page, 'the 4-iteration run finishes', 120000, (x) => x.iteration >= 4 && !x.learning);
   await clickLayout(shared.page, 'files_header');
   await waitStatus(shared.page, 'files section opens', 5000, (x) => x.layout.export_curve_csv_button !== undefined);
+  const csvButton = (await status(shared.page)).layout.export_curve_csv_button;
   const [csvDownload] = await Promise.all([
-    shared.page.waitForEvent('download', { timeout: 10000 }),
+    shared.page.waitForEvent('download', { timeout: 10000 }).catch(async (e) => {
+      const x = await status(shared.page);
+      throw new Error(`no CSV download: ${e.message}; button at ${JSON.stringify(csvButton)}, now ` +
+        `${JSON.stringify(x.layout.export_curve_csv_button)}; file_note ${x.file_note}; ` +
+        `error ${x.error}; learning ${x.learning}; frames ${x.frames}; layout ${Object.keys(x.layout).join(',')}`);
+    }),
     clickLayout(shared.page, 'export_curve_csv_button'),
   ]);
   const csvPath = path.join(outDir, csvDownload.suggestedFilename());
