@@ -1,7 +1,8 @@
 //! Work that spans many frames: the basin scan and least-squares fit in slices
 //! ([`FitJob`]), PoWER learning in slices or in web workers ([`LearnJob`]),
 //! how much of a frame learning may take ([`FrameBudget`]), and the passive
-//! gait analysis with its bifurcation diagram ([`GaitJob`]).
+//! gait analysis with its bifurcation diagram ([`GaitJob`]), and the policy's
+//! overlay for the plots ([`OverlayBuild`], cached by [`OverlayCache`]).
 
 mod attractor;
 mod attractor_cache;
@@ -12,6 +13,8 @@ mod fit_job;
 mod frame_budget;
 mod gait_job;
 mod learn_job;
+mod overlay;
+mod overlay_cache;
 mod period_one;
 mod refresh;
 mod remote;
@@ -33,6 +36,8 @@ pub use gait_job::{
     BIFURCATION_RECORDED, BIFURCATION_TRANSIENT, Bifurcation, GaitAnalysis, GaitJob, slope_count,
 };
 pub use learn_job::LearnJob;
+pub use overlay::{ARROW_NODES, CONTOUR_LEVELS, CONTOUR_NODES, Overlay, OverlayBuild};
+pub use overlay_cache::{Budget, OverlayCache};
 pub use period_one::{PeriodOneSearch, period_one};
 pub use refresh::{REFRESH_CALLS, SETTLE_CALLS};
 pub use scan_job::ScanJob;

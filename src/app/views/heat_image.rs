@@ -3,7 +3,7 @@
 
 use egui::{Color32, ColorImage, TextureHandle, TextureOptions};
 
-use super::overlay::Overlay;
+use crate::app::jobs::Overlay;
 use crate::math::contour::Grid;
 
 /// The palette, low to high; linear between its colours.

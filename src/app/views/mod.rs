@@ -10,8 +10,6 @@ mod bifurcation_plot;
 mod figure_text;
 mod heat_image;
 mod help;
-mod overlay;
-mod overlay_cache;
 mod phase_plot;
 mod plot_area;
 mod plot_key;

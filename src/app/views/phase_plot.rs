@@ -7,9 +7,9 @@ use egui_plot::{Line, MarkerShape, PlotImage, PlotPoint, PlotPoints, Points};
 
 use super::heat_image::{HEAT, HeatImage};
 use super::help;
-use super::overlay::Overlay;
 use super::plot_segments::Segments;
 use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
+use crate::app::jobs::Overlay;
 use crate::app::state::PhaseLayers;
 use crate::app::walker::WalkerSim;
 use crate::app::web::status::record_rect;

@@ -6,8 +6,8 @@ use egui::{Color32, RichText, TextStyle, Ui};
 use egui_plot::{FilledArea, Line, LineStyle, Plot, PlotPoints, VLine};
 
 use super::help;
-use super::overlay_cache::Budget;
 pub use super::plot_key::{KeyEntry, Mark, key_row_ui, tick_label};
+use crate::app::jobs::Budget;
 use crate::app::jobs::CurvePoint;
 use crate::app::walker::WalkerSim;
 

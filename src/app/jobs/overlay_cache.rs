@@ -4,8 +4,8 @@
 //! tens of thousands of ψ evaluations) scanned a slice per frame, quickly
 //! while the policy changes and precisely once it is still.
 
+use super::WorkBudget;
 use super::overlay::{Overlay, OverlayBuild};
-use crate::app::jobs::WorkBudget;
 use crate::control::pf_budget::PfBudgetScan;
 use crate::control::{Policy, PolicyForm};
 use crate::model::State;
@@ -20,9 +20,10 @@ const QUICK_BUDGET: usize = 10;
 /// A policy unchanged this long, ms, gets the precise budget.
 const STILL_MS: f64 = 1000.0;
 /// ψ evaluations of the budget scan between two looks at the clock.
-const BUDGET_POINTS_PER_SLICE: usize = 64;
-/// The overlay's and the budget scan's work per call, ms.
-pub const SLICE_MS: f64 = 0.3;
+const BUDGET_POINTS_PER_SLICE: usize = 16;
+/// The overlay's and the budget scan's work per call, ms: a small part of
+/// a frame, so that a frame carrying it is hardly longer than one without.
+pub const SLICE_MS: f64 = 0.1;
 
 /// What an overlay was computed for: the policy (holding it keeps its basis
 /// alive, so a new basis can never come to the same address) and the plot's box.

@@ -1,20 +1,21 @@
 //! What the plots draw for a policy: τ(q) arrows on a grid, ψ contour
 //! segments (PF form) and the RBF centres, computed from the core
 //! ([`Controller::torque`], [`Policy::potential`]) a slice of grid nodes at
-//! a time ([`OverlayBuild`]), so that a policy of thousands of centres
-//! spreads its evaluations over frames instead of stalling one.
+//! a time and then a contour level at a time ([`OverlayBuild`]), so that a
+//! policy of thousands of centres spreads its evaluations over frames
+//! instead of stalling one.
 
-use crate::app::jobs::WorkBudget;
+use super::WorkBudget;
 use crate::control::{Policy, PolicyForm};
 use crate::math::contour::{self, Grid, GridSampler, Segment};
 use crate::sim::Controller;
 
 /// Arrow grid nodes per axis.
-const ARROW_NODES: usize = 15;
+pub const ARROW_NODES: usize = 15;
 /// ψ sampling nodes per axis.
-const CONTOUR_NODES: usize = 48;
+pub const CONTOUR_NODES: usize = 48;
 /// ψ contour levels.
-const CONTOUR_LEVELS: usize = 12;
+pub const CONTOUR_LEVELS: usize = 12;
 /// Longest arrow as a fraction of the grid spacing.
 const ARROW_FILL: f64 = 0.9;
 
@@ -40,7 +41,7 @@ pub struct Overlay {
 }
 
 /// An overlay being computed for one policy and box: the arrow grid's
-/// nodes, then ψ's (PF form), then the contours.
+/// nodes, then ψ's (PF form), then the contours one level at a time.
 #[derive(Clone, Debug)]
 pub struct OverlayBuild {
     policy: Policy,
@@ -51,6 +52,10 @@ pub struct OverlayBuild {
     /// Arrow nodes visited.
     arrows: usize,
     psi: Option<GridSampler>,
+    /// ψ on its grid once sampled, with the contour levels still to trace.
+    grid: Option<Grid>,
+    levels: Vec<f64>,
+    contours: Vec<Segment>,
 }
 
 impl OverlayBuild {
@@ -65,6 +70,9 @@ impl OverlayBuild {
             torques: Vec::with_capacity(ARROW_NODES * ARROW_NODES),
             arrows: 0,
             psi: pf.then(|| GridSampler::new(lo, hi, CONTOUR_NODES, CONTOUR_NODES)),
+            grid: None,
+            levels: Vec::new(),
+            contours: Vec::new(),
         }
     }
 
@@ -73,8 +81,8 @@ impl OverlayBuild {
         &self.policy
     }
 
-    /// Evaluates grid nodes until `budget` runs out (at least one): the
-    /// overlay once every node is done.
+    /// Evaluates grid nodes (or traces contour levels) until `budget` runs
+    /// out, at least one: the overlay once all are done.
     pub fn run(&mut self, budget: &WorkBudget) -> Option<Overlay> {
         loop {
             if self.next_node() {
@@ -86,7 +94,7 @@ impl OverlayBuild {
         }
     }
 
-    /// One node; true when none is left.
+    /// One node or one contour level; true when none is left.
     fn next_node(&mut self) -> bool {
         let n = ARROW_NODES;
         if self.arrows < n * n {
@@ -105,16 +113,35 @@ impl OverlayBuild {
             }
             return false;
         }
-        let Some(sampler) = &mut self.psi else {
-            return true;
-        };
-        match sampler.next_node() {
-            Some(q) => {
+        if let Some(sampler) = &mut self.psi {
+            if let Some(q) = sampler.next_node() {
                 sampler.push(self.policy.potential(q));
-                sampler.next_node().is_none()
+                if sampler.next_node().is_some() {
+                    return false;
+                }
             }
-            None => true,
+            self.sampled();
+            return self.levels.is_empty();
         }
+        match (&self.grid, self.levels.pop()) {
+            (Some(grid), Some(level)) => {
+                self.contours.extend(contour::marching_squares(grid, level));
+                self.levels.is_empty()
+            }
+            _ => true,
+        }
+    }
+
+    /// ψ is sampled: keeps its grid and the levels to trace (highest first
+    /// off the end, so the segments come out lowest level first).
+    fn sampled(&mut self) {
+        let grid = self.psi.take().map(GridSampler::finish);
+        self.levels = match grid.as_ref().and_then(Grid::range) {
+            Some((a, b)) if b > a => contour::levels(a, b, CONTOUR_LEVELS),
+            _ => Vec::new(),
+        };
+        self.levels.reverse();
+        self.grid = grid;
     }
 
     fn spacing(&self) -> [f64; 2] {
@@ -142,25 +169,14 @@ impl OverlayBuild {
             .zip(&self.torques)
             .map(|(q, t)| [q[0] + t[0] * scale * h[0], q[1] + t[1] * scale * h[1]])
             .collect();
-        let psi = self.psi.take().map(GridSampler::finish);
-        let contours = match psi.as_ref().and_then(Grid::range) {
-            Some((a, b)) if b > a => contour::levels(a, b, CONTOUR_LEVELS)
-                .into_iter()
-                .flat_map(|level| {
-                    psi.as_ref()
-                        .map_or_else(Vec::new, |g| contour::marching_squares(g, level))
-                })
-                .collect(),
-            _ => Vec::new(),
-        };
         Overlay {
             origins: std::mem::take(&mut self.origins),
             tips,
-            contours,
+            contours: std::mem::take(&mut self.contours),
             centers: self.policy.basis().centers().to_vec(),
             radius: self.policy.basis().radius(),
             max_torque,
-            psi,
+            psi: self.grid.take(),
             id: 0,
         }
     }

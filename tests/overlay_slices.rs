@@ -1,0 +1,100 @@
+//! The policy's overlay for the plots (`OverlayBuild`), built one grid node or
+//! one contour level per call, against the overlay built in one go and
+//! against the contours traced here from its own ψ grid.
+#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
+
+use limit_cycle_lab::app::jobs::{
+    ARROW_NODES, CONTOUR_LEVELS, CONTOUR_NODES, Overlay, OverlayBuild, WorkBudget,
+};
+use limit_cycle_lab::control::centers::{BasisSettings, select_centers};
+use limit_cycle_lab::control::rbf::RbfBasis;
+use limit_cycle_lab::control::{Policy, PolicyForm};
+use limit_cycle_lab::math::contour;
+
+const LO: [f64; 2] = [-0.4, -0.6];
+const HI: [f64; 2] = [0.4, 0.6];
+
+/// A basis like the thesis' and smooth pseudo-random weights.
+fn sample_policy(param: PolicyForm) -> Policy {
+    let path: Vec<[f64; 2]> = (0..=40)
+        .map(|i| {
+            let t = i as f64 / 40.0;
+            [0.15 - 0.3 * t, 0.3 - 0.9 * t + 0.6 * t * t]
+        })
+        .collect();
+    let basis =
+        RbfBasis::new(select_centers(&path, 50), BasisSettings::default().scale()).expect("basis");
+    let n = param.n_weights(basis.len());
+    let weights = (0..n)
+        .map(|i| ((i as f64 * 1.7).sin() + 0.3 * (i as f64 * 0.37).cos()) * 0.05)
+        .collect();
+    Policy::new(param, basis, weights).expect("policy")
+}
+
+fn zero_ms() -> f64 {
+    0.0
+}
+
+/// Builds with no time at all per call (one unit each); the overlay and the calls.
+fn one_unit_a_call(policy: &Policy) -> (Overlay, usize) {
+    let mut build = OverlayBuild::new(policy, LO, HI);
+    let budget = WorkBudget::from_now(zero_ms, 0.0);
+    for calls in 1..=100_000 {
+        if let Some(o) = build.run(&budget) {
+            return (o, calls);
+        }
+    }
+    panic!("the build never finished");
+}
+
+fn in_one_go(policy: &Policy) -> Overlay {
+    OverlayBuild::new(policy, LO, HI)
+        .run(&WorkBudget::UNLIMITED)
+        .expect("an unlimited budget finishes")
+}
+
+fn assert_same(a: &Overlay, b: &Overlay) {
+    assert_eq!(a.origins, b.origins);
+    assert_eq!(a.tips, b.tips);
+    assert_eq!(a.contours, b.contours);
+    assert_eq!(a.centers, b.centers);
+    assert_eq!(a.max_torque.to_bits(), b.max_torque.to_bits());
+    let bits = |o: &Overlay| {
+        o.psi
+            .as_ref()
+            .map(|g| g.values.iter().map(|v| v.to_bits()).collect::<Vec<_>>())
+    };
+    assert_eq!(bits(a), bits(b));
+}
+
+#[test]
+fn pf_overlay_in_single_units_matches_one_go_and_traces_every_level() {
+    let policy = sample_policy(PolicyForm::Pf);
+    let (sliced, calls) = one_unit_a_call(&policy);
+    assert_same(&sliced, &in_one_go(&policy));
+    // One call per arrow node, per ψ node and per contour level: no call
+    // does more than one unit, and none is skipped.
+    let nodes = ARROW_NODES * ARROW_NODES + CONTOUR_NODES * CONTOUR_NODES;
+    assert_eq!(calls, nodes + CONTOUR_LEVELS);
+    assert_eq!(sliced.origins.len(), ARROW_NODES * ARROW_NODES);
+    // The contours are every level of ψ's own grid, lowest first.
+    let grid = sliced.psi.as_ref().expect("a PF overlay keeps ψ");
+    let (a, b) = grid.range().expect("ψ has a range");
+    assert!(b > a);
+    let traced: Vec<_> = contour::levels(a, b, CONTOUR_LEVELS)
+        .into_iter()
+        .flat_map(|level| contour::marching_squares(grid, level))
+        .collect();
+    assert!(!traced.is_empty());
+    assert_eq!(sliced.contours, traced);
+}
+
+#[test]
+fn unconstrained_overlay_has_arrows_and_no_contours() {
+    let policy = sample_policy(PolicyForm::Unconstrained);
+    let (sliced, calls) = one_unit_a_call(&policy);
+    assert_same(&sliced, &in_one_go(&policy));
+    assert_eq!(calls, ARROW_NODES * ARROW_NODES + 1);
+    assert!(sliced.contours.is_empty() && sliced.psi.is_none());
+    assert!(sliced.max_torque > 0.0);
+}
