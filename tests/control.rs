@@ -2,6 +2,8 @@
 //! unity, zero work of a potential field around a loop, and the thesis' fits.
 #![cfg(not(target_arch = "wasm32"))]
 
+mod common;
+
 use limit_cycle_lab::control::centers::{BasisSettings, select_centers};
 use limit_cycle_lab::control::rbf::RbfBasis;
 use limit_cycle_lab::control::{Policy, PolicyForm};
@@ -14,26 +16,11 @@ use limit_cycle_lab::synthesis::training::inverse_dynamics_torques;
 use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 use std::sync::OnceLock;
 
+use common::sample_policy;
+
 fn data() -> &'static TrainingData {
     static DATA: OnceLock<TrainingData> = OnceLock::new();
     DATA.get_or_init(|| TrainingData::generate().expect("training data"))
-}
-
-/// A basis like the thesis' and smooth pseudo-random weights.
-fn sample_policy(param: PolicyForm) -> Policy {
-    let path: Vec<[f64; 2]> = (0..=40)
-        .map(|i| {
-            let t = i as f64 / 40.0;
-            [0.15 - 0.3 * t, 0.3 - 0.9 * t + 0.6 * t * t]
-        })
-        .collect();
-    let basis =
-        RbfBasis::new(select_centers(&path, 50), BasisSettings::default().scale()).expect("basis");
-    let n = param.n_weights(basis.len());
-    let weights = (0..n)
-        .map(|i| ((i as f64 * 1.7).sin() + 0.3 * (i as f64 * 0.37).cos()) * 0.05)
-        .collect();
-    Policy::new(param, basis, weights).expect("policy")
 }
 
 #[test]

@@ -3,33 +3,18 @@
 //! against the contours traced here from its own ψ grid.
 #![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
+mod common;
+
 use limit_cycle_lab::app::jobs::{
     ARROW_NODES, CONTOUR_LEVELS, CONTOUR_NODES, Overlay, OverlayBuild, WorkBudget,
 };
-use limit_cycle_lab::control::centers::{BasisSettings, select_centers};
-use limit_cycle_lab::control::rbf::RbfBasis;
 use limit_cycle_lab::control::{Policy, PolicyForm};
 use limit_cycle_lab::math::contour;
 
+use common::sample_policy;
+
 const LO: [f64; 2] = [-0.4, -0.6];
 const HI: [f64; 2] = [0.4, 0.6];
-
-/// A basis like the thesis' and smooth pseudo-random weights.
-fn sample_policy(param: PolicyForm) -> Policy {
-    let path: Vec<[f64; 2]> = (0..=40)
-        .map(|i| {
-            let t = i as f64 / 40.0;
-            [0.15 - 0.3 * t, 0.3 - 0.9 * t + 0.6 * t * t]
-        })
-        .collect();
-    let basis =
-        RbfBasis::new(select_centers(&path, 50), BasisSettings::default().scale()).expect("basis");
-    let n = param.n_weights(basis.len());
-    let weights = (0..n)
-        .map(|i| ((i as f64 * 1.7).sin() + 0.3 * (i as f64 * 0.37).cos()) * 0.05)
-        .collect();
-    Policy::new(param, basis, weights).expect("policy")
-}
 
 fn zero_ms() -> f64 {
     0.0

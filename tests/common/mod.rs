@@ -2,6 +2,9 @@
 //! crate, so not every helper is used by every test).
 #![allow(dead_code)]
 
+use limit_cycle_lab::control::centers::{BasisSettings, select_centers};
+use limit_cycle_lab::control::rbf::RbfBasis;
+use limit_cycle_lab::control::{Policy, PolicyForm};
 use limit_cycle_lab::model::State;
 use limit_cycle_lab::sim::{HeelStrike, Sample, Walk};
 
@@ -175,4 +178,21 @@ pub fn random_policy_json(n: usize, side: f64, seed: u64) -> String {
         "provenance": {"case": "slope-modified"},
     })
     .to_string()
+}
+
+/// A basis like the thesis' and smooth pseudo-random weights.
+pub fn sample_policy(param: PolicyForm) -> Policy {
+    let path: Vec<[f64; 2]> = (0..=40)
+        .map(|i| {
+            let t = i as f64 / 40.0;
+            [0.15 - 0.3 * t, 0.3 - 0.9 * t + 0.6 * t * t]
+        })
+        .collect();
+    let basis =
+        RbfBasis::new(select_centers(&path, 50), BasisSettings::default().scale()).expect("basis");
+    let n = param.n_weights(basis.len());
+    let weights = (0..n)
+        .map(|i| ((i as f64 * 1.7).sin() + 0.3 * (i as f64 * 0.37).cos()) * 0.05)
+        .collect();
+    Policy::new(param, basis, weights).expect("policy")
 }
