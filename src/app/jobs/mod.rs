@@ -1,7 +1,7 @@
 //! Work that spans many frames: the basin scan and least-squares fit in slices
 //! ([`FitJob`]), PoWER learning in slices or in web workers ([`LearnJob`]),
-//! how much of a frame learning may take ([`FrameBudget`]), and the passive
-//! gait analysis with its bifurcation diagram ([`GaitJob`]), and the policy's
+//! how much of a frame learning may take ([`FrameBudget`]), the passive gait
+//! analysis with its bifurcation diagram ([`GaitJob`]), and the policy's
 //! overlay for the plots ([`OverlayBuild`], cached by [`OverlayCache`]).
 
 mod attractor;
