@@ -154,7 +154,7 @@ pub fn playback_bar_ui(
         let mut speed = s.playback.speed;
         let slider = egui::Slider::new(&mut speed, settings::SPEED_RANGE)
             .logarithmic(true)
-            .max_decimals(1)
+            .fixed_decimals(1)
             .suffix("×");
         if with_speed && ui.add(slider).on_hover_text(help::SPEED).changed() {
             actions.push(Action::SetSpeed(speed));

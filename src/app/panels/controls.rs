@@ -62,7 +62,7 @@ fn playback_ui(ui: &mut Ui, s: &AppState, with_speed: bool, actions: &mut Vec<Ac
         }
         let mut push = s.push;
         let r = ui
-            .add(Slider::new(&mut push, settings::PUSH_RANGE).max_decimals(3))
+            .add(Slider::new(&mut push, settings::PUSH_RANGE).fixed_decimals(3))
             .on_hover_text(help::PUSH);
         if r.changed() {
             actions.push(Action::SetPush(push));
@@ -89,7 +89,7 @@ pub(super) fn speed_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
             Slider::new(&mut speed, settings::SPEED_RANGE)
                 .logarithmic(true)
                 .text("speed (×)")
-                .max_decimals(2),
+                .fixed_decimals(2),
         )
         .on_hover_text(help::SPEED);
     if r.changed() {
@@ -115,7 +115,7 @@ fn virtual_gravity_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
         .add(
             Slider::new(&mut gamma, settings::VIRTUAL_SLOPE_RANGE)
                 .text("γ_v (rad)")
-                .max_decimals(4),
+                .fixed_decimals(4),
         )
         .on_hover_text(help::VIRTUAL_GRAVITY);
     if r.changed() {

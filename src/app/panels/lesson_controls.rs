@@ -46,7 +46,7 @@ fn slope_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
             Slider::new(&mut slope, settings::SLOPE_RANGE)
                 .text("slope γ (rad)")
                 .step_by(0.0001)
-                .max_decimals(4),
+                .fixed_decimals(4),
         )
         .on_hover_text(format!(
             "{} Keys: [ and ] change it by 0.0005 rad.",
@@ -74,7 +74,7 @@ fn push_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
         if ui
             .add(
                 Slider::new(&mut push, settings::PUSH_RANGE)
-                    .max_decimals(2)
+                    .fixed_decimals(2)
                     .text("size"),
             )
             .on_hover_text("dθ/dt ← dθ/dt(1 − size) at the next step; negative is a shove forward.")

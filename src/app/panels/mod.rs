@@ -60,8 +60,13 @@ fn sections_ui(
     shown: &mut Shown<LearnFigures>,
     actions: &mut Vec<Action>,
 ) {
-    controls::controls_ui(ui, lab, with_speed, shown, actions);
-    learn_settings::learn_settings_ui(ui, &lab.state.learning.settings, actions);
+    // The controls' captions need no text selection (egui's per-label
+    // selection state is a tenth of their cost); the sections below keep it.
+    ui.scope(|ui| {
+        ui.style_mut().interaction.selectable_labels = false;
+        controls::controls_ui(ui, lab, with_speed, shown, actions);
+        learn_settings::learn_settings_ui(ui, &lab.state.learning.settings, actions);
+    });
     ui.separator();
     files::files_section_ui(ui, lab, actions);
     ui.separator();

@@ -16,7 +16,7 @@ pub fn model_ui(ui: &mut Ui, params: SwmParams, actions: &mut Vec<Action>) {
         .add(
             Slider::new(&mut slope, SLOPE_RANGE)
                 .text("slope γ (rad)")
-                .max_decimals(4),
+                .fixed_decimals(4),
         )
         .on_hover_text(help::SLOPE);
     let m = ui
@@ -24,7 +24,7 @@ pub fn model_ui(ui: &mut Ui, params: SwmParams, actions: &mut Vec<Action>) {
             Slider::new(&mut mass, FOOT_MASS_RANGE)
                 .logarithmic(true)
                 .text("foot mass m_f (kg)")
-                .max_decimals(5),
+                .fixed_decimals(5),
         )
         .on_hover_text(help::FOOT_MASS);
     if s.changed() || m.changed() {

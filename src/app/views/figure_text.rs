@@ -4,10 +4,12 @@
 //! kerning) a changed line is among the costliest things a frame does. The
 //! line is cut into runs of ASCII digits and runs of other characters; the
 //! others are laid out whole (cached while they stay the same), the digits
-//! one at a time from ten galleys asked for every time (egui's cache drops
-//! what a frame did not use). Runs lose their kerning against each other,
-//! which figures do not need; the default font's digits share one width.
+//! one at a time from ten galleys asked for once a frame per font and colour
+//! (egui's cache drops what a frame did not use). Runs lose their kerning
+//! against each other, which figures do not need; the default font's digits
+//! share one width.
 
+use std::cell::RefCell;
 use std::sync::Arc;
 
 use egui::{Color32, FontId, Galley, Painter, Pos2, Response, Role, Sense, Ui, Vec2, WidgetInfo};
@@ -25,7 +27,7 @@ impl FigureText {
     /// Lays out `text` in `font` and `color` as runs.
     pub fn new(painter: &Painter, text: &str, font: &FontId, color: Color32) -> Self {
         let galley = |s: String| painter.layout_no_wrap(s, font.clone(), color);
-        let digits: Vec<Arc<Galley>> = ('0'..='9').map(|d| galley(d.to_string())).collect();
+        let digits = digit_galleys(painter, font, color);
         let mut parts = Vec::new();
         let mut x = 0.0;
         let mut height: f32 = 0.0;
@@ -63,6 +65,29 @@ impl FigureText {
             painter.galley(at + vec2(x, 0.0), g, self.color);
         }
     }
+}
+
+/// The ten digits' galleys for this frame (egui pass) in `font` and `color`.
+type Digits = (u64, FontId, Color32, Arc<[Arc<Galley>]>);
+
+thread_local! {
+    static DIGITS: RefCell<Vec<Digits>> = const { RefCell::new(Vec::new()) };
+}
+
+/// The digits in `font` and `color`, laid out once a frame.
+fn digit_galleys(painter: &Painter, font: &FontId, color: Color32) -> Arc<[Arc<Galley>]> {
+    let pass = painter.ctx().cumulative_pass_nr();
+    DIGITS.with_borrow_mut(|cache| {
+        cache.retain(|(p, ..)| *p == pass);
+        if let Some((.., d)) = cache.iter().find(|(_, f, c, _)| f == font && *c == color) {
+            return d.clone();
+        }
+        let d: Arc<[Arc<Galley>]> = ('0'..='9')
+            .map(|d| painter.layout_no_wrap(d.to_string(), font.clone(), color))
+            .collect();
+        cache.push((pass, font.clone(), color, d.clone()));
+        d
+    })
 }
 
 /// A label of one line in `style`, like `ui.label`; a line wider than the

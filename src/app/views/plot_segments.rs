@@ -60,6 +60,13 @@ impl<'a> Segments<'a> {
         }
     }
 
+    fn len(&self) -> usize {
+        match self.ends {
+            Ends::Pairs(pairs) => pairs.len(),
+            Ends::Apart(a, b) => a.len().min(b.len()),
+        }
+    }
+
     fn for_each(&self, mut f: impl FnMut([f64; 2], [f64; 2])) {
         match self.ends {
             Ends::Pairs(pairs) => pairs.iter().for_each(|[a, b]| f(*a, *b)),
@@ -78,6 +85,8 @@ impl PlotItem for Segments<'_> {
         let stroke = Stroke::new(width, self.color);
         // The tip's two strokes lean 36° off the shaft, as egui_plot's arrows.
         let lean = Rot2::from_angle(std::f32::consts::TAU / 10.0);
+        let per_segment = if self.tip_px > 0.0 { 3 } else { 1 };
+        shapes.reserve(per_segment * self.len());
         self.for_each(|a, b| {
             let from = transform.position_from_point(&point(a));
             let to = transform.position_from_point(&point(b));
