@@ -102,9 +102,26 @@ async fn app_starts_on_a_canvas_and_a_learning_iteration_advances() {
         app.lab().state.walker.steps()
     };
 
+    // The layout's names, joined only when the status is read: a fresh page
+    // opens on the lessons, with a button per lesson.
+    let has = |s: &Value, name: &str| s["layout"].get(name).is_some_and(Value::is_array);
+    let lessons = wait_for("the lesson buttons", 10_000.0, |s| has(s, "lesson_dot_0")).await;
+    for name in ["lesson_dot_6", "mode_lessons", "mode_lab", "top_bar"] {
+        assert!(has(&lessons, name), "no {name} in {}", lessons["layout"]);
+    }
+
     // `learn` fits a policy first (there is none yet), then runs PoWER.
-    // A fresh page opens on the lessons; learning is a lab task.
+    // Learning is a lab task.
     assert_eq!(lcl_command(r#"{"set":{"mode":"lab"}}"#.into()), "ok");
+    let lab = wait_for("the lab's plot tabs", 10_000.0, |s| {
+        has(s, "tab_learning_plot")
+    })
+    .await;
+    assert!(
+        has(&lab, "controls") && !has(&lab, "lesson_dot_0"),
+        "layout {}",
+        lab["layout"]
+    );
     assert_eq!(lcl_command(r#"{"action":"learn"}"#.into()), "ok");
     let learning = wait_for("learning starts", 60_000.0, |s| s["learning"] == true).await;
     assert_ne!(learning["param"], "passive", "status {learning}");

@@ -111,13 +111,67 @@ async function shot(browser, page, name, rect) {
   return st;
 }
 
+/// Waits until frame `target` is drawn (at most `limitMs`). Each status call
+/// is a task on the page's main thread, so it polls once a second while the
+/// target is far and every 100 ms near it (the same window, read within a
+/// frame or two, with a fifth of the calls).
+async function waitFrames(page, what, target, limitMs) {
+  const t0 = Date.now();
+  let s = await status(page);
+  let last = { frames: s.frames, t: t0 };
+  let perMs = null;
+  while (s.frames < target) {
+    if (Date.now() - t0 > limitMs) {
+      check(false, what, `not within ${limitMs} ms; status ${JSON.stringify(s)}`);
+      return { ok: false, s };
+    }
+    const left = target - s.frames;
+    const wait = perMs ? Math.min(1000, Math.max(100, 0.8 * left / perMs - 100)) : 100;
+    await page.waitForTimeout(wait);
+    s = await status(page);
+    const now = Date.now();
+    if (s.frames > last.frames) perMs = (s.frames - last.frames) / (now - last.t);
+    last = { frames: s.frames, t: now };
+  }
+  return { ok: true, s, ms: Date.now() - t0 };
+}
+
 /// Waits until the last 120 frames (the status' window) were all drawn while
 /// learning runs in web workers; that window's status, or null.
 async function learningWindow(page, what) {
   const f0 = (await status(page)).frames;
-  const w = await waitStatus(page, `120 frames of ${what}`, 120000, (x) => x.frames >= f0 + 120);
+  const w = await waitFrames(page, `120 frames of ${what}`, f0 + 120, 120000);
   const ok = w.ok && w.s.learning && w.s.workers >= 1 && w.s.workers_note === null;
   return check(ok, `${what} all through the status window`, ok ? `work_ms_p95 ${w.s.work_ms_p95}` : JSON.stringify(w.s).slice(0, 300)) ? w.s : null;
+}
+
+/// The energy, torque and (θ, φ) plots are repainted from their last shapes
+/// while unchanged, their moving parts painted over them; while the pointer is
+/// over one, egui_plot draws it whole. With the walker paused, both must give
+/// the same pixels. Over the y axis' tick labels a plot is drawn whole but
+/// shows no crosshair.
+async function cachedPlotsCheck(page) {
+  await clickLayout(page, 'play_button');
+  const paused = await waitStatus(page, 'the play button pauses the walker', 5000, (x) => !x.playing);
+  if (!paused.ok) return;
+  const { energy_plot: energy, walker } = paused.s.layout;
+  if (!check(Array.isArray(energy) && Array.isArray(walker), 'layout has the energy plot and the walker',
+    JSON.stringify(Object.keys(paused.s.layout)))) return;
+  const clip = { x: energy[0], y: energy[1], width: energy[2], height: energy[3] };
+  await page.mouse.move(energy[0] + 12, energy[1] + 0.45 * energy[3]);
+  await page.waitForTimeout(400);
+  const whole = await page.screenshot({ clip });
+  await page.mouse.move(walker[0] + 10, walker[1] + 10);
+  await page.waitForTimeout(400);
+  const cached = await page.screenshot({ clip });
+  check(whole.equals(cached), 'a cached plot repaints the pixels egui_plot draws',
+    `${whole.length} and ${cached.length} bytes of PNG`);
+  if (!whole.equals(cached)) {
+    fs.writeFileSync(path.join(outDir, 'plot-whole.png'), whole);
+    fs.writeFileSync(path.join(outDir, 'plot-cached.png'), cached);
+  }
+  await clickLayout(page, 'play_button');
+  await waitStatus(page, 'the play button resumes the walker', 5000, (x) => x.playing);
 }
 
 async function newPage(browser, url, errors) {
@@ -156,6 +210,7 @@ async function main() {
   check(s.drawn.trail_points > 0, 'the phase plot draws the walker trail', s.drawn.trail_points);
   check(s.walker.steps > 0 || s.walker.time > 0, 'the walker moves', JSON.stringify(s.walker));
   await shot(browser, page, 'page-passive');
+  await cachedPlotsCheck(page);
 
   // Learn: click the button where the app drew it. Without a policy it fits first.
   await clickLayout(page, 'learn_button');

@@ -9,7 +9,7 @@ use super::reset_all::ResetAllButton;
 use crate::app::lab::Lab;
 use crate::app::lessons::{LESSON_COUNT, LESSONS, Mode};
 use crate::app::state::{Action, settings};
-use crate::app::web::status::record_rect;
+use crate::app::web::status::{RectName, record_rect};
 
 /// What the top bar toggles besides actions: overlays and the controls sheet.
 #[derive(Debug, Default)]
@@ -85,7 +85,7 @@ fn mode_switch_ui(ui: &mut Ui, mode: Mode, actions: &mut Vec<Action>) {
         let r = ui
             .selectable_label(mode == m, RichText::new(label).strong())
             .on_hover_text(tip);
-        record_rect(&format!("mode_{}", m.as_str()), r.rect);
+        record_rect(RectName::Joined("mode_", m.as_str()), r.rect);
         if r.clicked() && mode != m {
             actions.push(Action::SetMode(m));
         }
@@ -108,7 +108,7 @@ fn lesson_dots_ui(ui: &mut Ui, lab: &Lab, narrow: bool, actions: &mut Vec<Action
         let r = ui
             .selectable_label(l.index == i, text)
             .on_hover_text(lesson.title);
-        record_rect(&format!("lesson_dot_{i}"), r.rect);
+        record_rect(RectName::Numbered("lesson_dot_", i), r.rect);
         if r.clicked() && l.index != i {
             actions.push(Action::SetLesson(i));
         }

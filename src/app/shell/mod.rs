@@ -280,9 +280,7 @@ impl eframe::App for App {
         self.apply(asked);
         self.lab.res.frames.work_done(frame_start, now_ms());
         let mut now = report::status(&self.lab);
-        now.layout = status::take_layout();
         now.plot_bounds = status::take_bounds();
-        now.work_parts_ms = status::take_times();
         status::publish(now);
         self.schedule(&ctx);
     }

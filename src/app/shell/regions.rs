@@ -15,7 +15,7 @@ pub fn egui_rect(r: layout::Rect) -> egui::Rect {
 pub fn region_ui<R>(
     ui: &mut egui::Ui,
     rect: layout::Rect,
-    name: &str,
+    name: &'static str,
     add: impl FnOnce(&mut egui::Ui) -> R,
 ) -> R {
     let t0 = now_ms();

@@ -12,11 +12,13 @@ mod heat_image;
 mod help;
 mod phase_plot;
 mod plot_area;
+mod plot_cache;
 mod plot_key;
 mod plot_segments;
 pub mod plots;
 mod portrait;
 mod return_map;
+mod stride_plots;
 mod walker_caption;
 mod walker_view;
 

@@ -5,8 +5,11 @@
 use egui::{Color32, Ui};
 use egui_plot::{Line, MarkerShape, PlotImage, PlotPoint, PlotPoints, Points};
 
+use std::hash::Hash as _;
+
 use super::heat_image::{HEAT, HeatImage};
 use super::help;
+use super::plot_cache::{Drawn, PlotCache, hash_f64s, key_of};
 use super::plot_segments::Segments;
 use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
 use crate::app::jobs::Overlay;
@@ -66,9 +69,14 @@ fn circle(c: [f64; 2], r: f64) -> Vec<[f64; 2]> {
 
 /// Draws the phase portrait; `layers` may be changed by its checkboxes.
 /// Returns what it drew.
-pub fn phase_plot_ui(ui: &mut Ui, input: PhaseInputs<'_>, layers: &mut PhaseLayers) -> PhaseDrawn {
+pub fn phase_plot_ui(
+    ui: &mut Ui,
+    cache: &mut PlotCache,
+    input: PhaseInputs<'_>,
+    layers: &mut PhaseLayers,
+) -> PhaseDrawn {
     let key_height = phase_header_ui(ui, &input, layers);
-    phase_body_ui(ui, &input, *layers, key_height)
+    phase_body_ui(ui, cache, &input, *layers, key_height)
 }
 
 /// The title, the layer checkboxes and the key; returns the key's extra height.
@@ -100,64 +108,113 @@ fn phase_header_ui(ui: &mut Ui, input: &PhaseInputs<'_>, layers: &mut PhaseLayer
     key_row_ui(ui, header, &key).0
 }
 
-/// The plot itself.
+/// The plot itself: the field, contours and reference from `cache` while
+/// they stay the same, the walker's strides painted over them each frame.
 fn phase_body_ui(
     ui: &mut Ui,
+    cache: &mut PlotCache,
     input: &PhaseInputs<'_>,
     layers: PhaseLayers,
     key_height: f32,
 ) -> PhaseDrawn {
-    let strides: Vec<Vec<[f64; 2]>> = input.sim.phase_history().map(<[_]>::to_vec).collect();
-    let reference = input.reference.to_vec();
+    let strides: Vec<&[[f64; 2]]> = input.sim.phase_history().collect();
     let overlay = input.overlay;
     let mut drawn = PhaseDrawn {
-        trail_points: strides.iter().map(Vec::len).sum(),
-        reference_points: reference.len(),
+        trail_points: strides.iter().map(|s| s.len()).sum(),
+        reference_points: input.reference.len(),
         ..PhaseDrawn::default()
     };
     if let Some(o) = overlay {
         drawn.arrows = o.origins.len();
         drawn.contour_segments = o.contours.len();
     }
-    let n = strides.len();
-    let (lo, hi) = input.range;
-    let show_basis = layers.basis;
     let heat = input.heat.filter(|_| layers.heatmap);
     drawn.heatmap_tiles = heat.map_or(0, |h| h.tiles);
-    small_plot("phase", input.height - key_height)
-        .x_axis_label("θ (rad)")
-        .y_axis_label("φ (rad)")
-        .include_x(lo[0])
-        .include_x(hi[0])
-        .include_y(lo[1])
-        .include_y(hi[1])
-        .show(ui, move |plot| {
-            if let Some(h) = heat {
-                let size = egui::vec2(h.size[0] as f32, h.size[1] as f32);
-                let center = PlotPoint::new(h.center[0], h.center[1]);
-                plot.image(
-                    PlotImage::new("ψ heatmap (dark low, light high)", h.texture, center, size)
-                        .allow_hover(false),
-                );
-            }
-            if let Some(o) = overlay {
-                overlay_items(plot, o, show_basis);
-            }
-            if !reference.is_empty() {
-                plot.line(
-                    Line::new("passive reference", PlotPoints::from(reference))
-                        .color(REFERENCE)
-                        .width(3.0),
-                );
-            }
-            // Oldest first, so the newest stride is on top.
-            for (i, s) in strides.into_iter().enumerate() {
-                let alpha = 60 + (195 * (i + 1) / n.max(1)) as u8;
-                let c = Color32::from_rgba_unmultiplied(WALKER.r(), WALKER.g(), WALKER.b(), alpha);
-                plot.line(Line::new("walker", PlotPoints::from(s)).color(c).width(1.5));
-            }
-        });
+    // The strides' box is included in both ways of drawing, so the ranges agree.
+    let (lo, hi) = input.range;
+    let (t_lo, t_hi) = trail_box(&strides).unwrap_or((lo, hi));
+    let height = input.height - key_height;
+    let key = key_of(|h| {
+        (overlay.map(|o| o.id), layers.basis, heat.map(|h| h.texture)).hash(h);
+        hash_f64s(h, [lo, hi, t_lo, t_hi].into_iter().flatten());
+        hash_f64s(h, [f64::from(height)]);
+        hash_f64s(h, input.reference.iter().flatten().copied());
+    });
+    let plot = |ui: &mut Ui, whole: bool| {
+        let reference = input.reference.to_vec();
+        let trail: Vec<Vec<[f64; 2]>> = if whole {
+            strides.iter().map(|s| s.to_vec()).collect()
+        } else {
+            Vec::new()
+        };
+        let n = strides.len();
+        small_plot("phase", height)
+            .x_axis_label("θ (rad)")
+            .y_axis_label("φ (rad)")
+            .include_x(lo[0].min(t_lo[0]))
+            .include_x(hi[0].max(t_hi[0]))
+            .include_y(lo[1].min(t_lo[1]))
+            .include_y(hi[1].max(t_hi[1]))
+            .show(ui, move |plot| {
+                if let Some(h) = heat {
+                    let size = egui::vec2(h.size[0] as f32, h.size[1] as f32);
+                    let center = PlotPoint::new(h.center[0], h.center[1]);
+                    plot.image(
+                        PlotImage::new("ψ heatmap (dark low, light high)", h.texture, center, size)
+                            .allow_hover(false),
+                    );
+                }
+                if let Some(o) = overlay {
+                    overlay_items(plot, o, layers.basis);
+                }
+                if !reference.is_empty() {
+                    plot.line(
+                        Line::new("passive reference", PlotPoints::from(reference))
+                            .color(REFERENCE)
+                            .width(3.0),
+                    );
+                }
+                for (i, s) in trail.into_iter().enumerate() {
+                    plot.line(Line::new("walker", PlotPoints::from(s)).color(stride_color(i, n)));
+                }
+            })
+    };
+    if let Drawn::Still(t) = cache.show_ui(ui, key, plot) {
+        paint_trail(ui, &t, &strides);
+    }
     drawn
+}
+
+/// Stride `i` of `n`, oldest first: the newer, the more opaque.
+fn stride_color(i: usize, n: usize) -> Color32 {
+    let alpha = 60 + (195 * (i + 1) / n.max(1)) as u8;
+    Color32::from_rgba_unmultiplied(WALKER.r(), WALKER.g(), WALKER.b(), alpha)
+}
+
+/// The lower-left and upper-right corners of the strides' points.
+fn trail_box(strides: &[&[[f64; 2]]]) -> Option<([f64; 2], [f64; 2])> {
+    let mut points = strides.iter().flat_map(|s| s.iter());
+    let first = *points.next()?;
+    Some(points.fold((first, first), |(lo, hi), p| {
+        (
+            [lo[0].min(p[0]), lo[1].min(p[1])],
+            [hi[0].max(p[0]), hi[1].max(p[1])],
+        )
+    }))
+}
+
+/// The strides as egui_plot's lines draw them (1.5 px, newest on top).
+fn paint_trail(ui: &Ui, t: &egui_plot::PlotTransform, strides: &[&[[f64; 2]]]) {
+    let painter = ui.painter().with_clip_rect(*t.frame());
+    for (i, s) in strides.iter().enumerate() {
+        let points: Vec<egui::Pos2> = (s.iter())
+            .map(|p| t.position_from_point(&PlotPoint::new(p[0], p[1])))
+            .collect();
+        if points.len() > 1 {
+            let stroke = egui::Stroke::new(1.5, stride_color(i, strides.len()));
+            painter.add(egui::Shape::line(points, stroke));
+        }
+    }
 }
 
 /// The policy's layers: RBF supports and centres, ψ contours, τ(q) arrows.

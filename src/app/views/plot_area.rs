@@ -8,20 +8,32 @@ use super::basin_plot::basin_plot_ui;
 use super::bifurcation_plot::bifurcation_plot_ui;
 use super::heat_image::HeatTexture;
 use super::phase_plot::{PhaseInputs, phase_plot_ui, phase_range};
+use super::plot_cache::PlotCache;
 use super::plots::{self, CurveExtras};
 use super::portrait::{PortraitInputs, PortraitVar, portrait_ui};
 use super::return_map::{ReturnMapInputs, return_map_ui};
+use super::stride_plots::{energy_plot_ui, torque_plot_ui};
 use crate::app::jobs::LearnJob;
 use crate::app::jobs::OverlayCache;
 use crate::app::lab::Lab;
 use crate::app::lessons::Plot;
 use crate::app::state::{Action, Drawn, Runs};
 
+/// The plots drawn from their last shapes while unchanged ([`PlotCache`]).
+#[derive(Debug, Default)]
+struct CachedPlots {
+    field: PlotCache,
+    energy: PlotCache,
+    torque: PlotCache,
+}
+
 /// The plots' shared state.
 #[derive(Debug, Default)]
 pub struct PlotArea {
     overlay: OverlayCache,
     heat: HeatTexture,
+    /// The last drawings of the plots that change once a stride or overlay.
+    cached: CachedPlots,
     /// The plot the tab strip starts at.
     pub first: usize,
 }
@@ -49,7 +61,8 @@ impl PlotArea {
             for (i, p) in plots.iter().enumerate() {
                 let shown = i == self.first % plots.len().max(1);
                 let r = ui.selectable_label(shown, p.label());
-                crate::app::web::status::record_rect(&format!("tab_{}", p.layout_name()), r.rect);
+                let name = crate::app::web::status::RectName::Joined("tab_", p.layout_name());
+                crate::app::web::status::record_rect(name, r.rect);
                 if r.clicked() {
                     self.first = i;
                 }
@@ -113,9 +126,9 @@ impl PlotArea {
             Plot::Field => self.field_ui(ui, lab, height, actions, drawn),
             Plot::Energy => {
                 let budget = self.overlay.budget(s.walker.policy());
-                plots::energy_plot_ui(ui, &s.walker, budget, height);
+                energy_plot_ui(ui, &mut self.cached.energy, &s.walker, budget, height);
             }
-            Plot::Torque => plots::torque_plot_ui(ui, &s.walker, height),
+            Plot::Torque => torque_plot_ui(ui, &mut self.cached.torque, &s.walker, height),
             Plot::Learning => {
                 let job = s.learning.job.as_ref();
                 let curve = job.map_or(&[][..], LearnJob::curve);
@@ -149,7 +162,7 @@ impl PlotArea {
             heat,
         };
         let mut layers = s.layers;
-        let phase = phase_plot_ui(ui, input, &mut layers);
+        let phase = phase_plot_ui(ui, &mut self.cached.field, input, &mut layers);
         if layers != s.layers {
             actions.push(Action::SetLayers(layers));
         }

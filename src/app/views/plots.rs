@@ -1,17 +1,15 @@
-//! Plots (egui_plot): the current stride's energies and torques and the
-//! learning curve; the phase portrait is in [`super::phase_plot`]. Each plot's
-//! key is drawn outside it ([`key_row_ui`]), so no legend covers the data.
+//! Plots (egui_plot): the learning curve and what every small plot shares;
+//! the stride's energies and torques are in [`super::stride_plots`], the
+//! (θ, φ) plane in [`super::phase_plot`]. Each plot's key is drawn outside it
+//! ([`key_row_ui`]), so no legend covers the data.
 
-use egui::{Color32, RichText, TextStyle, Ui};
-use egui_plot::{FilledArea, Line, LineStyle, Plot, PlotPoints, VLine};
+use egui::{Color32, Ui};
+use egui_plot::{FilledArea, Line, LineStyle, Plot, PlotPoints};
 
 use super::help;
 pub use super::plot_key::{KeyEntry, Mark, key_row_ui, tick_label};
-use crate::app::jobs::Budget;
 use crate::app::jobs::CurvePoint;
-use crate::app::walker::WalkerSim;
 
-const CURSOR: Color32 = Color32::from_rgb(255, 190, 80);
 pub const RED: Color32 = Color32::from_rgb(230, 110, 100);
 pub const BLUE: Color32 = Color32::from_rgb(110, 160, 240);
 pub const GREEN: Color32 = Color32::from_rgb(160, 210, 90);
@@ -36,124 +34,6 @@ pub fn small_plot(id: &str, height: f32) -> Plot<'static> {
         .allow_boxed_zoom(false)
         .x_axis_formatter(tick_label)
         .y_axis_formatter(tick_label)
-}
-
-/// Columns of the current stride's samples: time and one value per sample.
-fn series(sim: &WalkerSim, value: impl Fn(&crate::sim::Sample) -> f64) -> Vec<[f64; 2]> {
-    sim.stride()
-        .map(|s| s.samples.iter().map(|p| [p.t, value(p)]).collect())
-        .unwrap_or_default()
-}
-
-/// A one-line small label, cut with "…" if the column is narrow.
-fn fact_ui(ui: &mut Ui, text: String, hover: &str) {
-    ui.add(egui::Label::new(RichText::new(text).small()).truncate())
-        .on_hover_text(hover);
-}
-
-/// V, T and E over the current stride, with the stride's work and
-/// `energy_max` and the policy's `pf_budget` underneath, one line each.
-pub fn energy_plot_ui(ui: &mut Ui, sim: &WalkerSim, pf_budget: Budget, height: f32) {
-    // V ≈ m_h g L dwarfs T, so V and E are drawn relative to the stride's start E₀.
-    let e0 = sim
-        .stride()
-        .and_then(|s| s.samples.first())
-        .map_or(0.0, |p| p.potential + p.kinetic);
-    let (key, _) = key_row_ui(
-        ui,
-        |ui| {
-            ui.label("energy (J)").on_hover_text(help::ENERGY);
-        },
-        &[
-            KeyEntry::new(Mark::Line, RED, "V − E₀"),
-            KeyEntry::new(Mark::Line, BLUE, "T"),
-            KeyEntry::new(Mark::Line, GREEN, "E − E₀"),
-        ],
-    );
-    let v = series(sim, |p| p.potential - e0);
-    let t = series(sim, |p| p.kinetic);
-    let e = series(sim, |p| p.potential + p.kinetic - e0);
-    let now = sim.clock();
-    let facts = 3.0 * (ui.text_style_height(&TextStyle::Small) + ui.spacing().item_spacing.y);
-    small_plot("energy", height - key - facts)
-        .x_axis_label("t (s)")
-        .show(ui, move |plot| {
-            plot.line(Line::new("V − E₀", PlotPoints::from(v)).color(RED));
-            plot.line(Line::new("T", PlotPoints::from(t)).color(BLUE));
-            plot.line(
-                Line::new("E − E₀", PlotPoints::from(e))
-                    .color(GREEN)
-                    .width(2.0),
-            );
-            plot.vline(
-                VLine::new("", now)
-                    .color(CURSOR)
-                    .style(LineStyle::dashed_loose()),
-            );
-        });
-    let (work, e_max) = sim
-        .stride()
-        .map_or((None, None), |s| (Some(s.work), Some(s.energy_max)));
-    let fmt = |x: Option<f64>| x.map_or("–".to_owned(), |v| format!("{v:.4}"));
-    fact_ui(
-        ui,
-        format!("E₀ {e0:.4} J at the stride's start, work {} J", fmt(work)),
-        "E₀: the total energy V + T at the start of this stride. Work: the actuator work ∫τ·dq/dt dt \
-         over this stride (eq. 18); on flat ground it replaces what the heel-strike impact \
-         dissipates.",
-    );
-    fact_ui(
-        ui,
-        format!(
-            "energy_max {} J: the highest E = V + T this stride",
-            fmt(e_max)
-        ),
-        "energy_max: the largest total energy E = V + T during this stride, the \
-         energy bound of Table 1 (Section 5.3).",
-    );
-    fact_ui(
-        ui,
-        format!(
-            "pf_budget {}: the most work ψ can do, max ψ − min ψ",
-            match pf_budget {
-                Budget::None => "–".to_owned(),
-                Budget::Scanning(f) => format!("(computing, {:.0} %)", 100.0 * f),
-                Budget::Done(b) => format!("{b:.4} J"),
-            }
-        ),
-        "pf_budget: max ψ − min ψ over the RBF supports, the most work the potential \
-         field can ever do along any path: the energy bound a PF promises (Section 2.2). \
-         None for the unconstrained form, which promises no bound.",
-    );
-}
-
-/// τ_θ and τ_φ over the current stride.
-pub fn torque_plot_ui(ui: &mut Ui, sim: &WalkerSim, height: f32) {
-    let (key, _) = key_row_ui(
-        ui,
-        |ui| {
-            ui.label("torques (N·m)").on_hover_text(help::TORQUE);
-        },
-        &[
-            KeyEntry::new(Mark::Line, RED, "τ_θ (ankle)"),
-            KeyEntry::new(Mark::Line, BLUE, "τ_φ (hip)"),
-        ],
-    );
-    let ankle = series(sim, |p| p.torque[0]);
-    let hip = series(sim, |p| p.torque[1]);
-    let now = sim.clock();
-    small_plot("torque", height - key)
-        .x_axis_label("t (s)")
-        .include_y(0.0)
-        .show(ui, move |plot| {
-            plot.line(Line::new("τ_θ (ankle)", PlotPoints::from(ankle)).color(RED));
-            plot.line(Line::new("τ_φ (hip)", PlotPoints::from(hip)).color(BLUE));
-            plot.vline(
-                VLine::new("", now)
-                    .color(CURSOR)
-                    .style(LineStyle::dashed_loose()),
-            );
-        });
 }
 
 /// What the learning plot shows besides the primary trial.

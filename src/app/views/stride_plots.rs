@@ -1,0 +1,232 @@
+//! The current stride's energies and torques over time, with the walker's
+//! clock as a dashed cursor. A stride's curves are computed when it starts,
+//! so each plot is drawn once a stride ([`PlotCache`]) and only the cursor
+//! moves between.
+
+use egui::{Color32, RichText, Stroke, TextStyle, Ui};
+use egui_plot::{Line, LineStyle, PlotPoint, PlotPoints, PlotResponse, PlotTransform, VLine};
+
+use super::help;
+use super::plot_cache::{Drawn, PlotCache, hash_f64s, key_of};
+use super::plots::{BLUE, GREEN, KeyEntry, Mark, RED, key_row_ui, small_plot};
+use crate::app::jobs::Budget;
+use crate::app::walker::WalkerSim;
+use crate::sim::Sample;
+
+const CURSOR: Color32 = Color32::from_rgb(255, 190, 80);
+/// The cursor's dashes as egui_plot's `LineStyle::dashed_loose` draws them, px.
+const DASH: f32 = 10.0;
+
+/// The stride's samples (none before the first stride).
+fn samples(sim: &WalkerSim) -> &[Sample] {
+    sim.stride().map_or(&[], |s| s.samples.as_slice())
+}
+
+/// Columns of the current stride's samples: time and one value per sample.
+fn series(sim: &WalkerSim, value: impl Fn(&Sample) -> f64) -> Vec<[f64; 2]> {
+    samples(sim).iter().map(|p| [p.t, value(p)]).collect()
+}
+
+/// The cursor time when it lies outside the samples' time span (it then
+/// widens the plot's range, so it is part of what the plot shows); else none.
+fn cursor_outside(sim: &WalkerSim) -> Option<f64> {
+    let now = sim.clock();
+    match (samples(sim).first(), samples(sim).last()) {
+        (Some(a), Some(b)) if (a.t..=b.t).contains(&now) => None,
+        _ => Some(now),
+    }
+}
+
+/// A time the plots include: the cursor's when outside the samples, else the
+/// first sample's (which changes nothing).
+fn x_included(sim: &WalkerSim) -> f64 {
+    cursor_outside(sim)
+        .or_else(|| samples(sim).first().map(|p| p.t))
+        .unwrap_or(0.0)
+}
+
+/// A plot of one stride's curves, from `cache` while they are unchanged;
+/// `key` hashes the curves. The cursor at the walker's clock goes on top.
+fn stride_plot_ui(
+    ui: &mut Ui,
+    cache: &mut PlotCache,
+    key: u64,
+    sim: &WalkerSim,
+    plot: impl FnOnce(&mut Ui, Option<f64>) -> PlotResponse<()>,
+) {
+    let outside = cursor_outside(sim);
+    let key = key_of(|h| {
+        std::hash::Hash::hash(&key, h);
+        hash_f64s(h, outside);
+    });
+    let now = sim.clock();
+    match cache.show_ui(ui, key, |ui, whole| plot(ui, whole.then_some(now))) {
+        Drawn::Whole => {}
+        Drawn::Still(t) => paint_cursor(ui, &t, now),
+    }
+}
+
+/// The cursor as egui_plot's dashed `VLine` draws it, over the plot area.
+fn paint_cursor(ui: &Ui, t: &PlotTransform, now: f64) {
+    let b = t.bounds();
+    let ends = [
+        t.position_from_point(&PlotPoint::new(now, b.min()[1])),
+        t.position_from_point(&PlotPoint::new(now, b.max()[1])),
+    ];
+    let golden = std::f32::consts::GOLDEN_RATIO - 1.0;
+    let painter = ui.painter().with_clip_rect(*t.frame());
+    painter.extend(egui::Shape::dashed_line(
+        &ends,
+        Stroke::new(1.0, CURSOR),
+        DASH,
+        DASH * golden,
+    ));
+}
+
+/// The cursor as a plot item (when the plot is drawn whole).
+fn cursor_line(now: f64) -> VLine {
+    VLine::new("", now)
+        .color(CURSOR)
+        .style(LineStyle::dashed_loose())
+}
+
+/// A one-line small label, cut with "…" if the column is narrow.
+fn fact_ui(ui: &mut Ui, text: String, hover: &str) {
+    ui.add(egui::Label::new(RichText::new(text).small()).truncate())
+        .on_hover_text(hover);
+}
+
+/// V, T and E over the current stride, with the stride's work and
+/// `energy_max` and the policy's `pf_budget` underneath, one line each.
+pub fn energy_plot_ui(
+    ui: &mut Ui,
+    cache: &mut PlotCache,
+    sim: &WalkerSim,
+    pf_budget: Budget,
+    height: f32,
+) {
+    // V ≈ m_h g L dwarfs T, so V and E are drawn relative to the stride's start E₀.
+    let e0 = samples(sim)
+        .first()
+        .map_or(0.0, |p| p.potential + p.kinetic);
+    let (key, _) = key_row_ui(
+        ui,
+        |ui| {
+            ui.label("energy (J)").on_hover_text(help::ENERGY);
+        },
+        &[
+            KeyEntry::new(Mark::Line, RED, "V − E₀"),
+            KeyEntry::new(Mark::Line, BLUE, "T"),
+            KeyEntry::new(Mark::Line, GREEN, "E − E₀"),
+        ],
+    );
+    let facts = 3.0 * (ui.text_style_height(&TextStyle::Small) + ui.spacing().item_spacing.y);
+    let height = height - key - facts;
+    let curves = key_of(|h| {
+        hash_f64s(h, [height.into()]);
+        hash_f64s(
+            h,
+            samples(sim)
+                .iter()
+                .flat_map(|p| [p.t, p.potential, p.kinetic]),
+        );
+    });
+    stride_plot_ui(ui, cache, curves, sim, |ui, cursor| {
+        let v = series(sim, |p| p.potential - e0);
+        let t = series(sim, |p| p.kinetic);
+        let e = series(sim, |p| p.potential + p.kinetic - e0);
+        small_plot("energy", height)
+            .x_axis_label("t (s)")
+            .include_x(x_included(sim))
+            .show(ui, move |plot| {
+                plot.line(Line::new("V − E₀", PlotPoints::from(v)).color(RED));
+                plot.line(Line::new("T", PlotPoints::from(t)).color(BLUE));
+                plot.line(
+                    Line::new("E − E₀", PlotPoints::from(e))
+                        .color(GREEN)
+                        .width(2.0),
+                );
+                if let Some(now) = cursor {
+                    plot.vline(cursor_line(now));
+                }
+            })
+    });
+    energy_facts_ui(ui, sim, e0, pf_budget);
+}
+
+/// The energy plot's three lines of figures.
+fn energy_facts_ui(ui: &mut Ui, sim: &WalkerSim, e0: f64, pf_budget: Budget) {
+    let (work, e_max) = sim
+        .stride()
+        .map_or((None, None), |s| (Some(s.work), Some(s.energy_max)));
+    let fmt = |x: Option<f64>| x.map_or("–".to_owned(), |v| format!("{v:.4}"));
+    fact_ui(
+        ui,
+        format!("E₀ {e0:.4} J at the stride's start, work {} J", fmt(work)),
+        "E₀: the total energy V + T at the start of this stride. Work: the actuator work ∫τ·dq/dt dt \
+         over this stride (eq. 18); on flat ground it replaces what the heel-strike impact \
+         dissipates.",
+    );
+    fact_ui(
+        ui,
+        format!(
+            "energy_max {} J: the highest E = V + T this stride",
+            fmt(e_max)
+        ),
+        "energy_max: the largest total energy E = V + T during this stride, the \
+         energy bound of Table 1 (Section 5.3).",
+    );
+    fact_ui(
+        ui,
+        format!(
+            "pf_budget {}: the most work ψ can do, max ψ − min ψ",
+            match pf_budget {
+                Budget::None => "–".to_owned(),
+                Budget::Scanning(f) => format!("(computing, {:.0} %)", 100.0 * f),
+                Budget::Done(b) => format!("{b:.4} J"),
+            }
+        ),
+        "pf_budget: max ψ − min ψ over the RBF supports, the most work the potential \
+         field can ever do along any path: the energy bound a PF promises (Section 2.2). \
+         None for the unconstrained form, which promises no bound.",
+    );
+}
+
+/// τ_θ and τ_φ over the current stride.
+pub fn torque_plot_ui(ui: &mut Ui, cache: &mut PlotCache, sim: &WalkerSim, height: f32) {
+    let (key, _) = key_row_ui(
+        ui,
+        |ui| {
+            ui.label("torques (N·m)").on_hover_text(help::TORQUE);
+        },
+        &[
+            KeyEntry::new(Mark::Line, RED, "τ_θ (ankle)"),
+            KeyEntry::new(Mark::Line, BLUE, "τ_φ (hip)"),
+        ],
+    );
+    let height = height - key;
+    let curves = key_of(|h| {
+        hash_f64s(h, [height.into()]);
+        hash_f64s(
+            h,
+            samples(sim)
+                .iter()
+                .flat_map(|p| [p.t, p.torque[0], p.torque[1]]),
+        );
+    });
+    stride_plot_ui(ui, cache, curves, sim, |ui, cursor| {
+        let ankle = series(sim, |p| p.torque[0]);
+        let hip = series(sim, |p| p.torque[1]);
+        small_plot("torque", height)
+            .x_axis_label("t (s)")
+            .include_x(x_included(sim))
+            .include_y(0.0)
+            .show(ui, move |plot| {
+                plot.line(Line::new("τ_θ (ankle)", PlotPoints::from(ankle)).color(RED));
+                plot.line(Line::new("τ_φ (hip)", PlotPoints::from(hip)).color(BLUE));
+                if let Some(now) = cursor {
+                    plot.vline(cursor_line(now));
+                }
+            })
+    });
+}
