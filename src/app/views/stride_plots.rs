@@ -90,6 +90,14 @@ fn cursor_line(now: f64) -> VLine {
         .style(LineStyle::dashed_loose())
 }
 
+/// A plot's title (with its tooltip) and key above it; the key's extra height.
+fn title_key_ui(ui: &mut Ui, (title, tip): (&str, &str), key: &[KeyEntry]) -> f32 {
+    let title = |ui: &mut Ui| {
+        ui.label(title).on_hover_text(tip);
+    };
+    key_row_ui(ui, title, key).0
+}
+
 /// A one-line small label, cut with "…" if the column is narrow.
 fn fact_ui(ui: &mut Ui, text: String, hover: &str) {
     ui.add(egui::Label::new(RichText::new(text).small()).truncate())
@@ -109,11 +117,9 @@ pub fn energy_plot_ui(
     let e0 = samples(sim)
         .first()
         .map_or(0.0, |p| p.potential + p.kinetic);
-    let (key, _) = key_row_ui(
+    let key = title_key_ui(
         ui,
-        |ui| {
-            ui.label("energy (J)").on_hover_text(help::ENERGY);
-        },
+        ("energy (J)", help::ENERGY),
         &[
             KeyEntry::new(Mark::Line, RED, "V − E₀"),
             KeyEntry::new(Mark::Line, BLUE, "T"),
@@ -194,11 +200,9 @@ fn energy_facts_ui(ui: &mut Ui, sim: &WalkerSim, e0: f64, pf_budget: Budget) {
 
 /// τ_θ and τ_φ over the current stride.
 pub fn torque_plot_ui(ui: &mut Ui, cache: &mut PlotCache, sim: &WalkerSim, height: f32) {
-    let (key, _) = key_row_ui(
+    let key = title_key_ui(
         ui,
-        |ui| {
-            ui.label("torques (N·m)").on_hover_text(help::TORQUE);
-        },
+        ("torques (N·m)", help::TORQUE),
         &[
             KeyEntry::new(Mark::Line, RED, "τ_θ (ankle)"),
             KeyEntry::new(Mark::Line, BLUE, "τ_φ (hip)"),
