@@ -44,8 +44,9 @@ async function command(page, json) {
   return page.evaluate((j) => window.wasmBindings.lcl_command(j), JSON.stringify(json));
 }
 
-// Polls lcl_status() until `done(s)`; returns the last status (check `ok`).
-async function waitStatus(page, what, limitMs, done) {
+// Polls lcl_status() until `done(s)`, every `pollMs(s, t)` ms (100 unless
+// given; `t` is Date.now() of that status); returns the last status (check `ok`).
+async function waitStatus(page, what, limitMs, done, pollMs = () => 100) {
   const t0 = Date.now();
   let s = await status(page);
   while (!done(s)) {
@@ -53,7 +54,7 @@ async function waitStatus(page, what, limitMs, done) {
       check(false, what, `not within ${limitMs} ms; status ${JSON.stringify(s)}`);
       return { ok: false, s };
     }
-    await page.waitForTimeout(100);
+    await page.waitForTimeout(pollMs(s, Date.now()));
     s = await status(page);
   }
   return { ok: true, s, ms: Date.now() - t0 };
@@ -116,24 +117,15 @@ async function shot(browser, page, name, rect) {
 /// target is far and every 100 ms near it (the same window, read within a
 /// frame or two, with a fifth of the calls).
 async function waitFrames(page, what, target, limitMs) {
-  const t0 = Date.now();
-  let s = await status(page);
-  let last = { frames: s.frames, t: t0 };
+  let last = null;
   let perMs = null;
-  while (s.frames < target) {
-    if (Date.now() - t0 > limitMs) {
-      check(false, what, `not within ${limitMs} ms; status ${JSON.stringify(s)}`);
-      return { ok: false, s };
-    }
+  const pollMs = (s, t) => {
+    if (last && s.frames > last.frames) perMs = (s.frames - last.frames) / (t - last.t);
+    last = { frames: s.frames, t };
     const left = target - s.frames;
-    const wait = perMs ? Math.min(1000, Math.max(100, 0.8 * left / perMs - 100)) : 100;
-    await page.waitForTimeout(wait);
-    s = await status(page);
-    const now = Date.now();
-    if (s.frames > last.frames) perMs = (s.frames - last.frames) / (now - last.t);
-    last = { frames: s.frames, t: now };
-  }
-  return { ok: true, s, ms: Date.now() - t0 };
+    return perMs ? Math.min(1000, Math.max(100, 0.8 * left / perMs - 100)) : 100;
+  };
+  return waitStatus(page, what, limitMs, (s) => s.frames >= target, pollMs);
 }
 
 /// Waits until the last 120 frames (the status' window) were all drawn while

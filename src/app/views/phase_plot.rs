@@ -2,10 +2,10 @@
 //! strides and, with a policy, its vector field τ(q), ψ contours (PF form)
 //! and optionally the RBF centres with their supports.
 
+use std::hash::Hash as _;
+
 use egui::{Color32, Ui};
 use egui_plot::{Line, MarkerShape, PlotImage, PlotPoint, PlotPoints, Points};
-
-use std::hash::Hash as _;
 
 use super::heat_image::{HEAT, HeatImage};
 use super::help;
