@@ -142,28 +142,56 @@ async function learningWindow(page, what) {
 /// over one, egui_plot draws it whole. With the walker paused, both must give
 /// the same pixels. Over the y axis' tick labels a plot is drawn whole but
 /// shows no crosshair.
-async function cachedPlotsCheck(page) {
+async function cachedPlotsCheck(page, what = '') {
   await clickLayout(page, 'play_button');
   const paused = await waitStatus(page, 'the play button pauses the walker', 5000, (x) => !x.playing);
   if (!paused.ok) return;
-  const { energy_plot: energy, walker } = paused.s.layout;
+  await comparePlotDrawings(page, what);
+  await clickLayout(page, 'play_button');
+  await waitStatus(page, 'the play button resumes the walker', 5000, (x) => x.playing);
+}
+
+/// The first time a plot is shown egui_plot sizes its axes without knowing
+/// its tick labels; the cache must not keep that drawing. On a phone the
+/// energy plot first appears when its tab is chosen, with the walker paused.
+async function firstDrawingCheck(browser, base, errors) {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 } });
+  const page = await context.newPage();
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(base + '?mode=lab');
+  await page.waitForFunction(() => window.wasmBindings && JSON.parse(window.wasmBindings.lcl_status()).ready === true);
+  await clickLayout(page, 'play_button');
+  const paused = await waitStatus(page, 'the phone\'s walker pauses', 5000, (x) => !x.playing);
+  if (paused.ok && await clickLayout(page, 'tab_energy_plot')) {
+    await waitStatus(page, 'the energy tab is shown', 5000, (x) => Array.isArray(x.layout.energy_plot));
+    await page.mouse.move(5, 5);
+    await page.waitForTimeout(800);
+    await comparePlotDrawings(page, ', shown first on a phone');
+  }
+  await context.close();
+}
+
+/// Screenshots the energy plot repainted from the cache (pointer away) and
+/// drawn whole (pointer over its y axis); the two must be the same pixels.
+async function comparePlotDrawings(page, what) {
+  const s = await status(page);
+  const { energy_plot: energy, walker } = s.layout;
   if (!check(Array.isArray(energy) && Array.isArray(walker), 'layout has the energy plot and the walker',
-    JSON.stringify(Object.keys(paused.s.layout)))) return;
+    JSON.stringify(Object.keys(s.layout)))) return;
   const clip = { x: energy[0], y: energy[1], width: energy[2], height: energy[3] };
+  await page.mouse.move(walker[0] + 10, walker[1] + 10);
+  await page.waitForTimeout(400);
+  const cached = await page.screenshot({ clip });
   await page.mouse.move(energy[0] + 12, energy[1] + 0.45 * energy[3]);
   await page.waitForTimeout(400);
   const whole = await page.screenshot({ clip });
   await page.mouse.move(walker[0] + 10, walker[1] + 10);
-  await page.waitForTimeout(400);
-  const cached = await page.screenshot({ clip });
-  check(whole.equals(cached), 'a cached plot repaints the pixels egui_plot draws',
+  check(whole.equals(cached), `a cached plot repaints the pixels egui_plot draws${what}`,
     `${whole.length} and ${cached.length} bytes of PNG`);
   if (!whole.equals(cached)) {
-    fs.writeFileSync(path.join(outDir, 'plot-whole.png'), whole);
-    fs.writeFileSync(path.join(outDir, 'plot-cached.png'), cached);
+    fs.writeFileSync(path.join(outDir, `plot-whole${what ? '-first' : ''}.png`), whole);
+    fs.writeFileSync(path.join(outDir, `plot-cached${what ? '-first' : ''}.png`), cached);
   }
-  await clickLayout(page, 'play_button');
-  await waitStatus(page, 'the play button resumes the walker', 5000, (x) => x.playing);
 }
 
 async function newPage(browser, url, errors) {
@@ -203,6 +231,7 @@ async function main() {
   check(s.walker.steps > 0 || s.walker.time > 0, 'the walker moves', JSON.stringify(s.walker));
   await shot(browser, page, 'page-passive');
   await cachedPlotsCheck(page);
+  await firstDrawingCheck(browser, base, errors);
 
   // Learn: click the button where the app drew it. Without a policy it fits first.
   await clickLayout(page, 'learn_button');

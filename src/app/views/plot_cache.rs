@@ -22,6 +22,10 @@ pub struct PlotCache {
     rect: Option<Rect>,
     shapes: Vec<ClippedShape>,
     transform: Option<PlotTransform>,
+    /// True once two drawings in a row had the same key and plot frame:
+    /// egui_plot sizes its axes by the tick labels of the drawing before, so
+    /// only then is the drawing settled enough to repaint.
+    settled: bool,
     /// A galley laid out every frame: egui hands out the same one until it
     /// drops its laid-out text (a new font atlas), which makes the cached
     /// text shapes stale.
@@ -87,7 +91,8 @@ impl PlotCache {
             self.rect = Some(ui.scope(|ui| show(ui, true)).response.rect);
             return Drawn::Whole;
         }
-        if let (Some(k), Some(rect), Some(t)) = (self.key, self.rect, self.transform)
+        if let (true, Some(k), Some(rect), Some(t)) =
+            (self.settled, self.key, self.rect, self.transform)
             && k == key
         {
             ui.allocate_rect(rect, Sense::hover());
@@ -112,6 +117,8 @@ impl PlotCache {
                 self.shapes.extend(list.all_entries().skip(start).cloned());
             }
         });
+        let frame = *shown.inner.transform.frame();
+        self.settled = self.key == Some(key) && self.transform.is_some_and(|t| *t.frame() == frame);
         self.key = Some(key);
         self.rect = Some(shown.response.rect);
         self.transform = Some(shown.inner.transform);
