@@ -8,6 +8,8 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # shellcheck source=scripts/lib/ensure_tools.sh
 source scripts/lib/ensure_tools.sh
+# shellcheck source=scripts/lib/serve_dir.sh
+source scripts/lib/serve_dir.sh
 ensure_web_tools
 ensure_chromium
 
@@ -21,16 +23,8 @@ if ! trunk build --release --dist "$out/dist"; then
     trunk build --release --dist "$out/dist"
 fi
 
-port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-python3 -m http.server --directory "$out/dist" --bind 127.0.0.1 "$port" >"$out/server.log" 2>&1 &
-server=$!
-trap 'kill "$server" 2>/dev/null || true' EXIT
-for _ in $(seq 1 50); do
-    if python3 -c "import urllib.request; urllib.request.urlopen('http://127.0.0.1:$port/')" 2>/dev/null; then
-        break
-    fi
-    sleep 0.1
-done
+lcl_serve_dir "$out/dist" "$out/server.log"
+port=$LCL_PORT
 
 gz=$(gzip -9 -c "$out"/dist/*_bg.wasm | wc -c)
 raw=$(cat "$out"/dist/*_bg.wasm | wc -c)

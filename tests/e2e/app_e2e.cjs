@@ -18,6 +18,7 @@
 const fs = require('fs');
 const path = require('path');
 const { chromium } = require(path.join(__dirname, '..', '..', 'node_modules', 'playwright-core'));
+const lib = require('./lib.cjs');
 
 const [base, outDir] = process.argv.slice(2);
 if (!base || !outDir) {
@@ -44,20 +45,9 @@ async function command(page, json) {
   return page.evaluate((j) => window.wasmBindings.lcl_command(j), JSON.stringify(json));
 }
 
-// Polls lcl_status() until `done(s)`, every `pollMs(s, t)` ms (100 unless
-// given; `t` is Date.now() of that status); returns the last status (check `ok`).
-async function waitStatus(page, what, limitMs, done, pollMs = () => 100) {
-  const t0 = Date.now();
-  let s = await status(page);
-  while (!done(s)) {
-    if (Date.now() - t0 > limitMs) {
-      check(false, what, `not within ${limitMs} ms; status ${JSON.stringify(s)}`);
-      return { ok: false, s };
-    }
-    await page.waitForTimeout(pollMs(s, Date.now()));
-    s = await status(page);
-  }
-  return { ok: true, s, ms: Date.now() - t0 };
+// Polls lcl_status() until `done(s)`; returns the last status (check `ok`).
+async function waitStatus(page, what, limitMs, done) {
+  return lib.waitStatus(page, check, what, limitMs, done);
 }
 
 function center(rect) {
@@ -112,20 +102,10 @@ async function shot(browser, page, name, rect) {
   return st;
 }
 
-/// Waits until frame `target` is drawn (at most `limitMs`). Each status call
-/// is a task on the page's main thread, so it polls once a second while the
-/// target is far and every 100 ms near it (the same window, read within a
-/// frame or two, with a fifth of the calls).
+/// Waits until frame `target` is drawn (at most `limitMs`), polling seldom
+/// while it is far (lib.cjs).
 async function waitFrames(page, what, target, limitMs) {
-  let last = null;
-  let perMs = null;
-  const pollMs = (s, t) => {
-    if (last && s.frames > last.frames) perMs = (s.frames - last.frames) / (t - last.t);
-    last = { frames: s.frames, t };
-    const left = target - s.frames;
-    return perMs ? Math.min(1000, Math.max(100, 0.8 * left / perMs - 100)) : 100;
-  };
-  return waitStatus(page, what, limitMs, (s) => s.frames >= target, pollMs);
+  return lib.waitFrames(page, check, what, target, limitMs);
 }
 
 /// Waits until the last 120 frames (the status' window) were all drawn while

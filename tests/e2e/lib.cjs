@@ -40,8 +40,9 @@ async function command(page, json) {
   return page.evaluate((j) => window.wasmBindings.lcl_command(j), JSON.stringify(json));
 }
 
-// Polls lcl_status() until `done(s)`; returns { ok, s, ms }.
-async function waitStatus(page, check, what, limitMs, done) {
+// Polls lcl_status() until `done(s)`, every `pollMs(s, t)` ms (100 unless
+// given; `t` is Date.now() of that status); returns { ok, s, ms }.
+async function waitStatus(page, check, what, limitMs, done, pollMs = () => 100) {
   const t0 = Date.now();
   let s = await status(page);
   while (!done(s)) {
@@ -49,10 +50,26 @@ async function waitStatus(page, check, what, limitMs, done) {
       check(false, what, `not within ${limitMs} ms; status ${JSON.stringify(s).slice(0, 600)}`);
       return { ok: false, s };
     }
-    await page.waitForTimeout(100);
+    await page.waitForTimeout(pollMs(s, Date.now()));
     s = await status(page);
   }
   return { ok: true, s, ms: Date.now() - t0 };
+}
+
+/// Waits until frame `target` is drawn (at most `limitMs`). Each status call
+/// is a task on the page's main thread, so it polls once a second while the
+/// target is far and every 100 ms near it (the same window, read within a
+/// frame or two, with a fifth of the calls).
+async function waitFrames(page, check, what, target, limitMs) {
+  let last = null;
+  let perMs = null;
+  const pollMs = (s, t) => {
+    if (last && s.frames > last.frames) perMs = (s.frames - last.frames) / (t - last.t);
+    last = { frames: s.frames, t };
+    const left = target - s.frames;
+    return perMs ? Math.min(1000, Math.max(100, 0.8 * left / perMs - 100)) : 100;
+  };
+  return waitStatus(page, check, what, limitMs, (s) => s.frames >= target, pollMs);
 }
 
 function center(rect) {
@@ -169,6 +186,6 @@ function writeFigures(outDir, name, figures) {
 }
 
 module.exports = {
-  SCREENS, makeChecker, launch, status, command, waitStatus, clickLayout, clickData, shot,
+  SCREENS, makeChecker, launch, status, command, waitStatus, waitFrames, clickLayout, clickData, shot,
   newPage, layoutProblems, writeFigures, pixelStats,
 };

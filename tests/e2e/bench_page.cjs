@@ -1,0 +1,109 @@
+// Benchmark of the page's own work per frame (`work_ms_p95`) while a web
+// worker learns, read as app_e2e reads it, but on a fresh browser each run
+// (nothing cached, as on a first visit) and over several windows:
+//
+//   node tests/e2e/bench_page.cjs BASE_URL [--runs N] [--windows W] [--cpu-slowdown R] [--query Q]
+//
+// Each run opens the lab default learning (1400 × 1000, `batch=1000`), waits
+// for iteration 5, then reads W consecutive 120-frame windows of
+// lcl_status(). `--cpu-slowdown` has Chromium slow the page's CPU by R
+// (DevTools' CPU throttling), a stand-in for a slower machine. Prints one line
+// a run and, last, a JSON summary line.
+'use strict';
+
+const lib = require('./lib.cjs');
+
+const USAGE = 'usage: node tests/e2e/bench_page.cjs BASE_URL [--runs N] [--windows W] [--cpu-slowdown R] [--query Q]';
+const DEFAULT_QUERY = '?mode=lab&autostart=learn&batch=1000&iterations=500';
+
+/// The options, or a message saying what is wrong with them.
+function parseArgs(argv) {
+  const opts = { base: null, runs: 5, windows: 3, slowdown: 1, query: DEFAULT_QUERY };
+  const numeric = { '--runs': ['runs', 1, 100], '--windows': ['windows', 1, 20], '--cpu-slowdown': ['slowdown', 1, 20] };
+  for (let i = 0; i < argv.length; i++) {
+    const a = argv[i];
+    if (numeric[a]) {
+      const [key, lo, hi] = numeric[a];
+      const v = Number(argv[++i]);
+      if (!Number.isFinite(v) || v < lo || v > hi || (key !== 'slowdown' && !Number.isInteger(v))) {
+        return { error: `${a} takes ${key === 'slowdown' ? 'a number' : 'a whole number'} from ${lo} to ${hi}, not ${argv[i]}` };
+      }
+      opts[key] = v;
+    } else if (a === '--query') {
+      opts.query = argv[++i] || '';
+    } else if (!a.startsWith('--') && opts.base === null) {
+      opts.base = a;
+    } else {
+      return { error: `unknown argument ${a}` };
+    }
+  }
+  return opts.base ? opts : { error: 'BASE_URL is missing' };
+}
+
+/// One fresh browser: the p95 of each window, or null if a window was not all learning.
+async function oneRun(opts, check) {
+  const browser = await lib.launch();
+  try {
+    const context = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
+    const page = await context.newPage();
+    if (opts.slowdown > 1) {
+      const cdp = await context.newCDPSession(page);
+      await cdp.send('Emulation.setCPUThrottlingRate', { rate: opts.slowdown });
+    }
+    await page.goto(opts.base + opts.query);
+    await page.waitForFunction(() => window.wasmBindings && JSON.parse(window.wasmBindings.lcl_status()).ready === true,
+      null, { timeout: 60000 });
+    let w = await lib.waitStatus(page, check, 'iteration 5', 120000, (s) => s.iteration >= 5);
+    const p95s = [];
+    for (let i = 0; w.ok && i < opts.windows; i++) {
+      w = await lib.waitFrames(page, check, `window ${i + 1}`, w.s.frames + 120, 120000);
+      const learning = w.ok && w.s.learning && w.s.workers >= 1 && w.s.workers_note === null;
+      if (!check(learning, `window ${i + 1} all learning in a worker`, JSON.stringify(w.s).slice(0, 200))) break;
+      p95s.push(w.s.work_ms_p95);
+    }
+    return p95s.length === opts.windows ? p95s : null;
+  } finally {
+    await browser.close();
+  }
+}
+
+function summary(values) {
+  const v = [...values].sort((a, b) => a - b);
+  const round = (x) => Math.round(x * 100) / 100;
+  return {
+    n: v.length,
+    median: v.length ? round(v[Math.floor(v.length / 2)]) : null,
+    max: v.length ? round(v[v.length - 1]) : null,
+    over_4_ms: v.filter((x) => x > 4).length,
+  };
+}
+
+async function main() {
+  const opts = parseArgs(process.argv.slice(2));
+  if (opts.error) {
+    console.error(`${opts.error}\n${USAGE}`);
+    process.exit(2);
+  }
+  const checker = lib.makeChecker();
+  const quiet = (ok, what, detail) => (ok ? true : checker.check(ok, what, detail));
+  const first = [], later = [];
+  for (let r = 0; r < opts.runs; r++) {
+    const p95s = await oneRun(opts, quiet);
+    if (!p95s) continue;
+    console.log(`run ${r + 1}: work_ms_p95 ${p95s.map((x) => x.toFixed(1)).join(' ')}`);
+    first.push(p95s[0]);
+    later.push(...p95s.slice(1));
+  }
+  console.log(JSON.stringify({
+    cpu_slowdown: opts.slowdown,
+    runs_read: first.length,
+    first_window_work_ms_p95: summary(first),
+    later_windows_work_ms_p95: summary(later),
+  }));
+  process.exit(checker.failures === 0 && first.length === opts.runs ? 0 : 1);
+}
+
+main().catch((e) => {
+  console.error(`bench_page: ${e.message || e}`);
+  process.exit(1);
+});
