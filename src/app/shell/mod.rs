@@ -279,9 +279,7 @@ impl eframe::App for App {
         let asked = self.draw_ui(ui);
         self.apply(asked);
         self.lab.res.frames.work_done(frame_start, now_ms());
-        let mut now = report::status(&self.lab);
-        now.plot_bounds = status::take_bounds();
-        status::publish(now);
+        status::publish(report::status(&self.lab));
         self.schedule(&ctx);
     }
 

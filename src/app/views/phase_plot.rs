@@ -19,6 +19,8 @@ use crate::app::web::status::record_rect;
 
 const REFERENCE: Color32 = Color32::from_gray(140);
 const WALKER: Color32 = Color32::from_rgb(120, 180, 255);
+/// The walker's strides' line width, px, drawn by egui_plot or by [`paint_trail`].
+const TRAIL_WIDTH: f32 = 1.5;
 const FIELD: Color32 = Color32::from_rgb(120, 200, 120);
 const CONTOUR: Color32 = Color32::from_rgb(200, 150, 255);
 const BASIS: Color32 = Color32::from_rgba_premultiplied(90, 70, 30, 90);
@@ -175,7 +177,11 @@ fn phase_body_ui(
                     );
                 }
                 for (i, s) in trail.into_iter().enumerate() {
-                    plot.line(Line::new("walker", PlotPoints::from(s)).color(stride_color(i, n)));
+                    plot.line(
+                        Line::new("walker", PlotPoints::from(s))
+                            .color(stride_color(i, n))
+                            .width(TRAIL_WIDTH),
+                    );
                 }
             })
     };
@@ -203,7 +209,7 @@ fn trail_box(strides: &[&[[f64; 2]]]) -> Option<([f64; 2], [f64; 2])> {
     }))
 }
 
-/// The strides as egui_plot's lines draw them (1.5 px, newest on top).
+/// The strides as egui_plot's lines draw them ([`TRAIL_WIDTH`], newest on top).
 fn paint_trail(ui: &Ui, t: &egui_plot::PlotTransform, strides: &[&[[f64; 2]]]) {
     let painter = ui.painter().with_clip_rect(*t.frame());
     for (i, s) in strides.iter().enumerate() {
@@ -211,7 +217,7 @@ fn paint_trail(ui: &Ui, t: &egui_plot::PlotTransform, strides: &[&[[f64; 2]]]) {
             .map(|p| t.position_from_point(&PlotPoint::new(p[0], p[1])))
             .collect();
         if points.len() > 1 {
-            let stroke = egui::Stroke::new(1.5, stride_color(i, strides.len()));
+            let stroke = egui::Stroke::new(TRAIL_WIDTH, stride_color(i, strides.len()));
             painter.add(egui::Shape::line(points, stroke));
         }
     }

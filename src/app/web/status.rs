@@ -4,11 +4,10 @@
 //! cell; the exported function reads it. wasm32 is single-threaded, so the
 //! cell is the one place both sides share. The panels record where they drew
 //! (only what is on screen) for browser tests, which click by these positions.
-//! Names and times are kept as `&'static str`s and turned into the status'
+//! Names, times and plot bounds are kept under `&'static str` names and turned into the status'
 //! maps only when `lcl_status()` is called, so a frame allocates nothing for them.
 
 use std::cell::RefCell;
-use std::collections::BTreeMap;
 
 use crate::app::state::Status;
 
@@ -44,6 +43,7 @@ impl std::fmt::Display for RectName {
 struct Recorded {
     layout: Vec<(RectName, [f32; 4])>,
     times: Vec<(&'static str, f64)>,
+    bounds: Vec<(&'static str, [f64; 4])>,
 }
 
 thread_local! {
@@ -51,7 +51,6 @@ thread_local! {
     static STATUS: RefCell<(Status, Recorded)> = RefCell::new(Default::default());
     /// This frame's records so far.
     static RECORDING: RefCell<Recorded> = RefCell::new(Recorded::default());
-    static BOUNDS: RefCell<BTreeMap<String, [f64; 4]>> = const { RefCell::new(BTreeMap::new()) };
 }
 
 /// Records how long drawing the region `name` took this frame, ms.
@@ -63,18 +62,9 @@ pub fn record_time(name: &'static str, ms: f64) {
 /// (`NAME_area` in the layout), so tests can click a data point.
 pub fn record_plot(name: &'static str, transform: &egui_plot::PlotTransform) {
     let b = transform.bounds();
-    BOUNDS.with(|m| {
-        m.borrow_mut().insert(
-            name.to_owned(),
-            [b.min()[0], b.max()[0], b.min()[1], b.max()[1]],
-        );
-    });
+    let entry = (name, [b.min()[0], b.max()[0], b.min()[1], b.max()[1]]);
+    RECORDING.with(|r| r.borrow_mut().bounds.push(entry));
     record_rect(RectName::Joined(name, "_area"), *transform.frame());
-}
-
-/// Takes this frame's recorded plot bounds.
-pub fn take_bounds() -> BTreeMap<String, [f64; 4]> {
-    BOUNDS.with(|m| std::mem::take(&mut *m.borrow_mut()))
 }
 
 /// Records where `name` was drawn this frame (for `layout`): the part of
@@ -108,8 +98,8 @@ pub fn record_section<R>(name: &'static str, shown: &egui::CollapsingResponse<R>
     }
 }
 
-/// Replaces the published status, with this frame's rectangles and region
-/// times; the next frame records into the old ones' storage.
+/// Replaces the published status, with this frame's rectangles, region
+/// times and plot bounds; the next frame records into the old ones' storage.
 pub fn publish(status: Status) {
     STATUS.with(|s| {
         let mut published = s.borrow_mut();
@@ -119,6 +109,7 @@ pub fn publish(status: Status) {
             std::mem::swap(&mut published.1, &mut recording);
             recording.layout.clear();
             recording.times.clear();
+            recording.bounds.clear();
         });
     });
 }
@@ -133,6 +124,9 @@ pub fn to_json() -> String {
             .collect();
         status.work_parts_ms = (recorded.times.iter())
             .map(|(name, ms)| ((*name).to_owned(), *ms))
+            .collect();
+        status.plot_bounds = (recorded.bounds.iter())
+            .map(|(name, b)| ((*name).to_owned(), *b))
             .collect();
         serde_json::to_string(status).unwrap_or_else(|_| {
             r#"{"ready":false,"error":"status serialization failed"}"#.to_owned()
