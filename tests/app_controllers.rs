@@ -6,6 +6,7 @@
 
 use limit_cycle_lab::app::jobs::{ControlRef, Cycle};
 use limit_cycle_lab::app::lab::Lab;
+use limit_cycle_lab::app::lessons::Plot;
 use limit_cycle_lab::app::startup;
 use limit_cycle_lab::app::state::{Action, Measured, Resources, command};
 use limit_cycle_lab::gait::passive_gait;
@@ -60,7 +61,7 @@ fn virtual_gravity_walks_flat_ground_as_the_passive_walker_walks_its_slope() {
 #[test]
 fn the_pictures_show_the_cycle_of_virtual_gravity() {
     let mut lab = lab();
-    lab.res.cycle_shown = true;
+    lab.apply(Action::PlotsShown(vec![Plot::Portrait]));
     lab.apply(Action::VirtualGravity);
     for _ in 0..200 {
         lab.frame(1.0 / 60.0);

@@ -33,48 +33,14 @@ impl Lab {
 
     /// Applies `a` after checking its values (an out-of-range value becomes
     /// the error, and nothing changes); returns what only the browser can do.
+    /// One arm per action, no catch-all: a new action that nobody handles
+    /// does not compile.
     pub fn apply(&mut self, a: Action) -> Vec<Effect> {
         if let Err(e) = state::check(&a) {
             self.state.notes.error = Some(e);
             return Vec::new();
         }
-        match a {
-            Action::SetModel { .. }
-            | Action::Preset(_)
-            | Action::TogglePlay
-            | Action::SetSpeed(_)
-            | Action::OneStride
-            | Action::ResetWalker
-            | Action::Push
-            | Action::SetPush(_)
-            | Action::SetPushKind(_)
-            | Action::VirtualGravity
-            | Action::SetVirtualSlope(_) => self.apply_walker(a),
-            Action::ExportPolicy
-            | Action::ExportCurve { .. }
-            | Action::Import(_)
-            | Action::FileOpened { .. }
-            | Action::ExportRunCurve { .. }
-            | Action::ExportRunPolicy(_)
-            | Action::UseRunPolicy(_)
-            | Action::RemoveRun(_)
-            | Action::CopyShareLink => return self.apply_files(a),
-            Action::SetMode(_)
-            | Action::SetLesson(_)
-            | Action::LessonNext
-            | Action::LessonPrev
-            | Action::StartFrom(_)
-            | Action::ScanBasin
-            | Action::SetWalkerView(_)
-            | Action::SetPortraitSwing(_)
-            | Action::ResetAll => self.apply_lessons(a),
-            _ => self.apply_policy(a),
-        }
-        Vec::new()
-    }
-
-    /// The model, the walker and its playback.
-    fn apply_walker(&mut self, a: Action) {
+        let mut effects = Vec::new();
         let (s, res) = (&mut self.state, &self.res);
         match a {
             Action::SetModel { slope, foot_mass } => model::set_model(s, res, slope, foot_mass),
@@ -84,31 +50,17 @@ impl Lab {
             Action::OneStride => s.walker.one_stride(),
             Action::ResetWalker => s.walker.reset(),
             Action::Push => s.walker.push(s.push_kind, s.push),
+            Action::SetPush(v) => s.push = v,
             Action::SetPushKind(kind) => s.push_kind = kind,
             Action::VirtualGravity => resets::go_virtual_gravity(s),
             Action::SetVirtualSlope(v) => resets::set_virtual_slope(s, v),
-            Action::SetPush(v) => s.push = v,
-            _ => {}
-        }
-    }
-
-    /// The controller, learning, analysis and notices.
-    fn apply_policy(&mut self, a: Action) {
-        let (s, res) = (&mut self.state, &self.res);
-        match a {
             Action::SetForm(form) => s.policy.form = form,
-            Action::Fit if s.policy.fit.is_none() => fit::start_fit(s, res),
-            Action::Refit => {
-                s.notes.model_change = None;
-                fit::start_fit(s, res);
-            }
+            Action::Fit => fit::start_fit_unless_running(s, res),
+            Action::Refit => fit::refit(s, res),
             Action::Passive => resets::go_passive(s),
             Action::ResetPolicy => resets::reset_policy(s),
             Action::Learn => learning::start_learning(s, res),
-            Action::LearnHere => {
-                s.notes.model_change = None;
-                learning::start_learning(s, res);
-            }
+            Action::LearnHere => learning::learn_here(s, res),
             Action::Pause => learning::pause(s),
             Action::ToggleLearn => learning::toggle(s, res),
             Action::OneIteration => learning::one_iteration(s, res),
@@ -118,91 +70,89 @@ impl Lab {
             Action::SetSeed(seed) => s.learning.settings.seed = seed,
             Action::DismissModelChange => s.notes.model_change = None,
             Action::DismissNotice => s.notes.notice = None,
+            Action::FileNote(note) => s.notes.file_note = Some(note),
             Action::AnalyseGait => s.gait.analyse(*s.walker.params()),
-            Action::StartBifurcation => {
-                s.gait.bifurcation = Some(crate::app::jobs::Bifurcation::start(*s.walker.params()));
-            }
+            Action::StartBifurcation => s.gait.start_bifurcation(*s.walker.params()),
             Action::MeasureTable => measure_table(s),
             Action::SetLayers(layers) => s.layers = layers,
-            _ => {}
-        }
-    }
-
-    /// Lessons, the lab, and what the lessons' pictures need.
-    fn apply_lessons(&mut self, a: Action) {
-        let (s, res) = (&mut self.state, &self.res);
-        match a {
-            Action::SetMode(mode) => {
-                self.lessons.mode = mode;
-                if mode == Mode::Lessons {
-                    self.apply(Action::SetLesson(self.lessons.index));
-                }
-            }
-            Action::SetLesson(i) => {
-                self.lessons.index = i;
-                self.lessons.progress = Default::default();
-                if self.lessons.mode == Mode::Lessons {
-                    let lesson = self.lessons.lesson();
-                    let setup = lessons::scenario(lesson, &self.state);
-                    self.apply_all(setup);
-                    let extras = lessons::lesson_extras(lesson, &self.state, &self.res);
-                    self.apply_all(extras);
-                }
-            }
-            Action::LessonNext if self.lessons.index + 1 < LESSON_COUNT => {
-                self.apply(Action::SetLesson(self.lessons.index + 1));
-            }
-            Action::LessonPrev if self.lessons.index > 0 => {
-                self.apply(Action::SetLesson(self.lessons.index - 1));
-            }
-            Action::StartFrom(x) => lessons::start_from(s, &mut self.lessons, x),
-            Action::ScanBasin => lessons::scan_basin(s, res),
-            Action::SetWalkerView(v) => s.walker_view = v,
-            Action::SetPortraitSwing(swing) => s.portrait_swing = swing,
-            Action::ResetAll => {
-                self.state = AppState::default();
-                // A fresh lesson, the same one: the tasks done are kept.
-                if self.lessons.mode == Mode::Lessons {
-                    self.apply(Action::SetLesson(self.lessons.index));
-                }
-            }
-            _ => {}
-        }
-    }
-
-    /// Files, downloads and the share link.
-    fn apply_files(&mut self, a: Action) -> Vec<Effect> {
-        let s = &mut self.state;
-        let effect = match a {
-            Action::ExportPolicy => files::export_policy(s),
-            Action::ExportCurve { csv } => files::export_curve(s, csv),
-            Action::Import(purpose) => Some(Effect::PickFile(purpose)),
+            Action::ExportPolicy => effects.extend(files::export_policy(s)),
+            Action::ExportCurve { csv } => effects.extend(files::export_curve(s, csv)),
+            Action::Import(purpose) => effects.push(Effect::PickFile(purpose)),
             Action::FileOpened {
                 purpose,
                 name,
                 bytes,
-            } => {
-                files::file_opened(s, purpose, &name, &bytes);
-                None
+            } => files::file_opened(s, purpose, &name, &bytes),
+            Action::ExportRunCurve { run, csv } => {
+                effects.extend(files::export_run_curve(s, run, csv));
             }
-            Action::ExportRunCurve { run, csv } => files::export_run_curve(s, run, csv),
-            Action::ExportRunPolicy(i) => files::export_run_policy(s, i),
-            Action::UseRunPolicy(i) => {
-                files::use_run_policy(s, i);
-                None
-            }
-            Action::RemoveRun(i) => {
-                s.learning.runs.remove(i);
-                None
-            }
-            Action::CopyShareLink => {
-                let link = self.share_url();
-                self.state.notes.share_link = Some(link.clone());
-                Some(Effect::CopyText(link))
-            }
-            _ => None,
-        };
-        effect.into_iter().collect()
+            Action::ExportRunPolicy(i) => effects.extend(files::export_run_policy(s, i)),
+            Action::UseRunPolicy(i) => files::use_run_policy(s, i),
+            Action::RemoveRun(i) => s.learning.runs.remove(i),
+            Action::CopyShareLink => effects.push(self.copy_share_link()),
+            Action::SetMode(mode) => self.set_mode(mode),
+            Action::SetLesson(i) => self.set_lesson(i),
+            Action::LessonNext => self.lesson_next(),
+            Action::LessonPrev => self.lesson_prev(),
+            Action::StartFrom(x) => lessons::start_from(s, &mut self.lessons, x),
+            Action::ScanBasin => lessons::scan_basin(s, res),
+            Action::SetWalkerView(v) => s.walker_view = v,
+            Action::SetPortraitSwing(swing) => s.portrait_swing = swing,
+            Action::PlotsShown(plots) => self.res.plots_shown = plots,
+            Action::ResetAll => self.reset_all(),
+        }
+        effects
+    }
+
+    /// Lessons or the lab; opening the lessons opens the lesson where the student was.
+    fn set_mode(&mut self, mode: Mode) {
+        self.lessons.mode = mode;
+        if mode == Mode::Lessons {
+            self.apply(Action::SetLesson(self.lessons.index));
+        }
+    }
+
+    /// Opens lesson `i` with its scenario (in lessons mode).
+    fn set_lesson(&mut self, i: usize) {
+        self.lessons.index = i;
+        self.lessons.progress = Default::default();
+        if self.lessons.mode == Mode::Lessons {
+            let lesson = self.lessons.lesson();
+            let setup = lessons::scenario(lesson, &self.state);
+            self.apply_all(setup);
+            let extras = lessons::lesson_extras(lesson, &self.state, &self.res);
+            self.apply_all(extras);
+        }
+    }
+
+    /// The next lesson, if there is one.
+    fn lesson_next(&mut self) {
+        if self.lessons.index + 1 < LESSON_COUNT {
+            self.apply(Action::SetLesson(self.lessons.index + 1));
+        }
+    }
+
+    /// The previous lesson, if there is one.
+    fn lesson_prev(&mut self) {
+        if self.lessons.index > 0 {
+            self.apply(Action::SetLesson(self.lessons.index - 1));
+        }
+    }
+
+    /// Everything back to a fresh page's state; a fresh lesson, the same one
+    /// (the tasks done are kept).
+    fn reset_all(&mut self) {
+        self.state = AppState::default();
+        if self.lessons.mode == Mode::Lessons {
+            self.apply(Action::SetLesson(self.lessons.index));
+        }
+    }
+
+    /// The share link, shown and offered to the clipboard.
+    fn copy_share_link(&mut self) -> Effect {
+        let link = self.share_url();
+        self.state.notes.share_link = Some(link.clone());
+        Effect::CopyText(link)
     }
 
     /// Applies every action of `actions`, in order; returns their effects.
@@ -226,9 +176,20 @@ impl Lab {
         res.frame_ms = [t1 - t0, t2 - t1];
         lessons::scan_frame(s, res);
         s.gait.work();
-        lessons::refresh_cycle(s, &self.lessons, res.cycle_shown, clock);
+        let cycle_shown = (res.plots_shown.iter()).any(|p| p.needs_cycle());
+        lessons::refresh_cycle(s, &self.lessons, cycle_shown, clock);
         lessons::keep_walking(s, &self.lessons);
         lessons::observe(&mut self.lessons, &self.state);
+    }
+
+    /// Notes that a frame started at `now_ms` (the frame statistics).
+    pub fn frame_started(&mut self, now_ms: f64) {
+        self.res.frames.tick(now_ms);
+    }
+
+    /// Notes that the frame that started at `start_ms` ended its work at `end_ms`.
+    pub fn frame_done(&mut self, start_ms: f64, end_ms: f64) {
+        self.res.frames.work_done(start_ms, end_ms);
     }
 
     /// True while something runs that needs the next frame soon.

@@ -21,17 +21,15 @@ pub mod state;
 pub mod update;
 pub mod walker;
 
-#[cfg(target_arch = "wasm32")]
-mod panels;
-#[cfg(target_arch = "wasm32")]
-mod shell;
-#[cfg(target_arch = "wasm32")]
-mod views;
+pub mod panels;
+pub mod record;
+pub mod shell;
+pub mod views;
 #[cfg(target_arch = "wasm32")]
 mod web;
 
 #[cfg(target_arch = "wasm32")]
-pub use shell::App;
+pub use web::App;
 #[cfg(target_arch = "wasm32")]
 pub use web::{
     lcl_command, lcl_status, lcl_worker_completed, lcl_worker_compute, lcl_worker_receive,

@@ -90,7 +90,7 @@ pub fn status(lab: &Lab) -> Status {
         work_ms_max: lab.res.frames.work_max(),
         wasm_memory_bytes: wasm_memory_bytes(),
         work_parts_ms: Default::default(),
-        drawn: lab.res.drawn,
+        drawn: Default::default(),
         notice: s.notes.notice.clone(),
         file_note: s.notes.file_note.clone(),
         model_change: s

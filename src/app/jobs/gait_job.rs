@@ -65,6 +65,11 @@ pub struct GaitJob {
 }
 
 impl GaitJob {
+    /// Starts the bifurcation diagram over the slope on `params`.
+    pub fn start_bifurcation(&mut self, params: SwmParams) {
+        self.bifurcation = Some(Bifurcation::start(params));
+    }
+
     /// Analyses the passive gait on `params` now.
     pub fn analyse(&mut self, params: SwmParams) {
         self.analysis = Some(analyse(params));

@@ -83,6 +83,11 @@ impl Plot {
         }
     }
 
+    /// Whether it draws the period-one cycle or the attractor (kept up to date while shown).
+    pub fn needs_cycle(self) -> bool {
+        matches!(self, Self::Portrait | Self::ReturnMap)
+    }
+
     /// A short tab label.
     pub fn label(self) -> &'static str {
         match self {

@@ -5,10 +5,10 @@ use super::basin::basin_section_ui;
 use super::gait::gait_section_ui;
 use super::table::table_section_ui;
 use crate::app::lab::Lab;
-use crate::app::state::Action;
+use crate::app::record::UiOut;
 
 /// Draws the three sections.
-pub fn analysis_sections_ui(ui: &mut egui::Ui, lab: &Lab, actions: &mut Vec<Action>) {
+pub fn analysis_sections_ui(ui: &mut egui::Ui, lab: &Lab, out: &mut UiOut) {
     let s = &lab.state;
     let scanned = s
         .policy
@@ -17,7 +17,7 @@ pub fn analysis_sections_ui(ui: &mut egui::Ui, lab: &Lab, actions: &mut Vec<Acti
         .and_then(|f| f.scanned())
         .or(s.scan.as_ref().map(|j| j.scanned()));
     let points = scanned.or(lab.res.training.as_ref().map(|t| t.points.as_slice()));
-    basin_section_ui(ui, points.unwrap_or(&[]), s.walker.start(), actions);
-    gait_section_ui(ui, &s.gait, s.walker.params().slope, actions);
-    table_section_ui(ui, &s.table, !s.walker.control().is_passive(), actions);
+    basin_section_ui(ui, points.unwrap_or(&[]), s.walker.start(), out);
+    gait_section_ui(ui, &s.gait, s.walker.params().slope, out);
+    table_section_ui(ui, &s.table, !s.walker.control().is_passive(), out);
 }

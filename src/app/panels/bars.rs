@@ -8,8 +8,8 @@ use super::help;
 use super::reset_all::ResetAllButton;
 use crate::app::lab::Lab;
 use crate::app::lessons::{LESSON_COUNT, LESSONS, Mode};
+use crate::app::record::{RectName, UiOut};
 use crate::app::state::{Action, settings};
-use crate::app::web::status::{RectName, record_rect};
 
 /// What the top bar toggles besides actions: overlays and the controls sheet.
 #[derive(Debug, Default)]
@@ -23,29 +23,23 @@ pub struct TopBar {
 impl TopBar {
     /// Draws the bar; `sheet` is the narrow lab's controls sheet (None when
     /// there is none to toggle).
-    pub fn ui(
-        &mut self,
-        ui: &mut Ui,
-        lab: &Lab,
-        sheet: Option<&mut bool>,
-        actions: &mut Vec<Action>,
-    ) {
+    pub fn ui(&mut self, ui: &mut Ui, lab: &Lab, sheet: Option<&mut bool>, out: &mut UiOut) {
         let narrow = sheet.is_some() || ui.available_width() < 700.0;
         ui.horizontal_centered(|ui| {
             if !narrow {
                 ui.label(RichText::new(crate::app::TITLE).strong().size(17.0));
                 ui.separator();
             }
-            mode_switch_ui(ui, lab.lessons.mode, actions);
+            mode_switch_ui(ui, lab.lessons.mode, out);
             if lab.lessons.mode == Mode::Lessons {
                 ui.separator();
-                lesson_dots_ui(ui, lab, narrow, actions);
+                lesson_dots_ui(ui, lab, narrow, out);
             }
             ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
                 let help = ui
                     .button(RichText::new(" ? ").strong())
                     .on_hover_text("Keys (key ?)");
-                record_rect("help_button", help.rect);
+                out.rec.rect("help_button", help.rect);
                 if help.clicked() {
                     self.help_open = !self.help_open;
                 }
@@ -59,7 +53,7 @@ impl TopBar {
                         "☰ controls"
                     };
                     let b = ui.button(label);
-                    record_rect("controls_toggle", b.rect);
+                    out.rec.rect("controls_toggle", b.rect);
                     if b.clicked() {
                         *open = !*open;
                     }
@@ -69,7 +63,7 @@ impl TopBar {
     }
 }
 
-fn mode_switch_ui(ui: &mut Ui, mode: Mode, actions: &mut Vec<Action>) {
+fn mode_switch_ui(ui: &mut Ui, mode: Mode, out: &mut UiOut) {
     for (m, label, tip) in [
         (
             Mode::Lessons,
@@ -85,15 +79,15 @@ fn mode_switch_ui(ui: &mut Ui, mode: Mode, actions: &mut Vec<Action>) {
         let r = ui
             .selectable_label(mode == m, RichText::new(label).strong())
             .on_hover_text(tip);
-        record_rect(RectName::Joined("mode_", m.as_str()), r.rect);
+        out.rec.rect(RectName::Joined("mode_", m.as_str()), r.rect);
         if r.clicked() && mode != m {
-            actions.push(Action::SetMode(m));
+            out.send(Action::SetMode(m));
         }
     }
 }
 
 /// One button per lesson, ticked when its task is done; on a narrow screen just "n/7".
-fn lesson_dots_ui(ui: &mut Ui, lab: &Lab, narrow: bool, actions: &mut Vec<Action>) {
+fn lesson_dots_ui(ui: &mut Ui, lab: &Lab, narrow: bool, out: &mut UiOut) {
     let l = &lab.lessons;
     if narrow {
         ui.label(format!("lesson {}/{LESSON_COUNT}", l.index + 1));
@@ -108,9 +102,9 @@ fn lesson_dots_ui(ui: &mut Ui, lab: &Lab, narrow: bool, actions: &mut Vec<Action
         let r = ui
             .selectable_label(l.index == i, text)
             .on_hover_text(lesson.title);
-        record_rect(RectName::Numbered("lesson_dot_", i), r.rect);
+        out.rec.rect(RectName::Numbered("lesson_dot_", i), r.rect);
         if r.clicked() && l.index != i {
-            actions.push(Action::SetLesson(i));
+            out.send(Action::SetLesson(i));
         }
     }
 }
@@ -123,7 +117,7 @@ pub fn playback_bar_ui(
     lab: &Lab,
     reset_all: &mut ResetAllButton,
     with_speed: bool,
-    actions: &mut Vec<Action>,
+    out: &mut UiOut,
 ) {
     let s = &lab.state;
     ui.horizontal_centered(|ui| {
@@ -137,19 +131,19 @@ pub fn playback_bar_ui(
         let b = ui
             .button(RichText::new(play).strong())
             .on_hover_text(help::PLAY);
-        record_rect("play_button", b.rect);
+        out.rec.rect("play_button", b.rect);
         if b.clicked() {
-            actions.push(Action::TogglePlay);
+            out.send(Action::TogglePlay);
         }
         let b = ui.button("step").on_hover_text(help::ONE_STRIDE);
-        record_rect("stride_button", b.rect);
+        out.rec.rect("stride_button", b.rect);
         if b.clicked() {
-            actions.push(Action::OneStride);
+            out.send(Action::OneStride);
         }
         let b = ui.button("reset").on_hover_text(help::RESET);
-        record_rect("reset_button", b.rect);
+        out.rec.rect("reset_button", b.rect);
         if b.clicked() {
-            actions.push(Action::ResetWalker);
+            out.send(Action::ResetWalker);
         }
         let mut speed = s.playback.speed;
         let slider = egui::Slider::new(&mut speed, settings::SPEED_RANGE)
@@ -157,10 +151,10 @@ pub fn playback_bar_ui(
             .fixed_decimals(1)
             .suffix("×");
         if with_speed && ui.add(slider).on_hover_text(help::SPEED).changed() {
-            actions.push(Action::SetSpeed(speed));
+            out.send(Action::SetSpeed(speed));
         }
         ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-            reset_all.ui(ui, actions);
+            reset_all.ui(ui, out);
         });
     });
 }

@@ -3,32 +3,27 @@
 
 use egui::Ui;
 
+use crate::app::record::UiOut;
 use crate::app::state::Action;
 use crate::app::views::basin_plot_ui;
-use crate::app::web::status::record_section;
 use crate::model::State;
 use crate::synthesis::training::BasinPoint;
 
 /// The section; `points` are the scanned conditions so far, `start` the walker's start.
-pub fn basin_section_ui(
-    ui: &mut Ui,
-    points: &[BasinPoint],
-    start: State,
-    actions: &mut Vec<Action>,
-) {
+pub fn basin_section_ui(ui: &mut Ui, points: &[BasinPoint], start: State, out: &mut UiOut) {
     let shown = egui::CollapsingHeader::new("basin of attraction").show(ui, |ui| {
         if points.is_empty() {
             if ui.button("scan the basin").on_hover_text("Walks 1281 start states of Section 4.2 for 10 steps each (also done by the first fit).").clicked() {
-                actions.push(Action::ScanBasin);
+                out.send(Action::ScanBasin);
             }
             return;
         }
-        let (_, clicked) = basin_plot_ui(ui, points, start, 190.0);
+        let (_, clicked) = basin_plot_ui(ui, points, start, 190.0, out);
         if let Some(x) = clicked {
-            actions.push(Action::StartFrom(x));
+            out.send(Action::StartFrom(x));
         }
     });
-    record_section("basin", &shown);
+    out.rec.section("basin", &shown);
     shown.header_response.on_hover_text(
         "Which start states the passive walker turns into its limit cycle: the converged runs \
          are the training data of the fit (thesis Section 4.2, Figure 2).",

@@ -13,15 +13,15 @@ use super::run_figures::{
 };
 use crate::app::jobs::ControlRef;
 use crate::app::lab::Lab;
+use crate::app::record::UiOut;
 use crate::app::report::controller_name;
 use crate::app::shown::Shown;
 use crate::app::state::{Action, AppState, settings};
 use crate::app::update::resets::can_reset_policy;
-use crate::app::web::status::record_rect;
 use crate::control::PolicyForm;
 use crate::sim::DisturbanceKind;
 
-/// Draws the section; the requests go to `actions`. The model-change notice
+/// Draws the section; the requests go to `out`. The model-change notice
 /// sits right below the model sliders, so what it adds never moves the
 /// sliders while they are dragged.
 pub fn controls_ui(
@@ -29,19 +29,19 @@ pub fn controls_ui(
     lab: &Lab,
     with_speed: bool,
     shown: &mut Shown<LearnFigures>,
-    actions: &mut Vec<Action>,
+    out: &mut UiOut,
 ) {
     let s = &lab.state;
-    model_ui(ui, *s.walker.params(), actions);
+    model_ui(ui, *s.walker.params(), out);
     if let Some(change) = &s.notes.model_change {
-        egui::Frame::group(ui.style()).show(ui, |ui| model_change_ui(ui, change, actions));
+        egui::Frame::group(ui.style()).show(ui, |ui| model_change_ui(ui, change, out));
     }
     ui.separator();
-    playback_ui(ui, s, with_speed, actions);
+    playback_ui(ui, s, with_speed, out);
     ui.separator();
-    fit_ui(ui, lab, actions);
+    fit_ui(ui, lab, out);
     ui.separator();
-    learn_ui(ui, lab, shown, actions);
+    learn_ui(ui, lab, shown, out);
     if let Some(err) = s.notes.error.as_deref().or_else(|| s.walker.error()) {
         ui.separator();
         ui.colored_label(egui::Color32::from_rgb(255, 110, 110), err);
@@ -51,21 +51,21 @@ pub fn controls_ui(
 /// The walker's push, and its speed `with_speed`; play, step and reset (and
 /// the speed where it has room) are in the playback bar: one place for each,
 /// as in PhET's sims.
-fn playback_ui(ui: &mut Ui, s: &AppState, with_speed: bool, actions: &mut Vec<Action>) {
+fn playback_ui(ui: &mut Ui, s: &AppState, with_speed: bool, out: &mut UiOut) {
     ui.label(RichText::new("Walker").strong());
     if with_speed {
-        speed_ui(ui, s, actions);
+        speed_ui(ui, s, out);
     }
     ui.horizontal(|ui| {
         if ui.button("push").on_hover_text(help::PUSH).clicked() {
-            actions.push(Action::Push);
+            out.send(Action::Push);
         }
         let mut push = s.push;
         let r = ui
             .add(Slider::new(&mut push, settings::PUSH_RANGE).fixed_decimals(3))
             .on_hover_text(help::PUSH);
         if r.changed() {
-            actions.push(Action::SetPush(push));
+            out.send(Action::SetPush(push));
         }
     });
     let mut kind = s.push_kind;
@@ -76,13 +76,13 @@ fn playback_ui(ui: &mut Ui, s: &AppState, with_speed: bool, actions: &mut Vec<Ac
             .on_hover_text(help::PUSH_KIND);
     });
     if kind != s.push_kind {
-        actions.push(Action::SetPushKind(kind));
+        out.send(Action::SetPushKind(kind));
     }
     ui.label(RichText::new("push: the velocity ← itself × (1 − mag), negative = faster").small());
 }
 
 /// The playback speed slider.
-pub(super) fn speed_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
+pub(super) fn speed_ui(ui: &mut Ui, s: &AppState, out: &mut UiOut) {
     let mut speed = s.playback.speed;
     let r = ui
         .add(
@@ -93,20 +93,20 @@ pub(super) fn speed_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
         )
         .on_hover_text(help::SPEED);
     if r.changed() {
-        actions.push(Action::SetSpeed(speed));
+        out.send(Action::SetSpeed(speed));
     }
 }
 
 /// Virtual gravity: its button, then its slope slider on a line of its own
 /// (both on one line do not fit the side panel).
-fn virtual_gravity_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
+fn virtual_gravity_ui(ui: &mut Ui, s: &AppState, out: &mut UiOut) {
     ui.horizontal(|ui| {
         if ui
             .button("virtual gravity")
             .on_hover_text(help::VIRTUAL_GRAVITY)
             .clicked()
         {
-            actions.push(Action::VirtualGravity);
+            out.send(Action::VirtualGravity);
         }
         ui.label(RichText::new("the classic baseline").small());
     });
@@ -119,11 +119,11 @@ fn virtual_gravity_ui(ui: &mut Ui, s: &AppState, actions: &mut Vec<Action>) {
         )
         .on_hover_text(help::VIRTUAL_GRAVITY);
     if r.changed() {
-        actions.push(Action::SetVirtualSlope(gamma));
+        out.send(Action::SetVirtualSlope(gamma));
     }
 }
 
-fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+fn fit_ui(ui: &mut Ui, lab: &Lab, out: &mut UiOut) {
     let s = &lab.state;
     ui.label(RichText::new("Controller").strong());
     match s.walker.control() {
@@ -141,7 +141,7 @@ fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
             .on_hover_text(help::FORM_UNCONSTRAINED);
     });
     if form != s.policy.form {
-        actions.push(Action::SetForm(form));
+        out.send(Action::SetForm(form));
     }
     let fitting = s.policy.fit.as_ref();
     ui.horizontal(|ui| {
@@ -152,10 +152,10 @@ fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
             .on_disabled_hover_text("A fit is running.")
             .clicked()
         {
-            actions.push(Action::Fit);
+            out.send(Action::Fit);
         }
         if ui.button("passive").on_hover_text(help::PASSIVE).clicked() {
-            actions.push(Action::Passive);
+            out.send(Action::Passive);
         }
         if ui
             .add_enabled(can_reset_policy(s), egui::Button::new("reset policy"))
@@ -163,10 +163,10 @@ fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
             .on_disabled_hover_text(help::RESET_POLICY)
             .clicked()
         {
-            actions.push(Action::ResetPolicy);
+            out.send(Action::ResetPolicy);
         }
     });
-    virtual_gravity_ui(ui, s, actions);
+    virtual_gravity_ui(ui, s, out);
     if let Some(job) = fitting {
         fit_progress_ui(ui, job);
     }
@@ -175,7 +175,7 @@ fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
     }
 }
 
-fn learn_ui(ui: &mut Ui, lab: &Lab, shown: &mut Shown<LearnFigures>, actions: &mut Vec<Action>) {
+fn learn_ui(ui: &mut Ui, lab: &Lab, shown: &mut Shown<LearnFigures>, out: &mut UiOut) {
     let s = &lab.state;
     let job = s.learning.job.as_ref();
     let passive = s.walker.policy().is_none();
@@ -195,9 +195,9 @@ fn learn_ui(ui: &mut Ui, lab: &Lab, shown: &mut Shown<LearnFigures>, actions: &m
             .add_enabled(can_learn, egui::Button::new(label))
             .on_hover_text(help::LEARN)
             .on_disabled_hover_text("Waits for the fit to finish.");
-        record_rect("learn_button", learn.rect);
+        out.rec.rect("learn_button", learn.rect);
         if learn.clicked() {
-            actions.push(Action::ToggleLearn);
+            out.send(Action::ToggleLearn);
         }
         if ui
             .add_enabled(
@@ -210,7 +210,7 @@ fn learn_ui(ui: &mut Ui, lab: &Lab, shown: &mut Shown<LearnFigures>, actions: &m
             )
             .clicked()
         {
-            actions.push(Action::OneIteration);
+            out.send(Action::OneIteration);
         }
     });
     if crate::app::state::case_of(s.walker.params()) == crate::model::Case::Reference {

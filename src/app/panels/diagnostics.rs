@@ -2,10 +2,12 @@
 //! and what the plots drew (also in `lcl_status()`).
 
 use crate::app::lab::Lab;
+use crate::app::record::UiOut;
 use crate::app::report::{drawn_line, learning_line};
+use crate::app::state::Drawn;
 
 /// The collapsible "diagnostics" section; its lines are made only when it is open.
-pub fn diagnostics_ui(ui: &mut egui::Ui, lab: &Lab) {
+pub fn diagnostics_ui(ui: &mut egui::Ui, lab: &Lab, drawn: &Drawn, out: &mut UiOut) {
     let stats = &lab.res.frames;
     let shown = egui::CollapsingHeader::new("diagnostics")
         .default_open(false)
@@ -33,9 +35,9 @@ pub fn diagnostics_ui(ui: &mut egui::Ui, lab: &Lab) {
                 "Learning runs in web workers beside the drawing (workers=N in the URL sets \
                  how many; workers=0 runs it in slices of the page's own frames).",
             );
-            ui.label(egui::RichText::new(drawn_line(&lab.res.drawn)).small());
+            ui.label(egui::RichText::new(drawn_line(drawn)).small());
         });
-    crate::app::web::status::record_section("diagnostics", &shown);
+    out.rec.section("diagnostics", &shown);
     shown
         .header_response
         .on_hover_text("Frame timing and what the plots drew (also in lcl_status()).");

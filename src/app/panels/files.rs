@@ -5,11 +5,11 @@
 use egui::{RichText, Ui};
 
 use crate::app::lab::Lab;
+use crate::app::record::UiOut;
 use crate::app::state::{Action, FilePurpose, MAX_RUNS, Runs};
-use crate::app::web::status::{record_rect, record_section};
 
-/// The section; the requests go to `actions`.
-pub fn files_section_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+/// The section; the requests go to `out`.
+pub fn files_section_ui(ui: &mut Ui, lab: &Lab, out: &mut UiOut) {
     let has_policy = lab.state.walker.policy().is_some();
     let has_curve = lab.state.learning.job.is_some();
     let shown = egui::CollapsingHeader::new("export and import").show(ui, |ui| {
@@ -21,17 +21,17 @@ pub fn files_section_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
                     "Saves the walker's policy as JSON: RBF centres, weights, model, and where it \
                      came from (case, fit, seed, PoWER settings, tolerance, crate version).",
                 );
-            record_rect("export_policy_button", policy.rect);
+            out.rec.rect("export_policy_button", policy.rect);
             if policy.clicked() {
-                actions.push(Action::ExportPolicy);
+                out.send(Action::ExportPolicy);
             }
             let import = ui.button("import policy").on_hover_text(
                 "Loads a policy JSON file (from this app or `lcl fit --out`); its model's slope \
                  and foot mass are applied.",
             );
-            record_rect("import_policy_button", import.rect);
+            out.rec.rect("import_policy_button", import.rect);
             if import.clicked() {
-                actions.push(Action::Import(FilePurpose::Policy));
+                out.send(Action::Import(FilePurpose::Policy));
             }
         });
         ui.horizontal_wrapped(|ui| {
@@ -46,9 +46,9 @@ pub fn files_section_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
                         "Saves the learning curve of every trial (noise-free, batch mean, best), \
                          their mean ± std, and the run's settings and seeds.",
                     );
-                record_rect(name, button.rect);
+                out.rec.rect(name, button.rect);
                 if button.clicked() {
-                    actions.push(Action::ExportCurve { csv });
+                    out.send(Action::ExportCurve { csv });
                 }
             }
             if ui
@@ -58,18 +58,18 @@ pub fn files_section_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
                 )
                 .clicked()
             {
-                actions.push(Action::Import(FilePurpose::Curve));
+                out.send(Action::Import(FilePurpose::Curve));
             }
         });
         if let Some(note) = &lab.state.notes.file_note {
             ui.label(RichText::new(note).small());
         }
-        runs_ui(ui, &lab.state.learning.runs, actions);
+        runs_ui(ui, &lab.state.learning.runs, out);
     });
-    record_section("files", &shown);
+    out.rec.section("files", &shown);
 }
 
-fn runs_ui(ui: &mut Ui, runs: &Runs, actions: &mut Vec<Action>) {
+fn runs_ui(ui: &mut Ui, runs: &Runs, out: &mut UiOut) {
     if runs.list().is_empty() {
         return;
     }
@@ -89,14 +89,14 @@ fn runs_ui(ui: &mut Ui, runs: &Runs, actions: &mut Vec<Action>) {
                 )
                 .clicked()
             {
-                actions.push(Action::ExportRunCurve { run: i, csv: false });
+                out.send(Action::ExportRunCurve { run: i, csv: false });
             }
             if ui
                 .small_button("CSV")
                 .on_hover_text("Download this run's learning curve as CSV, one row per iteration.")
                 .clicked()
             {
-                actions.push(Action::ExportRunCurve { run: i, csv: true });
+                out.send(Action::ExportRunCurve { run: i, csv: true });
             }
             if run.best.is_some() {
                 if ui
@@ -104,14 +104,14 @@ fn runs_ui(ui: &mut Ui, runs: &Runs, actions: &mut Vec<Action>) {
                     .on_hover_text("Download the run's best policy as a policy JSON file.")
                     .clicked()
                 {
-                    actions.push(Action::ExportRunPolicy(i));
+                    out.send(Action::ExportRunPolicy(i));
                 }
                 if ui
                     .small_button("walk it")
                     .on_hover_text("Puts this run's best policy on the walker (and its model).")
                     .clicked()
                 {
-                    actions.push(Action::UseRunPolicy(i));
+                    out.send(Action::UseRunPolicy(i));
                 }
             }
             if ui
@@ -121,7 +121,7 @@ fn runs_ui(ui: &mut Ui, runs: &Runs, actions: &mut Vec<Action>) {
                 )
                 .clicked()
             {
-                actions.push(Action::RemoveRun(i));
+                out.send(Action::RemoveRun(i));
             }
         });
     }

@@ -6,16 +6,16 @@ use egui::Ui;
 use egui_plot::{Line, PlotPoints, Points};
 
 use crate::app::jobs::{Bifurcation, GaitAnalysis, GaitJob};
+use crate::app::record::UiOut;
 use crate::app::state::Action;
 use crate::app::views::bifurcation_plot_ui;
 use crate::app::views::plots::{BLUE, KeyEntry, Mark, RED, key_row_ui, small_plot};
-use crate::app::web::status::record_section;
 
 /// Height of the bifurcation diagram, px.
 const BIFURCATION_HEIGHT: f32 = 260.0;
 
-/// The "gait analysis" section for the passive walker; requests go to `actions`.
-pub fn gait_section_ui(ui: &mut Ui, gait: &GaitJob, slope: f64, actions: &mut Vec<Action>) {
+/// The "gait analysis" section for the passive walker; requests go to `out`.
+pub fn gait_section_ui(ui: &mut Ui, gait: &GaitJob, slope: f64, out: &mut UiOut) {
     let shown = egui::CollapsingHeader::new("gait analysis").show(ui, |ui| {
         if ui
             .button("analyse passive gait")
@@ -25,7 +25,7 @@ pub fn gait_section_ui(ui: &mut Ui, gait: &GaitJob, slope: f64, actions: &mut Ve
             )
             .clicked()
         {
-            actions.push(Action::AnalyseGait);
+            out.send(Action::AnalyseGait);
         }
         if let Some(a) = &gait.analysis {
             analysis_ui(ui, a);
@@ -39,13 +39,13 @@ pub fn gait_section_ui(ui: &mut Ui, gait: &GaitJob, slope: f64, actions: &mut Ve
             )
             .clicked()
         {
-            actions.push(Action::StartBifurcation);
+            out.send(Action::StartBifurcation);
         }
         if let Some(b) = &gait.bifurcation {
             bifurcation_ui(ui, b, slope);
         }
     });
-    record_section("gait", &shown);
+    out.rec.section("gait", &shown);
     shown.header_response.on_hover_text(
         "Fixed point, eigenvalues and robustness of the passive gait, and a bifurcation diagram.",
     );

@@ -4,6 +4,7 @@
 
 use egui::{DragValue, Slider, Ui};
 
+use crate::app::record::UiOut;
 use crate::app::state::settings::{
     BATCH_MAX, HORIZON_MAX, ITERATIONS_MAX, MAX_TRIALS, SEED_MAX, VARIANCE_END_MIN, VARIANCE_RANGE,
     WEIGHT_MAX,
@@ -12,11 +13,11 @@ use crate::app::state::{Action, LearnSettings};
 
 /// The variance slider and the "advanced" section; a change goes to
 /// `actions` as the whole new settings (checked when applied).
-pub fn learn_settings_ui(ui: &mut Ui, current: &LearnSettings, actions: &mut Vec<Action>) {
+pub fn learn_settings_ui(ui: &mut Ui, current: &LearnSettings, out: &mut UiOut) {
     let mut edited = *current;
     settings_ui(ui, &mut edited);
     if edited != *current {
-        actions.push(Action::SetLearnSettings(edited));
+        out.send(Action::SetLearnSettings(edited));
     }
 }
 

@@ -7,21 +7,21 @@ use super::lesson_controls::lesson_controls_ui;
 use super::run_figures::LearnFigures;
 use crate::app::lab::Lab;
 use crate::app::lessons::{LESSON_COUNT, TaskProgress, progress};
+use crate::app::record::UiOut;
 use crate::app::shown::Shown;
 use crate::app::state::Action;
-use crate::app::web::status::record_rect;
 
 const DONE: egui::Color32 = egui::Color32::from_rgb(120, 210, 120);
 const TODO: egui::Color32 = egui::Color32::from_rgb(230, 190, 90);
 
 /// Draws the lesson, with the speed slider `with_speed` (when the playback
-/// bar has no room for it) and the run's figures as `shown`; requests go to `actions`.
+/// bar has no room for it) and the run's figures as `shown`; requests go to `out`.
 pub fn lesson_ui(
     ui: &mut Ui,
     lab: &Lab,
     with_speed: bool,
     shown: &mut Shown<LearnFigures>,
-    actions: &mut Vec<Action>,
+    out: &mut UiOut,
 ) {
     let lessons = &lab.lessons;
     let lesson = lessons.lesson();
@@ -52,10 +52,10 @@ pub fn lesson_ui(
         .max_height(ui.available_height() - 44.0)
         .show(ui, |ui| {
             // Only what the scroll area shows counts as on screen.
-            crate::app::web::status::set_clip(ui.clip_rect());
+            out.rec.set_clip(ui.clip_rect());
             // On a narrow screen the task comes first: there is little room to scroll.
             if narrow {
-                task_ui(ui, lab, with_speed, shown, actions);
+                task_ui(ui, lab, with_speed, shown, out);
                 ui.add_space(6.0);
             }
             for p in lesson.paragraphs {
@@ -74,11 +74,11 @@ pub fn lesson_ui(
             );
             if !narrow {
                 ui.add_space(6.0);
-                task_ui(ui, lab, with_speed, shown, actions);
+                task_ui(ui, lab, with_speed, shown, out);
             }
         });
-    crate::app::web::status::set_clip(ui.clip_rect());
-    back_next_ui(ui, i, actions);
+    out.rec.set_clip(ui.clip_rect());
+    back_next_ui(ui, i, out);
 }
 
 /// The task card: the task, its tick, what the page saw so far, the controls.
@@ -87,7 +87,7 @@ fn task_ui(
     lab: &Lab,
     with_speed: bool,
     shown: &mut Shown<LearnFigures>,
-    actions: &mut Vec<Action>,
+    out: &mut UiOut,
 ) {
     let lessons = &lab.lessons;
     let done = lessons.is_done(lessons.index);
@@ -109,28 +109,29 @@ fn task_ui(
             ui.label(RichText::new("Done! Go on with Next, or keep exploring.").color(DONE));
         }
         ui.add_space(4.0);
-        lesson_controls_ui(ui, lab, with_speed, shown, actions);
+        lesson_controls_ui(ui, lab, with_speed, shown, out);
     });
-    record_rect("lesson_task", card.response.rect.intersect(ui.clip_rect()));
+    out.rec
+        .rect("lesson_task", card.response.rect.intersect(ui.clip_rect()));
 }
 
 /// Back and Next, at the bottom of the lesson.
-fn back_next_ui(ui: &mut Ui, i: usize, actions: &mut Vec<Action>) {
+fn back_next_ui(ui: &mut Ui, i: usize, out: &mut UiOut) {
     ui.separator();
     ui.horizontal(|ui| {
         let back = ui
             .add_enabled(i > 0, egui::Button::new("◀ Back"))
             .on_hover_text("The previous lesson (key B or ←).");
-        record_rect("lesson_back", back.rect);
+        out.rec.rect("lesson_back", back.rect);
         if back.clicked() {
-            actions.push(Action::LessonPrev);
+            out.send(Action::LessonPrev);
         }
         let next = ui
             .add_enabled(i + 1 < LESSON_COUNT, egui::Button::new("Next ▶"))
             .on_hover_text("The next lesson (key N or →).");
-        record_rect("lesson_next", next.rect);
+        out.rec.rect("lesson_next", next.rect);
         if next.clicked() {
-            actions.push(Action::LessonNext);
+            out.send(Action::LessonNext);
         }
     });
 }

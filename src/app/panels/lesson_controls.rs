@@ -9,10 +9,10 @@ use super::help;
 use super::run_figures::{LearnFigures, fit_progress_ui, learn_figures, learn_progress_ui};
 use crate::app::lab::Lab;
 use crate::app::lessons::Control;
+use crate::app::record::UiOut;
 use crate::app::shown::Shown;
 use crate::app::state::{Action, settings};
 use crate::app::views::{figure_label_ui, figure_progress_ui};
-use crate::app::web::status::record_rect;
 use crate::control::PolicyForm;
 
 /// The open lesson's controls; its speed slider only `with_speed` (the
@@ -22,24 +22,24 @@ pub fn lesson_controls_ui(
     lab: &Lab,
     with_speed: bool,
     shown: &mut Shown<LearnFigures>,
-    actions: &mut Vec<Action>,
+    out: &mut UiOut,
 ) {
     for c in lab.lessons.lesson().controls {
         match c {
-            Control::Slope => slope_ui(ui, lab, actions),
-            Control::Push => push_ui(ui, lab, actions),
+            Control::Slope => slope_ui(ui, lab, out),
+            Control::Push => push_ui(ui, lab, out),
             Control::ScanBasin => scan_ui(ui, lab),
-            Control::Form => form_ui(ui, lab, actions),
-            Control::Fit => fit_ui(ui, lab, actions),
-            Control::Learn => learn_ui(ui, lab, shown, actions),
-            Control::Variance => variance_ui(ui, lab, actions),
-            Control::Speed if with_speed => speed_ui(ui, &lab.state, actions),
+            Control::Form => form_ui(ui, lab, out),
+            Control::Fit => fit_ui(ui, lab, out),
+            Control::Learn => learn_ui(ui, lab, shown, out),
+            Control::Variance => variance_ui(ui, lab, out),
+            Control::Speed if with_speed => speed_ui(ui, &lab.state, out),
             Control::Speed => {}
         }
     }
 }
 
-fn slope_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+fn slope_ui(ui: &mut Ui, lab: &Lab, out: &mut UiOut) {
     let mut slope = lab.state.walker.params().slope;
     let r = ui
         .add(
@@ -52,23 +52,23 @@ fn slope_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
             "{} Keys: [ and ] change it by 0.0005 rad.",
             help::SLOPE
         ));
-    record_rect("slope_slider", r.rect);
+    out.rec.rect("slope_slider", r.rect);
     if r.changed() {
-        actions.push(Action::SetModel {
+        out.send(Action::SetModel {
             slope: Some(slope),
             foot_mass: None,
         });
     }
 }
 
-fn push_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+fn push_ui(ui: &mut Ui, lab: &Lab, out: &mut UiOut) {
     ui.horizontal(|ui| {
         let b = ui
             .button(RichText::new("push").strong())
             .on_hover_text(format!("{} (key P)", help::PUSH));
-        record_rect("push_button", b.rect);
+        out.rec.rect("push_button", b.rect);
         if b.clicked() {
-            actions.push(Action::Push);
+            out.send(Action::Push);
         }
         let mut push = lab.state.push;
         if ui
@@ -80,7 +80,7 @@ fn push_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
             .on_hover_text("dθ/dt ← dθ/dt(1 − size) at the next step; negative is a shove forward.")
             .changed()
         {
-            actions.push(Action::SetPush(push));
+            out.send(Action::SetPush(push));
         }
     });
     if lab.state.walker.push_pending() {
@@ -107,24 +107,24 @@ fn scan_ui(ui: &mut Ui, lab: &Lab) {
     }
 }
 
-fn form_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+fn form_ui(ui: &mut Ui, lab: &Lab, out: &mut UiOut) {
     let mut form = lab.state.policy.form;
     ui.horizontal(|ui| {
         let pf = ui
             .radio_value(&mut form, PolicyForm::Pf, "potential field")
             .on_hover_text(help::FORM_PF);
-        record_rect("form_pf", pf.rect);
+        out.rec.rect("form_pf", pf.rect);
         let unc = ui
             .radio_value(&mut form, PolicyForm::Unconstrained, "unconstrained")
             .on_hover_text(help::FORM_UNCONSTRAINED);
-        record_rect("form_unconstrained", unc.rect);
+        out.rec.rect("form_unconstrained", unc.rect);
     });
     if form != lab.state.policy.form {
-        actions.push(Action::SetForm(form));
+        out.send(Action::SetForm(form));
     }
 }
 
-fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+fn fit_ui(ui: &mut Ui, lab: &Lab, out: &mut UiOut) {
     let fit = lab.state.policy.fit.as_ref();
     let b = ui
         .add_enabled(
@@ -133,9 +133,9 @@ fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
         )
         .on_hover_text(format!("{} (key F)", help::FIT))
         .on_disabled_hover_text("A fit is running.");
-    record_rect("fit_button", b.rect);
+    out.rec.rect("fit_button", b.rect);
     if b.clicked() {
-        actions.push(Action::Fit);
+        out.send(Action::Fit);
     }
     if let Some(job) = fit {
         fit_progress_ui(ui, job);
@@ -144,7 +144,7 @@ fn fit_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
     }
 }
 
-fn learn_ui(ui: &mut Ui, lab: &Lab, shown: &mut Shown<LearnFigures>, actions: &mut Vec<Action>) {
+fn learn_ui(ui: &mut Ui, lab: &Lab, shown: &mut Shown<LearnFigures>, out: &mut UiOut) {
     let job = lab.state.learning.job.as_ref();
     let running = job.is_some_and(|j| j.is_running());
     let label = if running { "pause learning" } else { "Learn" };
@@ -155,9 +155,9 @@ fn learn_ui(ui: &mut Ui, lab: &Lab, shown: &mut Shown<LearnFigures>, actions: &m
         )
         .on_hover_text(format!("{} (key L)", help::LEARN))
         .on_disabled_hover_text("Waits for the fit to finish.");
-    record_rect("learn_button", b.rect);
+    out.rec.rect("learn_button", b.rect);
     if b.clicked() {
-        actions.push(Action::ToggleLearn);
+        out.send(Action::ToggleLearn);
     }
     if let Some(j) = job {
         let figures = learn_figures(ui, j, shown, (lab.res.clock)());
@@ -173,7 +173,7 @@ fn learn_ui(ui: &mut Ui, lab: &Lab, shown: &mut Shown<LearnFigures>, actions: &m
     }
 }
 
-fn variance_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
+fn variance_ui(ui: &mut Ui, lab: &Lab, out: &mut UiOut) {
     let mut v = lab.state.learning.settings.variance();
     let r = ui
         .add(
@@ -187,6 +187,6 @@ fn variance_ui(ui: &mut Ui, lab: &Lab, actions: &mut Vec<Action>) {
              the random changes tried each iteration.",
         );
     if r.changed() {
-        actions.push(Action::SetVariance(v));
+        out.send(Action::SetVariance(v));
     }
 }

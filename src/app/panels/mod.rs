@@ -23,9 +23,9 @@ mod share;
 mod table;
 
 use crate::app::lab::Lab;
+use crate::app::record::UiOut;
 use crate::app::shown::Shown;
-use crate::app::state::Action;
-use crate::app::web::status::record_rect;
+use crate::app::state::Drawn;
 
 pub use bars::{TopBar, playback_bar_ui};
 pub use lesson::lesson_ui;
@@ -35,21 +35,22 @@ pub use run_figures::LearnFigures;
 
 /// The lab's controls: every section of the dashboard, scrolled, with the
 /// speed slider `with_speed` and the run's figures as `shown`; the requests
-/// go to `actions`.
+/// go to `out`.
 pub fn side_panel_ui(
     ui: &mut egui::Ui,
     lab: &Lab,
     with_speed: bool,
     shown: &mut Shown<LearnFigures>,
-    actions: &mut Vec<Action>,
+    drawn: &Drawn,
+    out: &mut UiOut,
 ) {
-    record_rect("controls", ui.max_rect());
+    out.rec.rect("controls", ui.max_rect());
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
         .show(ui, |ui| {
             // Only what the scroll area shows counts as on screen.
-            crate::app::web::status::set_clip(ui.clip_rect());
-            sections_ui(ui, lab, with_speed, shown, actions);
+            out.rec.set_clip(ui.clip_rect());
+            sections_ui(ui, lab, with_speed, shown, drawn, out);
         });
 }
 
@@ -58,28 +59,29 @@ fn sections_ui(
     lab: &Lab,
     with_speed: bool,
     shown: &mut Shown<LearnFigures>,
-    actions: &mut Vec<Action>,
+    drawn: &Drawn,
+    out: &mut UiOut,
 ) {
     // The controls' captions need no text selection (egui's per-label
     // selection state is a tenth of their cost); the sections below keep it.
     ui.scope(|ui| {
         ui.style_mut().interaction.selectable_labels = false;
-        controls::controls_ui(ui, lab, with_speed, shown, actions);
-        learn_settings::learn_settings_ui(ui, &lab.state.learning.settings, actions);
+        controls::controls_ui(ui, lab, with_speed, shown, out);
+        learn_settings::learn_settings_ui(ui, &lab.state.learning.settings, out);
     });
     ui.separator();
-    files::files_section_ui(ui, lab, actions);
+    files::files_section_ui(ui, lab, out);
     ui.separator();
-    analysis::analysis_sections_ui(ui, lab, actions);
+    analysis::analysis_sections_ui(ui, lab, out);
     ui.separator();
-    share::share_ui(ui, lab.state.notes.share_link.as_deref(), actions);
+    share::share_ui(ui, lab.state.notes.share_link.as_deref(), out);
     ui.separator();
-    diagnostics::diagnostics_ui(ui, lab);
+    diagnostics::diagnostics_ui(ui, lab, drawn, out);
 }
 
 /// The notice about ignored link settings, as a strip; "dismiss" closes it.
-pub fn notice_strip_ui(ui: &mut egui::Ui, lab: &Lab, actions: &mut Vec<Action>) {
+pub fn notice_strip_ui(ui: &mut egui::Ui, lab: &Lab, out: &mut UiOut) {
     if let Some(notice) = &lab.state.notes.notice {
-        share::notice_ui(ui, notice, actions);
+        share::notice_ui(ui, notice, out);
     }
 }

@@ -4,12 +4,13 @@
 use egui::{RichText, Slider, Ui};
 
 use super::help;
+use crate::app::record::UiOut;
 use crate::app::state::Action;
 use crate::app::state::settings::{FOOT_MASS_RANGE, SLOPE_RANGE};
 use crate::model::{Case, SwmParams};
 
 /// Slope and foot-mass sliders and the preset buttons.
-pub fn model_ui(ui: &mut Ui, params: SwmParams, actions: &mut Vec<Action>) {
+pub fn model_ui(ui: &mut Ui, params: SwmParams, out: &mut UiOut) {
     ui.label(RichText::new("Model").strong());
     let (mut slope, mut mass) = (params.slope, params.foot_mass);
     let s = ui
@@ -30,7 +31,7 @@ pub fn model_ui(ui: &mut Ui, params: SwmParams, actions: &mut Vec<Action>) {
     if s.changed() || m.changed() {
         let slope = slope.clamp(*SLOPE_RANGE.start(), *SLOPE_RANGE.end());
         let mass = mass.clamp(*FOOT_MASS_RANGE.start(), *FOOT_MASS_RANGE.end());
-        actions.push(Action::SetModel {
+        out.send(Action::SetModel {
             slope: Some(slope),
             foot_mass: Some(mass),
         });
@@ -42,7 +43,7 @@ pub fn model_ui(ui: &mut Ui, params: SwmParams, actions: &mut Vec<Action>) {
                 .on_hover_text(help::PRESETS)
                 .clicked()
             {
-                actions.push(Action::Preset(case));
+                out.send(Action::Preset(case));
             }
         }
     });

@@ -3,10 +3,11 @@
 
 use egui::{RichText, Ui};
 
+use crate::app::record::UiOut;
 use crate::app::state::{Action, CHECK_STEPS, ModelChange, Verdict};
 
-/// The notice; the user's choice goes to `actions`.
-pub fn model_change_ui(ui: &mut Ui, change: &ModelChange, actions: &mut Vec<Action>) {
+/// The notice; the user's choice goes to `out`.
+pub fn model_change_ui(ui: &mut Ui, change: &ModelChange, out: &mut UiOut) {
     ui.label(RichText::new("Model changed").strong());
     if change.kept_run {
         ui.label("Learning paused; the run so far is kept under \"earlier runs\".");
@@ -43,21 +44,21 @@ pub fn model_change_ui(ui: &mut Ui, change: &ModelChange, actions: &mut Vec<Acti
             )
             .clicked()
         {
-            actions.push(Action::Refit);
+            out.send(Action::Refit);
         }
         if ui
             .button("learn here")
             .on_hover_text("Starts a new learning run on this model from the current policy.")
             .clicked()
         {
-            actions.push(Action::LearnHere);
+            out.send(Action::LearnHere);
         }
         if ui
             .button("dismiss")
             .on_hover_text("Hide this notice; the walker keeps its policy on the new model.")
             .clicked()
         {
-            actions.push(Action::DismissModelChange);
+            out.send(Action::DismissModelChange);
         }
     });
 }

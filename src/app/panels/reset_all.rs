@@ -4,8 +4,8 @@
 use egui::{RichText, Ui};
 
 use super::help;
+use crate::app::record::UiOut;
 use crate::app::state::Action;
-use crate::app::web::status::record_rect;
 
 /// The button and whether it waits for its confirmation.
 #[derive(Debug, Default)]
@@ -14,24 +14,24 @@ pub struct ResetAllButton {
 }
 
 impl ResetAllButton {
-    /// Draws the button (or the question, in a row); a confirmed reset goes to `actions`.
-    pub fn ui(&mut self, ui: &mut Ui, actions: &mut Vec<Action>) {
+    /// Draws the button (or the question, in a row); a confirmed reset goes to `out`.
+    pub fn ui(&mut self, ui: &mut Ui, out: &mut UiOut) {
         if self.confirming {
             // Right to left in the bar: "cancel", "yes", the question.
             if ui.button("cancel").clicked() {
                 self.confirming = false;
             }
             let yes = ui.button(RichText::new("yes, reset all").strong());
-            record_rect("reset_all_yes", yes.rect);
+            out.rec.rect("reset_all_yes", yes.rect);
             if yes.clicked() {
-                actions.push(Action::ResetAll);
+                out.send(Action::ResetAll);
                 self.confirming = false;
             }
             ui.label(RichText::new("Reset everything?").small())
                 .on_hover_text(help::RESET_ALL_CONFIRM);
         } else {
             let b = ui.button("⟲ reset all").on_hover_text(help::RESET_ALL);
-            record_rect("reset_all_button", b.rect);
+            out.rec.rect("reset_all_button", b.rect);
             if b.clicked() {
                 self.confirming = true;
             }

@@ -1,10 +1,11 @@
 //! The share link button and the notice about ignored link settings.
 
+use crate::app::record::UiOut;
 use crate::app::state::Action;
 
 /// The "copy share link" button, and the last link copied, selectable (in
 /// case the clipboard is blocked).
-pub fn share_ui(ui: &mut egui::Ui, shown: Option<&str>, actions: &mut Vec<Action>) {
+pub fn share_ui(ui: &mut egui::Ui, shown: Option<&str>, out: &mut UiOut) {
     if ui
         .button("copy share link")
         .on_hover_text(
@@ -14,7 +15,7 @@ pub fn share_ui(ui: &mut egui::Ui, shown: Option<&str>, actions: &mut Vec<Action
         )
         .clicked()
     {
-        actions.push(Action::CopyShareLink);
+        out.send(Action::CopyShareLink);
     }
     if let Some(link) = shown {
         let mut text = link;
@@ -25,8 +26,8 @@ pub fn share_ui(ui: &mut egui::Ui, shown: Option<&str>, actions: &mut Vec<Action
     }
 }
 
-/// The notice banner about a bad URL; "dismiss" goes to `actions`.
-pub fn notice_ui(ui: &mut egui::Ui, notice: &str, actions: &mut Vec<Action>) {
+/// The notice banner about a bad URL; "dismiss" goes to `out`.
+pub fn notice_ui(ui: &mut egui::Ui, notice: &str, out: &mut UiOut) {
     ui.horizontal_wrapped(|ui| {
         ui.colored_label(
             egui::Color32::from_rgb(255, 200, 90),
@@ -37,7 +38,7 @@ pub fn notice_ui(ui: &mut egui::Ui, notice: &str, actions: &mut Vec<Action>) {
             .on_hover_text("Hide this notice.")
             .clicked()
         {
-            actions.push(Action::DismissNotice);
+            out.send(Action::DismissNotice);
         }
     });
 }

@@ -3,20 +3,15 @@
 
 use egui::Ui;
 
+use crate::app::record::UiOut;
 use crate::app::state::{Action, Measured, RowKey, TableRows};
-use crate::app::web::status::record_section;
 use crate::benchmark::Criteria;
 use crate::benchmark::thesis_table::{cell, thesis_row};
 use crate::model::Case;
 
 /// The "Table 1" section; `has_controller` whether the walker has a
 /// controller to measure (a policy or virtual gravity).
-pub fn table_section_ui(
-    ui: &mut Ui,
-    table: &TableRows,
-    has_controller: bool,
-    actions: &mut Vec<Action>,
-) {
+pub fn table_section_ui(ui: &mut Ui, table: &TableRows, has_controller: bool, out: &mut UiOut) {
     let shown = egui::CollapsingHeader::new("Table 1").show(ui, |ui| {
         let measure = ui
             .add_enabled(
@@ -32,7 +27,7 @@ pub fn table_section_ui(
                      velocity disturbance it survives, beside the thesis' Table 1 (Section 6.4).",
             );
         if measure.clicked() {
-            actions.push(Action::MeasureTable);
+            out.send(Action::MeasureTable);
         }
         if let Some(n) = &table.note {
             ui.label(n);
@@ -56,7 +51,7 @@ pub fn table_section_ui(
                  the largest push on dθ/dt it survives.",
         );
     });
-    record_section("table", &shown);
+    out.rec.section("table", &shown);
     shown.header_response.on_hover_text(
         "The thesis' benchmarking criteria for the policies you fit and learn, and for virtual \
          gravity, beside its Table 1.",

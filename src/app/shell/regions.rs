@@ -2,8 +2,7 @@
 //! recorded (with its drawing time) for `lcl_status()`.
 
 use crate::app::layout;
-use crate::app::web::page::now_ms;
-use crate::app::web::status;
+use crate::app::record::UiOut;
 
 /// An egui rectangle from a layout one.
 pub fn egui_rect(r: layout::Rect) -> egui::Rect {
@@ -11,18 +10,20 @@ pub fn egui_rect(r: layout::Rect) -> egui::Rect {
 }
 
 /// Draws `add` inside `rect` only (clipped), with a small margin, and
-/// records the region's place for browser tests.
+/// records the region's place and drawing time (on `clock`, ms) in `out`.
 pub fn region_ui<R>(
     ui: &mut egui::Ui,
+    out: &mut UiOut,
+    clock: fn() -> f64,
     rect: layout::Rect,
     name: &'static str,
-    add: impl FnOnce(&mut egui::Ui) -> R,
+    add: impl FnOnce(&mut egui::Ui, &mut UiOut) -> R,
 ) -> R {
-    let t0 = now_ms();
+    let t0 = clock();
     let r = egui_rect(rect).intersect(ui.clip_rect());
-    status::set_clip(egui::Rect::EVERYTHING);
-    status::record_rect(name, r);
-    status::set_clip(r);
+    out.rec.set_clip(egui::Rect::EVERYTHING);
+    out.rec.rect(name, r);
+    out.rec.set_clip(r);
     let inner = r.shrink(4.0);
     let mut child = ui.new_child(
         egui::UiBuilder::new()
@@ -30,10 +31,10 @@ pub fn region_ui<R>(
             .layout(egui::Layout::top_down(egui::Align::Min)),
     );
     child.set_clip_rect(r);
-    let out = add(&mut child);
-    status::set_clip(egui::Rect::EVERYTHING);
-    status::record_time(name, now_ms() - t0);
-    out
+    let result = add(&mut child, out);
+    out.rec.set_clip(egui::Rect::EVERYTHING);
+    out.rec.time(name, clock() - t0);
+    result
 }
 
 /// Bigger touch targets on narrow screens (at least 32 px).

@@ -7,7 +7,7 @@
 
 use super::learn_settings::LearnSettings;
 use super::view::{PhaseLayers, WalkerView};
-use crate::app::lessons::Mode;
+use crate::app::lessons::{Mode, Plot};
 use crate::control::PolicyForm;
 use crate::model::{Case, State};
 use crate::sim::DisturbanceKind;
@@ -142,6 +142,10 @@ pub enum Action {
     SetWalkerView(WalkerView),
     /// The phase portrait of the swing leg (φ, φ̇) instead of the stance leg (θ, θ̇).
     SetPortraitSwing(bool),
+    /// The plots now on screen (the page's layout says so when it changes).
+    PlotsShown(Vec<Plot>),
+    /// A note about a file: what the browser could not do with it.
+    FileNote(String),
 }
 
 /// What `Lab::apply` asks the browser to do.

@@ -1,5 +1,6 @@
 //! The check of an action's values before it is applied: every setting, from
 //! any source, passes through [`check`] with the ranges of [`super::settings`].
+//! One arm per action, no catch-all: a new action must say what it checks.
 
 use super::action::Action;
 use super::settings::{self, SEED_MAX};
@@ -8,13 +9,8 @@ use super::settings::{self, SEED_MAX};
 pub fn check(a: &Action) -> Result<(), String> {
     match a {
         Action::SetModel { slope, foot_mass } => {
-            if let Some(v) = slope {
-                settings::slope(*v)?;
-            }
-            if let Some(v) = foot_mass {
-                settings::foot_mass(*v)?;
-            }
-            Ok(())
+            slope.map_or(Ok(()), |v| settings::slope(v).map(drop))?;
+            foot_mass.map_or(Ok(()), |v| settings::foot_mass(v).map(drop))
         }
         Action::SetPush(v) => settings::push(*v).map(drop),
         Action::SetVirtualSlope(v) => settings::virtual_slope(*v).map(drop),
@@ -26,7 +22,55 @@ pub fn check(a: &Action) -> Result<(), String> {
         Action::SetSeed(s) if *s > SEED_MAX => {
             Err(format!("seed {s} is not a whole number in 0..={SEED_MAX}"))
         }
-        _ => Ok(()),
+        Action::FileNote(note) if note.chars().count() > settings::MAX_NOTICE_CHARS => Err(
+            format!("a note of {} characters is too long", note.chars().count()),
+        ),
+        // Values every source gives in range: enums, flags, indices the
+        // handlers look up (a missing earlier run is ignored), files (decoded
+        // and checked when applied), and actions without values.
+        Action::SetSeed(_)
+        | Action::FileNote(_)
+        | Action::Preset(_)
+        | Action::TogglePlay
+        | Action::OneStride
+        | Action::ResetWalker
+        | Action::Push
+        | Action::SetPushKind(_)
+        | Action::VirtualGravity
+        | Action::SetForm(_)
+        | Action::Fit
+        | Action::Passive
+        | Action::ResetPolicy
+        | Action::Learn
+        | Action::Pause
+        | Action::ToggleLearn
+        | Action::OneIteration
+        | Action::SetFast(_)
+        | Action::Refit
+        | Action::LearnHere
+        | Action::DismissModelChange
+        | Action::DismissNotice
+        | Action::ExportPolicy
+        | Action::ExportCurve { .. }
+        | Action::Import(_)
+        | Action::FileOpened { .. }
+        | Action::ExportRunCurve { .. }
+        | Action::ExportRunPolicy(_)
+        | Action::UseRunPolicy(_)
+        | Action::RemoveRun(_)
+        | Action::CopyShareLink
+        | Action::AnalyseGait
+        | Action::StartBifurcation
+        | Action::MeasureTable
+        | Action::SetLayers(_)
+        | Action::ResetAll
+        | Action::SetMode(_)
+        | Action::LessonNext
+        | Action::LessonPrev
+        | Action::ScanBasin
+        | Action::SetWalkerView(_)
+        | Action::SetPortraitSwing(_)
+        | Action::PlotsShown(_) => Ok(()),
     }
 }
 

@@ -4,9 +4,9 @@
 
 use std::rc::Rc;
 
-use super::status::Drawn;
 use crate::app::frame_stats::FrameStats;
 use crate::app::jobs::WorkerLink;
+use crate::app::lessons::Plot;
 use crate::synthesis::TrainingData;
 
 /// The app's resources.
@@ -23,11 +23,9 @@ pub struct Resources {
     pub base_url: String,
     /// Frame timings.
     pub frames: FrameStats,
-    /// What the plots drew in the last frame.
-    pub drawn: Drawn,
-    /// The page shows the phase portrait or the return map (set each frame
-    /// by the shell): the cycle and the attractor are kept up to date.
-    pub cycle_shown: bool,
+    /// The plots on screen ([`crate::app::state::Action::PlotsShown`]): the
+    /// analyses they draw are kept up to date.
+    pub plots_shown: Vec<Plot>,
     /// The last frame's walker and fit/learning work, ms (for diagnostics).
     pub frame_ms: [f64; 2],
 }
@@ -47,8 +45,7 @@ impl Resources {
             clock,
             base_url: String::new(),
             frames: FrameStats::default(),
-            drawn: Drawn::default(),
-            cycle_shown: false,
+            plots_shown: Vec::new(),
             frame_ms: [0.0; 2],
         };
         (res, error)

@@ -9,6 +9,19 @@ use crate::synthesis::provenance::fit_provenance;
 
 /// Starts a fit of the selected form for the walker's model (a fit in
 /// progress starts over); ends and keeps a learning run.
+/// Fits unless a fit is running (the button, key F).
+pub fn start_fit_unless_running(s: &mut AppState, res: &Resources) {
+    if s.policy.fit.is_none() {
+        start_fit(s, res);
+    }
+}
+
+/// After a model change: a new fit for the new model (the notice closes).
+pub fn refit(s: &mut AppState, res: &Resources) {
+    start_fit(s, res);
+}
+
+/// Starts a fit of the selected form on the walker's model (the notice closes).
 pub fn start_fit(s: &mut AppState, res: &Resources) {
     retire_learning(s);
     s.notes.model_change = None;

@@ -9,6 +9,12 @@ use crate::app::state::{AppState, Resources};
 
 /// Starts learning unless it runs already. Without a policy it fits one of
 /// the selected form first; during a fit, it starts once the fit is done.
+/// After a model change: learning on the new model from the current policy.
+pub fn learn_here(s: &mut AppState, res: &Resources) {
+    s.notes.model_change = None;
+    start_learning(s, res);
+}
+
 pub fn start_learning(s: &mut AppState, res: &Resources) {
     if s.learning.job.as_ref().is_some_and(LearnJob::is_running) {
         return;

@@ -7,6 +7,7 @@ use egui::{Color32, Ui};
 use egui_plot::{MarkerShape, PlotPoints, Points};
 
 use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
+use crate::app::record::UiOut;
 use crate::model::State;
 use crate::synthesis::training::{BasinOutcome, BasinPoint};
 
@@ -22,6 +23,7 @@ pub fn basin_plot_ui(
     points: &[BasinPoint],
     start: State,
     height: f32,
+    out: &mut UiOut,
 ) -> (usize, Option<State>) {
     let series = |o: BasinOutcome| -> Vec<[f64; 2]> {
         points
@@ -80,7 +82,7 @@ pub fn basin_plot_ui(
             );
             plot.pointer_coordinate()
         });
-    crate::app::web::status::record_plot("basin_plot", &shown.transform);
+    out.rec.plot("basin_plot", &shown.transform);
     let clicked = shown
         .inner
         .filter(|_| shown.response.clicked())

@@ -13,9 +13,9 @@ use super::plot_cache::{Drawn, PlotCache, hash_f64s, key_of};
 use super::plot_segments::Segments;
 use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
 use crate::app::jobs::Overlay;
+use crate::app::record::UiOut;
 use crate::app::state::PhaseLayers;
 use crate::app::walker::WalkerSim;
-use crate::app::web::status::record_rect;
 
 const REFERENCE: Color32 = Color32::from_gray(140);
 const WALKER: Color32 = Color32::from_rgb(120, 180, 255);
@@ -76,13 +76,19 @@ pub fn phase_plot_ui(
     cache: &mut PlotCache,
     input: PhaseInputs<'_>,
     layers: &mut PhaseLayers,
+    out: &mut UiOut,
 ) -> PhaseDrawn {
-    let key_height = phase_header_ui(ui, &input, layers);
+    let key_height = phase_header_ui(ui, &input, layers, out);
     phase_body_ui(ui, cache, &input, *layers, key_height)
 }
 
 /// The title, the layer checkboxes and the key; returns the key's extra height.
-fn phase_header_ui(ui: &mut Ui, input: &PhaseInputs<'_>, layers: &mut PhaseLayers) -> f32 {
+fn phase_header_ui(
+    ui: &mut Ui,
+    input: &PhaseInputs<'_>,
+    layers: &mut PhaseLayers,
+    out: &mut UiOut,
+) -> f32 {
     let has_psi = input.overlay.is_some_and(|o| o.psi.is_some());
     let key = phase_key(input.overlay, layers.basis, layers.heatmap && has_psi);
     let header = |ui: &mut Ui| {
@@ -97,7 +103,7 @@ fn phase_header_ui(ui: &mut Ui, input: &PhaseInputs<'_>, layers: &mut PhaseLayer
         )
         .on_disabled_hover_text("The walker is passive: fit or import a policy to see its RBFs.");
         let heat = ui.add_enabled(has_psi, egui::Checkbox::new(&mut layers.heatmap, "ψ"));
-        record_rect("heatmap_checkbox", heat.rect);
+        out.rec.rect("heatmap_checkbox", heat.rect);
         heat.on_hover_text(
             "Show the potential ψ(q) as a heatmap (PF form): the walker's torque −∇ψ pushes \
                  it downhill, from light to dark (thesis Section 2.2).",

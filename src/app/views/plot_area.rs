@@ -17,7 +17,8 @@ use crate::app::jobs::LearnJob;
 use crate::app::jobs::OverlayCache;
 use crate::app::lab::Lab;
 use crate::app::lessons::Plot;
-use crate::app::state::{Action, Drawn, Runs};
+use crate::app::record::UiOut;
+use crate::app::state::{Action, Runs};
 
 /// The plots drawn from their last shapes while unchanged ([`PlotCache`]).
 #[derive(Debug, Default)]
@@ -56,13 +57,13 @@ impl PlotArea {
     }
 
     /// The tab strip over `plots`: a click brings that plot first.
-    pub fn tabs_ui(&mut self, ui: &mut Ui, plots: &[Plot]) {
+    pub fn tabs_ui(&mut self, ui: &mut Ui, plots: &[Plot], out: &mut UiOut) {
         ui.horizontal_wrapped(|ui| {
             for (i, p) in plots.iter().enumerate() {
                 let shown = i == self.first % plots.len().max(1);
                 let r = ui.selectable_label(shown, p.label());
-                let name = crate::app::web::status::RectName::Joined("tab_", p.layout_name());
-                crate::app::web::status::record_rect(name, r.rect);
+                let name = crate::app::record::RectName::Joined("tab_", p.layout_name());
+                out.rec.rect(name, r.rect);
                 if r.clicked() {
                     self.first = i;
                 }
@@ -70,16 +71,10 @@ impl PlotArea {
         });
     }
 
-    /// Draws `plot` in the whole of `ui`; requests go to `actions`, counts to `drawn`.
-    pub fn plot_ui(
-        &mut self,
-        ui: &mut Ui,
-        plot: Plot,
-        lab: &Lab,
-        actions: &mut Vec<Action>,
-        drawn: &mut Drawn,
-    ) {
+    /// Draws `plot` in the whole of `ui`; requests and counts go to `out`.
+    pub fn plot_ui(&mut self, ui: &mut Ui, plot: Plot, lab: &Lab, out: &mut UiOut) {
         let s = &lab.state;
+        let drawn = &mut out.rec.drawn;
         // Each plot's own height below its title row.
         let height = ui.available_height() - ui.spacing().interact_size.y - 8.0;
         match plot {
@@ -118,12 +113,12 @@ impl PlotArea {
                 let scanned = s.scan.as_ref().map(|j| j.scanned());
                 let points = scanned.or(lab.res.training.as_ref().map(|t| t.points.as_slice()));
                 let (_, clicked) =
-                    basin_plot_ui(ui, points.unwrap_or(&[]), s.walker.start(), height);
+                    basin_plot_ui(ui, points.unwrap_or(&[]), s.walker.start(), height, out);
                 if let Some(x) = clicked {
-                    actions.push(Action::StartFrom(x));
+                    out.send(Action::StartFrom(x));
                 }
             }
-            Plot::Field => self.field_ui(ui, lab, height, actions, drawn),
+            Plot::Field => self.field_ui(ui, lab, height, out),
             Plot::Energy => {
                 let budget = self.overlay.budget(s.walker.policy());
                 energy_plot_ui(ui, &mut self.cached.energy, &s.walker, budget, height);
@@ -139,14 +134,7 @@ impl PlotArea {
     }
 
     /// The (θ, φ) plane with the policy's τ(q) arrows and ψ contours.
-    fn field_ui(
-        &mut self,
-        ui: &mut Ui,
-        lab: &Lab,
-        height: f32,
-        actions: &mut Vec<Action>,
-        drawn: &mut Drawn,
-    ) {
+    fn field_ui(&mut self, ui: &mut Ui, lab: &Lab, height: f32, out: &mut UiOut) {
         let s = &lab.state;
         let (lo, hi) = phase_range(&lab.res.reference_path);
         let overlay = self.overlay.shown(s.walker.policy());
@@ -162,10 +150,11 @@ impl PlotArea {
             heat,
         };
         let mut layers = s.layers;
-        let phase = phase_plot_ui(ui, &mut self.cached.field, input, &mut layers);
+        let phase = phase_plot_ui(ui, &mut self.cached.field, input, &mut layers, out);
         if layers != s.layers {
-            actions.push(Action::SetLayers(layers));
+            out.send(Action::SetLayers(layers));
         }
+        let drawn = &mut out.rec.drawn;
         drawn.heatmap_tiles = phase.heatmap_tiles;
         drawn.phase_arrows = phase.arrows;
         drawn.contour_lines = phase.contour_segments;

@@ -2,6 +2,7 @@
 //! shows any panic in the page), the exported `lcl_status()`/`lcl_command()`
 //! hooks, the clock and the URL. Element ids match `web/index.html`.
 
+mod app;
 pub mod commands;
 pub mod files;
 pub mod page;
@@ -12,7 +13,7 @@ pub mod worker_pool;
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
 
-use crate::app::shell::App;
+pub use app::App;
 pub use worker_entry::{
     lcl_worker_completed, lcl_worker_compute, lcl_worker_receive, lcl_worker_setup,
     lcl_worker_target,
