@@ -34,12 +34,13 @@
 
 // The core's layers, lowest first: a module imports only the layers listed in
 // this list before its own (tests/architecture.rs checks it; ARCHITECTURE.md):
-// math, linalg, model, integrate, sim, gait, control, synthesis, benchmark,
-// learn, prelude.
+// job, math, linalg, model, integrate, sim, gait, control, synthesis,
+// benchmark, learn, prelude.
 pub mod benchmark;
 pub mod control;
 pub mod gait;
 pub mod integrate;
+pub mod job;
 pub mod learn;
 pub mod linalg;
 pub mod math;

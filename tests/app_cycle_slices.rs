@@ -4,9 +4,10 @@
 #![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 use limit_cycle_lab::app::jobs::{
-    Attractor, AttractorCache, Cycle, CycleCache, PeriodOneSearch, WorkBudget, period_one,
+    Attractor, AttractorCache, Budget, Cycle, CycleCache, PeriodOneSearch, period_one,
 };
 use limit_cycle_lab::control::{Policy, PolicyForm};
+use limit_cycle_lab::job::{Job, Progress};
 use limit_cycle_lab::model::{Case, Swm};
 use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 
@@ -15,8 +16,8 @@ fn frozen() -> f64 {
     0.0
 }
 
-fn one_stride() -> WorkBudget {
-    WorkBudget::from_now(frozen, 0.0)
+fn one_stride() -> Budget {
+    Budget::from_now(frozen, 0.0)
 }
 
 fn fitted() -> (Swm, Policy) {
@@ -65,7 +66,7 @@ fn the_search_resumes_where_the_budget_stopped_it() {
     let mut calls = 0;
     let found = loop {
         calls += 1;
-        if let Some(r) = search.run(&one_stride()) {
+        if let Progress::Done(r) = search.step((), &one_stride()) {
             break r.expect("fixed point");
         }
     };
@@ -96,7 +97,7 @@ fn a_result_for_a_policy_that_changed_meanwhile_is_not_current() {
     );
     // Later frames compute the new policy's cycle.
     while !cache.is_current() {
-        cache.get_within(&m, Some(&changed), &WorkBudget::UNLIMITED);
+        cache.get_within(&m, Some(&changed), &Budget::UNLIMITED);
         frames += 1;
         assert!(frames < 20_000);
     }

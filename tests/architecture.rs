@@ -19,7 +19,8 @@ use imports::{Tree, cycles, layer_violations};
 use listing::{listing_errors, source_files};
 
 /// The core's layers, lowest first (as declared in `src/lib.rs`).
-const LAYERS: [&str; 11] = [
+const LAYERS: [&str; 12] = [
+    "job",
     "math",
     "linalg",
     "model",

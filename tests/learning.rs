@@ -150,6 +150,57 @@ fn advancing_in_slices_equals_whole_iterations() {
     assert_eq!(whole.policy().weights(), sliced.policy().weights());
 }
 
+thread_local! {
+    static TICKS: std::cell::Cell<f64> = const { std::cell::Cell::new(0.0) };
+}
+
+/// A clock that reads 1 ms later at every look: a step's slicing is then exact.
+fn ticking_ms() -> f64 {
+    TICKS.with(|t| {
+        t.set(t.get() + 1.0);
+        t.get()
+    })
+}
+
+/// `Job::step` runs episodes until the caller's deadline (one look at the
+/// clock after each, at least one), and the sliced run equals the whole one.
+#[test]
+fn job_steps_stop_at_the_budget_and_equal_whole_iterations() {
+    use limit_cycle_lab::job::{Budget, Job, Progress};
+    let s = PowerSettings {
+        batch: 9,
+        elite: 3,
+        iterations: 2,
+        variance_start: 1e-8,
+        variance_end: 1e-13,
+        ..PowerSettings::default()
+    };
+    let mut whole = learner(3, s);
+    while whole.next_iter().is_some() {}
+    let mut sliced = learner(3, s);
+    let mut reports = Vec::new();
+    let mut steps = 0;
+    loop {
+        let before = sliced.episodes_left_in_iteration();
+        // From now, 3 ms: looks after episodes 1 and 2 find time left, after 3 none.
+        match sliced.step((), &Budget::from_now(ticking_ms, 3.0)) {
+            Progress::Done(Some(r)) => reports.push(r),
+            Progress::Done(None) => break,
+            Progress::Working => {
+                assert_eq!(before - sliced.episodes_left_in_iteration(), 3);
+            }
+        }
+        steps += 1;
+        assert!(steps < 100, "the run never finished");
+    }
+    assert_eq!(reports.len(), 2);
+    // 9 perturbed episodes an iteration (the noise-free one ends the ninth's
+    // step): 3 + 3 + 3, twice.
+    assert_eq!(steps, 6);
+    assert_eq!(whole.returns(), sliced.returns());
+    assert_eq!(whole.policy().weights(), sliced.policy().weights());
+}
+
 /// The sweep (`lcl sweep`, assets/sweep.json) found σ²_start = 1e-9 among the
 /// best for the slope-modified PF policy; the paper's 1e-6 makes it worse.
 #[test]

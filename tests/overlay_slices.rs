@@ -6,9 +6,10 @@
 mod common;
 
 use limit_cycle_lab::app::jobs::{
-    ARROW_NODES, CONTOUR_LEVELS, CONTOUR_NODES, Overlay, OverlayBuild, WorkBudget,
+    ARROW_NODES, Budget, CONTOUR_LEVELS, CONTOUR_NODES, Overlay, OverlayBuild,
 };
 use limit_cycle_lab::control::{Policy, PolicyForm};
+use limit_cycle_lab::job::{Job, Progress};
 use limit_cycle_lab::math::contour;
 
 use common::sample_policy;
@@ -23,9 +24,9 @@ fn zero_ms() -> f64 {
 /// Builds with no time at all per call (one unit each); the overlay and the calls.
 fn one_unit_a_call(policy: &Policy) -> (Overlay, usize) {
     let mut build = OverlayBuild::new(policy, LO, HI);
-    let budget = WorkBudget::from_now(zero_ms, 0.0);
+    let budget = Budget::from_now(zero_ms, 0.0);
     for calls in 1..=100_000 {
-        if let Some(o) = build.run(&budget) {
+        if let Progress::Done(o) = build.step((), &budget) {
             return (o, calls);
         }
     }
@@ -33,9 +34,7 @@ fn one_unit_a_call(policy: &Policy) -> (Overlay, usize) {
 }
 
 fn in_one_go(policy: &Policy) -> Overlay {
-    OverlayBuild::new(policy, LO, HI)
-        .run(&WorkBudget::UNLIMITED)
-        .expect("an unlimited budget finishes")
+    OverlayBuild::new(policy, LO, HI).run(())
 }
 
 fn assert_same(a: &Overlay, b: &Overlay) {

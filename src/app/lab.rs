@@ -6,7 +6,7 @@
 use crate::app::jobs::ControlRef;
 use crate::app::lessons::{LESSON_COUNT, LessonState, Mode};
 use crate::app::state::{self, Action, AppState, Effect, Resources, share};
-use crate::app::update::{files, fit, learning, lessons, model, resets};
+use crate::app::update::{files, fit, learning, lessons, model, resets, schedule};
 
 /// The app's state and resources.
 #[derive(Debug)]
@@ -170,14 +170,9 @@ impl Lab {
         model::check_model_change(s);
         s.walker.advance(s.playback.sim_dt(dt_s));
         let t1 = clock();
-        fit::fit_frame(s, res);
-        learning::learn_frame(s, res);
+        schedule::run_jobs(s, res, &self.lessons);
         let t2 = clock();
         res.frame_ms = [t1 - t0, t2 - t1];
-        lessons::scan_frame(s, res);
-        s.gait.work();
-        let cycle_shown = (res.plots_shown.iter()).any(|p| p.needs_cycle());
-        lessons::refresh_cycle(s, &self.lessons, cycle_shown, clock);
         lessons::keep_walking(s, &self.lessons);
         lessons::observe(&mut self.lessons, &self.state);
     }
@@ -202,6 +197,7 @@ impl Lab {
             || s.scan.is_some()
             || s.cycle.is_working()
             || s.attractor.is_working()
+            || (s.overlay.is_working() && schedule::overlay_shown(&self.res))
     }
 
     /// The share link of the current settings: the open lesson in lessons

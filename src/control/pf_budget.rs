@@ -5,6 +5,7 @@
 //! as a scan that can run in slices ([`PfBudgetScan::advance`]).
 
 use crate::control::policy::{Policy, PolicyForm};
+use crate::job::{Budget, Job, Progress, step_units};
 
 /// Most grid nodes the budget samples (512²). The thesis' 50-centre bases at
 /// resolution 40 need about 52 000 (10° support) and 140 000 (5°), so their
@@ -101,4 +102,20 @@ pub fn pf_budget(policy: &Policy, q_start: [f64; 2], resolution: usize) -> Optio
     let mut scan = PfBudgetScan::new(policy, resolution)?;
     scan.advance(policy, usize::MAX);
     scan.result(policy, q_start)
+}
+
+/// Points (ψ evaluations) a budget scan's [`Job::step`] visits between looks at its budget: a few µs.
+pub const POINTS_PER_CHECK: usize = 16;
+
+impl Job for PfBudgetScan {
+    type Input<'a> = &'a Policy;
+    /// The budget is read with [`PfBudgetScan::result`].
+    type Output = ();
+
+    /// Points of the scan until done or `budget` runs out.
+    fn step(&mut self, policy: &Policy, budget: &Budget) -> Progress<()> {
+        step_units(budget, || {
+            self.advance(policy, POINTS_PER_CHECK).then_some(())
+        })
+    }
 }

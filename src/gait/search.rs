@@ -1,12 +1,13 @@
 //! Newton's search for the period-one gait, with a finite-difference
-//! Jacobian, as a state machine that computes one stride per
-//! [`FixedPointSearch::next_stride`] (after argmin's `next_iter`): a caller
-//! with a time budget, such as a frame of the page, spreads the search over
-//! as many calls as it needs. [`find_fixed_point`] runs it to the end, so
+//! Jacobian, as a [`Job`] that computes strides until its time budget runs
+//! out (one per [`FixedPointSearch::next_stride`]): a caller with a time
+//! budget, such as a frame of the page, spreads the search over as many
+//! steps as it needs. [`find_fixed_point`] runs it to the end, so
 //! both give the same gait bit for bit.
 
 use crate::gait::stride_map::stride_map;
 use crate::gait::{FixedPoint, GaitError};
+use crate::job::{Budget, Job, Progress, step_units};
 use crate::linalg;
 use crate::linalg::eigenvalues_3x3;
 use crate::model::{State, Swm};
@@ -312,4 +313,18 @@ fn max_abs_diff(a: &[f64; 3], b: &[f64; 3]) -> f64 {
         .zip(b)
         .map(|(p, q)| (p - q).abs())
         .fold(0.0, f64::max)
+}
+
+impl Job for FixedPointSearch {
+    type Input<'a> = (&'a Swm, &'a (dyn Controller + 'a), &'a StepOptions);
+    type Output = Result<FixedPoint, GaitError>;
+
+    /// Strides of the search until `budget` runs out (at least one).
+    fn step(
+        &mut self,
+        (model, controller, options): Self::Input<'_>,
+        budget: &Budget,
+    ) -> Progress<Self::Output> {
+        step_units(budget, || self.next_stride(model, controller, options))
+    }
 }

@@ -6,6 +6,7 @@
 //! noise-free episode. [`Power::advance`] does at most a budget of episodes, so a
 //! UI frame can do a slice; [`Power::next_iter`] finishes an iteration.
 
+use crate::job::{Budget, Job, Progress, step_units};
 use serde::{Deserialize, Serialize};
 
 use crate::control::Policy;
@@ -220,11 +221,18 @@ impl Power {
         if self.is_finished() || budget == 0 {
             return None;
         }
-        let pending = self.pending();
-        let returns: Vec<f64> = pending
-            .into_iter()
+        if self.perturbations.is_empty() {
+            self.draw_batch();
+        }
+        // The perturbed weights of only the episodes run now (as `pending` gives them).
+        let w = self.policy.weights();
+        let returns: Vec<f64> = self.perturbations[self.batch_returns.len()..]
+            .iter()
             .take(budget)
-            .map(|w| episode_return(&self.model, &self.policy, &self.settings.episode, w))
+            .map(|eps| {
+                let perturbed = w.iter().zip(eps).map(|(a, b)| a + b).collect();
+                episode_return(&self.model, &self.policy, &self.settings.episode, perturbed)
+            })
             .collect();
         self.submit(&returns)
     }
@@ -285,6 +293,23 @@ impl Power {
             batch_best,
             best_return: self.best_return,
         }
+    }
+}
+
+impl Job for Power {
+    type Input<'a> = ();
+    /// Each iteration's report as it completes; `None` once the run is finished.
+    type Output = Option<IterReport>;
+
+    /// Episodes, one at a time, until an iteration completes or `budget`
+    /// runs out; step again for the next iteration.
+    fn step(&mut self, (): (), budget: &Budget) -> Progress<Self::Output> {
+        step_units(budget, || {
+            if self.is_finished() {
+                return Some(None);
+            }
+            self.advance(1).map(Some)
+        })
     }
 }
 

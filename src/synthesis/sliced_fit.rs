@@ -7,6 +7,7 @@
 //! [`rls`](crate::synthesis::least_squares::rls).
 //! [`fit_policy`](crate::synthesis::fit_policy) is this job run in one call.
 
+use crate::job::{Budget, Job, Progress, step_units};
 use std::ops::Range;
 
 use crate::control::policy::{Policy, PolicyForm};
@@ -298,5 +299,19 @@ impl PolicyFit {
             lambda,
             weights: Vec::with_capacity(self.param.n_weights(self.basis.len())),
         };
+    }
+}
+
+/// Work units a fit's [`Job::step`] does between looks at its budget (about
+/// a millisecond: a tenth of an RLS packet, or some hundreds of samples).
+pub const UNITS_PER_CHECK: usize = 4096;
+
+impl Job for PolicyFit {
+    type Input<'a> = &'a TrainingData;
+    type Output = Result<FitReport, FitError>;
+
+    /// Slices of [`UNITS_PER_CHECK`] units until done or `budget` runs out.
+    fn step(&mut self, data: &TrainingData, budget: &Budget) -> Progress<Self::Output> {
+        step_units(budget, || self.advance(data, UNITS_PER_CHECK))
     }
 }

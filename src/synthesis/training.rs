@@ -7,6 +7,7 @@
 //! The scan is a resumable job ([`BasinScan::advance`]) so a UI can run it in
 //! slices and show progress.
 
+use crate::job::{Budget, Job, Progress, step_units};
 use serde::Serialize;
 
 use crate::model::{State, Swm, dynamics};
@@ -237,4 +238,19 @@ pub fn inverse_dynamics_torques(modified: &Swm, samples: &[Sample]) -> Vec<[f64;
                 .inverse_dynamics(s.qdd)
         })
         .collect()
+}
+
+impl Job for BasinScan {
+    type Input<'a> = ();
+    /// The scan's points and samples are taken with [`BasinScan::finish`].
+    type Output = ();
+
+    /// Initial conditions, one at a time (a 10-step walk each), until done
+    /// or `budget` runs out.
+    fn step(&mut self, (): (), budget: &Budget) -> Progress<()> {
+        step_units(budget, || {
+            let (done, total) = self.advance(1);
+            (done == total).then_some(())
+        })
+    }
 }

@@ -5,18 +5,13 @@ use super::attractor::Attractor;
 use super::attractor_search::AttractorSearch;
 use super::control::ControlRef;
 use super::sliced_cache::{CacheJob, SlicedCache};
-use super::work_budget::WorkBudget;
 use crate::model::Swm;
 
 impl CacheJob for AttractorSearch {
-    type Output = Attractor;
+    type Value = Attractor;
 
     fn start(model: &Swm, control: ControlRef<'_>, settled: bool) -> Self {
         Self::new(model, control, settled)
-    }
-
-    fn run(&mut self, budget: &WorkBudget) -> Option<Result<Attractor, String>> {
-        AttractorSearch::run(self, budget)
     }
 
     fn control(&self) -> ControlRef<'_> {

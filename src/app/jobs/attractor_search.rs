@@ -7,8 +7,8 @@ use super::attractor::{Attractor, MAX_TRANSIENT, PERIOD_TOLERANCE, period_of};
 use super::control::{Control, ControlRef};
 use super::gait_job::{BIFURCATION_RECORDED, BIFURCATION_TRANSIENT};
 use super::period_one::period_one;
-use super::work_budget::WorkBudget;
 use crate::integrate::Tolerances;
+use crate::job::{Budget, Job, Progress, step_units};
 use crate::model::{State, Swm};
 use crate::sim::{self, Controller, StepOptions};
 
@@ -105,19 +105,6 @@ impl AttractorSearch {
         self.control.as_ref()
     }
 
-    /// Strides until `budget` runs out (at least one): `None` while the
-    /// walk goes on, then the attractor, or why there is none.
-    pub fn run(&mut self, budget: &WorkBudget) -> Option<Result<Attractor, String>> {
-        loop {
-            if let Some(done) = self.next_stride() {
-                return Some(done);
-            }
-            if !budget.has_time() {
-                return None;
-            }
-        }
-    }
-
     fn next_stride(&mut self) -> Option<Result<Attractor, String>> {
         let thesis = StepOptions::default();
         let control = self.control.as_ref();
@@ -172,11 +159,17 @@ impl Attractor {
         policy: impl Into<ControlRef<'a>>,
         allow_tight: bool,
     ) -> Result<Self, String> {
-        let mut search = AttractorSearch::new(model, policy, allow_tight);
-        loop {
-            if let Some(done) = search.run(&WorkBudget::UNLIMITED) {
-                return done;
-            }
-        }
+        AttractorSearch::new(model, policy, allow_tight).run(())
+    }
+}
+
+impl Job for AttractorSearch {
+    type Input<'a> = ();
+    /// The attractor, or why there is none.
+    type Output = Result<Attractor, String>;
+
+    /// Strides until `budget` runs out (at least one).
+    fn step(&mut self, (): (), budget: &Budget) -> Progress<Self::Output> {
+        step_units(budget, || self.next_stride())
     }
 }

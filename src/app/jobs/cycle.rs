@@ -8,8 +8,8 @@
 use super::control::ControlRef;
 use super::period_one::{PeriodOneSearch, period_one};
 use super::sliced_cache::{CacheJob, SlicedCache};
-use super::work_budget::WorkBudget;
 use crate::gait::FixedPoint;
+use crate::job::{Budget, Job, Progress};
 use crate::model::{State, Swm};
 use crate::sim::{self, Sample, StepOptions, StepOutcome};
 
@@ -86,17 +86,27 @@ impl Cycle {
 #[derive(Debug)]
 pub struct CycleJob(PeriodOneSearch);
 
+impl Job for CycleJob {
+    type Input<'a> = ();
+    type Output = Result<Cycle, String>;
+
+    /// The search's strides until `budget` runs out, then the step from x*.
+    fn step(&mut self, (): (), budget: &Budget) -> Progress<Self::Output> {
+        let Progress::Done(found) = self.0.step((), budget) else {
+            return Progress::Working;
+        };
+        let (model, control) = (self.0.model(), self.0.control());
+        Progress::Done(
+            found.and_then(|(fp, options)| Cycle::from_fixed_point(model, control, fp, options)),
+        )
+    }
+}
+
 impl CacheJob for CycleJob {
-    type Output = Cycle;
+    type Value = Cycle;
 
     fn start(model: &Swm, control: ControlRef<'_>, settled: bool) -> Self {
         Self(PeriodOneSearch::new(model, control, settled))
-    }
-
-    fn run(&mut self, budget: &WorkBudget) -> Option<Result<Cycle, String>> {
-        let found = self.0.run(budget)?;
-        let (model, control) = (self.0.model(), self.0.control());
-        Some(found.and_then(|(fp, options)| Cycle::from_fixed_point(model, control, fp, options)))
     }
 
     fn control(&self) -> ControlRef<'_> {

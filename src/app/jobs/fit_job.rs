@@ -1,27 +1,17 @@
 //! Fitting the initial policy in slices (thesis Section 2, Section 4.2): the
-//! basin scan of the reference walker advances a few dozen initial conditions
-//! per frame, then the least-squares fit for the target model (inverse
-//! dynamics, design rows, RLS packets, RMS error; Appendix C) advances a few
-//! milliseconds of work per frame.
+//! basin scan of the reference walker, then the least-squares fit for the
+//! target model (inverse dynamics, design rows, RLS packets, RMS error;
+//! Appendix C), each a [`Job`] stepped within a frame's budget.
 //!
 //! The scanned training data does not depend on the case or the form, so it
 //! is kept and later fits skip the scan.
 
 use crate::control::PolicyForm;
+use crate::job::{Budget, Job, Progress};
 use crate::model::SwmParams;
 use crate::synthesis::sliced_fit::PolicyFit;
-use crate::synthesis::training::{BasinPoint, BasinScan};
+use crate::synthesis::training::{BasinPoint, BasinScan, ScanGrid};
 use crate::synthesis::{FitReport, FitSettings, TrainingData};
-
-/// Initial conditions scanned per frame (each is a 10-step passive walk).
-pub const SCAN_PER_FRAME: usize = 24;
-
-/// Fit work units per slice: two RLS packets, a few ms of work. A frame runs
-/// slices until [`FIT_FRAME_MS`] is spent (at least one).
-pub const FIT_PER_FRAME: usize = 40_960;
-
-/// Time a frame spends on the fit, ms (the learning slices' budget).
-pub const FIT_FRAME_MS: f64 = super::frame_budget::FRAME_BUDGET_MS;
 
 /// [`FitJob::progress`] counts to this (per mille of the whole job).
 pub const PROGRESS_TOTAL: usize = 1000;
@@ -43,15 +33,6 @@ pub struct FitJob {
     /// Where the fit's part of the progress starts.
     fit_from: usize,
     progress: (usize, usize),
-}
-
-/// What a frame of fitting produced.
-#[derive(Debug)]
-pub enum FitStep {
-    /// Still working: scanning, then fitting (see [`FitJob::progress`]).
-    Working,
-    /// Finished: the fit (or why it failed), and the training data to keep.
-    Done(Result<FitReport, String>, Option<TrainingData>),
 }
 
 impl FitJob {
@@ -96,28 +77,44 @@ impl FitJob {
         self.progress
     }
 
-    /// One frame's work. `data` is the kept training data, if any; `now_ms`
-    /// is a millisecond clock for the fit's time budget.
-    pub fn step(&mut self, data: Option<&TrainingData>, now_ms: impl Fn() -> f64) -> FitStep {
-        if let Some((scan, _)) = &mut self.scan {
-            let (done, total) = scan.advance(SCAN_PER_FRAME);
-            self.progress.0 = scaled(done, total, 0, self.fit_from);
-            if done < total {
-                return FitStep::Working;
-            }
-            if let Some((scan, reference_path)) = self.scan.take() {
-                let (points, samples) = scan.finish();
-                self.data = Some(TrainingData {
-                    points,
-                    samples,
-                    reference_path,
-                });
-            }
-            // The fit starts next frame.
-            return FitStep::Working;
+    /// The scan's share of a step: its data once the scan is done.
+    fn scan_step(&mut self, budget: &Budget) -> Progress<()> {
+        let Some((scan, _)) = &mut self.scan else {
+            return Progress::Done(());
+        };
+        let scanned = scan.step((), budget);
+        let (done, total) = (scan.points().len(), ScanGrid::default().len());
+        self.progress.0 = scaled(done, total, 0, self.fit_from);
+        if scanned.is_working() {
+            return Progress::Working;
+        }
+        if let Some((scan, reference_path)) = self.scan.take() {
+            let (points, samples) = scan.finish();
+            self.data = Some(TrainingData {
+                points,
+                samples,
+                reference_path,
+            });
+        }
+        Progress::Done(())
+    }
+}
+
+impl Job for FitJob {
+    /// The kept training data, if any.
+    type Input<'a> = Option<&'a TrainingData>;
+    /// The fit (or why it failed), and the training data this job scanned, to keep.
+    type Output = (Result<FitReport, String>, Option<TrainingData>);
+
+    /// Scans until `budget` runs out (the fit starts at the next step), then fits.
+    fn step(&mut self, data: Option<&TrainingData>, budget: &Budget) -> Progress<Self::Output> {
+        if self.scan.is_some() {
+            // The fit starts at the next step.
+            let _ = self.scan_step(budget);
+            return Progress::Working;
         }
         let Some(data) = self.data.as_ref().or(data) else {
-            return FitStep::Done(Err("no training data".into()), None);
+            return Progress::Done((Err("no training data".into()), None));
         };
         let fit = match &mut self.fit {
             Some(fit) => fit,
@@ -125,26 +122,16 @@ impl FitJob {
                 let settings = FitSettings::default();
                 match PolicyFit::new(data, &self.target, self.param, &settings) {
                     Ok(fit) => self.fit.insert(fit),
-                    Err(e) => return FitStep::Done(Err(e.to_string()), self.data.take()),
+                    Err(e) => return Progress::Done((Err(e.to_string()), self.data.take())),
                 }
             }
         };
-        // Slices while another one still fits in the frame's time.
-        let t0 = now_ms();
-        let mut result = fit.advance(data, FIT_PER_FRAME);
-        let mut last = now_ms();
-        let mut slice = last - t0;
-        while result.is_none() && (last - t0) + slice <= FIT_FRAME_MS {
-            result = fit.advance(data, FIT_PER_FRAME);
-            let now = now_ms();
-            slice = now - last;
-            last = now;
-        }
+        let result = fit.step(data, budget);
         let (done, total) = fit.progress();
         self.progress.0 = scaled(done, total, self.fit_from, PROGRESS_TOTAL);
         match result {
-            Some(result) => FitStep::Done(result.map_err(|e| e.to_string()), self.data.take()),
-            None => FitStep::Working,
+            Progress::Done(r) => Progress::Done((r.map_err(|e| e.to_string()), self.data.take())),
+            Progress::Working => Progress::Working,
         }
     }
 }

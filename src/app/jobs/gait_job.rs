@@ -3,6 +3,7 @@
 //! disturbance, and a bifurcation diagram over the slope computed in slices.
 
 use crate::gait::{FixedPoint, GaitTracker, robustness};
+use crate::job::{Budget, Job, Progress, step_units};
 use crate::model::{State, Swm, SwmParams};
 use crate::sim::{Passive, StepOptions, walk};
 
@@ -12,8 +13,6 @@ const SLOPE_RANGE: (f64, f64, f64) = (0.001, 0.0195, 0.00025);
 pub const BIFURCATION_TRANSIENT: usize = 100;
 /// Heel strikes recorded per slope.
 pub const BIFURCATION_RECORDED: usize = 16;
-/// Slopes per frame.
-const SLOPES_PER_FRAME: usize = 2;
 
 /// The fixed point and robustness at one model.
 #[derive(Debug)]
@@ -74,50 +73,50 @@ impl GaitJob {
     pub fn analyse(&mut self, params: SwmParams) {
         self.analysis = Some(analyse(params));
     }
+}
 
-    /// Work for this frame (bifurcation slices); true while running.
-    pub fn work(&mut self) -> bool {
-        let Some(b) = self.bifurcation.as_mut() else {
-            return false;
+impl Bifurcation {
+    /// The next slope: its fixed point by continuation, then the heel
+    /// strikes after a transient; `Some` once every slope is done.
+    fn next_slope(&mut self) -> Option<()> {
+        let tracker = self.tracker.as_mut().ok()?;
+        if self.next >= slope_count() {
+            return Some(());
+        }
+        let slope = SLOPE_RANGE.0 + self.next as f64 * SLOPE_RANGE.2;
+        self.next += 1;
+        let p = SwmParams {
+            slope,
+            ..*tracker.params()
         };
-        let Ok(tracker) = b.tracker.as_mut() else {
-            return false;
-        };
-        let n = slope_count();
-        let options = StepOptions::default();
-        for _ in 0..SLOPES_PER_FRAME {
-            if b.next >= n {
-                return false;
-            }
-            let slope = SLOPE_RANGE.0 + b.next as f64 * SLOPE_RANGE.2;
-            b.next += 1;
-            let Ok(fp) = tracker.solve(slope) else {
-                continue;
-            };
-            let Ok(model) = Swm::new(SwmParams {
-                slope,
-                ..*tracker.params()
-            }) else {
-                continue;
-            };
+        if let (Ok(fp), Ok(model)) = (tracker.solve(slope), Swm::new(p)) {
             let start = State {
                 theta_dot: fp.state.theta_dot * (1.0 - 1e-3),
                 ..fp.state
             };
-            if let Ok(w) = walk(
-                &model,
-                &Passive,
-                start,
-                BIFURCATION_TRANSIENT + BIFURCATION_RECORDED,
-                0.0,
-                &options,
-            ) {
+            let steps = BIFURCATION_TRANSIENT + BIFURCATION_RECORDED;
+            let options = StepOptions::default();
+            if let Ok(w) = walk(&model, &Passive, start, steps, 0.0, &options) {
                 let tail = w.steps.len().saturating_sub(BIFURCATION_RECORDED);
-                b.points
-                    .extend(w.steps[tail..].iter().map(|s| [slope, s.next.theta]));
+                (self.points).extend(w.steps[tail..].iter().map(|s| [slope, s.next.theta]));
             }
         }
-        b.next < n
+        (self.next >= slope_count()).then_some(())
+    }
+}
+
+impl Job for Bifurcation {
+    type Input<'a> = ();
+    /// The diagram's points are read from [`Bifurcation::points`].
+    type Output = ();
+
+    /// Slopes until `budget` runs out (at least one); done at once if the
+    /// continuation could not start.
+    fn step(&mut self, (): (), budget: &Budget) -> Progress<()> {
+        if self.tracker.is_err() {
+            return Progress::Done(());
+        }
+        step_units(budget, || self.next_slope())
     }
 }
 

@@ -1,5 +1,5 @@
-//! A PoWER learning run of N seeded trials (thesis Section 3), advanced a
-//! slice per frame, the slice's size from [`FrameBudget`]. With web workers
+//! A PoWER learning run of N seeded trials (thesis Section 3), a [`Job`]
+//! stepped each frame for [`FrameBudget::learn_ms`]. With web workers
 //! ([`Remote`]) the workers run the episodes and this job completes the same
 //! iterations from their returns; if they fail, it goes on by itself from the
 //! last complete iteration. The walker shows trial 0.
@@ -12,6 +12,7 @@ use super::trial::{CurvePoint, Trial};
 use super::trials::Trials;
 use super::worker_link::WorkerLink;
 use crate::control::Policy;
+use crate::job::{Budget, Job, Progress};
 use crate::learn::split_run::new_trials;
 use crate::learn::split_setup::RunStart;
 use crate::learn::{IterReport, Power, PowerSettings, TrialCurve};
@@ -83,28 +84,38 @@ impl LearnJob {
         }
     }
 
-    /// One frame's slice when running: up to the frame's episode budget
-    /// across iteration ends (so that the fast mode's larger budget is spent).
-    /// `now_ms` is a millisecond clock and `interval_ms` the time since the
-    /// previous frame began. Returns trial 0's report if it finished an iteration.
-    pub fn frame(
-        &mut self,
-        now_ms: impl Fn() -> f64,
-        interval_ms: Option<f64>,
-    ) -> Option<IterReport> {
-        if let Some(report) = self.poll_remote(&now_ms) {
-            return report;
-        }
-        if !self.is_running() {
-            return None;
-        }
-        if let Some(interval) = interval_ms {
+    /// Notes the time since the previous frame began, ms: fast mode's
+    /// budget follows the rest of the frame.
+    pub fn note_interval(&mut self, interval_ms: Option<f64>) {
+        if let Some(interval) = interval_ms
+            && self.is_running()
+        {
             self.budget.note_interval(interval);
         }
-        let frame_start = now_ms();
-        let (ran, primary) = self.trials.run(self.budget.episodes(), &now_ms);
-        self.budget.ran(now_ms() - frame_start, ran);
-        primary
+    }
+
+    /// How long this frame may learn, ms.
+    pub fn learn_ms(&self) -> f64 {
+        self.budget.learn_ms()
+    }
+
+    /// A step on `clock` (ms) until `budget` runs out (at least one episode
+    /// when running), across iteration ends (so that the fast mode's larger
+    /// budget is spent); with workers, it takes the iterations they completed.
+    fn step_on(&mut self, clock: fn() -> f64, budget: &Budget) -> Progress<Option<IterReport>> {
+        if let Some(report) = self.poll_remote(&clock) {
+            return Progress::Done(report);
+        }
+        if !self.is_running() {
+            return Progress::Done(None);
+        }
+        let frame_start = clock();
+        let (ran, primary) = self.trials.run(budget, &clock);
+        self.budget.ran(clock() - frame_start, ran);
+        match primary {
+            Some(report) => Progress::Done(Some(report)),
+            None => Progress::Working,
+        }
     }
 
     /// Finishes trial 0's current iteration at once (the other trials catch
@@ -279,5 +290,18 @@ impl LearnJob {
     /// Every trial's curve, for export and the mean ± std band.
     pub fn trial_curves(&self) -> Vec<TrialCurve> {
         self.trials.curves()
+    }
+}
+
+impl Job for LearnJob {
+    /// The page's millisecond clock (the workers' messages are read within the budget too).
+    type Input<'a> = fn() -> f64;
+    /// A stream of iterations: trial 0's report when it completed one in
+    /// this step, `None` when there was nothing to do (paused, finished);
+    /// step again for more.
+    type Output = Option<IterReport>;
+
+    fn step(&mut self, clock: fn() -> f64, budget: &Budget) -> Progress<Self::Output> {
+        self.step_on(clock, budget)
     }
 }

@@ -22,26 +22,25 @@ mod scan_job;
 mod sliced_cache;
 mod trial;
 mod trials;
-mod work_budget;
 mod worker_link;
 
+pub use crate::job::Budget;
 pub use attractor::{Attractor, MAX_TRANSIENT, PERIOD_TOLERANCE, PERIODS, period_of};
 pub use attractor_cache::AttractorCache;
 pub use attractor_search::AttractorSearch;
 pub use control::{Control, ControlRef};
 pub use cycle::{Cycle, CycleCache, CycleJob, ORBIT_SAMPLE_DT};
-pub use fit_job::{FitJob, FitStep, PROGRESS_TOTAL};
+pub use fit_job::{FitJob, PROGRESS_TOTAL};
 pub use frame_budget::{FAST_BUDGET_MS, FAST_MAX_BUDGET_MS, FRAME_BUDGET_MS, FrameBudget};
 pub use gait_job::{
     BIFURCATION_RECORDED, BIFURCATION_TRANSIENT, Bifurcation, GaitAnalysis, GaitJob, slope_count,
 };
 pub use learn_job::LearnJob;
-pub use overlay::{ARROW_NODES, CONTOUR_LEVELS, CONTOUR_NODES, Overlay, OverlayBuild};
-pub use overlay_cache::{Budget, OverlayCache};
+pub use overlay::{ARROW_NODES, CONTOUR_LEVELS, CONTOUR_NODES, Overlay, OverlayBuild, overlay_box};
+pub use overlay_cache::{OverlayCache, PfBudget};
 pub use period_one::{PeriodOneSearch, period_one};
 pub use refresh::{REFRESH_CALLS, SETTLE_CALLS};
 pub use scan_job::ScanJob;
 pub use sliced_cache::{CacheJob, SlicedCache};
 pub use trial::CurvePoint;
-pub use work_budget::WorkBudget;
 pub use worker_link::{Incoming, MAX_WORKERS, WorkerLink, WorkerMessage};

@@ -5,8 +5,8 @@
 //! policy of thousands of centres spreads its evaluations over frames
 //! instead of stalling one.
 
-use super::WorkBudget;
 use crate::control::{Policy, PolicyForm};
+use crate::job::{Budget, Job, Progress, step_units};
 use crate::math::contour::{self, Grid, GridSampler, Segment};
 use crate::sim::Controller;
 
@@ -79,19 +79,6 @@ impl OverlayBuild {
     /// The policy it is built for.
     pub fn policy(&self) -> &Policy {
         &self.policy
-    }
-
-    /// Evaluates grid nodes (or traces contour levels) until `budget` runs
-    /// out, at least one: the overlay once all are done.
-    pub fn run(&mut self, budget: &WorkBudget) -> Option<Overlay> {
-        loop {
-            if self.next_node() {
-                return Some(self.finish());
-            }
-            if !budget.has_time() {
-                return None;
-            }
-        }
     }
 
     /// One node or one contour level; true when none is left.
@@ -180,4 +167,37 @@ impl OverlayBuild {
             id: 0,
         }
     }
+}
+
+impl Job for OverlayBuild {
+    type Input<'a> = ();
+    type Output = Overlay;
+
+    /// Grid nodes (or contour levels) until `budget` runs out, at least one.
+    fn step(&mut self, (): (), budget: &Budget) -> Progress<Overlay> {
+        step_units(budget, || self.next_node().then(|| self.finish()))
+    }
+}
+
+/// The box the overlay covers: the reference cycle's bounding box, padded by
+/// a quarter of its extent (a unit box around 0 without a reference).
+pub fn overlay_box(reference: &[[f64; 2]]) -> ([f64; 2], [f64; 2]) {
+    let mut lo = [f64::INFINITY; 2];
+    let mut hi = [f64::NEG_INFINITY; 2];
+    for p in reference.iter().filter(|p| p.iter().all(|x| x.is_finite())) {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    for k in 0..2 {
+        if hi[k].partial_cmp(&lo[k]) != Some(std::cmp::Ordering::Greater) {
+            lo[k] = -0.5;
+            hi[k] = 0.5;
+        }
+        let pad = 0.25 * (hi[k] - lo[k]);
+        lo[k] -= pad;
+        hi[k] += pad;
+    }
+    (lo, hi)
 }

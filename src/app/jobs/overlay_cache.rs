@@ -4,10 +4,10 @@
 //! tens of thousands of ψ evaluations) scanned a slice per frame, quickly
 //! while the policy changes and precisely once it is still.
 
-use super::WorkBudget;
 use super::overlay::{Overlay, OverlayBuild};
 use crate::control::pf_budget::PfBudgetScan;
 use crate::control::{Policy, PolicyForm};
+use crate::job::{Budget, Job, Progress};
 use crate::model::State;
 
 /// While the policy keeps changing (learning), the overlay is rebuilt at
@@ -19,11 +19,6 @@ const PRECISE_BUDGET: usize = 40;
 const QUICK_BUDGET: usize = 10;
 /// A policy unchanged this long, ms, gets the precise budget.
 const STILL_MS: f64 = 1000.0;
-/// ψ evaluations of the budget scan between two looks at the clock.
-const BUDGET_POINTS_PER_SLICE: usize = 16;
-/// The overlay's and the budget scan's work per call, ms: a small part of
-/// a frame, so that a frame carrying it is hardly longer than one without.
-pub const SLICE_MS: f64 = 0.1;
 
 /// What an overlay was computed for: the policy (holding it keeps its basis
 /// alive, so a new basis can never come to the same address) and the plot's box.
@@ -63,7 +58,7 @@ fn same_basis(a: &Policy, b: &Policy) -> bool {
 
 /// The PF budget of the cached policy: its scan, or the value once done.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Budget {
+pub enum PfBudget {
     /// Not a potential field.
     None,
     /// Being scanned: the fraction done.
@@ -91,14 +86,15 @@ pub struct OverlayCache {
 
 impl OverlayCache {
     /// Brings the overlay towards `policy` over `lo`..`hi`, with `clock` in
-    /// ms: builds and scans for at most [`SLICE_MS`]. Called once a frame
-    /// whichever plots show it.
+    /// ms: builds and scans within `budget`. Called once a frame while a
+    /// plot shows it.
     pub fn advance(
         &mut self,
         policy: Option<&Policy>,
         lo: [f64; 2],
         hi: [f64; 2],
         clock: fn() -> f64,
+        budget: &Budget,
     ) {
         let Some(policy) = policy else {
             *self = Self {
@@ -108,7 +104,6 @@ impl OverlayCache {
             return;
         };
         let now_ms = clock();
-        let budget = WorkBudget::from_now(clock, SLICE_MS);
         let fresh = self.key.as_ref().is_some_and(|k| k.matches(policy, lo, hi));
         let age = (now_ms - self.built_ms).abs();
         // The same basis with other weights: a recent overlay stands in for a while.
@@ -131,9 +126,9 @@ impl OverlayCache {
         {
             self.scan = PfBudgetScan::new(policy, PRECISE_BUDGET).map(|s| (s, true));
         }
-        self.advance_build(lo, hi, now_ms, &budget);
+        self.advance_build(lo, hi, now_ms, budget);
         if self.key.as_ref().is_some_and(|k| k.matches(policy, lo, hi)) {
-            self.advance_budget(policy, &budget);
+            self.advance_budget(policy, budget);
         }
     }
 
@@ -152,11 +147,11 @@ impl OverlayCache {
     }
 
     /// Builds within `budget`; a finished overlay replaces the cached one.
-    fn advance_build(&mut self, lo: [f64; 2], hi: [f64; 2], now_ms: f64, budget: &WorkBudget) {
+    fn advance_build(&mut self, lo: [f64; 2], hi: [f64; 2], now_ms: f64, budget: &Budget) {
         let Some((build, changing)) = &mut self.build else {
             return;
         };
-        let Some(overlay) = build.run(budget) else {
+        let Progress::Done(overlay) = build.step((), budget) else {
             return;
         };
         let (policy, changing) = (build.policy().clone(), *changing);
@@ -177,15 +172,11 @@ impl OverlayCache {
         self.build = None;
     }
 
-    fn advance_budget(&mut self, policy: &Policy, budget: &WorkBudget) {
+    fn advance_budget(&mut self, policy: &Policy, budget: &Budget) {
         let Some((scan, precise)) = &mut self.scan else {
             return;
         };
-        let mut done = scan.advance(policy, BUDGET_POINTS_PER_SLICE);
-        while !done && budget.has_time() {
-            done = scan.advance(policy, BUDGET_POINTS_PER_SLICE);
-        }
-        if done {
+        if let Progress::Done(()) = scan.step(policy, budget) {
             let q0 = [State::THESIS_X0.theta, State::THESIS_X0.phi];
             self.budget = scan.result(policy, q0).map(|(b, _)| b);
             if *precise {
@@ -195,16 +186,16 @@ impl OverlayCache {
     }
 
     /// The cached policy's PF budget.
-    pub fn budget(&self, policy: Option<&Policy>) -> Budget {
+    pub fn budget(&self, policy: Option<&Policy>) -> PfBudget {
         match (policy, &self.scan, self.budget) {
-            (None, _, _) => Budget::None,
-            (Some(p), _, _) if p.form() != PolicyForm::Pf => Budget::None,
-            (_, _, Some(b)) => Budget::Done(b),
+            (None, _, _) => PfBudget::None,
+            (Some(p), _, _) if p.form() != PolicyForm::Pf => PfBudget::None,
+            (_, _, Some(b)) => PfBudget::Done(b),
             (Some(p), Some((scan, _)), None) => {
                 let (done, total) = scan.progress(p);
-                Budget::Scanning(done as f32 / total.max(1) as f32)
+                PfBudget::Scanning(done as f32 / total.max(1) as f32)
             }
-            (Some(_), None, None) => Budget::Scanning(0.0),
+            (Some(_), None, None) => PfBudget::Scanning(0.0),
         }
     }
 }

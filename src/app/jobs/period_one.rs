@@ -9,9 +9,9 @@
 //! ~10⁻³ rad per stride at the thesis', too rough for Newton; see `lcl bench`).
 
 use super::control::{Control, ControlRef};
-use super::work_budget::WorkBudget;
 use crate::gait::{FixedPoint, FixedPointSearch, passive_gait};
 use crate::integrate::Tolerances;
+use crate::job::{Budget, Job, Progress, step_units};
 use crate::model::{State, Swm};
 use crate::sim::{self, StepOptions};
 
@@ -72,23 +72,6 @@ impl PeriodOneSearch {
         &self.model
     }
 
-    /// Strides until `budget` runs out (at least one): `None` while the
-    /// search goes on, then the fixed point and the step options it was
-    /// found with, or why there is none (Newton fails, or the walker falls).
-    pub fn run(
-        &mut self,
-        budget: &WorkBudget,
-    ) -> Option<Result<(FixedPoint, StepOptions), String>> {
-        loop {
-            if let Some(done) = self.next_stride() {
-                return Some(done);
-            }
-            if !budget.has_time() {
-                return None;
-            }
-        }
-    }
-
     fn next_stride(&mut self) -> Option<Result<(FixedPoint, StepOptions), String>> {
         let thesis = StepOptions::default();
         if let Phase::Passive = self.phase {
@@ -145,10 +128,17 @@ pub fn period_one<'a>(
     policy: impl Into<ControlRef<'a>>,
     retry_tight: bool,
 ) -> Result<(FixedPoint, StepOptions), String> {
-    let mut search = PeriodOneSearch::new(model, policy, retry_tight);
-    loop {
-        if let Some(done) = search.run(&WorkBudget::UNLIMITED) {
-            return done;
-        }
+    PeriodOneSearch::new(model, policy, retry_tight).run(())
+}
+
+impl Job for PeriodOneSearch {
+    type Input<'a> = ();
+    /// The fixed point and the step options it was found with, or why there
+    /// is none (Newton fails, or the walker falls).
+    type Output = Result<(FixedPoint, StepOptions), String>;
+
+    /// Strides until `budget` runs out (at least one).
+    fn step(&mut self, (): (), budget: &Budget) -> Progress<Self::Output> {
+        step_units(budget, || self.next_stride())
     }
 }

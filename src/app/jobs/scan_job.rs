@@ -1,12 +1,10 @@
-//! The basin scan alone (thesis Section 4.2, Figure 2), a few dozen initial
-//! conditions per frame, so the basin map fills in as the student watches;
+//! The basin scan alone (thesis Section 4.2, Figure 2), a [`Job`] stepped
+//! within each frame's budget, so the basin map fills in as the student watches;
 //! its result is the training data every later fit reuses.
 
+use crate::job::{Budget, Job, Progress};
 use crate::synthesis::TrainingData;
 use crate::synthesis::training::{BasinPoint, BasinScan, ScanGrid};
-
-/// Initial conditions scanned per frame (each is a 10-step passive walk).
-const PER_FRAME: usize = 24;
 
 /// A scan in progress.
 #[derive(Debug)]
@@ -35,15 +33,22 @@ impl ScanJob {
     pub fn scanned(&self) -> &[BasinPoint] {
         self.scan.as_ref().map_or(&[], BasinScan::points)
     }
+}
 
-    /// One frame's share; the training data once the scan is done.
-    pub fn step(&mut self) -> Option<TrainingData> {
-        let (done, total) = self.scan.as_mut()?.advance(PER_FRAME);
-        if done < total {
-            return None;
+impl Job for ScanJob {
+    type Input<'a> = ();
+    /// The training data (once; a finished scan steps to an empty one).
+    type Output = TrainingData;
+
+    /// Start states until `budget` runs out (at least one).
+    fn step(&mut self, (): (), budget: &Budget) -> Progress<TrainingData> {
+        if let Some(scan) = &mut self.scan
+            && scan.step((), budget).is_working()
+        {
+            return Progress::Working;
         }
-        let (points, samples) = self.scan.take()?.finish();
-        Some(TrainingData {
+        let (points, samples) = self.scan.take().map(BasinScan::finish).unwrap_or_default();
+        Progress::Done(TrainingData {
             points,
             samples,
             reference_path: std::mem::take(&mut self.reference_path),

@@ -4,18 +4,17 @@
 
 use super::control::ControlRef;
 use super::refresh::{CacheKey, Refresh};
-use super::work_budget::WorkBudget;
+use crate::job::{Budget, Job, Progress};
 use crate::model::Swm;
 
-/// A computation the cache runs in slices.
-pub trait CacheJob {
+/// A [`Job`] the cache runs in slices: one that computes a `Value` (or why
+/// there is none) for a model and a controller.
+pub trait CacheJob: for<'a> Job<Input<'a> = (), Output = Result<Self::Value, String>> {
     /// What it computes.
-    type Output;
+    type Value;
     /// Starts it for `model` under `control`; `settled` allows the tight
     /// (slow) check, which waits until the controller stopped changing.
     fn start(model: &Swm, control: ControlRef<'_>, settled: bool) -> Self;
-    /// Runs until `budget` runs out (at least one stride); the result once done.
-    fn run(&mut self, budget: &WorkBudget) -> Option<Result<Self::Output, String>>;
     /// The controller it runs under.
     fn control(&self) -> ControlRef<'_>;
 }
@@ -24,7 +23,7 @@ pub trait CacheJob {
 #[derive(Debug)]
 pub struct SlicedCache<J: CacheJob> {
     refresh: Refresh,
-    result: Option<Result<J::Output, String>>,
+    result: Option<Result<J::Value, String>>,
     /// The job under way, for the key it was started for.
     work: Option<(CacheKey, bool, J)>,
 }
@@ -49,8 +48,8 @@ impl<J: CacheJob> SlicedCache<J> {
         &mut self,
         model: &Swm,
         control: impl Into<ControlRef<'a>>,
-    ) -> Option<&J::Output> {
-        self.get_within(model, control, &WorkBudget::UNLIMITED)
+    ) -> Option<&J::Value> {
+        self.get_within(model, control, &Budget::UNLIMITED)
     }
 
     /// As [`Self::get`], computing only until `budget` runs out (at least
@@ -61,8 +60,8 @@ impl<J: CacheJob> SlicedCache<J> {
         &mut self,
         model: &Swm,
         control: impl Into<ControlRef<'a>>,
-        budget: &WorkBudget,
-    ) -> Option<&J::Output> {
+        budget: &Budget,
+    ) -> Option<&J::Value> {
         let control = control.into();
         let due = self.refresh.due(model, control);
         if let (None, Some(settled)) = (&self.work, due) {
@@ -70,7 +69,7 @@ impl<J: CacheJob> SlicedCache<J> {
             self.work = Some((CacheKey::of(model, control), settled, job));
         }
         if let Some((key, settled, job)) = &mut self.work
-            && let Some(result) = job.run(budget)
+            && let Progress::Done(result) = job.step((), budget)
         {
             // A quick failure under a changing controller keeps the last result.
             let keep = result.is_err() && !*settled && !job.control().is_passive();
@@ -91,7 +90,7 @@ impl<J: CacheJob> SlicedCache<J> {
     }
 
     /// The last result, without computing anything.
-    pub fn last(&self) -> Option<&J::Output> {
+    pub fn last(&self) -> Option<&J::Value> {
         self.result.as_ref()?.as_ref().ok()
     }
 

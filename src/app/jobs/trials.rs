@@ -3,6 +3,7 @@
 //! no trial runs ahead of the others. Trial 0 is the one the walker shows.
 
 use super::trial::Trial;
+use crate::job::{Budget, Job};
 use crate::learn::{IterReport, TrialCurve};
 
 /// Iteration times kept for the median.
@@ -43,31 +44,30 @@ impl Trials {
             .min_by_key(|&t| self.list[t].episodes_done())
     }
 
-    /// Runs up to `budget` episodes, each piece on the trial furthest behind,
-    /// across iteration ends. `now_ms` is a millisecond clock. Returns the
-    /// episodes run and trial 0's report if it finished an iteration.
+    /// Runs episodes until `budget` runs out (at least one), each piece on
+    /// the trial furthest behind, across iteration ends. `now_ms` is a
+    /// millisecond clock. Returns the episodes run and trial 0's report if it
+    /// finished an iteration.
     pub fn run(
         &mut self,
-        mut budget: usize,
+        budget: &Budget,
         now_ms: &impl Fn() -> f64,
     ) -> (usize, Option<IterReport>) {
         let mut ran = 0;
         let mut primary = None;
-        while budget > 0 {
-            let Some(t) = self.furthest_behind() else {
-                break;
-            };
+        while let Some(t) = self.furthest_behind() {
             let before = self.list[t].episodes_done();
             let t0 = now_ms();
-            let report = self.list[t].power.advance(budget);
+            let report = self.list[t].power.step((), budget).done().flatten();
             let elapsed = now_ms() - t0;
-            let done = self.list[t].episodes_done().saturating_sub(before);
-            budget = budget.saturating_sub(done.max(1));
-            ran += done;
+            ran += self.list[t].episodes_done().saturating_sub(before);
             if let Some(r) = self.finish_slice(t, elapsed, report)
                 && t == 0
             {
                 primary = Some(r);
+            }
+            if !budget.has_time() {
+                break;
             }
         }
         (ran, primary)

@@ -58,8 +58,6 @@ pub struct Shell {
     plots: PlotArea,
     /// On a narrow screen, the lab's controls sheet is open.
     sheet_open: bool,
-    /// The plots' overlay has more slices to build or scan.
-    overlay_working: bool,
     /// The plots on screen, as last told to the lab.
     plots_told: Vec<Plot>,
     /// What the last frame drew (the diagnostics show it).
@@ -78,7 +76,6 @@ impl Shell {
             reset_all: ResetAllButton::default(),
             plots: PlotArea::default(),
             sheet_open: false,
-            overlay_working: false,
             plots_told: Vec::new(),
             last_drawn: Drawn::default(),
             out: UiOut::default(),
@@ -216,9 +213,6 @@ impl Shell {
                 self.plots.tabs_ui(ui, plot_list, out);
             });
         }
-        let t = clock();
-        self.overlay_working = self.plots.prepare(&self.lab, &shown);
-        self.out.rec.time("overlay", clock() - t);
         let (lab, out) = (&self.lab, &mut self.out);
         for (plot, r) in &plan.plots {
             region_ui(ui, out, clock, *r, plot.layout_name(), |ui, out| {
@@ -245,7 +239,7 @@ impl Shell {
                 .is_some_and(|l| l.workers() > 0 && l.is_running());
         let repaint = if draw_less {
             Repaint::After(FAST_FRAME_INTERVAL)
-        } else if self.lab.is_busy() || self.overlay_working {
+        } else if self.lab.is_busy() {
             Repaint::Now
         } else {
             Repaint::OnInput

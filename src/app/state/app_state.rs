@@ -10,7 +10,9 @@ use super::model_change::ModelChange;
 use super::runs::Runs;
 use super::table::TableRows;
 use super::view::{PhaseLayers, WalkerView};
-use crate::app::jobs::{AttractorCache, CycleCache, FitJob, GaitJob, LearnJob, ScanJob};
+use crate::app::jobs::{
+    AttractorCache, CycleCache, FitJob, GaitJob, LearnJob, OverlayCache, ScanJob,
+};
 use crate::app::walker::{Playback, WalkerSim};
 use crate::control::{Policy, PolicyForm};
 use crate::model::{Case, State, Swm};
@@ -56,6 +58,8 @@ pub struct AppState {
     pub cycle: CycleCache,
     /// The attractor at the walker's model and controller.
     pub attractor: AttractorCache,
+    /// The policy's geometry for the plots (τ arrows, ψ contours) and its PF budget.
+    pub overlay: OverlayCache,
 }
 
 impl Default for AppState {
@@ -81,6 +85,7 @@ impl Default for AppState {
             scan: None,
             cycle: CycleCache::default(),
             attractor: AttractorCache::default(),
+            overlay: OverlayCache::default(),
         }
     }
 }

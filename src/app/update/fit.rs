@@ -2,8 +2,9 @@
 //! a fit, advancing it each frame, and handing the fitted policy to the walker.
 
 use super::runs::retire_learning;
-use crate::app::jobs::{FitJob, FitStep};
+use crate::app::jobs::FitJob;
 use crate::app::state::{AppState, Resources, case_of};
+use crate::job::{Budget, Job, Progress};
 use crate::synthesis::FitSettings;
 use crate::synthesis::provenance::fit_provenance;
 
@@ -34,13 +35,13 @@ pub fn start_fit(s: &mut AppState, res: &Resources) {
     }
 }
 
-/// One frame of fitting: the fitted policy goes on the walker, with its
-/// provenance, and becomes the policy "reset policy" returns to.
-pub fn fit_frame(s: &mut AppState, res: &mut Resources) {
+/// The fit's step within `budget`: the fitted policy goes on the walker,
+/// with its provenance, and becomes the policy "reset policy" returns to.
+pub fn fit_frame(s: &mut AppState, res: &mut Resources, budget: &Budget) {
     let Some(job) = &mut s.policy.fit else {
         return;
     };
-    let FitStep::Done(result, data) = job.step(res.training.as_ref(), res.clock) else {
+    let Progress::Done((result, data)) = job.step(res.training.as_ref(), budget) else {
         return;
     };
     if data.is_some() {

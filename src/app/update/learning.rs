@@ -6,6 +6,7 @@ use super::fit::start_fit;
 use super::runs::retire_learning;
 use crate::app::jobs::LearnJob;
 use crate::app::state::{AppState, Resources};
+use crate::job::{Budget, Job, Progress};
 
 /// Starts learning unless it runs already. Without a policy it fits one of
 /// the selected form first; during a fit, it starts once the fit is done.
@@ -110,7 +111,9 @@ pub fn learn_frame(s: &mut AppState, res: &Resources) {
     if let Some(job) = &mut s.learning.job {
         // The checkbox applies at once, also to a running job.
         job.budget.fast = fast;
-        if job.frame(res.clock, interval).is_some() {
+        job.note_interval(interval);
+        let budget = Budget::from_now(res.clock, job.learn_ms());
+        if let Progress::Done(Some(_)) = job.step(res.clock, &budget) {
             s.walker.set_policy(Some(job.policy().clone()));
         }
     }

@@ -2,9 +2,10 @@
 //! evidence for its task each frame, and starting the walker from a chosen
 //! state or scanning the basin for the lesson on Fig. 2.
 
-use crate::app::jobs::{ControlRef, ScanJob, WorkBudget};
+use crate::app::jobs::{ControlRef, ScanJob};
 use crate::app::lessons::{Lesson, LessonState, Mode, Start, progress::Observation};
 use crate::app::state::{Action, AppState, Resources, WalkerView, case_of};
+use crate::job::{Budget, Job, Progress};
 use crate::model::State;
 
 /// The cycle's and the attractor's work per frame, ms.
@@ -63,10 +64,10 @@ pub fn scan_basin(s: &mut AppState, res: &Resources) {
     }
 }
 
-/// One frame of the basin scan; its data becomes the fits' training data.
-pub fn scan_frame(s: &mut AppState, res: &mut Resources) {
+/// The basin scan's step within `budget`; its data becomes the fits' training data.
+pub fn scan_frame(s: &mut AppState, res: &mut Resources, budget: &Budget) {
     if let Some(job) = &mut s.scan
-        && let Some(data) = job.step()
+        && let Progress::Done(data) = job.step((), budget)
     {
         res.training = Some(data);
         s.scan = None;
@@ -75,19 +76,17 @@ pub fn scan_frame(s: &mut AppState, res: &mut Resources) {
 
 /// Keeps the cycle and the attractor up to date while a picture shows them
 /// or the open lesson's task needs them (the limit cycle, stability and
-/// basin lessons); otherwise they cost nothing. Their strides stop after
-/// [`CYCLE_BUDGET_MS`] on `clock` (at least one stride each), and go on next
-/// frame.
-pub fn refresh_cycle(s: &mut AppState, lessons: &LessonState, shown: bool, clock: fn() -> f64) {
+/// basin lessons); otherwise they cost nothing. Their strides stop when
+/// `budget` runs out (at least one stride each), and go on next frame.
+pub fn refresh_cycle(s: &mut AppState, lessons: &LessonState, shown: bool, budget: &Budget) {
     let task_needs = lessons.mode == Mode::Lessons && (1..=3).contains(&lessons.index);
     if !(shown || task_needs) {
         return;
     }
     let (model, control) = (*s.walker.model(), s.walker.control());
-    let budget = WorkBudget::from_now(clock, CYCLE_BUDGET_MS);
-    s.cycle.get_within(&model, control, &budget);
+    s.cycle.get_within(&model, control, budget);
     if shown || lessons.index == 2 {
-        s.attractor.get_within(&model, control, &budget);
+        s.attractor.get_within(&model, control, budget);
     }
 }
 

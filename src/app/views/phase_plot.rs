@@ -277,26 +277,3 @@ fn phase_key(overlay: Option<&Overlay>, basis: bool, heat: bool) -> Vec<KeyEntry
     }
     key
 }
-
-/// The box the overlay covers: the reference cycle's bounding box, padded by
-/// a quarter of its extent (a unit box around 0 without a reference).
-pub fn phase_range(reference: &[[f64; 2]]) -> ([f64; 2], [f64; 2]) {
-    let mut lo = [f64::INFINITY; 2];
-    let mut hi = [f64::NEG_INFINITY; 2];
-    for p in reference.iter().filter(|p| p.iter().all(|x| x.is_finite())) {
-        for k in 0..2 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
-    for k in 0..2 {
-        if hi[k].partial_cmp(&lo[k]) != Some(std::cmp::Ordering::Greater) {
-            lo[k] = -0.5;
-            hi[k] = 0.5;
-        }
-        let pad = 0.25 * (hi[k] - lo[k]);
-        lo[k] -= pad;
-        hi[k] += pad;
-    }
-    (lo, hi)
-}

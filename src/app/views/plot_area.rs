@@ -1,20 +1,20 @@
 //! The plots the layout placed, each in its own rectangle, and the tab strip
-//! when not every plot fits side by side. It keeps the policy's drawing
-//! geometry cached between frames and which tab the strip starts at.
+//! when not every plot fits side by side. It keeps the plots' last drawings,
+//! the heatmap's texture and which tab the strip starts at; the policy's
+//! geometry it draws comes from the lab's overlay job.
 
 use egui::Ui;
 
 use super::basin_plot::basin_plot_ui;
 use super::bifurcation_plot::bifurcation_plot_ui;
 use super::heat_image::HeatTexture;
-use super::phase_plot::{PhaseInputs, phase_plot_ui, phase_range};
+use super::phase_plot::{PhaseInputs, phase_plot_ui};
 use super::plot_cache::PlotCache;
 use super::plots::{self, CurveExtras};
 use super::portrait::{PortraitInputs, PortraitVar, portrait_ui};
 use super::return_map::{ReturnMapInputs, return_map_ui};
 use super::stride_plots::{energy_plot_ui, torque_plot_ui};
-use crate::app::jobs::LearnJob;
-use crate::app::jobs::OverlayCache;
+use crate::app::jobs::{LearnJob, overlay_box};
 use crate::app::lab::Lab;
 use crate::app::lessons::Plot;
 use crate::app::record::UiOut;
@@ -31,7 +31,6 @@ struct CachedPlots {
 /// The plots' shared state.
 #[derive(Debug, Default)]
 pub struct PlotArea {
-    overlay: OverlayCache,
     heat: HeatTexture,
     /// The last drawings of the plots that change once a stride or overlay.
     cached: CachedPlots,
@@ -40,22 +39,6 @@ pub struct PlotArea {
 }
 
 impl PlotArea {
-    /// This frame's slice of the policy's overlay, when one of `shown`
-    /// draws it (the (θ, φ) field, or the energy plot's PF budget); true
-    /// while it has more to do (the next frame should come soon).
-    pub fn prepare(&mut self, lab: &Lab, shown: &[Plot]) -> bool {
-        if !shown
-            .iter()
-            .any(|p| matches!(p, Plot::Field | Plot::Energy))
-        {
-            return false;
-        }
-        let (lo, hi) = phase_range(&lab.res.reference_path);
-        let policy = lab.state.walker.policy();
-        self.overlay.advance(policy, lo, hi, lab.res.clock);
-        self.overlay.is_working()
-    }
-
     /// The tab strip over `plots`: a click brings that plot first.
     pub fn tabs_ui(&mut self, ui: &mut Ui, plots: &[Plot], out: &mut UiOut) {
         ui.horizontal_wrapped(|ui| {
@@ -120,7 +103,7 @@ impl PlotArea {
             }
             Plot::Field => self.field_ui(ui, lab, height, out),
             Plot::Energy => {
-                let budget = self.overlay.budget(s.walker.policy());
+                let budget = s.overlay.budget(s.walker.policy());
                 energy_plot_ui(ui, &mut self.cached.energy, &s.walker, budget, height);
             }
             Plot::Torque => torque_plot_ui(ui, &mut self.cached.torque, &s.walker, height),
@@ -136,8 +119,8 @@ impl PlotArea {
     /// The (θ, φ) plane with the policy's τ(q) arrows and ψ contours.
     fn field_ui(&mut self, ui: &mut Ui, lab: &Lab, height: f32, out: &mut UiOut) {
         let s = &lab.state;
-        let (lo, hi) = phase_range(&lab.res.reference_path);
-        let overlay = self.overlay.shown(s.walker.policy());
+        let (lo, hi) = overlay_box(&lab.res.reference_path);
+        let overlay = s.overlay.shown(s.walker.policy());
         let heat = overlay
             .filter(|_| s.layers.heatmap)
             .and_then(|o| self.heat.get(ui.ctx(), o));

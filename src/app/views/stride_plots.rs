@@ -9,7 +9,7 @@ use egui_plot::{Line, LineStyle, PlotPoint, PlotPoints, PlotResponse, PlotTransf
 use super::help;
 use super::plot_cache::{Drawn, PlotCache, hash_f64s, key_of};
 use super::plots::{BLUE, GREEN, KeyEntry, Mark, RED, key_row_ui, small_plot};
-use crate::app::jobs::Budget;
+use crate::app::jobs::PfBudget;
 use crate::app::walker::WalkerSim;
 use crate::sim::Sample;
 
@@ -110,7 +110,7 @@ pub fn energy_plot_ui(
     ui: &mut Ui,
     cache: &mut PlotCache,
     sim: &WalkerSim,
-    pf_budget: Budget,
+    pf_budget: PfBudget,
     height: f32,
 ) {
     // V ≈ m_h g L dwarfs T, so V and E are drawn relative to the stride's start E₀.
@@ -161,7 +161,7 @@ pub fn energy_plot_ui(
 }
 
 /// The energy plot's three lines of figures.
-fn energy_facts_ui(ui: &mut Ui, sim: &WalkerSim, e0: f64, pf_budget: Budget) {
+fn energy_facts_ui(ui: &mut Ui, sim: &WalkerSim, e0: f64, pf_budget: PfBudget) {
     let (work, e_max) = sim
         .stride()
         .map_or((None, None), |s| (Some(s.work), Some(s.energy_max)));
@@ -187,9 +187,9 @@ fn energy_facts_ui(ui: &mut Ui, sim: &WalkerSim, e0: f64, pf_budget: Budget) {
         format!(
             "pf_budget {}: the most work ψ can do, max ψ − min ψ",
             match pf_budget {
-                Budget::None => "–".to_owned(),
-                Budget::Scanning(f) => format!("(computing, {:.0} %)", 100.0 * f),
-                Budget::Done(b) => format!("{b:.4} J"),
+                PfBudget::None => "–".to_owned(),
+                PfBudget::Scanning(f) => format!("(computing, {:.0} %)", 100.0 * f),
+                PfBudget::Done(b) => format!("{b:.4} J"),
             }
         ),
         "pf_budget: max ψ − min ψ over the RBF supports, the most work the potential \
