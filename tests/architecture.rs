@@ -2,8 +2,10 @@
 //! - a core module imports only its own layer and the layers below it (the
 //!   order of `src/lib.rs`), and never the app;
 //! - no two files import each other, directly or through a longer cycle;
-//! - ARCHITECTURE.md names every `.rs` file of `src/` as `src/<path>`, and
-//!   names no `src/….rs` path that is not a file.
+//! - ARCHITECTURE.md names every folder of `src/` and no `src/…` path that
+//!   does not exist; every file opens with a `//!` doc;
+//! - no `match` over `Action` has a catch-all arm; the UI writes no state;
+//!   only `app/web/` is wasm32-only.
 //!
 //! Imports are read from `use` trees and inline `crate::`/`super::`/`self::`
 //! paths outside comments; a path into a folder's `mod.rs` that names one of
@@ -14,9 +16,12 @@
 mod imports;
 #[path = "architecture/listing.rs"]
 mod listing;
+#[path = "architecture/rules.rs"]
+mod rules;
 
 use imports::{Tree, cycles, layer_violations};
-use listing::{listing_errors, source_files};
+use listing::{listing_errors, missing_module_docs, source_files};
+use rules::{catch_all_over_action, state_writes, wasm_gates};
 
 /// The core's layers, lowest first (as declared in `src/lib.rs`).
 const LAYERS: [&str; 12] = [
@@ -201,43 +206,108 @@ fn the_checks_can_fail() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// ARCHITECTURE.md lists every source file (a row, or a folder's row that
-/// names it), and only files that exist.
+/// Every `.rs` file of `src/` with its text (`src/<path>`).
+fn source_texts() -> Vec<(String, String)> {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let files = source_files(&root.join("src")).expect("walk src/");
+    files
+        .into_iter()
+        .map(|f| {
+            let text = std::fs::read_to_string(root.join(&f)).expect("read");
+            (f, text)
+        })
+        .collect()
+}
+
+/// ARCHITECTURE.md names every folder of `src/` and only paths that exist;
+/// every file opens with its `//!` doc.
 #[test]
-fn architecture_md_lists_every_source_file() {
+fn architecture_md_maps_every_folder_and_files_say_what_they_hold() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let doc = std::fs::read_to_string(root.join("ARCHITECTURE.md")).expect("read ARCHITECTURE.md");
     let files = source_files(&root.join("src")).expect("walk src/");
     assert!(files.contains("src/lib.rs"), "{files:?}");
-    let errors = listing_errors(&doc, &files);
+    let mut errors = listing_errors(&doc, &files);
+    errors.extend(missing_module_docs(&source_texts()));
     assert!(
         errors.is_empty(),
         "ARCHITECTURE.md and src/ disagree:\n{}",
         errors.join("\n")
     );
+    let lines = doc.lines().count();
+    assert!(
+        lines <= 160,
+        "ARCHITECTURE.md has {lines} lines: keep it a map"
+    );
 }
 
-/// The listing check finds what it must: an unlisted file, a listed path
-/// that does not exist, and no false alarm for a folder, a path inside a
-/// longer one or a path at the end of a sentence.
+/// The listing check finds what it must: an unnamed folder, a named path
+/// that does not exist, a file without its doc; and no false alarm for a
+/// folder named by its last part or a path inside a longer one.
 #[test]
 fn the_listing_check_can_fail() {
-    let files: std::collections::BTreeSet<String> = ["src/lib.rs", "src/a/mod.rs", "src/a/b.rs"]
+    let files: std::collections::BTreeSet<String> = ["src/lib.rs", "src/a/mod.rs", "src/a/b/c.rs"]
         .map(String::from)
         .into();
-    let doc = "| `src/lib.rs` | root |\n| `src/a/` (`src/a/mod.rs`) | a |\n\
-               | `src/a/gone.rs` | moved |\nSee tests/src/x.rs and src/a/b.rs.\n";
+    let doc = "`a/` and `src/a/b/`; see `src/a/gone.rs` and tests/src/x.rs.\n";
     let errors = listing_errors(doc, &files);
     assert_eq!(
         errors,
         ["src/a/gone.rs is named in ARCHITECTURE.md but does not exist"],
         "{errors:?}"
     );
-    let errors = listing_errors(&doc.replace("src/a/b.rs", "b.rs"), &files);
-    assert!(
-        errors
-            .iter()
-            .any(|e| e.starts_with("src/a/b.rs is not listed")),
-        "{errors:?}"
+    let errors = listing_errors(&doc.replace("`src/a/b/`", "b"), &files);
+    assert_eq!(errors.len(), 2, "{errors:?}");
+    assert!(errors[0].starts_with("src/a/b/ is not named"), "{errors:?}");
+    let texts = [
+        ("src/x.rs".to_owned(), "//! X.\nfn f() {}\n".to_owned()),
+        ("src/y.rs".to_owned(), "// not a doc\n".to_owned()),
+    ];
+    assert_eq!(
+        missing_module_docs(&texts),
+        ["src/y.rs does not open with a //! doc"]
     );
+}
+
+/// The app's rules: no catch-all arm over `Action`, no state written by
+/// the UI, and no wasm32-only code outside `web/`.
+#[test]
+fn actions_are_exhaustive_the_ui_writes_no_state_and_only_web_is_wasm_only() {
+    let mut errors = Vec::new();
+    for (rel, text) in source_texts() {
+        let Some(app) = rel.strip_prefix("src/app/") else {
+            continue;
+        };
+        errors.extend(catch_all_over_action(&rel, &text));
+        let ui = ["shell/", "panels/", "views/", "web/"];
+        if ui.iter().any(|d| app.starts_with(d)) {
+            errors.extend(state_writes(&rel, &text));
+        }
+        if !app.starts_with("web/") && app != "mod.rs" {
+            errors.extend(wasm_gates(&rel, &text));
+        }
+    }
+    assert!(errors.is_empty(), "{}", errors.join("\n"));
+}
+
+/// The rule checks find what they must, and let the rest be.
+#[test]
+fn the_rule_checks_can_fail() {
+    let catch_all = "match a {\n    Action::Push => push(),\n    _ => {}\n}\n\
+                     match k {\n    Key::A => 1,\n    _ => 0,\n}\n";
+    let found = catch_all_over_action("x.rs", catch_all);
+    assert_eq!(found, ["x.rs:3: _ => {}"], "{found:?}");
+    let writes = "self.lab.state.notes.error = None;\nlet n = lab.res.count;\n\
+                  if a == lab.state.x {}\nlab.res.drawn += 1;\n";
+    let found = state_writes("v.rs", writes);
+    assert_eq!(
+        found,
+        [
+            "v.rs:1: self.lab.state.notes.error = None;",
+            "v.rs:4: lab.res.drawn += 1;"
+        ],
+        "{found:?}"
+    );
+    let gates = "#[cfg(target_arch = \"wasm32\")]\nfn f() {}\n";
+    assert_eq!(wasm_gates("g.rs", gates).len(), 1);
 }

@@ -177,6 +177,11 @@ impl Lab {
         lessons::observe(&mut self.lessons, &self.state);
     }
 
+    /// The web workers learning runs on (set once, before the first frame).
+    pub fn set_workers(&mut self, workers: Option<std::rc::Rc<dyn crate::app::jobs::WorkerLink>>) {
+        self.res.workers = workers;
+    }
+
     /// Notes that a frame started at `now_ms` (the frame statistics).
     pub fn frame_started(&mut self, now_ms: f64) {
         self.res.frames.tick(now_ms);

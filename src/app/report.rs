@@ -88,7 +88,7 @@ pub fn status(lab: &Lab) -> Status {
         frame_ms_p95: lab.res.frames.p95(),
         work_ms_p95: lab.res.frames.work_p95(),
         work_ms_max: lab.res.frames.work_max(),
-        wasm_memory_bytes: wasm_memory_bytes(),
+        wasm_memory_bytes: 0,
         work_parts_ms: Default::default(),
         drawn: Default::default(),
         notice: s.notes.notice.clone(),
@@ -106,17 +106,5 @@ pub fn status(lab: &Lab) -> Status {
         episodes_last_frame: learn.map(|l| l.load().0),
         layout: Default::default(),
         plot_bounds: Default::default(),
-    }
-}
-
-/// The wasm module's linear memory, bytes (0 natively).
-fn wasm_memory_bytes() -> usize {
-    #[cfg(target_arch = "wasm32")]
-    {
-        core::arch::wasm32::memory_size(0) * 65536
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        0
     }
 }

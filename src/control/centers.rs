@@ -1,4 +1,4 @@
-//! RBF centre selection (Section 5.1, Figure 3; NOTES.md): the grid on multiples
+//! RBF centre selection (Section 5.1, Figure 3; docs/conventions.md): the grid on multiples
 //! of 0.05 rad in θ and 0.1 rad in φ, keeping the N grid points closest to the
 //! reference limit-cycle step in (θ, φ).
 

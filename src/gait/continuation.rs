@@ -2,7 +2,7 @@
 //! mass and slope. Newton starts from the converged state of a passive walk on
 //! the reference slope γ = 0.004 from x0; other slopes are reached in steps of at
 //! most 0.001 rad from the nearest solved slope, so Newton never jumps to the
-//! unstable short-period branch (NOTES.md "Which gait").
+//! unstable short-period branch (docs/conventions.md "Which gait").
 
 use crate::gait::GaitError;
 use crate::gait::fixed_point::FixedPoint;

@@ -2,7 +2,7 @@
 //! (Poincaré) map on the section φ = 2θ, its fixed point by Newton, the
 //! eigenvalues of its Jacobian, continuation of the passive gait in slope and
 //! foot mass, and robustness to velocity disturbances (thesis Section 5.3;
-//! NOTES.md "Analysis").
+//! docs/conventions.md "Analysis").
 
 mod continuation;
 mod error;

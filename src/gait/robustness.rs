@@ -1,4 +1,4 @@
-//! Robustness to a velocity disturbance at step 1 (thesis Section 5.3; NOTES.md):
+//! Robustness to a velocity disturbance at step 1 (thesis Section 5.3; docs/conventions.md):
 //! θ̇ ← θ̇ (1 − mag), or φ̇ ← φ̇ (1 − mag) (the listing's `disturbance.which = 4`). The most negative and most positive `mag` on a 0.01 grid,
 //! contiguous from 0, with which the walker still completes the steps, and each
 //! boundary refined by bisection.

@@ -1,6 +1,6 @@
 //! Policy search: PoWER (Kober & Peters 2011) as in the thesis' Section 3 and
 //! listing D-3, over the weights of an RBF impedance policy, with the episode
-//! reward of `Policy_Eval.m` (NOTES.md "Learning").
+//! reward of `Policy_Eval.m` (docs/conventions.md "Learning").
 
 pub mod curve_file;
 pub mod episode;

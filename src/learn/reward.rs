@@ -1,4 +1,4 @@
-//! Per-step reward of an episode (thesis eq. 17 and `Policy_Eval.m`; NOTES.md).
+//! Per-step reward of an episode (thesis eq. 17 and `Policy_Eval.m`; docs/conventions.md).
 //!
 //! Listing set (default): R = max(0, R_step − R_Δ(Δθ² + Δθ̇²) − R_t‖t_steps − t₀‖
 //! − R_τ,ank τ̄_θ − R_τ,hip τ̄_φ), with Δ against x0 and ‖·‖ over all steps so far.

@@ -2,7 +2,7 @@
 //! browser's web workers), with the same result as one [`Power`] run.
 //!
 //! Every participant holds the same trials, so each draws the same
-//! perturbations (NOTES.md: one stream per trial, a fixed order). Participant
+//! perturbations (docs/conventions.md: one stream per trial, a fixed order). Participant
 //! k runs only its share of each batch, episodes `share_range(k)`, and sends
 //! the returns to the others; whoever holds all shares of an iteration submits
 //! them in order and so makes the same update. An observer (the page's main

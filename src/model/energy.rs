@@ -1,6 +1,6 @@
 //! Mechanical energy of the SWM, Appendix B-3, and actuator power.
 //!
-//! V is zero at the current stance foot and counts both masses (NOTES.md; eq.
+//! V is zero at the current stance foot and counts both masses (docs/conventions.md; eq.
 //! B-22 as printed has typos, so V is derived from the positions B-5).
 //! T = ½ q̇ᵀ M(φ) q̇ with the reduced mass matrix of eq. 12 (B-23 to B-27).
 //! The formulas live in [`StanceTerms`](crate::model::dynamics::StanceTerms),

@@ -1,6 +1,6 @@
 //! Heel strike: the fully inelastic impact of eq. B-18 (e = 0) with the full
 //! 4×4 mass matrix and the new contact's constraint Jacobian C_q, followed by
-//! the leg swap of NOTES.md (θ′ = θ − φ, φ′ = −φ, θ̇′ = θ̇⁺ − φ̇⁺, φ̇′ = −φ̇⁺).
+//! the leg swap of docs/conventions.md (θ′ = θ − φ, φ′ = −φ, θ̇′ = θ̇⁺ − φ̇⁺, φ̇′ = −φ̇⁺).
 
 use crate::linalg;
 use crate::model::{State, Swm, kinematics};

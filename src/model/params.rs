@@ -1,4 +1,4 @@
-//! Physical parameters of the SWM (thesis Section 5.2; defaults per NOTES.md).
+//! Physical parameters of the SWM (thesis Section 5.2; defaults per docs/conventions.md).
 
 use serde::{Deserialize, Serialize};
 

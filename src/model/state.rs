@@ -58,7 +58,7 @@ impl State {
         }
     }
 
-    /// The heel-strike guard θ − φ/2 (NOTES.md: zero at double support).
+    /// The heel-strike guard θ − φ/2 (docs/conventions.md: zero at double support).
     pub fn heel_strike_guard(&self) -> f64 {
         self.theta - 0.5 * self.phi
     }

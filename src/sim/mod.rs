@@ -1,6 +1,6 @@
 //! Simulation of single steps and walks of the SWM: stance phase by the
 //! Dormand–Prince integrator, heel-strike detection, impact and leg swap, and
-//! the fall conditions of NOTES.md.
+//! the fall conditions of docs/conventions.md.
 
 mod controller;
 mod energy_range;

@@ -196,7 +196,7 @@ fn power_at<C: Controller + ?Sized>(controller: &C, x: [f64; 4]) -> f64 {
 }
 
 /// A valid heel strike inside the accepted step `d`, if any: the guard θ − φ/2
-/// crosses from + to − with θ < 0 and θ̇ < 0 (NOTES.md). Crossings at double
+/// crosses from + to − with θ < 0 and θ̇ < 0 (docs/conventions.md). Crossings at double
 /// support (θ > 0) and mid-stance scuffing fail these conditions and are skipped.
 #[inline(always)]
 fn heel_strike_in<const N: usize>(d: &DenseStep<N>) -> Option<(f64, [f64; N])> {

@@ -1,7 +1,7 @@
 //! The period-one fixed point of the walker's model under its controller, a
 //! stride at a time ([`PeriodOneSearch`]) so that a frame of the page can
 //! stop at its budget. Passive: the long-period gait by continuation
-//! ([`passive_gait`], NOTES.md "Which gait"). With a policy (or virtual
+//! ([`passive_gait`], docs/conventions.md "Which gait"). With a policy (or virtual
 //! gravity): Newton
 //! ([`FixedPointSearch`]) from the state after walking 10 steps from x0, as
 //! the thesis does, at the thesis tolerances (as the walker on screen), and

@@ -17,7 +17,6 @@ use crate::app::record::UiOut;
 use crate::app::report::controller_name;
 use crate::app::shown::Shown;
 use crate::app::state::{Action, AppState, settings};
-use crate::app::update::resets::can_reset_policy;
 use crate::control::PolicyForm;
 use crate::sim::DisturbanceKind;
 
@@ -158,7 +157,7 @@ fn fit_ui(ui: &mut Ui, lab: &Lab, out: &mut UiOut) {
             out.send(Action::Passive);
         }
         if ui
-            .add_enabled(can_reset_policy(s), egui::Button::new("reset policy"))
+            .add_enabled(s.can_reset_policy(), egui::Button::new("reset policy"))
             .on_hover_text(help::RESET_POLICY)
             .on_disabled_hover_text(help::RESET_POLICY)
             .clicked()

@@ -62,6 +62,19 @@ pub struct AppState {
     pub overlay: OverlayCache,
 }
 
+impl AppState {
+    /// Whether "reset policy" has something to do.
+    pub fn can_reset_policy(&self) -> bool {
+        // Asked every frame: compare form and weights, not the shared basis.
+        let same = |p: &Policy, b: &Policy| p.form() == b.form() && p.weights() == b.weights();
+        match (&self.policy.base, self.walker.policy()) {
+            (None, _) => false,
+            (Some((b, _)), Some(p)) => self.learning.job.is_some() || !same(p, b),
+            (Some(_), None) => true,
+        }
+    }
+}
+
 impl Default for AppState {
     /// A fresh lab: the slope-modified case (flat ground, where the passive
     /// walker falls and a fitted, then learned, controller makes it walk),

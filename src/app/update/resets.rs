@@ -5,18 +5,6 @@
 use super::runs::retire_learning;
 use crate::app::jobs::ControlRef;
 use crate::app::state::AppState;
-use crate::control::Policy;
-
-/// Whether "reset policy" has something to do.
-pub fn can_reset_policy(s: &AppState) -> bool {
-    // Runs every frame: compare form and weights, not the shared basis.
-    let same = |p: &Policy, b: &Policy| p.form() == b.form() && p.weights() == b.weights();
-    match (&s.policy.base, s.walker.policy()) {
-        (None, _) => false,
-        (Some((b, _)), Some(p)) => s.learning.job.is_some() || !same(p, b),
-        (Some(_), None) => true,
-    }
-}
 
 /// The walker goes back to the last fit's or import's policy and provenance.
 pub fn reset_policy(s: &mut AppState) {

@@ -1,5 +1,5 @@
 //! The angles of the walker drawn on it for teaching: θ from the slope
-//! normal to the stance leg, φ between the legs (thesis Fig. 1; NOTES.md
+//! normal to the stance leg, φ between the legs (thesis Fig. 1; docs/conventions.md
 //! "Model"), as arcs with their names and values.
 
 use egui::{Align2, Color32, FontId, Painter, Pos2, Rect, Shape, Stroke, Vec2, vec2};

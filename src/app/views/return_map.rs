@@ -1,5 +1,5 @@
 //! The return map: θ at one heel strike against θ at the next, on the
-//! Poincaré section φ = 2θ (NOTES.md "Analysis"; Garcia et al. 1998). The
+//! Poincaré section φ = 2θ (docs/conventions.md "Analysis"; Garcia et al. 1998). The
 //! period-one gait is where the map meets the slope-one line; the walker's
 //! last strides are a staircase (cobweb) towards it, or away when unstable;
 //! the attractor's points show its period (two points mirrored about the

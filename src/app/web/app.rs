@@ -44,7 +44,7 @@ impl App {
             .and_then(|s| eframe::get_value::<LessonState>(s, LESSONS_KEY));
         let opened = startup::start(&mut lab, stored, &location_search());
         let workers = start_workers(opened.workers, &cc.egui_ctx);
-        lab.res.workers = workers.clone().map(|w| w as Rc<dyn WorkerLink>);
+        lab.set_workers(workers.clone().map(|w| w as Rc<dyn WorkerLink>));
         Self {
             shell: Shell::new(lab),
             workers,

@@ -16,7 +16,8 @@ thread_local! {
 
 /// Replaces the published status with `status` and the shell's last frame's
 /// records (swapped: the shell records its next frame into the old storage).
-pub fn publish(status: Status, shell: &mut Shell) {
+pub fn publish(mut status: Status, shell: &mut Shell) {
+    status.wasm_memory_bytes = core::arch::wasm32::memory_size(0) * 65536;
     STATUS.with(|s| {
         let mut published = s.borrow_mut();
         published.0 = status;
