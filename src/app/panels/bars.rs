@@ -38,7 +38,8 @@ impl TopBar {
             ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
                 let help = ui
                     .button(RichText::new(" ? ").strong())
-                    .on_hover_text("Keys (key ?)");
+                    .on_hover_text("Keys (key ?)")
+                    .accessible_name("keyboard help");
                 out.rec.rect("help_button", help.rect);
                 if help.clicked() {
                     self.help_open = !self.help_open;
@@ -99,9 +100,11 @@ fn lesson_dots_ui(ui: &mut Ui, lab: &Lab, narrow: bool, out: &mut UiOut) {
         } else {
             format!("{}", i + 1)
         };
+        let done = if l.is_done(i) { ", done" } else { "" };
         let r = ui
             .selectable_label(l.index == i, text)
-            .on_hover_text(lesson.title);
+            .on_hover_text(lesson.title)
+            .accessible_name(format!("lesson {}{done}: {}", i + 1, lesson.title));
         out.rec.rect(RectName::Numbered("lesson_dot_", i), r.rect);
         if r.clicked() && l.index != i {
             out.send(Action::SetLesson(i));
@@ -150,7 +153,11 @@ pub fn playback_bar_ui(
             .logarithmic(true)
             .fixed_decimals(1)
             .suffix("×");
-        if with_speed && ui.add(slider).on_hover_text(help::SPEED).changed() {
+        let slider = |ui: &mut Ui| {
+            ui.add(slider)
+                .accessible_name("playback speed (× real time)")
+        };
+        if with_speed && slider(ui).on_hover_text(help::SPEED).changed() {
             out.send(Action::SetSpeed(speed));
         }
         ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {

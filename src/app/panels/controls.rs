@@ -62,6 +62,7 @@ fn playback_ui(ui: &mut Ui, s: &AppState, with_speed: bool, out: &mut UiOut) {
         let mut push = s.push;
         let r = ui
             .add(Slider::new(&mut push, settings::PUSH_RANGE).fixed_decimals(3))
+            .accessible_name("push size (fraction of the velocity; negative = faster)")
             .on_hover_text(help::PUSH);
         if r.changed() {
             out.send(Action::SetPush(push));

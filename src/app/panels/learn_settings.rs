@@ -62,10 +62,13 @@ fn settings_ui(ui: &mut Ui, s: &mut LearnSettings) {
         );
 }
 
+/// A setting's control and its label to the right; the label names the
+/// control for screen readers (and tests).
 fn row_ui(ui: &mut Ui, label: &str, tip: &str, add: impl FnOnce(&mut Ui) -> egui::Response) {
     ui.horizontal(|ui| {
-        add(ui).on_hover_text(tip);
-        ui.label(label).on_hover_text(tip);
+        let control = add(ui);
+        let name = ui.label(label).on_hover_text(tip);
+        control.labelled_by(name.id).on_hover_text(tip);
     });
 }
 

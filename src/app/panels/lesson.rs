@@ -93,8 +93,13 @@ fn task_ui(
     let done = lessons.is_done(lessons.index);
     let card = egui::Frame::group(ui.style()).show(ui, |ui| {
         ui.horizontal_wrapped(|ui| {
-            let (mark, color) = if done { ("✔", DONE) } else { ("☐", TODO) };
-            ui.label(RichText::new(mark).color(color).size(20.0));
+            let (mark, color, said) = if done {
+                ("✔", DONE, "task done")
+            } else {
+                ("☐", TODO, "task to do")
+            };
+            ui.label(RichText::new(mark).color(color).size(20.0))
+                .accessible_name(said);
             ui.label(RichText::new(format!("Try this: {}", lessons.lesson().task)).strong());
         });
         for (seen, text) in cues(lessons.index, &lessons.progress) {
@@ -121,6 +126,7 @@ fn back_next_ui(ui: &mut Ui, i: usize, out: &mut UiOut) {
     ui.horizontal(|ui| {
         let back = ui
             .add_enabled(i > 0, egui::Button::new("◀ Back"))
+            .accessible_name("Back")
             .on_hover_text("The previous lesson (key B or ←).");
         out.rec.rect("lesson_back", back.rect);
         if back.clicked() {
@@ -128,6 +134,7 @@ fn back_next_ui(ui: &mut Ui, i: usize, out: &mut UiOut) {
         }
         let next = ui
             .add_enabled(i + 1 < LESSON_COUNT, egui::Button::new("Next ▶"))
+            .accessible_name("Next")
             .on_hover_text("The next lesson (key N or →).");
         out.rec.rect("lesson_next", next.rect);
         if next.clicked() {
