@@ -2,6 +2,7 @@
 //! no NaN, and every outcome is a heel strike or a named fall.
 #![cfg(not(target_arch = "wasm32"))]
 
+use limit_cycle_lab::model::dynamics::stance_terms;
 use limit_cycle_lab::model::{State, Swm, SwmParams, impact};
 use limit_cycle_lab::sim::{FallReason, Passive, StepOptions, StepOutcome, step, walk};
 use proptest::prelude::*;
@@ -32,8 +33,24 @@ proptest! {
                 prop_assert!((hs.end.theta - 0.5 * hs.end.phi).abs() < 1e-9);
             }
             StepOutcome::Fall(f) => {
-                prop_assert!(matches!(f.reason, FallReason::Timeout | FallReason::Liftoff | FallReason::Angle | FallReason::Integrator));
                 prop_assert!(f.time >= 0.0 && f.time <= 1.6 + 1e-12);
+                // Each reason agrees with the state the fall reports (no
+                // catch-all: a new reason must say what it means).
+                match f.reason {
+                    FallReason::Timeout => prop_assert!(f.time >= 1.6 - 1e-9, "timeout at {} s", f.time),
+                    FallReason::Angle => prop_assert!(
+                        f.state.theta.abs() >= std::f64::consts::FRAC_PI_2 - 1e-6,
+                        "angle fall at θ = {}", f.state.theta
+                    ),
+                    FallReason::Liftoff => {
+                        let y = f.state.to_array();
+                        let terms = stance_terms(&model, y);
+                        let qdd = terms.accelerations([0.0, 0.0]);
+                        let normal = terms.contact_force(&model, y, qdd).y;
+                        prop_assert!(normal <= 1e-6, "lift-off with a normal force of {normal} N");
+                    }
+                    FallReason::Integrator => {}
+                }
                 if f.reason != FallReason::Integrator {
                     prop_assert!(f.state.is_finite());
                 }
