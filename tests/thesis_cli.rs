@@ -63,6 +63,16 @@ fn reproduce_json_has_the_limit_cycle_criteria() {
                 assert!(lc[key].is_number(), "lc.{key}: {lc}");
             }
         }
+        // Swing-leg retraction at the cycle's heel strike, consistent with its signs.
+        let ret = &row["retraction"];
+        assert_eq!(ret, &lc["retraction"], "{row}");
+        if !lc.is_null() {
+            let f = |k: &str| ret[k].as_f64().unwrap_or_else(|| panic!("{k}: {ret}"));
+            let (phi, phi_dot, rate) = (f("phi"), f("phi_dot"), f("swing_leg_rate"));
+            assert!(phi < 0.0, "heel strike with the swing foot ahead: {ret}");
+            assert_eq!(ret["inter_leg_closing"], phi * phi_dot < 0.0, "{ret}");
+            assert_eq!(ret["swing_leg_backward"], rate < 0.0, "{ret}");
+        }
         match row["policy"].as_str() {
             Some("learned") => {
                 assert!(row["trial"].as_u64().is_some_and(|t| t < 2), "{row}");
@@ -77,6 +87,9 @@ fn reproduce_json_has_the_limit_cycle_criteria() {
                     "lc_energy_bound",
                     "lc_work",
                     "max_velocity_disturbance",
+                    "lc_phi_dot_heel_strike",
+                    "lc_swing_leg_rate",
+                    "lc_inter_leg_closing",
                 ] {
                     assert!(over[key].get("mean").is_some() && over[key].get("std").is_some());
                 }

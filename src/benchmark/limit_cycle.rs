@@ -7,6 +7,7 @@
 
 use serde::{Serialize, Serializer};
 
+use crate::benchmark::retraction::Retraction;
 use crate::gait::{GaitError, find_fixed_point, stride_map, stride_map_jacobian};
 use crate::integrate::Tolerances;
 use crate::linalg::{Complex, eigenvalues_3x3};
@@ -48,6 +49,10 @@ pub struct LimitCycle {
     pub work: f64,
     /// Kinetic energy lost at the cycle's heel strike, J.
     pub impact_loss: f64,
+    /// E = V + T at the cycle's step start, J (E − E₀ over the step is the work so far).
+    pub energy_start: f64,
+    /// The swing leg's motion just before the cycle's heel strike.
+    pub retraction: Retraction,
     /// Newton or iteration.
     pub method: CycleMethod,
 }
@@ -160,6 +165,8 @@ fn on_cycle<C: Controller + ?Sized>(
         energy_bound: hs.energy_max,
         work: hs.work,
         impact_loss: hs.impact_loss,
+        energy_start: hs.energy_start,
+        retraction: Retraction::at_heel_strike(&hs.end),
         method,
     })
 }

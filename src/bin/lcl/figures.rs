@@ -3,9 +3,15 @@
 //! figure. The learned policies come from the same seeded trials as
 //! `lcl reproduce` (trial t has seed t; the paper's variances).
 
+mod axes;
 mod cases;
 mod data;
+mod field;
+mod marks;
+mod palette;
 mod plot;
+mod series;
+mod step_panels;
 mod writer;
 
 use clap::Args;

@@ -8,12 +8,22 @@ use limit_cycle_lab::model::{Case, State, Swm};
 use limit_cycle_lab::sim::Passive;
 use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 
-use super::data;
-use super::plot::{Kind, Series};
+use super::plot::{Chart, Kind, Panel, Series};
 use super::writer::{Settings, Writer};
+use super::{data, field, step_panels};
 use crate::trials::{Select, Trial, paper_variances, run_trials};
 
 const T_AXIS: &str = "t (s)";
+
+/// A chart of `panels` over x axis `x`.
+fn chart(title: &str, x: &str, panels: Vec<Panel>, equal_scale: bool) -> Chart {
+    Chart {
+        title: title.into(),
+        x: x.into(),
+        panels,
+        equal_scale,
+    }
+}
 
 /// Figs. 2, 3 and 4 and the bifurcation diagram.
 pub fn passive(w: &mut Writer, s: &Settings) -> Result<(), String> {
@@ -26,6 +36,9 @@ pub fn passive(w: &mut Writer, s: &Settings) -> Result<(), String> {
         ["θ (rad)", "θ̇ (rad/s)"],
         data::basin(&data),
     )?;
+    let title = "Fig. 2: joint trajectories of the basin's converged (training) runs";
+    let runs = chart(title, T_AXIS, data::training_runs(&data)?, false);
+    w.chart("fig02_training.svg", "Fig. 2", &runs)?;
     let model = Swm::reference();
     let walk = data::walk_samples(&model, &Passive, State::THESIS_X0, 10)?;
     let title = "Fig. 2: joint trajectories of the passive walker from x0, 10 steps";
@@ -37,22 +50,16 @@ pub fn passive(w: &mut Writer, s: &Settings) -> Result<(), String> {
         data::joints(&walk),
     )?;
     let title = "Fig. 3: RBF centre locations on the reference step, support radius 10°";
-    w.figure(
+    let centres = Panel::new("φ (rad)", data::centers(&data));
+    w.chart(
         "fig03_centres.svg",
         "Fig. 3",
-        title,
-        ["θ (rad)", "φ (rad)"],
-        data::centers(&data),
+        &chart(title, "θ (rad)", vec![centres], true),
     )?;
     let (step, _) = data::cycle_step(&model, &Passive)?;
     let title = "Fig. 4: energy of the SWM over one limit-cycle step, γ = 0.004 rad";
-    w.figure(
-        "fig04_energy.svg",
-        "Fig. 4",
-        title,
-        [T_AXIS, "energy (J)"],
-        data::energy(&step),
-    )?;
+    let energy = chart(title, T_AXIS, step_panels::energy(&step), false);
+    w.chart("fig04_energy.svg", "Fig. 4", &energy)?;
     let n = ((0.019 - 0.001) / s.slope_step).round() as usize;
     let slopes: Vec<f64> = (0..=n).map(|i| 0.001 + i as f64 * s.slope_step).collect();
     let title = "Ours: bifurcation diagram of the passive gait (period doubling)";
@@ -207,31 +214,27 @@ fn one_policy(
             ""
         }
     );
-    w.figure(
+    let field = vec![field::field(p, &step)];
+    w.chart(
         &stem(figs[0], "field"),
         &f(figs[0]),
-        &title,
-        ["θ (rad)", "φ (rad)"],
-        data::field(Some(p), &step, 20),
+        &chart(&title, "θ (rad)", field, true),
     )?;
     let title = format!("{}: {what}, control torques over {which}", f(figs[1]));
-    w.figure(
+    let torques = vec![step_panels::torques(&step)];
+    w.chart(
         &stem(figs[1], "torques"),
         &f(figs[1]),
-        &title,
-        [T_AXIS, "torque (N·m)"],
-        data::torques(&step),
+        &chart(&title, T_AXIS, torques, false),
     )?;
     let title = format!("{}: {what}, energy over {which}", f(figs[1]));
-    w.figure(
+    let energy = step_panels::energy(&step);
+    w.chart(
         &stem(figs[1], "energy"),
         &f(figs[1]),
-        &title,
-        [T_AXIS, "energy (J)"],
-        data::energy(&step),
+        &chart(&title, T_AXIS, energy, false),
     )
 }
-
 /// Ours: the σ² sweep, mean final noise-free return (listing reward) per σ²_start.
 pub fn sweep(w: &mut Writer, s: &Settings) -> Result<(), String> {
     let data = TrainingData::generate().map_err(|e| e.to_string())?;

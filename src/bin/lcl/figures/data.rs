@@ -1,17 +1,17 @@
-//! The data of `lcl figures`: walks sampled every 0.01 s, the policies'
-//! fields on a (θ, φ) grid, learning curves and the passive bifurcation.
+//! The data of `lcl figures`: the basin scan and its training runs, walks
+//! sampled every 0.01 s, the RBF centres, learning curves and the passive
+//! bifurcation.
 
 use limit_cycle_lab::benchmark::limit_cycle_from_x0;
-use limit_cycle_lab::control::Policy;
 use limit_cycle_lab::control::centers::{BasisSettings, GRID_PHI, GRID_THETA, select_centers};
 use limit_cycle_lab::gait::passive_gait;
-use limit_cycle_lab::math::contour::{Grid, levels, marching_squares};
 use limit_cycle_lab::model::{State, Swm, SwmParams};
 use limit_cycle_lab::sim::{Controller, Passive, Sample, StepOptions, StepOutcome, step, walk};
 use limit_cycle_lab::synthesis::TrainingData;
 use limit_cycle_lab::synthesis::training::BasinOutcome;
 
-use super::plot::{Kind, Series};
+use super::palette;
+use super::plot::{Kind, Panel, Series};
 
 /// Sample interval of the plotted steps, s (the training data's).
 const SAMPLE_DT: f64 = 0.01;
@@ -24,24 +24,67 @@ fn sampled(options: &StepOptions) -> StepOptions {
     }
 }
 
-/// Fig. 2 (left): the scanned initial conditions by outcome.
+/// Fig. 2 (left): the scanned initial conditions by outcome, in the page's
+/// colours and each with its own marker (fell first, so the basin is on top).
 pub fn basin(data: &TrainingData) -> Vec<Series> {
     [
-        (BasinOutcome::Converged, "converged (training data)"),
-        (BasinOutcome::Walked, "walked 10 steps, not converged"),
-        (BasinOutcome::Fell, "fell"),
+        (BasinOutcome::Fell, "fell", palette::BASIN_FELL),
+        (
+            BasinOutcome::Walked,
+            "walked 10 steps, not converged within them",
+            palette::BASIN_NOT_CONVERGED,
+        ),
+        (
+            BasinOutcome::Converged,
+            "converged within 10 steps (training data)",
+            palette::BASIN_CONVERGED,
+        ),
     ]
     .into_iter()
-    .map(|(o, label)| {
-        let pts = data
+    .map(|(o, label, look)| {
+        let pts: Vec<(f64, f64)> = data
             .points
             .iter()
             .filter(|p| p.outcome == o)
             .map(|p| (p.theta, p.theta_dot))
             .collect();
-        Series::new(label, Kind::Points, pts)
+        let label = format!("{label} ({})", pts.len());
+        Series::new(label, Kind::Points, pts).with_look(look)
     })
     .collect()
+}
+
+/// Fig. 2: θ and φ over time of every converged training run (10 steps
+/// each from its scanned start), every other 0.01 s sample, one polyline a
+/// step (no line across the leg swap), in two panels.
+pub fn training_runs(data: &TrainingData) -> Result<Vec<Panel>, String> {
+    let model = Swm::reference();
+    let (mut theta, mut phi) = (Vec::new(), Vec::new());
+    let starts = data
+        .points
+        .iter()
+        .filter(|p| p.outcome == BasinOutcome::Converged);
+    let mut runs = 0;
+    for p in starts {
+        let start = State::on_section(p.theta, p.theta_dot, 0.0);
+        for step in walk_steps(&model, &Passive, start, 10)? {
+            let kept = step.iter().step_by(2);
+            theta.extend(kept.clone().map(|s| (s.t, s.state.theta)));
+            phi.extend(kept.map(|s| (s.t, s.state.phi)));
+            theta.push((f64::NAN, f64::NAN));
+            phi.push((f64::NAN, f64::NAN));
+        }
+        runs += 1;
+    }
+    let panel = |name: &str, axis: &str, pts, color| {
+        let label = format!("{name} of the {runs} converged runs, 10 steps each (every 0.02 s)");
+        let series = Series::new(label, Kind::Line, pts).with_look(palette::thin(color));
+        Panel::new(axis, vec![series])
+    };
+    Ok(vec![
+        panel("θ (stance leg)", "θ (rad)", theta, palette::BLUE),
+        panel("φ (inter-leg)", "φ (rad)", phi, palette::VERMILLION),
+    ])
 }
 
 /// Fig. 3: the reference step's (θ, φ) path, the RBF centres the fit selects
@@ -63,10 +106,7 @@ pub fn centers(data: &TrainingData) -> Vec<Series> {
         .collect();
     vec![
         Series::new(
-            format!(
-                "support radius {}° of each centre (a circle in rad; the axes' scales differ)",
-                r.to_degrees().round()
-            ),
+            format!("support radius {}° of each centre", r.to_degrees().round()),
             Kind::Segments,
             circles,
         ),
@@ -78,8 +118,33 @@ pub fn centers(data: &TrainingData) -> Vec<Series> {
             ),
             Kind::Points,
             centres,
-        ),
+        )
+        .with_look(palette::Look {
+            color: palette::BLUISH_GREEN,
+            marker: palette::Marker::Circle,
+            size: 4,
+        }),
     ]
+}
+
+/// The samples of each step of a walk of `steps` steps from `start`, times
+/// from the walk's start.
+pub fn walk_steps<C: Controller + ?Sized>(
+    model: &Swm,
+    controller: &C,
+    start: State,
+    steps: usize,
+) -> Result<Vec<Vec<Sample>>, String> {
+    let options = sampled(&StepOptions::default());
+    let w = walk(model, controller, start, steps, 0.0, &options).map_err(|e| e.to_string())?;
+    let mut t0 = 0.0;
+    let mut all = Vec::new();
+    for s in &w.steps {
+        let step = s.trajectory.iter().flatten();
+        all.push(step.map(|x| Sample { t: t0 + x.t, ..*x }).collect());
+        t0 += s.step_time;
+    }
+    Ok(all)
 }
 
 /// The samples of a walk of `steps` steps from `start`, times from the walk's start.
@@ -89,24 +154,7 @@ pub fn walk_samples<C: Controller + ?Sized>(
     start: State,
     steps: usize,
 ) -> Result<Vec<Sample>, String> {
-    let w = walk(
-        model,
-        controller,
-        start,
-        steps,
-        0.0,
-        &sampled(&StepOptions::default()),
-    )
-    .map_err(|e| e.to_string())?;
-    let mut t0 = 0.0;
-    let mut all = Vec::new();
-    for s in &w.steps {
-        for x in s.trajectory.iter().flatten() {
-            all.push(Sample { t: t0 + x.t, ..*x });
-        }
-        t0 += s.step_time;
-    }
-    Ok(all)
+    Ok(walk_steps(model, controller, start, steps)?.concat())
 }
 
 /// Fig. 2 (right): θ and φ over a walk.
@@ -144,94 +192,6 @@ pub fn cycle_step<C: Controller + ?Sized>(
         StepOutcome::HeelStrike(hs) => Ok((hs.trajectory.unwrap_or_default(), lc.is_some())),
         StepOutcome::Fall(f) => Ok((f.trajectory.unwrap_or_default(), false)),
     }
-}
-
-/// τ_θ and τ_φ over a step.
-pub fn torques(samples: &[Sample]) -> Vec<Series> {
-    vec![
-        Series::new(
-            "τ_θ (ankle)",
-            Kind::Line,
-            samples.iter().map(|s| (s.t, s.torque[0])).collect(),
-        ),
-        Series::new(
-            "τ_φ (hip)",
-            Kind::Line,
-            samples.iter().map(|s| (s.t, s.torque[1])).collect(),
-        ),
-    ]
-}
-
-/// V, T and E = V + T over a step (Fig. 4's three curves).
-pub fn energy(samples: &[Sample]) -> Vec<Series> {
-    let pick = |f: fn(&Sample) -> f64| samples.iter().map(|s| (s.t, f(s))).collect();
-    vec![
-        Series::new("V (potential)", Kind::Line, pick(|s| s.potential)),
-        Series::new("T (kinetic)", Kind::Line, pick(|s| s.kinetic)),
-        Series::new("E = V + T", Kind::Line, pick(|s| s.potential + s.kinetic)),
-    ]
-}
-
-/// The (θ, φ) window of the phase plots, rad.
-const WINDOW: ([f64; 2], [f64; 2]) = ([-0.25, -0.4], [0.25, 0.4]);
-
-/// The policy's torque field as arrows on a grid, the PF's contour lines,
-/// and the step's (θ, φ) path.
-pub fn field(policy: Option<&Policy>, samples: &[Sample], n: usize) -> Vec<Series> {
-    let (lo, hi) = WINDOW;
-    let h = [(hi[0] - lo[0]) / n as f64, (hi[1] - lo[1]) / n as f64];
-    let mut out = Vec::new();
-    if let Some(p) = policy {
-        let at: Vec<([f64; 2], [f64; 2])> = (0..=n)
-            .flat_map(|i| (0..=n).map(move |j| [lo[0] + i as f64 * h[0], lo[1] + j as f64 * h[1]]))
-            .map(|q| (q, p.torque(q)))
-            .collect();
-        let big = at.iter().map(|(_, t)| t[0].hypot(t[1])).fold(0.0, f64::max);
-        let scale = if big > 0.0 {
-            0.8 * h[0].min(h[1]) / big
-        } else {
-            0.0
-        };
-        let arrows = at
-            .iter()
-            .filter(|(_, t)| t[0] != 0.0 || t[1] != 0.0)
-            .flat_map(|(q, t)| [(q[0], q[1]), (q[0] + scale * t[0], q[1] + scale * t[1])])
-            .collect();
-        out.push(Series::new(
-            format!("torque field (τ_θ, τ_φ), longest {big:.2e} N·m"),
-            Kind::Segments,
-            arrows,
-        ));
-        if let Some(contours) = contours(p) {
-            out.push(contours);
-        }
-    }
-    out.push(Series::new(
-        "step (θ, φ)",
-        Kind::Line,
-        samples
-            .iter()
-            .map(|s| (s.state.theta, s.state.phi))
-            .collect(),
-    ));
-    out
-}
-
-/// The PF's contour lines of ψ in the window (`None` for the unconstrained form).
-fn contours(p: &Policy) -> Option<Series> {
-    let (lo, hi) = WINDOW;
-    let grid = Grid::sample(lo, hi, 81, 81, |q| p.potential(q));
-    let (a, b) = grid.range()?;
-    let segs = levels(a, b, 12)
-        .into_iter()
-        .flat_map(|l| marching_squares(&grid, l))
-        .flat_map(|[p0, p1]| [(p0[0], p0[1]), (p1[0], p1[1])])
-        .collect();
-    Some(Series::new(
-        "contours of ψ (12 levels)",
-        Kind::Segments,
-        segs,
-    ))
 }
 
 /// Mean ± std over trials of the noise-free return per iteration.

@@ -3,7 +3,7 @@
 
 use serde_json::{Value, json};
 
-use super::plot::{self, Chart, Series};
+use super::plot::{self, Chart, Panel, Series};
 
 /// The work of one run.
 #[derive(Clone, Copy, Debug)]
@@ -38,7 +38,7 @@ impl Writer {
         self.index
     }
 
-    /// Draws `series` as `file` in the directory and records it in the index.
+    /// Draws `series` as `file` in one panel and records it in the index.
     pub fn figure(
         &mut self,
         file: &str,
@@ -50,12 +50,17 @@ impl Writer {
         let chart = Chart {
             title: title.into(),
             x: axes[0].into(),
-            y: axes[1].into(),
-            series,
+            panels: vec![Panel::new(axes[1], series)],
+            equal_scale: false,
         };
-        plot::draw(&self.dir.join(file), &chart)?;
+        self.chart(file, thesis, &chart)
+    }
+
+    /// Draws `chart` as `file` in the directory and records it in the index.
+    pub fn chart(&mut self, file: &str, thesis: &str, chart: &Chart) -> Result<(), String> {
+        plot::draw(&self.dir.join(file), chart)?;
         self.index
-            .push(json!({"file": file, "thesis_figure": thesis, "title": title}));
+            .push(json!({"file": file, "thesis_figure": thesis, "title": chart.title}));
         Ok(())
     }
 }

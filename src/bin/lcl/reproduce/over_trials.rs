@@ -4,7 +4,7 @@
 use serde_json::{Map, Value, json};
 
 /// The criteria averaged over trials: (name, path in a trial unit).
-const CRITERIA: [(&str, &[&str]); 14] = [
+const CRITERIA: [(&str, &[&str]); 17] = [
     ("limit_cycle", &["criteria", "limit_cycle"]),
     ("walks_10", &["criteria", "walks"]),
     ("lc_energy_bound", &["criteria", "lc", "energy_bound"]),
@@ -12,6 +12,18 @@ const CRITERIA: [(&str, &[&str]); 14] = [
     ("lc_impact_loss", &["criteria", "lc", "impact_loss"]),
     ("lc_step_time", &["criteria", "lc", "step_time"]),
     ("lc_spectral_radius", &["criteria", "lc", "spectral_radius"]),
+    (
+        "lc_phi_dot_heel_strike",
+        &["criteria", "lc", "retraction", "phi_dot"],
+    ),
+    (
+        "lc_swing_leg_rate",
+        &["criteria", "lc", "retraction", "swing_leg_rate"],
+    ),
+    (
+        "lc_inter_leg_closing",
+        &["criteria", "lc", "retraction", "inter_leg_closing"],
+    ),
     ("energy_bound", &["criteria", "energy_bound"]),
     ("work", &["criteria", "work"]),
     ("pf_budget", &["criteria", "pf_budget"]),

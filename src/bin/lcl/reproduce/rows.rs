@@ -11,7 +11,8 @@ use super::units::{FORMS, Unit, layout};
 use crate::part::Units;
 
 /// A row's JSON: the criteria (the old fields keep their meaning: `walks`,
-/// `energy_bound` and `work` are from x0), `walks_10`, and the thesis' row.
+/// `energy_bound` and `work` are from x0), `walks_10`, the cycle's
+/// `retraction`, and the thesis' row.
 fn row(case: Case, param: &str, policy: &str, unit: &Value, thesis: Value) -> Map<String, Value> {
     let c = &unit["criteria"];
     let mut m = Map::new();
@@ -31,6 +32,8 @@ fn row(case: Case, param: &str, policy: &str, unit: &Value, thesis: Value) -> Ma
         m.insert(key.into(), c[key].clone());
     }
     m.insert("walks_10".into(), c["walks"].clone());
+    // Swing-leg retraction at the cycle's heel strike (null without a cycle).
+    m.insert("retraction".into(), c["lc"]["retraction"].clone());
     m.insert("thesis".into(), thesis);
     m
 }

@@ -22,6 +22,22 @@ fn yes_no(v: &Value) -> &'static str {
     }
 }
 
+/// The cycle's retraction verdicts: "closing" (the inter-leg angle |φ|
+/// shrinks at heel strike), "backward" (the swing leg rotates back in the
+/// slope frame), both, "none", or "–" without a cycle.
+fn retraction(r: &Value) -> &'static str {
+    match (
+        r["inter_leg_closing"].as_bool(),
+        r["swing_leg_backward"].as_bool(),
+    ) {
+        (Some(true), Some(true)) => "closing, backward",
+        (Some(true), Some(false)) => "closing",
+        (Some(false), Some(true)) => "backward",
+        (Some(false), Some(false)) => "none",
+        _ => "–",
+    }
+}
+
 /// Where a row's policy came from: "fit", "trial 3, it. 17" or "γ_v = 0.004".
 fn origin(r: &Value) -> String {
     match r["policy"].as_str() {
@@ -47,15 +63,15 @@ pub fn print(
     }
     writeln!(
         out,
-        "| case | form | policy | from | limit cycle (thesis walks) | LC energy bound J (thesis) | LC work J (thesis) | LC impact loss J | LC max abs λ | walks 10 steps | x0 energy bound J | x0 work J | PF budget J | max vel. disturbance (thesis) | retries |"
+        "| case | form | policy | from | limit cycle (thesis walks) | LC energy bound J (thesis) | LC work J (thesis) | LC impact loss J | LC max abs λ | LC φ̇ at heel strike rad/s | LC swing-leg rate rad/s | LC retraction | walks 10 steps | x0 energy bound J | x0 work J | PF budget J | max vel. disturbance (thesis) | retries |"
     )?;
-    writeln!(out, "|{}", "---|".repeat(15))?;
+    writeln!(out, "|{}", "---|".repeat(18))?;
     for r in rows {
         let t = &r["thesis"];
         let lc = &r["lc"];
         writeln!(
             out,
-            "| {} | {} | {} | {} | {} ({}) | {} ({}) | {} ({}) | {} | {} | {} | {} | {} | {} | {} ({}) | {} |",
+            "| {} | {} | {} | {} | {} ({}) | {} ({}) | {} ({}) | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} ({}) | {} |",
             r["case"].as_str().unwrap_or(""),
             r["param"].as_str().unwrap_or(""),
             r["policy"].as_str().unwrap_or(""),
@@ -68,6 +84,9 @@ pub fn print(
             num(&t["work"], 4),
             num(&lc["impact_loss"], 4),
             num(&lc["spectral_radius"], 3),
+            num(&r["retraction"]["phi_dot"], 4),
+            num(&r["retraction"]["swing_leg_rate"], 3),
+            retraction(&r["retraction"]),
             yes_no(&r["walks_10"]),
             num(&r["energy_bound"], 4),
             num(&r["work"], 4),
@@ -80,7 +99,7 @@ pub fn print(
     print_over_trials(rows, config, out)?;
     writeln!(
         out,
-        "\n{seconds:.1} s. Learned: the best trial's {} policy (`--select`). Work is the physical ∫(τ_θ θ̇ + τ_φ φ̇) dt over one step (LC: on the limit cycle, tight tolerances; x0: step 1); disturbance is the fraction in θ̇ ← θ̇(1 − mag).",
+        "\n{seconds:.1} s. Learned: the best trial's {} policy (`--select`). Work is the physical ∫(τ_θ θ̇ + τ_φ φ̇) dt over one step (LC: on the limit cycle, tight tolerances; x0: step 1); disturbance is the fraction in θ̇ ← θ̇(1 − mag). Retraction at the cycle's heel strike: φ̇ and the swing leg's rate θ̇ − φ̇ (slope frame, + forward); \"closing\": |φ| shrinks (the swing leg moves back relative to the stance leg), \"backward\": the swing leg rotates back (Hobbelen & Wisse 2008).",
         config["select"].as_str().unwrap_or("")
     )
 }
@@ -97,6 +116,8 @@ fn print_over_trials(rows: &[Value], config: &Value, out: &mut Out) -> Result<()
         ("lc_energy_bound", 4),
         ("lc_work", 4),
         ("lc_spectral_radius", 3),
+        ("lc_phi_dot_heel_strike", 4),
+        ("lc_inter_leg_closing", 2),
         ("walks_10", 2),
         ("max_velocity_disturbance", 3),
         ("return", 3),
@@ -104,9 +125,9 @@ fn print_over_trials(rows: &[Value], config: &Value, out: &mut Out) -> Result<()
     ];
     writeln!(
         out,
-        "| case | form | limit cycle | LC energy bound J | LC work J | LC max abs λ | walks 10 steps | max vel. disturbance | return | iteration |"
+        "| case | form | limit cycle | LC energy bound J | LC work J | LC max abs λ | LC φ̇ at heel strike rad/s | LC inter-leg closing | walks 10 steps | max vel. disturbance | return | iteration |"
     )?;
-    writeln!(out, "|{}", "---|".repeat(10))?;
+    writeln!(out, "|{}", "---|".repeat(12))?;
     for r in rows.iter().filter(|r| r["policy"] == "learned") {
         let cells: Vec<String> = keys
             .iter()
