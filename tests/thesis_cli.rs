@@ -72,6 +72,12 @@ fn reproduce_json_has_the_limit_cycle_criteria() {
             assert!(phi < 0.0, "heel strike with the swing foot ahead: {ret}");
             assert_eq!(ret["inter_leg_closing"], phi * phi_dot < 0.0, "{ret}");
             assert_eq!(ret["swing_leg_backward"], rate < 0.0, "{ret}");
+            let (angle, time) = (f("closing_angle"), f("closing_time"));
+            assert_eq!(ret["inter_leg_closing"], angle > 0.0, "{ret}");
+            assert!(
+                angle >= 0.0 && time >= 0.0 && (angle > 0.0) == (time > 0.0),
+                "{ret}"
+            );
         }
         match row["policy"].as_str() {
             Some("learned") => {
@@ -90,6 +96,7 @@ fn reproduce_json_has_the_limit_cycle_criteria() {
                     "lc_phi_dot_heel_strike",
                     "lc_swing_leg_rate",
                     "lc_inter_leg_closing",
+                    "lc_closing_angle",
                 ] {
                     assert!(over[key].get("mean").is_some() && over[key].get("std").is_some());
                 }

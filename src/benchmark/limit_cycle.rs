@@ -16,6 +16,9 @@ use crate::sim::{Controller, SimError, StepOptions, StepOutcome, step, walk};
 
 /// Steps of the fallback iteration where Newton fails.
 pub const FALLBACK_STEPS: usize = 100;
+/// Sample interval of the cycle's step for [`Retraction`]'s closing angle, s
+/// (sampling reads the dense output; the integration is the same).
+pub const RETRACTION_SAMPLE_DT: f64 = 1e-3;
 /// The fallback's convergence test on |x_{k+1} − x_k|∞ over (θ, θ̇, φ̇), rad and rad/s.
 pub const FALLBACK_TOLERANCE: f64 = 1e-6;
 
@@ -154,9 +157,14 @@ fn on_cycle<C: Controller + ?Sized>(
     method: CycleMethod,
     tight: &StepOptions,
 ) -> Option<LimitCycle> {
-    let Ok(StepOutcome::HeelStrike(hs)) = step(model, controller, start, tight) else {
+    let sampled = StepOptions {
+        sample_dt: Some(RETRACTION_SAMPLE_DT),
+        ..*tight
+    };
+    let Ok(StepOutcome::HeelStrike(hs)) = step(model, controller, start, &sampled) else {
         return None;
     };
+    let samples = hs.trajectory.as_deref().unwrap_or_default();
     Some(LimitCycle {
         fixed_point: start,
         step_time: hs.step_time,
@@ -166,7 +174,7 @@ fn on_cycle<C: Controller + ?Sized>(
         work: hs.work,
         impact_loss: hs.impact_loss,
         energy_start: hs.energy_start,
-        retraction: Retraction::at_heel_strike(&hs.end),
+        retraction: Retraction::at_heel_strike(&hs.end, samples, hs.step_time),
         method,
     })
 }

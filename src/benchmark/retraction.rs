@@ -10,10 +10,14 @@
 //!   retraction): its forward angle from the slope normal is α = θ − φ
 //!   (`kinematics::positions`: the swing foot sits L sin α ahead of the hip,
 //!   forward being downhill, +x), so α̇ = θ̇ − φ̇ < 0.
+//!
+//! How much: the angle |φ| has closed from its peak on the step's second
+//! half (where φ has the sign it has at impact) to impact, and for how long.
 
 use serde::Serialize;
 
 use crate::model::State;
+use crate::sim::Sample;
 
 /// The swing leg's motion just before heel strike.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -32,18 +36,60 @@ pub struct Retraction {
     /// α̇ < 0: the swing leg rotates backward in the slope frame
     /// (retraction as Hobbelen & Wisse 2008 define it).
     pub swing_leg_backward: bool,
+    /// Where the inter-leg angle closes: max |φ| over the step's samples
+    /// where φ has its impact sign, minus |φ⁻|, rad (> 0); else 0.
+    pub closing_angle: f64,
+    /// Time from that peak to impact, s (0 when |φ| still grows at impact).
+    pub closing_time: f64,
 }
 
 impl Retraction {
-    /// The retraction figures of `pre_impact`, the state just before heel strike.
-    pub fn at_heel_strike(pre_impact: &State) -> Self {
+    /// The retraction figures of a step ending in `pre_impact` at
+    /// `step_time` s, with the step's `samples` (none: no closing measured).
+    pub fn at_heel_strike(pre_impact: &State, samples: &[Sample], step_time: f64) -> Self {
         let swing_leg_rate = pre_impact.theta_dot - pre_impact.phi_dot;
+        let closing = pre_impact.phi * pre_impact.phi_dot < 0.0;
+        let end = pre_impact.phi.abs();
+        let (peak, at) = if closing {
+            peak_abs_phi(pre_impact, samples, step_time)
+        } else {
+            (end, step_time)
+        };
         Self {
             phi: pre_impact.phi,
             phi_dot: pre_impact.phi_dot,
             swing_leg_rate,
-            inter_leg_closing: pre_impact.phi * pre_impact.phi_dot < 0.0,
+            inter_leg_closing: closing,
             swing_leg_backward: swing_leg_rate < 0.0,
+            closing_angle: peak - end,
+            closing_time: step_time - at,
         }
     }
+}
+
+/// The largest |φ| and its time over the samples (and the impact) where φ
+/// has its impact sign; between two samples where φ̇ changes sign, the peak
+/// of φ with φ̇ taken linear in t (error O(dt³)).
+fn peak_abs_phi(pre_impact: &State, samples: &[Sample], step_time: f64) -> (f64, f64) {
+    let points = samples
+        .iter()
+        .map(|s| (s.t, s.state.phi, s.state.phi_dot))
+        .chain([(step_time, pre_impact.phi, pre_impact.phi_dot)])
+        .filter(|p| p.1 * pre_impact.phi > 0.0);
+    let mut best = (pre_impact.phi.abs(), step_time);
+    let mut last: Option<(f64, f64, f64)> = None;
+    for p in points {
+        let mut candidates = vec![(p.1.abs(), p.0)];
+        if let Some(a) = last.filter(|a| a.2 * p.2 < 0.0 && p.0 > a.0) {
+            let t = a.0 + (p.0 - a.0) * a.2 / (a.2 - p.2);
+            candidates.push(((a.1 + 0.5 * a.2 * (t - a.0)).abs(), t));
+        }
+        for c in candidates {
+            if c.0 > best.0 {
+                best = c;
+            }
+        }
+        last = Some(p);
+    }
+    best
 }

@@ -10,7 +10,7 @@ use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 
 use super::plot::{Chart, Kind, Panel, Series};
 use super::writer::{Settings, Writer};
-use super::{data, field, step_panels};
+use super::{data, field, palette, step_panels};
 use crate::trials::{Select, Trial, paper_variances, run_trials};
 
 const T_AXIS: &str = "t (s)";
@@ -136,10 +136,12 @@ pub fn policies(w: &mut Writer, s: &Settings) -> Result<(), String> {
                 &ProgressBar::hidden(),
             )?;
             let label = format!("{} (σ² {vs:e} → {ve:e})", form.as_str());
-            curves.extend(data::learning_curve(
-                &label,
-                &trials.iter().map(|t| t.returns.clone()).collect::<Vec<_>>(),
-            ));
+            let color = match form {
+                PolicyForm::Unconstrained => palette::BLUE,
+                PolicyForm::Pf => palette::VERMILLION,
+            };
+            let returns: Vec<Vec<f64>> = trials.iter().map(|t| t.returns.clone()).collect();
+            curves.extend(data::learning_curve(&label, &returns, color));
             let (best, t, it) = learned(&trials).ok_or("no trials")?;
             let what = format!(
                 "{} {}, learned (trial {t}, iteration {it})",

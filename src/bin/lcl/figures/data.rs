@@ -10,6 +10,8 @@ use limit_cycle_lab::sim::{Controller, Passive, Sample, StepOptions, StepOutcome
 use limit_cycle_lab::synthesis::TrainingData;
 use limit_cycle_lab::synthesis::training::BasinOutcome;
 
+use plotters::style::RGBColor;
+
 use super::palette;
 use super::plot::{Kind, Panel, Series};
 
@@ -194,8 +196,9 @@ pub fn cycle_step<C: Controller + ?Sized>(
     }
 }
 
-/// Mean ± std over trials of the noise-free return per iteration.
-pub fn learning_curve(label: &str, returns: &[Vec<f64>]) -> Vec<Series> {
+/// Mean ± std over trials of the noise-free return per iteration, in `color`
+/// (the mean wide, mean ± std thin).
+pub fn learning_curve(label: &str, returns: &[Vec<f64>], color: RGBColor) -> Vec<Series> {
     let n = returns.iter().map(Vec::len).min().unwrap_or(0);
     let stat = |i: usize| {
         let v: Vec<f64> = returns.iter().map(|r| r[i]).collect();
@@ -210,18 +213,27 @@ pub fn learning_curve(label: &str, returns: &[Vec<f64>]) -> Vec<Series> {
             .map(|(i, &x)| (i as f64, f(x)))
             .collect()
     };
+    let (wide, thin) = (
+        palette::Look {
+            size: 2,
+            ..palette::thin(color)
+        },
+        palette::thin(color),
+    );
     vec![
-        Series::new(format!("{label}: mean"), Kind::Line, line(|(m, _)| m)),
+        Series::new(format!("{label}: mean"), Kind::Line, line(|(m, _)| m)).with_look(wide),
         Series::new(
-            format!("{label}: mean + std"),
+            format!("{label}: mean + std (thin)"),
             Kind::Line,
             line(|(m, s)| m + s),
-        ),
+        )
+        .with_look(thin),
         Series::new(
-            format!("{label}: mean − std"),
+            format!("{label}: mean − std (thin)"),
             Kind::Line,
             line(|(m, s)| m - s),
-        ),
+        )
+        .with_look(thin),
     ]
 }
 

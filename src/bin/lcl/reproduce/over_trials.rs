@@ -4,7 +4,7 @@
 use serde_json::{Map, Value, json};
 
 /// The criteria averaged over trials: (name, path in a trial unit).
-const CRITERIA: [(&str, &[&str]); 17] = [
+const CRITERIA: [(&str, &[&str]); 18] = [
     ("limit_cycle", &["criteria", "limit_cycle"]),
     ("walks_10", &["criteria", "walks"]),
     ("lc_energy_bound", &["criteria", "lc", "energy_bound"]),
@@ -23,6 +23,10 @@ const CRITERIA: [(&str, &[&str]); 17] = [
     (
         "lc_inter_leg_closing",
         &["criteria", "lc", "retraction", "inter_leg_closing"],
+    ),
+    (
+        "lc_closing_angle",
+        &["criteria", "lc", "retraction", "closing_angle"],
     ),
     ("energy_bound", &["criteria", "energy_bound"]),
     ("work", &["criteria", "work"]),

@@ -22,20 +22,27 @@ fn yes_no(v: &Value) -> &'static str {
     }
 }
 
-/// The cycle's retraction verdicts: "closing" (the inter-leg angle |φ|
-/// shrinks at heel strike), "backward" (the swing leg rotates back in the
-/// slope frame), both, "none", or "–" without a cycle.
-fn retraction(r: &Value) -> &'static str {
-    match (
+/// The cycle's retraction: whether the hip angle |φ| closes before heel strike (by how
+/// many rad over how many ms) or still opens, and whether the swing leg
+/// rotates back or forward in the slope frame; "–" without a cycle.
+fn retraction(r: &Value) -> String {
+    let (Some(closing), Some(back)) = (
         r["inter_leg_closing"].as_bool(),
         r["swing_leg_backward"].as_bool(),
-    ) {
-        (Some(true), Some(true)) => "closing, backward",
-        (Some(true), Some(false)) => "closing",
-        (Some(false), Some(true)) => "backward",
-        (Some(false), Some(false)) => "none",
-        _ => "–",
-    }
+    ) else {
+        return "–".into();
+    };
+    let phi = if closing {
+        format!(
+            "hip angle closes {} rad in {} ms",
+            num(&r["closing_angle"], 4),
+            cell(r["closing_time"].as_f64().map(|t| 1e3 * t), 1)
+        )
+    } else {
+        "hip angle opens".into()
+    };
+    let leg = if back { "leg back" } else { "leg forward" };
+    format!("{phi}; {leg}")
 }
 
 /// Where a row's policy came from: "fit", "trial 3, it. 17" or "γ_v = 0.004".
@@ -99,7 +106,7 @@ pub fn print(
     print_over_trials(rows, config, out)?;
     writeln!(
         out,
-        "\n{seconds:.1} s. Learned: the best trial's {} policy (`--select`). Work is the physical ∫(τ_θ θ̇ + τ_φ φ̇) dt over one step (LC: on the limit cycle, tight tolerances; x0: step 1); disturbance is the fraction in θ̇ ← θ̇(1 − mag). Retraction at the cycle's heel strike: φ̇ and the swing leg's rate θ̇ − φ̇ (slope frame, + forward); \"closing\": |φ| shrinks (the swing leg moves back relative to the stance leg), \"backward\": the swing leg rotates back (Hobbelen & Wisse 2008).",
+        "\n{seconds:.1} s. Learned: the best trial's {} policy (`--select`). Work is the physical ∫(τ_θ θ̇ + τ_φ φ̇) dt over one step (LC: on the limit cycle, tight tolerances; x0: step 1); disturbance is the fraction in θ̇ ← θ̇(1 − mag). Retraction at the cycle's heel strike: φ̇ and the swing leg's rate θ̇ − φ̇ (slope frame, + forward); \"hip angle closes\": the inter-leg angle shrinks before impact, the swing leg moving back relative to the stance leg (by the angle from its peak, over the time since), \"leg back\": the swing leg rotates back in the slope frame (Hobbelen & Wisse 2008).",
         config["select"].as_str().unwrap_or("")
     )
 }
@@ -118,6 +125,7 @@ fn print_over_trials(rows: &[Value], config: &Value, out: &mut Out) -> Result<()
         ("lc_spectral_radius", 3),
         ("lc_phi_dot_heel_strike", 4),
         ("lc_inter_leg_closing", 2),
+        ("lc_closing_angle", 4),
         ("walks_10", 2),
         ("max_velocity_disturbance", 3),
         ("return", 3),
@@ -125,9 +133,9 @@ fn print_over_trials(rows: &[Value], config: &Value, out: &mut Out) -> Result<()
     ];
     writeln!(
         out,
-        "| case | form | limit cycle | LC energy bound J | LC work J | LC max abs λ | LC φ̇ at heel strike rad/s | LC inter-leg closing | walks 10 steps | max vel. disturbance | return | iteration |"
+        "| case | form | limit cycle | LC energy bound J | LC work J | LC max abs λ | LC φ̇ at heel strike rad/s | LC hip angle closing | LC closing angle rad | walks 10 steps | max vel. disturbance | return | iteration |"
     )?;
-    writeln!(out, "|{}", "---|".repeat(12))?;
+    writeln!(out, "|{}", "---|".repeat(13))?;
     for r in rows.iter().filter(|r| r["policy"] == "learned") {
         let cells: Vec<String> = keys
             .iter()
