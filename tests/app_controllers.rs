@@ -17,6 +17,10 @@ fn clock() -> f64 {
     0.0
 }
 
+fn tight() -> StepOptions {
+    StepOptions::with_tolerances(limit_cycle_lab::integrate::Tolerances::TIGHT)
+}
+
 fn lab() -> Lab {
     let (res, error) = Resources::new(clock);
     let mut lab = Lab::new(res, error);
@@ -52,7 +56,8 @@ fn virtual_gravity_walks_flat_ground_as_the_passive_walker_walks_its_slope() {
         slope: 0.004,
         ..*model.params()
     };
-    let passive = passive_gait(downhill, StepOptions::default()).expect("passive gait");
+    // The page's cycle under a controller is found at tight tolerances.
+    let passive = passive_gait(downhill, tight()).expect("passive gait");
     let d = (cycle.fixed_point.state.theta - passive.state.theta).abs();
     assert!(d < 1e-6, "θ* differs by {d} rad");
     assert!((cycle.fixed_point.step_time - passive.step_time).abs() < 1e-6);
@@ -75,7 +80,7 @@ fn the_pictures_show_the_cycle_of_virtual_gravity() {
         slope: 0.004,
         ..*model.params()
     };
-    let passive = passive_gait(downhill, StepOptions::default()).expect("passive gait");
+    let passive = passive_gait(downhill, tight()).expect("passive gait");
     let d = (cycle.fixed_point.state.theta - passive.state.theta).abs();
     assert!(
         d < 1e-6,
@@ -189,4 +194,51 @@ fn choosing_virtual_gravity_during_a_fit_drops_the_fit_and_the_learning_it_waits
         "the fit did not replace the student's choice"
     );
     assert!(lab.state.learning.job.is_none(), "no learning started");
+}
+
+/// Frames until the page's cycle verdict is out (at most `frames`).
+fn cycle_verdict(lab: &mut Lab, frames: usize) -> Option<limit_cycle_lab::app::state::CycleStatus> {
+    for _ in 0..frames {
+        lab.frame(1.0 / 60.0);
+        if let Some(c) = limit_cycle_lab::app::report::cycle_status(&lab.state) {
+            return Some(c);
+        }
+    }
+    None
+}
+
+/// The page's verdict on the fitted flat-ground PF policy is what `lcl
+/// reproduce` finds for it (the walk of 10 steps from x0, then Newton at
+/// tight tolerances): a stable period-one cycle of the same |λ|. At the
+/// thesis' tolerances Newton reads |λ| ≈ 1 there, which the page showed as
+/// "unstable" before.
+#[test]
+fn the_pages_cycle_verdict_is_the_clis() {
+    use limit_cycle_lab::benchmark::limit_cycle_from_x0;
+    let mut lab = lab();
+    lab.apply(Action::PlotsShown(vec![Plot::ReturnMap]));
+    lab.apply(Action::Fit);
+    for _ in 0..200 {
+        lab.frame(1.0 / 60.0);
+        if lab.state.policy.fit.is_none() && lab.state.walker.policy().is_some() {
+            break;
+        }
+    }
+    let policy = lab.state.walker.policy().expect("fitted").clone();
+    let page = cycle_verdict(&mut lab, 400).expect("the page's verdict");
+    let model = *lab.state.walker.model();
+    let cli = limit_cycle_from_x0(&model, &policy, 10, &StepOptions::default())
+        .expect("simulates")
+        .expect("a stable cycle");
+    assert_eq!(page.period, Some(1));
+    assert!(page.stable);
+    let cli_radius = cli.spectral_radius.expect("Newton's eigenvalues");
+    assert_eq!(page.max_abs_eigenvalue, cli_radius, "|λ| page vs CLI");
+    // The passive walker's verdict on the reference slope is `lcl gait`'s.
+    lab.apply(Action::Preset(Case::Reference));
+    lab.apply(Action::Passive);
+    let page = cycle_verdict(&mut lab, 400).expect("the passive verdict");
+    let gait = passive_gait(*lab.state.walker.params(), StepOptions::default()).expect("gait");
+    assert_eq!(page.max_abs_eigenvalue, gait.spectral_radius);
+    assert_eq!((page.period, page.stable), (Some(1), true));
 }

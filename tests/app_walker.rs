@@ -392,7 +392,15 @@ fn a_policy_that_settles_has_period_one() {
     assert_eq!((a.period, a.fall, a.tight), (Some(1), None, false), "{a:?}");
     let c = Cycle::compute(&m, Some(&policy)).expect("cycle");
     assert!(c.fixed_point.stable());
-    assert!((a.thetas[0] - c.fixed_point.state.theta).abs() < 1e-6);
+    // The attractor is walked at the thesis' tolerances (rtol 1e-3), as the
+    // walker on screen; the cycle under a policy is found at tight ones, as
+    // `lcl reproduce` finds it. They agree to the thesis' integration error
+    // (4.8e-5 rad here).
+    let d = (a.thetas[0] - c.fixed_point.state.theta).abs();
+    assert!(
+        d < 1e-4,
+        "θ of the attractor and the cycle differ by {d:e} rad"
+    );
 }
 
 fn attractor(slope: f64) -> Attractor {

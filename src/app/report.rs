@@ -4,7 +4,9 @@
 use crate::app::jobs::{ControlRef, FitJob, LearnJob};
 use crate::app::lab::Lab;
 use crate::app::lessons::{LESSON_COUNT, Mode};
-use crate::app::state::{Drawn, LessonStatus, Status, WalkerStatus, case_of};
+use crate::app::state::{
+    AppState, CycleStatus, Drawn, LessonStatus, Status, WalkerStatus, case_of,
+};
 
 /// The "drawn" line of the diagnostics.
 pub fn drawn_line(d: &Drawn) -> String {
@@ -106,5 +108,22 @@ pub fn status(lab: &Lab) -> Status {
         episodes_last_frame: learn.map(|l| l.load().0),
         layout: Default::default(),
         plot_bounds: Default::default(),
+        cycle: cycle_status(s),
     }
+}
+
+/// The cycle's verdict, once both the cycle and the attractor are current.
+pub fn cycle_status(s: &AppState) -> Option<CycleStatus> {
+    let current = |working: bool, current: bool| !working && current;
+    if !current(s.cycle.is_working(), s.cycle.is_current())
+        || !current(s.attractor.is_working(), s.attractor.is_current())
+    {
+        return None;
+    }
+    let fp = &s.cycle.last()?.fixed_point;
+    Some(CycleStatus {
+        period: s.attractor.last()?.period,
+        stable: fp.stable(),
+        max_abs_eigenvalue: fp.spectral_radius,
+    })
 }

@@ -17,7 +17,6 @@
 
 const fs = require('fs');
 const path = require('path');
-const { chromium } = require(path.join(__dirname, '..', '..', 'node_modules', 'playwright-core'));
 const lib = require('./lib.cjs');
 
 const [base, outDir] = process.argv.slice(2);
@@ -27,86 +26,10 @@ if (!base || !outDir) {
 }
 fs.mkdirSync(outDir, { recursive: true });
 
-const VIEWPORT = { width: 1400, height: 1000 };
 const figures = {};
-let failures = 0;
-
-function check(ok, what, detail) {
-  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail === undefined ? '' : ': ' + detail}`);
-  if (!ok) failures += 1;
-  return ok;
-}
-
-async function status(page) {
-  return JSON.parse(await page.evaluate(() => window.wasmBindings.lcl_status()));
-}
-
-async function command(page, json) {
-  return page.evaluate((j) => window.wasmBindings.lcl_command(j), JSON.stringify(json));
-}
-
-// Polls lcl_status() until `done(s)`; returns the last status (check `ok`).
-async function waitStatus(page, what, limitMs, done) {
-  return lib.waitStatus(page, check, what, limitMs, done);
-}
-
-function center(rect) {
-  return { x: rect[0] + rect[2] / 2, y: rect[1] + rect[3] / 2 };
-}
-
-async function clickLayout(page, name) {
-  const s = await status(page);
-  const r = s.layout[name];
-  if (!check(Array.isArray(r), `layout has ${name}`, JSON.stringify(Object.keys(s.layout)))) return false;
-  const c = center(r);
-  await page.mouse.click(c.x, c.y);
-  return true;
-}
-
-// Pixel statistics of a PNG, decoded by the browser in a blank page: the
-// WebGL canvas' own toDataURL is blank (the drawing buffer is not preserved).
-async function pixelStats(browser, png) {
-  const p = await browser.newPage();
-  const stats = await p.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = 'data:image/png;base64,' + b64;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width;
-    c.height = img.height;
-    const g = c.getContext('2d');
-    g.drawImage(img, 0, 0);
-    const d = g.getImageData(0, 0, c.width, c.height).data;
-    const n = d.length / 4;
-    let sum = 0, sum2 = 0;
-    const colours = new Set();
-    for (let i = 0; i < d.length; i += 4) {
-      const v = (d[i] + d[i + 1] + d[i + 2]) / 3;
-      sum += v;
-      sum2 += v * v;
-      if (colours.size < 5000) colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
-    }
-    const mean = sum / n;
-    return { width: c.width, height: c.height, mean, std: Math.sqrt(sum2 / n - mean * mean), colours: colours.size };
-  }, png.toString('base64'));
-  await p.close();
-  return stats;
-}
-
-async function shot(browser, page, name, rect) {
-  const clip = rect ? { x: rect[0], y: rect[1], width: Math.max(1, rect[2]), height: Math.max(1, rect[3]) } : undefined;
-  const file = path.join(outDir, `${name}.png`);
-  const png = await page.screenshot({ path: file, clip });
-  const st = await pixelStats(browser, png);
-  check(st.std > 4 && st.colours > 16, `screenshot ${name} is not blank`, `std ${st.std.toFixed(1)}, ${st.colours} colours`);
-  return st;
-}
-
-/// Waits until frame `target` is drawn (at most `limitMs`), polling seldom
-/// while it is far (lib.cjs).
-async function waitFrames(page, what, target, limitMs) {
-  return lib.waitFrames(page, check, what, target, limitMs);
-}
+const checker = lib.makeChecker();
+const { check } = checker;
+const { status, command, waitStatus, waitFrames, clickLayout, shot, newPage } = lib.bound(check, outDir);
 
 /// Waits until the last 120 frames (the status' window) were all drawn while
 /// learning runs in web workers; that window's status, or null.
@@ -174,27 +97,8 @@ async function comparePlotDrawings(page, what) {
   }
 }
 
-async function newPage(browser, url, errors) {
-  const context = await browser.newContext({ viewport: VIEWPORT, acceptDownloads: true });
-  const page = await context.newPage();
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.on('pageerror', (e) => errors.push(String(e)));
-  const t0 = Date.now();
-  await page.goto(url);
-  await page.waitForFunction(
-    () => window.wasmBindings && JSON.parse(window.wasmBindings.lcl_status()).ready,
-    null,
-    { timeout: 30000 },
-  );
-  return { page, context, readyMs: Date.now() - t0 };
-}
-
 async function main() {
-  const browser = await chromium.launch({
-    executablePath: '/usr/bin/chromium',
-    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-  });
+  const browser = await lib.launch();
   const errors = [];
   const { page, context, readyMs } = await newPage(browser, base + '?mode=lab', errors);
   figures.ready_seen_by_playwright_ms = readyMs;
@@ -483,7 +387,7 @@ async function main() {
   // shares of the two trials): the page keeps the iterations it adopted, goes
   // on by itself from there, says so, and ends with the same returns.
   const failing = {};
-  failing.context = await browser.newContext({ viewport: VIEWPORT });
+  failing.context = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
   failing.page = await failing.context.newPage();
   failing.page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   failing.page.on('pageerror', (e) => errors.push(String(e)));
@@ -514,8 +418,8 @@ async function main() {
   fs.writeFileSync(path.join(outDir, 'e2e.json'), JSON.stringify(figures, null, 2) + '\n');
   console.log(`figures: ${JSON.stringify(figures)}`);
   await browser.close();
-  if (failures > 0) {
-    console.error(`${failures} e2e check(s) failed; screenshots in ${outDir}`);
+  if (checker.failures > 0) {
+    console.error(`${checker.failures} e2e check(s) failed; screenshots in ${outDir}`);
     process.exit(1);
   }
   console.log(`all e2e checks passed; screenshots in ${outDir}`);

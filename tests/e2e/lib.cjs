@@ -185,7 +185,23 @@ function writeFigures(outDir, name, figures) {
   fs.writeFileSync(path.join(outDir, `${name}.json`), JSON.stringify(figures, null, 2) + '\n');
 }
 
+// The helpers with a test's `check` (and its screenshot folder) bound in,
+// for tests that pass them everywhere.
+function bound(check, outDir) {
+  return {
+    status,
+    command,
+    pixelStats,
+    newPage,
+    waitStatus: (page, what, limitMs, done, pollMs) => waitStatus(page, check, what, limitMs, done, pollMs),
+    waitFrames: (page, what, target, limitMs) => waitFrames(page, check, what, target, limitMs),
+    clickLayout: (page, name) => clickLayout(page, check, name),
+    clickData: (page, name, x, y) => clickData(page, check, name, x, y),
+    shot: (browser, page, name, rect) => shot(browser, page, check, outDir, name, rect),
+  };
+}
+
 module.exports = {
   SCREENS, makeChecker, launch, status, command, waitStatus, waitFrames, clickLayout, clickData, shot,
-  newPage, layoutProblems, writeFigures, pixelStats,
+  newPage, layoutProblems, writeFigures, pixelStats, bound,
 };

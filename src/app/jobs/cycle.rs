@@ -33,19 +33,20 @@ pub struct Cycle {
 
 impl Cycle {
     /// The period-one gait of `model` under `policy` (passive for `None`),
-    /// with the tight-tolerance retry for a policy (see the module doc).
+    /// at tight tolerances under a controller (see [`super::PeriodOneSearch`]).
     pub fn compute<'a>(model: &Swm, policy: impl Into<ControlRef<'a>>) -> Result<Self, String> {
         Self::compute_with(model, policy, true)
     }
 
-    /// As [`Self::compute`]; `retry_tight` false skips the tight retry.
+    /// As [`Self::compute`]; under a controller, `settled` false gives no
+    /// cycle ([`super::period_one::UNSETTLED`]).
     pub fn compute_with<'a>(
         model: &Swm,
         policy: impl Into<ControlRef<'a>>,
-        retry_tight: bool,
+        settled: bool,
     ) -> Result<Self, String> {
         let policy = policy.into();
-        let (fixed_point, options) = period_one(model, policy, retry_tight)?;
+        let (fixed_point, options) = period_one(model, policy, settled)?;
         Self::from_fixed_point(model, policy, fixed_point, options)
     }
 

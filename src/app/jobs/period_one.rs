@@ -2,21 +2,26 @@
 //! stride at a time ([`PeriodOneSearch`]) so that a frame of the page can
 //! stop at its budget. Passive: the long-period gait by continuation
 //! ([`passive_gait`], docs/conventions.md "Which gait"). With a policy (or virtual
-//! gravity): Newton
-//! ([`FixedPointSearch`]) from the state after walking 10 steps from x0, as
-//! the thesis does, at the thesis tolerances (as the walker on screen), and
-//! again at tight ones where that fails (a PF on flat ground jitters by
-//! ~10⁻³ rad per stride at the thesis', too rough for Newton; see `lcl bench`).
+//! gravity): as `lcl reproduce` finds the cycle
+//! ([`crate::benchmark::limit_cycle_from_x0`]), so that the page and the CLI
+//! give the same verdict: walk 10 steps from x0 at the thesis tolerances (as
+//! the walker on screen), then Newton ([`FixedPointSearch`]) at tight ones. At
+//! the thesis' tolerances a PF on flat ground jitters by ~10⁻³ rad per stride,
+//! too rough for Newton's finite differences: its eigenvalues there can read
+//! |λ| ≈ 1 for a cycle whose |λ| is 0.51. The tight search is slow (tens of
+//! ms), so it waits until the controller stopped changing.
 
 use super::control::{Control, ControlRef};
+use crate::benchmark::limit_cycle::tight_options;
 use crate::gait::{FixedPoint, FixedPointSearch, passive_gait};
-use crate::integrate::Tolerances;
 use crate::job::{Budget, Job, Progress, step_units};
 use crate::model::{State, Swm};
 use crate::sim::{self, StepOptions};
 
 /// Steps walked from x0 under a policy before Newton starts.
 const SETTLE_STEPS: usize = 10;
+/// Why a search under a changing controller gives no cycle.
+pub const UNSETTLED: &str = "the controller is changing: its cycle waits until it settles";
 
 /// Where the search is.
 #[derive(Clone, Debug)]
@@ -25,11 +30,10 @@ enum Phase {
     Passive,
     /// Walking from x0; `last` is the start state after the last heel strike.
     Settle { walked: usize, last: Option<State> },
-    /// Newton from `guess` with `options`.
+    /// Newton with `options` (the tight ones).
     Newton {
         search: Box<FixedPointSearch>,
         options: StepOptions,
-        guess: State,
     },
 }
 
@@ -38,19 +42,20 @@ enum Phase {
 pub struct PeriodOneSearch {
     model: Swm,
     control: Control,
-    retry_tight: bool,
+    settled: bool,
     phase: Phase,
 }
 
 impl PeriodOneSearch {
-    /// A search for `model` under `control`; under a controller,
-    /// `retry_tight` retries at tight tolerances when Newton fails.
-    pub fn new<'a>(model: &Swm, control: impl Into<ControlRef<'a>>, retry_tight: bool) -> Self {
+    /// A search for `model` under `control`. Under a controller it runs only
+    /// when `settled` (the controller stopped changing); otherwise it ends at
+    /// once without a result.
+    pub fn new<'a>(model: &Swm, control: impl Into<ControlRef<'a>>, settled: bool) -> Self {
         let control = control.into();
         Self {
             model: *model,
             control: control.to_owned(),
-            retry_tight,
+            settled,
             phase: if control.is_passive() {
                 Phase::Passive
             } else {
@@ -78,6 +83,9 @@ impl PeriodOneSearch {
             let fp = passive_gait(*self.model.params(), thesis).map_err(|e| e.to_string());
             return Some(fp.map(|fp| (fp, thesis)));
         }
+        if !self.settled {
+            return Some(Err(UNSETTLED.to_owned()));
+        }
         let policy = self.control.as_ref().controller();
         match &mut self.phase {
             Phase::Passive => None,
@@ -92,30 +100,18 @@ impl PeriodOneSearch {
                 *last = w.final_state().or(*last);
                 if fell || *walked == SETTLE_STEPS {
                     let guess = last.unwrap_or(State::THESIS_X0);
+                    let tight = tight_options(&thesis);
                     self.phase = Phase::Newton {
-                        search: Box::new(FixedPointSearch::new(&self.model, guess, &thesis)),
-                        options: thesis,
-                        guess,
+                        search: Box::new(FixedPointSearch::new(&self.model, guess, &tight)),
+                        options: tight,
                     };
                 }
                 None
             }
-            Phase::Newton {
-                search,
-                options,
-                guess,
-            } => match search.next_stride(&self.model, policy, options)? {
-                Ok(fp) => Some(Ok((fp, *options))),
-                Err(e) if !self.retry_tight || options.tolerances == Tolerances::TIGHT => {
-                    Some(Err(e.to_string()))
-                }
-                Err(_) => {
-                    let tight = StepOptions::with_tolerances(Tolerances::TIGHT);
-                    **search = FixedPointSearch::new(&self.model, *guess, &tight);
-                    *options = tight;
-                    None
-                }
-            },
+            Phase::Newton { search, options } => {
+                let found = search.next_stride(&self.model, policy, options)?;
+                Some(found.map(|fp| (fp, *options)).map_err(|e| e.to_string()))
+            }
         }
     }
 }
@@ -126,9 +122,9 @@ impl PeriodOneSearch {
 pub fn period_one<'a>(
     model: &Swm,
     policy: impl Into<ControlRef<'a>>,
-    retry_tight: bool,
+    settled: bool,
 ) -> Result<(FixedPoint, StepOptions), String> {
-    PeriodOneSearch::new(model, policy, retry_tight).run(())
+    PeriodOneSearch::new(model, policy, settled).run(())
 }
 
 impl Job for PeriodOneSearch {

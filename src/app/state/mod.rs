@@ -28,7 +28,7 @@ pub use model_change::{CHECK_STEPS, ModelChange, Verdict, check_policy};
 pub use resources::Resources;
 pub use runs::{MAX_RUNS, Run, Runs, label};
 pub use share_learn::LearnPatch;
-pub use status::{Drawn, LessonStatus, Status, WalkerStatus};
+pub use status::{CycleStatus, Drawn, LessonStatus, Status, WalkerStatus};
 pub use table::{Measured, Row, RowKey, TableRows};
 pub use view::{PhaseLayers, WalkerView};
 

@@ -5,6 +5,19 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
+/// The period-one cycle the page shows (the return map's verdict): its
+/// period from where the walker settles, its stability and largest |λ| from
+/// the stride map's fixed point, as `lcl gait` and `lcl reproduce` find them.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct CycleStatus {
+    /// Where the walker settles: 1, 2, 4 or 8 heel strikes; null if none of those.
+    pub period: Option<usize>,
+    /// Every eigenvalue of the stride map's Jacobian at x* inside the unit circle.
+    pub stable: bool,
+    /// The largest |λ|.
+    pub max_abs_eigenvalue: f64,
+}
+
 /// The walker part of the status.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct WalkerStatus {
@@ -137,4 +150,7 @@ pub struct Status {
     /// The data bounds of some plots, `[x_min, x_max, y_min, y_max]`, drawn in
     /// the plot area `layout[NAME + "_area"]` (browser tests click data points).
     pub plot_bounds: BTreeMap<String, [f64; 4]>,
+    /// The cycle and its verdict as the page shows them; null while they are
+    /// computed (or the walker's model has none).
+    pub cycle: Option<CycleStatus>,
 }
