@@ -42,7 +42,7 @@ cargo test --no-default-features
 
 step "the app's logic natively (AppState, actions, lessons, layout, parsers, the sliced overlay)"
 cargo test --test app_logic --test app_fuzz --test app_layout --test app_lessons --test app_walker --test app_cycle_slices --test app_controllers \
-    --test frame_budget --test overlay_slices
+    --test frame_budget --test overlay_slices --test lesson_claims
 
 step "examples (${EXAMPLES[*]})"
 for example in "${EXAMPLES[@]}"; do

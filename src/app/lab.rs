@@ -7,6 +7,7 @@ use crate::app::jobs::ControlRef;
 use crate::app::lessons::{LESSON_COUNT, LessonState, Mode};
 use crate::app::state::{self, Action, AppState, Effect, Resources, share};
 use crate::app::update::{files, fit, learning, lessons, model, resets};
+use crate::model::State;
 
 /// The app's state and resources.
 #[derive(Debug)]
@@ -64,6 +65,8 @@ impl Lab {
             | Action::LessonNext
             | Action::LessonPrev
             | Action::StartFrom(_)
+            | Action::StartFromBasin(_)
+            | Action::Predict(_)
             | Action::ScanBasin
             | Action::SetWalkerView(_)
             | Action::SetPortraitSwing(_)
@@ -82,7 +85,12 @@ impl Lab {
             Action::TogglePlay => s.playback.toggle(),
             Action::SetSpeed(v) => s.playback.speed = v,
             Action::OneStride => s.walker.one_stride(),
-            Action::ResetWalker => s.walker.reset(),
+            Action::ResetWalker => {
+                // Back to x0 whatever start was chosen, so a fall never sticks.
+                if let Err(e) = s.walker.start_from(State::THESIS_X0) {
+                    s.notes.error = Some(e);
+                }
+            }
             Action::Push => s.walker.push(s.push_kind, s.push),
             Action::SetPushKind(kind) => s.push_kind = kind,
             Action::VirtualGravity => resets::go_virtual_gravity(s),
@@ -152,10 +160,16 @@ impl Lab {
             Action::LessonNext if self.lessons.index + 1 < LESSON_COUNT => {
                 self.apply(Action::SetLesson(self.lessons.index + 1));
             }
+            // The end of the track points to the Lab.
+            Action::LessonNext => {
+                self.apply(Action::SetMode(Mode::Lab));
+            }
             Action::LessonPrev if self.lessons.index > 0 => {
                 self.apply(Action::SetLesson(self.lessons.index - 1));
             }
             Action::StartFrom(x) => lessons::start_from(s, &mut self.lessons, x),
+            Action::StartFromBasin(x) => lessons::start_from_basin(s, res, &mut self.lessons, x),
+            Action::Predict(i) => lessons::predict(s, &mut self.lessons, i),
             Action::ScanBasin => lessons::scan_basin(s, res),
             Action::SetWalkerView(v) => s.walker_view = v,
             Action::SetPortraitSwing(swing) => s.portrait_swing = swing,
@@ -228,7 +242,7 @@ impl Lab {
         s.gait.work();
         lessons::refresh_cycle(s, &self.lessons, res.cycle_shown, clock);
         lessons::keep_walking(s, &self.lessons);
-        lessons::observe(&mut self.lessons, &self.state);
+        lessons::observe(&mut self.lessons, &self.state, clock);
     }
 
     /// True while something runs that needs the next frame soon.

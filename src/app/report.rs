@@ -53,6 +53,7 @@ pub fn status(lab: &Lab) -> Status {
             id: l.id.to_owned(),
             title: l.title.to_owned(),
             task_done: lab.lessons.is_done(lab.lessons.index),
+            prediction: lab.lessons.prediction(),
         }
     });
     Status {

@@ -1,8 +1,12 @@
 //! The potential field's energy budget (thesis Section 2.2): max ψ − min ψ
-//! over the region the RBF supports cover, the most work the field can do
-//! along any path. Sampled on a grid of spacing radius/`resolution` (coarser
-//! where that grid would pass [`MAX_BUDGET_NODES`] nodes) plus the centres,
-//! as a scan that can run in slices ([`PfBudgetScan::advance`]).
+//! over the region the RBF supports cover. Within one stance phase the
+//! field's work from q₀ is ψ(q₀) − ψ(q) ≤ ψ(q₀) − min ψ ≤ max ψ − min ψ, so
+//! E ≤ E(step start) + ψ(q₀) − min ψ. The bound is per step, not per walk:
+//! the leg swap at heel strike relabels q, so every step starts again from
+//! the same place in ψ and the field can pay again. Sampled on a grid of
+//! spacing radius/`resolution` (coarser where that grid would pass
+//! [`MAX_BUDGET_NODES`] nodes) plus the centres, as a scan that can run in
+//! slices ([`PfBudgetScan::advance`]).
 
 use crate::control::policy::{Policy, PolicyForm};
 
@@ -84,7 +88,8 @@ impl PfBudgetScan {
         end == total
     }
 
-    /// Once done: max ψ − min ψ in J, and ψ(q_start) − min ψ.
+    /// Once done: max ψ − min ψ in J, and ψ(q_start) − min ψ, the most
+    /// work the field can do in a stance phase that starts at q_start.
     pub fn result(&self, policy: &Policy, q_start: [f64; 2]) -> Option<(f64, f64)> {
         if self.next < self.total(policy) {
             return None;
@@ -95,8 +100,8 @@ impl PfBudgetScan {
 }
 
 /// PF energy budget of `policy`: max ψ − min ψ over the region the supports
-/// cover, in J, and ψ(q_start) − min ψ; the scan run in one go. `None` for
-/// the unconstrained form.
+/// cover, in J, and ψ(q_start) − min ψ (the bound of a stance phase from
+/// q_start); the scan run in one go. `None` for the unconstrained form.
 pub fn pf_budget(policy: &Policy, q_start: [f64; 2], resolution: usize) -> Option<(f64, f64)> {
     let mut scan = PfBudgetScan::new(policy, resolution)?;
     scan.advance(policy, usize::MAX);

@@ -1,14 +1,38 @@
 //! The page's landing experience: a track of short lessons ([`LESSONS`]),
-//! each with a scenario, the pictures that matter, a few controls and a task
-//! the page checks itself ([`progress`]); and the "Lab" mode with the full
-//! dashboard. Lessons are indexed from 0 everywhere (lesson 1 is index 0).
+//! each with a scenario, the pictures that matter, a few controls, one
+//! question to answer before the run ([`Prediction`]), a task the page
+//! checks itself ([`progress`]) and a note for teachers ([`TeacherNote`]);
+//! and the "Lab" mode with the full dashboard. Every checkable statement of
+//! the texts is held as data beside them ([`claims`]), with the statements
+//! they replaced ([`refuted`]). Lessons are indexed from 0 everywhere
+//! (lesson 1 is index 0).
 
+mod claim_property;
+mod claim_quantity;
+pub mod claims;
+mod claims_control;
+mod claims_walking;
+pub mod convergence;
+pub mod cues;
+mod lesson_state;
+mod plot;
+mod prediction;
 pub mod progress;
+mod questions;
+pub mod refuted;
+mod reveal;
+pub mod step_work;
+mod teacher_notes;
 mod track;
 
+pub use lesson_state::LessonState;
+pub use plot::{LAB_PLOTS, Plot};
+pub use prediction::{Answer, MAX_CHOICES, Prediction, PredictionView};
 pub use progress::TaskProgress;
+pub use teacher_notes::{THE_MODEL, TeacherNote};
 pub use track::LESSONS;
 
+use crate::control::PolicyForm;
 use crate::model::Case;
 
 /// The number of lessons.
@@ -47,67 +71,6 @@ impl Mode {
     }
 }
 
-/// A picture a lesson (or the lab) shows.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Plot {
-    /// The phase portrait (θ, θ̇) with its heel-strike jumps.
-    Portrait,
-    /// θ at one heel strike against the next, with the slope-one line.
-    ReturnMap,
-    /// The bifurcation diagram over the slope.
-    Bifurcation,
-    /// The basin of attraction (Fig. 2); clicking starts the walker there.
-    Basin,
-    /// The (θ, φ) plane with the policy's τ(q) arrows and ψ contours.
-    Field,
-    /// V, T and E over the current stride.
-    Energy,
-    /// τ_θ and τ_φ over the current stride.
-    Torque,
-    /// The learning curve.
-    Learning,
-}
-
-impl Plot {
-    /// The name in `lcl_status().layout`.
-    pub fn layout_name(self) -> &'static str {
-        match self {
-            Self::Portrait => "portrait_plot",
-            Self::ReturnMap => "return_map_plot",
-            Self::Bifurcation => "bifurcation_plot",
-            Self::Basin => "basin_plot",
-            Self::Field => "phase_plot",
-            Self::Energy => "energy_plot",
-            Self::Torque => "torque_plot",
-            Self::Learning => "learning_plot",
-        }
-    }
-
-    /// A short tab label.
-    pub fn label(self) -> &'static str {
-        match self {
-            Self::Portrait => "phase portrait",
-            Self::ReturnMap => "return map",
-            Self::Bifurcation => "bifurcation",
-            Self::Basin => "basin",
-            Self::Field => "τ(q) field",
-            Self::Energy => "energy",
-            Self::Torque => "torques",
-            Self::Learning => "learning",
-        }
-    }
-}
-
-/// The pictures of the lab, in order.
-pub const LAB_PLOTS: [Plot; 6] = [
-    Plot::Field,
-    Plot::Energy,
-    Plot::Torque,
-    Plot::Learning,
-    Plot::Portrait,
-    Plot::ReturnMap,
-];
-
 /// A control a lesson offers.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Control {
@@ -138,13 +101,17 @@ pub enum Start {
     Keep,
 }
 
-/// What a lesson sets up when it opens.
+/// What a lesson sets up when it opens. Whatever an earlier lesson left (a
+/// fallen walker, a start state clicked in the basin map, a policy, a
+/// learning run), the walker starts from x0 on the lesson's model.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Scenario {
     /// The model.
     pub case: Case,
     /// The controller.
     pub start: Start,
+    /// The form of the next fit, if the lesson's text assumes one.
+    pub form: Option<PolicyForm>,
     /// Mark θ and φ on the walker.
     pub mark_angles: bool,
     /// Draw the slope steeper than it is.
@@ -164,6 +131,8 @@ pub struct Lesson {
     pub paragraphs: &'static [&'static str],
     /// At most one equation.
     pub equation: Option<&'static str>,
+    /// The question asked before the run.
+    pub prediction: &'static Prediction,
     /// The "try this" task.
     pub task: &'static str,
     /// The pictures that matter, most important first.
@@ -172,48 +141,46 @@ pub struct Lesson {
     pub controls: &'static [Control],
     /// What it sets up.
     pub scenario: Scenario,
+    /// What a teacher should know (shown behind "for teachers").
+    pub teacher: &'static TeacherNote,
 }
 
-/// Where the student is: the mode, the lesson, and which tasks are done.
-#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct LessonState {
-    /// Lessons or lab.
-    pub mode: Mode,
-    /// The open lesson.
-    pub index: usize,
-    /// Tasks done, by lesson index.
-    pub done: Vec<bool>,
-    /// The open lesson's task in progress (not stored).
-    #[serde(skip)]
-    pub progress: TaskProgress,
+impl Lesson {
+    /// Every text of the lesson a student or teacher reads: title,
+    /// paragraphs, equation, task, the question with its choices and why,
+    /// and the teacher's note with [`THE_MODEL`] (its misconceptions come
+    /// from [`refuted`]).
+    pub fn texts(&self) -> Vec<&'static str> {
+        let mut out = vec![self.title];
+        out.extend(self.paragraphs.iter().copied());
+        out.extend(self.equation);
+        out.push(self.task);
+        let p = self.prediction;
+        out.push(p.question);
+        out.extend(p.choices.iter().copied());
+        out.push(p.why);
+        let t = self.teacher;
+        out.push(THE_MODEL);
+        out.push(t.leaves_out);
+        out.extend(t.exact.iter().copied());
+        out.extend(t.approximate.iter().copied());
+        out
+    }
 }
 
-impl LessonState {
-    /// The open lesson.
-    pub fn lesson(&self) -> &'static Lesson {
-        &LESSONS[self.index.min(LESSON_COUNT - 1)]
-    }
+/// Every claim of the lessons (and of the tooltips and notes they own).
+pub fn all_claims() -> impl Iterator<Item = &'static claims::Claim> {
+    claims_walking::WALKING_CLAIMS
+        .iter()
+        .chain(claims_control::CONTROL_CLAIMS)
+}
 
-    /// Whether lesson `i`'s task is done.
-    pub fn is_done(&self, i: usize) -> bool {
-        self.done.get(i).copied().unwrap_or(false)
-    }
-
-    /// Marks the open lesson's task done.
-    pub fn mark_done(&mut self) {
-        self.done.resize(LESSON_COUNT, false);
-        self.done[self.index.min(LESSON_COUNT - 1)] = true;
-    }
-
-    /// Checks a lesson index from outside (`?lesson=i`, a command): refused, not clamped.
-    pub fn check_index(i: usize) -> Result<usize, String> {
-        if i < LESSON_COUNT {
-            Ok(i)
-        } else {
-            Err(format!(
-                "lesson {i} does not exist: lessons are numbered 0 to {}",
-                LESSON_COUNT - 1
-            ))
-        }
+/// The label of the Next button on lesson `index`: on the last lesson it
+/// opens the Lab ([`crate::app::state::Action::LessonNext`] does so there).
+pub fn next_label(index: usize) -> &'static str {
+    if index + 1 < LESSON_COUNT {
+        "Next ▶"
+    } else {
+        "Open the Lab ▶"
     }
 }

@@ -25,7 +25,7 @@ pub fn basin_section_ui(
         }
         let (_, clicked) = basin_plot_ui(ui, points, start, 190.0);
         if let Some(x) = clicked {
-            actions.push(Action::StartFrom(x));
+            actions.push(Action::StartFromBasin(x));
         }
     });
     record_section("basin", &shown);

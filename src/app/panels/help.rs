@@ -1,9 +1,10 @@
 //! Tooltip texts: one or two sentences per control, citing the thesis.
 
 /// The slope slider.
-pub const SLOPE: &str = "Slope γ of the ground in rad (downhill to the right). On the reference slope \
-    0.004 rad gravity supplies exactly the energy the heel strike loses, so the passive walker settles \
-    on a limit cycle (thesis Section 1-1-1); on flat ground it needs a controller.";
+pub const SLOPE: &str = "Slope γ of the ground in rad (downhill to the right). On the limit cycle \
+    of the reference slope 0.004 rad the potential energy lost per step equals the kinetic energy \
+    the heel strike takes (thesis Section 1-1-1); on flat ground nothing pays for it and the \
+    passive walker runs down, so walking on at a steady pace needs a controller.";
 /// The foot-mass slider.
 pub const FOOT_MASS: &str = "Foot mass m_f in kg, relative to the hip mass m_h = 1 kg (logarithmic). \
     The Simplest Walking Model takes m_f → 0; heavier feet change the passive gait, and the \
@@ -23,12 +24,13 @@ pub const ONE_STRIDE: &str = "Skips to the start of the next stride (key: S). Th
     heel strike to the next, is what makes a gait a limit cycle (Section 1-1-1).";
 /// Reset.
 pub const RESET: &str = "Puts the walker back at the thesis' start state x0 = (0.1534, 0.3068, −0.4942, \
-    −0.0231), step 0, and keeps the model and the controller.";
+    −0.0231), step 0, whatever start was chosen before, and keeps the model and the controller.";
 /// Push button and slider.
 pub const PUSH: &str = "Disturbs the next stride's start velocity, dθ/dt ← dθ/dt(1 − mag) (or dφ/dt, \
-    see the push kind), as in the thesis' robustness test (Section 5.3). Within the basin of \
-    attraction the walker returns to its limit cycle (Section 1-1-1); pushed on dθ/dt, the passive \
-    walker survives about −0.05.";
+    see the push kind), as in the thesis' robustness test (Section 5.3). dθ/dt is negative while \
+    the walker walks forward, so −0.05 makes it 5 % larger, a shove forward. Within the basin of \
+    attraction the walker returns to its limit cycle (Section 1-1-1); from x0 the passive walker \
+    survives pushes on dθ/dt from −0.05 to +0.02.";
 /// Which velocity a push scales.
 pub const PUSH_KIND: &str = "Push the stance leg (dθ/dt, the thesis' Section 5.3 disturbance) or the \
     swing leg (dφ/dt, the other disturbance of the thesis' MATLAB code, Appendix D).";
@@ -39,13 +41,14 @@ pub const VIRTUAL_GRAVITY: &str = "The classic baseline (Asano & Yamakita 2001; 
     fit and no learning: compare its Table 1 row with the learned policies'. The γ_v slider acts \
     while virtual gravity drives the walker, from its next stride.";
 /// The fit form radio.
-pub const FORM_PF: &str = "Potential-field form: τ = −∇ψ with ψ a weighted sum of RBFs. A potential \
-    field stores energy but cannot add any around a closed path, so it bounds the walker's energy \
-    (thesis Section 2.2).";
+pub const FORM_PF: &str = "Potential-field form: τ = −∇ψ with ψ a weighted sum of RBFs. Within one \
+    step its work is ψ(q₀) − ψ(q), so E ≤ E(step start) + ψ(q₀) − min ψ (thesis Section 2.2); \
+    the leg swap at heel strike starts each step again from the same place in ψ, so over a walk \
+    it can pay each step's impact loss, like a slope.";
 /// The unconstrained form radio.
 pub const FORM_UNCONSTRAINED: &str = "Unconstrained form: each joint torque is its own RBF sum \
-    (thesis Section 2, eq. 4). It can inject energy without bound, unlike the potential field \
-    (Section 2.2).";
+    (thesis Section 2, eq. 4). It has no potential ψ, so no bound on its work is known, even \
+    within one step (Section 2.2).";
 /// The fit button.
 pub const FIT: &str = "Fits the initial impedance controller: scans the passive walker's basin, \
     computes the torques that make the current model follow those trajectories, and fits the RBF \
@@ -78,5 +81,5 @@ pub const ONE_ITERATION: &str = "Finishes the current PoWER iteration at once (t
     Algorithm 2) and gives the walker the updated policy.";
 /// Shown on the reference case, where learning cannot help.
 pub const NOTHING_TO_LEARN: &str = "On the reference slope the passive walker already walks its \
-    limit cycle: the fitted torques are about 1e-12 N·m and there is nothing for learning to \
-    improve (thesis Section 6.1). Choose slope-modified or mass-modified to see learning work.";
+    limit cycle: the fitted torques are round-off, below 1e-9 N·m, and there is nothing for \
+    learning to improve (thesis Section 6.1). Choose slope-modified or mass-modified to see learning work.";

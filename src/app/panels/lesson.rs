@@ -6,7 +6,8 @@ use egui::{RichText, Ui};
 use super::lesson_controls::lesson_controls_ui;
 use super::run_figures::LearnFigures;
 use crate::app::lab::Lab;
-use crate::app::lessons::{LESSON_COUNT, TaskProgress, progress};
+use crate::app::lessons::cues::cues;
+use crate::app::lessons::{LESSON_COUNT, next_label};
 use crate::app::shown::Shown;
 use crate::app::state::Action;
 use crate::app::web::status::record_rect;
@@ -126,73 +127,11 @@ fn back_next_ui(ui: &mut Ui, i: usize, actions: &mut Vec<Action>) {
             actions.push(Action::LessonPrev);
         }
         let next = ui
-            .add_enabled(i + 1 < LESSON_COUNT, egui::Button::new("Next ▶"))
-            .on_hover_text("The next lesson (key N or →).");
+            .button(next_label(i))
+            .on_hover_text("The next lesson, or the Lab after the last (key N or →).");
         record_rect("lesson_next", next.rect);
         if next.clicked() {
             actions.push(Action::LessonNext);
         }
     });
-}
-
-/// What the page has seen for lesson `index`'s task: (seen, what).
-fn cues(index: usize, p: &TaskProgress) -> Vec<(bool, String)> {
-    let at = |s: Option<f64>| s.map_or(String::new(), |g| format!(" (γ = {g:.4} rad)"));
-    match index {
-        0 => vec![
-            (
-                p.walked_on.is_some(),
-                format!(
-                    "{} steps on one slope{}",
-                    progress::WALK_STEPS,
-                    at(p.walked_on)
-                ),
-            ),
-            (
-                p.stopped_on.is_some(),
-                format!(
-                    "a slope where it stops: it falls or runs down{}",
-                    at(p.stopped_on)
-                ),
-            ),
-        ],
-        1 => vec![
-            (p.pushed_at.is_some(), "a push".to_owned()),
-            (p.recovered, "back on the cycle".to_owned()),
-        ],
-        2 => vec![(
-            p.doubling_at.is_some(),
-            format!("a period-two gait{}", at(p.doubling_at)),
-        )],
-        3 => vec![
-            (p.start_fell, "a start that falls".to_owned()),
-            (p.start_converged, "a start that converges".to_owned()),
-        ],
-        4 => vec![(
-            p.fitted_walked,
-            format!(
-                "{} steps on flat ground with the controller",
-                progress::FITTED_STEPS
-            ),
-        )],
-        5 => {
-            let e = |v: Option<f64>| v.map_or("–".to_owned(), |x| format!("{x:.4} J"));
-            vec![
-                (
-                    p.energy_max[0].is_some(),
-                    format!("potential field: energy_max {}", e(p.energy_max[0])),
-                ),
-                (
-                    p.energy_max[1].is_some(),
-                    format!("unconstrained: energy_max {}", e(p.energy_max[1])),
-                ),
-            ]
-        }
-        _ => vec![(
-            p.gain.is_some_and(|g| g > 0.0),
-            p.gain.map_or("the return rises".to_owned(), |g| {
-                format!("return gained {g:+.3}")
-            }),
-        )],
-    }
 }

@@ -7,7 +7,7 @@ use egui::{RichText, Ui};
 pub const KEYS: [(&str, &str); 13] = [
     ("space", "play / pause"),
     ("S", "one stride"),
-    ("R", "walker back to its start"),
+    ("R", "walker back to x0"),
     ("P", "push the walker at its next step"),
     ("[  ]", "slope down / up by 0.0005 rad"),
     ("F", "fit the controller"),
@@ -83,11 +83,14 @@ fn notes_text_ui(ui: &mut Ui) {
     }
     ui.label(RichText::new("Where it walks").strong());
     ui.label(
-        "With m_f = 0.001 kg the passive walker has a stable period-one gait for slopes from \
-         about 0.001 rad up to γ ≈ 0.0149 rad, where an eigenvalue of the stride map reaches −1 \
-         and the gait doubles its period (Garcia et al. report ≈ 0.015 for m_f → 0); steeper \
-         slopes give period four, then chaos, then falls. On flat ground (γ = 0) it needs a \
-         controller. Slopes are tiny: the walker view can draw them ×10.",
+        "With m_f = 0.001 kg the passive walker has a stable period-one gait on every slope \
+         from 0.0001 to 0.0149 rad (in steps of 0.0001 rad); between 0.0149 and 0.0150 rad an \
+         eigenvalue of the stride map passes −1 and the gait doubles its period (Garcia et al. \
+         report ≈ 0.015 for m_f → 0). From near the cycle, steeper slopes give period four and \
+         eight, then irregular steps, and from 0.019 rad falls; from x0 the walker falls on any \
+         slope steeper than 0.0080 rad. On flat ground (γ = 0) it runs down: its steps shrink \
+         but it does not fall in 2000 steps, and walking on at a steady pace needs a controller. \
+         Slopes are tiny: the walker view can draw them ×10.",
     );
     ui.label(RichText::new("Links for class").strong());
     for line in [
@@ -97,8 +100,8 @@ fn notes_text_ui(ui: &mut Ui) {
          slope, foot_mass, variance, variance_end, seed, reward=listing|paper, r_step, \
          r_change, r_time, r_ankle, r_hip, batch, elite, iterations, horizon, trials, \
          autostart=learn, workers=0…8. A bad value is ignored with a notice.",
-        "Progress (ticks) is kept in the browser across reloads; \"reset all\" restarts the \
-         walker and the lesson but keeps the ticks.",
+        "Progress (ticks and the answers to the lessons' questions) is kept in the browser \
+         across reloads; \"reset all\" restarts the walker and the lesson but keeps them.",
     ] {
         ui.label(RichText::new(line).small());
     }

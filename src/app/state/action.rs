@@ -130,12 +130,18 @@ pub enum Action {
     SetMode(Mode),
     /// Open lesson i (0-based); an index out of range is refused.
     SetLesson(usize),
-    /// The next lesson.
+    /// The next lesson; on the last one, the Lab.
     LessonNext,
     /// The previous lesson.
     LessonPrev,
-    /// Start the walker from this state (a click in the basin map).
+    /// Start the walker from this state exactly (`lcl_command`'s `start_from`).
     StartFrom(State),
+    /// Start the walker from the scanned cell of the basin map nearest to
+    /// this state (a click in the map), or from the state itself off the scan.
+    StartFromBasin(State),
+    /// Answer the open lesson's question with choice i (0-based); refused
+    /// out of range, in the lab, and once the run has shown the answer.
+    Predict(usize),
     /// Scan the basin of attraction (Fig. 2).
     ScanBasin,
     /// How the walker is drawn.

@@ -3,6 +3,7 @@
 
 use super::action::Action;
 use super::settings::{self, SEED_MAX};
+use crate::app::lessons::MAX_CHOICES;
 
 /// Whether `a`'s values are in range; the message names the setting and its range.
 pub fn check(a: &Action) -> Result<(), String> {
@@ -21,7 +22,11 @@ pub fn check(a: &Action) -> Result<(), String> {
         Action::SetSpeed(v) => settings::speed(*v).map(drop),
         Action::SetVariance(v) => settings::variance(*v).map(drop),
         Action::SetLearnSettings(s) => s.validate(),
-        Action::StartFrom(x) => start_state(x),
+        Action::StartFrom(x) | Action::StartFromBasin(x) => start_state(x),
+        Action::Predict(i) if *i >= MAX_CHOICES => Err(format!(
+            "choice {i} does not exist: a question has at most {MAX_CHOICES} choices, 0 to {}",
+            MAX_CHOICES - 1
+        )),
         Action::SetLesson(i) => crate::app::lessons::LessonState::check_index(*i).map(drop),
         Action::SetSeed(s) if *s > SEED_MAX => {
             Err(format!("seed {s} is not a whole number in 0..={SEED_MAX}"))

@@ -64,10 +64,10 @@ pub fn parse(json: &str) -> Result<Vec<Action>, String> {
     let Value::Object(obj) = value else {
         return Err("expected a JSON object".to_owned());
     };
-    if let Some(a) = obj.get("action")
-        && a.as_str() == Some("start_from")
-    {
-        return parse_start_from(&obj);
+    match obj.get("action").and_then(Value::as_str) {
+        Some("start_from") => return parse_start_from(&obj),
+        Some("predict") => return parse_predict(&obj),
+        _ => {}
     }
     if obj.len() != 1 {
         return Err(r#"expected exactly one key, "action" or "set""#.to_owned());
@@ -99,8 +99,8 @@ fn parse_action(a: &Value) -> Result<Vec<Action>, String> {
         _ => {
             return Err(format!(
                 "unknown action {}: expected learn, pause, iterate, fit, reset, reset_policy, \
-             reset_all, push, stride, lesson_next, lesson_prev, passive, virtual_gravity or \
-             start_from",
+             reset_all, push, stride, lesson_next, lesson_prev, passive, virtual_gravity, \
+             start_from or predict",
                 short_json(a)
             ));
         }
@@ -160,6 +160,31 @@ fn parse_start_from(obj: &Map<String, Value>) -> Result<Vec<Action>, String> {
         theta_dot,
         phi_dot,
     });
+    super::check::check(&a)?;
+    Ok(vec![a])
+}
+
+/// `{"action":"predict","choice":i}`: answer the open lesson's question (0-based).
+fn parse_predict(obj: &Map<String, Value>) -> Result<Vec<Action>, String> {
+    if let Some(k) = obj
+        .keys()
+        .find(|k| !matches!(k.as_str(), "action" | "choice"))
+    {
+        return Err(format!(
+            "predict: unknown key {:?}: expected \"choice\"",
+            settings::short(k)
+        ));
+    }
+    let Some(v) = obj.get("choice") else {
+        return Err("predict needs \"choice\": the index of an answer, from 0".to_owned());
+    };
+    let i = v.as_u64().ok_or_else(|| {
+        format!(
+            "choice: expected a whole number from 0, got {}",
+            short_json(v)
+        )
+    })?;
+    let a = Action::Predict(usize::try_from(i).unwrap_or(usize::MAX));
     super::check::check(&a)?;
     Ok(vec![a])
 }

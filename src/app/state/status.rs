@@ -33,7 +33,7 @@ pub struct Drawn {
     pub heatmap_tiles: usize,
     /// Points the phase portrait drew (trajectory, jumps, cycle, current state).
     pub portrait_points: usize,
-    /// Points the return map drew (section points, staircase, fixed point, attractor).
+    /// Points the return map drew (section points, the line joining the last ones, fixed point, attractor).
     pub return_map_points: usize,
 }
 
@@ -50,6 +50,10 @@ pub struct LessonStatus {
     pub title: String,
     /// Whether its task is done.
     pub task_done: bool,
+    /// Its question: `{question, choices, chosen, revealed}` (`chosen` null
+    /// or an index; `revealed` true once the run has shown the answer, with
+    /// `answer` and `why` then).
+    pub prediction: crate::app::lessons::PredictionView,
 }
 
 /// Everything `lcl_status()` reports.

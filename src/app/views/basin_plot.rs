@@ -40,9 +40,10 @@ pub fn basin_plot_ui(
         ui,
         |ui| {
             ui.label("basin (θ₀, dθ₀/dt)").on_hover_text(
-                "Start states with φ = 2θ₀, dφ/dt = 0: green reach the limit cycle within 10 steps, \
-                 yellow walk without settling, red fall (thesis Section 4.2, Figure 2). Click to \
-                 start the walker there.",
+                "Start states with φ = 2θ₀, dφ/dt = 0, a 2-D slice of the 4-D state space: green \
+                 are within 0.001 rad and 0.01 rad/s of the limit cycle after 10 steps, yellow \
+                 still walk but have not converged within 10 steps, red fall (thesis Section 4.2, \
+                 Figure 2). Click a cell to start the walker from its scanned state.",
             );
         },
         &[

@@ -120,7 +120,7 @@ impl PlotArea {
                 let (_, clicked) =
                     basin_plot_ui(ui, points.unwrap_or(&[]), s.walker.start(), height);
                 if let Some(x) = clicked {
-                    actions.push(Action::StartFrom(x));
+                    actions.push(Action::StartFromBasin(x));
                 }
             }
             Plot::Field => self.field_ui(ui, lab, height, actions, drawn),
@@ -129,6 +129,10 @@ impl PlotArea {
                 energy_plot_ui(ui, &mut self.cached.energy, &s.walker, budget, height);
             }
             Plot::Torque => torque_plot_ui(ui, &mut self.cached.torque, &s.walker, height),
+            // Lesson 3's and 6's new plots: their drawing is still to come.
+            Plot::Convergence | Plot::Eigenvalues | Plot::StepWork => {
+                ui.label(plot.label());
+            }
             Plot::Learning => {
                 let job = s.learning.job.as_ref();
                 let curve = job.map_or(&[][..], LearnJob::curve);

@@ -1,9 +1,10 @@
 //! The return map: θ at one heel strike against θ at the next, on the
 //! Poincaré section φ = 2θ (NOTES.md "Analysis"; Garcia et al. 1998). The
-//! period-one gait is where the map meets the slope-one line; the walker's
-//! last strides are a staircase (cobweb) towards it, or away when unstable;
-//! the attractor's points show its period (two points mirrored about the
-//! line after the first period doubling).
+//! stride map acts on three numbers, so the points (θ_k, θ_k+1) do not lie
+//! on one curve; the period-one gait θ* lies on the slope-one line, the
+//! walker's last strides are joined in order through that line, and the
+//! attractor's points show its period (two points mirrored about the line
+//! after the first period doubling).
 
 use egui::{Color32, RichText, TextStyle, Ui};
 use egui_plot::{Line, LineStyle, MarkerShape, PlotBounds, PlotPoints, PlotUi, Points};
@@ -26,7 +27,7 @@ pub struct ReturnMapInputs<'a> {
     pub height: f32,
 }
 
-/// Heel strikes drawn as the staircase.
+/// Heel strikes joined in order.
 const STAIRCASE_STRIDES: usize = 12;
 /// Smallest half-width of the shown range, rad.
 const MIN_HALF_SPAN: f64 = 0.002;
@@ -42,9 +43,11 @@ const ATTRACTOR: Color32 = Color32::from_rgb(200, 140, 240);
 
 /// The map's hover text.
 const HELP: &str = "Each dot is one stride: θ_k at its heel strike against θ_k+1 at the next. The \
-    period-one gait θ* is where the points meet the slope-one line; the staircase follows the \
-    walker's last strides towards it (stable) or away (unstable). After the first period \
-    doubling the walker settles on two points mirrored about the line (Garcia et al. 1998; \
+    stride map acts on three numbers (θ, dθ/dt, dφ/dt), so θ_k alone does not fix θ_k+1 and \
+    the dots do not lie on one curve; near a stable cycle with complex eigenvalues they circle \
+    in towards θ*, which lies on the slope-one line. The line joins the last strides in order, \
+    through the slope-one line. After the first period doubling (between 0.0149 and \
+    0.0150 rad) the walker settles on two points mirrored about the line (Garcia et al. 1998; \
     thesis Section 5.3).";
 
 /// What one frame draws, in rad.
@@ -88,7 +91,7 @@ impl Layers {
         }
     }
 
-    /// Points drawn: pairs, staircase corners, the line's ends, θ*, the attractor's.
+    /// Points drawn: pairs, the joining line's corners, the slope-one line's ends, θ*, the attractor's.
     fn count(&self) -> usize {
         self.pairs.len()
             + self.staircase.len()
@@ -115,7 +118,7 @@ impl Layers {
             );
         }
         plot.line(
-            Line::new("staircase", PlotPoints::from(self.staircase))
+            Line::new("stride order", PlotPoints::from(self.staircase))
                 .color(STAIRS)
                 .width(1.5),
         );
@@ -185,7 +188,7 @@ fn facts(cycle: Option<&Cycle>, attractor: Option<&Attractor>) -> String {
 pub fn return_map_ui(ui: &mut Ui, input: ReturnMapInputs<'_>) -> usize {
     let mut key = vec![
         KeyEntry::new(Mark::Dot, STRIDES, "strides"),
-        KeyEntry::new(Mark::Line, STAIRS, "staircase"),
+        KeyEntry::new(Mark::Line, STAIRS, "stride order"),
         KeyEntry::new(Mark::Dashed, DIAGONAL, "θ_k+1 = θ_k"),
     ];
     if let Some(c) = input.cycle {

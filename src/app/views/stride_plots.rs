@@ -185,16 +185,19 @@ fn energy_facts_ui(ui: &mut Ui, sim: &WalkerSim, e0: f64, pf_budget: Budget) {
     fact_ui(
         ui,
         format!(
-            "pf_budget {}: the most work ψ can do, max ψ − min ψ",
+            "pf_budget {}: max ψ − min ψ, the most work ψ can do in one step",
             match pf_budget {
                 Budget::None => "–".to_owned(),
                 Budget::Scanning(f) => format!("(computing, {:.0} %)", 100.0 * f),
                 Budget::Done(b) => format!("{b:.4} J"),
             }
         ),
-        "pf_budget: max ψ − min ψ over the RBF supports, the most work the potential \
-         field can ever do along any path: the energy bound a PF promises (Section 2.2). \
-         None for the unconstrained form, which promises no bound.",
+        "pf_budget: max ψ − min ψ over the region the RBF supports cover (Section 2.2). \
+         Within one step the field's work is ψ(q₀) − ψ(q) ≤ ψ(q₀) − min ψ, so \
+         E ≤ E(step start) + ψ(q₀) − min ψ. It bounds a step, not a walk: at each heel \
+         strike the legs swap roles and the next step starts again from the same place in ψ, \
+         so over many steps the field's work passes it. None for the unconstrained form, \
+         which has no ψ.",
     );
 }
 

@@ -1,0 +1,192 @@
+//! The properties a lesson claim asserts ([`Property`]), on the core or on
+//! the page's own logic.
+
+use crate::model::Case;
+
+/// A property the simulation or the page must show.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Property {
+    /// The case's model: slope (rad), foot mass (kg), hip mass (kg), leg length (m).
+    Model(Case, [f64; 4]),
+    /// The mass-modified feet are `ratio` times the reference's.
+    FootMassRatio(f64),
+    /// On every slope of `[lo, hi]` in steps of `step` (rad), the passive walker from x0
+    /// falls within `within` steps, for `reason`.
+    FallsFromX0 {
+        /// `[lo, hi, step]`, rad.
+        slopes: [f64; 3],
+        /// Steps, the falling one included.
+        within: usize,
+        /// The fall reason's code.
+        reason: &'static str,
+    },
+    /// The passive walker from x0 at `slope` walks `steps` steps.
+    WalksFromX0 {
+        /// Slope γ, rad.
+        slope: f64,
+        /// Steps.
+        steps: usize,
+    },
+    /// From the cycle at `slope` with θ̇ × (1 − 1e-3), the walker walks `strides` strides.
+    WalksNearCycle {
+        /// Slope γ, rad.
+        slope: f64,
+        /// Strides.
+        strides: usize,
+    },
+    /// From the cycle at `slope` with θ̇ × (1 − 1e-3), it falls within `strides` strides.
+    FallsNearCycle {
+        /// Slope γ, rad.
+        slope: f64,
+        /// Strides.
+        strides: usize,
+    },
+    /// From near the cycle at `slope`, after `strides` strides the last 64 θ at heel strike
+    /// repeat with period `period` (to 1e-9 rad) and not with period `period / 2` (by more than 1e-4 rad).
+    SettlesWithPeriod {
+        /// Slope γ, rad.
+        slope: f64,
+        /// The period.
+        period: usize,
+        /// Strides walked.
+        strides: usize,
+    },
+    /// As [`Self::SettlesWithPeriod`], but no period of 1, 2, 4 or 8 (all differ by more than 1e-4 rad).
+    NoShortPeriod {
+        /// Slope γ, rad.
+        slope: f64,
+        /// Strides walked.
+        strides: usize,
+    },
+    /// The cycle is stable on every slope of `[lo, hi]` in steps of `step` (continuation).
+    StableOn([f64; 3]),
+    /// The cycle is stable at `stable` with a real eigenvalue in (−1, −0.98), and
+    /// unstable at `unstable` with a real eigenvalue below −1.
+    PeriodDoubling {
+        /// Slope, rad.
+        stable: f64,
+        /// Slope, rad.
+        unstable: f64,
+    },
+    /// On the flat ground from x0: `steps` steps without a fall, θ at heel strike and the
+    /// impact loss both smaller at every step.
+    RunsDown(usize),
+    /// From x0 at `slope`, the step times of steps `[from, to)` (0-based) lie in `[lo, hi]` s.
+    StepTimes {
+        /// Slope γ, rad.
+        slope: f64,
+        /// `[from, to)`.
+        steps: [usize; 2],
+        /// `[lo, hi]`, s.
+        seconds: [f64; 2],
+    },
+    /// Over `steps` steps from x0 at `slope`: θ starts in `start` and ends in `end`
+    /// (rad), dθ/dt < 0 at every sample, and the hip starts behind the stance foot.
+    ThetaSweep {
+        /// Slope γ, rad.
+        slope: f64,
+        /// Steps.
+        steps: usize,
+        /// `[lo, hi]`, rad.
+        start: [f64; 2],
+        /// `[lo, hi]`, rad.
+        end: [f64; 2],
+    },
+    /// A push of `size` multiplies dθ/dt by `factor`.
+    PushFactor {
+        /// The push.
+        size: f64,
+        /// dθ/dt after over before.
+        factor: f64,
+    },
+    /// From x0 at γ = 0.004, the passive walker pushed by `size` at step 1 walks 10 steps (or falls).
+    PushedWalks {
+        /// The push.
+        size: f64,
+        /// Whether it walks 10 steps.
+        walks: bool,
+    },
+    /// From the cycle at γ = 0.004 pushed by `size`, every heel strike from the `from`-th
+    /// after the push to the `to`-th is on the cycle by the page's test ([`super::progress::ON_CYCLE`]).
+    RecoversFromPush {
+        /// The push.
+        size: f64,
+        /// First heel strike counted.
+        from: usize,
+        /// Last one.
+        to: usize,
+    },
+    /// The page's "on the cycle" test: within `[θ rad, θ̇ rad/s]` at a heel strike.
+    OnCycleTolerance([f64; 2]),
+    /// Two starts with the same θ₀ (x0's) but dθ₀/dt differing by 1 % reach θ's 1e-4 rad
+    /// or more apart at the next heel strike, at `slope`.
+    ThetaDoesNotFixNext(f64),
+    /// θ − θ* at heel strike changes sign at least `n` times over the first `strides` from x0.
+    ThetaErrorTurns {
+        /// Slope γ, rad.
+        slope: f64,
+        /// Strides.
+        strides: usize,
+        /// Sign changes.
+        n: usize,
+    },
+    /// In the stability lesson, a fall restarts the walker near the cycle (the page's logic).
+    StabilityLessonRestarts,
+    /// The basin scan's grid: the number of starts, θ₀ `[lo, hi, step]` rad, dθ₀/dt
+    /// `[lo, hi, step]` rad/s, steps walked, and the convergence test `[θ rad, θ̇ rad/s]`.
+    ScanGrid {
+        /// Starts.
+        starts: usize,
+        /// θ₀ grid.
+        theta: [f64; 3],
+        /// dθ₀/dt grid.
+        theta_dot: [f64; 3],
+        /// Steps each start walks.
+        steps: usize,
+        /// The convergence tolerance.
+        tolerance: [f64; 2],
+    },
+    /// Every start of the scan lies on φ₀ = 2θ₀, dφ₀/dt = 0.
+    ScanOnSlice,
+    /// Clicking a cell of the basin map starts the walker from that cell's scanned state,
+    /// and a green cell then converges on the page (the page's logic, on every green cell).
+    GreenCellsConvergeOnPage,
+    /// The inverse-dynamics torques at one configuration depend on the velocities (more than
+    /// 1e-6 N·m apart for two velocities) for `case`, or not (within 1e-12 N·m).
+    TargetDependsOnVelocity {
+        /// The case.
+        case: Case,
+        /// Whether it does.
+        depends: bool,
+    },
+    /// The fitted policies have `n` basis functions.
+    BasisSize(usize),
+    /// Slope-modified PF from x0, `steps` steps: every sample lies inside the supports
+    /// (ψ defined), and in every step W ≤ ψ(q₀) − min ψ and E max − E(step start) ≤ ψ(q₀) − min ψ.
+    PfStepBound(usize),
+    /// The slope-modified PF has no ψ and no torque outside its supports (at q = (1, 2) rad).
+    PfZeroFarAway,
+    /// The page's step-work log samples ψ at `n` nodes per support radius.
+    StepWorkResolution(usize),
+    /// The page's PoWER settings: batch, elite, episode steps, σ²_start and σ²_end.
+    PowerDefaults {
+        /// Episodes per iteration.
+        batch: usize,
+        /// Best kept.
+        elite: usize,
+        /// Steps per episode.
+        horizon: usize,
+        /// σ²_start.
+        variance: f64,
+        /// σ²_end.
+        variance_end: f64,
+    },
+    /// The page's reward pays `step` per step and charges for change, time and torque.
+    RewardPaysPerStep(f64),
+    /// The page's learning seed.
+    PageSeed(u64),
+    /// The same seed gives the same returns over 3 iterations; seed + 1 others.
+    LearningReproducible,
+    /// Every PoWER episode starts from x0.
+    EpisodesStartFromX0,
+}

@@ -1,0 +1,235 @@
+//! The numbers of the lesson claims ([`Quantity`]), measured on the core.
+
+use limit_cycle_lab::app::lessons::claims::{Part, Quantity};
+use limit_cycle_lab::app::lessons::convergence;
+use limit_cycle_lab::control::VirtualGravity;
+use limit_cycle_lab::control::pf_budget::pf_budget;
+use limit_cycle_lab::model::kinematics;
+use limit_cycle_lab::prelude::*;
+use limit_cycle_lab::sim::{HeelStrike, StepOutcome};
+use limit_cycle_lab::synthesis::training::{BasinOutcome, inverse_dynamics_torques};
+
+use super::fixtures::*;
+
+/// The value of `q`, or why it cannot be measured.
+pub fn measure(q: &Quantity) -> Res<f64> {
+    match *q {
+        Quantity::CycleImpactLoss(slope) => Ok(cycle(slope, false)?.impact_loss),
+        Quantity::CycleDrop(slope) => cycle_drop(slope),
+        Quantity::CycleEnergyImbalance(slope) => {
+            let p = *model(slope).params();
+            let mgh = p.total_mass() * p.gravity * cycle_drop(slope)?;
+            Ok((mgh - cycle(slope, false)?.impact_loss).abs())
+        }
+        Quantity::CycleStartEnergyChange(slope) => {
+            let fp = cycle(slope, false)?;
+            let w = walk(&model(slope), &Passive, fp.state, 6, 0.0, &thesis())
+                .map_err(|e| e.to_string())?;
+            let e: Vec<f64> = w.steps.iter().map(|s| s.energy_start).collect();
+            Ok(e.windows(2)
+                .map(|p| (p[1] - p[0]).abs())
+                .fold(0.0, f64::max))
+        }
+        Quantity::FirstStartEnergyChange(slope) => {
+            let w = walked_x0(slope, 2)?;
+            Ok((w.steps[1].energy_start - w.steps[0].energy_start).abs())
+        }
+        Quantity::StanceEnergyDrift { slope, steps } => {
+            let w = walked_x0(slope, steps)?;
+            let drift = |s: &HeelStrike| s.energy_max - s.energy_min;
+            Ok(w.steps.iter().map(drift).fold(0.0, f64::max))
+        }
+        Quantity::ThetaAfter { slope, steps } => Ok(heel_strikes_x0(slope, steps)?[steps].theta),
+        Quantity::ImpactLossOfStep { slope, step } => {
+            Ok(walked_x0(slope, step)?.steps[step - 1].impact_loss)
+        }
+        Quantity::FixedPointTheta(slope) => Ok(cycle(slope, false)?.state.theta),
+        Quantity::Eigenvalue {
+            slope,
+            index,
+            part,
+            tight,
+        } => eigenvalue(slope, index, part, tight),
+        Quantity::ThetaError { slope, k } => {
+            let fp = cycle(slope, false)?;
+            Ok((heel_strikes_x0(slope, k)?[k].theta - fp.state.theta).abs())
+        }
+        Quantity::MeanErrorFactor { slope, strides } => {
+            let xs = heel_strikes_x0(slope, strides)?;
+            let points = convergence::convergence_points(&xs, 0, cycle(slope, false)?.state);
+            convergence::mean_factor(&points).ok_or_else(|| "too few strides".to_owned())
+        }
+        Quantity::PushBoundary { negative } => {
+            let r = robustness(&model(0.004), &Passive, State::THESIS_X0, 10, &thesis())
+                .map_err(|e| e.to_string())?;
+            Ok(if negative {
+                r.negative_boundary
+            } else {
+                r.positive_boundary
+            })
+        }
+        Quantity::BasinCount(outcome) => Ok(training()
+            .points
+            .iter()
+            .filter(|p| p.outcome == outcome)
+            .count() as f64),
+        Quantity::YellowConvergedAfter(steps) => yellow_converged(steps),
+        Quantity::X0PhiDot => Ok(State::THESIS_X0.phi_dot),
+        _ => measure_control(q),
+    }
+}
+
+/// How much lower each new stance foot is on the cycle: step length × sin γ, m.
+fn cycle_drop(slope: f64) -> Res<f64> {
+    let m = model(slope);
+    let fp = cycle(slope, false)?;
+    let StepOutcome::HeelStrike(hs) =
+        step(&m, &Passive, fp.state, &thesis()).map_err(|e| e.to_string())?
+    else {
+        return Err("the cycle's step falls".to_owned());
+    };
+    let swing = kinematics::positions(m.params(), hs.end.theta, hs.end.phi)[2];
+    if swing.y.abs() > 1e-9 {
+        return Err(format!(
+            "the swing foot is {} m off the ground at heel strike",
+            swing.y
+        ));
+    }
+    Ok(swing.x * slope.sin())
+}
+
+/// An eigenvalue, sorted by size (largest first; of a pair, Im > 0 first).
+fn eigenvalue(slope: f64, index: usize, part: Part, tight: bool) -> Res<f64> {
+    let fp = cycle(slope, tight)?;
+    let mut eig = fp.eigenvalues.to_vec();
+    eig.sort_by(|a, b| {
+        let size = |c: &Complex| c.re.hypot(c.im);
+        size(b).total_cmp(&size(a)).then(b.im.total_cmp(&a.im))
+    });
+    let e = eig.get(index).ok_or("no such eigenvalue")?;
+    Ok(match part {
+        Part::Re => e.re,
+        Part::Im => e.im,
+        Part::Abs => e.re.hypot(e.im),
+    })
+}
+
+type Complex = limit_cycle_lab::linalg::Complex;
+
+/// Yellow starts within the scan's tolerance of the cycle after `steps` steps.
+fn yellow_converged(steps: usize) -> Res<f64> {
+    let fp = cycle(0.004, false)?;
+    let tol = scan_tolerance();
+    let mut n = 0;
+    for p in training()
+        .points
+        .iter()
+        .filter(|p| p.outcome == BasinOutcome::Walked)
+    {
+        let start = State::on_section(p.theta, p.theta_dot, 0.0);
+        let w = walk(&model(0.004), &Passive, start, steps, 0.0, &thesis())
+            .map_err(|e| e.to_string())?;
+        if let (true, Some(x)) = (w.walked(), w.final_state())
+            && (x.theta - fp.state.theta).abs() <= tol[0]
+            && (x.theta_dot - fp.state.theta_dot).abs() <= tol[1]
+        {
+            n += 1;
+        }
+    }
+    Ok(n as f64)
+}
+
+/// The quantities of lessons 5 to 7.
+fn measure_control(q: &Quantity) -> Res<f64> {
+    let flat = case_model(Case::SlopeModified);
+    let pf = || fit(Case::SlopeModified, PolicyForm::Pf).policy;
+    let x0q = [State::THESIS_X0.theta, State::THESIS_X0.phi];
+    match *q {
+        Quantity::FitRms { case, form, joint } => Ok(fit(case, form).rms_error[joint]),
+        Quantity::TargetTorqueMax => {
+            let tau = inverse_dynamics_torques(&flat, &training().samples);
+            Ok(tau.iter().flatten().fold(0.0, |m: f64, t| m.max(t.abs())))
+        }
+        Quantity::VirtualGravityMismatch => {
+            let vg = VirtualGravity::new(&flat, 0.004).map_err(|e| e.to_string())?;
+            let tau = inverse_dynamics_torques(&flat, &training().samples);
+            let gap = |(s, t): (&limit_cycle_lab::synthesis::training::Sample, &[f64; 2])| {
+                let v = vg.torque(s.q);
+                (v[0] - t[0]).abs().max((v[1] - t[1]).abs())
+            };
+            Ok(training()
+                .samples
+                .iter()
+                .zip(&tau)
+                .map(gap)
+                .fold(0.0, f64::max))
+        }
+        Quantity::PfWork(n) => Ok(pf_walk(n)?.steps.iter().map(|s| s.work).sum()),
+        Quantity::PfBudget => Ok(pf_budget(&pf(), x0q, 40).ok_or("no budget")?.0),
+        Quantity::PfWorkOverBudget(n) => {
+            Ok(measure(&Quantity::PfWork(n))? / measure(&Quantity::PfBudget)?)
+        }
+        Quantity::PfWorkMinusPotentialDrop(n) => {
+            let policy = pf();
+            let psi = |s: State| policy.potential([s.theta, s.phi]).unwrap_or(f64::NAN);
+            let gap = |s: &HeelStrike| (s.work - (psi(s.start) - psi(s.end))).abs();
+            Ok(pf_walk(n)?.steps.iter().map(gap).fold(0.0, f64::max))
+        }
+        Quantity::PfCycleWork => Ok(pf_cycle()?.0),
+        Quantity::PfCycleWorkMinusLoss => {
+            let (work, loss) = pf_cycle()?;
+            Ok((work - loss).abs())
+        }
+        Quantity::PfThetaSpread { from, to } => {
+            let w = pf_walk(to)?;
+            let th = w.steps[from..to].iter().map(|s| s.start.theta);
+            let (lo, hi) = th.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), t| {
+                (a.min(t), b.max(t))
+            });
+            Ok(hi - lo)
+        }
+        Quantity::ReferenceFitTorqueMax(form) => {
+            let p = fit(Case::Reference, form).policy;
+            let size = |s: &limit_cycle_lab::synthesis::training::Sample| {
+                let t = p.torque(s.q);
+                t[0].abs().max(t[1].abs())
+            };
+            Ok(training().samples.iter().map(size).fold(0.0, f64::max))
+        }
+        Quantity::FormsEnergyMaxDifference => {
+            let emax = |form| -> Res<f64> {
+                let p = fit(Case::SlopeModified, form).policy;
+                let w = walk(&flat, &p, State::THESIS_X0, 1, 0.0, &thesis())
+                    .map_err(|e| e.to_string())?;
+                w.steps
+                    .first()
+                    .map(|s| s.energy_max)
+                    .ok_or_else(|| "falls".to_owned())
+            };
+            Ok((emax(PolicyForm::Pf)? - emax(PolicyForm::Unconstrained)?).abs())
+        }
+        Quantity::LearnReturn {
+            form,
+            variance,
+            iteration,
+        } => Ok(learn(form, variance, 1).returns[iteration]),
+        Quantity::LearnZeroTrials {
+            form,
+            variance,
+            iteration,
+        } => Ok(learn(form, variance, 1).zeros[iteration] as f64),
+        _ => Err(format!("{q:?} has no measurement")),
+    }
+}
+
+/// The slope-modified PF's cycle at tight tolerances: (work, impact loss) of its step.
+fn pf_cycle() -> Res<(f64, f64)> {
+    let flat = case_model(Case::SlopeModified);
+    let policy = fit(Case::SlopeModified, PolicyForm::Pf).policy;
+    let fp =
+        find_fixed_point(&flat, &policy, State::THESIS_X0, &tight()).map_err(|e| e.to_string())?;
+    match step(&flat, &policy, fp.state, &tight()).map_err(|e| e.to_string())? {
+        StepOutcome::HeelStrike(hs) => Ok((hs.work, hs.impact_loss)),
+        StepOutcome::Fall(f) => Err(format!("the PF cycle's step falls ({})", f.reason.as_str())),
+    }
+}

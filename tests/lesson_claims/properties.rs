@@ -1,0 +1,464 @@
+//! The properties of the lesson claims ([`Property`]), checked on the core
+//! and, where a claim is about the page, on the page's own logic ([`Lab`]).
+
+use limit_cycle_lab::app::lab::Lab;
+use limit_cycle_lab::app::lessons::claims::Property;
+use limit_cycle_lab::app::lessons::{progress, step_work};
+use limit_cycle_lab::app::startup;
+use limit_cycle_lab::app::state::{Action, LearnSettings, Resources};
+use limit_cycle_lab::learn::reward::RewardWeights;
+use limit_cycle_lab::model::kinematics;
+use limit_cycle_lab::prelude::*;
+use limit_cycle_lab::sim::{StepOutcome, apply_disturbance};
+use limit_cycle_lab::synthesis::training::{BasinOutcome, ScanGrid};
+
+use super::fixtures::*;
+
+fn ensure(ok: bool, why: impl FnOnce() -> String) -> Res<()> {
+    if ok { Ok(()) } else { Err(why()) }
+}
+
+/// The slopes of `[lo, hi]` in steps of `step`, rad.
+fn grid([lo, hi, step]: [f64; 3]) -> impl Iterator<Item = f64> {
+    let n = ((hi - lo) / step + 1e-9).floor() as usize;
+    (0..=n).map(move |i| ((lo + i as f64 * step) * 1e4).round() / 1e4)
+}
+
+/// The largest |θ_k − θ_k+lag| over the last 64 heel strikes of `w`.
+fn lag_spread(w: &Walk, lag: usize) -> f64 {
+    let th: Vec<f64> = w.steps.iter().map(|s| s.next.theta).collect();
+    let tail = &th[th.len().saturating_sub(64)..];
+    tail.windows(lag + 1)
+        .map(|p| (p[0] - p[lag]).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Whether `p` holds, or why not.
+pub fn check(p: &Property) -> Res<()> {
+    match *p {
+        Property::Model(case, [slope, foot, hip, leg]) => {
+            let q = case.params().ok_or("not a thesis case")?;
+            let got = [q.slope, q.foot_mass, q.hip_mass, q.leg_length];
+            ensure(got == [slope, foot, hip, leg], || {
+                format!("{case:?} is {got:?}")
+            })
+        }
+        Property::FootMassRatio(r) => {
+            let (m, f) = (case_model(Case::MassModified), case_model(Case::Reference));
+            let ratio = m.params().foot_mass / f.params().foot_mass;
+            ensure((ratio - r).abs() < 1e-9, || format!("ratio {ratio}"))
+        }
+        Property::FallsFromX0 {
+            slopes,
+            within,
+            reason,
+        } => {
+            for g in grid(slopes) {
+                let w = walk_x0(g, within)?;
+                let why = w.fall.as_ref().map(|f| f.reason.as_str());
+                ensure(why == Some(reason), || {
+                    format!("γ = {g}: {} steps, fall {why:?}", w.steps.len())
+                })?;
+            }
+            Ok(())
+        }
+        Property::WalksFromX0 { slope, steps } => walked_x0(slope, steps).map(drop),
+        Property::WalksNearCycle { slope, strides } => {
+            let w = walk_near_cycle(slope, strides)?;
+            ensure(w.walked(), || {
+                format!("γ = {slope}: falls after {} strides", w.steps.len())
+            })
+        }
+        Property::FallsNearCycle { slope, strides } => {
+            ensure(!walk_near_cycle(slope, strides)?.walked(), || {
+                format!("γ = {slope}: walks {strides} strides")
+            })
+        }
+        Property::SettlesWithPeriod {
+            slope,
+            period,
+            strides,
+        } => {
+            let w = walk_near_cycle(slope, strides)?;
+            ensure(w.walked(), || format!("γ = {slope}: falls"))?;
+            let (p, half) = (lag_spread(&w, period), lag_spread(&w, (period / 2).max(1)));
+            ensure(p < 1e-9 && (period == 1 || half > 1e-4), || {
+                format!(
+                    "γ = {slope}: lag {period}: {p:e}, lag {}: {half:e}",
+                    period / 2
+                )
+            })
+        }
+        Property::NoShortPeriod { slope, strides } => {
+            let w = walk_near_cycle(slope, strides)?;
+            ensure(w.walked(), || format!("γ = {slope}: falls"))?;
+            let spreads = [1, 2, 4, 8].map(|l| lag_spread(&w, l));
+            ensure(spreads.iter().all(|s| *s > 1e-4), || {
+                format!("γ = {slope}: {spreads:?}")
+            })
+        }
+        Property::StableOn(slopes) => {
+            for g in grid(slopes) {
+                let fp = cycle(g, false).map_err(|e| format!("γ = {g}: {e}"))?;
+                ensure(fp.stable(), || {
+                    format!("γ = {g}: |λ|max {}", fp.spectral_radius)
+                })?;
+            }
+            Ok(())
+        }
+        Property::PeriodDoubling { stable, unstable } => {
+            let real_below = |fp: &FixedPoint, lo: f64, hi: f64| {
+                fp.eigenvalues
+                    .iter()
+                    .any(|e| e.im == 0.0 && e.re > lo && e.re < hi)
+            };
+            let (a, b) = (cycle(stable, false)?, cycle(unstable, false)?);
+            ensure(a.stable() && real_below(&a, -1.0, -0.98), || {
+                format!("{stable}: {:?}", a.eigenvalues)
+            })?;
+            ensure(
+                !b.stable() && real_below(&b, f64::NEG_INFINITY, -1.0),
+                || format!("{unstable}: {:?}", b.eigenvalues),
+            )
+        }
+        Property::RunsDown(n) => {
+            let w = walked_x0(0.0, n)?;
+            let shrink = w
+                .steps
+                .windows(2)
+                .all(|s| s[1].next.theta < s[0].next.theta && s[1].impact_loss < s[0].impact_loss);
+            ensure(shrink, || {
+                "θ or the loss does not shrink at every step".to_owned()
+            })
+        }
+        Property::StepTimes {
+            slope,
+            steps: [from, to],
+            seconds: [lo, hi],
+        } => {
+            let w = walked_x0(slope, to)?;
+            let out = w.steps[from..to]
+                .iter()
+                .find(|s| !(lo..=hi).contains(&s.step_time));
+            ensure(out.is_none(), || {
+                format!("a step of {:?} s", out.map(|s| s.step_time))
+            })
+        }
+        Property::ThetaSweep {
+            slope,
+            steps,
+            start,
+            end,
+        } => theta_sweep(slope, steps, start, end),
+        Property::PushFactor { size, factor } => {
+            let x = apply_disturbance(State::THESIS_X0, size);
+            let f = x.theta_dot / State::THESIS_X0.theta_dot;
+            ensure((f - factor).abs() < 1e-12, || format!("factor {f}"))
+        }
+        Property::PushedWalks { size, walks } => {
+            let w = walk(
+                &model(0.004),
+                &Passive,
+                State::THESIS_X0,
+                10,
+                size,
+                &thesis(),
+            )
+            .map_err(|e| e.to_string())?;
+            ensure(w.walked() == walks, || {
+                format!("push {size}: walked {}", w.walked())
+            })
+        }
+        Property::RecoversFromPush { size, from, to } => {
+            let fp = cycle(0.004, false)?;
+            let w = walk(&model(0.004), &Passive, fp.state, to, size, &thesis())
+                .map_err(|e| e.to_string())?;
+            ensure(w.walked(), || "falls".to_owned())?;
+            let tol = progress::ON_CYCLE;
+            let off = (from..=to).find(|k| {
+                let x = w.steps[k - 1].next;
+                (x.theta - fp.state.theta).abs() > tol[0]
+                    || (x.theta_dot - fp.state.theta_dot).abs() > tol[1]
+            });
+            ensure(off.is_none(), || {
+                format!("heel strike {off:?} is off the cycle")
+            })
+        }
+        Property::OnCycleTolerance(t) => ensure(progress::ON_CYCLE == t, || {
+            format!("{:?}", progress::ON_CYCLE)
+        }),
+        _ => check_more(p),
+    }
+}
+
+fn theta_sweep(slope: f64, steps: usize, start: [f64; 2], end: [f64; 2]) -> Res<()> {
+    let m = model(slope);
+    let options = StepOptions {
+        sample_dt: Some(0.01),
+        ..thesis()
+    };
+    let mut x = State::THESIS_X0;
+    for k in 0..steps {
+        let StepOutcome::HeelStrike(hs) =
+            step(&m, &Passive, x, &options).map_err(|e| e.to_string())?
+        else {
+            return Err(format!("falls in step {}", k + 1));
+        };
+        let hip = kinematics::positions(m.params(), x.theta, x.phi)[1];
+        ensure(
+            (start[0]..=start[1]).contains(&x.theta) && hip.x < 0.0,
+            || format!("step {k} starts at θ = {}", x.theta),
+        )?;
+        ensure((end[0]..=end[1]).contains(&hs.end.theta), || {
+            format!("step {k} ends at θ = {}", hs.end.theta)
+        })?;
+        let forward = hs
+            .trajectory
+            .iter()
+            .flatten()
+            .all(|s| s.state.theta_dot < 0.0);
+        ensure(forward, || format!("dθ/dt ≥ 0 in step {k}"))?;
+        x = hs.next;
+    }
+    Ok(())
+}
+
+fn check_more(p: &Property) -> Res<()> {
+    match *p {
+        Property::ThetaDoesNotFixNext(slope) => {
+            let next = |x: State| match step(&model(slope), &Passive, x, &thesis()) {
+                Ok(StepOutcome::HeelStrike(hs)) => Ok(hs.next.theta),
+                _ => Err("falls".to_owned()),
+            };
+            let x0 = State::THESIS_X0;
+            let pushed = State {
+                theta_dot: x0.theta_dot * 1.01,
+                ..x0
+            };
+            let gap = (next(x0)? - next(pushed)?).abs();
+            ensure(gap >= 1e-4, || format!("next θ apart by {gap:e}"))
+        }
+        Property::ThetaErrorTurns { slope, strides, n } => {
+            let fp = cycle(slope, false)?;
+            let e: Vec<f64> = heel_strikes_x0(slope, strides)?
+                .iter()
+                .map(|x| x.theta - fp.state.theta)
+                .collect();
+            let turns = e.windows(2).filter(|w| w[0] * w[1] < 0.0).count();
+            ensure(turns >= n, || format!("{turns} sign changes in {e:?}"))
+        }
+        Property::StabilityLessonRestarts => stability_lesson_restarts(),
+        Property::ScanGrid {
+            starts,
+            theta,
+            theta_dot,
+            steps,
+            tolerance,
+        } => {
+            let g = ScanGrid::default();
+            let ok = g.len() == starts
+                && g.theta == theta
+                && g.theta_dot == theta_dot
+                && g.steps == steps
+                && g.tolerance == tolerance;
+            ensure(ok, || format!("{g:?}"))
+        }
+        Property::ScanOnSlice => {
+            let g = ScanGrid::default();
+            let off = (0..g.len())
+                .map(|i| g.initial_condition(i))
+                .find(|x| x.phi != 2.0 * x.theta || x.phi_dot != 0.0);
+            ensure(off.is_none(), || format!("{off:?}"))
+        }
+        Property::GreenCellsConvergeOnPage => green_cells_converge_on_the_page(),
+        Property::TargetDependsOnVelocity { case, depends } => {
+            target_depends_on_velocity(case, depends)
+        }
+        Property::BasisSize(n) => {
+            let sizes = [Case::SlopeModified, Case::MassModified]
+                .map(|c| fit(c, PolicyForm::Pf).policy.basis().len());
+            ensure(sizes == [n, n], || format!("{sizes:?}"))
+        }
+        Property::PfStepBound(n) => pf_step_bound(n),
+        Property::PfZeroFarAway => {
+            let p = fit(Case::SlopeModified, PolicyForm::Pf).policy;
+            let q = [1.0, 2.0];
+            ensure(
+                p.potential(q).is_none() && p.torque(q) == [0.0, 0.0],
+                || format!("ψ {:?}", p.potential(q)),
+            )
+        }
+        Property::StepWorkResolution(n) => ensure(step_work::RESOLUTION == n, || {
+            format!("{}", step_work::RESOLUTION)
+        }),
+        Property::PowerDefaults {
+            batch,
+            elite,
+            horizon,
+            variance,
+            variance_end,
+        } => {
+            let s = LearnSettings::default().power;
+            let ok = s == PowerSettings::app_default()
+                && s.batch == batch
+                && s.elite == elite
+                && s.episode.horizon == horizon
+                && s.variance_start == variance
+                && s.variance_end == variance_end;
+            ensure(ok, || format!("{s:?}"))
+        }
+        Property::RewardPaysPerStep(r) => {
+            let w = LearnSettings::default().power.episode.reward;
+            let ok = w == RewardWeights::LISTING
+                && w.step == r
+                && w.change > 0.0
+                && w.time > 0.0
+                && w.torque_ankle > 0.0
+                && w.torque_hip > 0.0;
+            ensure(ok, || format!("{w:?}"))
+        }
+        Property::PageSeed(seed) => ensure(LearnSettings::default().seed == seed, || {
+            format!("{}", LearnSettings::default().seed)
+        }),
+        Property::LearningReproducible => {
+            let a = learn(PolicyForm::Pf, 1e-8, 1);
+            let mut settings = LearnSettings::default();
+            settings.set_variance(1e-8);
+            let fit = fit(Case::MassModified, PolicyForm::Pf).policy;
+            let mut again = Power::new(case_model(Case::MassModified), fit, settings.power, 1)
+                .map_err(|e| e.to_string())?;
+            for _ in 0..3 {
+                again.next_iter().ok_or("no iteration")?;
+            }
+            let other = learn(PolicyForm::Pf, 1e-8, 2);
+            ensure(
+                again.returns() == a.returns.as_slice() && other.returns[1] != a.returns[1],
+                || "seeds".to_owned(),
+            )
+        }
+        Property::EpisodesStartFromX0 => {
+            let s = LearnSettings::default().power.episode.start;
+            ensure(s == State::THESIS_X0, || format!("{s:?}"))
+        }
+        _ => Err(format!("{p:?} has no check")),
+    }
+}
+
+/// The inverse-dynamics torque at a training sample's q for two velocities
+/// consistent with the reference model's motion there.
+fn target_depends_on_velocity(case: Case, depends: bool) -> Res<()> {
+    use limit_cycle_lab::model::dynamics;
+    use limit_cycle_lab::synthesis::training::{Sample, inverse_dynamics_torques};
+    let reference = case_model(Case::Reference);
+    let s = training().samples[training().samples.len() / 2];
+    let qd = [1.2 * s.qd[0], 1.2 * s.qd[1]];
+    let x = [s.q[0], s.q[1], qd[0], qd[1]];
+    let qdd = dynamics::stance_terms(&reference, x).accelerations([0.0, 0.0]);
+    let other = Sample { qd, qdd, ..s };
+    let tau = inverse_dynamics_torques(&case_model(case), &[s, other]);
+    let gap = (tau[0][0] - tau[1][0])
+        .abs()
+        .max((tau[0][1] - tau[1][1]).abs());
+    let ok = if depends { gap > 1e-6 } else { gap < 1e-12 };
+    ensure(ok, || {
+        format!("{case:?}: the torques differ by {gap:e} N·m")
+    })
+}
+
+fn pf_step_bound(n: usize) -> Res<()> {
+    use limit_cycle_lab::control::pf_budget::pf_budget;
+    let p = fit(Case::SlopeModified, PolicyForm::Pf).policy;
+    let x0 = [State::THESIS_X0.theta, State::THESIS_X0.phi];
+    let (_, start) = pf_budget(&p, x0, step_work::RESOLUTION).ok_or("no budget")?;
+    let min = p.potential(x0).ok_or("no ψ")? - start;
+    let sampled = StepOptions {
+        sample_dt: Some(0.01),
+        ..thesis()
+    };
+    let w = walk(
+        &case_model(Case::SlopeModified),
+        &p,
+        State::THESIS_X0,
+        n,
+        0.0,
+        &sampled,
+    )
+    .map_err(|e| e.to_string())?;
+    let outside = w
+        .steps
+        .iter()
+        .flat_map(|s| s.trajectory.iter().flatten())
+        .find(|x| p.potential([x.state.theta, x.state.phi]).is_none());
+    ensure(w.walked() && outside.is_none(), || {
+        format!("a sample outside the supports: {outside:?}")
+    })?;
+    for (k, s) in w.steps.iter().enumerate() {
+        let bound = p.potential([s.start.theta, s.start.phi]).ok_or("no ψ")? - min;
+        let rise = s.energy_max - s.energy_start;
+        ensure(s.work <= bound && rise <= bound, || {
+            format!("step {k}: work {} rise {rise} bound {bound}", s.work)
+        })?;
+    }
+    Ok(())
+}
+
+fn lab(query: &str) -> Lab {
+    let (res, error) = Resources::new(|| 0.0);
+    let mut lab = Lab::new(res, error);
+    startup::start(&mut lab, None, query);
+    lab
+}
+
+fn stride(lab: &mut Lab) {
+    lab.apply(Action::OneStride);
+    lab.frame(1.0 / 60.0);
+}
+
+fn stability_lesson_restarts() -> Res<()> {
+    let mut lab = lab("?lesson=2");
+    lab.apply(Action::SetModel {
+        slope: Some(0.012),
+        foot_mass: None,
+    });
+    lab.apply(Action::ResetWalker);
+    (0..20).for_each(|_| stride(&mut lab));
+    let fp = cycle(0.012, false)?;
+    let start = lab.state.walker.start();
+    ensure(
+        !lab.state.walker.is_fallen() && (start.theta - fp.state.theta).abs() < 1e-9,
+        || format!("restarted from {start:?}"),
+    )
+}
+
+fn green_cells_converge_on_the_page() -> Res<()> {
+    let mut lab = lab("?lesson=3");
+    for _ in 0..400 {
+        if lab.res.training.is_some() {
+            break;
+        }
+        lab.frame(1.0 / 60.0);
+    }
+    let points = lab.res.training.as_ref().ok_or("no scan")?.points.clone();
+    let fp = cycle(0.004, false)?;
+    let tol = scan_tolerance();
+    for p in points
+        .iter()
+        .filter(|p| p.outcome == BasinOutcome::Converged)
+    {
+        // A click off the cell's centre, within the cell.
+        let click = State::on_section(p.theta + 0.002, p.theta_dot - 0.002, 0.0);
+        lab.apply(Action::StartFromBasin(click));
+        let cell = State::on_section(p.theta, p.theta_dot, 0.0);
+        ensure(lab.state.walker.start() == cell, || {
+            format!("started from {:?}", lab.state.walker.start())
+        })?;
+        (0..10).for_each(|_| stride(&mut lab));
+        let last = *lab.state.walker.heel_strikes().last().ok_or("no strides")?;
+        let near = (last.theta - fp.state.theta).abs() <= tol[0]
+            && (last.theta_dot - fp.state.theta_dot).abs() <= tol[1];
+        ensure(!lab.state.walker.is_fallen() && near, || {
+            format!("cell {p:?} ends at {last:?}")
+        })?;
+    }
+    Ok(())
+}
