@@ -92,7 +92,7 @@ pub fn check(p: &Property) -> Res<()> {
         Property::NoShortPeriod { slope, strides } => {
             let w = walk_near_cycle(slope, strides)?;
             ensure(w.walked(), || format!("γ = {slope}: falls"))?;
-            let spreads = [1, 2, 4, 8].map(|l| lag_spread(&w, l));
+            let spreads = [1, 2, 4, 8, 16, 32].map(|l| lag_spread(&w, l));
             ensure(spreads.iter().all(|s| *s > 1e-4), || {
                 format!("γ = {slope}: {spreads:?}")
             })

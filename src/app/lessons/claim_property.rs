@@ -51,7 +51,8 @@ pub enum Property {
         /// Strides walked.
         strides: usize,
     },
-    /// As [`Self::SettlesWithPeriod`], but no period of 1, 2, 4 or 8 (all differ by more than 1e-4 rad).
+    /// As [`Self::SettlesWithPeriod`], but no period of 1, 2, 4, 8, 16 or 32 (all differ by
+    /// more than 1e-4 rad).
     NoShortPeriod {
         /// Slope γ, rad.
         slope: f64,

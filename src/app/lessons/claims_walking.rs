@@ -67,7 +67,7 @@ pub const WALKING_CLAIMS: &[Claim] = &[
     value(L2, &["pushes from −0.05 to +0.02 still walk 10 steps", "on a grid of 0.01"], Q::PushBoundary { negative: false }, [0.02, 0.03]),
     holds(L2, &["−0.06 and +0.03 make the walker fall"], P::PushedWalks { size: -0.06, walks: false }),
     holds(L2, &["−0.06 and +0.03 make the walker fall"], P::PushedWalks { size: 0.03, walks: false }),
-    holds(L2, &["from the 10th step after the push on, the walker's heel strikes are back within 0.002 rad of the cycle's"], P::RecoversFromPush { size: -0.05, from: 10, to: 30 }),
+    holds(L2, &["from the 10th step after the push on, the walker's heel strikes are back within 0.002 rad of the cycle's"], P::RecoversFromPush { size: -0.05, from: 10, to: 100 }),
     holds(L2, &["within 0.002 rad in θ and 0.01 rad/s in dθ/dt at a heel strike"], P::OnCycleTolerance([0.002, 0.01])),
     value(L3, &["0.222 ± 0.583i and about 0", "eigenvalues 0.222 ± 0.583i"], eigen(0, Part::Re, false), [0.2215, 0.2225]),
     value(L3, &["0.222 ± 0.583i and about 0", "eigenvalues 0.222 ± 0.583i"], eigen(0, Part::Im, false), [0.5825, 0.5835]),

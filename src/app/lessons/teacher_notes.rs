@@ -64,8 +64,9 @@ pub const STABILITY: TeacherNote = TeacherNote {
     approximate: &[
         "The eigenvalues are computed at the thesis' tolerances (rtol 1e-3); at tight \
          tolerances they agree to three decimals (0.2221 ± 0.5830i).",
-        "The third eigenvalue is below 1e-6 in size: just after a heel strike dφ/dt is \
-         almost fixed by θ and dθ/dt, so the map is nearly two-dimensional.",
+        "The third eigenvalue is below 1e-6 in size: near the cycle one heel strike already \
+         leaves the state on an almost two-dimensional surface, so the map is nearly \
+         two-dimensional.",
         "The slopes of the cascade are from walks of 3000 strides started near the cycle, on \
          a grid of 0.0001 rad.",
     ],
