@@ -7,6 +7,7 @@ use crate::app::jobs::ControlRef;
 use crate::app::lessons::{LESSON_COUNT, LessonState, Mode};
 use crate::app::state::{self, Action, AppState, Effect, Resources, share};
 use crate::app::update::{files, fit, learning, lessons, model, resets, schedule};
+use crate::model::State;
 
 /// The app's state and resources.
 #[derive(Debug)]
@@ -48,7 +49,7 @@ impl Lab {
             Action::TogglePlay => s.playback.toggle(),
             Action::SetSpeed(v) => s.playback.speed = v,
             Action::OneStride => s.walker.one_stride(),
-            Action::ResetWalker => s.walker.reset(),
+            Action::ResetWalker => reset_walker(s),
             Action::Push => s.walker.push(s.push_kind, s.push),
             Action::SetPush(v) => s.push = v,
             Action::SetPushKind(kind) => s.push_kind = kind,
@@ -95,6 +96,8 @@ impl Lab {
             Action::LessonNext => self.lesson_next(),
             Action::LessonPrev => self.lesson_prev(),
             Action::StartFrom(x) => lessons::start_from(s, &mut self.lessons, x),
+            Action::StartFromBasin(x) => lessons::start_from_basin(s, res, &mut self.lessons, x),
+            Action::Predict(i) => lessons::predict(s, &mut self.lessons, i),
             Action::ScanBasin => lessons::scan_basin(s, res),
             Action::SetWalkerView(v) => s.walker_view = v,
             Action::SetPortraitSwing(swing) => s.portrait_swing = swing,
@@ -125,10 +128,12 @@ impl Lab {
         }
     }
 
-    /// The next lesson, if there is one.
+    /// The next lesson; the end of the track points to the Lab.
     fn lesson_next(&mut self) {
         if self.lessons.index + 1 < LESSON_COUNT {
             self.apply(Action::SetLesson(self.lessons.index + 1));
+        } else {
+            self.apply(Action::SetMode(Mode::Lab));
         }
     }
 
@@ -174,7 +179,7 @@ impl Lab {
         let t2 = clock();
         res.frame_ms = [t1 - t0, t2 - t1];
         lessons::keep_walking(s, &self.lessons);
-        lessons::observe(&mut self.lessons, &self.state);
+        lessons::observe(&mut self.lessons, &self.state, self.res.clock);
     }
 
     /// The web workers learning runs on (set once, before the first frame).
@@ -212,6 +217,13 @@ impl Lab {
             Mode::Lessons => format!("{}?lesson={}", self.res.base_url, self.lessons.index),
             Mode::Lab => share::share_url(&self.state, &self.res.base_url) + "&mode=lab",
         }
+    }
+}
+
+/// The walker back to x0 whatever start was chosen, so a fall never sticks.
+fn reset_walker(s: &mut AppState) {
+    if let Err(e) = s.walker.start_from(State::THESIS_X0) {
+        s.notes.error = Some(e);
     }
 }
 

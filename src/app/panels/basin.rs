@@ -20,7 +20,7 @@ pub fn basin_section_ui(ui: &mut Ui, points: &[BasinPoint], start: State, out: &
         }
         let (_, clicked) = basin_plot_ui(ui, points, start, 190.0, out);
         if let Some(x) = clicked {
-            out.send(Action::StartFrom(x));
+            out.send(Action::StartFromBasin(x));
         }
     });
     out.rec.section("basin", &shown);

@@ -4,6 +4,7 @@
 
 use super::action::Action;
 use super::settings::{self, SEED_MAX};
+use crate::app::lessons::MAX_CHOICES;
 
 /// Whether `a`'s values are in range; the message names the setting and its range.
 pub fn check(a: &Action) -> Result<(), String> {
@@ -17,7 +18,11 @@ pub fn check(a: &Action) -> Result<(), String> {
         Action::SetSpeed(v) => settings::speed(*v).map(drop),
         Action::SetVariance(v) => settings::variance(*v).map(drop),
         Action::SetLearnSettings(s) => s.validate(),
-        Action::StartFrom(x) => start_state(x),
+        Action::StartFrom(x) | Action::StartFromBasin(x) => start_state(x),
+        Action::Predict(i) if *i >= MAX_CHOICES => Err(format!(
+            "choice {i} does not exist: a question has at most {MAX_CHOICES} choices, 0 to {}",
+            MAX_CHOICES - 1
+        )),
         Action::SetLesson(i) => crate::app::lessons::LessonState::check_index(*i).map(drop),
         Action::SetSeed(s) if *s > SEED_MAX => {
             Err(format!("seed {s} is not a whole number in 0..={SEED_MAX}"))
@@ -29,6 +34,7 @@ pub fn check(a: &Action) -> Result<(), String> {
         // handlers look up (a missing earlier run is ignored), files (decoded
         // and checked when applied), and actions without values.
         Action::SetSeed(_)
+        | Action::Predict(_)
         | Action::FileNote(_)
         | Action::Preset(_)
         | Action::TogglePlay
