@@ -14,6 +14,7 @@ pub mod jobs;
 pub mod lab;
 pub mod layout;
 pub mod lessons;
+pub mod palette;
 pub mod report;
 pub mod shown;
 pub mod startup;
