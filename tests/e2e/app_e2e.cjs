@@ -483,7 +483,8 @@ async function main() {
   // shares of the two trials): the page keeps the iterations it adopted, goes
   // on by itself from there, says so, and ends with the same returns.
   const failing = {};
-  failing.context = await browser.newContext({ viewport: VIEWPORT });
+  // Service workers blocked: page.route does not see what web/sw.js answers.
+  failing.context = await browser.newContext({ viewport: VIEWPORT, serviceWorkers: 'block' });
   failing.page = await failing.context.newPage();
   failing.page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   failing.page.on('pageerror', (e) => errors.push(String(e)));

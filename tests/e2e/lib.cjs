@@ -185,7 +185,59 @@ function writeFigures(outDir, name, figures) {
   fs.writeFileSync(path.join(outDir, `${name}.json`), JSON.stringify(figures, null, 2) + '\n');
 }
 
+/// A browser launched with extra Chromium flags (e.g. a device scale factor).
+async function launchWithArgs(extra) {
+  return chromium.launch({ executablePath: '/usr/bin/chromium', args: [...ARGS, ...extra] });
+}
+
+/// A browser context with a profile on disk (a temporary one), unlike
+/// launch()'s contexts, which Chromium treats as incognito (no install).
+async function launchPersistent(options) {
+  const dir = fs.mkdtempSync(path.join(require('os').tmpdir(), 'lcl-profile-'));
+  const context = await chromium.launchPersistentContext(dir, {
+    executablePath: '/usr/bin/chromium', args: ARGS, ...options,
+  });
+  return { context, close: async () => { await context.close(); fs.rmSync(dir, { recursive: true, force: true }); } };
+}
+
+/// Collects the page's console errors and uncaught exceptions into `errors`.
+function attachErrors(page, errors) {
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+}
+
+/// Waits until the app reports it is ready (after a goto or a reload).
+async function waitReady(page, limitMs) {
+  await page.waitForFunction(
+    () => window.wasmBindings && JSON.parse(window.wasmBindings.lcl_status()).ready,
+    null,
+    { timeout: limitMs },
+  );
+}
+
+/// Waits until a service worker controls the page; its scope.
+async function waitServiceWorker(page, limitMs) {
+  await page.waitForFunction(() => navigator.serviceWorker && navigator.serviceWorker.controller !== null,
+    null, { timeout: limitMs }).catch(() => {});
+  return page.evaluate(async () => ({
+    controlled: !!(navigator.serviceWorker && navigator.serviceWorker.controller),
+    scope: navigator.serviceWorker ? (await navigator.serviceWorker.getRegistration())?.scope : undefined,
+  }));
+}
+
+/// Every URL in the page's Cache Storage.
+async function cachedUrls(page) {
+  return page.evaluate(async () => {
+    const out = [];
+    for (const name of await caches.keys()) {
+      for (const req of await (await caches.open(name)).keys()) out.push(req.url);
+    }
+    return out;
+  });
+}
+
 module.exports = {
   SCREENS, makeChecker, launch, status, command, waitStatus, waitFrames, clickLayout, clickData, shot,
-  newPage, layoutProblems, writeFigures, pixelStats,
+  newPage, layoutProblems, writeFigures, pixelStats, attachErrors, waitReady, waitServiceWorker,
+  cachedUrls, launchPersistent, launchWithArgs,
 };
