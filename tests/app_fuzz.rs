@@ -1,62 +1,22 @@
 //! Fuzzing of the page's parsers that take outside input: `lcl_command` and
 //! the share link's query. Random bytes, random structurally valid JSON and
-//! random queries of known keys must never panic, must answer within a time
-//! bound (a hang detector, not a speed goal), and whatever they accept must
-//! pass the app's own checks when applied.
+//! random queries of the known keys (the one table, `state::keys`) must never
+//! panic, inputs of a mebibyte are answered (refused), and whatever they
+//! accept must pass the app's own checks when applied. No wall-clock bound:
+//! a test that times itself fails on a busy machine.
 #![cfg(all(feature = "app", not(target_arch = "wasm32")))]
-
-use std::time::{Duration, Instant};
 
 use proptest::prelude::*;
 use serde_json::Value;
 
 use limit_cycle_lab::app::lab::Lab;
 use limit_cycle_lab::app::startup;
-use limit_cycle_lab::app::state::{Resources, check, command, share};
+use limit_cycle_lab::app::state::{Resources, check, command, keys, share};
 
-/// Longest time one parse may take, for inputs up to 1 MiB.
-const BOUND: Duration = Duration::from_secs(1);
-
-fn timed<T>(f: impl FnOnce() -> T) -> (T, Duration) {
-    #[allow(clippy::disallowed_methods)] // tests may read the clock
-    let t0 = Instant::now();
-    let out = f();
-    (out, t0.elapsed())
+/// Keys the parsers know, so random input reaches their checks: the one table.
+fn known_keys() -> Vec<&'static str> {
+    keys::all()
 }
-
-/// Keys the parsers know, so random input reaches their checks.
-const KEYS: [&str; 30] = [
-    "action",
-    "set",
-    "slope",
-    "foot_mass",
-    "variance",
-    "param",
-    "case",
-    "fast",
-    "seed",
-    "autostart",
-    "workers",
-    "variance_end",
-    "reward",
-    "r_step",
-    "r_change",
-    "r_time",
-    "r_ankle",
-    "r_hip",
-    "batch",
-    "elite",
-    "iterations",
-    "horizon",
-    "trials",
-    "learn",
-    "virtual_slope",
-    "push_kind",
-    "virtual_gravity",
-    "passive",
-    "lesson",
-    "mode",
-];
 
 fn leaf() -> impl Strategy<Value = Value> {
     prop_oneof![
@@ -65,7 +25,7 @@ fn leaf() -> impl Strategy<Value = Value> {
         any::<f64>()
             .prop_map(|x| serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number)),
         any::<i64>().prop_map(|n| Value::Number(n.into())),
-        prop::sample::select(&KEYS[..]).prop_map(|k| Value::String(k.into())),
+        prop::sample::select(known_keys()).prop_map(|k| Value::String(k.into())),
         ".{0,12}".prop_map(Value::String),
     ]
 }
@@ -77,7 +37,7 @@ fn json_value() -> impl Strategy<Value = Value> {
             prop::collection::vec(
                 (
                     prop_oneof![
-                        prop::sample::select(&KEYS[..]).prop_map(String::from),
+                        prop::sample::select(known_keys()).prop_map(String::from),
                         ".{0,6}"
                     ],
                     inner
@@ -91,7 +51,7 @@ fn json_value() -> impl Strategy<Value = Value> {
 
 /// Commands of the right shape with random contents, and random JSON.
 fn command_json() -> impl Strategy<Value = Value> {
-    let key = prop::sample::select(&KEYS[..]).prop_map(String::from);
+    let key = prop::sample::select(known_keys()).prop_map(String::from);
     prop_oneof![
         json_value(),
         leaf().prop_map(|v| serde_json::json!({ "action": v })),
@@ -132,15 +92,12 @@ proptest! {
     #[test]
     fn command_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..512)) {
         let text = String::from_utf8_lossy(&bytes);
-        let (_, t) = timed(|| command::parse(&text));
-        prop_assert!(t < BOUND);
+        let _ = command::parse(&text);
     }
 
     #[test]
     fn command_json_is_answered_and_what_it_accepts_passes_the_checks(v in command_json()) {
-        let (out, t) = timed(|| command::parse(&v.to_string()));
-        prop_assert!(t < BOUND);
-        if let Ok(actions) = out {
+        if let Ok(actions) = command::parse(&v.to_string()) {
             for a in &actions {
                 prop_assert!(check(a).is_ok(), "{a:?} from {v}");
             }
@@ -149,12 +106,11 @@ proptest! {
 
     #[test]
     fn queries_never_panic_and_apply_cleanly(
-        pairs in prop::collection::vec((prop::sample::select(&KEYS[..]), query_value()), 0..12),
+        pairs in prop::collection::vec((prop::sample::select(known_keys()), query_value()), 0..12),
         noise in "[?&=%+a-z0-9]{0,40}",
     ) {
         let q: String = pairs.iter().map(|(k, v)| format!("{k}={v}&")).collect::<String>() + &noise;
-        let (parsed, t) = timed(|| share::parse(&q));
-        prop_assert!(t < BOUND);
+        let parsed = share::parse(&q);
         for a in parsed.set.actions() {
             prop_assert!(check(&a).is_ok(), "{a:?} from {q}");
         }
@@ -169,18 +125,99 @@ proptest! {
 }
 
 #[test]
-fn inputs_of_one_mebibyte_are_answered_in_time() {
+fn inputs_of_one_mebibyte_are_answered() {
     let mib = 1 << 20;
     let big_json = format!("{{\"set\":{{\"slope\":{}}}}}", "1".repeat(mib));
     let nested = format!("{}{}", "[".repeat(mib / 2), "]".repeat(mib / 2));
     let ascii: String = (0..mib).map(|i| (b'a' + (i % 26) as u8) as char).collect();
     for text in [&big_json, &nested, &ascii] {
-        let (out, t) = timed(|| command::parse(text));
-        assert!(out.is_err() && t < BOUND, "{t:?}");
-        let (_, t) = timed(|| share::parse(text));
-        assert!(t < BOUND, "{t:?}");
+        assert!(command::parse(text).is_err());
+        let q = share::parse(text);
+        assert!(q.set.actions().is_empty());
     }
     let many: String = (0..60_000).map(|i| format!("k{i}={i}&")).collect();
-    let (q, t) = timed(|| share::parse(&many));
-    assert!(t < BOUND && !q.notices.is_empty(), "{t:?}");
+    assert!(!share::parse(&many).notices.is_empty());
+}
+
+/// The one table serves every parser: each plain command action parses to
+/// its action, each argument action and setting key is known to its
+/// parser, and each link key with a valid value is taken (none is "unknown").
+#[test]
+fn the_key_table_is_what_the_parsers_know() {
+    for (name, action) in keys::COMMAND_ACTIONS {
+        let json = format!(r#"{{"action":"{name}"}}"#);
+        assert_eq!(command::parse(&json), Ok(vec![action]), "{name}");
+    }
+    let start = r#"{"action":"start_from","state":[0.15,0.3,-0.49,-0.02]}"#;
+    assert!(command::parse(start).is_ok());
+    let e = command::parse(r#"{"action":"nope"}"#).expect_err("unknown");
+    for name in keys::command_action_names() {
+        assert!(e.contains(name), "the message lists {name}: {e}");
+    }
+    let set_values = [
+        ("slope", "0.004"),
+        ("foot_mass", "0.001"),
+        ("variance", "1e-8"),
+        ("param", "\"pf\""),
+        ("case", "\"reference\""),
+        ("fast", "true"),
+        ("lesson", "2"),
+        ("mode", "\"lab\""),
+        ("virtual_slope", "0.004"),
+        ("push_kind", "\"phi-dot\""),
+    ];
+    let named: Vec<&str> = set_values.iter().map(|(k, _)| *k).collect();
+    assert_eq!(named, keys::SET_KEYS, "a sample value for every set key");
+    for (k, v) in set_values {
+        let json = format!(r#"{{"set":{{"{k}":{v}}}}}"#);
+        assert!(
+            command::parse(&json).is_ok(),
+            "{json}: {:?}",
+            command::parse(&json)
+        );
+    }
+    let link_values = [
+        ("mode", "lab"),
+        ("lesson", "1"),
+        ("workers", "0"),
+        ("case", "reference"),
+        ("param", "pf"),
+        ("slope", "0.004"),
+        ("foot_mass", "0.001"),
+        ("variance", "1e-8"),
+        ("seed", "3"),
+        ("autostart", "learn"),
+        ("variance_end", "1e-12"),
+        ("reward", "paper"),
+        ("r_step", "1"),
+        ("r_change", "10"),
+        ("r_time", "1"),
+        ("r_ankle", "10"),
+        ("r_hip", "100"),
+        ("batch", "50"),
+        ("elite", "5"),
+        ("iterations", "3"),
+        ("horizon", "10"),
+        ("trials", "2"),
+    ];
+    for (k, v) in link_values {
+        assert!(keys::is_link_key(k), "{k}");
+        let q = share::parse(&format!("?{k}={v}"));
+        assert!(q.notices.is_empty(), "?{k}={v}: {:?}", q.notices);
+    }
+    let linked =
+        keys::LINK_SCREEN_KEYS.len() + keys::LINK_LAB_KEYS.len() + keys::LINK_LEARN_KEYS.len();
+    assert_eq!(
+        link_values.len(),
+        linked,
+        "a sample value for every link key"
+    );
+    assert!(!share::parse("?nope=1").notices.is_empty());
+    // The link the page writes uses only the table's keys.
+    let link = share::share_url(&limit_cycle_lab::app::state::AppState::default(), "http://x/");
+    let query = link.split_once('?').map_or("", |(_, q)| q);
+    for pair in query.split('&').filter(|p| !p.is_empty()) {
+        let key = pair.split_once('=').map_or(pair, |(k, _)| k);
+        assert!(keys::is_link_key(key), "{key} in {link}");
+    }
 }

@@ -5,6 +5,7 @@
 use serde_json::{Map, Value};
 
 use super::action::Action;
+use super::keys;
 use super::settings;
 use crate::app::lessons::{LessonState, Mode};
 use crate::control::PolicyForm;
@@ -65,9 +66,9 @@ pub fn parse(json: &str) -> Result<Vec<Action>, String> {
         return Err("expected a JSON object".to_owned());
     };
     match obj.get("action").and_then(Value::as_str) {
-        Some("start_from") => return parse_start_from(&obj),
-        Some("predict") => return parse_predict(&obj),
-        _ => {}
+        Some(name) if name == keys::START_FROM.0 => return parse_start_from(&obj),
+        Some(name) if name == keys::PREDICT.0 => return parse_predict(&obj),
+        Some(_) | None => {}
     }
     if obj.len() != 1 {
         return Err(r#"expected exactly one key, "action" or "set""#.to_owned());
@@ -82,30 +83,14 @@ pub fn parse(json: &str) -> Result<Vec<Action>, String> {
 }
 
 fn parse_action(a: &Value) -> Result<Vec<Action>, String> {
-    let action = match a.as_str() {
-        Some("learn") => Action::Learn,
-        Some("pause") => Action::Pause,
-        Some("iterate") => Action::OneIteration,
-        Some("fit") => Action::Fit,
-        Some("reset") => Action::ResetWalker,
-        Some("reset_policy") => Action::ResetPolicy,
-        Some("reset_all") => Action::ResetAll,
-        Some("push") => Action::Push,
-        Some("stride") => Action::OneStride,
-        Some("lesson_next") => Action::LessonNext,
-        Some("lesson_prev") => Action::LessonPrev,
-        Some("passive") => Action::Passive,
-        Some("virtual_gravity") => Action::VirtualGravity,
-        _ => {
-            return Err(format!(
-                "unknown action {}: expected learn, pause, iterate, fit, reset, reset_policy, \
-             reset_all, push, stride, lesson_next, lesson_prev, passive, virtual_gravity, \
-             start_from or predict",
-                short_json(a)
-            ));
-        }
-    };
-    Ok(vec![action])
+    match a.as_str().and_then(keys::command_action) {
+        Some(action) => Ok(vec![action]),
+        None => Err(format!(
+            "unknown action {}: expected {}",
+            short_json(a),
+            keys::listed(keys::command_action_names())
+        )),
+    }
 }
 
 /// `v` as JSON, at most 60 characters.
@@ -190,23 +175,11 @@ fn parse_predict(obj: &Map<String, Value>) -> Result<Vec<Action>, String> {
 }
 
 fn parse_set(set: &Map<String, Value>) -> Result<SetRequest, String> {
-    const KEYS: [&str; 10] = [
-        "slope",
-        "foot_mass",
-        "variance",
-        "param",
-        "case",
-        "fast",
-        "lesson",
-        "mode",
-        "virtual_slope",
-        "push_kind",
-    ];
-    if let Some(k) = set.keys().find(|k| !KEYS.contains(&k.as_str())) {
+    if let Some(k) = set.keys().find(|k| !keys::SET_KEYS.contains(&k.as_str())) {
         return Err(format!(
-            "unknown setting {:?}: expected slope, foot_mass, variance, param, case, fast, \
-             lesson, mode, virtual_slope or push_kind",
-            settings::short(k)
+            "unknown setting {:?}: expected {}",
+            settings::short(k),
+            keys::listed(keys::SET_KEYS)
         ));
     }
     let fast = match set.get("fast") {

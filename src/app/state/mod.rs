@@ -8,6 +8,7 @@ mod action;
 mod app_state;
 mod check;
 pub mod command;
+pub mod keys;
 mod learn_settings;
 mod model_change;
 pub mod persist;

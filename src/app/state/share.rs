@@ -6,6 +6,7 @@
 
 use super::app_state::AppState;
 use super::command::SetRequest;
+use super::keys;
 use super::settings::{self, MAX_WORKERS, SEED_MAX};
 use super::share_learn::{self, LearnPatch};
 use crate::app::lessons::{LessonState, Mode};
@@ -88,7 +89,10 @@ pub fn parse(search: &str) -> Query {
 
 /// Reads one `key=value` into `q`.
 fn parse_pair(q: &mut Query, k: &str, v: &str) -> Result<(), String> {
-    let lab_key = !matches!(k, "mode" | "lesson" | "workers");
+    if !keys::is_link_key(k) {
+        return Err(format!("unknown URL setting {:?}", settings::short(k)));
+    }
+    let lab_key = !keys::LINK_SCREEN_KEYS.contains(&k);
     let result = match k {
         "case" => settings::case(v).map(|c| q.set.case = Some(c)),
         "param" => settings::form(v).map(|p| q.set.param = Some(p)),
