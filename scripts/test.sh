@@ -40,9 +40,8 @@ cargo clippy --target wasm32-unknown-unknown --all-targets -- -D warnings
 step "core builds and tests without the app (cargo test --no-default-features)"
 cargo test --no-default-features
 
-step "the app's logic natively (AppState, actions, lessons, layout, parsers, the sliced overlay)"
-cargo test --test app_logic --test app_fuzz --test app_layout --test app_lessons --test app_walker --test app_cycle_slices --test app_controllers \
-    --test frame_budget --test overlay_slices --test lesson_claims
+step "the app natively: its logic and its UI through egui_kittest (tests/app/, one harness)"
+cargo test --test app
 
 step "examples (${EXAMPLES[*]})"
 for example in "${EXAMPLES[@]}"; do

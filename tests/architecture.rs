@@ -311,3 +311,42 @@ fn the_rule_checks_can_fail() {
     let gates = "#[cfg(target_arch = \"wasm32\")]\nfn f() {}\n";
     assert_eq!(wasm_gates("g.rs", gates).len(), 1);
 }
+
+/// The app's tests run in one harness that `scripts/test.sh` names once:
+/// every file of `tests/app/` is a module of `tests/app/main.rs`, and no other
+/// top-level test is built for the app alone (it would run in no step;
+/// `tests/browser.rs` is the wasm32 browser test that wasm-pack runs).
+#[test]
+fn app_tests_are_one_discovered_harness() {
+    let tests = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests");
+    let main = std::fs::read_to_string(tests.join("app/main.rs")).expect("tests/app/main.rs");
+    let mut errors = Vec::new();
+    for entry in std::fs::read_dir(tests.join("app")).expect("tests/app") {
+        let path = entry.expect("entry").path();
+        let Some(stem) = path.file_stem().and_then(|s| s.to_str()) else {
+            continue;
+        };
+        let is_rs = path.extension().is_some_and(|e| e == "rs");
+        if is_rs && stem != "main" && !main.contains(&format!("mod {stem};")) {
+            errors.push(format!(
+                "tests/app/{stem}.rs is not a module of tests/app/main.rs"
+            ));
+        }
+    }
+    for entry in std::fs::read_dir(&tests).expect("tests") {
+        let path = entry.expect("entry").path();
+        let name = path.file_name().and_then(|s| s.to_str()).unwrap_or("");
+        if !name.ends_with(".rs") || name == "browser.rs" {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).expect("read");
+        let app_only = (text.lines())
+            .any(|l| l.trim_start().starts_with("#![cfg(") && l.contains("feature = \"app\""));
+        if app_only {
+            errors.push(format!(
+                "tests/{name} is built for the app alone: move it into tests/app/"
+            ));
+        }
+    }
+    assert!(errors.is_empty(), "{}", errors.join("\n"));
+}

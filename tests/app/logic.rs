@@ -3,7 +3,6 @@
 //! fresh state; the URL, stored settings and commands become the same
 //! actions as the panel's; fitting, learning, model changes and files work
 //! frame by frame without a browser.
-#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 use limit_cycle_lab::app::lab::Lab;
 use limit_cycle_lab::app::startup;

@@ -2,7 +2,6 @@
 //! and commands open lessons and modes (an index out of range is refused, not
 //! clamped), each lesson sets up its scenario, and tasks done the way a
 //! student would do them are ticked by the page itself.
-#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 use limit_cycle_lab::app::lab::Lab;
 use limit_cycle_lab::app::lessons::{LESSON_COUNT, LESSONS, LessonState, Mode};

@@ -3,7 +3,6 @@
 //! for every lesson and the lab, with the controls sheet open and closed:
 //! every region inside the viewport, no two overlapping, every plot at
 //! least 250 px wide, and the walker given real room.
-#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 use limit_cycle_lab::app::layout::{self, MIN_PLOT_WIDTH, Plan, Rect, Want, plan};
 use limit_cycle_lab::app::lessons::{LAB_PLOTS, LESSONS, Mode, Plot};

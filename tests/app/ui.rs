@@ -1,7 +1,6 @@
 //! The lab's panels through the real UI, natively (egui_kittest): each test
 //! finds a panel's main control by role and accessible name, presses it,
 //! and checks the state; every input widget on screen has a name.
-#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 use egui::Role;
 use egui_kittest::Harness;

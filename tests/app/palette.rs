@@ -6,7 +6,6 @@
 //! 3 : 1 (plots) or 4.5 : 1 (text) against each background of its variant.
 //! The measuring tools are checked against published values first, and the
 //! basin's colours before issue 29 (green / yellow / red) must fail.
-#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 #[path = "palette/colour_science.rs"]
 mod colour_science;

@@ -4,7 +4,6 @@
 //! panic, inputs of a mebibyte are answered (refused), and whatever they
 //! accept must pass the app's own checks when applied. No wall-clock bound:
 //! a test that times itself fails on a busy machine.
-#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 use proptest::prelude::*;
 use serde_json::Value;
@@ -214,7 +213,10 @@ fn the_key_table_is_what_the_parsers_know() {
     );
     assert!(!share::parse("?nope=1").notices.is_empty());
     // The link the page writes uses only the table's keys.
-    let link = share::share_url(&limit_cycle_lab::app::state::AppState::default(), "http://x/");
+    let link = share::share_url(
+        &limit_cycle_lab::app::state::AppState::default(),
+        "http://x/",
+    );
     let query = link.split_once('?').map_or("", |(_, q)| q);
     for pair in query.split('&').filter(|p| !p.is_empty()) {
         let key = pair.split_once('=').map_or(pair, |(k, _)| k);

@@ -4,7 +4,6 @@
 //! where it says, every figure in a lesson belongs to a claim, and none of
 //! the refuted statements (`app::lessons::refuted`) comes back in a lesson,
 //! a question, a teacher's note, a tooltip or a doc the lessons own.
-#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 #[path = "lesson_claims/fixtures.rs"]
 mod fixtures;

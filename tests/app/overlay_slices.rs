@@ -1,9 +1,8 @@
 //! The policy's overlay for the plots (`OverlayBuild`), built one grid node or
 //! one contour level per call, against the overlay built in one go and
 //! against the contours traced here from its own ψ grid.
-#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
-mod common;
+use crate::common;
 
 use limit_cycle_lab::app::jobs::{
     ARROW_NODES, Budget, CONTOUR_LEVELS, CONTOUR_NODES, Overlay, OverlayBuild,

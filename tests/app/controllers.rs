@@ -2,7 +2,6 @@
 //! gravity (Asano & Yamakita 2001) makes the flat-ground walker walk the
 //! passive gait of the virtual slope, its Table 1 row says so, a push can
 //! scale φ̇ instead of θ̇, and scripts reach both through `lcl_command`.
-#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 use limit_cycle_lab::app::jobs::{ControlRef, Cycle};
 use limit_cycle_lab::app::lab::Lab;

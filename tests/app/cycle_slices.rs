@@ -1,7 +1,6 @@
 //! The cycle and the attractor computed a stride per frame, as the page does
 //! within its frame budget: the same results as in one go, spread over many
 //! frames, and a result for a policy that changed meanwhile is not current.
-#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 use limit_cycle_lab::app::jobs::{
     Attractor, AttractorCache, Budget, Cycle, CycleCache, PeriodOneSearch, period_one,

@@ -1,6 +1,5 @@
 //! The app's per-frame learning time (`src/app/jobs/frame_budget.rs`),
 //! tested natively like the rest of the app's logic.
-#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 use limit_cycle_lab::app::jobs::{
     FAST_BUDGET_MS, FAST_MAX_BUDGET_MS, FRAME_BUDGET_MS, FrameBudget,

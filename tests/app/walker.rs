@@ -1,7 +1,6 @@
 //! The walker's history, the cached period-one cycle and the attractor,
 //! natively: every jump the plots draw is the core's heel strike, the cycle
 //! is the core's fixed point, and the attractor shows Garcia's period doubling.
-#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 use std::time::Instant;
 
