@@ -25,7 +25,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     let model = Swm::new(target)?;
     let options = StepOptions::default();
-    let walked = walk(&model, &fit.policy, State::THESIS_X0, 20, 0.0, &options)?;
+    let walked = walk(
+        &model,
+        &fit.policy,
+        WalkSpec::new(State::THESIS_X0, 20),
+        &options,
+    )?;
     println!("step  time (s)   θ next (rad)  θ̇ next (rad/s)  work (J)    E max (J)");
     for (i, s) in walked.steps.iter().enumerate() {
         println!(
@@ -48,7 +53,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     // Without a slope nothing replaces the impact losses: the passive
     // walker slows down step by step (no limit cycle).
-    let passive = walk(&model, &Passive, State::THESIS_X0, 20, 0.0, &options)?;
+    let passive = walk(
+        &model,
+        &Passive,
+        WalkSpec::new(State::THESIS_X0, 20),
+        &options,
+    )?;
     let rate = |w: &Walk| w.final_state().map_or(f64::NAN, |s| s.theta_dot);
     println!(
         "θ̇ at the start of step 21: {:.4} rad/s with the policy, {:.4} rad/s passive ({}), x0 has {:.4}",

@@ -14,7 +14,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // The app's variances (σ² from 1e-8 to 1e-13), 5 iterations of 100 episodes.
     let settings = PowerSettings {
         iterations: 5,
-        ..PowerSettings::app_default()
+        ..PowerSettings::teaching()
     };
     let seed = 1;
     let mut power = Power::new(Swm::new(target)?, initial, settings, seed)?;

@@ -17,7 +17,7 @@
 //! // its start state x0, at the thesis' tolerances (Section 5.1).
 //! let model = Swm::reference();
 //! let options = StepOptions::default();
-//! let w = walk(&model, &Passive, State::THESIS_X0, 10, 0.0, &options)?;
+//! let w = walk(&model, &Passive, WalkSpec::new(State::THESIS_X0, 10), &options)?;
 //! assert!(w.walked() && w.steps.len() == 10);
 //!
 //! // It walks into the period-one gait, a stable limit cycle: all |λ| < 1.

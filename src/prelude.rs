@@ -8,6 +8,8 @@ pub use crate::gait::{FixedPoint, find_fixed_point, passive_gait, robustness};
 pub use crate::integrate::Tolerances;
 pub use crate::learn::{IterReport, Power, PowerSettings};
 pub use crate::model::{Case, State, Swm, SwmParams};
-pub use crate::sim::{Controller, Passive, StepOptions, StepOutcome, Walk, step, walk};
+pub use crate::sim::{
+    Controller, Passive, Push, StepOptions, StepOutcome, Walk, WalkSpec, step, walk,
+};
 pub use crate::synthesis::policy_file::PolicyFile;
 pub use crate::synthesis::{FitReport, FitSettings, TrainingData, fit_policy};

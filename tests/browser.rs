@@ -172,7 +172,7 @@ fn the_worker_exports_run_a_split_batch_like_one_power() {
         iterations: 2,
         variance_start: 1e-8,
         variance_end: 1e-10,
-        ..PowerSettings::default()
+        ..PowerSettings::paper()
     };
     let mut reference = Power::new(model, policy.clone(), settings, 21).expect("power");
     while reference.next_iter().is_some() {}

@@ -8,6 +8,7 @@ use limit_cycle_lab::control::centers::{BasisSettings, select_centers};
 use limit_cycle_lab::control::rbf::RbfBasis;
 use limit_cycle_lab::control::{Policy, PolicyForm};
 use limit_cycle_lab::model::{Case, State, Swm};
+use limit_cycle_lab::sim::WalkSpec;
 use limit_cycle_lab::sim::{Controller, StepOptions, walk};
 use limit_cycle_lab::synthesis::design::design_rows;
 use limit_cycle_lab::synthesis::least_squares::{self, Row};
@@ -163,18 +164,14 @@ fn reference_fit_needs_no_torque_and_keeps_the_passive_cycle() {
         let controlled = walk(
             &model,
             &r.policy,
-            State::THESIS_X0,
-            20,
-            0.0,
+            WalkSpec::new(State::THESIS_X0, 20),
             &StepOptions::default(),
         )
         .expect("valid");
         let passive = walk(
             &model,
             &limit_cycle_lab::sim::Passive,
-            State::THESIS_X0,
-            20,
-            0.0,
+            WalkSpec::new(State::THESIS_X0, 20),
             &StepOptions::default(),
         )
         .expect("valid");
@@ -197,9 +194,7 @@ fn slope_modified_fits_walk_on_flat_ground() {
         let w = walk(
             &model,
             &r.policy,
-            State::THESIS_X0,
-            10,
-            0.0,
+            WalkSpec::new(State::THESIS_X0, 10),
             &StepOptions::default(),
         )
         .expect("valid");
@@ -216,9 +211,7 @@ fn slope_modified_fits_walk_on_flat_ground() {
         let passive = walk(
             &model,
             &limit_cycle_lab::sim::Passive,
-            State::THESIS_X0,
-            10,
-            0.0,
+            WalkSpec::new(State::THESIS_X0, 10),
             &StepOptions::default(),
         )
         .expect("valid");

@@ -71,9 +71,7 @@ fn the_old_x0_fields_keep_their_meaning() {
     let w = limit_cycle_lab::sim::walk(
         &model,
         &policy,
-        State::THESIS_X0,
-        10,
-        0.0,
+        limit_cycle_lab::sim::WalkSpec::new(State::THESIS_X0, 10),
         &StepOptions::default(),
     )
     .expect("valid");

@@ -29,7 +29,7 @@ fn sample() -> CurveFile {
         "slope-modified",
         PolicyForm::Pf,
         Case::SlopeModified.params().expect("case"),
-        PowerSettings::app_default(),
+        PowerSettings::teaching(),
         trials,
         prov,
     )

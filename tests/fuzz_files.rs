@@ -57,7 +57,7 @@ fn valid_curve() -> Value {
         "slope-modified",
         PolicyForm::Pf,
         Case::SlopeModified.params().expect("case"),
-        PowerSettings::app_default(),
+        PowerSettings::teaching(),
         vec![trial(1, vec![0.5, 0.6, 0.7]), trial(2, vec![0.4, 0.5, 0.8])],
         Map::new(),
     );
@@ -233,7 +233,7 @@ fn large_input(kind: u8, size: usize, seed: u64) -> String {
                 "custom",
                 PolicyForm::Unconstrained,
                 Case::SlopeModified.params().expect("case"),
-                PowerSettings::default(),
+                PowerSettings::paper(),
                 vec![trial],
                 Map::new(),
             )

@@ -19,6 +19,7 @@ mod common;
 use common::{Fnv1a64, walk_hash};
 use limit_cycle_lab::integrate::Tolerances;
 use limit_cycle_lab::model::{State, Swm};
+use limit_cycle_lab::sim::WalkSpec;
 use limit_cycle_lab::sim::{Passive, StepOptions, Walk, walk};
 
 /// 20 passive strides from THESIS_X0, thesis tolerances, `sample_dt` = 0.01 s:
@@ -38,9 +39,7 @@ fn thesis_sampled_walk() -> Walk {
     walk(
         &Swm::reference(),
         &Passive,
-        State::THESIS_X0,
-        STRIDES,
-        0.0,
+        WalkSpec::new(State::THESIS_X0, STRIDES),
         &options,
     )
     .expect("valid input")
@@ -51,9 +50,7 @@ fn tight_walk() -> Walk {
     walk(
         &Swm::reference(),
         &Passive,
-        State::THESIS_X0,
-        STRIDES,
-        0.0,
+        WalkSpec::new(State::THESIS_X0, STRIDES),
         &options,
     )
     .expect("valid input")

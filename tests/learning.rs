@@ -39,7 +39,7 @@ fn variance_schedule_endpoints() {
         iterations: 20,
         variance_start: 1e-6,
         variance_end: 1e-11,
-        ..PowerSettings::default()
+        ..PowerSettings::paper()
     };
     assert_eq!(s.variance(0), 1e-6);
     assert_eq!(s.variance(20), 1e-11);
@@ -114,7 +114,7 @@ fn same_seed_same_curve_different_seed_different_curve() {
         iterations: 3,
         variance_start: 1e-8,
         variance_end: 1e-13,
-        ..PowerSettings::default()
+        ..PowerSettings::paper()
     };
     let run = |seed| {
         let mut p = learner(seed, s);
@@ -138,7 +138,7 @@ fn advancing_in_slices_equals_whole_iterations() {
         iterations: 2,
         variance_start: 1e-8,
         variance_end: 1e-13,
-        ..PowerSettings::default()
+        ..PowerSettings::paper()
     };
     let mut whole = learner(3, s);
     while whole.next_iter().is_some() {}
@@ -173,7 +173,7 @@ fn job_steps_stop_at_the_budget_and_equal_whole_iterations() {
         iterations: 2,
         variance_start: 1e-8,
         variance_end: 1e-13,
-        ..PowerSettings::default()
+        ..PowerSettings::paper()
     };
     let mut whole = learner(3, s);
     while whole.next_iter().is_some() {}
@@ -210,7 +210,7 @@ fn learning_improves_the_slope_modified_pf_policy() {
         variance_start: 1e-9,
         variance_end: 1e-14,
         episode: EpisodeSettings::default(),
-        ..PowerSettings::default()
+        ..PowerSettings::paper()
     };
     let seeds = 0..5u64;
     let finals: Vec<(f64, f64)> = seeds

@@ -12,7 +12,7 @@ use limit_cycle_lab::integrate::Tolerances;
 use limit_cycle_lab::learn::{Power, PowerSettings};
 use limit_cycle_lab::model::{Case, State, Swm};
 use limit_cycle_lab::sim::{
-    DisturbanceKind, FallReason, Passive, StepOptions, StepOutcome, step, walk, walk_disturbed,
+    DisturbanceKind, FallReason, Passive, Push, StepOptions, StepOutcome, WalkSpec, step, walk,
 };
 use limit_cycle_lab::synthesis::least_squares::Weighting;
 use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
@@ -55,16 +55,14 @@ fn a_broken_down_step_is_retried_at_the_retry_tolerances_when_asked() {
     };
     assert_eq!((h.next, h.step_time), (r.next, r.step_time));
     assert_eq!(h.stats.rhs_evals, r.stats.rhs_evals + f.stats.rhs_evals);
-    let w = walk(&model, &Passive, State::THESIS_X0, 3, 0.0, &on).expect("valid");
+    let w = walk(&model, &Passive, WalkSpec::new(State::THESIS_X0, 3), &on).expect("valid");
     assert_eq!(w.retries(), 3);
     // Off by default, and a step that does not break down is not retried.
     assert_eq!(StepOptions::default().retry, None);
     let w = walk(
         &model,
         &Passive,
-        State::THESIS_X0,
-        3,
-        0.0,
+        WalkSpec::new(State::THESIS_X0, 3),
         &StepOptions::thesis_with_retry(),
     );
     assert_eq!(w.expect("valid").retries(), 0);
@@ -74,22 +72,29 @@ fn a_broken_down_step_is_retried_at_the_retry_tolerances_when_asked() {
 fn the_swing_leg_disturbance_scales_phi_dot() {
     let model = Swm::reference();
     let options = StepOptions::default();
-    let theta = walk_disturbed(
+    let theta = walk(
         &model,
         &Passive,
-        State::THESIS_X0,
-        10,
-        (DisturbanceKind::ThetaDot, -0.05),
+        WalkSpec::new(State::THESIS_X0, 10).pushed(Push {
+            kind: DisturbanceKind::ThetaDot,
+            fraction: -0.05,
+        }),
         &options,
     );
-    let plain = walk(&model, &Passive, State::THESIS_X0, 10, -0.05, &options);
-    assert_eq!(theta, plain, "θ̇ is today's disturbance");
-    let phi = walk_disturbed(
+    let plain = walk(
         &model,
         &Passive,
-        State::THESIS_X0,
-        1,
-        (DisturbanceKind::PhiDot, 2.0),
+        WalkSpec::new(State::THESIS_X0, 10).pushed(Push::theta_dot(-0.05)),
+        &options,
+    );
+    assert_eq!(theta, plain, "θ̇ is today's disturbance");
+    let phi = walk(
+        &model,
+        &Passive,
+        WalkSpec::new(State::THESIS_X0, 1).pushed(Push {
+            kind: DisturbanceKind::PhiDot,
+            fraction: 2.0,
+        }),
         &options,
     )
     .expect("valid");
@@ -167,7 +172,7 @@ fn the_learned_policy_is_the_best_updated_one_never_the_initial() {
         // The paper's σ²: the first updates make the noise-free return worse.
         variance_start: 1e-6,
         variance_end: 1e-11,
-        ..PowerSettings::default()
+        ..PowerSettings::paper()
     };
     let w0 = initial.weights().to_vec();
     let mut power = Power::new(Swm::new(target).expect("model"), initial, settings, 0).expect("ok");

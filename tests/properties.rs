@@ -4,7 +4,9 @@
 
 use limit_cycle_lab::model::dynamics::stance_terms;
 use limit_cycle_lab::model::{State, Swm, SwmParams, impact};
-use limit_cycle_lab::sim::{FallReason, Passive, StepOptions, StepOutcome, step, walk};
+use limit_cycle_lab::sim::{
+    FallReason, Passive, Push, StepOptions, StepOutcome, WalkSpec, step, walk,
+};
 use proptest::prelude::*;
 
 fn params() -> impl Strategy<Value = SwmParams> {
@@ -61,7 +63,7 @@ proptest! {
     #[test]
     fn walks_never_panic_and_keep_finite_states(p in params(), x in state(), mag in -0.5f64..0.5) {
         let model = Swm::new(p).expect("valid parameters");
-        let w = walk(&model, &Passive, x, 5, mag, &StepOptions::default()).expect("finite input");
+        let w = walk(&model, &Passive, WalkSpec::new(x, 5).pushed(Push::theta_dot(mag)), &StepOptions::default()).expect("finite input");
         for s in &w.steps {
             prop_assert!(s.next.is_finite() && s.energy_max.is_finite());
         }

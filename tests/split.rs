@@ -32,7 +32,7 @@ fn setup() -> (Swm, Policy, PowerSettings) {
         iterations: 3,
         variance_start: 1e-8,
         variance_end: 1e-13,
-        ..PowerSettings::default()
+        ..PowerSettings::paper()
     };
     (Swm::new(target).expect("model"), initial, settings)
 }
@@ -69,7 +69,7 @@ fn setup_pf() -> Setup {
         iterations: 3,
         variance_start: 1e-9,
         variance_end: 1e-10,
-        ..PowerSettings::default()
+        ..PowerSettings::paper()
     };
     (model, initial, settings)
 }

@@ -8,15 +8,14 @@ use limit_cycle_lab::sim::{
     Controller, FallReason, Passive, SimError, StepOptions, StepOutcome, apply_disturbance, step,
     walk,
 };
+use limit_cycle_lab::sim::{Push, WalkSpec};
 
 #[test]
 fn thesis_x0_converges_to_a_limit_cycle() {
     let w = walk(
         &Swm::reference(),
         &Passive,
-        State::THESIS_X0,
-        40,
-        0.0,
+        WalkSpec::new(State::THESIS_X0, 40),
         &StepOptions::default(),
     )
     .expect("valid");
@@ -53,9 +52,7 @@ fn thesis_robustness_is_minus_five_percent() {
     let past = walk(
         &Swm::reference(),
         &Passive,
-        State::THESIS_X0,
-        10,
-        r.negative_boundary - 1e-6,
+        WalkSpec::new(State::THESIS_X0, 10).pushed(Push::theta_dot(r.negative_boundary - 1e-6)),
         &StepOptions::default(),
     )
     .expect("valid");
@@ -218,9 +215,7 @@ fn disturbance_scales_the_stance_velocity() {
     let w = walk(
         &Swm::reference(),
         &Passive,
-        State::THESIS_X0,
-        1,
-        -0.03,
+        WalkSpec::new(State::THESIS_X0, 1).pushed(Push::theta_dot(-0.03)),
         &StepOptions::default(),
     )
     .expect("valid");
@@ -276,9 +271,7 @@ fn an_integrator_fall_reports_the_last_state_reached() {
     let w = walk(
         &m,
         &Passive,
-        State::THESIS_X0,
-        3,
-        1e308,
+        WalkSpec::new(State::THESIS_X0, 3).pushed(Push::theta_dot(1e308)),
         &StepOptions::default(),
     )
     .expect("finite input");

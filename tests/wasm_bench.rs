@@ -12,6 +12,7 @@
 
 mod common;
 
+use limit_cycle_lab::sim::WalkSpec;
 use std::hint::black_box;
 
 use limit_cycle_lab::model::{State, Swm};
@@ -120,9 +121,7 @@ fn bench_passive_stride() {
     let settle = walk(
         &model,
         &Passive,
-        State::THESIS_X0,
-        CONVERGE_STRIDES,
-        0.0,
+        WalkSpec::new(State::THESIS_X0, CONVERGE_STRIDES),
         &options,
     )
     .expect("valid input");
@@ -183,7 +182,7 @@ fn bench_power_iteration() {
             .policy;
         let settings = PowerSettings {
             iterations: 7,
-            ..PowerSettings::default()
+            ..PowerSettings::paper()
         };
         let mut ms = Vec::new();
         for _ in 0..5 {

@@ -4,6 +4,7 @@
 //! figures from x0: whether the walker completes the steps, the energy bound
 //! and work of step 1, and the max velocity disturbance. Plus the PF budget.
 
+use crate::sim::WalkSpec;
 use serde::Serialize;
 
 use crate::benchmark::limit_cycle::{LimitCycle, limit_cycle};
@@ -63,7 +64,7 @@ pub fn criteria_of<C: Controller + ?Sized>(
     options: &StepOptions,
 ) -> Criteria {
     let start = State::THESIS_X0;
-    let w = walk(model, controller, start, steps, 0.0, options).ok();
+    let w = walk(model, controller, WalkSpec::new(start, steps), options).ok();
     let walks = w.as_ref().is_some_and(|w| w.walked());
     let first = w.as_ref().and_then(|w| w.steps.first()).filter(|_| walks);
     let robust = walks

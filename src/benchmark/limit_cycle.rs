@@ -5,6 +5,7 @@
 //! within 100 steps. The energy bound and the work come from one step on that
 //! cycle, as the thesis' Figs. 6, 8, 11 and 15 show one limit-cycle step.
 
+use crate::sim::WalkSpec;
 use serde::{Serialize, Serializer};
 
 use crate::benchmark::retraction::Retraction;
@@ -141,7 +142,12 @@ pub fn limit_cycle_from_x0<C: Controller + ?Sized>(
     steps: usize,
     options: &StepOptions,
 ) -> Result<Option<LimitCycle>, SimError> {
-    let w = walk(model, controller, State::THESIS_X0, steps, 0.0, options)?;
+    let w = walk(
+        model,
+        controller,
+        WalkSpec::new(State::THESIS_X0, steps),
+        options,
+    )?;
     match w.final_state().filter(|_| w.walked()) {
         Some(x) => limit_cycle(model, controller, x, options),
         None => Ok(None),

@@ -37,7 +37,7 @@ impl VirtualGravity {
     /// // Flat ground, walking as if on the reference slope 0.004 rad.
     /// let flat = Swm::new(Case::SlopeModified.params().ok_or("a thesis case")?)?;
     /// let vg = VirtualGravity::new(&flat, 0.004)?;
-    /// let w = walk(&flat, &vg, State::THESIS_X0, 10, 0.0, &StepOptions::default())?;
+    /// let w = walk(&flat, &vg, WalkSpec::new(State::THESIS_X0, 10), &StepOptions::default())?;
     /// assert!(w.walked());
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```

@@ -9,6 +9,7 @@ use crate::gait::fixed_point::FixedPoint;
 use crate::gait::search::find_fixed_point;
 use crate::math;
 use crate::model::{State, Swm, SwmParams};
+use crate::sim::WalkSpec;
 use crate::sim::{Passive, StepOptions, walk};
 
 /// Slope where continuation starts, rad.
@@ -48,9 +49,7 @@ impl GaitTracker {
         let settle = walk(
             &model,
             &Passive,
-            State::THESIS_X0,
-            SETTLE_STEPS,
-            0.0,
+            WalkSpec::new(State::THESIS_X0, SETTLE_STEPS),
             &options,
         )?;
         if let Some(f) = settle.fall {

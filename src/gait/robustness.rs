@@ -3,10 +3,11 @@
 //! contiguous from 0, with which the walker still completes the steps, and each
 //! boundary refined by bisection.
 
+use crate::sim::{Push, WalkSpec};
 use serde::Serialize;
 
 use crate::model::{State, Swm};
-use crate::sim::{Controller, DisturbanceKind, SimError, StepOptions, walk_disturbed};
+use crate::sim::{Controller, DisturbanceKind, SimError, StepOptions, walk};
 
 /// Grid spacing of the disturbance scan.
 pub const GRID: f64 = 0.01;
@@ -64,11 +65,19 @@ pub fn robustness_of<C: Controller + ?Sized>(
 ) -> Result<Robustness, RobustnessError> {
     let retries = std::cell::Cell::new(0);
     let walks = |mag: f64| -> Result<bool, RobustnessError> {
-        let w = walk_disturbed(model, controller, start, n_steps, (kind, mag), options)?;
+        let w = walk(
+            model,
+            controller,
+            WalkSpec::new(start, n_steps).pushed(Push {
+                kind,
+                fraction: mag,
+            }),
+            options,
+        )?;
         retries.set(retries.get() + w.retries());
         Ok(w.walked())
     };
-    let undisturbed = walk_disturbed(model, controller, start, n_steps, (kind, 0.0), options)?;
+    let undisturbed = walk(model, controller, WalkSpec::new(start, n_steps), options)?;
     retries.set(undisturbed.retries());
     if let Some(f) = undisturbed.fall {
         return Err(RobustnessError::FallsUndisturbed(f.reason.as_str()));

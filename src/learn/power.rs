@@ -49,7 +49,7 @@ pub struct IterReport {
 /// let basis = RbfBasis::new(centers, 1.0 / 0.1745)?;
 /// let zero = Policy::new(PolicyForm::Pf, basis, vec![0.0; 5])?;
 /// let flat = Swm::new(Case::SlopeModified.params().ok_or("a thesis case")?)?;
-/// let settings = PowerSettings { batch: 6, elite: 2, iterations: 2, ..PowerSettings::app_default() };
+/// let settings = PowerSettings { batch: 6, elite: 2, iterations: 2, ..PowerSettings::teaching() };
 /// let mut power = Power::new(flat, zero, settings, 7)?;
 /// while power.next_iter().is_some() {}
 /// assert_eq!(power.returns().len(), 3); // J0, J1, J2

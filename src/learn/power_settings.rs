@@ -63,9 +63,15 @@ pub struct PowerSettings {
     pub episode: EpisodeSettings,
 }
 
-impl Default for PowerSettings {
-    /// The paper's slope-modified settings: 100 × 10 elite, 1e-6 → 1e-11, H = 10.
-    fn default() -> Self {
+/// No `Default`: a run's settings are chosen for a purpose, so each purpose
+/// has its named constructor ([`PowerSettings::paper`], [`PowerSettings::teaching`]).
+impl PowerSettings {
+    /// The paper's slope-modified settings (thesis Section 6, listing D-3):
+    /// 100 perturbed episodes, the 10 best kept, 30 iterations, σ² from 1e-6
+    /// to 1e-11, episodes of H = 10 steps. What `lcl reproduce` uses, to
+    /// reproduce Table 1 (the sweep found this σ² makes the fitted
+    /// slope-modified policies worse, RESULTS.md).
+    pub fn paper() -> Self {
         Self {
             batch: 100,
             elite: 10,
@@ -75,17 +81,15 @@ impl Default for PowerSettings {
             episode: EpisodeSettings::default(),
         }
     }
-}
 
-impl PowerSettings {
-    /// The app's defaults, chosen from `lcl sweep` (assets/sweep.json, RESULTS.md):
-    /// σ² from 1e-8 to 1e-13 improves the fitted policy in all four
-    /// case/form rows, whereas the paper's 1e-6 makes both slope-modified rows worse.
-    pub fn app_default() -> Self {
+    /// The page's and the examples' settings, chosen from `lcl sweep`
+    /// (assets/sweep.json, RESULTS.md): the paper's but σ² from 1e-8 to
+    /// 1e-13, which improves the fitted policy in all four case/form rows.
+    pub fn teaching() -> Self {
         Self {
             variance_start: 1e-8,
             variance_end: 1e-13,
-            ..Self::default()
+            ..Self::paper()
         }
     }
 

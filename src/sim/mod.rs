@@ -15,6 +15,6 @@ pub use options::StepOptions;
 pub use outcome::{Fall, FallReason, HeelStrike, Sample, SimError, StepOutcome};
 pub use step::step;
 pub use walk::{
-    DisturbanceKind, UnknownDisturbance, Walk, apply_disturbance, apply_disturbance_to, walk,
-    walk_disturbed,
+    DisturbanceKind, Push, UnknownDisturbance, Walk, WalkSpec, apply_disturbance,
+    apply_disturbance_to, walk,
 };

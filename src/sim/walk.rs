@@ -88,7 +88,70 @@ pub fn apply_disturbance_to(state: State, kind: DisturbanceKind, mag: f64) -> St
     }
 }
 
-/// Walks up to `n_steps` steps from `start`, disturbing step 1 by `disturbance`.
+/// The velocity disturbance of the listing (`integration_sequence_fun`) at
+/// the start of step 1: θ̇ or φ̇ (by `kind`) ← itself × (1 − `fraction`).
+/// `fraction` is dimensionless; negative is faster (docs/conventions.md).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Push {
+    /// Which velocity.
+    pub kind: DisturbanceKind,
+    /// The fraction taken off it (negative: added).
+    pub fraction: f64,
+}
+
+impl Push {
+    /// No push.
+    pub const NONE: Self = Self {
+        kind: DisturbanceKind::ThetaDot,
+        fraction: 0.0,
+    };
+
+    /// θ̇ ← θ̇ (1 − `fraction`), the thesis' robustness test (Section 5.3).
+    pub fn theta_dot(fraction: f64) -> Self {
+        Self {
+            kind: DisturbanceKind::ThetaDot,
+            fraction,
+        }
+    }
+
+    /// φ̇ ← φ̇ (1 − `fraction`), the listing's `disturbance.which = 4`.
+    pub fn phi_dot(fraction: f64) -> Self {
+        Self {
+            kind: DisturbanceKind::PhiDot,
+            fraction,
+        }
+    }
+}
+
+/// What a walk does: where it starts, how many steps it takes at most, and
+/// the push at step 1 ([`Push::NONE`] unless [`WalkSpec::pushed`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WalkSpec {
+    /// The state at the start of step 1 (before the push).
+    pub start: State,
+    /// Most steps.
+    pub steps: usize,
+    /// The push at step 1.
+    pub push: Push,
+}
+
+impl WalkSpec {
+    /// `steps` steps from `start`, unpushed.
+    pub fn new(start: State, steps: usize) -> Self {
+        Self {
+            start,
+            steps,
+            push: Push::NONE,
+        }
+    }
+
+    /// The same walk, pushed at step 1.
+    pub fn pushed(self, push: Push) -> Self {
+        Self { push, ..self }
+    }
+}
+
+/// Walks as `spec` says: up to its steps from its start, pushed at step 1.
 ///
 /// ```
 /// use limit_cycle_lab::prelude::*;
@@ -97,47 +160,27 @@ pub fn apply_disturbance_to(state: State, kind: DisturbanceKind, mag: f64) -> St
 /// let options = StepOptions::default();
 /// // Pushed 5 % faster at step 1 (θ̇ ← 1.05 θ̇), the passive walker
 /// // recovers (the thesis' robustness of x0 is −0.05):
-/// let w = walk(&model, &Passive, State::THESIS_X0, 10, -0.05, &options)?;
-/// assert!(w.walked());
+/// let pushed = WalkSpec::new(State::THESIS_X0, 10).pushed(Push::theta_dot(-0.05));
+/// assert!(walk(&model, &Passive, pushed, &options)?.walked());
 /// // Slowed by half, it does not reach the next heel strike.
-/// let w = walk(&model, &Passive, State::THESIS_X0, 10, 0.5, &options)?;
+/// let slowed = WalkSpec::new(State::THESIS_X0, 10).pushed(Push::theta_dot(0.5));
+/// let w = walk(&model, &Passive, slowed, &options)?;
 /// assert!(!w.walked() && w.steps.is_empty());
 /// # Ok::<(), limit_cycle_lab::sim::SimError>(())
 /// ```
 pub fn walk<C: Controller + ?Sized>(
     model: &Swm,
     controller: &C,
-    start: State,
-    n_steps: usize,
-    disturbance: f64,
+    spec: WalkSpec,
     options: &StepOptions,
 ) -> Result<Walk, SimError> {
-    let kind = DisturbanceKind::ThetaDot;
-    walk_disturbed(
-        model,
-        controller,
-        start,
-        n_steps,
-        (kind, disturbance),
-        options,
-    )
-}
-
-/// [`walk`] with the disturbance `(kind, mag)` of θ̇ or φ̇ at step 1.
-pub fn walk_disturbed<C: Controller + ?Sized>(
-    model: &Swm,
-    controller: &C,
-    start: State,
-    n_steps: usize,
-    (kind, disturbance): (DisturbanceKind, f64),
-    options: &StepOptions,
-) -> Result<Walk, SimError> {
-    if !disturbance.is_finite() {
+    let Push { kind, fraction } = spec.push;
+    if !fraction.is_finite() {
         return Err(SimError::InvalidOptions("the disturbance must be finite"));
     }
-    let mut state = apply_disturbance_to(start, kind, disturbance);
-    let mut steps = Vec::with_capacity(n_steps);
-    for _ in 0..n_steps {
+    let mut state = apply_disturbance_to(spec.start, kind, fraction);
+    let mut steps = Vec::with_capacity(spec.steps.min(MAX_RESERVED_STEPS));
+    for _ in 0..spec.steps {
         match step(model, controller, state, options)? {
             StepOutcome::HeelStrike(hs) => {
                 state = hs.next;
@@ -153,3 +196,6 @@ pub fn walk_disturbed<C: Controller + ?Sized>(
     }
     Ok(Walk { steps, fall: None })
 }
+
+/// Steps reserved up front (a walk of more steps grows as it goes).
+const MAX_RESERVED_STEPS: usize = 4096;

@@ -22,7 +22,7 @@ use crate::synthesis::training_data::TrainingData;
 /// let fit = fit_policy(&data, &flat, PolicyForm::Pf, &FitSettings::default())?;
 /// assert_eq!(fit.policy.weights().len(), 50);
 /// // On flat ground, where the passive walker runs down, it walks on.
-/// let w = walk(&Swm::new(flat)?, &fit.policy, State::THESIS_X0, 10, 0.0, &StepOptions::default())?;
+/// let w = walk(&Swm::new(flat)?, &fit.policy, WalkSpec::new(State::THESIS_X0, 10), &StepOptions::default())?;
 /// assert!(w.walked(), "{:?}", w.fall.map(|f| f.reason));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```

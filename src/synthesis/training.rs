@@ -8,6 +8,7 @@
 //! slices and show progress.
 
 use crate::job::{Budget, Job, Progress, step_units};
+use crate::sim::WalkSpec;
 use serde::Serialize;
 
 use crate::model::{State, Swm, dynamics};
@@ -154,9 +155,7 @@ impl BasinScan {
             let outcome = match walk(
                 &self.reference,
                 &Passive,
-                start,
-                self.grid.steps,
-                0.0,
+                WalkSpec::new(start, self.grid.steps),
                 &self.options,
             ) {
                 Ok(w) if w.walked() => {

@@ -2,6 +2,7 @@
 //! natively: every jump the plots draw is the core's heel strike, the cycle
 //! is the core's fixed point, and the attractor shows Garcia's period doubling.
 
+use limit_cycle_lab::sim::WalkSpec;
 use std::time::Instant;
 
 use limit_cycle_lab::app::jobs::{
@@ -60,9 +61,7 @@ fn history_and_jumps_are_the_cores_heel_strikes() {
     let core = walk(
         &model(0.004),
         &Passive,
-        State::THESIS_X0,
-        13,
-        0.0,
+        WalkSpec::new(State::THESIS_X0, 13),
         &sampled(),
     )
     .expect("walk");

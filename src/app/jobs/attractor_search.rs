@@ -43,7 +43,12 @@ impl SettleWalk {
         model: &Swm,
         controller: &C,
     ) -> Option<Result<Attractor, String>> {
-        let w = match sim::walk(model, controller, self.from, 1, 0.0, &self.options) {
+        let w = match sim::walk(
+            model,
+            controller,
+            sim::WalkSpec::new(self.from, 1),
+            &self.options,
+        ) {
             Ok(w) => w,
             Err(e) => return Some(Err(e.to_string())),
         };

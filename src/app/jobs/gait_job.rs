@@ -5,6 +5,7 @@
 use crate::gait::{FixedPoint, GaitTracker, robustness};
 use crate::job::{Budget, Job, Progress, step_units};
 use crate::model::{State, Swm, SwmParams};
+use crate::sim::WalkSpec;
 use crate::sim::{Passive, StepOptions, walk};
 
 /// Slopes of the bifurcation diagram, rad.
@@ -96,7 +97,7 @@ impl Bifurcation {
             };
             let steps = BIFURCATION_TRANSIENT + BIFURCATION_RECORDED;
             let options = StepOptions::default();
-            if let Ok(w) = walk(&model, &Passive, start, steps, 0.0, &options) {
+            if let Ok(w) = walk(&model, &Passive, WalkSpec::new(start, steps), &options) {
                 let tail = w.steps.len().saturating_sub(BIFURCATION_RECORDED);
                 (self.points).extend(w.steps[tail..].iter().map(|s| [slope, s.next.theta]));
             }

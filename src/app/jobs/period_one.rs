@@ -91,7 +91,7 @@ impl PeriodOneSearch {
             Phase::Passive => None,
             Phase::Settle { walked, last } => {
                 let from = last.unwrap_or(State::THESIS_X0);
-                let w = match sim::walk(&self.model, policy, from, 1, 0.0, &thesis) {
+                let w = match sim::walk(&self.model, policy, sim::WalkSpec::new(from, 1), &thesis) {
                     Ok(w) => w,
                     Err(e) => return Some(Err(e.to_string())),
                 };

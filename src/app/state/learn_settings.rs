@@ -24,7 +24,7 @@ pub struct LearnSettings {
 impl Default for LearnSettings {
     fn default() -> Self {
         let mut s = Self {
-            power: PowerSettings::app_default(),
+            power: PowerSettings::teaching(),
             seed: DEFAULT_SEED,
             trials: 1,
             fast: false,

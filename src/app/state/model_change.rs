@@ -4,6 +4,7 @@
 
 use crate::control::Policy;
 use crate::model::{State, Swm};
+use crate::sim::WalkSpec;
 use crate::sim::{StepOptions, walk};
 
 /// Steps the policy must walk from x0 to count as walking (Table 1's test).
@@ -50,9 +51,7 @@ pub fn check_policy(model: &Swm, policy: &Policy) -> Verdict {
     match walk(
         model,
         policy,
-        State::THESIS_X0,
-        CHECK_STEPS,
-        0.0,
+        WalkSpec::new(State::THESIS_X0, CHECK_STEPS),
         &StepOptions::default(),
     ) {
         Ok(w) if w.walked() => Verdict::Walks,

@@ -108,7 +108,7 @@ fn rescue(
         iterations: a.iterations,
         variance_start: vs,
         variance_end: ve,
-        ..PowerSettings::default()
+        ..PowerSettings::paper()
     };
     let trials = run_trials(
         model,

@@ -111,7 +111,7 @@ pub fn finish(all: &Units, json: bool, path: Option<&std::path::Path>, out: &mut
         .enumerate()
         .map(|(p, pt)| pt.summary(&all.slice(p * trials..(p + 1) * trials)))
         .collect();
-    let base = PowerSettings::default();
+    let base = PowerSettings::paper();
     let value = json!({
         "trials": all.config["trials"], "iterations": all.config["iterations"], "seed": 0,
         "batch": base.batch, "elite": base.elite, "horizon": base.episode.horizon,

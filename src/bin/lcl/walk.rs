@@ -1,7 +1,8 @@
 //! `lcl walk`: N steps from a start state, optionally disturbed at step 1.
 
 use clap::Args;
-use limit_cycle_lab::sim::{Walk, walk_disturbed};
+use limit_cycle_lab::sim::{Push, WalkSpec};
+use limit_cycle_lab::sim::{Walk, walk};
 use serde_json::json;
 
 use crate::args::{WalkerArgs, fmt_state, parse_finite};
@@ -26,12 +27,13 @@ pub struct WalkArgs {
 pub fn run(a: &WalkArgs, out: &mut Out) -> CliResult {
     let (model, walker) = a.walker.walker()?;
     let start = a.walker.start();
-    let w = walk_disturbed(
+    let w = walk(
         &model,
         walker.controller(),
-        start,
-        a.steps,
-        (a.walker.disturb, a.disturbance),
+        WalkSpec::new(start, a.steps).pushed(Push {
+            kind: a.walker.disturb,
+            fraction: a.disturbance,
+        }),
         &a.walker.model.options(),
     )
     .map_err(|e| e.to_string())?;

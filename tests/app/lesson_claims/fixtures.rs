@@ -35,9 +35,7 @@ pub fn walk_x0(slope: f64, steps: usize) -> Res<Walk> {
     walk(
         &model(slope),
         &Passive,
-        State::THESIS_X0,
-        steps,
-        0.0,
+        WalkSpec::new(State::THESIS_X0, steps),
         &thesis(),
     )
     .map_err(|e| e.to_string())
@@ -69,7 +67,13 @@ pub fn walk_near_cycle(slope: f64, strides: usize) -> Res<Walk> {
         theta_dot: fp.state.theta_dot * (1.0 - 1e-3),
         ..fp.state
     };
-    walk(&model(slope), &Passive, start, strides, 0.0, &thesis()).map_err(|e| e.to_string())
+    walk(
+        &model(slope),
+        &Passive,
+        WalkSpec::new(start, strides),
+        &thesis(),
+    )
+    .map_err(|e| e.to_string())
 }
 
 /// The heel strikes from x0 at `slope`: x0, then each step's next start.
@@ -112,9 +116,7 @@ pub fn pf_walk(steps: usize) -> Res<Walk> {
     let w = walk(
         &case_model(Case::SlopeModified),
         &policy,
-        State::THESIS_X0,
-        steps,
-        0.0,
+        WalkSpec::new(State::THESIS_X0, steps),
         &thesis(),
     )
     .map_err(|e| e.to_string())?;

@@ -23,8 +23,13 @@ pub fn measure(q: &Quantity) -> Res<f64> {
         }
         Quantity::CycleStartEnergyChange(slope) => {
             let fp = cycle(slope, false)?;
-            let w = walk(&model(slope), &Passive, fp.state, 6, 0.0, &thesis())
-                .map_err(|e| e.to_string())?;
+            let w = walk(
+                &model(slope),
+                &Passive,
+                WalkSpec::new(fp.state, 6),
+                &thesis(),
+            )
+            .map_err(|e| e.to_string())?;
             let e: Vec<f64> = w.steps.iter().map(|s| s.energy_start).collect();
             Ok(e.windows(2)
                 .map(|p| (p[1] - p[0]).abs())
@@ -127,8 +132,13 @@ fn yellow_converged(steps: usize) -> Res<f64> {
         .filter(|p| p.outcome == BasinOutcome::Walked)
     {
         let start = State::on_section(p.theta, p.theta_dot, 0.0);
-        let w = walk(&model(0.004), &Passive, start, steps, 0.0, &thesis())
-            .map_err(|e| e.to_string())?;
+        let w = walk(
+            &model(0.004),
+            &Passive,
+            WalkSpec::new(start, steps),
+            &thesis(),
+        )
+        .map_err(|e| e.to_string())?;
         if let (true, Some(x)) = (w.walked(), w.final_state())
             && (x.theta - fp.state.theta).abs() <= tol[0]
             && (x.theta_dot - fp.state.theta_dot).abs() <= tol[1]
@@ -199,7 +209,7 @@ fn measure_control(q: &Quantity) -> Res<f64> {
         Quantity::FormsEnergyMaxDifference => {
             let emax = |form| -> Res<f64> {
                 let p = fit(Case::SlopeModified, form).policy;
-                let w = walk(&flat, &p, State::THESIS_X0, 1, 0.0, &thesis())
+                let w = walk(&flat, &p, WalkSpec::new(State::THESIS_X0, 1), &thesis())
                     .map_err(|e| e.to_string())?;
                 w.steps
                     .first()

@@ -159,9 +159,7 @@ pub fn check(p: &Property) -> Res<()> {
             let w = walk(
                 &model(0.004),
                 &Passive,
-                State::THESIS_X0,
-                10,
-                size,
+                WalkSpec::new(State::THESIS_X0, 10).pushed(Push::theta_dot(size)),
                 &thesis(),
             )
             .map_err(|e| e.to_string())?;
@@ -171,8 +169,13 @@ pub fn check(p: &Property) -> Res<()> {
         }
         Property::RecoversFromPush { size, from, to } => {
             let fp = cycle(0.004, false)?;
-            let w = walk(&model(0.004), &Passive, fp.state, to, size, &thesis())
-                .map_err(|e| e.to_string())?;
+            let w = walk(
+                &model(0.004),
+                &Passive,
+                WalkSpec::new(fp.state, to).pushed(Push::theta_dot(size)),
+                &thesis(),
+            )
+            .map_err(|e| e.to_string())?;
             ensure(w.walked(), || "falls".to_owned())?;
             let tol = progress::ON_CYCLE;
             let off = (from..=to).find(|k| {
@@ -299,7 +302,7 @@ fn check_more(p: &Property) -> Res<()> {
             variance_end,
         } => {
             let s = LearnSettings::default().power;
-            let ok = s == PowerSettings::app_default()
+            let ok = s == PowerSettings::teaching()
                 && s.batch == batch
                 && s.elite == elite
                 && s.episode.horizon == horizon
@@ -378,9 +381,7 @@ fn pf_step_bound(n: usize) -> Res<()> {
     let w = walk(
         &case_model(Case::SlopeModified),
         &p,
-        State::THESIS_X0,
-        n,
-        0.0,
+        WalkSpec::new(State::THESIS_X0, n),
         &sampled,
     )
     .map_err(|e| e.to_string())?;

@@ -110,7 +110,7 @@ fn time_power(flat: Swm, target: SwmParams) -> Result<f64, String> {
     .map_err(|e| e.to_string())?;
     let settings = PowerSettings {
         iterations: POWER_ITERATIONS,
-        ..PowerSettings::default()
+        ..PowerSettings::paper()
     };
     // The same seeded run, repeated: the median over all its iterations is
     // steadier than over one run's on a busy machine.

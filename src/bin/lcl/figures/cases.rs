@@ -125,7 +125,7 @@ pub fn policies(w: &mut Writer, s: &Settings) -> Result<(), String> {
                 iterations: s.iterations,
                 variance_start: vs,
                 variance_end: ve,
-                ..PowerSettings::default()
+                ..PowerSettings::paper()
             };
             let trials = run_trials(
                 &model,
@@ -254,7 +254,7 @@ pub fn sweep(w: &mut Writer, s: &Settings) -> Result<(), String> {
                     iterations: s.iterations,
                     variance_start: vs,
                     variance_end: vs / 1e5,
-                    ..PowerSettings::default()
+                    ..PowerSettings::paper()
                 };
                 let trials = run_trials(
                     &model,

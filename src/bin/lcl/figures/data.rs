@@ -6,6 +6,7 @@ use limit_cycle_lab::benchmark::limit_cycle_from_x0;
 use limit_cycle_lab::control::centers::{BasisSettings, GRID_PHI, GRID_THETA, select_centers};
 use limit_cycle_lab::gait::passive_gait;
 use limit_cycle_lab::model::{State, Swm, SwmParams};
+use limit_cycle_lab::sim::WalkSpec;
 use limit_cycle_lab::sim::{Controller, Passive, Sample, StepOptions, StepOutcome, step, walk};
 use limit_cycle_lab::synthesis::TrainingData;
 use limit_cycle_lab::synthesis::training::BasinOutcome;
@@ -138,7 +139,8 @@ pub fn walk_steps<C: Controller + ?Sized>(
     steps: usize,
 ) -> Result<Vec<Vec<Sample>>, String> {
     let options = sampled(&StepOptions::default());
-    let w = walk(model, controller, start, steps, 0.0, &options).map_err(|e| e.to_string())?;
+    let w = walk(model, controller, WalkSpec::new(start, steps), &options)
+        .map_err(|e| e.to_string())?;
     let mut t0 = 0.0;
     let mut all = Vec::new();
     for s in &w.steps {
@@ -255,7 +257,7 @@ pub fn bifurcation(slopes: &[f64], steps: usize, keep: usize) -> Result<Vec<Seri
             ..SwmParams::default()
         })
         .map_err(|e| e.to_string())?;
-        let Ok(w) = walk(&model, &Passive, x, steps, 0.0, &options) else {
+        let Ok(w) = walk(&model, &Passive, WalkSpec::new(x, steps), &options) else {
             break;
         };
         if !w.walked() {

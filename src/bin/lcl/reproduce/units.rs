@@ -137,7 +137,7 @@ fn run_unit(setup: &Setup, fits: &Fits, unit: Unit, bar: &ProgressBar) -> Result
                 iterations: setup.iterations,
                 variance_start: vs,
                 variance_end: ve,
-                ..PowerSettings::default()
+                ..PowerSettings::paper()
             };
             let trial = run_trial(model, initial, &settings, t as u64, bar)?;
             let (policy, ret, iteration) = setup.select.pick(&trial);

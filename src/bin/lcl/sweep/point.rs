@@ -65,7 +65,7 @@ impl Point {
                 reward: RewardWeights::of(self.reward),
                 ..EpisodeSettings::default()
             },
-            ..PowerSettings::default()
+            ..PowerSettings::paper()
         }
     }
 
