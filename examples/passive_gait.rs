@@ -7,7 +7,7 @@
 use limit_cycle_lab::prelude::*;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    // Tight tolerances (rtol 1e-10) for analysis, as NOTES.md asks.
+    // Tight tolerances (rtol 1e-10) for analysis (docs/conventions.md).
     let options = StepOptions::with_tolerances(Tolerances::TIGHT);
     let params = SwmParams::default();
     let gait = passive_gait(params, options)?;
