@@ -5,6 +5,9 @@
 //! arrows; arrowheads; equal scales on (θ, φ); an E − E₀ panel on every
 //! energy figure; tick labels that tell their ticks apart; the basin's
 //! categories by colour and by shape; the training runs' trajectories.
+//! And the physics review's points: joint lines broken at the leg swap,
+//! returns without a unit and learning bands that stay ≥ 0, kinetic energy
+//! on its own axis, and curves drawn finer than a pixel (no false staircases).
 
 #![cfg(not(target_arch = "wasm32"))]
 #![allow(clippy::disallowed_methods)] // a test may start the binary
@@ -301,7 +304,7 @@ fn reference_torques_say_there_is_none() {
 fn the_basin_tells_its_categories_apart_by_colour_and_shape() {
     let text = svg_text("fig02_basin.svg");
     let doc = Document::parse(&text).expect("basin");
-    // Converged: circles in a green; not converged: triangles; fell: crosses in a red.
+    // Converged: circles in a green; not converged: triangles; fell: crosses in vermillion (#D55E00, a red-orange).
     let fills: BTreeSet<&str> = doc
         .descendants()
         .filter(|n| n.has_tag_name("circle"))
@@ -326,7 +329,7 @@ fn the_basin_tells_its_categories_apart_by_colour_and_shape() {
     assert!(crosses.len() >= 200, "{} cross strokes", crosses.len());
     assert!(
         crosses.iter().all(|[r, g, b]| r > g && r > b),
-        "fell is red"
+        "fell is vermillion, red above green and blue"
     );
 }
 
@@ -345,4 +348,148 @@ fn the_training_runs_are_drawn() {
         .count();
     // θ and φ of each of the 82 converged runs, one polyline each.
     assert!(runs >= 2 * 80, "{runs} long polylines");
+}
+
+/// The data polylines (not the axes' black) of ≥ 3 points, as (x, y) px.
+fn data_lines(doc: &Document) -> Vec<Vec<(f64, f64)>> {
+    doc.descendants()
+        .filter(|n| n.has_tag_name("polyline") && points(*n) >= 3)
+        .filter(|n| n.attribute("stroke") != Some("#000000"))
+        .map(|n| {
+            n.attribute("points")
+                .unwrap_or("")
+                .split_whitespace()
+                .filter_map(|p| p.split_once(','))
+                .map(|(x, y)| (x.parse().unwrap_or(f64::NAN), y.parse().unwrap_or(f64::NAN)))
+                .collect()
+        })
+        .collect()
+}
+
+/// The panel (by its y ticks) whose ticks' span is nearest the line's mean y px.
+fn panel_of<'a>(line: &[(f64, f64)], panels: &'a [Ticks]) -> &'a Ticks {
+    let y = line.iter().map(|p| p.1).sum::<f64>() / line.len().max(1) as f64;
+    let mid = |t: &Ticks| 0.5 * (t[0].0 + t[t.len() - 1].0);
+    panels
+        .iter()
+        .min_by(|a, b| (mid(a) - y).abs().total_cmp(&(mid(b) - y).abs()))
+        .expect("a panel")
+}
+
+/// The axis value at `y` px on a panel, from its outermost ticks (linear).
+fn value_at(y: f64, t: &Ticks) -> f64 {
+    let (a, b) = (&t[0], &t[t.len() - 1]);
+    a.1 + (y - a.0) * (b.1 - a.1) / (b.0 - a.0)
+}
+
+fn files_ending(suffix: &str) -> Vec<&'static str> {
+    entries()
+        .iter()
+        .filter_map(|f| f["file"].as_str())
+        .filter(|f| f.ends_with(suffix))
+        .collect()
+}
+
+#[test]
+fn joint_lines_break_at_the_leg_swap() {
+    for file in ["fig02_joints.svg", "fig02_training.svg"] {
+        let text = svg_text(file);
+        let doc = Document::parse(&text).expect(file);
+        let (_, panels) = ticks(&doc);
+        let lines = data_lines(&doc);
+        assert!(
+            lines.len() >= 20,
+            "{file}: one line a step, {} lines",
+            lines.len()
+        );
+        let mut worst = 0.0f64;
+        for line in &lines {
+            let rad_per_px = 1.0 / px_per_unit(panel_of(line, &panels));
+            for ab in line.windows(2) {
+                worst = worst.max((ab[1].1 - ab[0].1).abs() * rad_per_px);
+            }
+        }
+        // 0.02 s at under 2.5 rad/s moves an angle < 0.05 rad; the swap jumps ~0.3–0.6 rad.
+        assert!(
+            worst < 0.1,
+            "{file}: a line jumps {worst:.3} rad between samples"
+        );
+    }
+}
+
+#[test]
+fn returns_are_dimensionless_and_the_learning_bands_stay_non_negative() {
+    for file in [
+        "fig09_learning.svg",
+        "fig13_learning.svg",
+        "sigma_sweep.svg",
+    ] {
+        let text = svg_text(file);
+        let doc = Document::parse(&text).expect(file);
+        let texts = texts(&doc);
+        assert!(
+            texts
+                .iter()
+                .any(|t| t.contains("return") && t.ends_with("(dimensionless)")),
+            "{file}: the return's axis says it has no unit: {texts:?}"
+        );
+        assert!(!texts.iter().any(|t| t.ends_with("return J")), "{file}");
+        if file == "sigma_sweep.svg" {
+            continue;
+        }
+        assert!(
+            texts.iter().any(|t| t.contains("min and max over")),
+            "{file}: the band is the trials' min and max: {texts:?}"
+        );
+        assert!(!texts.iter().any(|t| t.contains("std")), "{file}");
+        let (_, panels) = ticks(&doc);
+        let lowest = data_lines(&doc)
+            .iter()
+            .flat_map(|l| l.iter().map(|p| value_at(p.1, &panels[0])))
+            .fold(f64::INFINITY, f64::min);
+        // Returns are ≥ 0; a pixel of the axis is ~1e-2.
+        assert!(lowest > -0.02, "{file}: a curve reaches {lowest:.3}");
+    }
+}
+
+#[test]
+fn energy_curves_are_drawn_finer_than_a_pixel_with_t_on_its_own_axis() {
+    let energy = files_ending("_energy.svg");
+    assert_eq!(energy.len(), 11, "{energy:?}");
+    for file in energy {
+        let text = svg_text(file);
+        let doc = Document::parse(&text).expect(file);
+        let root = doc.root_element();
+        let shown = attr(&root, "width");
+        let backing: f64 = root
+            .attribute("viewBox")
+            .and_then(|v| v.split_whitespace().nth(2))
+            .and_then(|w| w.parse().ok())
+            .unwrap_or(f64::NAN);
+        // plotters rounds to whole backing pixels: 4 of them a shown pixel.
+        assert!(
+            backing >= 4.0 * shown,
+            "{file}: drawn at {backing} px, shown at {shown}"
+        );
+        assert!(
+            texts(&doc).iter().any(|t| t == "T (J)"),
+            "{file}: no T axis"
+        );
+        for line in data_lines(&doc) {
+            let ys: BTreeSet<u64> = line.iter().map(|p| p.1.to_bits()).collect();
+            let (lo, hi) = line
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+                    (a.min(p.1), b.max(p.1))
+                });
+            // Flat to within a shown pixel, or on average ≤ 3 samples a level.
+            assert!(
+                (hi - lo) * shown / backing < 1.0 || 3 * ys.len() >= line.len(),
+                "{file}: {} samples on {} levels over {:.1} shown px",
+                line.len(),
+                ys.len(),
+                (hi - lo) * shown / backing
+            );
+        }
+    }
 }

@@ -10,6 +10,7 @@ mod field;
 mod marks;
 mod palette;
 mod plot;
+mod scale;
 mod series;
 mod step_panels;
 mod writer;

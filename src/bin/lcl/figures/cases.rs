@@ -40,8 +40,8 @@ pub fn passive(w: &mut Writer, s: &Settings) -> Result<(), String> {
     let runs = chart(title, T_AXIS, data::training_runs(&data)?, false);
     w.chart("fig02_training.svg", "Fig. 2", &runs)?;
     let model = Swm::reference();
-    let walk = data::walk_samples(&model, &Passive, State::THESIS_X0, 10)?;
-    let title = "Fig. 2: joint trajectories of the passive walker from x0, 10 steps";
+    let walk = data::walk_steps(&model, &Passive, State::THESIS_X0, 10)?;
+    let title = "Fig. 2: joint trajectories of the passive walker from x0, 10 steps (no line across the leg swap)";
     w.figure(
         "fig02_joints.svg",
         "Fig. 2",
@@ -153,7 +153,7 @@ pub fn policies(w: &mut Writer, s: &Settings) -> Result<(), String> {
         if !curves.is_empty() {
             let file = format!("{}_learning.svg", file_of(figs[2]));
             let title = format!(
-                "{}: learning curves, {} case, mean ± std over {} trials",
+                "{}: learning curves, {} case, mean, min and max over {} trials",
                 figs[2],
                 case.as_str(),
                 s.trials
@@ -162,7 +162,7 @@ pub fn policies(w: &mut Writer, s: &Settings) -> Result<(), String> {
                 &file,
                 figs[2],
                 &title,
-                ["iteration", "noise-free return J"],
+                ["iteration", "noise-free return J (dimensionless)"],
                 curves,
             )?;
         }
@@ -288,7 +288,7 @@ pub fn sweep(w: &mut Writer, s: &Settings) -> Result<(), String> {
         "sigma_sweep.svg",
         "ours",
         &title,
-        ["log10 σ²_start", "mean final return J"],
+        ["log10 σ²_start", "mean final return J (dimensionless)"],
         series,
     )
 }

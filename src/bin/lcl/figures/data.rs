@@ -149,29 +149,22 @@ pub fn walk_steps<C: Controller + ?Sized>(
     Ok(all)
 }
 
-/// The samples of a walk of `steps` steps from `start`, times from the walk's start.
-pub fn walk_samples<C: Controller + ?Sized>(
-    model: &Swm,
-    controller: &C,
-    start: State,
-    steps: usize,
-) -> Result<Vec<Sample>, String> {
-    Ok(walk_steps(model, controller, start, steps)?.concat())
-}
-
-/// Fig. 2 (right): θ and φ over a walk.
-pub fn joints(samples: &[Sample]) -> Vec<Series> {
+/// Fig. 2 (right): θ and φ over a walk's steps, one polyline a step: the
+/// leg swap at heel strike relabels the legs (θ⁺ = −θ⁻, φ⁺ = −2θ⁻ = −φ⁻,
+/// eq. B-19); it is no motion, so no line is drawn across it.
+pub fn joints(steps: &[Vec<Sample>]) -> Vec<Series> {
+    let trace = |f: fn(&Sample) -> f64| -> Vec<(f64, f64)> {
+        steps
+            .iter()
+            .flat_map(|step| {
+                let line = step.iter().map(move |s| (s.t, f(s)));
+                line.chain([(f64::NAN, f64::NAN)])
+            })
+            .collect()
+    };
     vec![
-        Series::new(
-            "θ (stance leg)",
-            Kind::Line,
-            samples.iter().map(|s| (s.t, s.state.theta)).collect(),
-        ),
-        Series::new(
-            "φ (inter-leg)",
-            Kind::Line,
-            samples.iter().map(|s| (s.t, s.state.phi)).collect(),
-        ),
+        Series::new("θ (stance leg)", Kind::Line, trace(|s| s.state.theta)),
+        Series::new("φ (inter-leg)", Kind::Line, trace(|s| s.state.phi)),
     ]
 }
 
@@ -196,44 +189,36 @@ pub fn cycle_step<C: Controller + ?Sized>(
     }
 }
 
-/// Mean ± std over trials of the noise-free return per iteration, in `color`
-/// (the mean wide, mean ± std thin).
+/// The noise-free return per iteration over trials, in `color`: the mean
+/// (wide), and the min and max (thin, one series), which stay within the
+/// returns' range (≥ 0) where mean ± std need not.
 pub fn learning_curve(label: &str, returns: &[Vec<f64>], color: RGBColor) -> Vec<Series> {
     let n = returns.iter().map(Vec::len).min().unwrap_or(0);
-    let stat = |i: usize| {
-        let v: Vec<f64> = returns.iter().map(|r| r[i]).collect();
-        let m = v.iter().sum::<f64>() / v.len().max(1) as f64;
-        let s = (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / v.len().max(1) as f64).sqrt();
-        (m, s)
+    let at = |i: usize| returns.iter().map(move |r| r[i]);
+    let mean: Vec<(f64, f64)> = (0..n)
+        .map(|i| (i as f64, at(i).sum::<f64>() / returns.len().max(1) as f64))
+        .collect();
+    let lowest = (0..n).map(|i| (i as f64, at(i).fold(f64::INFINITY, f64::min)));
+    let highest = (0..n).map(|i| (i as f64, at(i).fold(f64::NEG_INFINITY, f64::max)));
+    let band = lowest
+        .chain([(f64::NAN, f64::NAN)])
+        .chain(highest)
+        .collect();
+    let wide = palette::Look {
+        size: 2,
+        ..palette::thin(color)
     };
-    let ms: Vec<(f64, f64)> = (0..n).map(stat).collect();
-    let line = |f: fn((f64, f64)) -> f64| {
-        ms.iter()
-            .enumerate()
-            .map(|(i, &x)| (i as f64, f(x)))
-            .collect()
-    };
-    let (wide, thin) = (
-        palette::Look {
-            size: 2,
-            ..palette::thin(color)
-        },
-        palette::thin(color),
-    );
     vec![
-        Series::new(format!("{label}: mean"), Kind::Line, line(|(m, _)| m)).with_look(wide),
+        Series::new(format!("{label}: mean"), Kind::Line, mean).with_look(wide),
         Series::new(
-            format!("{label}: mean + std (thin)"),
+            format!(
+                "{label}: min and max over the {} trials (thin)",
+                returns.len()
+            ),
             Kind::Line,
-            line(|(m, s)| m + s),
+            band,
         )
-        .with_look(thin),
-        Series::new(
-            format!("{label}: mean − std (thin)"),
-            Kind::Line,
-            line(|(m, s)| m - s),
-        )
-        .with_look(thin),
+        .with_look(palette::thin(color)),
     ]
 }
 

@@ -7,6 +7,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::palette::{Look, Marker};
+use super::scale::px;
 use super::series::{Kind, Series};
 
 type Chart2d<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
@@ -28,7 +29,7 @@ pub fn series<DB: DrawingBackend>(
                 if run.len() > 1 {
                     c.draw_series(LineSeries::new(
                         run.iter().copied(),
-                        color.stroke_width(look.size),
+                        color.stroke_width(px(look.size)),
                     ))?;
                 }
             }
@@ -38,13 +39,16 @@ pub fn series<DB: DrawingBackend>(
             c.draw_series(
                 s.points
                     .chunks_exact(2)
-                    .map(|ab| PathElement::new(vec![ab[0], ab[1]], color.stroke_width(1))),
+                    .map(|ab| PathElement::new(vec![ab[0], ab[1]], color.stroke_width(px(1)))),
             )?;
         }
         Kind::Arrows => {
             for ab in s.points.chunks_exact(2) {
                 if let Some(head) = arrow_head(ab[0], ab[1]) {
-                    c.draw_series([PathElement::new(vec![ab[0], ab[1]], color.stroke_width(1))])?;
+                    c.draw_series([PathElement::new(
+                        vec![ab[0], ab[1]],
+                        color.stroke_width(px(1)),
+                    )])?;
                     c.draw_series([Polygon::new(head.to_vec(), color.filled())])?;
                 }
             }
@@ -59,7 +63,7 @@ fn points<DB: DrawingBackend>(
     pts: &[(f64, f64)],
     look: Look,
 ) -> DrawResult<DB> {
-    let (color, r) = (look.color.to_rgba(), look.size);
+    let (color, r) = (look.color.to_rgba(), px(look.size));
     match look.marker {
         Marker::Circle => {
             c.draw_series(pts.iter().map(|&p| Circle::new(p, r, color.filled())))?;
@@ -71,7 +75,10 @@ fn points<DB: DrawingBackend>(
             )?;
         }
         Marker::Cross => {
-            c.draw_series(pts.iter().map(|&p| Cross::new(p, r, color.stroke_width(1))))?;
+            c.draw_series(
+                pts.iter()
+                    .map(|&p| Cross::new(p, r, color.stroke_width(px(1)))),
+            )?;
         }
     }
     Ok(())
@@ -104,25 +111,26 @@ pub fn legend_row<DB: DrawingBackend>(
     s: &Series,
     look: Look,
 ) -> DrawResult<DB> {
-    let y = 12 + 22 * i as i32;
-    let x = 90;
+    let at = |n: u32| px(n) as i32;
+    let y = at(12 + 22 * i as u32);
+    let x = at(90);
     let color = look.color.to_rgba();
-    let r = look.size as i32 + 1;
+    let r = px(look.size + 1);
     match (s.kind, look.marker) {
         (Kind::Points, Marker::Circle) => {
-            area.draw(&Circle::new((x + 12, y), r, color.filled()))?
+            area.draw(&Circle::new((x + at(12), y), r, color.filled()))?
         }
         (Kind::Points, Marker::Triangle) => {
-            area.draw(&TriangleMarker::new((x + 12, y), r, color.filled()))?
+            area.draw(&TriangleMarker::new((x + at(12), y), r, color.filled()))?
         }
         (Kind::Points, Marker::Cross) => {
-            area.draw(&Cross::new((x + 12, y), r, color.stroke_width(2)))?
+            area.draw(&Cross::new((x + at(12), y), r, color.stroke_width(px(2))))?
         }
         _ => area.draw(&Rectangle::new(
-            [(x, y - 1), (x + 24, y + 2)],
+            [(x, y - at(1)), (x + at(24), y + at(2))],
             color.filled(),
         ))?,
     }
-    let style = TextStyle::from(("sans-serif", 15)).pos(Pos::new(HPos::Left, VPos::Center));
-    area.draw(&Text::new(s.label.clone(), (x + 34, y), style))
+    let style = TextStyle::from(("sans-serif", px(15))).pos(Pos::new(HPos::Left, VPos::Center));
+    area.draw(&Text::new(s.label.clone(), (x + at(34), y), style))
 }

@@ -70,7 +70,8 @@ pub fn thin(color: RGBColor) -> Look {
 }
 
 /// The basin's categories as the page shows them (green converged, yellow
-/// not converged within 10 steps, red fell), each with its own marker.
+/// not converged within 10 steps, red fell), here in bluish green, orange
+/// and vermillion, each with its own marker.
 pub const BASIN_CONVERGED: Look = Look {
     color: BLUISH_GREEN,
     marker: Marker::Circle,

@@ -1,6 +1,7 @@
 //! The SVG charts of `lcl figures`: plotters' SVG backend, which writes text
 //! as `<text>` and needs no system fonts. A chart is one or more panels over
-//! a shared x axis, with the legend below, one row per series.
+//! a shared x axis, with the legend below, one row per series; drawn at
+//! [`SCALE`]× and shown at 1× (`scale.rs`).
 
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
@@ -10,6 +11,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use super::axes::{equal_scale, range, tick};
 use super::marks;
 use super::palette;
+use super::scale::{SCALE, px};
 pub use super::series::{Kind, Series};
 
 /// One panel: its y axis, its series, and a note drawn over its data.
@@ -87,7 +89,8 @@ fn panel_areas<DB: DrawingBackend>(
     chart: &Chart,
 ) -> Result<Vec<DrawingArea<DB, Shift>>, String> {
     let below = chart_area
-        .titled(&chart.title, ("sans-serif", TITLE_PX))
+        .margin(px(6), 0, 0, 0)
+        .titled(&chart.title, ("sans-serif", px(TITLE_PX)))
         .map_err(err)?;
     Ok(below.split_evenly((chart.panels.len().max(1), 1)))
 }
@@ -98,9 +101,9 @@ fn build<'a, DB: DrawingBackend>(
     r: Ranges,
 ) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>, String> {
     ChartBuilder::on(area)
-        .margin(14)
-        .x_label_area_size(50)
-        .y_label_area_size(84)
+        .margin(px(14))
+        .x_label_area_size(px(50))
+        .y_label_area_size(px(84))
         .build_cartesian_2d(r.0.0..r.0.1, r.1.0..r.1.1)
         .map_err(err)
 }
@@ -108,36 +111,67 @@ fn build<'a, DB: DrawingBackend>(
 /// The plotting area of the first panel, (width, height) px, on a canvas of `height` px.
 fn plot_px(chart: &Chart, height: u32, r: Ranges) -> Result<(f64, f64), String> {
     let mut scratch = String::new();
-    let root = SVGBackend::with_string(&mut scratch, (WIDTH_PX, height)).into_drawing_area();
+    let root = SVGBackend::with_string(&mut scratch, (px(WIDTH_PX), height)).into_drawing_area();
     let areas = panel_areas(&root, chart)?;
     let first = areas.first().ok_or("a chart without panels")?;
     let (x, y) = build(first, r)?.plotting_area().get_pixel_range();
     Ok((f64::from(x.end - x.start), f64::from(y.end - y.start)))
 }
 
-/// The chart's height and ranges: for equal scales, a plotting area as tall
-/// as the data's aspect asks (within bounds), then the ranges widened to fit.
+/// The chart's height (backing px) and ranges: for equal scales, a plotting
+/// area as tall as the data's aspect asks (within bounds), then the ranges
+/// widened to fit.
 fn layout(chart: &Chart) -> Result<(u32, Vec<Ranges>), String> {
     let mut rs = ranges(chart)?;
     let extra = PANEL_PX[1] * (chart.panels.len().max(1) as u32 - 1);
-    let mut height = PANEL_PX[0] + extra;
+    let mut height = px(PANEL_PX[0] + extra);
     if chart.equal_scale && rs.len() == 1 {
         let (xr, yr) = rs[0];
         let (w, h) = plot_px(chart, height, rs[0])?;
-        let wanted = (w * (yr.1 - yr.0) / (xr.1 - xr.0)).clamp(300.0, EQUAL_MAX_PX);
-        height = (f64::from(height) - h + wanted).round() as u32;
+        let bounds = (f64::from(px(300)), f64::from(SCALE) * EQUAL_MAX_PX);
+        let wanted = (w * (yr.1 - yr.0) / (xr.1 - xr.0)).clamp(bounds.0, bounds.1);
+        // A whole number of shown px, so the viewBox keeps the aspect.
+        let shown = (f64::from(height) - h + wanted) / f64::from(SCALE);
+        height = px(shown.round() as u32);
         let px = plot_px(chart, height, rs[0])?;
         rs[0] = equal_scale(xr, yr, px);
     }
     Ok((height, rs))
 }
 
-/// Writes `chart` as an SVG file at `path`.
+/// Writes `chart` as an SVG file at `path`, drawn at [`SCALE`]× and shown at 1×.
 pub fn draw(path: &std::path::Path, chart: &Chart) -> Result<(), String> {
     let (height, rs) = layout(chart)?;
     let rows = chart.panels.iter().map(|p| p.series.len()).sum::<usize>() as u32;
-    let legend_px = 12 + LEGEND_ROW_PX * rows;
-    let root = SVGBackend::new(path, (WIDTH_PX, height + legend_px)).into_drawing_area();
+    let size = (px(WIDTH_PX), height + px(12 + LEGEND_ROW_PX * rows));
+    let mut svg = String::new();
+    draw_on(&mut svg, size, height, rs, chart)?;
+    let drawn = format!("<svg width=\"{}\" height=\"{}\"", size.0, size.1);
+    let shown = format!(
+        "<svg width=\"{}\" height=\"{}\"",
+        size.0 / SCALE,
+        size.1 / SCALE
+    );
+    if !svg.starts_with(&drawn) {
+        return Err(format!(
+            "drawing an SVG: an unexpected header {:?}",
+            svg.get(..60)
+        ));
+    }
+    let svg = svg.replacen(&drawn, &shown, 1);
+    std::fs::write(path, svg).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Draws `chart` into `svg` on a canvas of `size` backing px, the panels
+/// `height` px tall over `rs`, the legend below.
+fn draw_on(
+    svg: &mut String,
+    size: (u32, u32),
+    height: u32,
+    rs: Vec<Ranges>,
+    chart: &Chart,
+) -> Result<(), String> {
+    let root = SVGBackend::with_string(svg, size).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let (chart_area, legend_area) = root.split_vertically(height);
     let areas = panel_areas(&chart_area, chart)?;
@@ -150,8 +184,12 @@ pub fn draw(path: &std::path::Path, chart: &Chart) -> Result<(), String> {
             .y_desc(panel.y.as_str())
             .x_label_formatter(&fx)
             .y_label_formatter(&fy)
-            .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 15))
+            .label_style(("sans-serif", px(14)))
+            .axis_desc_style(("sans-serif", px(15)))
+            .axis_style(BLACK.stroke_width(px(1)))
+            .bold_line_style(BLACK.mix(0.2).stroke_width(px(1)))
+            .light_line_style(BLACK.mix(0.1).stroke_width(px(1)))
+            .set_all_tick_mark_size(px(5))
             .draw()
             .map_err(err)?;
         for s in &panel.series {
@@ -162,7 +200,7 @@ pub fn draw(path: &std::path::Path, chart: &Chart) -> Result<(), String> {
         }
         if let Some(note) = &panel.note {
             let style =
-                TextStyle::from(("sans-serif", 20)).pos(Pos::new(HPos::Center, VPos::Center));
+                TextStyle::from(("sans-serif", px(20))).pos(Pos::new(HPos::Center, VPos::Center));
             let at = (
                 r.0.0 + 0.3 * (r.0.1 - r.0.0),
                 r.1.1 - 0.08 * (r.1.1 - r.1.0),

@@ -1,10 +1,12 @@
 //! The panels of one step over time (Figs. 4, 6, 8, 11, 15): the control
-//! torques, and the energy with E − E₀ beside it, so the few mJ a policy
-//! puts in (the energy bound above E₀) can be read.
+//! torques, and the energy in three panels, each on an axis of its own
+//! magnitude: V and E (~10 J), T (≤ 0.12 J) and E − E₀ (mJ), so T's swing
+//! and the few mJ a policy puts in (the energy bound above E₀) can be read.
 
 use limit_cycle_lab::sim::Sample;
 
 use super::field::{NO_TORQUE, ROUND_OFF_TORQUE};
+use super::palette;
 use super::plot::{Kind, Panel, Series};
 
 /// The torque axis of a round-off trace, N·m (the fitted torques reach ~0.07).
@@ -41,16 +43,24 @@ pub fn torques(samples: &[Sample]) -> Panel {
     panel
 }
 
-/// V, T and E = V + T over a step (Fig. 4's three curves), and below them
+/// V, T and E = V + T over a step (Fig. 4's three curves): V and E on one
+/// axis, T on its own (on theirs it would span a few pixels), and below them
 /// E − E₀ in mJ (E₀ at the step's start): the work the controller has done so far.
 pub fn energy(samples: &[Sample]) -> Vec<Panel> {
     let pick = |f: fn(&Sample) -> f64| samples.iter().map(|s| (s.t, f(s))).collect();
     let top = Panel::new(
-        "energy (J)",
+        "V, E (J)",
         vec![
-            Series::new("V (potential)", Kind::Line, pick(|s| s.potential)),
-            Series::new("T (kinetic)", Kind::Line, pick(|s| s.kinetic)),
-            Series::new("E = V + T", Kind::Line, pick(|s| s.potential + s.kinetic)),
+            Series::new("V (potential)", Kind::Line, pick(|s| s.potential))
+                .with_look(palette::nth(0)),
+            Series::new("E = V + T", Kind::Line, pick(|s| s.potential + s.kinetic))
+                .with_look(palette::nth(2)),
+        ],
+    );
+    let kinetic = Panel::new(
+        "T (J)",
+        vec![
+            Series::new("T (kinetic)", Kind::Line, pick(|s| s.kinetic)).with_look(palette::nth(1)),
         ],
     );
     let e0 = samples
@@ -75,7 +85,7 @@ pub fn energy(samples: &[Sample]) -> Vec<Panel> {
         bottom.note = Some(NO_WORK.into());
         bottom.y_range = Some(CONSERVED_RANGE_MJ);
     }
-    vec![top, bottom]
+    vec![top, kinetic, bottom]
 }
 
 /// A number of mJ for the legend: two decimals, or two digits below 0.01.
