@@ -101,6 +101,28 @@ fn reproduce_json_has_the_limit_cycle_criteria() {
                     assert!(over[key].get("mean").is_some() && over[key].get("std").is_some());
                 }
                 assert_eq!(over["walks_10"]["n"], 2);
+                // Each trial's retraction; the best trial's is the row's, and
+                // the over-trials swing-leg rate is their mean.
+                let per = row["per_trial"].as_array().expect("per_trial");
+                assert_eq!(per.len(), 2, "{row}");
+                for (t, p) in per.iter().enumerate() {
+                    assert_eq!(p["trial"], t as u64, "{p}");
+                    assert!(p["return"].is_number() && p["limit_cycle"].is_boolean());
+                    assert_eq!(p["retraction"].is_null(), p["limit_cycle"] == false);
+                }
+                let best = &per[row["trial"].as_u64().expect("trial") as usize];
+                assert_eq!(best["retraction"], row["retraction"], "{row}");
+                assert_eq!(best["return"], row["return"], "{row}");
+                let rates: Vec<f64> = per
+                    .iter()
+                    .filter_map(|p| p["retraction"]["swing_leg_rate"].as_f64())
+                    .collect();
+                let mean = rates.iter().sum::<f64>() / rates.len() as f64;
+                let over_mean = over["lc_swing_leg_rate"]["mean"].as_f64();
+                assert!(
+                    rates.is_empty() || over_mean.is_some_and(|m| (m - mean).abs() < 1e-12),
+                    "{over_mean:?} vs {mean}"
+                );
             }
             Some("virtual-gravity") => {
                 assert_eq!(row["param"], "virtual-gravity");

@@ -38,6 +38,19 @@ fn row(case: Case, param: &str, policy: &str, unit: &Value, thesis: Value) -> Ma
     m
 }
 
+/// Each trial's return, chosen iteration, limit cycle and the cycle's
+/// retraction (null without a cycle), in trial order.
+fn per_trial(units: &[&Value]) -> Value {
+    units
+        .iter()
+        .map(|u| {
+            let c = &u["criteria"];
+            json!({"trial": u["trial"], "return": u["return"], "iteration": u["iteration"],
+                "limit_cycle": c["limit_cycle"], "retraction": c["lc"]["retraction"]})
+        })
+        .collect()
+}
+
 /// Table 1's printed row as JSON, or null.
 fn thesis(case: Case, param: limit_cycle_lab::control::PolicyForm, learned: bool) -> Value {
     thesis_row(case, param, learned).map_or(Value::Null, |t| {
@@ -88,6 +101,7 @@ pub fn rows(all: &Units) -> Vec<Value> {
                 m.insert(key.into(), best[key].clone());
             }
             m.insert("over_trials".into(), over_trials(&units));
+            m.insert("per_trial".into(), per_trial(&units));
             rows.push(Value::Object(m));
         }
         let vg = at(Unit::VirtualGravity(case));

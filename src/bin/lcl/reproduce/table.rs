@@ -124,6 +124,7 @@ fn print_over_trials(rows: &[Value], config: &Value, out: &mut Out) -> Result<()
         ("lc_work", 4),
         ("lc_spectral_radius", 3),
         ("lc_phi_dot_heel_strike", 4),
+        ("lc_swing_leg_rate", 3),
         ("lc_inter_leg_closing", 2),
         ("lc_closing_angle", 4),
         ("walks_10", 2),
@@ -133,9 +134,9 @@ fn print_over_trials(rows: &[Value], config: &Value, out: &mut Out) -> Result<()
     ];
     writeln!(
         out,
-        "| case | form | limit cycle | LC energy bound J | LC work J | LC max abs λ | LC φ̇ at heel strike rad/s | LC hip angle closing | LC closing angle rad | walks 10 steps | max vel. disturbance | return | iteration |"
+        "| case | form | limit cycle | LC energy bound J | LC work J | LC max abs λ | LC φ̇ at heel strike rad/s | LC swing-leg rate rad/s | LC hip angle closing | LC closing angle rad | walks 10 steps | max vel. disturbance | return | iteration |"
     )?;
-    writeln!(out, "|{}", "---|".repeat(13))?;
+    writeln!(out, "|{}", "---|".repeat(14))?;
     for r in rows.iter().filter(|r| r["policy"] == "learned") {
         let cells: Vec<String> = keys
             .iter()
