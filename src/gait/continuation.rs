@@ -19,6 +19,13 @@ pub const BASE_FOOT_MASS: f64 = 0.001;
 pub const MAX_SLOPE_STEP: f64 = 0.001;
 /// Largest foot-mass ratio between solved gaits.
 const MAX_MASS_RATIO: f64 = 1.25;
+/// Smallest foot-mass ratio a failed continuation step is halved to.
+const MIN_MASS_RATIO: f64 = 1.0 + 1e-4;
+/// Largest change of the gait's (θ, θ̇, φ̇) over one foot-mass step (rad,
+/// rad/s); a larger one is Newton jumping to another branch (the
+/// short-period gait), and the step is halved. One step of the long-period
+/// branch moves it by about 0.015 at most (measured up to 1 kg).
+const MAX_BRANCH_JUMP: f64 = 0.05;
 /// Passive steps from x0 before Newton starts.
 const SETTLE_STEPS: usize = 60;
 
@@ -60,18 +67,8 @@ impl GaitTracker {
             });
         }
         let guess = settle.final_state().unwrap_or(State::THESIS_X0);
-        let mut fp = find_fixed_point(&model, &Passive, guess, &options)?;
-        // Foot-mass continuation in log steps at the base slope.
-        let target = params.foot_mass;
-        let n = ((math::ln(target / BASE_FOOT_MASS)).abs() / math::ln(MAX_MASS_RATIO) - 1e-9)
-            .ceil()
-            .max(0.0) as usize;
-        for i in 1..=n {
-            let foot_mass =
-                BASE_FOOT_MASS * math::powf(target / BASE_FOOT_MASS, i as f64 / n as f64);
-            let model = Swm::new(SwmParams { foot_mass, ..base })?;
-            fp = find_fixed_point(&model, &Passive, fp.state, &options)?;
-        }
+        let fp = find_fixed_point(&model, &Passive, guess, &options)?;
+        let fp = continue_in_foot_mass(base, fp, params.foot_mass, &options)?;
         Ok(Self {
             params: SwmParams {
                 slope: BASE_SLOPE,
@@ -123,6 +120,57 @@ impl GaitTracker {
         }
         Ok(fp)
     }
+}
+
+/// The gait at `target` kg from `fp`, the gait of `base`, in log steps of
+/// foot mass of at most [`MAX_MASS_RATIO`]; a step that fails is halved (in
+/// log mass) down to [`MIN_MASS_RATIO`] before the continuation gives up.
+fn continue_in_foot_mass(
+    base: SwmParams,
+    mut fp: FixedPoint,
+    target: f64,
+    options: &StepOptions,
+) -> Result<FixedPoint, GaitError> {
+    let span = math::ln(target / base.foot_mass);
+    let n = ((span.abs() / math::ln(MAX_MASS_RATIO)) - 1e-9)
+        .ceil()
+        .max(0.0) as usize;
+    if n == 0 {
+        return Ok(fp);
+    }
+    // Step i of n in log mass; a failed step doubles n (halves the step).
+    let (mut i, mut n) = (0_usize, n);
+    while i < n {
+        let foot_mass =
+            base.foot_mass * math::powf(target / base.foot_mass, (i + 1) as f64 / n as f64);
+        let model = Swm::new(SwmParams { foot_mass, ..base })?;
+        let solved = find_fixed_point(&model, &Passive, fp.state, options).and_then(|s| {
+            let jump = branch_jump(&fp, &s);
+            if jump > MAX_BRANCH_JUMP {
+                Err(GaitError::BranchJump { foot_mass, jump })
+            } else {
+                Ok(s)
+            }
+        });
+        match solved {
+            Ok(solved) => (fp, i) = (solved, i + 1),
+            Err(e) if span.abs() / n as f64 <= math::ln(MIN_MASS_RATIO) => return Err(e),
+            Err(_) => (i, n) = (2 * i, 2 * n),
+        }
+    }
+    Ok(fp)
+}
+
+/// ‖x_b − x_a‖∞ over the free coordinates (θ, θ̇, φ̇) of two gaits.
+fn branch_jump(a: &FixedPoint, b: &FixedPoint) -> f64 {
+    let (x, y) = (a.state, b.state);
+    [
+        x.theta - y.theta,
+        x.theta_dot - y.theta_dot,
+        x.phi_dot - y.phi_dot,
+    ]
+    .iter()
+    .fold(0.0, |m, d| m.max(d.abs()))
 }
 
 /// The passive long-period gait for `params` (slope and foot mass), by continuation.

@@ -36,6 +36,17 @@ pub enum GaitError {
         /// Slope γ, rad.
         slope: f64,
     },
+    /// Foot-mass continuation left the long-period branch: Newton converged
+    /// on another gait, however short the step.
+    #[error(
+        "no fixed point found: continuation to foot mass {foot_mass} kg jumps off the long-period gait (its state moves by {jump:.3})"
+    )]
+    BranchJump {
+        /// The foot mass of the step, kg.
+        foot_mass: f64,
+        /// ‖Δ(θ, θ̇, φ̇)‖∞ of the step.
+        jump: f64,
+    },
     /// The model's parameters are out of range.
     #[error(transparent)]
     Model(#[from] ModelError),

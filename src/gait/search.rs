@@ -12,6 +12,8 @@ use crate::linalg::eigenvalues_3x3;
 use crate::model::{State, Swm};
 use crate::sim::{Controller, Fall, StepOptions};
 
+mod jacobian;
+
 /// The period-one gait of `controller` on `model`: Newton iteration on
 /// r(x) = P(x) − x from `guess` (its φ is ignored: φ = 2θ), then the
 /// eigenvalues of ∂P/∂x at x*. It runs a [`FixedPointSearch`] to the end.
@@ -43,7 +45,6 @@ pub fn find_fixed_point<C: Controller + ?Sized>(
 const MAX_ITERATIONS: usize = 40;
 /// A damped Newton step is halved down to this fraction before it counts as stalled.
 const MIN_SCALE: f64 = 1e-3;
-
 /// What the next stride is for.
 #[derive(Clone, Debug)]
 enum Phase {
@@ -56,6 +57,8 @@ enum Phase {
         plus: [f64; 3],
         jac: [[f64; 3]; 3],
         last: bool,
+        /// The largest second difference so far, and the largest as a fraction of h.
+        noise: Noise,
     },
     /// The damped step x − scale·δ.
     Damped { delta: [f64; 3], scale: f64 },
@@ -75,6 +78,19 @@ pub struct FixedPointSearch {
     iterations: usize,
     phase: Phase,
     strides: usize,
+    /// Growth of the difference steps, fixed by the first Jacobian (`None` before it).
+    step_growth: Option<f64>,
+    /// The map's noise: the largest second difference of the first Jacobian.
+    noise_floor: f64,
+}
+
+/// Second differences of one Jacobian's columns.
+#[derive(Clone, Copy, Debug, Default)]
+struct Noise {
+    /// max |P_i(x+h) + P_i(x−h) − 2P_i(x)|.
+    largest: f64,
+    /// max of that over h, per column.
+    relative: f64,
 }
 
 impl FixedPointSearch {
@@ -90,6 +106,8 @@ impl FixedPointSearch {
             iterations: 0,
             phase: Phase::First,
             strides: 0,
+            step_growth: None,
+            noise_floor: 0.0,
         }
     }
 
@@ -128,7 +146,7 @@ impl FixedPointSearch {
                     self.phase = phase;
                     return None;
                 }
-                Step::Converged => pending = Step::Stride(jacobian_start(true)),
+                Step::Converged => pending = Step::Stride(Phase::jacobian_start(true)),
                 Step::Check => match self.check() {
                     Ok(next) => pending = next,
                     Err(e) => return Some(Err(e)),
@@ -148,7 +166,7 @@ impl FixedPointSearch {
             Phase::Jacobian { k, .. } => {
                 let (j, sign) = (k / 2, if k % 2 == 0 { 1.0 } else { -1.0 });
                 let mut x = self.x;
-                x[j] += sign * jacobian_step(self.x[j]);
+                x[j] += sign * self.step(j);
                 x
             }
             Phase::Damped { delta, scale } => [
@@ -175,34 +193,10 @@ impl FixedPointSearch {
             Phase::Jacobian {
                 k,
                 plus,
-                mut jac,
+                jac,
                 last,
-            } => {
-                let (p, _) = mapped?;
-                if k % 2 == 0 {
-                    return Ok(Step::Stride(Phase::Jacobian {
-                        k: k + 1,
-                        plus: p,
-                        jac,
-                        last,
-                    }));
-                }
-                let j = k / 2;
-                let h = jacobian_step(self.x[j]);
-                for i in 0..3 {
-                    jac[i][j] = (plus[i] - p[i]) / (2.0 * h);
-                }
-                Ok(match (k, last) {
-                    (5, true) => Step::Stride(Phase::Final { jac }),
-                    (5, false) => Step::Solve(jac),
-                    _ => Step::Stride(Phase::Jacobian {
-                        k: k + 1,
-                        plus,
-                        jac,
-                        last,
-                    }),
-                })
-            }
+                noise,
+            } => self.take_jacobian(mapped?.0, k, plus, jac, last, noise),
             Phase::Damped { delta, scale } => self.take_damped(input, mapped, delta, scale),
             // Taken by `next_stride` before this; the step from x* again.
             Phase::Final { jac } => Ok(Step::Stride(Phase::Final { jac })),
@@ -222,10 +216,11 @@ impl FixedPointSearch {
             Ok((pt, _)) if max_abs_diff(&pt, &trial) < self.residual || scale < MIN_SCALE => {
                 (self.x, self.px, self.residual) = (trial, pt, max_abs_diff(&pt, &trial));
                 // The map's own floor (the integrator's step choices jump with
-                // the start state) is a few 1e-10 at tight tolerances: where
-                // Newton can no longer reduce the residual, within 10 × tol
-                // counts as converged.
-                if scale < MIN_SCALE && self.residual <= 10.0 * self.tol {
+                // the start state) is a few 1e-10 at tight tolerances, and
+                // the impact's rounding grows as m_h/m_f: where Newton can no
+                // longer reduce the residual, within 10 × tol or the measured
+                // noise counts as converged.
+                if scale < MIN_SCALE && self.residual <= self.stalled_tolerance() {
                     return Ok(Step::Converged);
                 }
                 Ok(Step::Check)
@@ -252,7 +247,7 @@ impl FixedPointSearch {
             });
         }
         self.iterations += 1;
-        Ok(Step::Stride(jacobian_start(false)))
+        Ok(Step::Stride(Phase::jacobian_start(false)))
     }
 
     /// The Newton step δ = (∂P/∂x − I)⁻¹ r.
@@ -291,20 +286,6 @@ enum Step {
     Converged,
     /// The Jacobian is complete: solve for the Newton step.
     Solve([[f64; 3]; 3]),
-}
-
-fn jacobian_start(last: bool) -> Phase {
-    Phase::Jacobian {
-        k: 0,
-        plus: [0.0; 3],
-        jac: [[0.0; 3]; 3],
-        last,
-    }
-}
-
-/// The central-difference step of `stride_map_jacobian`: 1e-6 relative, at least 1e-7.
-fn jacobian_step(x: f64) -> f64 {
-    (x.abs() * 1e-6).max(1e-7)
 }
 
 fn max_abs_diff(a: &[f64; 3], b: &[f64; 3]) -> f64 {
