@@ -256,7 +256,7 @@ fn policy_file_round_trip_and_clear_errors() {
     let mut huge = file.clone();
     huge.weights[3] = 1e308;
     let e = err(&huge.to_json());
-    assert!(e.contains("weights") && e.contains("weight 3"), "{e}");
+    assert!(e.contains("field \"weights[3]\" is 1e308"), "{e}");
     // A huge radius scale is reported compactly, not as a 300-digit number.
     let mut wide = file.clone();
     wide.radius_scale = 1e300;

@@ -113,7 +113,7 @@ fn bad_files_give_errors_that_name_the_field() {
         (edited(|v| v["trials"] = json!([])), "\"trials\""),
         (
             edited(|v| v["trials"][1]["returns"][2] = json!(-0.5)),
-            "\"trials[1].returns\"",
+            "\"trials[1].returns[2]\" is -0.5, outside [0, 10]",
         ),
         (
             edited(|v| v["trials"][0]["batch_mean"] = json!([0.1])),
@@ -126,6 +126,20 @@ fn bad_files_give_errors_that_name_the_field() {
         (edited(|v| v["mean"][1] = json!(0.9)), "\"mean\""),
         (edited(|v| v["std"] = json!([])), "\"std\""),
         (edited(|v| v["extra"] = json!(1)), "unknown field `extra`"),
+        (
+            edited(|v| v["settings"]["iterations"] = json!(1)),
+            "field \"trials[0].returns\": has 3 entries, but settings.iterations = 1 gives at most 2",
+        ),
+        (
+            edited(|v| v["trials"][0]["returns"][1] = json!(1e308)),
+            "field \"trials[0].returns[1]\" is 1e308, outside [0, 10]",
+        ),
+        (
+            sample()
+                .to_json()
+                .replacen("\"seed\": ", "\"seed\": 3, \"seed\": ", 1),
+            "duplicate field `seed`",
+        ),
         (edited(|v| v["param"] = json!("neural")), "unknown variant"),
     ];
     for (text, expected) in cases {

@@ -233,7 +233,10 @@ fn large_input(kind: u8, size: usize, seed: u64) -> String {
                 "custom",
                 PolicyForm::Unconstrained,
                 Case::SlopeModified.params().expect("case"),
-                PowerSettings::default(),
+                PowerSettings {
+                    iterations: n - 1,
+                    ..PowerSettings::default()
+                },
                 vec![trial],
                 Map::new(),
             )

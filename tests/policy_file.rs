@@ -124,3 +124,52 @@ fn a_bad_radius_scale_names_its_field() {
     let e = refused(&edited(|v| v["centers"][2] = json!([1e300, 0.0])));
     assert!(e.starts_with("field \"centers\": "), "{e}");
 }
+
+#[test]
+fn a_repeated_key_is_refused_at_every_depth() {
+    let text = edited(|v| v["provenance"]["case"] = json!("slope-modified"));
+    assert!(PolicyFile::from_json(&text).is_ok());
+    // serde_json keeps the last of two equal keys in a `Value`; the file
+    // refuses them, at the top, in the model and anywhere in the provenance.
+    for (from, to) in [
+        ("\"version\":1", "\"version\":1,\"version\":1"),
+        ("\"gravity\":10.0", "\"gravity\":10.0,\"gravity\":10.0"),
+        (
+            "\"case\":\"slope-modified\"",
+            "\"case\":\"slope-modified\",\"case\":\"mass-modified\"",
+        ),
+    ] {
+        assert!(text.contains(from), "{from} not in {text}");
+        let e = refused(&text.replacen(from, to, 1));
+        assert!(
+            e.starts_with("not a valid policy file: ")
+                && (e.contains("duplicate field") || e.contains("repeats the key \"case\"")),
+            "{e}"
+        );
+    }
+    let nested = edited(|v| v["provenance"]["fit"] = json!({"lambda": 0.1}));
+    let e = refused(&nested.replacen("\"lambda\":0.1", "\"lambda\":0.1,\"lambda\":0.2", 1));
+    assert!(e.contains("repeats the key \"lambda\""), "{e}");
+}
+
+#[test]
+fn a_provenance_of_too_many_values_is_refused_without_building_them() {
+    use limit_cycle_lab::synthesis::provenance::MAX_PROVENANCE_VALUES;
+    // The object itself and its array count too: n zeros make n + 2 values.
+    for (n, ok) in [
+        (MAX_PROVENANCE_VALUES - 2, true),
+        (MAX_PROVENANCE_VALUES - 1, false),
+    ] {
+        let text = edited(|v| v["provenance"] = json!({"zeros": vec![0; n]}));
+        let result = PolicyFile::from_json(&text);
+        assert_eq!(result.is_ok(), ok, "{n} zeros: {:?}", result.err());
+        if let Err(e) = result {
+            assert!(
+                e.to_string().contains(&format!(
+                    "provenance holds more than {MAX_PROVENANCE_VALUES} values"
+                )),
+                "{e}"
+            );
+        }
+    }
+}

@@ -18,52 +18,30 @@ use crate::control::PolicyForm;
 use crate::learn::trials::mean_std;
 use crate::learn::{PowerError, PowerSettings};
 use crate::model::{ModelError, SwmParams};
-use crate::synthesis::file_header::{HeaderError, check_header};
+use crate::synthesis::file_error::{FileError, parse};
+use crate::synthesis::file_header::{CRATE_VERSION, check_header};
+use crate::synthesis::file_text::decode;
 
 /// The `format` tag.
 pub const FORMAT: &str = "limit-cycle-lab/learning-curve";
 /// The current `version`.
 pub const VERSION: u32 = 1;
 
-/// Why a text is not a usable learning-curve file; each names the field at fault.
+/// What only a learning-curve file can get wrong (see [`FileError`]).
 #[derive(Debug, thiserror::Error)]
-pub enum CurveFileError {
-    /// Not JSON, a missing or unknown field, or a value of the wrong type
-    /// (serde's message names the field and the line).
-    #[error("not a valid learning-curve file: {0}")]
-    Syntax(#[source] serde_json::Error),
-    /// Another kind of file, or another version.
+pub enum CurveProblem {
+    /// A model parameter out of range (at `model.<field>`).
     #[error(transparent)]
-    Header(#[from] HeaderError),
-    /// A model parameter out of range, named as `model.<field>`.
-    #[error("field \"model.{field}\": {0}", field = .0.field().unwrap_or("?"))]
     Model(ModelError),
     /// PoWER settings that make no run.
-    #[error("field \"settings\": {0}")]
+    #[error(transparent)]
     Settings(PowerError),
-    /// No trial.
-    #[error("field \"trials\" is empty")]
-    NoTrials,
-    /// A trial without returns (the trial's index).
-    #[error("field \"trials[{0}].returns\" is empty")]
-    NoReturns(usize),
-    /// A return that is negative, NaN or infinite.
-    #[error("field \"trials[{trial}].returns\" holds {value}; returns are finite and ≥ 0")]
-    BadReturn {
-        /// The trial's index.
-        trial: usize,
-        /// The return.
-        value: f64,
-    },
+    /// A list that must not be empty.
+    #[error("is empty")]
+    Empty,
     /// A per-iteration list of the wrong length.
-    #[error(
-        "field \"trials[{trial}].{field}\" has {got} entries, expected {expected} (one per {per})"
-    )]
+    #[error("has {got} entries, expected {expected} (one per {per})")]
     Length {
-        /// The trial's index.
-        trial: usize,
-        /// "batch_mean" or "best".
-        field: &'static str,
         /// Its entries.
         got: usize,
         /// The entries it needs.
@@ -71,10 +49,21 @@ pub enum CurveFileError {
         /// "update" or "return".
         per: &'static str,
     },
+    /// More returns than the settings' iterations give.
+    #[error("has {got} entries, but settings.iterations = {iterations} gives at most {}", iterations + 1)]
+    TooLong {
+        /// Its entries.
+        got: usize,
+        /// `settings.iterations`.
+        iterations: usize,
+    },
     /// `mean` or `std` is not what the trials' returns give.
-    #[error("field \"{0}\" does not match the trials' returns")]
-    Statistics(&'static str),
+    #[error("does not match the trials' returns")]
+    Statistics,
 }
+
+/// Why a text is not a usable learning-curve file; each names the field at fault.
+pub type CurveFileError = FileError<CurveProblem>;
 
 /// One trial's curve.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -112,7 +101,9 @@ pub struct CurveFile {
     pub mean: Vec<f64>,
     /// Population std of `returns` over the trials.
     pub std: Vec<f64>,
-    /// Tolerance, RBF convention, crate version, and anything else worth keeping.
+    /// Tolerance, RBF convention, crate version, and anything else worth
+    /// keeping (every key once, a bounded number of values).
+    #[serde(deserialize_with = "crate::synthesis::provenance::deserialize")]
     pub provenance: Map<String, Value>,
 }
 
@@ -127,11 +118,8 @@ impl CurveFile {
         trials: Vec<TrialCurve>,
         mut provenance: Map<String, Value>,
     ) -> Self {
-        provenance.insert(
-            "crate_version".into(),
-            Value::from(env!("CARGO_PKG_VERSION")),
-        );
-        let (mean, std) = mean_std(&trials.iter().map(|t| t.returns.clone()).collect::<Vec<_>>());
+        provenance.insert("crate_version".into(), Value::from(CRATE_VERSION));
+        let (mean, std) = returns_mean_std(&trials);
         Self {
             format: FORMAT.into(),
             version: VERSION,
@@ -153,40 +141,46 @@ impl CurveFile {
 
     /// Parses and validates a curve file; the error names the offending field.
     pub fn from_json(text: &str) -> Result<Self, CurveFileError> {
-        let file: CurveFile = serde_json::from_str(text).map_err(CurveFileError::Syntax)?;
+        let file: CurveFile = parse(text, "learning-curve")?;
         file.validate()?;
         Ok(file)
     }
 
+    /// [`from_json`](Self::from_json) of a file's bytes (UTF-8, an optional
+    /// byte-order mark, at most 64 MiB), as the CLI and the page read them.
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self, CurveFileError> {
+        Self::from_json(decode(bytes)?)
+    }
+
+    /// The most a noise-free return can be: R_step per step of an episode.
+    fn max_return(&self) -> f64 {
+        self.settings.episode.horizon as f64 * self.settings.episode.reward.step.max(0.0)
+    }
+
     fn validate(&self) -> Result<(), CurveFileError> {
         check_header((&self.format, self.version), (FORMAT, VERSION))?;
-        self.model.validate().map_err(CurveFileError::Model)?;
-        self.settings.validate().map_err(CurveFileError::Settings)?;
+        self.model.validate().map_err(|e| {
+            let field = format!("model.{}", e.field().unwrap_or("?"));
+            FileError::field(field, CurveProblem::Model(e))
+        })?;
+        self.settings
+            .validate()
+            .map_err(|e| FileError::field("settings", CurveProblem::Settings(e)))?;
         if self.trials.is_empty() {
-            return Err(CurveFileError::NoTrials);
+            return Err(FileError::field("trials", CurveProblem::Empty));
         }
         for (trial, t) in self.trials.iter().enumerate() {
-            t.validate(trial)?;
+            t.validate(trial, self.settings.iterations, self.max_return())?;
         }
-        let expected = Self::new(
-            &self.case,
-            self.param,
-            self.model,
-            self.settings,
-            self.trials.clone(),
-            Map::new(),
-        );
-        for (name, ours, theirs) in [
-            ("mean", &self.mean, &expected.mean),
-            ("std", &self.std, &expected.std),
-        ] {
+        let (mean, std) = returns_mean_std(&self.trials);
+        for (name, ours, theirs) in [("mean", &self.mean, &mean), ("std", &self.std, &std)] {
             let agrees = ours.len() == theirs.len()
                 && ours
                     .iter()
                     .zip(theirs)
                     .all(|(a, b)| (a - b).abs() <= 1e-9 * (1.0 + b.abs()));
             if !agrees {
-                return Err(CurveFileError::Statistics(name));
+                return Err(FileError::field(name, CurveProblem::Statistics));
             }
         }
         Ok(())
@@ -225,32 +219,51 @@ impl CurveFile {
 }
 
 impl TrialCurve {
-    /// Checks trial number `trial`: returns finite and ≥ 0, one batch mean
-    /// per update, one best return per return.
-    fn validate(&self, trial: usize) -> Result<(), CurveFileError> {
-        if self.returns.is_empty() {
-            return Err(CurveFileError::NoReturns(trial));
-        }
-        if let Some(&value) = self.returns.iter().find(|j| !(j.is_finite() && **j >= 0.0)) {
-            return Err(CurveFileError::BadReturn { trial, value });
-        }
+    /// Checks trial number `trial`: 1 to `iterations` + 1 returns, each in
+    /// [0, `max_return`], one batch mean per update, one best return per return.
+    fn validate(
+        &self,
+        trial: usize,
+        iterations: usize,
+        max_return: f64,
+    ) -> Result<(), CurveFileError> {
+        let at = |field: &str| format!("trials[{trial}].{field}");
         let n = self.returns.len();
+        if n == 0 {
+            return Err(FileError::field(at("returns"), CurveProblem::Empty));
+        }
+        if n > iterations.saturating_add(1) {
+            return Err(FileError::field(
+                at("returns"),
+                CurveProblem::TooLong { got: n, iterations },
+            ));
+        }
+        for (i, &j) in self.returns.iter().enumerate() {
+            FileError::check_range(|| at(&format!("returns[{i}]")), j, [0.0, max_return], "")?;
+        }
         for (field, got, expected, per) in [
             ("batch_mean", self.batch_mean.len(), n - 1, "update"),
             ("best", self.best.len(), n, "return"),
         ] {
             if got != expected {
-                return Err(CurveFileError::Length {
-                    trial,
-                    field,
-                    got,
-                    expected,
-                    per,
-                });
+                return Err(FileError::field(
+                    at(field),
+                    CurveProblem::Length { got, expected, per },
+                ));
             }
         }
         Ok(())
     }
+}
+
+/// Mean and std of the trials' returns, per iteration (no copy of them).
+fn returns_mean_std(trials: &[TrialCurve]) -> (Vec<f64>, Vec<f64>) {
+    mean_std(
+        &trials
+            .iter()
+            .map(|t| t.returns.as_slice())
+            .collect::<Vec<_>>(),
+    )
 }
 
 /// One-line JSON, for the CSV's comment lines.

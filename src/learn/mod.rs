@@ -14,7 +14,7 @@ pub mod split_run;
 pub mod split_setup;
 pub mod trials;
 
-pub use curve_file::{CurveFile, CurveFileError, TrialCurve};
+pub use curve_file::{CurveFile, CurveFileError, CurveProblem, TrialCurve};
 pub use episode::{Episode, EpisodeSettings, rollout};
 pub use power::{AdoptError, IterReport, Power};
 pub use power_settings::{PowerError, PowerSettings};

@@ -1,7 +1,8 @@
-//! The `format` and `version` fields that open every file the core writes
-//! (policy and learning-curve files), and their check.
+//! The `format` and `version` fields that open every file the programs
+//! write (policy, learning-curve and part files), the build that wrote a
+//! part, and their check.
 
-/// A file of another kind or version.
+/// A file of another kind, version or build.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum HeaderError {
     /// The `format` tag is not the expected one.
@@ -20,7 +21,20 @@ pub enum HeaderError {
         /// The version this program reads.
         expected: u32,
     },
+    /// Written by another build, whose results may differ in their bits.
+    #[error(
+        "field \"crate_version\" is {found:?}, but this is version {expected}: results of two builds are not combined"
+    )]
+    Build {
+        /// The version of the build that wrote the file.
+        found: String,
+        /// This build's version.
+        expected: &'static str,
+    },
 }
+
+/// This build's version (`CARGO_PKG_VERSION`), recorded in the files it writes.
+pub const CRATE_VERSION: &str = env!("CARGO_PKG_VERSION");
 
 /// Checks a file's (`format`, `version`) against the (format, version) this program reads.
 pub fn check_header(found: (&str, u32), expected: (&'static str, u32)) -> Result<(), HeaderError> {
@@ -38,4 +52,16 @@ pub fn check_header(found: (&str, u32), expected: (&'static str, u32)) -> Result
         });
     }
     Ok(())
+}
+
+/// Checks that a file was written by this build.
+pub fn check_build(found: &str) -> Result<(), HeaderError> {
+    if found == CRATE_VERSION {
+        Ok(())
+    } else {
+        Err(HeaderError::Build {
+            found: found.to_owned(),
+            expected: CRATE_VERSION,
+        })
+    }
 }

@@ -4,6 +4,7 @@
 //! provenance.
 
 pub mod design;
+pub mod file_error;
 pub mod file_header;
 pub mod file_text;
 pub mod fit;

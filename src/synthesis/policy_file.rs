@@ -18,43 +18,31 @@ use serde_json::{Map, Value};
 use crate::control::policy::{Policy, PolicyError, PolicyForm};
 use crate::control::rbf::{BasisError, RbfBasis};
 use crate::model::{ModelError, SwmParams};
-use crate::synthesis::file_header::{HeaderError, check_header};
+use crate::synthesis::file_error::{FileError, parse};
+use crate::synthesis::file_header::{CRATE_VERSION, check_header};
+use crate::synthesis::file_text::decode;
 
 /// The `format` tag.
 pub const FORMAT: &str = "limit-cycle-lab/policy";
 /// The current `version`.
 pub const VERSION: u32 = 1;
 
-/// Why a text is not a usable policy file; each names the field at fault.
+/// What only a policy file can get wrong (see [`FileError`]).
 #[derive(Debug, thiserror::Error)]
-pub enum PolicyFileError {
-    /// Not JSON, a missing or unknown field, or a value of the wrong type
-    /// (serde's message names the field and the line).
-    #[error("not a valid policy file: {0}")]
-    Syntax(#[source] serde_json::Error),
-    /// Another kind of file, or another version.
+pub enum PolicyProblem {
+    /// A model parameter out of range (at `model.<field>`).
     #[error(transparent)]
-    Header(#[from] HeaderError),
-    /// A model parameter out of range, named as `model.<field>`.
-    #[error("field \"model.{field}\": {0}", field = .0.field().unwrap_or("?"))]
     Model(ModelError),
-    /// A weight beyond ±[`MAX_WEIGHT`].
-    #[error(
-        "field \"weights\": weight {index} is {value:e}, beyond ±{MAX_WEIGHT:e} (fitted and learned policies stay far below)"
-    )]
-    WeightTooLarge {
-        /// The weight's index.
-        index: usize,
-        /// Its value.
-        value: f64,
-    },
     /// The centres or the radius scale make no basis.
-    #[error("field \"{field}\": {0}", field = .0.field())]
+    #[error(transparent)]
     Basis(BasisError),
     /// The weights do not fit the form and the basis.
-    #[error("field \"weights\": {0}")]
+    #[error(transparent)]
     Policy(PolicyError),
 }
+
+/// Why a text is not a usable policy file; each names the field at fault.
+pub type PolicyFileError = FileError<PolicyProblem>;
 
 /// The file's content.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -74,21 +62,21 @@ pub struct PolicyFile {
     pub radius_scale: f64,
     /// N (PF) or 2N (unconstrained: ankle, then hip) weights.
     pub weights: Vec<f64>,
-    /// Case, tolerance, training data, crate version, and anything else worth keeping.
+    /// Case, tolerance, training data, crate version, and anything else
+    /// worth keeping (every key once, at most
+    /// [`MAX_PROVENANCE_VALUES`](crate::synthesis::provenance::MAX_PROVENANCE_VALUES) values).
+    #[serde(deserialize_with = "crate::synthesis::provenance::deserialize")]
     pub provenance: Map<String, Value>,
 }
 
 /// Largest weight magnitude a file may hold: ψ values (J) or torque
-/// weights (N·m); the thesis' policies are of order 1 and below.
+/// weights (N·m); fitted and learned policies are of order 1 and below.
 pub const MAX_WEIGHT: f64 = 1e6;
 
 impl PolicyFile {
     /// Wraps a policy with its model and provenance (the crate version is added).
     pub fn new(policy: &Policy, model: SwmParams, mut provenance: Map<String, Value>) -> Self {
-        provenance.insert(
-            "crate_version".into(),
-            Value::from(env!("CARGO_PKG_VERSION")),
-        );
+        provenance.insert("crate_version".into(), Value::from(CRATE_VERSION));
         Self {
             format: FORMAT.into(),
             version: VERSION,
@@ -121,28 +109,38 @@ impl PolicyFile {
     /// # Ok::<(), limit_cycle_lab::synthesis::policy_file::PolicyFileError>(())
     /// ```
     pub fn from_json(text: &str) -> Result<Self, PolicyFileError> {
-        let file: PolicyFile = serde_json::from_str(text).map_err(PolicyFileError::Syntax)?;
+        let file: PolicyFile = parse(text, "policy")?;
         check_header((&file.format, file.version), (FORMAT, VERSION))?;
-        file.model.validate().map_err(PolicyFileError::Model)?;
-        if let Some((index, &value)) = file
-            .weights
-            .iter()
-            .enumerate()
-            .find(|(_, w)| w.abs() > MAX_WEIGHT)
-        {
-            return Err(PolicyFileError::WeightTooLarge { index, value });
+        file.model.validate().map_err(|e| {
+            let field = format!("model.{}", e.field().unwrap_or("?"));
+            FileError::field(field, PolicyProblem::Model(e))
+        })?;
+        for (i, &w) in file.weights.iter().enumerate() {
+            FileError::check_range(|| format!("weights[{i}]"), w, [-MAX_WEIGHT, MAX_WEIGHT], "")?;
         }
         // What `policy` checks, without building the basis: O(S).
-        RbfBasis::check(&file.centers, file.radius_scale).map_err(PolicyFileError::Basis)?;
-        Policy::check(file.param, file.centers.len(), &file.weights)
-            .map_err(PolicyFileError::Policy)?;
+        RbfBasis::check(&file.centers, file.radius_scale).map_err(basis_error)?;
+        Policy::check(file.param, file.centers.len(), &file.weights).map_err(policy_error)?;
         Ok(file)
+    }
+
+    /// [`from_json`](Self::from_json) of a file's bytes (UTF-8, an optional
+    /// byte-order mark, at most 64 MiB), as the CLI and the page read them.
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self, PolicyFileError> {
+        Self::from_json(decode(bytes)?)
     }
 
     /// The policy, validated: builds its basis in O(S log S), once per call.
     pub fn policy(&self) -> Result<Policy, PolicyFileError> {
-        let basis = RbfBasis::new(self.centers.clone(), self.radius_scale)
-            .map_err(PolicyFileError::Basis)?;
-        Policy::new(self.param, basis, self.weights.clone()).map_err(PolicyFileError::Policy)
+        let basis = RbfBasis::new(self.centers.clone(), self.radius_scale).map_err(basis_error)?;
+        Policy::new(self.param, basis, self.weights.clone()).map_err(policy_error)
     }
+}
+
+fn basis_error(e: BasisError) -> PolicyFileError {
+    FileError::field(e.field(), PolicyProblem::Basis(e))
+}
+
+fn policy_error(e: PolicyError) -> PolicyFileError {
+    FileError::field("weights", PolicyProblem::Policy(e))
 }

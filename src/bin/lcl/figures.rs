@@ -1,6 +1,7 @@
 //! `lcl figures --out DIR`: the thesis' figures that we can compute, as SVG
 //! files directly in DIR, with `DIR/index.json` naming each one's thesis
-//! figure. The learned policies come from the same seeded trials as
+//! figure. DIR is written whole at the end (`out_dir`): an interrupted or
+//! failed run leaves the old DIR, or none. The learned policies come from the same seeded trials as
 //! `lcl reproduce` (trial t has seed t; the paper's variances).
 
 mod cases;
@@ -12,13 +13,15 @@ use clap::Args;
 use serde_json::json;
 
 use crate::error::CliResult;
+use crate::out_dir::{check_dir, write_dir};
 use crate::output::Out;
 use writer::{Settings, Writer};
 
 /// Arguments of `lcl figures`.
 #[derive(Args, Debug)]
 pub struct FiguresArgs {
-    /// The directory of the SVG files and index.json (created if missing).
+    /// The directory of the SVG files and index.json: new, or an earlier
+    /// run's, which is replaced whole at the end (checked before the work).
     #[arg(long)]
     pub out: std::path::PathBuf,
     /// A quick run (2 trials × 5 iterations, a coarse sweep and bifurcation)
@@ -32,10 +35,7 @@ pub struct FiguresArgs {
 
 /// Runs `lcl figures`.
 pub fn run(a: &FiguresArgs, out: &mut Out) -> CliResult {
-    std::fs::create_dir_all(&a.out).map_err(|e| format!("--out {}: {e}", a.out.display()))?;
-    if !a.out.is_dir() {
-        return Err(format!("--out {}: not a directory", a.out.display()).into());
-    }
+    check_dir(&a.out)?;
     let s = if a.quick {
         Settings {
             trials: 2,
@@ -51,19 +51,20 @@ pub fn run(a: &FiguresArgs, out: &mut Out) -> CliResult {
             slope_step: 0.0001,
         }
     };
-    let mut w = Writer::new(a.out.clone());
+    let mut w = Writer::default();
     cases::passive(&mut w, &s)?;
     cases::policies(&mut w, &s)?;
     cases::sweep(&mut w, &s)?;
+    let (mut files, entries) = w.finish();
     let index = json!({
         "settings": {"quick": a.quick, "trials": s.trials, "iterations": s.iterations,
             "sweep_trials": s.sweep_trials, "sweep_iterations": s.iterations,
             "bifurcation_slope_step": s.slope_step, "seeds": "trial t has seed t, as reproduce",
             "variances": "the paper's (reproduce); the sweep's σ²_end = σ²_start / 1e5"},
-        "figures": w.into_index(),
+        "figures": entries,
     });
-    let text = format!("{index:#}\n");
-    std::fs::write(a.out.join("index.json"), &text).map_err(|e| format!("index.json: {e}"))?;
+    files.push(("index.json".into(), format!("{index:#}\n")));
+    write_dir(&a.out, &files)?;
     if a.json {
         return Ok(out.json(&index)?);
     }

@@ -16,7 +16,7 @@ pub fn read_text(path: &Path) -> Result<String, String> {
     // Refused from the metadata alone: opening a FIFO would block, and a
     // device may never end.
     if !meta.is_file() {
-        return Err(fail(format!("not a regular file ({})", kind(&meta))));
+        return Err(fail(format!("not a regular file ({})", file_kind(&meta))));
     }
     check_len(meta.len()).map_err(|e| fail(e.to_string()))?;
     let file = File::open(path).map_err(|e| fail(e.to_string()))?;
@@ -32,7 +32,7 @@ pub fn read_text(path: &Path) -> Result<String, String> {
 }
 
 /// What a file that is not a regular file is, in words.
-fn kind(meta: &std::fs::Metadata) -> &'static str {
+pub fn file_kind(meta: &std::fs::Metadata) -> &'static str {
     let t = meta.file_type();
     if t.is_dir() {
         return "a directory";

@@ -25,6 +25,8 @@ mod limits;
 #[cfg(not(target_arch = "wasm32"))]
 mod merge;
 #[cfg(not(target_arch = "wasm32"))]
+mod out_dir;
+#[cfg(not(target_arch = "wasm32"))]
 mod out_file;
 #[cfg(not(target_arch = "wasm32"))]
 mod output;
@@ -132,6 +134,12 @@ fn parse(out: &mut Out) -> Result<Cli, CliResult> {
 /// written (a full disk); 2 for a usage error (from clap).
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
+    // A write over a file-size limit (`ulimit -f`) then fails with EFBIG, and
+    // is reported, instead of SIGXFSZ ending the process mid-file.
+    let _ = signal_hook::flag::register(
+        signal_hook::consts::SIGXFSZ,
+        std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false)),
+    );
     let mut out = Out::stdout();
     let result = match parse(&mut out) {
         Ok(cli) => cli.command.run(&mut out),

@@ -77,13 +77,20 @@ const CHART_PX: (u32, u32) = (820, 560);
 /// Height of one legend row, px.
 const LEGEND_ROW_PX: u32 = 20;
 
-/// Writes `chart` as an SVG file at `path`.
-pub fn draw(path: &std::path::Path, chart: &Chart) -> Result<(), String> {
+/// `chart` as the text of an SVG file.
+pub fn draw(chart: &Chart) -> Result<String, String> {
+    let mut svg = String::new();
+    draw_into(&mut svg, chart)?;
+    Ok(svg)
+}
+
+fn draw_into(svg: &mut String, chart: &Chart) -> Result<(), String> {
     let all = || chart.series.iter().flat_map(|s| s.points.iter());
     let xr = range(all().map(|p| p.0)).ok_or_else(|| format!("{}: no data", chart.title))?;
     let yr = range(all().map(|p| p.1)).ok_or_else(|| format!("{}: no data", chart.title))?;
     let legend_px = 10 + LEGEND_ROW_PX * chart.series.len() as u32;
-    let root = SVGBackend::new(path, (CHART_PX.0, CHART_PX.1 + legend_px)).into_drawing_area();
+    let root =
+        SVGBackend::with_string(svg, (CHART_PX.0, CHART_PX.1 + legend_px)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let (plot_area, legend_area) = root.split_vertically(CHART_PX.1);
     let mut c = ChartBuilder::on(&plot_area)

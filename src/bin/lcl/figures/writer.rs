@@ -1,5 +1,6 @@
 //! The settings of one `lcl figures` run, and the writer that draws each
-//! figure into the directory and records it for index.json.
+//! figure (in memory, written as one folder at the end) and records it for
+//! index.json.
 
 use serde_json::{Value, json};
 
@@ -18,27 +19,20 @@ pub struct Settings {
     pub slope_step: f64,
 }
 
-/// The figures written so far and where.
+/// The figures drawn so far: each file's SVG text, and the index entries.
+#[derive(Default)]
 pub struct Writer {
-    dir: std::path::PathBuf,
+    files: Vec<(String, String)>,
     index: Vec<Value>,
 }
 
 impl Writer {
-    /// A writer into `dir`.
-    pub fn new(dir: std::path::PathBuf) -> Self {
-        Self {
-            dir,
-            index: Vec::new(),
-        }
+    /// The files (name, SVG text) and the index entries, in drawing order.
+    pub fn finish(self) -> (Vec<(String, String)>, Vec<Value>) {
+        (self.files, self.index)
     }
 
-    /// The index entries, in drawing order.
-    pub fn into_index(self) -> Vec<Value> {
-        self.index
-    }
-
-    /// Draws `series` as `file` in the directory and records it in the index.
+    /// Draws `series` as `file` and records it in the index.
     pub fn figure(
         &mut self,
         file: &str,
@@ -53,7 +47,7 @@ impl Writer {
             y: axes[1].into(),
             series,
         };
-        plot::draw(&self.dir.join(file), &chart)?;
+        self.files.push((file.to_owned(), plot::draw(&chart)?));
         self.index
             .push(json!({"file": file, "thesis_figure": thesis, "title": title}));
         Ok(())
