@@ -3,9 +3,12 @@
 # (tests/e2e/bench_page.cjs): builds the app with `trunk build --release` into
 # target/bench_page/dist unless --no-build and it is there, serves it, and
 # prints a line a run and a JSON summary line (first and later 120-frame
-# windows' work_ms_p95: median, max, how many over 4 ms).
+# windows' work_ms_p95: median, max, how many over 4 ms). With --import it
+# runs tests/e2e/bench_import.cjs instead: the import of a 2000-centre policy
+# file (ms to its note, frames spanned, longest frame work, longest status poll).
 #
 #   scripts/bench_page.sh [--no-build] [--runs N] [--windows W] [--cpu-slowdown R]
+#   scripts/bench_page.sh [--no-build] --import [--runs N]
 #
 # Run it on an idle machine: anything else running shows in the figures.
 set -euo pipefail
@@ -20,10 +23,15 @@ if [ "${1:-}" = "--no-build" ]; then
     build=0
     shift
 fi
+bench=bench_page
 case "${1:-}" in
     -h | --help)
-        sed -n '2,10p' "${BASH_SOURCE[0]}"
+        sed -n '2,13p' "${BASH_SOURCE[0]}"
         exit 0
+        ;;
+    --import)
+        bench=bench_import
+        shift
         ;;
 esac
 ensure_web_tools
@@ -36,4 +44,4 @@ if [ "$build" = 1 ] || ! ls "$out"/dist/*_bg.wasm >/dev/null 2>&1; then
     trunk build --release --dist "$out/dist"
 fi
 lcl_serve_dir "$out/dist" "$out/server.log"
-node tests/e2e/bench_page.cjs "http://127.0.0.1:$LCL_PORT/" "$@"
+node "tests/e2e/$bench.cjs" "http://127.0.0.1:$LCL_PORT/" "$@"

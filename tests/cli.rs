@@ -570,7 +570,7 @@ fn fit_checks_out_before_the_fit() {
     let ok = fit(good.to_str().expect("utf-8"));
     assert_eq!(ok.code, Some(0), "{}", ok.stderr);
     let work: serde_json::Value = serde_json::from_str(&ok.stdout).expect("JSON");
-    let fit_seconds = work["seconds"].as_f64().expect("seconds");
+    assert!(work["seconds"].as_f64().is_some());
     for bad in ["/nonexistent/p.json", dir.to_str().expect("utf-8")] {
         let o = fit(bad);
         assert_eq!(o.code, Some(1));
@@ -579,12 +579,9 @@ fn fit_checks_out_before_the_fit() {
             "{}",
             o.stderr
         );
-        // Refused before the basin scan and fit: far quicker than they are.
-        assert!(
-            o.wall.as_secs_f64() < 0.5 * fit_seconds,
-            "{bad}: failed after {:?}; the fit takes {fit_seconds} s",
-            o.wall
-        );
+        // Refused before the basin scan and fit (`check_out` runs first): no
+        // output at all. No wall-clock bound: load must not fail a test.
+        assert!(o.stdout.is_empty(), "{bad}: {}", o.stdout);
     }
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -320,7 +320,10 @@ fn sharded_runs_merge_into_the_unsharded_output() {
     merged_equals_whole(&["reproduce", "--quick"], &dir);
     let bad = dir.join("bad.json");
     std::fs::write(&bad, "{}").expect("write");
-    fails(&["merge", bad.to_str().expect("utf-8")], "not a part file");
+    fails(
+        &["merge", bad.to_str().expect("utf-8")],
+        "not a valid part file",
+    );
     fails(&["sweep", "--shard", "1/2"], "--out");
     fails(&["sweep", "--shard", "3/2", "--json"], "K/N");
     let _ = std::fs::remove_dir_all(&dir);

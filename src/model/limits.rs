@@ -70,6 +70,62 @@ pub const GRAVITY: Limit = Limit {
     max: 100.0,
 };
 
+/// A start state's angles θ and φ, rad: half a turn either way (the gaits
+/// stay within ±0.4 rad).
+pub const ANGLES: [Limit; 2] = [
+    Limit {
+        name: "θ",
+        field: "theta",
+        unit: "rad",
+        min: -std::f64::consts::PI,
+        max: std::f64::consts::PI,
+    },
+    Limit {
+        name: "φ",
+        field: "phi",
+        unit: "rad",
+        min: -std::f64::consts::PI,
+        max: std::f64::consts::PI,
+    },
+];
+
+/// A start state's rates θ̇ and φ̇, rad/s: the gaits move at about 0.5
+/// rad/s; 100 rad/s (16 turns a second) is beyond any walk of this model.
+pub const RATES: [Limit; 2] = [
+    Limit {
+        name: "θ̇",
+        field: "theta_dot",
+        unit: "rad/s",
+        min: -100.0,
+        max: 100.0,
+    },
+    Limit {
+        name: "φ̇",
+        field: "phi_dot",
+        unit: "rad/s",
+        min: -100.0,
+        max: 100.0,
+    },
+];
+
+/// The step-1 velocity disturbance `mag` (θ̇ ← θ̇ (1 − mag), or φ̇), a
+/// fraction: ten times the robustness scan's [−1, 1] either way.
+pub const DISTURBANCE: Limit = Limit {
+    name: "disturbance",
+    field: "disturbance",
+    unit: "",
+    min: -10.0,
+    max: 10.0,
+};
+
+/// Checks a start state `[θ, φ, θ̇, φ̇]` against [`ANGLES`] and [`RATES`].
+pub fn check_state(x: [f64; 4]) -> Result<[f64; 4], ModelError> {
+    for (limit, v) in ANGLES.iter().chain(&RATES).zip(x) {
+        limit.check(v)?;
+    }
+    Ok(x)
+}
+
 /// The table, in the field order of `SwmParams`.
 pub const LIMITS: [Limit; 5] = [SLOPE, FOOT_MASS, LEG_LENGTH, HIP_MASS, GRAVITY];
 
@@ -154,14 +210,17 @@ pub fn format_number(v: f64) -> String {
 }
 
 fn out_of_range(limit: &Limit, value: f64) -> String {
+    let unit = if limit.unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {}", limit.unit)
+    };
     format!(
-        "{} {} {} is outside [{}, {}] {}",
+        "{} {}{unit} is outside [{}, {}]{unit}",
         limit.name,
         format_number(value),
-        limit.unit,
         format_number(limit.min),
         format_number(limit.max),
-        limit.unit
     )
 }
 

@@ -14,7 +14,6 @@ pub struct Outcome {
     pub stdout: String,
     pub stderr: String,
     pub timed_out: bool,
-    pub wall: Duration,
 }
 
 /// `lcl ARGS` with stdout and stderr piped.
@@ -78,13 +77,11 @@ pub fn finish_reading(mut cmd: Command, limit: Duration, stdout_lines: Option<us
         }
         std::thread::sleep(Duration::from_millis(5));
     };
-    let wall = t0.elapsed();
     Outcome {
         code: status.code(),
         stdout: out.join().expect("stdout reader"),
         stderr: err.join().expect("stderr reader"),
         timed_out,
-        wall,
     }
 }
 

@@ -1,17 +1,23 @@
-// End-to-end test of the page against hostile but realistic input (issue
-// "Reliability"): lcl_command called with things that are not strings, link
-// queries of 12,500 unknown keys or one key of 1 MB, a 2000-centre policy
-// file imported while the page stays responsive, and a soak of about a minute
-// of learning in which wasm memory and the JS heap do not grow after warm-up.
+// End-to-end test of the page against hostile but realistic input (issues
+// "Reliability" I and II): lcl_command called with things that are not
+// strings, link queries of 12,500 unknown keys or one key of 1 MB, a
+// 2000-centre policy file imported in slices while the page keeps answering,
+// three files the CLI refuses refused with the CLI's messages, and a soak of
+// about a minute of learning in which wasm memory and the JS heap do not
+// grow after warm-up. No check asserts a wall-clock time (a loaded machine
+// must not fail them): the import's timings are figures, measured by
+// scripts/bench_page.sh --import.
 //
 //   node tests/e2e/robust_e2e.cjs http://127.0.0.1:PORT/ OUT_DIR
 'use strict';
 
 const fs = require('fs');
 const { chromium } = require('../../node_modules/playwright-core');
+const path = require('path');
 const {
   makeChecker, status, waitStatus, clickLayout, newPage, writeFigures,
 } = require('./lib.cjs');
+const { bigPolicy, importPolicy } = require('./big_policy.cjs');
 
 const [base, outDir] = process.argv.slice(2);
 if (!base || !outDir) {
@@ -70,58 +76,44 @@ async function hugeQueries(browser, errors) {
   }
 }
 
-// A PF policy file of `n` random centres inside the model's reach.
-function bigPolicy(n) {
-  let seed = 12345;
-  const rnd = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed / 2147483648; };
-  const centers = Array.from({ length: n }, () => [-0.6 + 1.2 * rnd(), -1.2 + 2.4 * rnd()]);
-  return JSON.stringify({
-    format: 'limit-cycle-lab/policy', version: 1, param: 'pf',
-    model: { slope: 0.0, foot_mass: 0.001, leg_length: 1.0, hip_mass: 1.0, gravity: 10.0 },
-    centers, radius_scale: 5.729577951308232, weights: centers.map(() => 0.0),
-    provenance: { case: 'custom' },
-  });
-}
-
 async function bigImportStaysResponsive(browser, errors) {
   const { page, context } = await newPage(browser, base + '?mode=lab&workers=0', errors);
   await clickLayout(page, check, 'files_header');
   await waitStatus(page, check, 'files section opens', 5000, (x) => x.layout.import_policy_button !== undefined);
-  // The work window (the last 120 frames) still holds the page's first
-  // frames, which lay out every font and panel once; wait until they have
-  // left it, so the figure below is the import's.
-  await waitStatus(page, check, 'the first frames have left the work window', 30000,
-    (x) => x.work_ms_max !== null && x.work_ms_max <= 50);
-  const before = (await status(page)).work_ms_max;
-  const text = bigPolicy(2000);
-  const [chooser] = await Promise.all([
-    page.waitForEvent('filechooser', { timeout: 10000 }),
-    clickLayout(page, check, 'import_policy_button'),
-  ]);
-  const t0 = Date.now();
-  await chooser.setFiles({ name: 'big.json', mimeType: 'application/json', buffer: Buffer.from(text) });
-  // The page answers lcl_status() all along, and the file is answered within a second.
-  let longest = 0;
-  let answered = null;
-  while (Date.now() - t0 < 10000) {
-    const t = Date.now();
-    const s = await status(page);
-    longest = Math.max(longest, Date.now() - t);
-    if (s.file_note && s.file_note.includes('big.json')) {
-      answered = { ms: Date.now() - t0, note: s.file_note, workMax: s.work_ms_max };
-      break;
-    }
-    await page.waitForTimeout(20);
+  const seen = await importPolicy(page, clickLayout, check, 'big.json', bigPolicy(2000));
+  check(seen.note !== null && seen.note.startsWith('loaded big.json'), 'a 2000-centre policy file is imported', JSON.stringify(seen));
+  // The page drew frames while the file was read, parsed and taken in: it
+  // was not held for the whole import.
+  check(seen.frames !== null && seen.frames >= 2, 'the import spans frames (it runs in slices)', `${seen.frames} frames`);
+  check(seen.answered === seen.polls, 'lcl_status() answered every poll during the import', `${seen.answered} of ${seen.polls}`);
+  const before = (await status(page)).frames;
+  await page.waitForTimeout(1000);
+  const after = await status(page);
+  check(after.frames > before && after.error === null, 'the page keeps drawing after the import', `${before} → ${after.frames} frames, error ${after.error}`);
+  figures.import_2000_centres_ms = seen.ms;
+  figures.import_2000_centres_frames = seen.frames;
+  figures.import_2000_centres_longest_frame_work_ms = seen.workMax;
+  figures.import_2000_centres_longest_status_poll_ms = seen.longestPollMs;
+  await context.close();
+}
+
+// Files the CLI refuses (tests/e2e/refused; tests/cli_files.rs checks the
+// CLI's messages against messages.json) are refused by the page with the
+// same message, and the page goes on.
+async function refusedFilesAsTheCli(browser, errors) {
+  const dir = path.join(__dirname, 'refused');
+  const messages = JSON.parse(fs.readFileSync(path.join(dir, 'messages.json'), 'utf8'));
+  const { page, context } = await newPage(browser, base + '?mode=lab&workers=0', errors);
+  await clickLayout(page, check, 'files_header');
+  await waitStatus(page, check, 'files section opens', 5000, (x) => x.layout.import_policy_button !== undefined);
+  for (const [name, message] of Object.entries(messages)) {
+    const text = fs.readFileSync(path.join(dir, name), 'utf8');
+    const seen = await importPolicy(page, clickLayout, check, name, text);
+    const expected = `could not load ${name}: ${message}`;
+    check(seen.note === expected, `the page refuses ${name} with the CLI's message`, `${seen.note} | expected ${expected}`);
   }
-  check(answered !== null && answered.ms < 1000, 'a 2000-centre policy file is answered within 1 s', JSON.stringify(answered));
-  check(answered !== null && answered.workMax !== null && answered.workMax <= 50,
-    'importing it blocks no frame for more than ~50 ms', answered && `${answered.workMax} ms`);
-  check(longest < 1000, 'lcl_status() is answered throughout', `${longest} ms at most`);
-  figures.import_2000_centres_ms = answered && answered.ms;
-  // The window's longest frame before the import, and after it: when the
-  // second is larger, an import frame set it.
-  figures.import_2000_centres_longest_frame_work_ms = answered && answered.workMax;
-  figures.import_2000_centres_window_work_ms_before = before;
+  const s = await status(page);
+  check(s.ready && s.error === null, 'the page keeps running after the refused files', s.error);
   await context.close();
 }
 
@@ -178,6 +170,7 @@ async function main() {
   await commandsThatAreNotStrings(browser, errors);
   await hugeQueries(browser, errors);
   await bigImportStaysResponsive(browser, errors);
+  await refusedFilesAsTheCli(browser, errors);
   await browser.close();
   await soak(errors);
   check(errors.length === 0, 'no console errors', errors.slice(0, 5).join(' | '));

@@ -7,16 +7,18 @@ use limit_cycle_lab::model::{State, Swm, SwmParams};
 use limit_cycle_lab::sim::{Controller, DisturbanceKind, Passive, StepOptions};
 use limit_cycle_lab::synthesis::policy_file::PolicyFile;
 
+use limit_cycle_lab::model::limits;
+
 use crate::input_file::read_text;
 
 /// Model parameters and integration mode.
 #[derive(Args, Clone, Debug)]
 pub struct ModelArgs {
-    /// Slope γ in rad [default: 0.004, or the policy's; 0 with --virtual-gravity].
-    #[arg(long, allow_hyphen_values = true)]
+    /// Slope γ in rad, -0.5 to 0.5 [default: 0.004, or the policy's; 0 with --virtual-gravity].
+    #[arg(long, value_parser = parse_finite, allow_hyphen_values = true)]
     pub slope: Option<f64>,
-    /// Foot mass m_f in kg [default: 0.001, or the policy's].
-    #[arg(long = "foot-mass", allow_hyphen_values = true)]
+    /// Foot mass m_f in kg, 1e-9 to 1 [default: 0.001, or the policy's].
+    #[arg(long = "foot-mass", value_parser = parse_finite, allow_hyphen_values = true)]
     pub foot_mass: Option<f64>,
     /// Tight tolerances (rtol 1e-10, atol 1e-12) instead of the thesis' (rtol 1e-3, atol 1e-6).
     #[arg(long)]
@@ -63,7 +65,8 @@ impl ModelArgs {
 pub struct WalkerArgs {
     #[command(flatten)]
     pub model: ModelArgs,
-    /// Start state θ,φ,θ̇,φ̇ (rad, rad/s); default the thesis' x0.
+    /// Start state θ,φ,θ̇,φ̇: angles within ±π rad, rates within ±100 rad/s;
+    /// default the thesis' x0.
     #[arg(long, value_parser = parse_state, allow_hyphen_values = true)]
     pub state: Option<State>,
     /// A policy file (from `lcl fit` or `lcl learn`); its model is the default model.
@@ -174,7 +177,9 @@ pub fn parse_state(s: &str) -> Result<State, String> {
         }
         *slot = x;
     }
-    Ok(State::from_array(v))
+    limits::check_state(v)
+        .map(State::from_array)
+        .map_err(|e| e.to_string())
 }
 
 /// Parses a finite number (rejects NaN and infinity).

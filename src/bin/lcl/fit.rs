@@ -24,10 +24,10 @@ pub struct FitArgs {
     /// reference | slope-modified | mass-modified | custom (custom needs --slope and --foot-mass).
     #[arg(long, value_parser = Case::parse)]
     pub case: Case,
-    /// Override the case's slope γ (rad); the case becomes "custom".
+    /// Override the case's slope γ (rad, -0.5 to 0.5); the case becomes "custom".
     #[arg(long, value_parser = parse_finite, allow_hyphen_values = true)]
     pub slope: Option<f64>,
-    /// Override the case's foot mass m_f (kg); the case becomes "custom".
+    /// Override the case's foot mass m_f (kg, 1e-9 to 1); the case becomes "custom".
     #[arg(long = "foot-mass", value_parser = parse_finite, allow_hyphen_values = true)]
     pub foot_mass: Option<f64>,
     /// pf | unconstrained.

@@ -26,9 +26,11 @@ pub fn read_text(path: &Path) -> Result<String, String> {
     file.take(MAX_FILE_BYTES as u64 + 1)
         .read_to_end(&mut bytes)
         .map_err(|e| fail(e.to_string()))?;
-    decode(&bytes)
-        .map(str::to_owned)
-        .map_err(|e| fail(e.to_string()))
+    // Checked in place, then the bytes become the text without a copy
+    // (less a byte-order mark), so the read costs the file's size once.
+    let mark = bytes.len() - decode(&bytes).map_err(|e| fail(e.to_string()))?.len();
+    bytes.drain(..mark);
+    String::from_utf8(bytes).map_err(|e| fail(e.to_string()))
 }
 
 /// What a file that is not a regular file is, in words.

@@ -6,7 +6,7 @@
 use std::io::Write;
 use std::path::Path;
 
-use crate::out_file::{parent_of, resolve, temp_prefix};
+use crate::out_file::{parent_of, plain, resolve, temp_prefix};
 
 /// What a figures folder may hold: a run's own files, which a new run replaces.
 fn is_ours(name: &str) -> bool {
@@ -22,9 +22,9 @@ pub fn check_dir(dir: &Path) -> Result<(), String> {
         if !meta.is_dir() {
             return Err(fail("not a directory".into()));
         }
-        let entries = std::fs::read_dir(&target).map_err(|e| fail(e.to_string()))?;
+        let entries = std::fs::read_dir(&target).map_err(|e| fail(plain(e)))?;
         for entry in entries {
-            let name = entry.map_err(|e| fail(e.to_string()))?.file_name();
+            let name = entry.map_err(|e| fail(plain(e)))?.file_name();
             let name = name.to_string_lossy();
             if !is_ours(&name) {
                 return Err(fail(format!(
@@ -37,7 +37,7 @@ pub fn check_dir(dir: &Path) -> Result<(), String> {
         .prefix(&temp_prefix(&target))
         .tempdir_in(parent_of(&target))
         .map(drop)
-        .map_err(|e| fail(e.to_string()))
+        .map_err(|e| fail(plain(e)))
 }
 
 /// Writes `files` (name, content) as the folder `dir`, replacing an old one.
@@ -54,9 +54,7 @@ pub fn write_dir(dir: &Path, files: &[(String, String)]) -> Result<(), String> {
         use std::os::unix::fs::PermissionsExt;
         builder.permissions(std::fs::Permissions::from_mode(0o777));
     }
-    let fresh = builder
-        .tempdir_in(parent)
-        .map_err(|e| fail(e.to_string()))?;
+    let fresh = builder.tempdir_in(parent).map_err(|e| fail(plain(e)))?;
     for (name, text) in files {
         let write = || -> std::io::Result<()> {
             let mut f = std::fs::File::create(fresh.path().join(name))?;
@@ -71,10 +69,10 @@ pub fn write_dir(dir: &Path, files: &[(String, String)]) -> Result<(), String> {
         .prefix(&temp_prefix(&target))
         .suffix(".old")
         .tempdir_in(parent)
-        .map_err(|e| fail(e.to_string()))?;
+        .map_err(|e| fail(plain(e)))?;
     let had_old = target.is_dir();
     if had_old {
-        std::fs::rename(&target, aside.path()).map_err(|e| fail(e.to_string()))?;
+        std::fs::rename(&target, aside.path()).map_err(|e| fail(plain(e)))?;
     }
     if let Err(e) = std::fs::rename(fresh.path(), &target) {
         if had_old {
@@ -114,6 +112,13 @@ mod tests {
         write_dir(&out, &set(1)).expect("replaced");
         assert_eq!(names(&out), ["f0.svg"], "the old set is gone whole");
         assert_eq!(names(root.path()), ["figs"], "no temporary folder is left");
+        // A write that fails midway (here a name no folder can take, as a
+        // full disk would fail it) leaves the old set and no temporary folder.
+        let mut broken = set(2);
+        broken.push(("no/such/dir.svg".into(), "<svg/>".into()));
+        assert!(write_dir(&out, &broken).is_err());
+        assert_eq!(names(&out), ["f0.svg"]);
+        assert_eq!(names(root.path()), ["figs"]);
         std::fs::write(out.join("notes.txt"), "mine").expect("write");
         let e = check_dir(&out).expect_err("a foreign file");
         assert!(e.contains("\"notes.txt\""), "{e}");

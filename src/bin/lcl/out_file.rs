@@ -38,6 +38,16 @@ pub fn temp_prefix(path: &Path) -> String {
     format!(".{}.", name.unwrap_or_else(|| "lcl".into()))
 }
 
+/// An I/O error as the system says it, without the random name of the
+/// temporary file that `tempfile` adds (the messages name the target).
+pub fn plain(e: std::io::Error) -> String {
+    let text = e.to_string();
+    match text.rfind(" at path \"") {
+        Some(i) => text[..i].to_owned(),
+        None => text,
+    }
+}
+
 /// Checks now that the result can be written to `path`, so a bad path fails
 /// before the work: an existing entry must be a regular file (a FIFO, a
 /// device or a directory is refused without opening it), and its directory
@@ -59,7 +69,7 @@ pub fn check_writable(path: &Path) -> Result<(), String> {
         .suffix(".partial")
         .tempfile_in(parent_of(&target))
         .map(drop)
-        .map_err(|e| fail(e.to_string()))
+        .map_err(|e| fail(plain(e)))
 }
 
 /// Checks every given `--out` path (see [`check_writable`]).
@@ -83,10 +93,10 @@ pub fn write_out(path: &Path, text: &str) -> Result<(), String> {
     }
     let mut tmp = builder
         .tempfile_in(parent_of(&target))
-        .map_err(|e| fail(e.to_string()))?;
+        .map_err(|e| fail(plain(e)))?;
     tmp.write_all(text.as_bytes())
         .and_then(|()| tmp.as_file().sync_all())
-        .map_err(|e| fail(e.to_string()))?;
+        .map_err(|e| fail(plain(e)))?;
     if let Some(old) = old {
         std::fs::set_permissions(tmp.path(), old.permissions()).map_err(|e| fail(e.to_string()))?;
     }

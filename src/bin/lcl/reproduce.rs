@@ -8,9 +8,13 @@
 #![allow(clippy::disallowed_methods)] // the CLI may read the clock to report seconds
 
 mod over_trials;
+mod record;
 mod rows;
+mod run;
 mod table;
 mod units;
+
+pub use run::{ReproduceConfig, ReproduceRun};
 
 use std::time::Instant;
 
@@ -20,10 +24,10 @@ use serde_json::json;
 
 use crate::args::{parse_finite, parse_sample_weights};
 use crate::error::CliResult;
-use crate::out_file::{check_out, save_and_print, write_out};
+use crate::out_file::save_and_print;
 use crate::output::Out;
 use crate::part::{Units, write_part};
-use crate::shard::{Shard, check_shard_output, parse_shard};
+use crate::shard::ShardArgs;
 use crate::trials::Select;
 use units::Setup;
 
@@ -44,23 +48,16 @@ pub struct ReproduceArgs {
     /// Fit with the listing's sample weights λ_p,λ_e (cycle, transient samples).
     #[arg(long = "sample-weights", value_parser = parse_sample_weights, allow_hyphen_values = true)]
     pub sample_weights: Option<[f64; 2]>,
-    /// Run only shard K of N (1 ≤ K ≤ N ≤ 10000) and write that part to --out, for `lcl merge`.
-    #[arg(long, value_parser = parse_shard, allow_hyphen_values = true)]
-    pub shard: Option<Shard>,
-    /// Write the JSON here (with --shard: the part); checked before the work.
-    #[arg(long)]
-    pub out: Option<std::path::PathBuf>,
-    /// Print JSON.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub output: ShardArgs,
 }
 
 /// Runs `lcl reproduce`.
 pub fn run(a: &ReproduceArgs, out: &mut Out) -> CliResult {
     VIRTUAL_SLOPE.check(a.virtual_gravity)?;
-    check_shard_output(a.shard, a.out.as_deref(), a.json)?;
-    check_out(a.out.as_deref())?;
-    let (trials, iterations) = if a.quick { (2, 5) } else { (10, 30) };
+    let o = &a.output;
+    o.check()?;
+    let (trials, iterations) = ReproduceConfig::size(a.quick);
     let setup = Setup {
         trials,
         iterations,
@@ -69,36 +66,44 @@ pub fn run(a: &ReproduceArgs, out: &mut Out) -> CliResult {
         sample_weights: a.sample_weights,
     };
     let t0 = Instant::now();
-    let shard = a.shard.unwrap_or(Shard::WHOLE);
-    let units = units::compute(&setup, shard, a.json)?;
-    let part = Units {
-        command: "reproduce".into(),
-        config: json!({"quick": a.quick, "trials": trials, "iterations": iterations,
-            "select": a.select.as_str(), "virtual_gravity": a.virtual_gravity,
-            "sample_weights": a.sample_weights}),
+    let shard = o.shard();
+    let units = units::compute(&setup, shard, o.json)?;
+    let part = Units::<ReproduceRun> {
+        config: ReproduceConfig {
+            quick: a.quick,
+            trials,
+            iterations,
+            select: a.select,
+            virtual_gravity: a.virtual_gravity,
+            sample_weights: a.sample_weights,
+        },
         total: units::layout(trials).len(),
         shard,
         units,
         seconds: t0.elapsed().as_secs_f64(),
     };
-    if a.shard.is_some() {
-        return write_part(&part, a.out.as_deref(), a.json, out);
+    if o.shard.is_some() {
+        return write_part(&part, o.out.as_deref(), o.json, out);
     }
-    finish(&part, a.json, a.out.as_deref(), out)
+    finish(&part, o.json, o.out.as_deref(), out)
 }
 
 /// Table 1 or its JSON from all the units (an unsharded run, or `lcl merge`).
-pub fn finish(all: &Units, json: bool, path: Option<&std::path::Path>, out: &mut Out) -> CliResult {
+pub fn finish(
+    all: &Units<ReproduceRun>,
+    json: bool,
+    path: Option<&std::path::Path>,
+    out: &mut Out,
+) -> CliResult {
     let rows = rows::rows(all);
-    let c = &all.config;
+    let c = serde_json::to_value(&all.config).map_err(|e| e.to_string())?;
     let value = json!({"quick": c["quick"], "trials": c["trials"], "iterations": c["iterations"],
         "select": c["select"], "virtual_gravity": c["virtual_gravity"],
         "sample_weights": c["sample_weights"], "rows": rows, "seconds": all.seconds});
+    // The file first: a failed write leaves no table behind that looks like success.
+    save_and_print(&value, path, json, out)?;
     if json {
-        return save_and_print(&value, path, true, out);
+        return Ok(());
     }
-    if let Some(path) = path {
-        write_out(path, &format!("{value:#}"))?;
-    }
-    Ok(table::print(&rows, c, all.seconds, out)?)
+    Ok(table::print(&rows, &c, all.seconds, out)?)
 }

@@ -3,7 +3,39 @@
 //! of unit; every unit's seed is fixed, so a unit gives the same bits in any
 //! shard, and `lcl merge` of all N parts equals the unsharded run.
 
+use clap::Args;
+
 use crate::limits::MAX_SHARDS;
+use crate::out_file::check_out;
+
+/// The output flags of a sharded command (`reproduce`, `sweep`).
+#[derive(Args, Debug)]
+pub struct ShardArgs {
+    /// Run only shard K of N (1 ≤ K ≤ N ≤ 10000) and write that part to
+    /// --out, for `lcl merge`.
+    #[arg(long, value_parser = parse_shard, allow_hyphen_values = true)]
+    pub shard: Option<Shard>,
+    /// Write the JSON here (with --shard: the part), whole or not at all;
+    /// checked before the work.
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl ShardArgs {
+    /// Checks the flags and `--out` before the work.
+    pub fn check(&self) -> Result<(), String> {
+        check_shard_output(self.shard, self.out.as_deref(), self.json)?;
+        check_out(self.out.as_deref())
+    }
+
+    /// The shard to run (the whole run without --shard).
+    pub fn shard(&self) -> Shard {
+        self.shard.unwrap_or(Shard::WHOLE)
+    }
+}
 
 /// Shard K of N (1 ≤ K ≤ N).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -6,7 +6,10 @@
 
 mod point;
 pub use point::VARIANCES;
+mod run;
 mod table;
+
+pub use run::{SweepConfig, SweepRun};
 
 use std::collections::BTreeMap;
 use std::time::Instant;
@@ -21,10 +24,10 @@ use serde_json::{Value, json};
 
 use crate::error::{CliError, CliResult};
 use crate::limits::{MAX_ITERATIONS, MAX_TRIALS, count};
-use crate::out_file::{check_out, save_and_print};
+use crate::out_file::save_and_print;
 use crate::output::Out;
 use crate::part::{Units, write_part};
-use crate::shard::{Shard, check_shard_output, parse_shard};
+use crate::shard::{Shard, ShardArgs};
 use crate::trials::progress;
 
 /// Arguments of `lcl sweep`.
@@ -36,41 +39,36 @@ pub struct SweepArgs {
     /// Iterations per trial, 0 to 1000000.
     #[arg(long, default_value_t = 30, value_parser = count::<0, MAX_ITERATIONS>, allow_hyphen_values = true)]
     pub iterations: usize,
-    /// Run only shard K of N (1 ≤ K ≤ N ≤ 10000) and write that part to --out,
-    /// for `lcl merge`.
-    #[arg(long, value_parser = parse_shard, allow_hyphen_values = true)]
-    pub shard: Option<Shard>,
-    /// Write the JSON here (it is also printed with --json); checked before the work.
-    #[arg(long)]
-    pub out: Option<std::path::PathBuf>,
-    /// Print JSON.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub output: ShardArgs,
 }
 
 /// Runs `lcl sweep`.
 pub fn run(a: &SweepArgs, out: &mut Out) -> CliResult {
-    check_shard_output(a.shard, a.out.as_deref(), a.json)?;
-    check_out(a.out.as_deref())?;
+    let o = &a.output;
+    o.check()?;
     let t0 = Instant::now();
-    let shard = a.shard.unwrap_or(Shard::WHOLE);
+    let shard = o.shard();
     let units = units(a, shard)?;
-    let part = Units {
-        command: "sweep".into(),
-        config: json!({"trials": a.trials, "iterations": a.iterations}),
-        total: point::points().len() * a.trials,
+    let config = SweepConfig {
+        trials: a.trials,
+        iterations: a.iterations,
+    };
+    let part = Units::<SweepRun> {
+        total: run::total(&config),
+        config,
         shard,
         units,
         seconds: t0.elapsed().as_secs_f64(),
     };
-    if a.shard.is_some() {
-        return write_part(&part, a.out.as_deref(), a.json, out);
+    if o.shard.is_some() {
+        return write_part(&part, o.out.as_deref(), o.json, out);
     }
-    finish(&part, a.json, a.out.as_deref(), out)
+    finish(&part, o.json, o.out.as_deref(), out)
 }
 
 /// The shard's units: unit p·T + t is trial t (seed t) of point p.
-fn units(a: &SweepArgs, shard: Shard) -> Result<BTreeMap<usize, Value>, CliError> {
+fn units(a: &SweepArgs, shard: Shard) -> Result<BTreeMap<usize, point::TrialResult>, CliError> {
     let points = point::points();
     let work: Vec<(usize, usize, u64)> = (0..points.len())
         .flat_map(|p| (0..a.trials).map(move |t| (p * a.trials + t, p, t as u64)))
@@ -90,8 +88,12 @@ fn units(a: &SweepArgs, shard: Shard) -> Result<BTreeMap<usize, Value>, CliError
             slot.insert((model, initial));
         }
     }
-    let bar = progress((work.len() * a.iterations) as u64, a.json, "σ² sweep");
-    let results: Result<BTreeMap<usize, Value>, String> = work
+    let bar = progress(
+        (work.len() * a.iterations) as u64,
+        a.output.json,
+        "σ² sweep",
+    );
+    let results: Result<BTreeMap<usize, point::TrialResult>, String> = work
         .par_iter()
         .map(|&(u, p, t)| {
             let pt = &points[p];
@@ -104,8 +106,13 @@ fn units(a: &SweepArgs, shard: Shard) -> Result<BTreeMap<usize, Value>, CliError
 }
 
 /// The sweep's table or JSON from all its units (an unsharded run, or `lcl merge`).
-pub fn finish(all: &Units, json: bool, path: Option<&std::path::Path>, out: &mut Out) -> CliResult {
-    let trials = all.config["trials"].as_u64().unwrap_or(1).max(1) as usize;
+pub fn finish(
+    all: &Units<SweepRun>,
+    json: bool,
+    path: Option<&std::path::Path>,
+    out: &mut Out,
+) -> CliResult {
+    let trials = all.config.trials;
     let points: Vec<Value> = point::points()
         .iter()
         .enumerate()
@@ -113,7 +120,7 @@ pub fn finish(all: &Units, json: bool, path: Option<&std::path::Path>, out: &mut
         .collect();
     let base = PowerSettings::default();
     let value = json!({
-        "trials": all.config["trials"], "iterations": all.config["iterations"], "seed": 0,
+        "trials": all.config.trials, "iterations": all.config.iterations, "seed": 0,
         "batch": base.batch, "elite": base.elite, "horizon": base.episode.horizon,
         "tolerances": base.episode.tolerances,
         "fields": {
@@ -126,8 +133,10 @@ pub fn finish(all: &Units, json: bool, path: Option<&std::path::Path>, out: &mut
         },
         "points": points, "seconds": all.seconds,
     });
-    if !json {
-        table::print(&points, out)?;
+    // The file first: a failed write leaves no table behind that looks like success.
+    save_and_print(&value, path, false, out)?;
+    if json {
+        return Ok(out.json(&value)?);
     }
-    save_and_print(&value, path, json, out)
+    Ok(table::print(&points, out)?)
 }

@@ -28,7 +28,10 @@ pub struct Trial {
 }
 
 /// Which noise-free policy of a trial is "the learned policy".
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, serde::Serialize, serde::Deserialize,
+)]
+#[serde(rename_all = "kebab-case")]
 pub enum Select {
     /// The best among the updated policies (iterations 1…I), as the listing
     /// picks from `RL_log.D`; never the initial one.
@@ -38,14 +41,6 @@ pub enum Select {
 }
 
 impl Select {
-    /// The name in JSON.
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            Self::Updated => "updated",
-            Self::BestSeen => "best-seen",
-        }
-    }
-
     /// The chosen policy of `t`, its return and its iteration. `Updated`
     /// with no iteration run falls back to the initial policy (iteration 0).
     pub fn pick<'a>(&self, t: &'a Trial) -> (&'a Policy, f64, usize) {

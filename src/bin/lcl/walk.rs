@@ -17,8 +17,9 @@ pub struct WalkArgs {
     /// Number of steps, 0 to 100000.
     #[arg(long, default_value_t = 10, value_parser = count::<0, MAX_WALK_STEPS>, allow_hyphen_values = true)]
     pub steps: usize,
-    /// Velocity disturbance at step 1: θ̇ ← θ̇(1 − MAG) (φ̇ with --disturb phi-dot), a fraction; negative is faster.
-    #[arg(long, default_value_t = 0.0, value_parser = parse_finite, allow_hyphen_values = true)]
+    /// Velocity disturbance at step 1: θ̇ ← θ̇(1 − MAG) (φ̇ with --disturb phi-dot), a fraction
+    /// from -10 to 10; negative is faster.
+    #[arg(long, default_value_t = 0.0, value_parser = parse_disturbance, allow_hyphen_values = true)]
     pub disturbance: f64,
 }
 
@@ -97,4 +98,12 @@ fn table(w: &Walk, out: &mut Out) -> Result<(), OutputError> {
             fmt_state(&f.state)
         ),
     }
+}
+
+/// Parses the disturbance: a finite number within `limits::DISTURBANCE`.
+fn parse_disturbance(s: &str) -> Result<f64, String> {
+    let mag = parse_finite(s)?;
+    limit_cycle_lab::model::limits::DISTURBANCE
+        .check(mag)
+        .map_err(|e| e.to_string())
 }

@@ -5,6 +5,7 @@ use limit_cycle_lab::control::PolicyForm;
 use limit_cycle_lab::learn::reward::RewardSet;
 use limit_cycle_lab::model::Case;
 
+use crate::args::parse_finite;
 use crate::limits::{MAX_BATCH, MAX_HORIZON, MAX_ITERATIONS, MAX_TRIALS, count, seed};
 
 /// Arguments of `lcl learn`.
@@ -13,11 +14,11 @@ pub struct LearnArgs {
     /// reference | slope-modified | mass-modified | custom.
     #[arg(long, value_parser = Case::parse)]
     pub case: Case,
-    /// Override the case's slope (rad).
-    #[arg(long, allow_hyphen_values = true)]
+    /// Override the case's slope (rad, -0.5 to 0.5).
+    #[arg(long, value_parser = parse_finite, allow_hyphen_values = true)]
     pub slope: Option<f64>,
-    /// Override the case's foot mass (kg).
-    #[arg(long = "foot-mass", allow_hyphen_values = true)]
+    /// Override the case's foot mass (kg, 1e-9 to 1).
+    #[arg(long = "foot-mass", value_parser = parse_finite, allow_hyphen_values = true)]
     pub foot_mass: Option<f64>,
     /// pf | unconstrained | both (both forms, their curves side by side).
     #[arg(long, value_parser = parse_params)]
@@ -41,10 +42,10 @@ pub struct LearnArgs {
     #[arg(long, default_value_t = 10, value_parser = count::<1, MAX_HORIZON>, allow_hyphen_values = true)]
     pub horizon: usize,
     /// σ² at the start [default: the paper's for the case and form].
-    #[arg(long = "variance-start", allow_hyphen_values = true)]
+    #[arg(long = "variance-start", value_parser = parse_finite, allow_hyphen_values = true)]
     pub variance_start: Option<f64>,
     /// σ² at the end [default: the paper's].
-    #[arg(long = "variance-end", allow_hyphen_values = true)]
+    #[arg(long = "variance-end", value_parser = parse_finite, allow_hyphen_values = true)]
     pub variance_end: Option<f64>,
     /// Reward weights: listing (default, Policy_Eval.m) or paper (eq. 17).
     #[arg(long, default_value = "listing", value_parser = parse_reward)]

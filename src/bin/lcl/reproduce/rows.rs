@@ -7,6 +7,7 @@ use limit_cycle_lab::model::Case;
 use serde_json::{Map, Value, json};
 
 use super::over_trials::over_trials;
+use super::run::ReproduceRun;
 use super::units::{FORMS, Unit, layout};
 use crate::part::Units;
 
@@ -44,12 +45,21 @@ fn thesis(case: Case, param: limit_cycle_lab::control::PolicyForm, learned: bool
 }
 
 /// The rows, in Table 1's order.
-pub fn rows(all: &Units) -> Vec<Value> {
-    let trials = all.config["trials"].as_u64().unwrap_or(0) as usize;
+pub fn rows(all: &Units<ReproduceRun>) -> Vec<Value> {
+    let trials = all.config.trials;
     let layout = layout(trials);
+    // The rows read the (checked) unit results as JSON.
+    let units: Vec<Value> = (0..layout.len())
+        .map(|u| {
+            all.units
+                .get(&u)
+                .and_then(|r| serde_json::to_value(r).ok())
+                .unwrap_or(Value::Null)
+        })
+        .collect();
     let at = |unit: Unit| {
         let u = layout.iter().position(|x| *x == unit).unwrap_or(usize::MAX);
-        all.units.get(&u).unwrap_or(&Value::Null)
+        units.get(u).unwrap_or(&Value::Null)
     };
     let mut rows = Vec::new();
     for case in Case::THESIS {
@@ -89,10 +99,7 @@ pub fn rows(all: &Units) -> Vec<Value> {
         }
         let vg = at(Unit::VirtualGravity(case));
         let mut m = row(case, "virtual-gravity", "virtual-gravity", vg, Value::Null);
-        m.insert(
-            "virtual_slope".into(),
-            all.config["virtual_gravity"].clone(),
-        );
+        m.insert("virtual_slope".into(), json!(all.config.virtual_gravity));
         rows.push(Value::Object(m));
     }
     rows

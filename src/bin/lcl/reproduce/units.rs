@@ -14,7 +14,8 @@ use limit_cycle_lab::sim::StepOptions;
 use limit_cycle_lab::synthesis::least_squares::Weighting;
 use limit_cycle_lab::synthesis::{FitSettings, TrainingData, fit_policy};
 use rayon::prelude::*;
-use serde_json::{Value, json};
+
+use super::record::{CriteriaRecord, UnitResult};
 
 use crate::shard::Shard;
 use crate::trials::{Select, paper_variances, progress, run_trial};
@@ -59,11 +60,6 @@ pub fn layout(trials: usize) -> Vec<Unit> {
     v
 }
 
-/// The criteria as a unit's JSON (every field of [`Criteria`]).
-fn criteria_json(c: &Criteria) -> Value {
-    serde_json::to_value(c).unwrap_or(Value::Null)
-}
-
 /// The fitted policies the units of `shard` need, by (case, form).
 type Fits = BTreeMap<(&'static str, &'static str), (Swm, Policy)>;
 
@@ -94,7 +90,11 @@ fn fits(setup: &Setup, owned: &[(usize, Unit)]) -> Result<Fits, String> {
 
 /// The results of the units of `shard`, computed in parallel (each unit's
 /// learning batches in parallel too).
-pub fn compute(setup: &Setup, shard: Shard, quiet: bool) -> Result<BTreeMap<usize, Value>, String> {
+pub fn compute(
+    setup: &Setup,
+    shard: Shard,
+    quiet: bool,
+) -> Result<BTreeMap<usize, UnitResult>, String> {
     let owned: Vec<(usize, Unit)> = layout(setup.trials)
         .into_iter()
         .enumerate()
@@ -119,7 +119,12 @@ pub fn compute(setup: &Setup, shard: Shard, quiet: bool) -> Result<BTreeMap<usiz
 }
 
 /// One unit's result.
-fn run_unit(setup: &Setup, fits: &Fits, unit: Unit, bar: &ProgressBar) -> Result<Value, String> {
+fn run_unit(
+    setup: &Setup,
+    fits: &Fits,
+    unit: Unit,
+    bar: &ProgressBar,
+) -> Result<UnitResult, String> {
     let options = StepOptions::thesis_with_retry();
     let fitted = |case: Case, param: PolicyForm| {
         fits.get(&(case.as_str(), param.as_str()))
@@ -128,7 +133,7 @@ fn run_unit(setup: &Setup, fits: &Fits, unit: Unit, bar: &ProgressBar) -> Result
     Ok(match unit {
         Unit::Initial(case, param) => {
             let (model, policy) = fitted(case, param)?;
-            json!({"criteria": criteria_json(&criteria(model, Some(policy), STEPS, &options))})
+            of(&criteria(model, Some(policy), STEPS, &options))
         }
         Unit::Trial(case, param, t) => {
             let (model, initial) = fitted(case, param)?;
@@ -142,14 +147,30 @@ fn run_unit(setup: &Setup, fits: &Fits, unit: Unit, bar: &ProgressBar) -> Result
             let trial = run_trial(model, initial, &settings, t as u64, bar)?;
             let (policy, ret, iteration) = setup.select.pick(&trial);
             let c = criteria(model, Some(policy), STEPS, &options);
-            json!({"trial": t, "seed": trial.seed, "return": ret, "iteration": iteration,
-                "criteria": criteria_json(&c)})
+            UnitResult {
+                trial: Some(t),
+                seed: Some(trial.seed),
+                ret: Some(ret),
+                iteration: Some(iteration),
+                criteria: CriteriaRecord::from(&c),
+            }
         }
         Unit::VirtualGravity(case) => {
             let target = case.params().ok_or("case without model")?;
             let model = Swm::new(target).map_err(|e| e.to_string())?;
             let vg = VirtualGravity::new(&model, setup.virtual_slope).map_err(|e| e.to_string())?;
-            json!({"criteria": criteria_json(&criteria_of(&model, &vg, None, STEPS, &options))})
+            of(&criteria_of(&model, &vg, None, STEPS, &options))
         }
     })
+}
+
+/// The result of a unit that is no learning trial: its criteria.
+fn of(c: &Criteria) -> UnitResult {
+    UnitResult {
+        trial: None,
+        seed: None,
+        ret: None,
+        iteration: None,
+        criteria: CriteriaRecord::from(c),
+    }
 }
