@@ -20,7 +20,11 @@ function bigPolicy(n) {
 // was seen: the frames the import spanned, the polls and how many answered,
 // the note, the longest frame's work, and the wall time (a figure only).
 async function importPolicy(page, clickLayout, check, name, text, limitMs = 60000) {
-  const { status } = require('./lib.cjs');
+  const { status, waitFrames } = require('./lib.cjs');
+  // The work window (the last 120 frames) still holds the page's first
+  // frames, which lay out every font and panel once: let them leave it, so
+  // the longest frame reported is the import's (frames, not a time).
+  await waitFrames(page, check, 'the first frames have left the work window', (await status(page)).frames + 121, 120000);
   const [chooser] = await Promise.all([
     page.waitForEvent('filechooser', { timeout: 10000 }),
     clickLayout(page, check, 'import_policy_button'),
