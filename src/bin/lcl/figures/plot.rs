@@ -139,8 +139,8 @@ fn layout(chart: &Chart) -> Result<(u32, Vec<Ranges>), String> {
     Ok((height, rs))
 }
 
-/// Writes `chart` as an SVG file at `path`, drawn at [`SCALE`]× and shown at 1×.
-pub fn draw(path: &std::path::Path, chart: &Chart) -> Result<(), String> {
+/// `chart` as the text of an SVG file, drawn at [`SCALE`]× and shown at 1×.
+pub fn draw(chart: &Chart) -> Result<String, String> {
     let (height, rs) = layout(chart)?;
     let rows = chart.panels.iter().map(|p| p.series.len()).sum::<usize>() as u32;
     let size = (px(WIDTH_PX), height + px(12 + LEGEND_ROW_PX * rows));
@@ -158,8 +158,7 @@ pub fn draw(path: &std::path::Path, chart: &Chart) -> Result<(), String> {
             svg.get(..60)
         ));
     }
-    let svg = svg.replacen(&drawn, &shown, 1);
-    std::fs::write(path, svg).map_err(|e| format!("{}: {e}", path.display()))
+    Ok(svg.replacen(&drawn, &shown, 1))
 }
 
 /// Draws `chart` into `svg` on a canvas of `size` backing px, the panels
