@@ -2,7 +2,9 @@
 //! tablet 1024 × 768, laptop 1280 × 720, and 1400 × 1000), in both modes,
 //! for every lesson and the lab, with the controls sheet open and closed:
 //! every region inside the viewport, no two overlapping, every plot at
-//! least 250 px wide, and the walker given real room.
+//! least 250 px wide, and the walker given real room; and at 200 % zoom of a
+//! laptop (640 × 360 CSS px), on a 320 px wide phone and on a phone on its
+//! side, plots still at least 120 px tall and the lesson's text room.
 #![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 use limit_cycle_lab::app::layout::{self, MIN_PLOT_WIDTH, Plan, Rect, Want, plan};
@@ -33,7 +35,8 @@ fn regions(p: &Plan) -> Vec<(String, Rect)> {
     out
 }
 
-fn check(want: &Want<'_>) -> Plan {
+/// Every region inside the screen and none overlapping; the plan.
+fn fits(want: &Want<'_>) -> Plan {
     let p = plan(want);
     let screen = Rect::new(0.0, 0.0, want.width, want.height);
     let all = regions(&p);
@@ -55,6 +58,16 @@ fn check(want: &Want<'_>) -> Plan {
     }
     for (k, r) in &p.plots {
         assert!(r.w >= MIN_PLOT_WIDTH, "{k:?} is {} px wide at {what}", r.w);
+    }
+    // Tabs exactly when some plot does not fit (none while the sheet covers the plots).
+    assert!(p.plots.is_empty() || (p.plots.len() == want.plots.len()) == p.tabs.is_none());
+    p
+}
+
+fn check(want: &Want<'_>) -> Plan {
+    let p = fits(want);
+    let what = format!("{}×{} {:?}", want.width, want.height, want.mode);
+    for (k, r) in &p.plots {
         assert!(r.h >= 150.0, "{k:?} is {} px tall at {what}", r.h);
     }
     assert!(
@@ -62,8 +75,6 @@ fn check(want: &Want<'_>) -> Plan {
         "walker {:?} at {what}",
         p.walker
     );
-    // Tabs exactly when some plot does not fit (none while the sheet covers the plots).
-    assert!(p.plots.is_empty() || (p.plots.len() == want.plots.len()) == p.tabs.is_none());
     p
 }
 
@@ -144,5 +155,79 @@ fn the_speed_slider_is_in_the_bar_where_it_has_room() {
         let tablet = at(768.0, mode);
         assert!(tablet.narrow && tablet.speed_in_bar);
         assert!(at(1024.0, mode).speed_in_bar && at(1400.0, mode).speed_in_bar);
+    }
+}
+
+/// Zoomed and small screens in CSS px: 200 % of 1280 × 720, 200 % of
+/// 1024 × 768, a 320 px wide phone, a phone on its side.
+const SMALL: [(f32, f32); 4] = [
+    (640.0, 360.0),
+    (512.0, 384.0),
+    (320.0, 568.0),
+    (844.0, 390.0),
+];
+/// The least plot height there (the zoom e2e's), and the lesson's.
+const SMALL_PLOT_HEIGHT: f32 = 120.0;
+const SMALL_LESSON_HEIGHT: f32 = 150.0;
+
+#[test]
+fn zoomed_and_small_screens_keep_plots_readable_and_the_lesson_room() {
+    let mut lessons = Vec::new();
+    for (w, h) in SMALL {
+        for (i, lesson) in LESSONS.iter().enumerate() {
+            let p = fits(&Want {
+                width: w,
+                height: h,
+                mode: Mode::Lessons,
+                plots: lesson.plots,
+                first_plot: 0,
+                sheet_open: false,
+            });
+            let lesson_h = p.lesson.expect("a lesson region").h;
+            lessons.push(format!("{w}×{h} lesson {}: {lesson_h:.0} px", i + 1));
+            assert!(
+                lesson_h >= SMALL_LESSON_HEIGHT,
+                "lesson {} is {lesson_h} px tall at {w}×{h}",
+                i + 1
+            );
+            for (k, r) in &p.plots {
+                assert!(r.h >= SMALL_PLOT_HEIGHT, "{k:?} {} px at {w}×{h}", r.h);
+            }
+        }
+        for sheet_open in [false, true] {
+            let p = fits(&Want {
+                width: w,
+                height: h,
+                mode: Mode::Lab,
+                plots: &LAB_PLOTS,
+                first_plot: 0,
+                sheet_open,
+            });
+            for (k, r) in &p.plots {
+                assert!(r.h >= SMALL_PLOT_HEIGHT, "lab {k:?} {} px at {w}×{h}", r.h);
+            }
+            assert!(sheet_open == p.controls.is_some(), "{w}×{h}");
+        }
+    }
+    println!("{}", lessons.join("\n"));
+}
+
+#[test]
+fn a_phone_gives_the_lesson_more_room_than_the_plot() {
+    for lesson in &LESSONS {
+        let p = plan(&Want {
+            width: 390.0,
+            height: 844.0,
+            mode: Mode::Lessons,
+            plots: lesson.plots,
+            first_plot: 0,
+            sheet_open: false,
+        });
+        let (lesson_h, plots_h) = (p.lesson.expect("lesson").h, p.plots[0].1.h);
+        assert!(
+            lesson_h >= 280.0 && lesson_h > plots_h,
+            "{}: {lesson_h} {plots_h}",
+            lesson.id
+        );
     }
 }

@@ -15,6 +15,7 @@ use colour_science::{
     VISIONS, Vision, ciede2000, contrast, difference, lab, linear_rgb, machado, seen,
 };
 use limit_cycle_lab::app::palette::{self, ALL, Palette, Pattern, Srgb, Swatch, Use, Variant};
+use limit_cycle_lab::app::palette_lessons;
 
 /// The least ΔE₀₀ between two colours of one palette, for every vision.
 const MIN_DIFFERENCE: f64 = 15.0;
@@ -287,9 +288,9 @@ fn problems(palette: &Palette, variant: Variant) -> (Vec<String>, f64, f64) {
 #[test]
 fn every_palette_is_distinct_for_every_vision_and_readable_on_its_backgrounds() {
     let mut all = Vec::new();
-    for p in ALL {
+    for p in ALL.iter().chain(&palette_lessons::ALL) {
         for variant in [Variant::Dark, Variant::Light] {
-            let (found, d, c) = problems(&p, variant);
+            let (found, d, c) = problems(p, variant);
             println!(
                 "{:15} {variant:?}: least ΔE₀₀ {d:.1}, least contrast {c:.2}",
                 p.name
@@ -353,7 +354,7 @@ fn the_pre_issue_29_basin_fails_the_check() {
 /// kind, no two entries share one; names are unique; trials go round.
 #[test]
 fn patterns_tell_the_entries_apart_too() {
-    for p in ALL {
+    for p in ALL.iter().chain(&palette_lessons::ALL) {
         let s = p.swatches;
         for (i, a) in s.iter().enumerate() {
             for b in &s[i + 1..] {

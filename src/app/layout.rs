@@ -4,7 +4,10 @@
 //! overlap, all lie inside the viewport and no plot is narrower than
 //! [`MIN_PLOT_WIDTH`]. Wide screens put the lesson or the controls beside the
 //! walker; narrow ones stack walker, lesson and plots, with the lab's
-//! controls in a bottom sheet. Plots that do not fit side by side get tabs.
+//! controls in a bottom sheet, and short landscape ones (a phone on its
+//! side, 200 % zoom of a laptop) use two columns, so that a plot keeps
+//! [`MIN_PLOT_HEIGHT`] and the lesson's text room. Plots that do not fit
+//! side by side get tabs.
 
 use crate::app::lessons::{Mode, Plot};
 
@@ -90,6 +93,23 @@ const TAB_PX_PER_CHAR: f32 = 7.0;
 const TAB_PAD_PX: f32 = 12.0;
 /// Width of the lab's controls panel on wide screens, px.
 pub const CONTROLS_WIDTH: f32 = 300.0;
+/// The least height of a plot's region on a narrow screen, px: its title
+/// and key, its x axis and some 60 px of data.
+pub const MIN_PLOT_HEIGHT: f32 = 130.0;
+/// Below this height of the page between its bars a wide enough narrow
+/// screen uses two columns, px.
+pub const COMPACT_BELOW: f32 = 480.0;
+/// The narrowest left column of two (the lesson, or the walker in the lab), px.
+const MIN_COLUMN_WIDTH: f32 = 240.0;
+/// The walker's share of the height between the bars on a narrow screen,
+/// and its least and most height there, px.
+const WALKER_SHARE: f32 = 0.26;
+const MIN_WALKER_HEIGHT: f32 = 100.0;
+const MAX_WALKER_HEIGHT: f32 = 300.0;
+/// The plots' share below the walker in a narrow lesson (the lesson's text
+/// gets the rest), and beside the lesson in two columns.
+const PLOTS_SHARE: f32 = 0.42;
+const COMPACT_PLOTS_SHARE: f32 = 0.55;
 
 /// What to lay out.
 #[derive(Clone, Debug, PartialEq)]
@@ -175,14 +195,21 @@ fn wide_regions(want: &Want<'_>, middle: Rect, plan: &mut Plan) -> Option<Rect> 
     Some(plots)
 }
 
-/// Narrow: walker on top; then the lesson and one plot, or in the lab the
-/// plots (or the open controls sheet in their place). Returns the plots' area.
+/// Narrow: walker on top; then the lesson and the plots, or in the lab the
+/// plots (or the open controls sheet in their place); a short landscape
+/// screen (a phone on its side, a zoomed page) puts two columns side by
+/// side instead ([`compact_regions`]). Returns the plots' area.
 fn narrow_regions(want: &Want<'_>, middle: Rect, plan: &mut Plan) -> Option<Rect> {
-    let (walker, below) = middle.split_top((0.36 * middle.h).max(160.0));
+    if middle.h < COMPACT_BELOW && middle.w >= MIN_PLOT_WIDTH + 8.0 + MIN_COLUMN_WIDTH {
+        return compact_regions(want, middle, plan);
+    }
+    let walker_h = (WALKER_SHARE * middle.h).clamp(MIN_WALKER_HEIGHT, MAX_WALKER_HEIGHT);
+    let (walker, below) = middle.split_top(walker_h);
     plan.walker = walker;
     match want.mode {
         Mode::Lessons => {
-            let (lesson, plots) = below.split_top(0.5 * below.h);
+            let plots_h = plots_height(want.plots, below, PLOTS_SHARE);
+            let (lesson, plots) = below.split_top(below.h - plots_h);
             plan.lesson = Some(lesson);
             Some(plots)
         }
@@ -192,6 +219,44 @@ fn narrow_regions(want: &Want<'_>, middle: Rect, plan: &mut Plan) -> Option<Rect
         }
         Mode::Lab => Some(below),
     }
+}
+
+/// Short and wide enough for two columns: in the lessons the lesson on the
+/// left, the walker above the plots on the right; in the lab the walker on
+/// the left, the plots (or the open controls sheet) on the right.
+fn compact_regions(want: &Want<'_>, middle: Rect, plan: &mut Plan) -> Option<Rect> {
+    let right_w = (0.5 * middle.w).max(MIN_PLOT_WIDTH + 8.0);
+    let (left, right) = middle.split_left(middle.w - right_w);
+    match want.mode {
+        Mode::Lessons => {
+            plan.lesson = Some(left);
+            let plots_h = plots_height(want.plots, right, COMPACT_PLOTS_SHARE);
+            let (walker, plots) = right.split_top(right.h - plots_h);
+            plan.walker = walker;
+            Some(plots)
+        }
+        Mode::Lab => {
+            plan.walker = left;
+            if want.sheet_open {
+                plan.controls = Some(right);
+                None
+            } else {
+                Some(right)
+            }
+        }
+    }
+}
+
+/// The height of the plots' area in `area`: `share` of it, but at least
+/// one plot of [`MIN_PLOT_HEIGHT`] with the tab strip it needs.
+fn plots_height(plots: &[Plot], area: Rect, share: f32) -> f32 {
+    let fit = ((area.w / MIN_PLOT_WIDTH).floor() as usize).clamp(1, plots.len().max(1));
+    let tabs = if fit < plots.len() {
+        TABS * tab_rows(plots, area.w)
+    } else {
+        0.0
+    };
+    (share * area.h).max(MIN_PLOT_HEIGHT + tabs).min(area.h)
 }
 
 /// Rows the tab strip needs at `width` px, so a wrapped tab is not cut off.

@@ -15,6 +15,7 @@ pub mod lab;
 pub mod layout;
 pub mod lessons;
 pub mod palette;
+pub mod palette_lessons;
 pub mod report;
 pub mod shown;
 pub mod startup;

@@ -1,7 +1,9 @@
 // End-to-end test of the lessons, as a student would take them: a fresh page
-// opens lesson 1 (index 0); each lesson's task is done with clicks, keys and
-// the basin map (not with commands), and the page ticks it; progress survives
-// a reload. Then every screen (phone, tablet, laptop, desktop) in both modes:
+// opens lesson 1 (index 0); each lesson's question is answered first (by
+// command: the buttons are tested natively in tests/app_lessons_ui.rs), its
+// task is done with clicks, keys and the basin map, and the page ticks it;
+// lesson 3 draws its convergence plot and lesson 6 its work per step;
+// progress survives a reload. Then every screen (phone, tablet, laptop, desktop) in both modes:
 // the layout inside the viewport with nothing overlapping, no plot under
 // 250 px, touch targets of 32 px on the phone, the controls sheet, the keys
 // overlay and the teacher notes; screenshots of each in OUT_DIR.
@@ -11,7 +13,7 @@
 
 const fs = require('fs');
 const {
-  SCREENS, makeChecker, launch, status, waitStatus, clickLayout, clickData, shot, newPage,
+  SCREENS, makeChecker, launch, status, command, waitStatus, clickLayout, clickData, shot, newPage,
   layoutProblems, writeFigures,
 } = require('./lib.cjs');
 
@@ -45,6 +47,29 @@ async function taskDone(page, what, limitMs) {
   return w;
 }
 
+// Scrolls the lesson's text (mouse wheel over it) until control `name` is in
+// view: the question and the task come after the text.
+async function scrollLessonTo(page, name) {
+  for (let i = 0; i < 12; i += 1) {
+    const s = await status(page);
+    if (s.layout[name]) return true;
+    const r = s.layout.lesson;
+    if (!r) break;
+    await page.mouse.move(r[0] + r[2] / 2, r[1] + r[3] / 2);
+    await page.mouse.wheel(0, 250);
+    await page.waitForTimeout(150);
+  }
+  return check((await status(page)).layout[name] !== undefined, `${name} scrolled into view`);
+}
+
+// Answers the open lesson's question with choice `i` and checks the status.
+async function predict(page, i) {
+  await command(page, { action: 'predict', choice: i });
+  const w = await waitStatus(page, check, `lesson's question answered with ${i}`, 3000,
+    (x) => x.lesson && x.lesson.prediction.chosen === i);
+  if (w.ok) check(true, `${w.s.lesson.id}: the prediction is chosen`, JSON.stringify(w.s.lesson.prediction.choices));
+}
+
 async function nextLesson(page, id) {
   await clickLayout(page, check, 'lesson_next');
   const w = await waitStatus(page, check, `lesson ${id} opens`, 10000, (x) => x.lesson && x.lesson.id === id);
@@ -58,6 +83,7 @@ async function lessonsAsAStudent(browser, errors) {
     'a fresh page opens lesson 1 (index 0) of 7', JSON.stringify(s.lesson));
   check(s.param === 'passive' && s.case === 'reference', 'lesson 1: the passive walker on the reference slope', `${s.param} ${s.case}`);
   // Lesson 1: 20 steps on one slope, then a slope on which it stops.
+  await predict(page, 1);
   await clicks(page, 'stride_button', 21);
   check(!(await status(page)).lesson.task_done, 'walking alone is half of lesson 1');
   await page.mouse.click(700, 300);
@@ -70,20 +96,30 @@ async function lessonsAsAStudent(browser, errors) {
 
   // Lesson 2: push, and back on the cycle.
   await nextLesson(page, 'limit-cycle');
+  await predict(page, 1);
   // Paused, too: the portrait draws its cycle and the current state.
   await clickLayout(page, check, 'play_button');
   let drawnW = await waitStatus(page, check, 'lesson 2 draws the phase portrait (paused)', 3000,
     (x) => !x.playing && x.drawn.portrait_points > 0);
   if (drawnW.ok) check(true, 'lesson 2 draws the phase portrait (paused)', drawnW.s.drawn.portrait_points);
   await clickLayout(page, check, 'play_button');
+  await scrollLessonTo(page, 'push_button');
   await clickLayout(page, check, 'push_button');
   await clicks(page, 'stride_button', 10);
-  await taskDone(page, 'lesson 2: pushed, it returns to the cycle', 20000);
+  const l2 = await taskDone(page, 'lesson 2: pushed, it returns to the cycle', 20000);
+  if (l2.ok) check(l2.s.lesson.prediction.revealed, 'lesson 2: the run revealed the answer', JSON.stringify(l2.s.lesson.prediction));
 
   // Lesson 3: the slope where period one is lost.
   await nextLesson(page, 'stability');
+  await predict(page, 1);
   drawnW = await waitStatus(page, check, 'lesson 3 draws the return map', 3000, (x) => x.drawn.return_map_points > 0);
   if (drawnW.ok) check(true, 'lesson 3 draws the return map', drawnW.s.drawn.return_map_points);
+  await clicks(page, 'stride_button', 6);
+  drawnW = await waitStatus(page, check, 'lesson 3 draws the convergence plot', 10000, (x) => x.drawn.convergence_points > 0);
+  if (drawnW.ok) {
+    check(true, 'lesson 3 draws the convergence plot', drawnW.s.drawn.convergence_points);
+    figures.lesson3_convergence_points = drawnW.s.drawn.convergence_points;
+  }
   await page.mouse.click(700, 300);
   await press(page, 'BracketRight', 22);
   await taskDone(page, 'lesson 3: a period-two gait near γ ≈ 0.015', 20000);
@@ -91,6 +127,7 @@ async function lessonsAsAStudent(browser, errors) {
 
   // Lesson 4: starts from the basin map, one that falls and one that converges.
   await nextLesson(page, 'basin');
+  await predict(page, 1);
   await waitStatus(page, check, 'the basin is scanned', 60000, (x) => x.plot_bounds && x.plot_bounds.basin_plot
     && x.basin_scan === null);
   for (const [x, y] of [[0.1, -0.68], [0.2, -0.38], [0.1, -0.38], [0.2, -0.68]]) {
@@ -105,24 +142,31 @@ async function lessonsAsAStudent(browser, errors) {
 
   // Lesson 5: fit on flat ground, and walk.
   await nextLesson(page, 'controller');
+  await predict(page, 1);
+  await scrollLessonTo(page, 'fit_button');
   await clickLayout(page, check, 'fit_button');
   await waitStatus(page, check, 'lesson 5: the fit finishes', 90000, (x) => x.fitting === null && x.param !== 'passive');
   await clicks(page, 'stride_button', 11);
   await taskDone(page, 'lesson 5: the fitted walker walks on flat ground', 10000);
   await shot(browser, page, check, outDir, 'lesson-5-fitted');
 
-  // Lesson 6: both forms' energy bound.
+  // Lesson 6: the field from lesson 5, four strides, each under its bound.
   await nextLesson(page, 'potential-field');
-  await clicks(page, 'stride_button', 2);
-  await clickLayout(page, check, 'form_unconstrained');
-  await clickLayout(page, check, 'fit_button');
-  await waitStatus(page, check, 'lesson 6: the unconstrained fit finishes', 90000,
-    (x) => x.fitting === null && x.param === 'unconstrained');
-  await clicks(page, 'stride_button', 2);
-  await taskDone(page, 'lesson 6: both forms compared', 10000);
+  check((await status(page)).param === 'pf', 'lesson 6 keeps the potential field of lesson 5');
+  await predict(page, 2);
+  await clicks(page, 'stride_button', 4);
+  const l6 = await taskDone(page, 'lesson 6: each step under its bound, the total past max ψ − min ψ', 20000);
+  if (l6.ok) {
+    check(l6.s.lesson.prediction.revealed, 'lesson 6: the run revealed the answer', JSON.stringify(l6.s.lesson.prediction));
+    check(l6.s.drawn.work_steps > 0, 'lesson 6 draws the work per step', l6.s.drawn.work_steps);
+    figures.lesson6_work_steps = l6.s.drawn.work_steps;
+  }
+  await shot(browser, page, check, outDir, 'lesson-6-work');
 
   // Lesson 7: learning raises the return.
   await nextLesson(page, 'learning');
+  await predict(page, 2);
+  await scrollLessonTo(page, 'learn_button');
   await clickLayout(page, check, 'learn_button');
   const w = await taskDone(page, 'lesson 7: learning raised the return', 180000);
   if (w.ok) figures.lesson7_iterations = w.s.iteration;
@@ -133,6 +177,11 @@ async function lessonsAsAStudent(browser, errors) {
   await page.waitForFunction(() => window.wasmBindings && JSON.parse(window.wasmBindings.lcl_status()).ready);
   s = await status(page);
   check(s.mode === 'lessons' && s.lesson.index === 6 && s.lesson.task_done, 'after a reload: lesson 7, ticked', JSON.stringify(s.lesson));
+  check(s.lesson.prediction.chosen === 2, 'after a reload: the answer to lesson 7 is kept', JSON.stringify(s.lesson.prediction));
+  // The last lesson's "Open the Lab ▶" works on screen.
+  await clickLayout(page, check, 'lesson_next');
+  const lab = await waitStatus(page, check, 'lesson 7: "Open the Lab" opens the lab', 5000, (x) => x.mode === 'lab');
+  if (lab.ok) check(true, 'lesson 7: "Open the Lab" opens the lab');
   await context.close();
 }
 
@@ -140,7 +189,7 @@ async function lessonsAsAStudent(browser, errors) {
 async function screens(browser, errors) {
   for (const sc of SCREENS) {
     const viewport = { width: sc.width, height: sc.height };
-    for (const q of ['?lesson=0', '?lesson=1', '?lesson=2', '?lesson=3', '?lesson=6', '?mode=lab']) {
+    for (const q of ['?lesson=0', '?lesson=1', '?lesson=2', '?lesson=3', '?lesson=4', '?lesson=5', '?lesson=6', '?mode=lab']) {
       const { page, context } = await newPage(browser, base + q, errors, viewport);
       await page.waitForTimeout(1500);
       const s = await status(page);

@@ -11,9 +11,8 @@
 // drawing buffer; so Chromium also runs at that scale factor
 // (--force-device-scale-factor), which gives both, as a real zoom does.
 //
-// Not yet a part of scripts/e2e.sh: at 640 × 360 the layout (narrow, the
-// walker at least 160 px tall) leaves the plots 54 px (lessons) and 72 px
-// (lab), and this test fails there until src/app/layout.rs gives them room.
+// A part of scripts/e2e.sh. Before the layout had its two-column form for
+// short screens, 640 × 360 left the plots 54 px (lessons) and 72 px (lab).
 //
 //   node tests/e2e/zoom_e2e.cjs http://127.0.0.1:PORT/ OUT_DIR
 'use strict';
@@ -43,6 +42,8 @@ const MODES = [['lessons', ''], ['lab', '?mode=lab']];
 /// The least height of a plot's region, CSS px: its title and key row (about
 /// 24), the x axis and its label (about 36) and some 60 px of data.
 const MIN_PLOT_HEIGHT = 120;
+/// The least height of the lesson's region, CSS px: its heading and a few lines of text.
+const MIN_LESSON_HEIGHT = 150;
 
 /// What the page reports about its drawing buffer and the size egui works in.
 async function canvasFacts(page) {
@@ -72,6 +73,10 @@ async function fits(browser, page, name, z) {
   figures[`${name}_lesson_height`] = s.layout.lesson ? Math.round(s.layout.lesson[3]) : null;
   check(plots.length > 0 && low.length === 0, `${name}: every plot shown is at least ${MIN_PLOT_HEIGHT} px tall`,
     plots.length ? low.join(', ') : 'no plot shown');
+  if (s.mode === 'lessons') {
+    const h = s.layout.lesson ? s.layout.lesson[3] : 0;
+    check(h >= MIN_LESSON_HEIGHT, `${name}: the lesson has at least ${MIN_LESSON_HEIGHT} px for its text`, `${h} px`);
+  }
   await shot(browser, page, check, outDir, name);
 }
 

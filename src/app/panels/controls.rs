@@ -11,6 +11,7 @@ use super::model_change::model_change_ui;
 use super::run_figures::{
     LearnFigures, fit_progress_ui, learn_figures, learn_lines_ui, learn_progress_ui,
 };
+use super::swipe_slider::swipe_safe_slider;
 use crate::app::jobs::ControlRef;
 use crate::app::lab::Lab;
 use crate::app::record::UiOut;
@@ -83,16 +84,14 @@ fn playback_ui(ui: &mut Ui, s: &AppState, with_speed: bool, out: &mut UiOut) {
 
 /// The playback speed slider.
 pub(super) fn speed_ui(ui: &mut Ui, s: &AppState, out: &mut UiOut) {
-    let mut speed = s.playback.speed;
-    let r = ui
-        .add(
-            Slider::new(&mut speed, settings::SPEED_RANGE)
-                .logarithmic(true)
-                .text("speed (×)")
-                .fixed_decimals(2),
-        )
-        .on_hover_text(help::SPEED);
-    if r.changed() {
+    let (r, speed) = swipe_safe_slider(ui, s.playback.speed, |v| {
+        Slider::new(v, settings::SPEED_RANGE)
+            .logarithmic(true)
+            .text("speed (×)")
+            .fixed_decimals(2)
+    });
+    r.on_hover_text(help::SPEED);
+    if let Some(speed) = speed {
         out.send(Action::SetSpeed(speed));
     }
 }

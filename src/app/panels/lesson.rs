@@ -1,9 +1,12 @@
-//! The open lesson: its text, the one equation, the "try this" task with the
-//! page's own tick and cues, the few controls the lesson needs, and Back/Next.
+//! The open lesson: its text, the one equation, the question to answer
+//! before the run, the "try this" task with the page's own tick and cues and
+//! the few controls the lesson needs, the note for teachers, and Back/Next.
 
 use egui::{RichText, Ui};
 
 use super::lesson_controls::lesson_controls_ui;
+use super::lesson_question::question_ui;
+use super::lesson_teacher::teacher_note_ui;
 use super::run_figures::LearnFigures;
 use crate::app::lab::Lab;
 use crate::app::lessons::cues::cues;
@@ -14,6 +17,9 @@ use crate::app::state::Action;
 
 const DONE: egui::Color32 = egui::Color32::from_rgb(120, 210, 120);
 const TODO: egui::Color32 = egui::Color32::from_rgb(230, 190, 90);
+
+/// Below this height, px, the lesson's title scrolls with its text.
+const SHORT_BELOW: f32 = 480.0;
 
 /// Draws the lesson, with the speed slider `with_speed` (when the playback
 /// bar has no room for it) and the run's figures as `shown`; requests go to `out`.
@@ -29,7 +35,8 @@ pub fn lesson_ui(
     let i = lessons.index;
     // Reading text: larger than the dashboard's.
     let width = ui.available_width();
-    let narrow = ui.ctx().content_rect().width() < crate::app::layout::NARROW_BELOW;
+    // A short region (a phone, a zoomed page) scrolls the title with the text.
+    let short = ui.available_height() < SHORT_BELOW;
     let style = ui.style_mut();
     for (t, size) in [
         (egui::TextStyle::Body, 15.0),
@@ -42,23 +49,19 @@ pub fn lesson_ui(
     }
     // Room beside the slider for its value box and a label like "slope γ (rad)".
     style.spacing.slider_width = (width - 200.0).clamp(80.0, 240.0);
-    ui.label(
-        RichText::new(format!("Lesson {} of {LESSON_COUNT}", i + 1))
-            .small()
-            .weak(),
-    );
-    ui.heading(lesson.title);
+    if !short {
+        header_ui(ui, i, lesson.title);
+    }
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
         .max_height(ui.available_height() - 44.0)
         .show(ui, |ui| {
             // Only what the scroll area shows counts as on screen.
             out.rec.set_clip(ui.clip_rect());
-            // On a narrow screen the task comes first: there is little room to scroll.
-            if narrow {
-                task_ui(ui, lab, with_speed, shown, out);
-                ui.add_space(6.0);
+            if short {
+                header_ui(ui, i, lesson.title);
             }
+            // Read, predict, then try: the text first, the question, the task.
             for p in lesson.paragraphs {
                 ui.label(*p);
                 ui.add_space(4.0);
@@ -73,10 +76,12 @@ pub fn lesson_ui(
                     .small()
                     .weak(),
             );
-            if !narrow {
-                ui.add_space(6.0);
-                task_ui(ui, lab, with_speed, shown, out);
-            }
+            ui.add_space(6.0);
+            question_ui(ui, lab, out);
+            ui.add_space(6.0);
+            task_ui(ui, lab, with_speed, shown, out);
+            ui.add_space(6.0);
+            teacher_note_ui(ui, lesson, out);
         });
     out.rec.set_clip(ui.clip_rect());
     back_next_ui(ui, i, out);
@@ -119,6 +124,16 @@ fn task_ui(
     });
     out.rec
         .rect("lesson_task", card.response.rect.intersect(ui.clip_rect()));
+}
+
+/// "Lesson i of n" and the title.
+fn header_ui(ui: &mut Ui, i: usize, title: &str) {
+    ui.label(
+        RichText::new(format!("Lesson {} of {LESSON_COUNT}", i + 1))
+            .small()
+            .weak(),
+    );
+    ui.heading(title);
 }
 
 /// Back and Next, at the bottom of the lesson.

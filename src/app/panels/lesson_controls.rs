@@ -7,6 +7,7 @@ use egui::{RichText, Slider, Ui};
 use super::controls::speed_ui;
 use super::help;
 use super::run_figures::{LearnFigures, fit_progress_ui, learn_figures, learn_progress_ui};
+use super::swipe_slider::swipe_safe_slider;
 use crate::app::lab::Lab;
 use crate::app::lessons::Control;
 use crate::app::record::UiOut;
@@ -40,20 +41,18 @@ pub fn lesson_controls_ui(
 }
 
 fn slope_ui(ui: &mut Ui, lab: &Lab, out: &mut UiOut) {
-    let mut slope = lab.state.walker.params().slope;
-    let r = ui
-        .add(
-            Slider::new(&mut slope, settings::SLOPE_RANGE)
-                .text("slope γ (rad)")
-                .step_by(0.0001)
-                .fixed_decimals(4),
-        )
-        .on_hover_text(format!(
-            "{} Keys: [ and ] change it by 0.0005 rad.",
-            help::SLOPE
-        ));
+    let (r, slope) = swipe_safe_slider(ui, lab.state.walker.params().slope, |v| {
+        Slider::new(v, settings::SLOPE_RANGE)
+            .text("slope γ (rad)")
+            .step_by(0.0001)
+            .fixed_decimals(4)
+    });
     out.rec.rect("slope_slider", r.rect);
-    if r.changed() {
+    r.on_hover_text(format!(
+        "{} Keys: [ and ] change it by 0.0005 rad.",
+        help::SLOPE
+    ));
+    if let Some(slope) = slope {
         out.send(Action::SetModel {
             slope: Some(slope),
             foot_mass: None,
@@ -70,22 +69,34 @@ fn push_ui(ui: &mut Ui, lab: &Lab, out: &mut UiOut) {
         if b.clicked() {
             out.send(Action::Push);
         }
-        let mut push = lab.state.push;
-        if ui
-            .add(
-                Slider::new(&mut push, settings::PUSH_RANGE)
-                    .fixed_decimals(2)
-                    .text("size"),
-            )
-            .on_hover_text("dθ/dt ← dθ/dt(1 − size) at the next step; negative is a shove forward.")
-            .changed()
-        {
+        let (r, push) = swipe_safe_slider(ui, lab.state.push, |v| {
+            Slider::new(v, settings::PUSH_RANGE)
+                .fixed_decimals(2)
+                .text("size")
+        });
+        r.on_hover_text("dθ/dt ← dθ/dt(1 − size) at the next step; negative is a shove forward.");
+        if let Some(push) = push {
             out.send(Action::SetPush(push));
         }
     });
+    ui.label(RichText::new(push_words(lab.state.push)).small());
     if lab.state.walker.push_pending() {
         ui.label(RichText::new("the push comes at the next step…").small());
     }
+}
+
+/// What a push of `size` does, in words: dθ/dt is negative while the walker
+/// walks forward, so a negative size makes it larger.
+fn push_words(size: f64) -> String {
+    let factor = 1.0 - size;
+    let what = if size < 0.0 {
+        format!("{:.0} % faster: a shove forward", 100.0 * -size)
+    } else if size > 0.0 {
+        format!("{:.0} % slower: a push back", 100.0 * size)
+    } else {
+        "unchanged: no push".to_owned()
+    };
+    format!("size {size:+.2}: at the next step dθ/dt × {factor:.2}, {what}")
 }
 
 fn scan_ui(ui: &mut Ui, lab: &Lab) {
@@ -100,7 +111,11 @@ fn scan_ui(ui: &mut Ui, lab: &Lab) {
         }
         (None, Some(_)) => {
             ui.label(
-                RichText::new("Click a point in the basin map to start the walker there.").small(),
+                RichText::new(
+                    "Click a cell of the basin map, or Tab to it and use the arrow keys and Enter, \
+                     to start the walker there.",
+                )
+                .small(),
             );
         }
         (None, None) => {}
@@ -174,19 +189,17 @@ fn learn_ui(ui: &mut Ui, lab: &Lab, shown: &mut Shown<LearnFigures>, out: &mut U
 }
 
 fn variance_ui(ui: &mut Ui, lab: &Lab, out: &mut UiOut) {
-    let mut v = lab.state.learning.settings.variance();
-    let r = ui
-        .add(
-            Slider::new(&mut v, settings::VARIANCE_RANGE)
-                .logarithmic(true)
-                .text("σ²")
-                .custom_formatter(|x, _| format!("{x:.0e}")),
-        )
-        .on_hover_text(
-            "Exploration variance of the next learning run (PoWER, thesis Section 3): the size of \
-             the random changes tried each iteration.",
-        );
-    if r.changed() {
+    let (r, v) = swipe_safe_slider(ui, lab.state.learning.settings.variance(), |v| {
+        Slider::new(v, settings::VARIANCE_RANGE)
+            .logarithmic(true)
+            .text("σ²")
+            .custom_formatter(|x, _| format!("{x:.0e}"))
+    });
+    r.on_hover_text(
+        "Exploration variance of the next learning run (PoWER, thesis Section 3): the size of \
+         the random changes tried each iteration.",
+    );
+    if let Some(v) = v {
         out.send(Action::SetVariance(v));
     }
 }

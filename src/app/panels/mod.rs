@@ -14,12 +14,15 @@ mod help;
 mod learn_settings;
 mod lesson;
 mod lesson_controls;
+mod lesson_question;
+mod lesson_teacher;
 mod model;
 mod model_change;
 mod overlays;
 mod reset_all;
 mod run_figures;
 mod share;
+mod swipe_slider;
 mod table;
 
 use crate::app::lab::Lab;

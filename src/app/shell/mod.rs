@@ -210,7 +210,7 @@ impl Shell {
         });
         if let Some(r) = plan.tabs {
             region_ui(ui, out, clock, r, "plot_tabs", |ui, out| {
-                self.plots.tabs_ui(ui, plot_list, out);
+                self.plots.tabs_ui(ui, plot_list, plan.plots.len(), out);
             });
         }
         let (lab, out) = (&self.lab, &mut self.out);

@@ -46,8 +46,12 @@ pub struct Drawn {
     pub heatmap_tiles: usize,
     /// Points the phase portrait drew (trajectory, jumps, cycle, current state).
     pub portrait_points: usize,
-    /// Points the return map drew (section points, the line joining the last ones, fixed point, attractor).
+    /// Points the return map drew (the strides' points, the slope-one line's ends, θ*, the attractor's).
     pub return_map_points: usize,
+    /// Points of the convergence plot: one per stride since the walker's last reset or push.
+    pub convergence_points: usize,
+    /// Stance phases the work plot drew (lesson 6).
+    pub work_steps: usize,
 }
 
 /// The open lesson (lessons mode).

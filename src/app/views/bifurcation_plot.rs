@@ -3,9 +3,10 @@
 //! two rows a period-two gait. Drawn as the slopes are computed.
 
 use egui::{RichText, Ui};
-use egui_plot::{AxisHints, PlotPoints, Points, VLine};
+use egui_plot::{PlotPoints, Points, VLine};
 
-use super::plots::{RED, small_plot, tick_label};
+use super::plots::RED;
+use super::teaching_plot::teaching_plot;
 use crate::app::jobs::{BIFURCATION_RECORDED, BIFURCATION_TRANSIENT, Bifurcation, slope_count};
 
 /// The diagram in `height` px, with the walker's slope marked; returns the points drawn.
@@ -32,27 +33,24 @@ pub fn bifurcation_plot_ui(ui: &mut Ui, b: Option<&Bifurcation>, slope: f64, hei
     ui.label(RichText::new(title)).on_hover_text(hint);
     let pts = b.points.clone();
     let drawn = pts.len();
-    small_plot("bifurcation", height)
-        .allow_drag(true)
-        .allow_zoom(true)
-        .allow_boxed_zoom(true)
-        .include_x(0.0)
-        .include_x(0.02)
-        // Closer tick labels than egui_plot's 60 px, so a zoomed axis keeps them.
-        .custom_x_axes(vec![
-            AxisHints::new_x()
-                .label("slope γ (rad)")
-                .formatter(tick_label)
-                .label_spacing(40.0..=55.0),
-        ])
-        .y_axis_label("θ at heel strike (rad)")
-        .show(ui, move |plot| {
-            plot.points(
-                Points::new("θ at heel strike", PlotPoints::from(pts))
-                    .radius(1.0)
-                    .color(RED),
-            );
-            plot.vline(VLine::new("the walker's slope", slope).color(egui::Color32::LIGHT_BLUE));
-        });
+    teaching_plot(
+        "bifurcation",
+        height,
+        "slope γ (rad)",
+        "θ at heel strike (rad)",
+    )
+    .allow_drag(true)
+    .allow_zoom(true)
+    .allow_boxed_zoom(true)
+    .include_x(0.0)
+    .include_x(0.02)
+    .show(ui, move |plot| {
+        plot.points(
+            Points::new("θ at heel strike", PlotPoints::from(pts))
+                .radius(1.0)
+                .color(RED),
+        );
+        plot.vline(VLine::new("the walker's slope", slope).color(egui::Color32::LIGHT_BLUE));
+    });
     drawn
 }

@@ -1,12 +1,15 @@
-//! What the page draws: the walker on its slope, the phase portrait and the
-//! return map, the (θ, φ) plane with the policy's field, the energy and
-//! torque plots, the learning curve, the basin map and the bifurcation
-//! diagram, and the plot area that draws whichever the layout placed.
-//! Drawing only: every number comes from the lab.
+//! What the page draws: the walker on its slope, the phase portrait, the
+//! return map, the convergence and eigenvalue plots, the (θ, φ) plane with
+//! the policy's field, the energy and torque plots, the field's work per
+//! step, the learning curve, the basin map and the bifurcation diagram, and
+//! the plot area that draws whichever the layout placed. Drawing only: every
+//! number comes from the lab.
 
 mod angle_marks;
 mod basin_plot;
 mod bifurcation_plot;
+mod convergence_plot;
+mod eigen_plot;
 mod figure_text;
 mod heat_image;
 mod help;
@@ -19,8 +22,11 @@ pub mod plots;
 mod portrait;
 mod return_map;
 mod stride_plots;
+pub mod swatch;
+mod teaching_plot;
 mod walker_caption;
 mod walker_view;
+mod work_plot;
 
 pub use basin_plot::basin_plot_ui;
 pub use bifurcation_plot::bifurcation_plot_ui;

@@ -11,7 +11,8 @@ use super::heat_image::{HEAT, HeatImage};
 use super::help;
 use super::plot_cache::{Drawn, PlotCache, hash_f64s, key_of};
 use super::plot_segments::Segments;
-use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
+use super::plots::{KeyEntry, Mark, key_row_ui};
+use super::teaching_plot::teaching_plot;
 use crate::app::jobs::Overlay;
 use crate::app::record::UiOut;
 use crate::app::state::PhaseLayers;
@@ -156,9 +157,9 @@ fn phase_body_ui(
             Vec::new()
         };
         let n = strides.len();
-        small_plot("phase", height)
-            .x_axis_label("θ (rad)")
-            .y_axis_label("φ (rad)")
+        teaching_plot("phase", height, "θ (rad)", "φ (rad)")
+            // Equal scales: −∇ψ looks perpendicular to the contours of ψ.
+            .data_aspect(1.0)
             .include_x(lo[0].min(t_lo[0]))
             .include_x(hi[0].max(t_hi[0]))
             .include_y(lo[1].min(t_lo[1]))

@@ -7,18 +7,22 @@ use egui::Ui;
 
 use super::basin_plot::basin_plot_ui;
 use super::bifurcation_plot::bifurcation_plot_ui;
+use super::convergence_plot::{ConvergenceInputs, convergence_plot_ui};
+use super::eigen_plot::eigen_plot_ui;
 use super::heat_image::HeatTexture;
 use super::phase_plot::{PhaseInputs, phase_plot_ui};
 use super::plot_cache::PlotCache;
 use super::plots::{self, CurveExtras};
 use super::portrait::{PortraitInputs, PortraitVar, portrait_ui};
 use super::return_map::{ReturnMapInputs, return_map_ui};
-use super::stride_plots::{energy_plot_ui, torque_plot_ui};
-use crate::app::jobs::{LearnJob, overlay_box};
+use super::stride_plots::{EnergyFacts, energy_plot_ui, torque_plot_ui};
+use super::work_plot::work_plot_ui;
+use crate::app::jobs::{ControlRef, LearnJob, overlay_box};
 use crate::app::lab::Lab;
-use crate::app::lessons::Plot;
+use crate::app::lessons::{Mode, Plot};
 use crate::app::record::UiOut;
 use crate::app::state::{Action, Runs};
+use crate::control::PolicyForm;
 
 /// The plots drawn from their last shapes while unchanged ([`PlotCache`]).
 #[derive(Debug, Default)]
@@ -39,11 +43,14 @@ pub struct PlotArea {
 }
 
 impl PlotArea {
-    /// The tab strip over `plots`: a click brings that plot first.
-    pub fn tabs_ui(&mut self, ui: &mut Ui, plots: &[Plot], out: &mut UiOut) {
+    /// The tab strip over `plots`, of which `shown` are on screen from the
+    /// first: their tabs are highlighted, and a click brings a plot first.
+    pub fn tabs_ui(&mut self, ui: &mut Ui, plots: &[Plot], shown: usize, out: &mut UiOut) {
+        let n = plots.len().max(1);
+        let first = self.first % n;
         ui.horizontal_wrapped(|ui| {
             for (i, p) in plots.iter().enumerate() {
-                let shown = i == self.first % plots.len().max(1);
+                let shown = (i + n - first) % n < shown;
                 let r = ui.selectable_label(shown, p.label());
                 let name = crate::app::record::RectName::Joined("tab_", p.layout_name());
                 out.rec.rect(name, r.rect);
@@ -103,13 +110,28 @@ impl PlotArea {
             }
             Plot::Field => self.field_ui(ui, lab, height, out),
             Plot::Energy => {
-                let budget = s.overlay.budget(s.walker.policy());
-                energy_plot_ui(ui, &mut self.cached.energy, &s.walker, budget, height);
+                let facts = energy_facts(lab);
+                energy_plot_ui(ui, &mut self.cached.energy, &s.walker, facts, height);
             }
             Plot::Torque => torque_plot_ui(ui, &mut self.cached.torque, &s.walker, height),
-            // Lesson 3's and 6's new plots: their drawing is still to come.
-            Plot::Convergence | Plot::Eigenvalues | Plot::StepWork => {
-                ui.label(plot.label());
+            Plot::Convergence => {
+                let input = ConvergenceInputs {
+                    sim: &s.walker,
+                    cycle: s.cycle.last(),
+                    height,
+                };
+                drawn.convergence_points = convergence_plot_ui(ui, input);
+            }
+            Plot::Eigenvalues => {
+                eigen_plot_ui(ui, s.cycle.last(), height);
+            }
+            Plot::StepWork => {
+                let log = &lab.lessons.progress.work_log;
+                let has_pf = s
+                    .walker
+                    .policy()
+                    .is_some_and(|p| p.form() == PolicyForm::Pf);
+                drawn.work_steps = work_plot_ui(ui, log, has_pf, height);
             }
             Plot::Learning => {
                 let job = s.learning.job.as_ref();
@@ -146,6 +168,19 @@ impl PlotArea {
         drawn.phase_arrows = phase.arrows;
         drawn.contour_lines = phase.contour_segments;
         drawn.trail_points = phase.trail_points;
+    }
+}
+
+/// What the energy plot's footer says: in a lesson only what it has
+/// explained (the field's bound from the potential-field lesson on).
+fn energy_facts(lab: &Lab) -> EnergyFacts {
+    let s = &lab.state;
+    let in_lab = lab.lessons.mode == Mode::Lab;
+    let explained = in_lab || lab.lessons.lesson().plots.contains(&Plot::StepWork);
+    EnergyFacts {
+        work: !matches!(s.walker.control(), ControlRef::Passive),
+        budget: explained.then(|| s.overlay.budget(s.walker.policy())),
+        names: in_lab,
     }
 }
 

@@ -4,10 +4,12 @@
 //! ([`key_row_ui`]), so no legend covers the data.
 
 use egui::{Color32, Ui};
-use egui_plot::{FilledArea, Line, LineStyle, Plot, PlotPoints};
+use egui_plot::{FilledArea, Line, LineStyle, PlotPoints};
 
 use super::help;
 pub use super::plot_key::{KeyEntry, Mark, key_row_ui, tick_label};
+pub use super::teaching_plot::small_plot;
+use super::teaching_plot::teaching_plot;
 use crate::app::jobs::CurvePoint;
 
 pub const RED: Color32 = Color32::from_rgb(230, 110, 100);
@@ -23,18 +25,6 @@ const EARLIER: [Color32; 4] = [
     Color32::from_rgb(200, 120, 160),
     Color32::from_rgb(190, 190, 110),
 ];
-
-/// A fixed-size plot without legend, zoom or drag; ticks via [`tick_label`].
-pub fn small_plot(id: &str, height: f32) -> Plot<'static> {
-    Plot::new(id.to_owned())
-        .height(height.max(40.0))
-        .allow_scroll(false)
-        .allow_zoom(false)
-        .allow_drag(false)
-        .allow_boxed_zoom(false)
-        .x_axis_formatter(tick_label)
-        .y_axis_formatter(tick_label)
-}
 
 /// What the learning plot shows besides the primary trial.
 pub struct CurveExtras<'a> {
@@ -128,8 +118,7 @@ pub fn learning_plot_ui(
         + earlier.iter().map(|e| e.1.len()).sum::<usize>();
     let key = curve_key_ui(ui, band.is_some(), &earlier);
     // Returns change in the third digit: scale to the data.
-    small_plot("learning", height - key)
-        .x_axis_label("iteration")
+    teaching_plot("learning", height - key, "iteration", "return")
         .include_x(0.0)
         .show(ui, move |plot| {
             for (i, (label, pts)) in earlier.into_iter().enumerate() {

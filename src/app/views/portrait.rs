@@ -5,14 +5,10 @@
 //! the closed loop of one stride and its jump (Garcia et al. 1998).
 
 use egui::{Color32, Ui};
-use std::ops::RangeInclusive;
+use egui_plot::{Line, LineStyle, MarkerShape, PlotPoints, PlotUi, Points};
 
-use egui_plot::{
-    AxisHints, GridInput, GridMark, Line, LineStyle, MarkerShape, Plot, PlotPoints, PlotUi, Points,
-    uniform_grid_spacer,
-};
-
-use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
+use super::plots::{KeyEntry, Mark, key_row_ui};
+use super::teaching_plot::teaching_plot;
 use crate::app::jobs::Cycle;
 use crate::app::walker::WalkerSim;
 use crate::model::State;
@@ -173,63 +169,6 @@ impl Layers {
                 .color(NOW),
         );
     }
-}
-
-/// A narrow teaching plot: [`small_plot`] with ticks on 1-2-5 steps, about
-/// four labelled per axis (egui_plot's powers of ten can leave a 250 px
-/// plot with one label or none), labels from 32 px apart on x, 28 px on y.
-pub(super) fn teaching_plot(
-    id: &str,
-    height: f32,
-    x: &'static str,
-    y: &'static str,
-) -> Plot<'static> {
-    let grid = || {
-        uniform_grid_spacer(|input: GridInput| {
-            let step = nice_step((input.bounds.1 - input.bounds.0).abs() / 4.0);
-            // Minor lines a fifth of a step: too close to be labelled.
-            [0.2 * step, step, 10.0 * step]
-        })
-    };
-    small_plot(id, height)
-        .custom_x_axes(vec![
-            AxisHints::new_x()
-                .label(x)
-                .formatter(step_label)
-                .label_spacing(32.0..=48.0),
-        ])
-        .custom_y_axes(vec![
-            AxisHints::new_y()
-                .label(y)
-                .formatter(step_label)
-                .label_spacing(28.0..=40.0),
-        ])
-        .x_grid_spacer(grid())
-        .y_grid_spacer(grid())
-}
-
-/// The 1, 2 or 5 × 10ᵏ at or above `raw` (1 for a degenerate input).
-fn nice_step(raw: f64) -> f64 {
-    if !(raw.is_finite() && raw > 0.0) {
-        return 1.0;
-    }
-    let power = 10f64.powf(raw.log10().floor());
-    let m = raw / power;
-    let k = [1.0, 2.0, 5.0]
-        .into_iter()
-        .find(|k| m <= k + 1e-9)
-        .unwrap_or(10.0);
-    k * power
-}
-
-/// A tick label with as many decimals as its step needs (0.005 → 3).
-fn step_label(mark: GridMark, _range: &RangeInclusive<f64>) -> String {
-    let step = mark.step_size.abs();
-    if !(step.is_finite() && step > 0.0) || mark.value.abs() < 0.5 * step {
-        return "0".to_owned();
-    }
-    let decimals = (-step.log10() - 1e-9).ceil().clamp(0.0, 12.0) as usize;
-    format!("{:.decimals$}", mark.value)
 }
 
 /// The portrait with its key; returns the points drawn.

@@ -1,8 +1,8 @@
 //! The return map: θ at one heel strike against θ at the next, on the
 //! Poincaré section φ = 2θ (docs/conventions.md "Analysis"; Garcia et al. 1998). The
 //! stride map acts on three numbers, so the points (θ_k, θ_k+1) do not lie
-//! on one curve; the period-one gait θ* lies on the slope-one line, the
-//! walker's last strides are joined in order through that line, and the
+//! on one curve: near a stable cycle with complex eigenvalues they spiral in
+//! towards the period-one gait θ*, which lies on the slope-one line, and the
 //! attractor's points show its period (two points mirrored about the line
 //! after the first period doubling).
 
@@ -10,7 +10,7 @@ use egui::{Color32, RichText, TextStyle, Ui};
 use egui_plot::{Line, LineStyle, MarkerShape, PlotBounds, PlotPoints, PlotUi, Points};
 
 use super::plots::{KeyEntry, Mark, key_row_ui};
-use super::portrait::teaching_plot;
+use super::teaching_plot::teaching_plot;
 use crate::app::jobs::{Attractor, Cycle};
 use crate::app::walker::WalkerSim;
 
@@ -27,15 +27,14 @@ pub struct ReturnMapInputs<'a> {
     pub height: f32,
 }
 
-/// Heel strikes joined in order.
-const STAIRCASE_STRIDES: usize = 12;
+/// The last heel strikes the shown range is fitted to.
+const RECENT_STRIDES: usize = 12;
 /// Smallest half-width of the shown range, rad.
 const MIN_HALF_SPAN: f64 = 0.002;
 /// Margin around the data, as a share of its span.
 const PAD: f64 = 0.15;
 
 const STRIDES: Color32 = Color32::from_rgb(120, 180, 255);
-const STAIRS: Color32 = Color32::from_rgb(255, 150, 90);
 const DIAGONAL: Color32 = Color32::from_gray(130);
 const STABLE: Color32 = Color32::from_rgb(160, 210, 90);
 const UNSTABLE: Color32 = Color32::from_rgb(230, 110, 100);
@@ -44,16 +43,14 @@ const ATTRACTOR: Color32 = Color32::from_rgb(200, 140, 240);
 /// The map's hover text.
 const HELP: &str = "Each dot is one stride: θ_k at its heel strike against θ_k+1 at the next. The \
     stride map acts on three numbers (θ, dθ/dt, dφ/dt), so θ_k alone does not fix θ_k+1 and \
-    the dots do not lie on one curve; near a stable cycle with complex eigenvalues they circle \
-    in towards θ*, which lies on the slope-one line. The line joins the last strides in order, \
-    through the slope-one line. After the first period doubling (between 0.0149 and \
-    0.0150 rad) the walker settles on two points mirrored about the line (Garcia et al. 1998; \
+    the dots do not lie on one curve; near a stable cycle with complex eigenvalues they spiral \
+    in towards θ*, which lies on the slope-one line. After the first period doubling (between \
+    0.0149 and 0.0150 rad) the walker settles on two points mirrored about the line (Garcia et al. 1998; \
     thesis Section 5.3).";
 
 /// What one frame draws, in rad.
 struct Layers {
     pairs: Vec<[f64; 2]>,
-    staircase: Vec<[f64; 2]>,
     fixed: Option<([f64; 2], bool)>,
     attractor: Vec<[f64; 2]>,
     /// The shown square: [lo, hi] on both axes.
@@ -64,15 +61,7 @@ impl Layers {
     fn of(input: &ReturnMapInputs<'_>) -> Self {
         let thetas: Vec<f64> = input.sim.heel_strikes().iter().map(|s| s.theta).collect();
         let pairs: Vec<[f64; 2]> = thetas.windows(2).map(|w| [w[0], w[1]]).collect();
-        let recent = &thetas[thetas.len().saturating_sub(STAIRCASE_STRIDES + 1)..];
-        let mut staircase = Vec::with_capacity(2 * recent.len());
-        if let Some(first) = recent.first() {
-            staircase.push([*first, *first]);
-        }
-        for w in recent.windows(2) {
-            staircase.push([w[0], w[1]]);
-            staircase.push([w[1], w[1]]);
-        }
+        let recent = &thetas[thetas.len().saturating_sub(RECENT_STRIDES + 1)..];
         let fixed = input.cycle.map(|c| {
             let t = c.fixed_point.state.theta;
             ([t, t], c.fixed_point.stable())
@@ -84,20 +73,15 @@ impl Layers {
         let range = range_of(recent, fixed.map(|f| f.0[0]), input.attractor);
         Self {
             pairs,
-            staircase,
             fixed,
             attractor,
             range,
         }
     }
 
-    /// Points drawn: pairs, the joining line's corners, the slope-one line's ends, θ*, the attractor's.
+    /// Points drawn: pairs, the slope-one line's ends, θ*, the attractor's.
     fn count(&self) -> usize {
-        self.pairs.len()
-            + self.staircase.len()
-            + 2
-            + usize::from(self.fixed.is_some())
-            + self.attractor.len()
+        self.pairs.len() + 2 + usize::from(self.fixed.is_some()) + self.attractor.len()
     }
 
     fn draw(self, plot: &mut PlotUi<'_>) {
@@ -117,11 +101,6 @@ impl Layers {
                     .color(ATTRACTOR),
             );
         }
-        plot.line(
-            Line::new("stride order", PlotPoints::from(self.staircase))
-                .color(STAIRS)
-                .width(1.5),
-        );
         plot.points(
             Points::new("strides", PlotPoints::from(self.pairs))
                 .radius(2.5)
@@ -188,7 +167,6 @@ fn facts(cycle: Option<&Cycle>, attractor: Option<&Attractor>) -> String {
 pub fn return_map_ui(ui: &mut Ui, input: ReturnMapInputs<'_>) -> usize {
     let mut key = vec![
         KeyEntry::new(Mark::Dot, STRIDES, "strides"),
-        KeyEntry::new(Mark::Line, STAIRS, "stride order"),
         KeyEntry::new(Mark::Dashed, DIAGONAL, "θ_k+1 = θ_k"),
     ];
     if let Some(c) = input.cycle {

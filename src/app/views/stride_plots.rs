@@ -8,7 +8,8 @@ use egui_plot::{Line, LineStyle, PlotPoint, PlotPoints, PlotResponse, PlotTransf
 
 use super::help;
 use super::plot_cache::{Drawn, PlotCache, hash_f64s, key_of};
-use super::plots::{BLUE, GREEN, KeyEntry, Mark, RED, key_row_ui, small_plot};
+use super::plots::{BLUE, GREEN, KeyEntry, Mark, RED, key_row_ui};
+use super::teaching_plot::teaching_plot;
 use crate::app::jobs::PfBudget;
 use crate::app::walker::WalkerSim;
 use crate::sim::Sample;
@@ -104,13 +105,31 @@ fn fact_ui(ui: &mut Ui, text: String, hover: &str) {
         .on_hover_text(hover);
 }
 
-/// V, T and E over the current stride, with the stride's work and
-/// `energy_max` and the policy's `pf_budget` underneath, one line each.
+/// What the energy plot's footer shows besides E₀ and the highest E.
+#[derive(Clone, Debug)]
+pub struct EnergyFacts {
+    /// A controller acts: its work this stride.
+    pub work: bool,
+    /// The potential field's max ψ − min ψ, where the page has explained it.
+    pub budget: Option<PfBudget>,
+    /// The quantities' names as Table 1 and the status use them (the lab).
+    pub names: bool,
+}
+
+impl EnergyFacts {
+    fn lines(&self) -> f32 {
+        let budget = matches!(self.budget, Some(PfBudget::Scanning(_) | PfBudget::Done(_)));
+        2.0 + f32::from(u8::from(budget))
+    }
+}
+
+/// V, T and E over the current stride, with E₀ (and the stride's work under
+/// a controller), the highest E and the field's bound underneath, one line each.
 pub fn energy_plot_ui(
     ui: &mut Ui,
     cache: &mut PlotCache,
     sim: &WalkerSim,
-    pf_budget: PfBudget,
+    facts: EnergyFacts,
     height: f32,
 ) {
     // V ≈ m_h g L dwarfs T, so V and E are drawn relative to the stride's start E₀.
@@ -126,8 +145,9 @@ pub fn energy_plot_ui(
             KeyEntry::new(Mark::Line, GREEN, "E − E₀"),
         ],
     );
-    let facts = 3.0 * (ui.text_style_height(&TextStyle::Small) + ui.spacing().item_spacing.y);
-    let height = height - key - facts;
+    let lines =
+        facts.lines() * (ui.text_style_height(&TextStyle::Small) + ui.spacing().item_spacing.y);
+    let height = height - key - lines;
     let curves = key_of(|h| {
         hash_f64s(h, [height.into()]);
         hash_f64s(
@@ -141,8 +161,7 @@ pub fn energy_plot_ui(
         let v = series(sim, |p| p.potential - e0);
         let t = series(sim, |p| p.kinetic);
         let e = series(sim, |p| p.potential + p.kinetic - e0);
-        small_plot("energy", height)
-            .x_axis_label("t (s)")
+        teaching_plot("energy", height, "t (s)", "energy (J)")
             .include_x(x_included(sim))
             .show(ui, move |plot| {
                 plot.line(Line::new("V − E₀", PlotPoints::from(v)).color(RED));
@@ -157,36 +176,47 @@ pub fn energy_plot_ui(
                 }
             })
     });
-    energy_facts_ui(ui, sim, e0, pf_budget);
+    energy_facts_ui(ui, sim, e0, facts);
 }
 
-/// The energy plot's three lines of figures.
-fn energy_facts_ui(ui: &mut Ui, sim: &WalkerSim, e0: f64, pf_budget: PfBudget) {
+/// The energy plot's lines of figures: E₀ (and the controller's work), the
+/// highest E this stride, and where explained the field's max ψ − min ψ.
+fn energy_facts_ui(ui: &mut Ui, sim: &WalkerSim, e0: f64, facts: EnergyFacts) {
     let (work, e_max) = sim
         .stride()
         .map_or((None, None), |s| (Some(s.work), Some(s.energy_max)));
     let fmt = |x: Option<f64>| x.map_or("–".to_owned(), |v| format!("{v:.4}"));
+    let first = if facts.work {
+        format!(
+            "E₀ = {e0:.4} J at the step's start; the controller's work this step {} J",
+            fmt(work)
+        )
+    } else {
+        format!("E₀ = {e0:.4} J at the step's start")
+    };
     fact_ui(
         ui,
-        format!("E₀ {e0:.4} J at the stride's start, work {} J", fmt(work)),
+        first,
         "E₀: the total energy V + T at the start of this stride. Work: the actuator work ∫τ·dq/dt dt \
          over this stride (eq. 18); on flat ground it replaces what the heel-strike impact \
          dissipates.",
     );
+    let name = if facts.names { " (energy_max)" } else { "" };
     fact_ui(
         ui,
-        format!(
-            "energy_max {} J: the highest E = V + T this stride",
-            fmt(e_max)
-        ),
+        format!("highest E = V + T this step{name}: {} J", fmt(e_max)),
         "energy_max: the largest total energy E = V + T during this stride, the \
          energy bound of Table 1 (Section 5.3).",
     );
+    let Some(budget) = facts.budget.filter(|b| !matches!(b, PfBudget::None)) else {
+        return;
+    };
+    let name = if facts.names { " (pf_budget)" } else { "" };
     fact_ui(
         ui,
         format!(
-            "pf_budget {}: max ψ − min ψ, the most work ψ can do in one step",
-            match pf_budget {
+            "max ψ − min ψ{name}: {}, a bound for one step, not for a walk",
+            match budget {
                 PfBudget::None => "–".to_owned(),
                 PfBudget::Scanning(f) => format!("(computing, {:.0} %)", 100.0 * f),
                 PfBudget::Done(b) => format!("{b:.4} J"),
@@ -224,8 +254,7 @@ pub fn torque_plot_ui(ui: &mut Ui, cache: &mut PlotCache, sim: &WalkerSim, heigh
     stride_plot_ui(ui, cache, curves, sim, |ui, cursor| {
         let ankle = series(sim, |p| p.torque[0]);
         let hip = series(sim, |p| p.torque[1]);
-        small_plot("torque", height)
-            .x_axis_label("t (s)")
+        teaching_plot("torque", height, "t (s)", "τ (N·m)")
             .include_x(x_included(sim))
             .include_y(0.0)
             .show(ui, move |plot| {

@@ -5,7 +5,11 @@
 //! Frames: the core's slope frame (x along the slope, downhill positive, y
 //! along its normal) is rotated by the drawn slope into the world frame (y
 //! up), `world_from_slope`; the world is mapped to pixels following the hip,
-//! `screen_from_world`. Positions come from the core's kinematics (B-5).
+//! `screen_from_world`. Positions come from the core's kinematics (B-5). The
+//! slope drawn is the one the shown stride ran on (a change applies from the
+//! next stride, so a fallen walker stays on the slope it fell on), and the
+//! legs are drawn only down to the ground: a falling walker's leg, or the
+//! swing foot passing the ground at mid-stance, stops where it meets it.
 
 use egui::{Color32, FontId, Galley, Painter, Pos2, Rect, Sense, Shape, Stroke, Ui, vec2};
 use glam::{DAffine2, DVec2};
@@ -82,13 +86,38 @@ fn drawn_slope(slope: f64, options: WalkerViewOptions) -> f64 {
     }
 }
 
+/// The slope the shown stride ran on, rad.
+fn stride_slope(sim: &WalkerSim) -> f64 {
+    sim.stride().map_or(sim.params().slope, |s| s.slope)
+}
+
+/// Stance foot, hip and swing foot in the slope frame, m, kept above the
+/// ground (y ≥ 0): a hip below it rests on it, and a leg reaching below it
+/// ends where it meets it.
+fn above_ground(points: [DVec2; 3], hip_radius: f64) -> [DVec2; 3] {
+    let [foot, hip, swing] = points;
+    let hip = DVec2::new(hip.x, hip.y.max(hip_radius));
+    let stop = |end: DVec2| {
+        if end.y >= 0.0 {
+            return end;
+        }
+        let f = hip.y / (hip.y - end.y);
+        hip + f * (end - hip)
+    };
+    [DVec2::new(foot.x, foot.y.max(0.0)), hip, stop(swing)]
+}
+
 /// The transforms of this frame: the hip followed, the legs [`LEG_SHARE`] of the height.
 fn scene(rect: Rect, text_bottom: f32, sim: &WalkerSim, options: WalkerViewOptions) -> Scene {
     let p = sim.params();
     let state = sim.current_state();
     let rel = kinematics::positions(p, state.theta, state.phi);
-    let slope_pt = |k: usize| DVec2::new(sim.stance_x() + rel[k][0], rel[k][1]);
-    let world_from_slope = DAffine2::from_angle(-drawn_slope(p.slope, options));
+    let on_slope =
+        [STANCE_FOOT, HIP, SWING_FOOT].map(|k| DVec2::new(sim.stance_x() + rel[k][0], rel[k][1]));
+    let legs = above_ground(on_slope, HIP_RADIUS * p.leg_length);
+    // Indexed as the kinematics' points: stance foot, hip, swing foot.
+    let slope_pt = |k: usize| legs[k];
+    let world_from_slope = DAffine2::from_angle(-drawn_slope(stride_slope(sim), options));
     let ground_y = rect.top() + GROUND_SHARE * rect.height();
     // The legs take LEG_SHARE of the height, the hip stays under the text, a
     // leg lying flat from the hip (a fall) stays inside the width.
@@ -128,9 +157,9 @@ pub fn walker_ui(ui: &mut Ui, sim: &WalkerSim, controller: &str, options: Walker
     let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 0.0, BACKGROUND);
-    let p = sim.params();
-    let factor = (options.exaggerate_slope && p.slope != 0.0)
-        .then(|| drawn_slope(p.slope, options) / p.slope);
+    let slope = stride_slope(sim);
+    let factor =
+        (options.exaggerate_slope && slope != 0.0).then(|| drawn_slope(slope, options) / slope);
     let text_bottom = draw_caption(&painter, rect, sim, controller, factor);
     let s = scene(rect, text_bottom, sim, options);
     draw_ground(&painter, &s, sim);

@@ -16,6 +16,8 @@ pub struct Stride {
     pub duration: f64,
     /// Stance-foot position along the slope during this stride, m.
     pub stance_x: f64,
+    /// The slope γ it was simulated on, rad (a later change applies from the next stride).
+    pub slope: f64,
     /// Why the walker fell during this stride, if it did.
     pub fall: Option<&'static str>,
     /// Actuator work ∫τ·q̇ dt over the stride (eq. 18), J.
@@ -40,11 +42,13 @@ impl Stride {
             sample_dt: Some(SAMPLE_DT),
             ..Default::default()
         };
+        let slope = model.params().slope;
         Ok(match sim::step(model, controller, start, &options)? {
             StepOutcome::HeelStrike(hs) => Self {
                 samples: hs.trajectory.unwrap_or_default(),
                 duration: hs.step_time,
                 stance_x,
+                slope,
                 fall: None,
                 work: hs.work,
                 energy_max: hs.energy_max,
@@ -55,6 +59,7 @@ impl Stride {
                 samples: f.trajectory.unwrap_or_default(),
                 duration: f.time,
                 stance_x,
+                slope,
                 fall: Some(f.reason.as_str()),
                 work: f.work,
                 energy_max: f.energy_max,

@@ -1,0 +1,131 @@
+//! The teaching plots' axes: ticks on 1-2-5 steps, spaced for their labels
+//! at the plot's size in pixels (egui_plot's powers of ten can leave a
+//! 250 px plot with one label or none), decimals as the step needs them or
+//! scientific notation for tiny and huge values, and no label at the very
+//! ends of an axis, where it would be cut off by the plot's edge; and the
+//! fixed-size plot they build on.
+
+use std::ops::RangeInclusive;
+
+use egui_plot::{AxisHints, GridInput, GridMark, Plot, uniform_grid_spacer};
+
+use super::plot_key::tick_label;
+
+/// Least distance between labelled ticks on the x axis, px (a label like "0.1535").
+const X_LABEL_PX: f64 = 56.0;
+/// Least distance between labelled ticks on the y axis, px.
+const Y_LABEL_PX: f64 = 30.0;
+/// egui_plot's `base_step_size` is this many px in data units (its grid spacing's minimum).
+const BASE_STEP_PX: f64 = 8.0;
+/// Share of an axis at each end where no tick is labelled (a label there is half outside).
+const END_SHARE: [f64; 2] = [0.07, 0.06];
+
+/// A fixed-size plot without legend, zoom or drag; ticks via [`tick_label`].
+pub fn small_plot(id: &str, height: f32) -> Plot<'static> {
+    Plot::new(id.to_owned())
+        .height(height.max(40.0))
+        .allow_scroll(false)
+        .allow_zoom(false)
+        .allow_drag(false)
+        .allow_boxed_zoom(false)
+        .x_axis_formatter(tick_label)
+        .y_axis_formatter(tick_label)
+}
+
+/// A [`small_plot`] with readable ticks on both axes, titled `x` and `y` (with units).
+pub fn teaching_plot(id: &str, height: f32, x: &str, y: &str) -> Plot<'static> {
+    let grid = |label_px: f64| {
+        uniform_grid_spacer(move |input: GridInput| {
+            let span = (input.bounds.1 - input.bounds.0).abs();
+            let per_px = input.base_step_size / BASE_STEP_PX;
+            let step = nice_step((span / 4.0).max(label_px * per_px));
+            // Minor lines a fifth of a step: too close to be labelled.
+            [0.2 * step, step, 10.0 * step]
+        })
+    };
+    small_plot(id, height)
+        .custom_x_axes(vec![
+            AxisHints::new_x()
+                .label(x.to_owned())
+                .formatter(|m, r| end_trimmed(m, r, END_SHARE[0]))
+                .label_spacing(40.0..=56.0),
+        ])
+        .custom_y_axes(vec![
+            AxisHints::new_y()
+                .label(y.to_owned())
+                .formatter(|m, r| end_trimmed(m, r, END_SHARE[1]))
+                .label_spacing(24.0..=30.0),
+        ])
+        .x_grid_spacer(grid(X_LABEL_PX))
+        .y_grid_spacer(grid(Y_LABEL_PX))
+}
+
+/// The 1, 2 or 5 × 10ᵏ at or above `raw` (1 for a degenerate input).
+pub fn nice_step(raw: f64) -> f64 {
+    if !(raw.is_finite() && raw > 0.0) {
+        return 1.0;
+    }
+    let power = 10f64.powf(raw.log10().floor());
+    let m = raw / power;
+    let k = [1.0, 2.0, 5.0]
+        .into_iter()
+        .find(|k| m <= k + 1e-9)
+        .unwrap_or(10.0);
+    k * power
+}
+
+/// [`step_label`], but empty within `share` of either end of `range`.
+fn end_trimmed(mark: GridMark, range: &RangeInclusive<f64>, share: f64) -> String {
+    let (lo, hi) = (*range.start(), *range.end());
+    let margin = share * (hi - lo).abs();
+    if mark.value < lo.min(hi) + margin || mark.value > lo.max(hi) - margin {
+        return String::new();
+    }
+    step_label(mark)
+}
+
+/// A tick label with as many decimals as its step needs (0.005 → 3), or in
+/// scientific notation when the step is below 10⁻³ or the value 10⁵ or more.
+pub fn step_label(mark: GridMark) -> String {
+    let step = mark.step_size.abs();
+    let v = mark.value;
+    if !(step.is_finite() && step > 0.0) || v.abs() < 0.5 * step {
+        return "0".to_owned();
+    }
+    if step < 1e-3 || v.abs() >= 1e5 {
+        let digits = (v.abs().log10().floor() - step.log10().floor()).clamp(0.0, 6.0) as usize;
+        return format!("{v:.digits$e}");
+    }
+    let decimals = (-step.log10() - 1e-9).ceil().clamp(0.0, 12.0) as usize;
+    format!("{v:.decimals$}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn mark(value: f64, step_size: f64) -> GridMark {
+        GridMark { value, step_size }
+    }
+
+    #[test]
+    fn labels_have_the_steps_decimals_and_tiny_steps_go_scientific() {
+        assert_eq!(step_label(mark(0.155, 0.005)), "0.155");
+        assert_eq!(step_label(mark(4.8, 0.2)), "4.8");
+        assert_eq!(step_label(mark(-0.4, 0.1)), "-0.4");
+        assert_eq!(step_label(mark(1e-9, 0.1)), "0");
+        assert_eq!(step_label(mark(2e-5, 1e-5)), "2e-5");
+        assert_eq!(step_label(mark(1.5e-4, 5e-5)), "1.5e-4");
+        assert_eq!(nice_step(0.15), 0.2);
+        assert_eq!(nice_step(0.00085), 0.001);
+        assert_eq!(nice_step(3.0), 5.0);
+    }
+
+    #[test]
+    fn no_label_at_the_ends_of_an_axis() {
+        let r = 0.1..=0.2;
+        assert_eq!(end_trimmed(mark(0.1, 0.02), &r, 0.07), "");
+        assert_eq!(end_trimmed(mark(0.2, 0.02), &r, 0.07), "");
+        assert_eq!(end_trimmed(mark(0.12, 0.02), &r, 0.07), "0.12");
+    }
+}
