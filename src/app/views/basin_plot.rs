@@ -210,14 +210,14 @@ fn choose(
 ) -> (Cell, Option<State>) {
     let grid = ScanGrid::default();
     // A click moves the cursor but leaves the keys to the page (no focus).
-    if r.clicked() {
-        if let Some(p) = r.interact_pointer_pos() {
-            let v = t.value_from_position(p);
-            return (
-                cell_of(&grid, v.x, v.y),
-                Some(State::on_section(v.x, v.y, 0.0)),
-            );
-        }
+    if r.clicked()
+        && let Some(p) = r.interact_pointer_pos()
+    {
+        let v = t.value_from_position(p);
+        return (
+            cell_of(&grid, v.x, v.y),
+            Some(State::on_section(v.x, v.y, 0.0)),
+        );
     }
     if !r.has_focus() {
         return (cursor, None);

@@ -17,6 +17,16 @@ const SLOPE_NOTE: Color32 = super::angle_marks::THETA;
 /// Colour of the push note (the hip's).
 const PUSH_NOTE: Color32 = super::angle_marks::HIP_FILL;
 
+/// The controller's name in words (the status' short names are jargon).
+fn controller_words(name: &str) -> &str {
+    match name {
+        "pf" => "potential-field controller",
+        "unconstrained" => "unconstrained controller",
+        "virtual-gravity" => "virtual gravity",
+        other => other,
+    }
+}
+
 /// Draws the lines for `sim` under `controller`, noting how much steeper the
 /// slope is drawn when it is exaggerated; returns their bottom, px.
 pub fn draw_caption(
@@ -38,7 +48,11 @@ pub fn draw_caption(
     let left = rect.left() + 10.0;
     let mut y = rect.top() + 8.0;
     let clock = format!("t = {:.2} s", sim.time());
-    let rest = format!("{gap}steps: {}{gap}{controller}", sim.steps());
+    let rest = format!(
+        "{gap}steps: {}{gap}{}",
+        sim.steps(),
+        controller_words(controller)
+    );
     y += draw_clock_line(painter, egui::pos2(left, y), wrap, &clock, rest, big) + 2.0;
     let mut lines = vec![(
         format!(
