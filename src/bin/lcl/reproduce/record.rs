@@ -7,6 +7,7 @@ use limit_cycle_lab::benchmark::{Criteria, CycleMethod, LimitCycle};
 use limit_cycle_lab::synthesis::file_error::FileError;
 use serde::{Deserialize, Serialize};
 
+use super::retraction_record::RetractionRecord;
 use crate::part::{PartError, PartProblem};
 
 /// One unit's result: the criteria, and for a learning trial its pick.
@@ -56,6 +57,8 @@ pub struct CycleRecord {
     pub impact_loss: f64,
     /// "newton" or "iteration".
     pub method: String,
+    /// The swing leg at the cycle's heel strike.
+    pub retraction: RetractionRecord,
 }
 
 impl From<&Criteria> for CriteriaRecord {
@@ -97,6 +100,7 @@ impl From<&LimitCycle> for CycleRecord {
                 CycleMethod::Iteration => "iteration",
             }
             .into(),
+            retraction: RetractionRecord::from(&c.retraction),
         }
     }
 }
@@ -214,6 +218,7 @@ impl CycleRecord {
                 "must be \"newton\" or \"iteration\"",
             ));
         }
-        Ok(())
+        self.retraction
+            .check(&format!("{field}.retraction"), MAX_STEP_TIME)
     }
 }
