@@ -9,6 +9,7 @@
 
 mod over_trials;
 mod record;
+mod retraction_record;
 mod rows;
 mod run;
 mod table;
