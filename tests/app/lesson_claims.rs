@@ -1,12 +1,18 @@
 //! The lessons teach only what the simulation shows: every claim held
 //! beside the lesson texts (`app::lessons::claims`) is checked against the
 //! core (and the page's logic where it is about the page), its words appear
-//! where it says, every figure in a lesson belongs to a claim, and none of
-//! the refuted statements (`app::lessons::refuted`) comes back in a lesson,
-//! a question, a teacher's note, a tooltip or a doc the lessons own.
+//! where it says, every figure in a lesson or a tooltip belongs to a claim
+//! (`lesson_claims/figures.rs`), none of the refuted statements
+//! (`app::lessons::refuted`) comes back in a lesson, a question, a
+//! teacher's note, a tooltip or a doc the lessons own, and no text names a
+//! plot element by a colour the palette may change.
 
+#[path = "lesson_claims/figures.rs"]
+mod figures;
 #[path = "lesson_claims/fixtures.rs"]
 mod fixtures;
+#[path = "lesson_claims/literals.rs"]
+mod literals;
 #[path = "lesson_claims/measure.rs"]
 mod measure;
 #[path = "lesson_claims/properties.rs"]
@@ -16,27 +22,32 @@ use limit_cycle_lab::app::lessons::claims::{Check, Place};
 use limit_cycle_lab::app::lessons::refuted::{self, REFUTED, normalized};
 use limit_cycle_lab::app::lessons::{LESSONS, MAX_CHOICES, all_claims};
 
-/// The files whose texts and docs the lessons own (besides `src/app/lessons/`).
-const SOURCES: &[&str] = &[
-    "src/app/update/lessons.rs",
-    "src/control/pf_budget.rs",
+/// The tooltips the lessons own: their string literals are what the page shows.
+pub const TOOLTIPS: &[&str] = &[
     "src/app/views/stride_plots.rs",
     "src/app/views/return_map.rs",
     "src/app/views/help.rs",
     "src/app/views/basin_plot.rs",
     "src/app/panels/help.rs",
     "src/app/panels/overlays.rs",
+];
+
+/// The other files whose texts and docs the lessons own (besides `src/app/lessons/`).
+const SOURCES: &[&str] = &[
+    "src/app/update/lessons.rs",
+    "src/control/pf_budget.rs",
     "src/app/panels/lesson.rs",
+    "src/app/views/phase_plot.rs",
     "README.md",
 ];
 
-fn read(path: &str) -> String {
+pub fn read(path: &str) -> String {
     std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path))
         .unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
-/// Every owned file: the lessons' sources (the refuted list itself aside) and [`SOURCES`].
-fn owned_files() -> Vec<(String, String)> {
+/// Every owned file's path: the lessons' sources (the refuted list itself aside), [`TOOLTIPS`] and [`SOURCES`].
+fn owned_files() -> Vec<String> {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/app/lessons");
     let mut paths: Vec<String> = std::fs::read_dir(&dir)
         .expect("src/app/lessons")
@@ -49,15 +60,24 @@ fn owned_files() -> Vec<(String, String)> {
         .filter(|p| !p.ends_with("refuted.rs"))
         .collect();
     paths.sort();
-    paths.extend(SOURCES.iter().map(|s| (*s).to_owned()));
+    paths.extend(TOOLTIPS.iter().chain(SOURCES).map(|s| (*s).to_owned()));
     paths
-        .into_iter()
-        .map(|p| (read(&p), p))
-        .map(|(t, p)| (p, t))
-        .collect()
 }
 
-fn lesson_text(id: &str) -> String {
+/// The texts of an owned file: its literals and comment runs (a Markdown file whole).
+fn file_texts(path: &str) -> Vec<String> {
+    let text = read(path);
+    if path.ends_with(".rs") {
+        literals::texts(&text)
+            .iter()
+            .map(|t| t.as_str().to_owned())
+            .collect()
+    } else {
+        vec![text]
+    }
+}
+
+pub fn lesson_text(id: &str) -> String {
     let lesson = LESSONS
         .iter()
         .find(|l| l.id == id)
@@ -117,104 +137,6 @@ fn every_claims_words_appear_where_it_says() {
     );
 }
 
-/// Words with figures that are not measurements: names, definitions of the
-/// page's own rules, and citations.
-const NOT_MEASURED: &[&str] = &[
-    // Names and notation.
-    "x0",
-    "x_k+1",
-    "θ_k+1",
-    "φ = 2θ",
-    "φ₀ = 2θ₀",
-    "(1 − size)",
-    "ε_i j_i / σ j_i",
-    "|λ(∂p/∂x)| < 1",
-    "2-d slice",
-    "4-d state space",
-    // Citations and cross-references.
-    "fig. 2",
-    "eq. 15",
-    "lesson 3",
-    "(next lesson)",
-    // Settings a text asks for or names, and the page's own rules.
-    "rtol 1e-3",
-    "0.010 rad",
-    "two and a half times steeper",
-    "σ² = 1e-8",
-    "over 30 steps on flat ground",
-    "takes 20 steps",
-    "take 10 steps on flat ground",
-    // The model's parameters in every teacher's note (checked as lesson 1's claim).
-    "1 kg",
-    "1 g",
-    "1 m",
-];
-
-/// Byte ranges of the number tokens in `text`.
-fn numbers(text: &str) -> Vec<(usize, usize)> {
-    let b = text.as_bytes();
-    let mut out = Vec::new();
-    let mut i = 0;
-    while i < b.len() {
-        if b[i].is_ascii_digit()
-            && (i == 0 || !b[i - 1].is_ascii_alphanumeric() || b[i - 1] == b'e')
-        {
-            let start = i;
-            while i < b.len()
-                && (b[i].is_ascii_digit()
-                    || (b[i] == b'.' && b.get(i + 1).is_some_and(u8::is_ascii_digit))
-                    || (b[i] == b'e'
-                        && b.get(i + 1)
-                            .is_some_and(|c| c.is_ascii_digit() || *c == b'-')))
-            {
-                i += if b[i] == b'e' && b[i + 1] == b'-' {
-                    2
-                } else {
-                    1
-                };
-            }
-            out.push((start, i));
-        }
-        i += 1;
-    }
-    out
-}
-
-/// Byte ranges where `needle` occurs in `text`.
-fn occurrences(text: &str, needle: &str) -> Vec<(usize, usize)> {
-    text.match_indices(needle)
-        .map(|(i, m)| (i, i + m.len()))
-        .collect()
-}
-
-#[test]
-fn every_figure_in_a_lesson_belongs_to_a_claim() {
-    let mut bare = Vec::new();
-    for lesson in &LESSONS {
-        let text = lesson_text(lesson.id);
-        let words = all_claims()
-            .filter(|c| c.place == Place::Lesson(lesson.id))
-            .flat_map(|c| c.words.iter().map(|w| normalized(w)))
-            .chain(NOT_MEASURED.iter().map(|w| normalized(w)));
-        let covered: Vec<(usize, usize)> = words.flat_map(|w| occurrences(&text, &w)).collect();
-        for (a, b) in numbers(&text) {
-            if !covered.iter().any(|(s, e)| *s <= a && b <= *e) {
-                let from = text[..a].char_indices().rev().nth(30).map_or(0, |(i, _)| i);
-                let to = text[b..]
-                    .char_indices()
-                    .nth(30)
-                    .map_or(text.len(), |(i, _)| b + i);
-                bare.push(format!("{}: …{}…", lesson.id, &text[from..to]));
-            }
-        }
-    }
-    assert!(
-        bare.is_empty(),
-        "figures without a claim:\n{}",
-        bare.join("\n")
-    );
-}
-
 #[test]
 fn no_refuted_statement_reappears() {
     let mut found = Vec::new();
@@ -228,9 +150,16 @@ fn no_refuted_statement_reappears() {
             }
         }
     }
-    for (path, text) in owned_files() {
-        if let Some((r, words)) = refuted::repeated_in(&text) {
-            found.push(format!("{path}: {words:?} (refuted: {:?})", r.said));
+    for path in owned_files() {
+        for t in file_texts(&path) {
+            if let Some((r, words)) = refuted::repeated_in(&t) {
+                found.push(format!("{path}: {words:?} (refuted: {:?})", r.said));
+            }
+        }
+    }
+    for r in REFUTED {
+        if let Some((other, words)) = refuted::repeated_in(r.truth) {
+            found.push(format!("the truth of {:?}: {words:?} (refuted: {:?})", r.said, other.said));
         }
     }
     assert!(
@@ -257,9 +186,65 @@ fn the_refuted_check_finds_each_statement_and_telltale() {
                 "{words:?} not found over a line break"
             );
         }
+        for set in r.together {
+            // In any order, with other words between, within one clause.
+            let reversed: Vec<&str> = set.iter().rev().copied().collect();
+            let sentence = format!("Note: {} indeed.", reversed.join(" and then "));
+            assert!(
+                refuted::repeated_in(&sentence).is_some(),
+                "{set:?} not found in {sentence:?}"
+            );
+            let apart = format!("{}. {}", set[0], set[1..].join(" "));
+            assert!(
+                refuted::repeated_in(&apart).is_none_or(|(found, _)| found.said != r.said),
+                "{set:?} found across a sentence break"
+            );
+        }
         assert!(!r.truth.is_empty() && !r.lessons.is_empty());
     }
     assert!(refuted::repeated_in("The walker runs down towards standing.").is_none());
+    // The old title of lesson 1, word order and all, is caught.
+    assert!(refuted::repeated_in("The passive walker: the slope pays for the heel strike").is_some());
+}
+
+/// Colour names a text must not use for a plot element (the palette chooses colours).
+const COLOURS: &[&str] = &[
+    "red", "green", "yellow", "blue", "purple", "violet", "orange", "pink", "grey", "gray",
+    "cyan", "magenta", "brown", "black", "white",
+];
+
+/// The colour names in `text`, as whole words.
+fn colours_in(text: &str) -> Vec<&'static str> {
+    let words: Vec<String> = text
+        .split(|c: char| !c.is_alphanumeric())
+        .map(str::to_lowercase)
+        .collect();
+    COLOURS
+        .iter()
+        .copied()
+        .filter(|c| words.iter().any(|w| w == c))
+        .collect()
+}
+
+#[test]
+fn no_text_names_a_colour() {
+    let mut found = Vec::new();
+    for lesson in &LESSONS {
+        for t in lesson.texts() {
+            found.extend(colours_in(t).into_iter().map(|c| format!("lesson {}: {c}", lesson.id)));
+        }
+    }
+    for r in REFUTED {
+        found.extend(colours_in(r.said).into_iter().chain(colours_in(r.truth)).map(|c| format!("misconception {:?}: {c}", r.said)));
+    }
+    let shown = ["src/app/lessons/cues.rs", "src/app/views/phase_plot.rs"];
+    for path in TOOLTIPS.iter().chain(&shown) {
+        for t in literals::shown(&read(path)) {
+            found.extend(colours_in(&t).into_iter().map(|c| format!("{path}: {c} in {t:?}")));
+        }
+    }
+    assert!(found.is_empty(), "colour names:\n{}", found.join("\n"));
+    assert_eq!(colours_in("Green: converged; greenish, Reduced"), ["green"]);
 }
 
 #[test]

@@ -1,25 +1,43 @@
 //! The properties a lesson claim asserts ([`Property`]), on the core or on
 //! the page's own logic.
 
+use crate::app::palette::Marker;
 use crate::model::Case;
+use crate::synthesis::training::BasinOutcome;
 
 /// A property the simulation or the page must show.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Property {
-    /// The case's model: slope (rad), foot mass (kg), hip mass (kg), leg length (m).
-    Model(Case, [f64; 4]),
+    /// The case's model: slope (rad), foot mass (kg), hip mass (kg), leg length (m), g (m/s²).
+    Model(Case, [f64; 5]),
     /// The mass-modified feet are `ratio` times the reference's.
     FootMassRatio(f64),
-    /// On every slope of `[lo, hi]` in steps of `step` (rad), the passive walker from x0
-    /// falls within `within` steps, for `reason`.
-    FallsFromX0 {
+    /// On every slope of `[lo, hi, step]` (rad), the passive walker from x0
+    /// falls within `within` steps by toppling forward: in the step that
+    /// falls there is no heel strike; past mid-stance (θ between −0.1 and 0
+    /// rad) the swing foot goes below ground level and stays below it to the
+    /// end (it never gets back in front); and the step ends with the stance
+    /// foot leaving the ground ("liftoff") at θ < −0.5 rad, far beyond a
+    /// step's −0.15 rad.
+    TopplesFromX0 {
         /// `[lo, hi, step]`, rad.
         slopes: [f64; 3],
         /// Steps, the falling one included.
         within: usize,
-        /// The fall reason's code.
-        reason: &'static str,
     },
+    /// On every slope of `[lo, hi, step]` (rad, uphill), the passive walker
+    /// from x0 falls back within `within` steps: in the step that falls θ
+    /// stays positive (the hip never passes over the stance foot), no heel
+    /// strike comes within the step time limit, and at that limit the
+    /// walker moves backwards (dθ/dt > 0).
+    FallsBackFromX0 {
+        /// `[lo, hi, step]`, rad.
+        slopes: [f64; 3],
+        /// Steps, the falling one included.
+        within: usize,
+    },
+    /// The page's step time limit: a step without a heel strike within it is a fall, s.
+    StepTimeLimit(f64),
     /// The passive walker from x0 at `slope` walks `steps` steps.
     WalksFromX0 {
         /// Slope γ, rad.
@@ -107,8 +125,9 @@ pub enum Property {
         /// Whether it walks 10 steps.
         walks: bool,
     },
-    /// From the cycle at γ = 0.004 pushed by `size`, every heel strike from the `from`-th
-    /// after the push to the `to`-th is on the cycle by the page's test ([`super::progress::ON_CYCLE`]).
+    /// From x0 at γ = 0.004 pushed by `size` at step 1, every heel strike
+    /// from the `from`-th after the push to the `to`-th is on the cycle by
+    /// the page's test ([`super::progress::ON_CYCLE`]).
     RecoversFromPush {
         /// The push.
         size: f64,
@@ -119,9 +138,48 @@ pub enum Property {
     },
     /// The page's "on the cycle" test: within `[θ rad, θ̇ rad/s]` at a heel strike.
     OnCycleTolerance([f64; 2]),
-    /// Two starts with the same θ₀ (x0's) but dθ₀/dt differing by 1 % reach θ's 1e-4 rad
-    /// or more apart at the next heel strike, at `slope`.
-    ThetaDoesNotFixNext(f64),
+    /// On the return map's points (θ_k, θ_k+1) of the first `strides`
+    /// strides from x0 at `slope` (the page's tolerances), two points whose
+    /// θ_k lie on the same side of θ* (both within 2e-4 rad of it) have
+    /// θ_k+1 on opposite sides: no curve θ_k+1 = f(θ_k) through (θ*, θ*)
+    /// that is monotone near θ* passes through both.
+    ThetaDoesNotFixNext {
+        /// Slope γ, rad.
+        slope: f64,
+        /// Strides.
+        strides: usize,
+    },
+    /// Over the first `strides` strides from x0 at `slope` (tight tolerances),
+    /// the convergence plot's distance has the average rate
+    /// (|x_n − x*| / |x_0 − x*|)^{1/n} within 0.01 of |λ|max, while its
+    /// per-step ratio keeps oscillating: in the last half of the walk it is
+    /// above 1 in some step and below 0.5 in another.
+    RateIsLambdaMax {
+        /// Slope γ, rad.
+        slope: f64,
+        /// Strides.
+        strides: usize,
+    },
+    /// At `slope` the cycle's two largest eigenvalues are a complex pair
+    /// (|Im| > 0.05), or (`complex` false) all three are real.
+    ComplexPair {
+        /// Slope γ, rad.
+        slope: f64,
+        /// Whether they are complex.
+        complex: bool,
+    },
+    /// [`super::convergence::TIME_SCALE_S`] is √(L/g) of every thesis case (to 1e-12 s).
+    TimeScaleIsLegOverGravity,
+    /// The basin key's entry for `outcome` is named `name` and drawn with
+    /// `marker` ([`crate::app::palette::basin`]).
+    BasinKey {
+        /// The outcome.
+        outcome: BasinOutcome,
+        /// Its name in the key.
+        name: &'static str,
+        /// Its marker.
+        marker: Marker,
+    },
     /// θ − θ* at heel strike changes sign at least `n` times over the first `strides` from x0.
     ThetaErrorTurns {
         /// Slope γ, rad.

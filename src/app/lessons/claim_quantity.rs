@@ -21,6 +21,18 @@ pub enum Quantity {
     CycleStartEnergyChange(f64),
     /// |E(2) − E(1)| at the first two steps' starts from x0 at `slope`, J.
     FirstStartEnergyChange(f64),
+    /// E = V + T at x0 at `slope`, V measured from the stance foot, J.
+    EnergyAtX0(f64),
+    /// T at x0 at `slope`, J.
+    KineticAtX0(f64),
+    /// From x0 at `slope`, in the step that falls: θ where the stance foot's
+    /// normal force first reaches 0 (sampled every 0.5 ms), rad.
+    NormalForceZeroTheta(f64),
+    /// The same point: L θ̇² / (g cos θ), the centripetal acceleration the
+    /// hip needs over what gravity gives along the leg.
+    CentripetalOverGravity(f64),
+    /// From x0 at `slope`: θ of the state the page records the fall at, rad.
+    RecordedFallTheta(f64),
     /// The largest E max − E min within one step over `steps` steps from x0 at `slope`, J.
     StanceEnergyDrift {
         /// Slope γ, rad.
@@ -34,6 +46,8 @@ pub enum Quantity {
         slope: f64,
         /// Steps walked.
         steps: usize,
+        /// Tight tolerances (rtol 1e-10) instead of the thesis'.
+        tight: bool,
     },
     /// The impact loss of step `step` (1-based) from x0 at `slope`, J.
     ImpactLossOfStep {
@@ -62,6 +76,34 @@ pub enum Quantity {
         slope: f64,
         /// The heel strike (0: x0).
         k: usize,
+        /// Walk and cycle at tight tolerances (rtol 1e-10) instead of the thesis'.
+        tight: bool,
+    },
+    /// The convergence plot's distance from x0 at `slope`
+    /// ([`super::convergence::distance`]): |x_k+1 − x*| over |x_k − x*|.
+    DistanceGrowth {
+        /// Slope γ, rad.
+        slope: f64,
+        /// The heel strike k (0: x0).
+        k: usize,
+    },
+    /// The number of the first `strides` strides from x0 at `slope` in
+    /// which that distance grows.
+    GrowingStrides {
+        /// Slope γ, rad.
+        slope: f64,
+        /// Strides.
+        strides: usize,
+    },
+    /// [`super::convergence::TIME_SCALE_S`], s.
+    ConvergenceTimeScale,
+    /// The average rate (|x_n − x*| / |x_0 − x*|)^{1/n} of that distance
+    /// over `strides` = n strides from x0 at `slope`, tight tolerances.
+    AverageErrorRate {
+        /// Slope γ, rad.
+        slope: f64,
+        /// Strides.
+        strides: usize,
     },
     /// The mean factor per step of |x_k − x*| over `strides` strides from x0
     /// at `slope` ([`super::convergence::mean_factor`]).
@@ -77,7 +119,11 @@ pub enum Quantity {
     PushBoundary {
         /// The negative (faster) side.
         negative: bool,
+        /// From the cycle instead of x0.
+        from_cycle: bool,
     },
+    /// The kinetic energy a push of `size` adds at x0 at γ = 0.004, J.
+    PushEnergy(f64),
     /// The number of basin-scan starts with this outcome.
     BasinCount(BasinOutcome),
     /// The number of not-converged ("yellow") starts that are within the
@@ -96,6 +142,10 @@ pub enum Quantity {
     },
     /// The largest |τ| of the slope-modified inverse-dynamics torques, N·m.
     TargetTorqueMax,
+    /// The largest |τ_ankle| / N over the slope-modified training samples
+    /// (N: the stance foot's normal force there): how far a foot's centre
+    /// of pressure would have to move to give that torque, m.
+    CentreOfPressureOffset,
     /// The largest |τ_inverse dynamics − τ_virtual gravity(0.004)| over the
     /// training samples, slope-modified case, N·m.
     VirtualGravityMismatch,
@@ -105,6 +155,12 @@ pub enum Quantity {
     PfBudget,
     /// [`Self::PfWork`] over [`Self::PfBudget`].
     PfWorkOverBudget(usize),
+    /// The slope-modified PF's ψ(q₀) − min ψ at x0's q₀, J.
+    PfStartBound,
+    /// Slope-modified PF from x0, `steps` steps: the largest |W − impact loss| of a step, J.
+    PfStepWorkMinusLoss(usize),
+    /// The same walk: |Σ W − Σ impact loss| over all its steps, J.
+    PfWalkWorkMinusLoss(usize),
     /// Slope-modified PF from x0, `steps` steps: the largest |W − (ψ(q₀) − ψ(q_end))| of a step, J.
     PfWorkMinusPotentialDrop(usize),
     /// The slope-modified PF cycle at tight tolerances: its work per step, J.
@@ -131,6 +187,24 @@ pub enum Quantity {
         variance: f64,
         /// Iterations done.
         iteration: usize,
+    },
+    /// The same run: |return after `iteration` − return after `iteration` − 1|.
+    LearnReturnMove {
+        /// The form.
+        form: PolicyForm,
+        /// σ²_start.
+        variance: f64,
+        /// Iterations done, ≥ 1.
+        iteration: usize,
+    },
+    /// The noise-free return (the page's episode and reward) of the fit of
+    /// `form` for flat ground with feet of `foot_mass` kg, whose walker
+    /// must complete the episode's 10 steps (else the claim fails).
+    FitReturn {
+        /// The form.
+        form: PolicyForm,
+        /// Foot mass m_f, kg.
+        foot_mass: f64,
     },
     /// The same run: the number of zero-return episodes in iteration `iteration`'s batch.
     LearnZeroTrials {

@@ -1,6 +1,6 @@
 //! Every checkable statement the lessons make, held as data beside the
 //! texts: where it is written, the words that carry it, and a typed check
-//! with its numbers. `tests/lesson_claims.rs` runs each check against the
+//! with its numbers. `tests/app/lesson_claims.rs` runs each check against the
 //! core (and the page's own logic where a claim is about the page) and
 //! asserts that its words appear where the claim says. A statement without
 //! a check is not written. The lists are in `claims_walking.rs` (lessons 1

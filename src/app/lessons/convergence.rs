@@ -1,24 +1,32 @@
 //! The convergence plot's data (lesson 3): the distance |x_k − x*| of each
 //! heel strike from the period-one fixed point, on a log scale against the
-//! stride k. Near a stable fixed point it falls on average by |λ|max per
-//! stride, so the points follow a line of slope log10 |λ|max (with complex
-//! eigenvalues, a line with a wobble).
+//! stride k. The stride map acts on the heel-strike state x = (θ, θ̇, φ̇)
+//! (φ = 2θ on the section), so the distance is taken on those three, with
+//! the rates turned into angles by the time scale √(L/g): it is in rad.
+//! Near a stable fixed point it falls on average by |λ|max per stride, so
+//! the points zigzag around a line of slope log10 |λ|max (with complex
+//! eigenvalues the per-stride ratio keeps oscillating).
 
 use crate::model::State;
 
-/// |a − b| over (θ, φ, dθ/dt, dφ/dt), in rad and rad/s taken as one unit.
+/// √(L/g) of the thesis' walker (L = 1 m, g = 10 m/s²), s: the time scale
+/// that makes the rates θ̇ and φ̇ comparable with θ.
+pub const TIME_SCALE_S: f64 = 0.316_227_766_016_837_94;
+
+/// |a − b| on the section, rad: √(Δθ² + (τ Δθ̇)² + (τ Δφ̇)²) with
+/// τ = [`TIME_SCALE_S`]; φ is left out, as φ = 2θ at every heel strike.
 pub fn distance(a: State, b: State) -> f64 {
-    let (a, b) = (a.to_array(), b.to_array());
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y) * (x - y))
-        .sum::<f64>()
-        .sqrt()
+    let d = [
+        a.theta - b.theta,
+        TIME_SCALE_S * (a.theta_dot - b.theta_dot),
+        TIME_SCALE_S * (a.phi_dot - b.phi_dot),
+    ];
+    d.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
 /// (k, log10 |x_k − x*|) for heel strikes `xs` whose first is stride
-/// `first`, against the fixed point `fixed`; a zero or non-finite distance
-/// is left out.
+/// `first`, against the fixed point `fixed` (|x_k − x*| in rad, from
+/// [`distance`]); a zero or non-finite distance is left out.
 pub fn convergence_points(xs: &[State], first: usize, fixed: State) -> Vec<[f64; 2]> {
     xs.iter()
         .enumerate()

@@ -11,9 +11,9 @@ fn at(slope: Option<f64>) -> String {
 /// Where a chosen start came from, in words.
 pub fn chosen_words(c: &ChosenStart) -> String {
     let what = |outcome| match outcome {
-        BasinOutcome::Converged => "green: converged within 10 steps in the scan",
-        BasinOutcome::Walked => "yellow: walked, not converged within 10 steps",
-        BasinOutcome::Fell => "red: fell in the scan",
+        BasinOutcome::Converged => "a circle: converged within 10 steps in the scan",
+        BasinOutcome::Walked => "a square: walked, not converged within 10 steps",
+        BasinOutcome::Fell => "a cross: fell in the scan",
     };
     match c.cell {
         Some(cell) => format!(

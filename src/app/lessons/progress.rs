@@ -86,7 +86,8 @@ pub struct TaskProgress {
     pub walked_on: Option<f64>,
     /// A slope on which it fell or ran down.
     pub stopped_on: Option<f64>,
-    /// A slope steeper than the reference on which the passive walker's foot lifted off.
+    /// A slope steeper than the reference on which the passive walker toppled
+    /// forward until its stance foot left the ground (the fall recorded as lift-off).
     pub lifted_off_on: Option<f64>,
     /// The passive walker ran down on flat ground.
     pub ran_down_flat: bool,
@@ -107,7 +108,7 @@ pub struct TaskProgress {
     pub start_fell: bool,
     /// A chosen start converged to the cycle.
     pub start_converged: bool,
-    /// A start from a yellow (not converged within 10 steps) cell reached the cycle.
+    /// A start from a cell that walked without converging within 10 steps reached the cycle.
     pub yellow_converged: bool,
     /// The fitted walker took [`FITTED_STEPS`] steps on flat ground.
     pub fitted_walked: bool,
@@ -168,8 +169,8 @@ impl TaskProgress {
         self.walked_on.is_some() && self.stopped_on.is_some()
     }
 
-    /// Without a slope to pay for the collisions the walker runs down: on
-    /// level or uphill ground its steps shrink, stride after stride.
+    /// On level or uphill ground nothing makes up for the collisions' losses
+    /// and the walker runs down: its steps shrink, stride after stride.
     fn runs_down(&mut self, o: &Observation<'_>) -> bool {
         let since = o.steps.saturating_sub(self.steps_at_change);
         let n = o.heel_strikes.len();

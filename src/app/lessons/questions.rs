@@ -14,24 +14,25 @@ pub const PASSIVE_WALKER: Prediction = Prediction {
         "alternate a long and a short step",
     ],
     answer: 1,
-    why: "From x0 on 0.010 rad its stance foot lifts off the ground within four steps: the \
-          ground can push on the foot but not pull it. Started near its own cycle, it walks on \
-          that slope too (lesson 3).",
+    why: "From x0 on 0.010 rad it falls in its third step: its swing foot never gets back in \
+          front (in this model it passes through the ground), so no heel strike comes and it \
+          topples forward until its stance foot leaves the ground. Started near its own cycle, \
+          it walks on that slope too (lesson 3).",
 };
 
 /// Lesson 2: a push.
 pub const LIMIT_CYCLE: Prediction = Prediction {
-    question: "You push the walker forward, dθ/dt 5 % larger (size −0.05). Some steps later \
-               it will:",
+    question: "You push the walker forward: size −0.05 makes |dθ/dt| 5 % larger (faster). \
+               Some steps later it will:",
     choices: &[
         "keep the faster, longer step",
         "come back to the same step as before",
         "fall",
     ],
     answer: 1,
-    why: "The limit cycle attracts the motions near it: the push's extra speed dies away, and \
-          from the 10th step after the push on, the walker's heel strikes are back within \
-          0.002 rad of the cycle's.",
+    why: "This limit cycle is stable: it attracts the motions near it. The push's extra speed \
+          dies away, and from the 10th step after the push on, the walker's heel strikes are \
+          back within 0.002 rad of the cycle's.",
 };
 
 /// Lesson 3: the error from one heel strike to the next.
@@ -49,18 +50,18 @@ pub const STABILITY: Prediction = Prediction {
           average the whole error shrinks by about 0.62 per step.",
 };
 
-/// Lesson 4: a yellow cell.
+/// Lesson 4: a start that walks without converging.
 pub const BASIN: Prediction = Prediction {
-    question: "A yellow cell's start did not converge within 10 steps. Started there, the \
-               walker will:",
+    question: "A square in the map (“walks, not settled within 10 steps”) is a start that did \
+               not converge within 10 steps. Started there, the walker will:",
     choices: &[
         "fall a few steps later",
         "reach the cycle a few steps later",
         "walk on without ever settling",
     ],
     answer: 1,
-    why: "Yellow only means \"not yet within 0.001 rad and 0.01 rad/s of the cycle after 10 \
-          steps\": all 11 yellow starts of this scan reach the cycle within 20 steps.",
+    why: "A square only means \"not yet within 0.001 rad and 0.01 rad/s of the cycle after 10 \
+          steps\": all 11 such starts of this scan reach the cycle within 20 steps.",
 };
 
 /// Lesson 5: the passive walker on flat ground.
@@ -99,5 +100,6 @@ pub const LEARNING: Prediction = Prediction {
     answer: 2,
     why: "At σ² = 1e-8 every trial earns a reward, and each update moves the weights towards \
           the 10 best of 100 trials: with the page's seed the potential field's return rises \
-          from 4.60 to 5.16 in three iterations, and the unconstrained form's rises too.",
+          from 4.60 to 5.15 in the first iteration and stays within a few hundredths of that \
+          over the next two, and the unconstrained form's rises too.",
 };

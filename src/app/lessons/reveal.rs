@@ -5,10 +5,10 @@ use super::TaskProgress;
 
 impl TaskProgress {
     /// Whether the run has shown the answer to lesson `index`'s question:
-    /// 1, the passive walker's foot lifted off on a slope steeper than the
-    /// reference; 2, it came back to the cycle after a push; 3, θ's error
-    /// grew in a stride and shrank over the walk; 4, a start from a yellow
-    /// cell reached the cycle; 5, the passive walker ran down on flat
+    /// 1, the passive walker fell (its stance foot left the ground) on a
+    /// slope steeper than the reference; 2, it came back to the cycle after
+    /// a push; 3, θ's error grew in a stride and shrank over the walk; 4, a
+    /// start that walked without converging reached the cycle; 5, the passive walker ran down on flat
     /// ground; 6, the field's work passed max ψ − min ψ; 7, three learning
     /// iterations were done.
     pub fn revealed(&self, index: usize) -> bool {

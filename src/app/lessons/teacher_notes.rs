@@ -17,9 +17,10 @@ pub struct TeacherNote {
 
 /// What every lesson's model leaves out.
 pub const THE_MODEL: &str = "The Simplest Walking Model: two rigid, massless legs of 1 m, a \
-    1 kg point mass at the hip and a 1 g point mass at each foot. No knees, no feet with size, \
-    no sideways motion. The heel strike is an instantaneous, fully inelastic collision, and \
-    the swing foot passes through the ground at mid-stance (scuffing is ignored).";
+    1 kg point mass at the hip and a 1 g point mass at each foot, with g = 10 m/s². No knees, \
+    no feet with size, no sideways motion: a point foot cannot transmit an ankle torque. The \
+    heel strike is an instantaneous, fully inelastic collision, and the swing foot passes \
+    through the ground at mid-stance (scuffing is ignored).";
 
 /// Lesson 1.
 pub const PASSIVE_WALKER: TeacherNote = TeacherNote {
@@ -35,6 +36,11 @@ pub const PASSIVE_WALKER: TeacherNote = TeacherNote {
         "0.0122 J and 1.22 mm are the cycle's values on 0.004 rad, rounded.",
         "\"Steeper than 0.0080 rad it falls\" holds from x0, on a grid of 0.0001 rad; near its \
          own cycle the walker walks on steeper slopes.",
+        "The page names such a fall \"liftoff\", its last event: on 0.010 rad the normal force \
+         on the stance foot reaches zero near θ = −0.83 rad, where L (dθ/dt)² ≈ g cos θ (the \
+         hip needs more centripetal force than gravity gives along the leg); the page checks \
+         the force at the integrator's steps, so it records the lift-off later, near \
+         θ = −1.16 rad.",
     ],
 };
 
@@ -49,7 +55,9 @@ pub const LIMIT_CYCLE: TeacherNote = TeacherNote {
     approximate: &[
         "\"Back on the cycle\" means within 0.002 rad in θ and 0.01 rad/s in dθ/dt at a heel \
          strike: the orbit approaches the cycle without reaching it exactly.",
-        "The robustness range is the thesis' test from x0 over 10 steps, on a grid of 0.01.",
+        "The robustness range is the thesis' test from x0 over 10 steps, on a grid of 0.01; \
+         bisection puts its edges at −0.0515 and +0.0202, and from the cycle the faster edge \
+         is at −0.0515 too.",
     ],
 };
 
@@ -59,7 +67,9 @@ pub const STABILITY: TeacherNote = TeacherNote {
                  is found by finite differences of simulated steps.",
     exact: &[
         "A fixed point whose eigenvalues all lie inside the unit circle attracts every small \
-         enough error; the decay per step tends to |λ|max.",
+         enough error; the average rate lim |x_k − x*|^{1/k} is |λ|max, while with a complex \
+         pair the per-step ratio keeps oscillating (over 25 strides at tight tolerances the \
+         average rate is 0.627, against |λ|max = 0.624).",
     ],
     approximate: &[
         "The eigenvalues are computed at the thesis' tolerances (rtol 1e-3); at tight \
@@ -69,14 +79,20 @@ pub const STABILITY: TeacherNote = TeacherNote {
          two-dimensional.",
         "The slopes of the cascade are from walks of 3000 strides started near the cycle, on \
          a grid of 0.0001 rad.",
+        "The six-decimal θ sequence from x0 is at the thesis' tolerances; at tight tolerances \
+         it reads 0.153426, 0.153291, 0.153219, 0.153240 rad after x0, and θ's error grows \
+         from 1.30e-4 to 1.56e-4 rad in the first step.",
+        "Between 0.0135 and 0.0136 rad the complex pair meets the real axis and splits into \
+         two real eigenvalues near −0.55; one of them passes −1 between 0.0149 and 0.0150 rad.",
     ],
 };
 
 /// Lesson 4.
 pub const BASIN: TeacherNote = TeacherNote {
-    leaves_out: "The scan covers a 2-D slice (φ₀ = 2θ₀, dφ₀/dt = 0) of the 4-D state space.",
+    leaves_out: "The scan covers a 2-D slice (dφ₀/dt = 0) of the 3-D section of heel-strike \
+                 states (θ, dθ/dt, dφ/dt with φ = 2θ); the whole state space is 4-D.",
     exact: &[
-        "A click starts the walker from the cell's own scanned state, so a green cell \
+        "A click starts the walker from the cell's own scanned state, so a converged cell \
          converges on the page exactly as in the scan.",
     ],
     approximate: &[
@@ -88,7 +104,10 @@ pub const BASIN: TeacherNote = TeacherNote {
 /// Lesson 5.
 pub const CONTROLLER: TeacherNote = TeacherNote {
     leaves_out: "Impedance control here means torques that depend on the configuration q only, \
-                 not on the velocities; no motor dynamics or torque limits.",
+                 not on the velocities; no motor dynamics or torque limits. The feet are \
+                 points, and a point foot cannot transmit an ankle torque: a real foot would \
+                 give the 0.04 N·m by moving its centre of pressure by τ/N (N: the normal \
+                 force), about 4 mm.",
     exact: &[
         "In the slope-modified case the inverse-dynamics torques equal virtual gravity towards \
          0.004 rad to round-off (below 1e-12 N·m): a function of q alone, which is why a τ(q) \

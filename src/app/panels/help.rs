@@ -12,7 +12,7 @@ pub const FOOT_MASS: &str = "Foot mass m_f in kg, relative to the hip mass m_h =
 /// The preset buttons.
 pub const PRESETS: &str = "The thesis' three cases (Section 5.2): the passive reference walker \
     (γ = 0.004, m_f = 0.001), the slope-modified walker on flat ground, and the mass-modified walker \
-    with ten times heavier feet. Choosing one resets the walker.";
+    on flat ground with ten times heavier feet. Choosing one resets the walker.";
 /// The speed slider.
 pub const SPEED: &str = "Playback speed, × real time. The physics does not change: each stride is \
     integrated once by the core and its samples are played back at this rate.";
@@ -28,9 +28,10 @@ pub const RESET: &str = "Puts the walker back at the thesis' start state x0 = (0
 /// Push button and slider.
 pub const PUSH: &str = "Disturbs the next stride's start velocity, dθ/dt ← dθ/dt(1 − mag) (or dφ/dt, \
     see the push kind), as in the thesis' robustness test (Section 5.3). dθ/dt is negative while \
-    the walker walks forward, so −0.05 makes it 5 % larger, a shove forward. Within the basin of \
-    attraction the walker returns to its limit cycle (Section 1-1-1); from x0 the passive walker \
-    survives pushes on dθ/dt from −0.05 to +0.02.";
+    the walker walks forward, so −0.05 makes |dθ/dt| 5 % larger (faster), a shove forward. Within \
+    the basin of attraction the walker returns to its limit cycle (Section 1-1-1); from x0 the \
+    passive walker survives pushes on dθ/dt from −0.05 (the thesis' Table 1) to +0.02 (our own \
+    test), and −0.052 already falls.";
 /// Which velocity a push scales.
 pub const PUSH_KIND: &str = "Push the stance leg (dθ/dt, the thesis' Section 5.3 disturbance) or the \
     swing leg (dφ/dt, the other disturbance of the thesis' MATLAB code, Appendix D).";
@@ -47,8 +48,8 @@ pub const FORM_PF: &str = "Potential-field form: τ = −∇ψ with ψ a weighte
     it can pay each step's impact loss, like a slope.";
 /// The unconstrained form radio.
 pub const FORM_UNCONSTRAINED: &str = "Unconstrained form: each joint torque is its own RBF sum \
-    (thesis Section 2, eq. 4). It has no potential ψ, so no bound on its work is known, even \
-    within one step (Section 2.2).";
+    (thesis Section 2, eq. 4). It has no potential ψ: its work depends on the path, and no \
+    path-independent bound on it is known, even within one step (Section 2.2).";
 /// The fit button.
 pub const FIT: &str = "Fits the initial impedance controller: scans the passive walker's basin, \
     computes the torques that make the current model follow those trajectories, and fits the RBF \
@@ -65,8 +66,9 @@ pub const LEARN: &str = "Runs PoWER policy search (thesis Section 3) in web work
 /// Shown when a whole batch earned 0.
 pub const BATCH_EARNED_NOTHING: &str = "Every episode of the last batch earned 0, so PoWER had \
     nothing to weight and the policy did not change. An episode earns 0 when the walker falls at \
-    once, or when the torque penalty outweighs R_step on every step (heavy feet, from about \
-    m_f = 0.05 kg): try a lighter foot, or smaller torque weights under \"advanced\".";
+    once, or when the torque penalty outweighs R_step on every step (heavy feet: from about \
+    m_f = 0.04 kg on flat ground the fitted controllers walk all 10 steps and earn 0): try a \
+    lighter foot, or smaller torque weights under \"advanced\".";
 /// Reset policy.
 pub const RESET_POLICY: &str = "Puts the walker back on the policy of the last fit or import, \
     before any learning (Section 2). A learning run is kept under \"earlier runs\".";

@@ -42,10 +42,11 @@ pub fn basin_plot_ui(
         ui,
         |ui| {
             ui.label("basin (θ₀, dθ₀/dt)").on_hover_text(
-                "Start states with φ = 2θ₀, dφ/dt = 0, a 2-D slice of the 4-D state space: green \
-                 are within 0.001 rad and 0.01 rad/s of the limit cycle after 10 steps, yellow \
-                 still walk but have not converged within 10 steps, red fall (thesis Section 4.2, \
-                 Figure 2). Click a cell to start the walker from its scanned state.",
+                "Start states with φ = 2θ₀, dφ/dt = 0, a 2-D slice of the 3-D section of \
+                 heel-strike states: filled circles are within 0.001 rad and 0.01 rad/s of the \
+                 limit cycle after 10 steps, squares still walk but have not converged within 10 \
+                 steps, crosses fall (thesis Section 4.2, Figure 2). Click a cell to start the \
+                 walker from its scanned state.",
             );
         },
         &[

@@ -99,7 +99,7 @@ fn phase_header_ui(
         )
         .on_hover_text(
             "Show the RBF centres (crosses) and their circular supports (thesis Section 2, \
-                 Fig. 3); the arrows are τ(q), the purple lines contours of ψ for the PF form.",
+                 Fig. 3); the arrows are τ(q), and the ψ contours are level lines of ψ for the PF form.",
         )
         .on_disabled_hover_text("The walker is passive: fit or import a policy to see its RBFs.");
         let heat = ui.add_enabled(has_psi, egui::Checkbox::new(&mut layers.heatmap, "ψ"));

@@ -45,10 +45,10 @@ const ATTRACTOR: Color32 = Color32::from_rgb(200, 140, 240);
 const HELP: &str = "Each dot is one stride: θ_k at its heel strike against θ_k+1 at the next. The \
     stride map acts on three numbers (θ, dθ/dt, dφ/dt), so θ_k alone does not fix θ_k+1 and \
     the dots do not lie on one curve; near a stable cycle with complex eigenvalues they circle \
-    in towards θ*, which lies on the slope-one line. The line joins the last strides in order, \
-    through the slope-one line. After the first period doubling (between 0.0149 and \
-    0.0150 rad) the walker settles on two points mirrored about the line (Garcia et al. 1998; \
-    thesis Section 5.3).";
+    in towards θ*, which lies on the slope-one line. The stride-order line joins the last \
+    strides' dots in the order walked, so it winds round θ* as they close in. After the first \
+    period doubling (between 0.0149 and 0.0150 rad) the walker settles on two points mirrored \
+    about the slope-one line (Garcia et al. 1998; thesis Section 5.3).";
 
 /// What one frame draws, in rad.
 struct Layers {

@@ -170,8 +170,8 @@ fn energy_facts_ui(ui: &mut Ui, sim: &WalkerSim, e0: f64, pf_budget: PfBudget) {
         ui,
         format!("E₀ {e0:.4} J at the stride's start, work {} J", fmt(work)),
         "E₀: the total energy V + T at the start of this stride. Work: the actuator work ∫τ·dq/dt dt \
-         over this stride (eq. 18); on flat ground it replaces what the heel-strike impact \
-         dissipates.",
+         over this stride (eq. 18); on flat ground, over a walk, it replaces what the heel strikes \
+         dissipate (step by step only on the controlled cycle).",
     );
     fact_ui(
         ui,

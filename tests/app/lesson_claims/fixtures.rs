@@ -32,20 +32,22 @@ pub fn tight() -> StepOptions {
 
 /// The passive walker from x0 at `slope`, up to `steps` steps.
 pub fn walk_x0(slope: f64, steps: usize) -> Res<Walk> {
-    walk(
-        &model(slope),
-        &Passive,
-        State::THESIS_X0,
-        steps,
-        0.0,
-        &thesis(),
-    )
-    .map_err(|e| e.to_string())
+    walk_x0_with(slope, steps, &thesis())
+}
+
+/// [`walk_x0`] with `options`.
+pub fn walk_x0_with(slope: f64, steps: usize, options: &StepOptions) -> Res<Walk> {
+    walk(&model(slope), &Passive, State::THESIS_X0, steps, 0.0, options).map_err(|e| e.to_string())
 }
 
 /// `steps` completed steps from x0, or why not.
 pub fn walked_x0(slope: f64, steps: usize) -> Res<Walk> {
-    let w = walk_x0(slope, steps)?;
+    walked_x0_with(slope, steps, &thesis())
+}
+
+/// [`walked_x0`] with `options`.
+pub fn walked_x0_with(slope: f64, steps: usize, options: &StepOptions) -> Res<Walk> {
+    let w = walk_x0_with(slope, steps, options)?;
     match &w.fall {
         None => Ok(w),
         Some(f) => Err(format!(
@@ -74,7 +76,13 @@ pub fn walk_near_cycle(slope: f64, strides: usize) -> Res<Walk> {
 
 /// The heel strikes from x0 at `slope`: x0, then each step's next start.
 pub fn heel_strikes_x0(slope: f64, strides: usize) -> Res<Vec<State>> {
-    let w = walked_x0(slope, strides)?;
+    heel_strikes_x0_at(slope, strides, false)
+}
+
+/// [`heel_strikes_x0`], at tight tolerances if `tight_tol`.
+pub fn heel_strikes_x0_at(slope: f64, strides: usize, tight_tol: bool) -> Res<Vec<State>> {
+    let options = if tight_tol { tight() } else { thesis() };
+    let w = walked_x0_with(slope, strides, &options)?;
     Ok(std::iter::once(State::THESIS_X0)
         .chain(w.steps.iter().map(|s| s.next))
         .collect())
@@ -93,14 +101,21 @@ pub fn scan_tolerance() -> [f64; 2] {
 
 /// The fit of `form` for `case` (the page's and the CLI's settings).
 pub fn fit(case: Case, form: PolicyForm) -> FitReport {
-    type Fits = Mutex<HashMap<(&'static str, &'static str), FitReport>>;
+    fit_for(case.params().expect("a thesis case"), form)
+}
+
+/// The fit of `form` for the model `params` (the page's and the CLI's settings).
+pub fn fit_for(params: SwmParams, form: PolicyForm) -> FitReport {
+    type Fits = Mutex<HashMap<([u64; 2], &'static str), FitReport>>;
     static FITS: OnceLock<Fits> = OnceLock::new();
     let fits = FITS.get_or_init(Default::default);
-    let key = (case.as_str(), form.as_str());
+    let key = (
+        [params.slope.to_bits(), params.foot_mass.to_bits()],
+        form.as_str(),
+    );
     if let Some(f) = fits.lock().expect("fits").get(&key) {
         return f.clone();
     }
-    let params = case.params().expect("a thesis case");
     let f = fit_policy(training(), &params, form, &FitSettings::default()).expect("the fit");
     fits.lock().expect("fits").insert(key, f.clone());
     f

@@ -2,11 +2,13 @@
 
 use limit_cycle_lab::app::lessons::claims::{Part, Quantity};
 use limit_cycle_lab::app::lessons::convergence;
+use limit_cycle_lab::app::state::LearnSettings;
 use limit_cycle_lab::control::VirtualGravity;
 use limit_cycle_lab::control::pf_budget::pf_budget;
-use limit_cycle_lab::model::kinematics;
+use limit_cycle_lab::learn::episode::rollout;
+use limit_cycle_lab::model::{energy, kinematics};
 use limit_cycle_lab::prelude::*;
-use limit_cycle_lab::sim::{HeelStrike, StepOutcome};
+use limit_cycle_lab::sim::{HeelStrike, StepOutcome, apply_disturbance};
 use limit_cycle_lab::synthesis::training::{BasinOutcome, inverse_dynamics_torques};
 
 use super::fixtures::*;
@@ -30,6 +32,20 @@ pub fn measure(q: &Quantity) -> Res<f64> {
                 .map(|p| (p[1] - p[0]).abs())
                 .fold(0.0, f64::max))
         }
+        Quantity::EnergyAtX0(slope) => Ok(energy::total(&model(slope), State::THESIS_X0.to_array())),
+        Quantity::KineticAtX0(slope) => {
+            Ok(energy::kinetic(&model(slope), State::THESIS_X0.to_array()))
+        }
+        Quantity::NormalForceZeroTheta(slope) => Ok(normal_force_zero(slope)?.theta),
+        Quantity::CentripetalOverGravity(slope) => {
+            let x = normal_force_zero(slope)?;
+            let p = model(slope).params().to_owned();
+            Ok(p.leg_length * x.theta_dot * x.theta_dot / (p.gravity * x.theta.cos()))
+        }
+        Quantity::RecordedFallTheta(slope) => {
+            let w = walk_x0(slope, 20)?;
+            Ok(w.fall.ok_or("does not fall")?.state.theta)
+        }
         Quantity::FirstStartEnergyChange(slope) => {
             let w = walked_x0(slope, 2)?;
             Ok((w.steps[1].energy_start - w.steps[0].energy_start).abs())
@@ -39,7 +55,11 @@ pub fn measure(q: &Quantity) -> Res<f64> {
             let drift = |s: &HeelStrike| s.energy_max - s.energy_min;
             Ok(w.steps.iter().map(drift).fold(0.0, f64::max))
         }
-        Quantity::ThetaAfter { slope, steps } => Ok(heel_strikes_x0(slope, steps)?[steps].theta),
+        Quantity::ThetaAfter {
+            slope,
+            steps,
+            tight,
+        } => Ok(heel_strikes_x0_at(slope, steps, tight)?[steps].theta),
         Quantity::ImpactLossOfStep { slope, step } => {
             Ok(walked_x0(slope, step)?.steps[step - 1].impact_loss)
         }
@@ -50,23 +70,50 @@ pub fn measure(q: &Quantity) -> Res<f64> {
             part,
             tight,
         } => eigenvalue(slope, index, part, tight),
-        Quantity::ThetaError { slope, k } => {
-            let fp = cycle(slope, false)?;
-            Ok((heel_strikes_x0(slope, k)?[k].theta - fp.state.theta).abs())
+        Quantity::ThetaError { slope, k, tight } => {
+            let fp = cycle(slope, tight)?;
+            Ok((heel_strikes_x0_at(slope, k, tight)?[k].theta - fp.state.theta).abs())
         }
         Quantity::MeanErrorFactor { slope, strides } => {
             let xs = heel_strikes_x0(slope, strides)?;
             let points = convergence::convergence_points(&xs, 0, cycle(slope, false)?.state);
             convergence::mean_factor(&points).ok_or_else(|| "too few strides".to_owned())
         }
-        Quantity::PushBoundary { negative } => {
-            let r = robustness(&model(0.004), &Passive, State::THESIS_X0, 10, &thesis())
+        Quantity::DistanceGrowth { slope, k } => {
+            let d = distances_x0(slope, k + 1, false)?;
+            Ok(d[k + 1] / d[k])
+        }
+        Quantity::GrowingStrides { slope, strides } => {
+            let d = distances_x0(slope, strides, false)?;
+            Ok(d.windows(2).filter(|p| p[1] > p[0]).count() as f64)
+        }
+        Quantity::ConvergenceTimeScale => Ok(convergence::TIME_SCALE_S),
+        Quantity::AverageErrorRate { slope, strides } => {
+            let d = distances_x0(slope, strides, true)?;
+            Ok((d[strides] / d[0]).powf(1.0 / strides as f64))
+        }
+        Quantity::PushBoundary {
+            negative,
+            from_cycle,
+        } => {
+            let start = if from_cycle {
+                cycle(0.004, false)?.state
+            } else {
+                State::THESIS_X0
+            };
+            let r = robustness(&model(0.004), &Passive, start, 10, &thesis())
                 .map_err(|e| e.to_string())?;
             Ok(if negative {
                 r.negative_boundary
             } else {
                 r.positive_boundary
             })
+        }
+        Quantity::PushEnergy(size) => {
+            let m = model(0.004);
+            let x0 = State::THESIS_X0;
+            let pushed = apply_disturbance(x0, size);
+            Ok(energy::kinetic(&m, pushed.to_array()) - energy::kinetic(&m, x0.to_array()))
         }
         Quantity::BasinCount(outcome) => Ok(training()
             .points
@@ -77,6 +124,40 @@ pub fn measure(q: &Quantity) -> Res<f64> {
         Quantity::X0PhiDot => Ok(State::THESIS_X0.phi_dot),
         _ => measure_control(q),
     }
+}
+
+/// The convergence plot's distances |x_k − x*| from x0 at `slope` over `strides` strides.
+fn distances_x0(slope: f64, strides: usize, tight_tol: bool) -> Res<Vec<f64>> {
+    let fp = cycle(slope, tight_tol)?;
+    let xs = heel_strikes_x0_at(slope, strides, tight_tol)?;
+    Ok(xs
+        .iter()
+        .map(|x| convergence::distance(*x, fp.state))
+        .collect())
+}
+
+/// From x0 at `slope`, in the step that falls: the first state sampled
+/// (every 0.5 ms) where the stance foot's normal force is ≤ 0.
+fn normal_force_zero(slope: f64) -> Res<State> {
+    use limit_cycle_lab::model::dynamics;
+    let m = model(slope);
+    let options = StepOptions {
+        sample_dt: Some(5e-4),
+        ..thesis()
+    };
+    let w = walk(&m, &Passive, State::THESIS_X0, 20, 0.0, &options).map_err(|e| e.to_string())?;
+    let fall = w.fall.ok_or("does not fall")?;
+    let normal = |x: State| {
+        let terms = dynamics::stance_terms(&m, x.to_array());
+        let qdd = terms.accelerations([0.0, 0.0]);
+        terms.contact_force(&m, x.to_array(), qdd).y
+    };
+    fall.trajectory
+        .iter()
+        .flatten()
+        .map(|s| s.state)
+        .find(|x| normal(*x) <= 0.0)
+        .ok_or_else(|| "the normal force stays positive".to_owned())
 }
 
 /// How much lower each new stance foot is on the cycle: step length × sin γ, m.
@@ -146,6 +227,7 @@ fn measure_control(q: &Quantity) -> Res<f64> {
     let x0q = [State::THESIS_X0.theta, State::THESIS_X0.phi];
     match *q {
         Quantity::FitRms { case, form, joint } => Ok(fit(case, form).rms_error[joint]),
+        Quantity::CentreOfPressureOffset => centre_of_pressure_offset(&flat),
         Quantity::TargetTorqueMax => {
             let tau = inverse_dynamics_torques(&flat, &training().samples);
             Ok(tau.iter().flatten().fold(0.0, |m: f64, t| m.max(t.abs())))
@@ -166,6 +248,18 @@ fn measure_control(q: &Quantity) -> Res<f64> {
         }
         Quantity::PfWork(n) => Ok(pf_walk(n)?.steps.iter().map(|s| s.work).sum()),
         Quantity::PfBudget => Ok(pf_budget(&pf(), x0q, 40).ok_or("no budget")?.0),
+        Quantity::PfStartBound => Ok(pf_budget(&pf(), x0q, 40).ok_or("no budget")?.1),
+        Quantity::PfStepWorkMinusLoss(n) => {
+            let gap = |s: &HeelStrike| (s.work - s.impact_loss).abs();
+            Ok(pf_walk(n)?.steps.iter().map(gap).fold(0.0, f64::max))
+        }
+        Quantity::PfWalkWorkMinusLoss(n) => {
+            let w = pf_walk(n)?;
+            let (work, loss) = (w.steps.iter()).fold((0.0, 0.0), |(a, b), s| {
+                (a + s.work, b + s.impact_loss)
+            });
+            Ok((work - loss).abs())
+        }
         Quantity::PfWorkOverBudget(n) => {
             Ok(measure(&Quantity::PfWork(n))? / measure(&Quantity::PfBudget)?)
         }
@@ -213,6 +307,25 @@ fn measure_control(q: &Quantity) -> Res<f64> {
             variance,
             iteration,
         } => Ok(learn(form, variance, 1).returns[iteration]),
+        Quantity::LearnReturnMove {
+            form,
+            variance,
+            iteration,
+        } => {
+            let r = learn(form, variance, 1).returns;
+            Ok((r[iteration] - r[iteration - 1]).abs())
+        }
+        Quantity::FitReturn { form, foot_mass } => {
+            let params = SwmParams::with_slope_and_foot_mass(0.0, foot_mass);
+            let policy = fit_for(params, form).policy;
+            let settings = LearnSettings::default().power.episode;
+            let m = Swm::new(params).map_err(|e| e.to_string())?;
+            let e = rollout(&m, &policy, &settings);
+            if e.fell {
+                return Err(format!("m_f = {foot_mass}: the fitted walker falls"));
+            }
+            Ok(e.ret)
+        }
         Quantity::LearnZeroTrials {
             form,
             variance,
@@ -220,6 +333,26 @@ fn measure_control(q: &Quantity) -> Res<f64> {
         } => Ok(learn(form, variance, 1).zeros[iteration] as f64),
         _ => Err(format!("{q:?} has no measurement")),
     }
+}
+
+/// The largest |τ_ankle| / N over the training samples, slope-modified
+/// inverse dynamics (N: the normal force of the samples' motion), m.
+fn centre_of_pressure_offset(flat: &Swm) -> Res<f64> {
+    use limit_cycle_lab::model::dynamics;
+    let samples = &training().samples;
+    let tau = inverse_dynamics_torques(flat, samples);
+    let mut worst: f64 = 0.0;
+    for (s, t) in samples.iter().zip(&tau) {
+        let x = [s.q[0], s.q[1], s.qd[0], s.qd[1]];
+        let n = dynamics::stance_terms(flat, x)
+            .contact_force(flat, x, s.qdd)
+            .y;
+        if n <= 0.0 {
+            return Err(format!("a sample with normal force {n} N"));
+        }
+        worst = worst.max(t[0].abs() / n);
+    }
+    Ok(worst)
 }
 
 /// The slope-modified PF's cycle at tight tolerances: (work, impact loss) of its step.

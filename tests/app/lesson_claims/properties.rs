@@ -36,10 +36,10 @@ fn lag_spread(w: &Walk, lag: usize) -> f64 {
 /// Whether `p` holds, or why not.
 pub fn check(p: &Property) -> Res<()> {
     match *p {
-        Property::Model(case, [slope, foot, hip, leg]) => {
+        Property::Model(case, [slope, foot, hip, leg, g]) => {
             let q = case.params().ok_or("not a thesis case")?;
-            let got = [q.slope, q.foot_mass, q.hip_mass, q.leg_length];
-            ensure(got == [slope, foot, hip, leg], || {
+            let got = [q.slope, q.foot_mass, q.hip_mass, q.leg_length, q.gravity];
+            ensure(got == [slope, foot, hip, leg, g], || {
                 format!("{case:?} is {got:?}")
             })
         }
@@ -48,19 +48,15 @@ pub fn check(p: &Property) -> Res<()> {
             let ratio = m.params().foot_mass / f.params().foot_mass;
             ensure((ratio - r).abs() < 1e-9, || format!("ratio {ratio}"))
         }
-        Property::FallsFromX0 {
-            slopes,
-            within,
-            reason,
-        } => {
-            for g in grid(slopes) {
-                let w = walk_x0(g, within)?;
-                let why = w.fall.as_ref().map(|f| f.reason.as_str());
-                ensure(why == Some(reason), || {
-                    format!("γ = {g}: {} steps, fall {why:?}", w.steps.len())
-                })?;
-            }
-            Ok(())
+        Property::TopplesFromX0 { slopes, within } => {
+            grid(slopes).try_for_each(|g| topples_from_x0(g, within))
+        }
+        Property::FallsBackFromX0 { slopes, within } => {
+            grid(slopes).try_for_each(|g| falls_back_from_x0(g, within))
+        }
+        Property::StepTimeLimit(t) => {
+            let limit = thesis().max_step_time;
+            ensure(limit == t, || format!("{limit} s"))
         }
         Property::WalksFromX0 { slope, steps } => walked_x0(slope, steps).map(drop),
         Property::WalksNearCycle { slope, strides } => {
@@ -171,7 +167,7 @@ pub fn check(p: &Property) -> Res<()> {
         }
         Property::RecoversFromPush { size, from, to } => {
             let fp = cycle(0.004, false)?;
-            let w = walk(&model(0.004), &Passive, fp.state, to, size, &thesis())
+            let w = walk(&model(0.004), &Passive, State::THESIS_X0, to, size, &thesis())
                 .map_err(|e| e.to_string())?;
             ensure(w.walked(), || "falls".to_owned())?;
             let tol = progress::ON_CYCLE;
@@ -189,6 +185,49 @@ pub fn check(p: &Property) -> Res<()> {
         }),
         _ => check_more(p),
     }
+}
+
+/// The falling step from x0 at `slope` within `within` steps, sampled every 0.01 s.
+fn falling_step(slope: f64, within: usize) -> Res<limit_cycle_lab::sim::Fall> {
+    let options = StepOptions {
+        sample_dt: Some(0.01),
+        ..thesis()
+    };
+    let w = walk_x0_with(slope, within, &options)?;
+    w.fall
+        .ok_or_else(|| format!("γ = {slope}: walks {within} steps"))
+}
+
+fn topples_from_x0(slope: f64, within: usize) -> Res<()> {
+    let m = model(slope);
+    let fall = falling_step(slope, within)?;
+    let samples: Vec<State> = fall.trajectory.iter().flatten().map(|s| s.state).collect();
+    let below = |x: &State| kinematics::positions(m.params(), x.theta, x.phi)[2].y < 0.0;
+    let dip = samples
+        .iter()
+        .position(|x| x.theta < 0.0 && below(x))
+        .ok_or_else(|| format!("γ = {slope}: the swing foot stays above ground"))?;
+    let at = samples[dip].theta;
+    let back = samples[dip..].iter().position(|x| !below(x));
+    let end = fall.state;
+    ensure(
+        at > -0.1 && back.is_none() && below(&end),
+        || format!("γ = {slope}: dips at θ = {at}, back above at sample {back:?}"),
+    )?;
+    ensure(
+        fall.reason.as_str() == "liftoff" && end.theta < -0.5 && end.theta_dot < 0.0,
+        || format!("γ = {slope}: ends by {} at {end:?}", fall.reason.as_str()),
+    )
+}
+
+fn falls_back_from_x0(slope: f64, within: usize) -> Res<()> {
+    let fall = falling_step(slope, within)?;
+    let forward = fall.trajectory.iter().flatten().find(|s| s.state.theta <= 0.0);
+    let end = fall.state;
+    ensure(
+        fall.reason.as_str() == "timeout" && forward.is_none() && end.theta_dot > 0.0,
+        || format!("γ = {slope}: {} at {end:?}, over the foot at {forward:?}", fall.reason.as_str()),
+    )
 }
 
 fn theta_sweep(slope: f64, steps: usize, start: [f64; 2], end: [f64; 2]) -> Res<()> {
@@ -225,18 +264,39 @@ fn theta_sweep(slope: f64, steps: usize, start: [f64; 2], end: [f64; 2]) -> Res<
 
 fn check_more(p: &Property) -> Res<()> {
     match *p {
-        Property::ThetaDoesNotFixNext(slope) => {
-            let next = |x: State| match step(&model(slope), &Passive, x, &thesis()) {
-                Ok(StepOutcome::HeelStrike(hs)) => Ok(hs.next.theta),
-                _ => Err("falls".to_owned()),
+        Property::ThetaDoesNotFixNext { slope, strides } => theta_does_not_fix_next(slope, strides),
+        Property::RateIsLambdaMax { slope, strides } => rate_is_lambda_max(slope, strides),
+        Property::ComplexPair { slope, complex } => {
+            let e = cycle(slope, false)?.eigenvalues;
+            let is_pair = e.iter().filter(|c| c.im.abs() > 0.05).count() == 2;
+            let all_real = e.iter().all(|c| c.im == 0.0);
+            ensure(if complex { is_pair } else { all_real }, || {
+                format!("γ = {slope}: {e:?}")
+            })
+        }
+        Property::TimeScaleIsLegOverGravity => {
+            let scale = limit_cycle_lab::app::lessons::convergence::TIME_SCALE_S;
+            let off = [Case::Reference, Case::SlopeModified, Case::MassModified]
+                .map(|c| c.params().expect("a case"))
+                .into_iter()
+                .find(|p| ((p.leg_length / p.gravity).sqrt() - scale).abs() > 1e-12);
+            ensure(off.is_none(), || format!("{off:?}"))
+        }
+        Property::BasinKey {
+            outcome,
+            name,
+            marker,
+        } => {
+            use limit_cycle_lab::app::palette::{Pattern, basin};
+            let swatch = match outcome {
+                BasinOutcome::Converged => basin::CONVERGED,
+                BasinOutcome::Walked => basin::WALKED,
+                BasinOutcome::Fell => basin::FELL,
             };
-            let x0 = State::THESIS_X0;
-            let pushed = State {
-                theta_dot: x0.theta_dot * 1.01,
-                ..x0
-            };
-            let gap = (next(x0)? - next(pushed)?).abs();
-            ensure(gap >= 1e-4, || format!("next θ apart by {gap:e}"))
+            ensure(
+                swatch.name == name && swatch.pattern == Pattern::Marker(marker),
+                || format!("{outcome:?}: {swatch:?}"),
+            )
         }
         Property::ThetaErrorTurns { slope, strides, n } => {
             let fp = cycle(slope, false)?;
@@ -342,6 +402,45 @@ fn check_more(p: &Property) -> Res<()> {
         }
         _ => Err(format!("{p:?} has no check")),
     }
+}
+
+/// The return map's points (θ_k − θ*, θ_k+1 − θ*) over `strides` strides
+/// from x0: two with θ_k on one side of θ* and θ_k+1 on opposite sides.
+fn theta_does_not_fix_next(slope: f64, strides: usize) -> Res<()> {
+    let fp = cycle(slope, false)?;
+    let e: Vec<f64> = heel_strikes_x0(slope, strides)?
+        .iter()
+        .map(|x| x.theta - fp.state.theta)
+        .collect();
+    let points: Vec<[f64; 2]> = e
+        .windows(2)
+        .map(|w| [w[0], w[1]])
+        .filter(|p| p[0].abs() < 2e-4 && p[0] != 0.0)
+        .collect();
+    let split = points.iter().any(|a| {
+        points
+            .iter()
+            .any(|b| a[0] * b[0] > 0.0 && a[1] * b[1] < 0.0)
+    });
+    ensure(split, || format!("the points {points:?} fit one monotone curve"))
+}
+
+/// The average rate of the convergence distance against |λ|max, and its per-step ratios.
+fn rate_is_lambda_max(slope: f64, strides: usize) -> Res<()> {
+    use limit_cycle_lab::app::lessons::convergence::distance;
+    let fp = cycle(slope, true)?;
+    let d: Vec<f64> = heel_strikes_x0_at(slope, strides, true)?
+        .iter()
+        .map(|x| distance(*x, fp.state))
+        .collect();
+    let rate = (d[strides] / d[0]).powf(1.0 / strides as f64);
+    let ratios: Vec<f64> = d.windows(2).map(|p| p[1] / p[0]).collect();
+    let late = &ratios[ratios.len() / 2..];
+    let swings = late.iter().any(|r| *r > 1.0) && late.iter().any(|r| *r < 0.5);
+    ensure(
+        (rate - fp.spectral_radius).abs() < 0.01 && swings,
+        || format!("rate {rate} against {}; late ratios {late:?}", fp.spectral_radius),
+    )
 }
 
 /// The inverse-dynamics torque at a training sample's q for two velocities
