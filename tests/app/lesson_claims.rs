@@ -159,7 +159,10 @@ fn no_refuted_statement_reappears() {
     }
     for r in REFUTED {
         if let Some((other, words)) = refuted::repeated_in(r.truth) {
-            found.push(format!("the truth of {:?}: {words:?} (refuted: {:?})", r.said, other.said));
+            found.push(format!(
+                "the truth of {:?}: {words:?} (refuted: {:?})",
+                r.said, other.said
+            ));
         }
     }
     assert!(
@@ -204,13 +207,15 @@ fn the_refuted_check_finds_each_statement_and_telltale() {
     }
     assert!(refuted::repeated_in("The walker runs down towards standing.").is_none());
     // The old title of lesson 1, word order and all, is caught.
-    assert!(refuted::repeated_in("The passive walker: the slope pays for the heel strike").is_some());
+    assert!(
+        refuted::repeated_in("The passive walker: the slope pays for the heel strike").is_some()
+    );
 }
 
 /// Colour names a text must not use for a plot element (the palette chooses colours).
 const COLOURS: &[&str] = &[
-    "red", "green", "yellow", "blue", "purple", "violet", "orange", "pink", "grey", "gray",
-    "cyan", "magenta", "brown", "black", "white",
+    "red", "green", "yellow", "blue", "purple", "violet", "orange", "pink", "grey", "gray", "cyan",
+    "magenta", "brown", "black", "white",
 ];
 
 /// The colour names in `text`, as whole words.
@@ -231,16 +236,29 @@ fn no_text_names_a_colour() {
     let mut found = Vec::new();
     for lesson in &LESSONS {
         for t in lesson.texts() {
-            found.extend(colours_in(t).into_iter().map(|c| format!("lesson {}: {c}", lesson.id)));
+            found.extend(
+                colours_in(t)
+                    .into_iter()
+                    .map(|c| format!("lesson {}: {c}", lesson.id)),
+            );
         }
     }
     for r in REFUTED {
-        found.extend(colours_in(r.said).into_iter().chain(colours_in(r.truth)).map(|c| format!("misconception {:?}: {c}", r.said)));
+        found.extend(
+            colours_in(r.said)
+                .into_iter()
+                .chain(colours_in(r.truth))
+                .map(|c| format!("misconception {:?}: {c}", r.said)),
+        );
     }
     let shown = ["src/app/lessons/cues.rs", "src/app/views/phase_plot.rs"];
     for path in TOOLTIPS.iter().chain(&shown) {
         for t in literals::shown(&read(path)) {
-            found.extend(colours_in(&t).into_iter().map(|c| format!("{path}: {c} in {t:?}")));
+            found.extend(
+                colours_in(&t)
+                    .into_iter()
+                    .map(|c| format!("{path}: {c} in {t:?}")),
+            );
         }
     }
     assert!(found.is_empty(), "colour names:\n{}", found.join("\n"));

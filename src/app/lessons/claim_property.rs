@@ -14,16 +14,38 @@ pub enum Property {
     FootMassRatio(f64),
     /// On every slope of `[lo, hi, step]` (rad), the passive walker from x0
     /// falls within `within` steps by toppling forward: in the step that
-    /// falls there is no heel strike; past mid-stance (θ between −0.1 and 0
-    /// rad) the swing foot goes below ground level and stays below it to the
-    /// end (it never gets back in front); and the step ends with the stance
-    /// foot leaving the ground ("liftoff") at θ < −0.5 rad, far beyond a
-    /// step's −0.15 rad.
+    /// falls there is no heel strike; after mid-stance, before θ reaches a
+    /// step's heel-strike angle (−0.15 rad), the swing foot goes below ground
+    /// level and stays below it to the end (it never gets back in front); and
+    /// the step ends with the stance foot leaving the ground ("liftoff") at
+    /// θ < −0.5 rad.
     TopplesFromX0 {
         /// `[lo, hi, step]`, rad.
         slopes: [f64; 3],
         /// Steps, the falling one included.
         within: usize,
+        /// Tight tolerances (rtol 1e-10) instead of the page's (the thesis').
+        tight: bool,
+    },
+    /// On every slope of `[lo, hi, step]` (rad) the passive walker from x0
+    /// falls within `within` steps at the page's tolerances, whatever the cause.
+    FallsFromX0 {
+        /// `[lo, hi, step]`, rad.
+        slopes: [f64; 3],
+        /// Steps, the falling one included.
+        within: usize,
+    },
+    /// Of the slopes `[lo, hi, step]` (rad), exactly those in `missed`: at
+    /// the page's tolerances, in the step that falls from x0, the swing foot
+    /// comes above ground in front after mid-stance and goes back below with
+    /// no heel strike found (both crossings inside one integrator step); at
+    /// tight tolerances the same walk finds that heel strike and falls one
+    /// step later.
+    MissedHeelStrikes {
+        /// `[lo, hi, step]`, rad.
+        slopes: [f64; 3],
+        /// The slopes where the page misses it, rad.
+        missed: &'static [f64],
     },
     /// On every slope of `[lo, hi, step]` (rad, uphill), the passive walker
     /// from x0 falls back within `within` steps: in the step that falls θ
@@ -36,6 +58,8 @@ pub enum Property {
         /// Steps, the falling one included.
         within: usize,
     },
+    /// The thesis' start state x0 (θ, φ rad; dθ/dt, dφ/dt rad/s), each rounded to 4 decimals.
+    StartState([f64; 4]),
     /// The page's step time limit: a step without a heel strike within it is a fall, s.
     StepTimeLimit(f64),
     /// The passive walker from x0 at `slope` walks `steps` steps.

@@ -60,11 +60,27 @@ const fn theta_error(k: usize, tight: bool) -> Q {
     }
 }
 
-/// From x0, slopes steeper than 0.0080 rad on a grid of 0.0001 rad: it topples within five steps.
+/// Slopes steeper than 0.0080 rad, on a grid of 0.0001 rad, rad.
+const STEEP: [f64; 3] = [0.0081, 0.02, 0.0001];
+
+/// From x0 on those slopes the model topples within five steps (tight tolerances).
 const TOPPLES: P = P::TopplesFromX0 {
-    slopes: [0.0081, 0.02, 0.0001],
+    slopes: STEEP,
+    within: 5,
+    tight: true,
+};
+
+/// From x0 on those slopes the page's walker falls within five steps.
+const FALLS: P = P::FallsFromX0 {
+    slopes: STEEP,
     within: 5,
 };
+
+/// The slopes where the page's walker misses a grazing heel strike, rad.
+const MISSED: &[f64] = &[
+    0.0082, 0.0101, 0.0102, 0.0178, 0.0179, 0.018, 0.0181, 0.0182, 0.0183, 0.0184, 0.0185, 0.0186,
+    0.0187, 0.0188, 0.0189,
+];
 
 /// The claims of lessons 1 to 4, one a line.
 #[rustfmt::skip]
@@ -84,7 +100,10 @@ pub const WALKING_CLAIMS: &[Claim] = &[
     holds(L1, &["uphill it falls back: within 20 steps a step no longer carries the hip over the stance foot, and the walker rolls back"], P::FallsBackFromX0 { slopes: [-0.01, -0.0001, 0.0001], within: 20 }),
     holds(L1, &["steeper than 0.0080 rad"], P::WalksFromX0 { slope: 0.008, steps: 200 }),
     holds(L1, &["steeper than 0.0080 rad, started from x0, it falls within five steps", "its swing foot never gets back in front (in this model it passes through the ground), so no heel strike comes and the walker topples forward until its stance foot leaves the ground", "on a grid of 0.0001 rad"], TOPPLES),
-    holds(L1, &["from x0 on 0.010 rad it falls in its third step", "its swing foot never gets back in front (in this model it passes through the ground), so no heel strike comes and it topples forward"], P::TopplesFromX0 { slopes: [0.01, 0.01, 0.0001], within: 3 }),
+    holds(L1, &["steeper than 0.0080 rad, started from x0, it falls within five steps", "on a grid of 0.0001 rad"], FALLS),
+    holds(L1, &["of the slopes from 0.0081 to 0.0200 rad, on 15 (0.0082, 0.0101, 0.0102 and 0.0178 to 0.0189 rad)", "misses a heel strike", "the walker falls one step later, still within five steps"], P::MissedHeelStrikes { slopes: STEEP, missed: MISSED }),
+    holds(L1, &["from x0 on 0.010 rad it falls in its third step", "its swing foot never gets back in front (in this model it passes through the ground), so no heel strike comes and it topples forward"], P::TopplesFromX0 { slopes: [0.01, 0.01, 0.0001], within: 3, tight: false }),
+    holds(L1, &["from x0 on 0.010 rad it falls in its third step"], P::TopplesFromX0 { slopes: [0.01, 0.01, 0.0001], within: 3, tight: true }),
     holds(L1, &["from x0 on 0.010 rad it falls in its third step"], P::WalksFromX0 { slope: 0.01, steps: 2 }),
     value(L1, &["on 0.010 rad the normal force on the stance foot reaches zero near θ = −0.83 rad"], Q::NormalForceZeroTheta(0.01), [-0.835, -0.825]),
     value(L1, &["where l (dθ/dt)² ≈ g cos θ", "the hip needs more centripetal force than gravity gives along the leg"], Q::CentripetalOverGravity(0.01), [0.98, 1.0]),
@@ -149,6 +168,7 @@ pub const WALKING_CLAIMS: &[Claim] = &[
     holds(L3, &["beyond about 0.019 rad it falls even from near the cycle"], P::FallsNearCycle { slope: 0.019, strides: 3000 }),
     holds(L3, &["beyond about 0.019 rad it falls even from near the cycle"], P::FallsNearCycle { slope: 0.02, strides: 3000 }),
     holds(L3, &["from x0 it falls already beyond 0.0080 rad"], TOPPLES),
+    holds(L3, &["from x0 it falls already beyond 0.0080 rad"], FALLS),
     holds(L3, &["the walker restarts near the cycle after a fall"], P::StabilityLessonRestarts),
     holds(L4, &["tries 1281 start states", "θ₀ from 0.1 to 0.2 rad and dθ₀/dt from −0.68 to −0.38 rad/s, in steps of 0.005", "walks 10 steps", "after 10 steps, within 0.001 rad and 0.01 rad/s of the cycle", "not converged within 10 steps", "did not converge within 10 steps", "within 0.001 rad and 0.01 rad/s of the cycle after 10 steps", "0.005 rad by 0.005 rad/s"], P::ScanGrid { starts: 1281, theta: [0.1, 0.2, 0.005], theta_dot: [-0.68, -0.38, 0.005], steps: 10, tolerance: [0.001, 0.01] }),
     holds(L4, &["filled circles (“reaches the limit cycle” in the key)"], P::BasinKey { outcome: BasinOutcome::Converged, name: "reaches the limit cycle", marker: Marker::FilledCircle }),
@@ -170,8 +190,9 @@ pub const WALKING_CLAIMS: &[Claim] = &[
     holds(NOTES, &["from 0.019 rad falls"], P::FallsNearCycle { slope: 0.0195, strides: 3000 }),
     holds(NOTES, &["from 0.019 rad falls"], P::FallsNearCycle { slope: 0.02, strides: 3000 }),
     holds(NOTES, &["from x0 the walker falls on any slope steeper than 0.0080 rad"], TOPPLES),
+    holds(NOTES, &["from x0 the walker falls on any slope steeper than 0.0080 rad"], FALLS),
     holds(NOTES, &["its steps shrink but it does not fall in 2000 steps"], P::RunsDown(2000)),
-    holds(NOTES, &["two rigid massless legs of length l = 1 m, a point mass m_h = 1 kg at the hip and a point mass m_f at each foot (0.001 kg here", "g = 10 m/s²"], P::Model(Case::Reference, [0.004, 0.001, 1.0, 1.0, 10.0])),
+    holds(NOTES, &["with m_f = 0.001 kg the passive walker", "two rigid massless legs of length l = 1 m, a point mass m_h = 1 kg at the hip and a point mass m_f at each foot (0.001 kg here", "g = 10 m/s²"], P::Model(Case::Reference, [0.004, 0.001, 1.0, 1.0, 10.0])),
     holds(NOTES, &["a step without a heel strike within 1.6 s"], P::StepTimeLimit(1.6)),
     value(HELP, &["survives pushes on dθ/dt from −0.05 (the thesis' table 1) to +0.02 (our own test)"], Q::PushBoundary { negative: true, from_cycle: false }, [-0.06, -0.05]),
     value(HELP, &["to +0.02 (our own test)"], Q::PushBoundary { negative: false, from_cycle: false }, [0.02, 0.03]),
@@ -182,5 +203,7 @@ pub const WALKING_CLAIMS: &[Claim] = &[
     holds(HELP, &["reference slope 0.004 rad", "(γ = 0.004, m_f = 0.001)"], P::Model(Case::Reference, [0.004, 0.001, 1.0, 1.0, 10.0])),
     holds(MAP, &["between 0.0149 and 0.0150 rad"], P::PeriodDoubling { stable: 0.0149, unstable: 0.0150 }),
     holds(MAP, &["θ_k alone does not fix θ_k+1"], P::ThetaDoesNotFixNext { slope: 0.004, strides: 12 }),
+    holds(BASIN_MAP, &["start states with φ = 2θ₀, dφ/dt = 0"], P::ScanOnSlice),
+    holds(HELP, &["x0 = (0.1534, 0.3068, −0.4942, −0.0231)"], P::StartState([0.1534, 0.3068, -0.4942, -0.0231])),
     holds(BASIN_MAP, &["within 0.001 rad and 0.01 rad/s of the limit cycle after 10 steps", "have not converged within 10 steps"], P::ScanGrid { starts: 1281, theta: [0.1, 0.2, 0.005], theta_dot: [-0.68, -0.38, 0.005], steps: 10, tolerance: [0.001, 0.01] }),
 ];

@@ -41,6 +41,11 @@ pub const PASSIVE_WALKER: TeacherNote = TeacherNote {
          hip needs more centripetal force than gravity gives along the leg); the page checks \
          the force at the integrator's steps, so it records the lift-off later, near \
          θ = −1.16 rad.",
+        "Of the slopes from 0.0081 to 0.0200 rad, on 15 (0.0082, 0.0101, 0.0102 and 0.0178 to \
+         0.0189 rad) the page, at the thesis' tolerances, misses a heel strike: in the last \
+         step the swing foot comes above ground in front for a moment and goes back below \
+         within one integrator step. At tight tolerances that heel strike is found, and the \
+         walker falls one step later, still within five steps.",
     ],
 };
 

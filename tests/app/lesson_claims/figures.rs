@@ -56,8 +56,17 @@ const NOT_MEASURED: &[&str] = &[
     "algorithm 2",
     "lesson 3",
     "(next lesson)",
+    "section 2 and 4.2",
+    "section 4.1",
+    "garcia et al. report ≈ 0.015 for m_f → 0",
     // Settings a text asks for or names, and the page's own rules.
     "rtol 1e-3",
+    "step 0",
+    "(1 − mag)",
+    "earned 0",
+    "earns 0",
+    "no period ≤ 8",
+    "flat ground (γ = 0)",
     "0.010 rad",
     "two and a half times steeper",
     "σ² = 1e-8",
@@ -159,7 +168,11 @@ fn every_figure_in_a_lesson_belongs_to_a_claim() {
             found.push(format!("{}: {b}", lesson.id));
         }
     }
-    assert!(found.is_empty(), "figures without a claim:\n{}", found.join("\n"));
+    assert!(
+        found.is_empty(),
+        "figures without a claim:\n{}",
+        found.join("\n")
+    );
 }
 
 #[test]
@@ -173,7 +186,11 @@ fn every_figure_in_a_tooltip_belongs_to_a_claim() {
             }
         }
     }
-    assert!(found.is_empty(), "figures without a claim:\n{}", found.join("\n"));
+    assert!(
+        found.is_empty(),
+        "figures without a claim:\n{}",
+        found.join("\n")
+    );
 }
 
 #[test]
@@ -182,7 +199,10 @@ fn every_figure_in_a_misconception_belongs_to_a_claim() {
     let claimed: Vec<String> = all_claims()
         .flat_map(|c| c.words.iter().map(|w| normalized(w)))
         .flat_map(|w| {
-            let tokens: Vec<String> = numbers(&w).iter().map(|(a, b)| w[*a..*b].to_owned()).collect();
+            let tokens: Vec<String> = numbers(&w)
+                .iter()
+                .map(|(a, b)| w[*a..*b].to_owned())
+                .collect();
             tokens
         })
         .collect();
@@ -195,5 +215,9 @@ fn every_figure_in_a_misconception_belongs_to_a_claim() {
             }
         }
     }
-    assert!(found.is_empty(), "figures without a claim:\n{}", found.join("\n"));
+    assert!(
+        found.is_empty(),
+        "figures without a claim:\n{}",
+        found.join("\n")
+    );
 }

@@ -37,7 +37,15 @@ pub fn walk_x0(slope: f64, steps: usize) -> Res<Walk> {
 
 /// [`walk_x0`] with `options`.
 pub fn walk_x0_with(slope: f64, steps: usize, options: &StepOptions) -> Res<Walk> {
-    walk(&model(slope), &Passive, State::THESIS_X0, steps, 0.0, options).map_err(|e| e.to_string())
+    walk(
+        &model(slope),
+        &Passive,
+        State::THESIS_X0,
+        steps,
+        0.0,
+        options,
+    )
+    .map_err(|e| e.to_string())
 }
 
 /// `steps` completed steps from x0, or why not.

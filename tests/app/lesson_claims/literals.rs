@@ -55,7 +55,9 @@ pub fn texts(source: &str) -> Vec<Text> {
                 i += 1;
                 continue;
             }
-            let close: String = std::iter::once('"').chain("#".repeat(hashes).chars()).collect();
+            let close: String = std::iter::once('"')
+                .chain("#".repeat(hashes).chars())
+                .collect();
             let rest: String = b[open + 1..].iter().collect();
             let len = rest.find(&close).unwrap_or(rest.len());
             out.push(Text::Literal(rest[..len].to_owned()));
@@ -96,7 +98,9 @@ fn string_at(b: &[char], start: usize) -> (String, usize) {
 /// How far to skip at a `'`: a char literal ('a', '\n', '"') or a lifetime's quote.
 fn char_literal_len(b: &[char], i: usize) -> usize {
     match (b.get(i + 1), b.get(i + 2), b.get(i + 3)) {
-        (Some('\\'), _, _) => (i + 3..b.len()).find(|&j| b[j] == '\'').map_or(1, |j| j - i + 1),
+        (Some('\\'), _, _) => (i + 3..b.len())
+            .find(|&j| b[j] == '\'')
+            .map_or(1, |j| j - i + 1),
         (Some(_), Some('\''), _) => 3,
         _ => 1,
     }
@@ -153,7 +157,11 @@ fn the_lexer_finds_literals_and_comments() {
         .collect();
     assert_eq!(
         literals,
-        ["one \\\"two\\\" \\\n  three", "raw \"x\"", "{x:.4} J and {{literal}}"]
+        [
+            "one \\\"two\\\" \\\n  three",
+            "raw \"x\"",
+            "{x:.4} J and {{literal}}"
+        ]
     );
     assert!(matches!(&t[0], Text::Comment(c) if c.contains("with a quote") && c.contains("more")));
     assert!(matches!(t.last(), Some(Text::Comment(c)) if c.contains("trailing")));

@@ -32,7 +32,9 @@ pub fn measure(q: &Quantity) -> Res<f64> {
                 .map(|p| (p[1] - p[0]).abs())
                 .fold(0.0, f64::max))
         }
-        Quantity::EnergyAtX0(slope) => Ok(energy::total(&model(slope), State::THESIS_X0.to_array())),
+        Quantity::EnergyAtX0(slope) => {
+            Ok(energy::total(&model(slope), State::THESIS_X0.to_array()))
+        }
         Quantity::KineticAtX0(slope) => {
             Ok(energy::kinetic(&model(slope), State::THESIS_X0.to_array()))
         }
@@ -255,9 +257,8 @@ fn measure_control(q: &Quantity) -> Res<f64> {
         }
         Quantity::PfWalkWorkMinusLoss(n) => {
             let w = pf_walk(n)?;
-            let (work, loss) = (w.steps.iter()).fold((0.0, 0.0), |(a, b), s| {
-                (a + s.work, b + s.impact_loss)
-            });
+            let (work, loss) =
+                (w.steps.iter()).fold((0.0, 0.0), |(a, b), s| (a + s.work, b + s.impact_loss));
             Ok((work - loss).abs())
         }
         Quantity::PfWorkOverBudget(n) => {

@@ -48,11 +48,32 @@ pub fn check(p: &Property) -> Res<()> {
             let ratio = m.params().foot_mass / f.params().foot_mass;
             ensure((ratio - r).abs() < 1e-9, || format!("ratio {ratio}"))
         }
-        Property::TopplesFromX0 { slopes, within } => {
-            grid(slopes).try_for_each(|g| topples_from_x0(g, within))
+        Property::TopplesFromX0 {
+            slopes,
+            within,
+            tight,
+        } => grid(slopes).try_for_each(|g| topples_from_x0(g, within, tight)),
+        Property::FallsFromX0 { slopes, within } => {
+            grid(slopes).try_for_each(|g| falling_step(g, within, false).map(drop))
+        }
+        Property::MissedHeelStrikes { slopes, missed } => {
+            let mut found = Vec::new();
+            for g in grid(slopes) {
+                if misses_heel_strike(g)? {
+                    found.push(g);
+                }
+            }
+            let same = found.len() == missed.len()
+                && found.iter().zip(missed).all(|(a, b)| (a - b).abs() < 1e-9);
+            ensure(same, || format!("missed on {found:?}"))
         }
         Property::FallsBackFromX0 { slopes, within } => {
             grid(slopes).try_for_each(|g| falls_back_from_x0(g, within))
+        }
+        Property::StartState(x) => {
+            let x0 = State::THESIS_X0.to_array();
+            let near = x0.iter().zip(x).all(|(a, b)| (a - b).abs() <= 5e-5);
+            ensure(near, || format!("x0 is {x0:?}"))
         }
         Property::StepTimeLimit(t) => {
             let limit = thesis().max_step_time;
@@ -167,8 +188,15 @@ pub fn check(p: &Property) -> Res<()> {
         }
         Property::RecoversFromPush { size, from, to } => {
             let fp = cycle(0.004, false)?;
-            let w = walk(&model(0.004), &Passive, State::THESIS_X0, to, size, &thesis())
-                .map_err(|e| e.to_string())?;
+            let w = walk(
+                &model(0.004),
+                &Passive,
+                State::THESIS_X0,
+                to,
+                size,
+                &thesis(),
+            )
+            .map_err(|e| e.to_string())?;
             ensure(w.walked(), || "falls".to_owned())?;
             let tol = progress::ON_CYCLE;
             let off = (from..=to).find(|k| {
@@ -188,21 +216,31 @@ pub fn check(p: &Property) -> Res<()> {
 }
 
 /// The falling step from x0 at `slope` within `within` steps, sampled every 0.01 s.
-fn falling_step(slope: f64, within: usize) -> Res<limit_cycle_lab::sim::Fall> {
+fn falling_step(slope: f64, within: usize, tight: bool) -> Res<limit_cycle_lab::sim::Fall> {
+    let base = if tight {
+        super::fixtures::tight()
+    } else {
+        thesis()
+    };
     let options = StepOptions {
         sample_dt: Some(0.01),
-        ..thesis()
+        ..base
     };
     let w = walk_x0_with(slope, within, &options)?;
     w.fall
         .ok_or_else(|| format!("γ = {slope}: walks {within} steps"))
 }
 
-fn topples_from_x0(slope: f64, within: usize) -> Res<()> {
+/// Whether the swing foot is below ground level at `x`.
+fn foot_below(m: &Swm, x: &State) -> bool {
+    kinematics::positions(m.params(), x.theta, x.phi)[2].y < 0.0
+}
+
+fn topples_from_x0(slope: f64, within: usize, tight: bool) -> Res<()> {
     let m = model(slope);
-    let fall = falling_step(slope, within)?;
+    let fall = falling_step(slope, within, tight)?;
     let samples: Vec<State> = fall.trajectory.iter().flatten().map(|s| s.state).collect();
-    let below = |x: &State| kinematics::positions(m.params(), x.theta, x.phi)[2].y < 0.0;
+    let below = |x: &State| foot_below(&m, x);
     let dip = samples
         .iter()
         .position(|x| x.theta < 0.0 && below(x))
@@ -210,23 +248,67 @@ fn topples_from_x0(slope: f64, within: usize) -> Res<()> {
     let at = samples[dip].theta;
     let back = samples[dip..].iter().position(|x| !below(x));
     let end = fall.state;
-    ensure(
-        at > -0.1 && back.is_none() && below(&end),
-        || format!("γ = {slope}: dips at θ = {at}, back above at sample {back:?}"),
-    )?;
+    ensure(at > -0.15 && back.is_none() && below(&end), || {
+        format!("γ = {slope}: dips at θ = {at}, back above at sample {back:?}")
+    })?;
     ensure(
         fall.reason.as_str() == "liftoff" && end.theta < -0.5 && end.theta_dot < 0.0,
         || format!("γ = {slope}: ends by {} at {end:?}", fall.reason.as_str()),
     )
 }
 
+/// Whether, from x0 at `slope`, the page's walker misses a heel strike in
+/// its falling step: after the mid-stance dip the swing foot comes above
+/// ground in front and goes back below, and at tight tolerances the walk
+/// falls one step later.
+fn misses_heel_strike(slope: f64) -> Res<bool> {
+    let m = model(slope);
+    let fall = falling_step(slope, 5, false)?;
+    let samples: Vec<State> = fall.trajectory.iter().flatten().map(|s| s.state).collect();
+    let Some(dip) = samples
+        .iter()
+        .position(|x| x.theta < 0.0 && foot_below(&m, x))
+    else {
+        return Ok(false);
+    };
+    let in_front = |x: &State| x.theta < 0.0 && x.theta_dot < 0.0 && x.phi < 2.0 * x.theta;
+    let Some(up) = samples[dip..].iter().position(in_front) else {
+        return Ok(false);
+    };
+    if !samples[dip + up..].iter().any(|x| foot_below(&m, x)) {
+        return Ok(false);
+    }
+    let steps = |tight: bool| -> Res<usize> {
+        let base = if tight {
+            super::fixtures::tight()
+        } else {
+            thesis()
+        };
+        Ok(walk_x0_with(slope, 5, &base)?.steps.len())
+    };
+    let (page, exact) = (steps(false)?, steps(true)?);
+    ensure(exact == page + 1 && exact < 5, || {
+        format!("γ = {slope}: {page} steps on the page, {exact} at tight tolerances")
+    })?;
+    Ok(true)
+}
+
 fn falls_back_from_x0(slope: f64, within: usize) -> Res<()> {
-    let fall = falling_step(slope, within)?;
-    let forward = fall.trajectory.iter().flatten().find(|s| s.state.theta <= 0.0);
+    let fall = falling_step(slope, within, false)?;
+    let forward = fall
+        .trajectory
+        .iter()
+        .flatten()
+        .find(|s| s.state.theta <= 0.0);
     let end = fall.state;
     ensure(
         fall.reason.as_str() == "timeout" && forward.is_none() && end.theta_dot > 0.0,
-        || format!("γ = {slope}: {} at {end:?}, over the foot at {forward:?}", fall.reason.as_str()),
+        || {
+            format!(
+                "γ = {slope}: {} at {end:?}, over the foot at {forward:?}",
+                fall.reason.as_str()
+            )
+        },
     )
 }
 
@@ -422,7 +504,9 @@ fn theta_does_not_fix_next(slope: f64, strides: usize) -> Res<()> {
             .iter()
             .any(|b| a[0] * b[0] > 0.0 && a[1] * b[1] < 0.0)
     });
-    ensure(split, || format!("the points {points:?} fit one monotone curve"))
+    ensure(split, || {
+        format!("the points {points:?} fit one monotone curve")
+    })
 }
 
 /// The average rate of the convergence distance against |λ|max, and its per-step ratios.
@@ -437,10 +521,12 @@ fn rate_is_lambda_max(slope: f64, strides: usize) -> Res<()> {
     let ratios: Vec<f64> = d.windows(2).map(|p| p[1] / p[0]).collect();
     let late = &ratios[ratios.len() / 2..];
     let swings = late.iter().any(|r| *r > 1.0) && late.iter().any(|r| *r < 0.5);
-    ensure(
-        (rate - fp.spectral_radius).abs() < 0.01 && swings,
-        || format!("rate {rate} against {}; late ratios {late:?}", fp.spectral_radius),
-    )
+    ensure((rate - fp.spectral_radius).abs() < 0.01 && swings, || {
+        format!(
+            "rate {rate} against {}; late ratios {late:?}",
+            fp.spectral_radius
+        )
+    })
 }
 
 /// The inverse-dynamics torque at a training sample's q for two velocities
