@@ -176,9 +176,7 @@ pub fn check(p: &Property) -> Res<()> {
             let w = walk(
                 &model(0.004),
                 &Passive,
-                State::THESIS_X0,
-                10,
-                size,
+                WalkSpec::new(State::THESIS_X0, 10).pushed(Push::theta_dot(size)),
                 &thesis(),
             )
             .map_err(|e| e.to_string())?;
@@ -191,9 +189,7 @@ pub fn check(p: &Property) -> Res<()> {
             let w = walk(
                 &model(0.004),
                 &Passive,
-                State::THESIS_X0,
-                to,
-                size,
+                WalkSpec::new(State::THESIS_X0, to).pushed(Push::theta_dot(size)),
                 &thesis(),
             )
             .map_err(|e| e.to_string())?;
@@ -441,7 +437,7 @@ fn check_more(p: &Property) -> Res<()> {
             variance_end,
         } => {
             let s = LearnSettings::default().power;
-            let ok = s == PowerSettings::app_default()
+            let ok = s == PowerSettings::teaching()
                 && s.batch == batch
                 && s.elite == elite
                 && s.episode.horizon == horizon
@@ -563,9 +559,7 @@ fn pf_step_bound(n: usize) -> Res<()> {
     let w = walk(
         &case_model(Case::SlopeModified),
         &p,
-        State::THESIS_X0,
-        n,
-        0.0,
+        WalkSpec::new(State::THESIS_X0, n),
         &sampled,
     )
     .map_err(|e| e.to_string())?;
