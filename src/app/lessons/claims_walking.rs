@@ -3,7 +3,6 @@
 //! ([`super::claims`]).
 
 use super::claims::{Check, Claim, Part, Place, Property as P, Quantity as Q};
-use crate::app::palette::Marker;
 use crate::model::Case;
 use crate::synthesis::training::BasinOutcome;
 
@@ -171,9 +170,6 @@ pub const WALKING_CLAIMS: &[Claim] = &[
     holds(L3, &["from x0 it falls already beyond 0.0080 rad"], FALLS),
     holds(L3, &["the walker restarts near the cycle after a fall"], P::StabilityLessonRestarts),
     holds(L4, &["tries 1281 start states", "θ₀ from 0.1 to 0.2 rad and dθ₀/dt from −0.68 to −0.38 rad/s, in steps of 0.005", "walks 10 steps", "after 10 steps, within 0.001 rad and 0.01 rad/s of the cycle", "not converged within 10 steps", "did not converge within 10 steps", "within 0.001 rad and 0.01 rad/s of the cycle after 10 steps", "0.005 rad by 0.005 rad/s"], P::ScanGrid { starts: 1281, theta: [0.1, 0.2, 0.005], theta_dot: [-0.68, -0.38, 0.005], steps: 10, tolerance: [0.001, 0.01] }),
-    holds(L4, &["filled circles (“reaches the limit cycle” in the key)"], P::BasinKey { outcome: BasinOutcome::Converged, name: "reaches the limit cycle", marker: Marker::FilledCircle }),
-    holds(L4, &["squares (“walks, not settled within 10 steps”)", "a square in the map (“walks, not settled within 10 steps”)"], P::BasinKey { outcome: BasinOutcome::Walked, name: "walks, not settled within 10 steps", marker: Marker::FilledSquare }),
-    holds(L4, &["crosses (“falls”)"], P::BasinKey { outcome: BasinOutcome::Fell, name: "falls", marker: Marker::Cross }),
     holds(L4, &["always with φ₀ = 2θ₀ and dφ₀/dt = 0", "2-d slice (dφ₀/dt = 0)", "a 2-d slice (dφ/dt = 0)"], P::ScanOnSlice),
     value(L4, &["of the 1281 starts, 82 converge, 11 walk without converging and 1188 fall"], Q::BasinCount(BasinOutcome::Converged), [82.0, 82.0]),
     value(L4, &["of the 1281 starts, 82 converge, 11 walk without converging and 1188 fall"], Q::BasinCount(BasinOutcome::Walked), [11.0, 11.0]),
@@ -205,5 +201,5 @@ pub const WALKING_CLAIMS: &[Claim] = &[
     holds(MAP, &["θ_k alone does not fix θ_k+1"], P::ThetaDoesNotFixNext { slope: 0.004, strides: 12 }),
     holds(BASIN_MAP, &["start states with φ = 2θ₀, dφ/dt = 0"], P::ScanOnSlice),
     holds(HELP, &["x0 = (0.1534, 0.3068, −0.4942, −0.0231)"], P::StartState([0.1534, 0.3068, -0.4942, -0.0231])),
-    holds(BASIN_MAP, &["within 0.001 rad and 0.01 rad/s of the limit cycle after 10 steps", "have not converged within 10 steps"], P::ScanGrid { starts: 1281, theta: [0.1, 0.2, 0.005], theta_dot: [-0.68, -0.38, 0.005], steps: 10, tolerance: [0.001, 0.01] }),
+    holds(BASIN_MAP, &["within 0.001 rad and 0.01 rad/s of the limit cycle after 10 steps", "have not converged within 10 steps", "reaches the cycle within 10 steps", "walks, not settled within 10 steps"], P::ScanGrid { starts: 1281, theta: [0.1, 0.2, 0.005], theta_dot: [-0.68, -0.38, 0.005], steps: 10, tolerance: [0.001, 0.01] }),
 ];

@@ -52,15 +52,15 @@ pub const STABILITY: Prediction = Prediction {
 
 /// Lesson 4: a start that walks without converging.
 pub const BASIN: Prediction = Prediction {
-    question: "A square in the map (“walks, not settled within 10 steps”) is a start that did \
-               not converge within 10 steps. Started there, the walker will:",
+    question: "A cell marked “walk” in the key is a start that did not converge within 10 \
+               steps. Started there, the walker will:",
     choices: &[
         "fall a few steps later",
         "reach the cycle a few steps later",
         "walk on without ever settling",
     ],
     answer: 1,
-    why: "A square only means \"not yet within 0.001 rad and 0.01 rad/s of the cycle after 10 \
+    why: "“Walk” only means \"not yet within 0.001 rad and 0.01 rad/s of the cycle after 10 \
           steps\": all 11 such starts of this scan reach the cycle within 20 steps.",
 };
 

@@ -149,10 +149,9 @@ pub const LESSONS: [Lesson; 7] = [
              start states on a grid: θ₀ from 0.1 to 0.2 rad and dθ₀/dt from −0.68 to \
              −0.38 rad/s, in steps of 0.005, always with φ₀ = 2θ₀ and dφ₀/dt = 0. Each start \
              walks 10 steps.",
-            "Filled circles (“reaches the limit cycle” in the key): after 10 steps, within \
-             0.001 rad and 0.01 rad/s of the cycle. Squares (“walks, not settled within 10 \
-             steps”): still walking, but not converged within 10 steps. Crosses (“falls”): fell. \
-             Of the 1281 starts, 82 converge, 11 walk without converging and 1188 fall.",
+            "The key names the three kinds of cell. “Converge”: after 10 steps, within \
+             0.001 rad and 0.01 rad/s of the cycle. “Walk”: still walking, but not converged \
+             within 10 steps. “Fall”: fell. Of the 1281 starts, 82 converge, 11 walk without converging and 1188 fall.",
             "The converged starts are only part of the basin of attraction: all 11 starts that \
              walk without converging reach the cycle within 20 steps. And the map is a 2-D \
              slice (dφ/dt = 0) of lesson 3's 3-D section of heel-strike states: x0 itself, with \
