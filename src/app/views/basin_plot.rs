@@ -17,11 +17,11 @@ use crate::model::State;
 use crate::synthesis::training::{BasinOutcome, BasinPoint, ScanGrid};
 
 /// The map's hover text.
-const HELP: &str = "Start states with φ = 2θ₀, dφ/dt = 0, a 2-D slice of the 4-D state space: \
-    the first colour marks starts within 0.001 rad and 0.01 rad/s of the limit cycle after 10 \
-    steps, the second those that still walk but have not converged within 10 steps, the third \
-    those that fall (thesis Section 4.2, Figure 2). Click a cell, or move the cursor with the \
-    arrow keys and press Enter, to start the walker from that cell's scanned state.";
+const HELP: &str = "Start states with φ = 2θ₀, dφ/dt = 0, a 2-D slice of the 3-D section of \
+    heel-strike states. The key names the cells: “converge” are within 0.001 rad and 0.01 rad/s \
+    of the limit cycle after 10 steps, “walk” still walk but have not converged within 10 steps, \
+    “fall” fall (thesis Section 4.2, Figure 2). Click a cell, or move the cursor with the arrow \
+    keys and press Enter, to start the walker from that cell's scanned state.";
 
 /// The cursor cell: (θ index, θ̇ index) on the scan's grid.
 type Cell = [usize; 2];

@@ -36,10 +36,10 @@ fn lag_spread(w: &Walk, lag: usize) -> f64 {
 /// Whether `p` holds, or why not.
 pub fn check(p: &Property) -> Res<()> {
     match *p {
-        Property::Model(case, [slope, foot, hip, leg]) => {
+        Property::Model(case, [slope, foot, hip, leg, g]) => {
             let q = case.params().ok_or("not a thesis case")?;
-            let got = [q.slope, q.foot_mass, q.hip_mass, q.leg_length];
-            ensure(got == [slope, foot, hip, leg], || {
+            let got = [q.slope, q.foot_mass, q.hip_mass, q.leg_length, q.gravity];
+            ensure(got == [slope, foot, hip, leg, g], || {
                 format!("{case:?} is {got:?}")
             })
         }
@@ -48,19 +48,36 @@ pub fn check(p: &Property) -> Res<()> {
             let ratio = m.params().foot_mass / f.params().foot_mass;
             ensure((ratio - r).abs() < 1e-9, || format!("ratio {ratio}"))
         }
-        Property::FallsFromX0 {
+        Property::TopplesFromX0 {
             slopes,
             within,
-            reason,
-        } => {
+            tight,
+        } => grid(slopes).try_for_each(|g| topples_from_x0(g, within, tight)),
+        Property::FallsFromX0 { slopes, within } => {
+            grid(slopes).try_for_each(|g| falling_step(g, within, false).map(drop))
+        }
+        Property::MissedHeelStrikes { slopes, missed } => {
+            let mut found = Vec::new();
             for g in grid(slopes) {
-                let w = walk_x0(g, within)?;
-                let why = w.fall.as_ref().map(|f| f.reason.as_str());
-                ensure(why == Some(reason), || {
-                    format!("γ = {g}: {} steps, fall {why:?}", w.steps.len())
-                })?;
+                if misses_heel_strike(g)? {
+                    found.push(g);
+                }
             }
-            Ok(())
+            let same = found.len() == missed.len()
+                && found.iter().zip(missed).all(|(a, b)| (a - b).abs() < 1e-9);
+            ensure(same, || format!("missed on {found:?}"))
+        }
+        Property::FallsBackFromX0 { slopes, within } => {
+            grid(slopes).try_for_each(|g| falls_back_from_x0(g, within))
+        }
+        Property::StartState(x) => {
+            let x0 = State::THESIS_X0.to_array();
+            let near = x0.iter().zip(x).all(|(a, b)| (a - b).abs() <= 5e-5);
+            ensure(near, || format!("x0 is {x0:?}"))
+        }
+        Property::StepTimeLimit(t) => {
+            let limit = thesis().max_step_time;
+            ensure(limit == t, || format!("{limit} s"))
         }
         Property::WalksFromX0 { slope, steps } => walked_x0(slope, steps).map(drop),
         Property::WalksNearCycle { slope, strides } => {
@@ -172,7 +189,7 @@ pub fn check(p: &Property) -> Res<()> {
             let w = walk(
                 &model(0.004),
                 &Passive,
-                WalkSpec::new(fp.state, to).pushed(Push::theta_dot(size)),
+                WalkSpec::new(State::THESIS_X0, to).pushed(Push::theta_dot(size)),
                 &thesis(),
             )
             .map_err(|e| e.to_string())?;
@@ -192,6 +209,103 @@ pub fn check(p: &Property) -> Res<()> {
         }),
         _ => check_more(p),
     }
+}
+
+/// The falling step from x0 at `slope` within `within` steps, sampled every 0.01 s.
+fn falling_step(slope: f64, within: usize, tight: bool) -> Res<limit_cycle_lab::sim::Fall> {
+    let base = if tight {
+        super::fixtures::tight()
+    } else {
+        thesis()
+    };
+    let options = StepOptions {
+        sample_dt: Some(0.01),
+        ..base
+    };
+    let w = walk_x0_with(slope, within, &options)?;
+    w.fall
+        .ok_or_else(|| format!("γ = {slope}: walks {within} steps"))
+}
+
+/// Whether the swing foot is below ground level at `x`.
+fn foot_below(m: &Swm, x: &State) -> bool {
+    kinematics::positions(m.params(), x.theta, x.phi)[2].y < 0.0
+}
+
+fn topples_from_x0(slope: f64, within: usize, tight: bool) -> Res<()> {
+    let m = model(slope);
+    let fall = falling_step(slope, within, tight)?;
+    let samples: Vec<State> = fall.trajectory.iter().flatten().map(|s| s.state).collect();
+    let below = |x: &State| foot_below(&m, x);
+    let dip = samples
+        .iter()
+        .position(|x| x.theta < 0.0 && below(x))
+        .ok_or_else(|| format!("γ = {slope}: the swing foot stays above ground"))?;
+    let at = samples[dip].theta;
+    let back = samples[dip..].iter().position(|x| !below(x));
+    let end = fall.state;
+    ensure(at > -0.15 && back.is_none() && below(&end), || {
+        format!("γ = {slope}: dips at θ = {at}, back above at sample {back:?}")
+    })?;
+    ensure(
+        fall.reason.as_str() == "liftoff" && end.theta < -0.5 && end.theta_dot < 0.0,
+        || format!("γ = {slope}: ends by {} at {end:?}", fall.reason.as_str()),
+    )
+}
+
+/// Whether, from x0 at `slope`, the page's walker misses a heel strike in
+/// its falling step: after the mid-stance dip the swing foot comes above
+/// ground in front and goes back below, and at tight tolerances the walk
+/// falls one step later.
+fn misses_heel_strike(slope: f64) -> Res<bool> {
+    let m = model(slope);
+    let fall = falling_step(slope, 5, false)?;
+    let samples: Vec<State> = fall.trajectory.iter().flatten().map(|s| s.state).collect();
+    let Some(dip) = samples
+        .iter()
+        .position(|x| x.theta < 0.0 && foot_below(&m, x))
+    else {
+        return Ok(false);
+    };
+    let in_front = |x: &State| x.theta < 0.0 && x.theta_dot < 0.0 && x.phi < 2.0 * x.theta;
+    let Some(up) = samples[dip..].iter().position(in_front) else {
+        return Ok(false);
+    };
+    if !samples[dip + up..].iter().any(|x| foot_below(&m, x)) {
+        return Ok(false);
+    }
+    let steps = |tight: bool| -> Res<usize> {
+        let base = if tight {
+            super::fixtures::tight()
+        } else {
+            thesis()
+        };
+        Ok(walk_x0_with(slope, 5, &base)?.steps.len())
+    };
+    let (page, exact) = (steps(false)?, steps(true)?);
+    ensure(exact == page + 1 && exact < 5, || {
+        format!("γ = {slope}: {page} steps on the page, {exact} at tight tolerances")
+    })?;
+    Ok(true)
+}
+
+fn falls_back_from_x0(slope: f64, within: usize) -> Res<()> {
+    let fall = falling_step(slope, within, false)?;
+    let forward = fall
+        .trajectory
+        .iter()
+        .flatten()
+        .find(|s| s.state.theta <= 0.0);
+    let end = fall.state;
+    ensure(
+        fall.reason.as_str() == "timeout" && forward.is_none() && end.theta_dot > 0.0,
+        || {
+            format!(
+                "γ = {slope}: {} at {end:?}, over the foot at {forward:?}",
+                fall.reason.as_str()
+            )
+        },
+    )
 }
 
 fn theta_sweep(slope: f64, steps: usize, start: [f64; 2], end: [f64; 2]) -> Res<()> {
@@ -228,18 +342,39 @@ fn theta_sweep(slope: f64, steps: usize, start: [f64; 2], end: [f64; 2]) -> Res<
 
 fn check_more(p: &Property) -> Res<()> {
     match *p {
-        Property::ThetaDoesNotFixNext(slope) => {
-            let next = |x: State| match step(&model(slope), &Passive, x, &thesis()) {
-                Ok(StepOutcome::HeelStrike(hs)) => Ok(hs.next.theta),
-                _ => Err("falls".to_owned()),
+        Property::ThetaDoesNotFixNext { slope, strides } => theta_does_not_fix_next(slope, strides),
+        Property::RateIsLambdaMax { slope, strides } => rate_is_lambda_max(slope, strides),
+        Property::ComplexPair { slope, complex } => {
+            let e = cycle(slope, false)?.eigenvalues;
+            let is_pair = e.iter().filter(|c| c.im.abs() > 0.05).count() == 2;
+            let all_real = e.iter().all(|c| c.im == 0.0);
+            ensure(if complex { is_pair } else { all_real }, || {
+                format!("γ = {slope}: {e:?}")
+            })
+        }
+        Property::TimeScaleIsLegOverGravity => {
+            let scale = limit_cycle_lab::app::lessons::convergence::TIME_SCALE_S;
+            let off = [Case::Reference, Case::SlopeModified, Case::MassModified]
+                .map(|c| c.params().expect("a case"))
+                .into_iter()
+                .find(|p| ((p.leg_length / p.gravity).sqrt() - scale).abs() > 1e-12);
+            ensure(off.is_none(), || format!("{off:?}"))
+        }
+        Property::BasinKey {
+            outcome,
+            name,
+            marker,
+        } => {
+            use limit_cycle_lab::app::palette::{Pattern, basin};
+            let swatch = match outcome {
+                BasinOutcome::Converged => basin::CONVERGED,
+                BasinOutcome::Walked => basin::WALKED,
+                BasinOutcome::Fell => basin::FELL,
             };
-            let x0 = State::THESIS_X0;
-            let pushed = State {
-                theta_dot: x0.theta_dot * 1.01,
-                ..x0
-            };
-            let gap = (next(x0)? - next(pushed)?).abs();
-            ensure(gap >= 1e-4, || format!("next θ apart by {gap:e}"))
+            ensure(
+                swatch.name == name && swatch.pattern == Pattern::Marker(marker),
+                || format!("{outcome:?}: {swatch:?}"),
+            )
         }
         Property::ThetaErrorTurns { slope, strides, n } => {
             let fp = cycle(slope, false)?;
@@ -345,6 +480,49 @@ fn check_more(p: &Property) -> Res<()> {
         }
         _ => Err(format!("{p:?} has no check")),
     }
+}
+
+/// The return map's points (θ_k − θ*, θ_k+1 − θ*) over `strides` strides
+/// from x0: two with θ_k on one side of θ* and θ_k+1 on opposite sides.
+fn theta_does_not_fix_next(slope: f64, strides: usize) -> Res<()> {
+    let fp = cycle(slope, false)?;
+    let e: Vec<f64> = heel_strikes_x0(slope, strides)?
+        .iter()
+        .map(|x| x.theta - fp.state.theta)
+        .collect();
+    let points: Vec<[f64; 2]> = e
+        .windows(2)
+        .map(|w| [w[0], w[1]])
+        .filter(|p| p[0].abs() < 2e-4 && p[0] != 0.0)
+        .collect();
+    let split = points.iter().any(|a| {
+        points
+            .iter()
+            .any(|b| a[0] * b[0] > 0.0 && a[1] * b[1] < 0.0)
+    });
+    ensure(split, || {
+        format!("the points {points:?} fit one monotone curve")
+    })
+}
+
+/// The average rate of the convergence distance against |λ|max, and its per-step ratios.
+fn rate_is_lambda_max(slope: f64, strides: usize) -> Res<()> {
+    use limit_cycle_lab::app::lessons::convergence::distance;
+    let fp = cycle(slope, true)?;
+    let d: Vec<f64> = heel_strikes_x0_at(slope, strides, true)?
+        .iter()
+        .map(|x| distance(*x, fp.state))
+        .collect();
+    let rate = (d[strides] / d[0]).powf(1.0 / strides as f64);
+    let ratios: Vec<f64> = d.windows(2).map(|p| p[1] / p[0]).collect();
+    let late = &ratios[ratios.len() / 2..];
+    let swings = late.iter().any(|r| *r > 1.0) && late.iter().any(|r| *r < 0.5);
+    ensure((rate - fp.spectral_radius).abs() < 0.01 && swings, || {
+        format!(
+            "rate {rate} against {}; late ratios {late:?}",
+            fp.spectral_radius
+        )
+    })
 }
 
 /// The inverse-dynamics torque at a training sample's q for two velocities
