@@ -3,7 +3,8 @@
 // Rust side). It loads the page's own wasm module, sent as a compiled
 // WebAssembly.Module, through the page's wasm-bindgen glue, and talks to the
 // other workers over MessagePorts, so a batch never waits for the page's
-// frames. Worker 0 sends the page each iteration it completes.
+// frames. Worker 0 sends the page each iteration it completes, and runs the
+// page's fits in slices, sending the page each slice's progress.
 let wasm = null;
 let peers = [];
 // When this worker last sent the page completed iterations (ms); null after a
@@ -24,6 +25,31 @@ function kick() {
   if (!queued) {
     queued = true;
     tick.port2.postMessage(null);
+  }
+}
+
+// The fit's slices, on their own channel: between two, a new request or a
+// stop from the page is heard.
+const fitTick = new MessageChannel();
+let fitQueued = false;
+fitTick.port1.onmessage = () => {
+  fitQueued = false;
+  fitWork();
+};
+function fitKick() {
+  if (!fitQueued) {
+    fitQueued = true;
+    fitTick.port2.postMessage(null);
+  }
+}
+
+function fitWork() {
+  try {
+    const msg = wasm.lcl_worker_fit_step();
+    if (msg !== "") postMessage({ fit: msg });
+    if (wasm.lcl_worker_fit_busy()) fitKick();
+  } catch (err) {
+    fail(err);
   }
 }
 
@@ -83,6 +109,10 @@ onmessage = async (e) => {
       last = null;
       busy = 0;
       kick();
+    } else if (m.fit !== undefined) {
+      const err = wasm.lcl_worker_fit(m.fit);
+      if (err !== "") fail(err);
+      else fitKick();
     } else if (m.target !== undefined) {
       wasm.lcl_worker_target(m.generation, m.target);
       last = null;

@@ -1,146 +1,178 @@
-//! Fitting the initial policy in slices (thesis Section 2, Section 4.2): the
-//! basin scan of the reference walker, then the least-squares fit for the
-//! target model (inverse dynamics, design rows, RLS packets, RMS error;
-//! Appendix C), each a [`Job`] stepped within a frame's budget.
+//! A fit of the initial policy (thesis Section 2, Section 4.2), where it
+//! runs: with web workers, in worker 0 ([`RemoteFit`]), so the page only
+//! draws; without them, or once the worker cannot go on, in slices of the
+//! page's frames ([`LocalFit`]), from what the page has. The core is
+//! deterministic, so both give the same policy to the bit.
 //!
-//! The scanned training data does not depend on the case or the form, so it
-//! is kept and later fits skip the scan.
+//! Training data: the page keeps what a fit scanned so later fits skip the
+//! scan. A worker keeps its own copy and sends the page only what the page
+//! draws: the start states and the reference step, no samples. The page's own
+//! fit scans again when it has no samples.
 
+use std::rc::Rc;
+
+use super::fit_message::FitOrder;
+use super::local_fit::{LocalFit, PROGRESS_TOTAL};
+use super::remote_fit::{RemoteDone, RemoteFit};
+use super::worker_link::WorkerLink;
 use crate::control::PolicyForm;
 use crate::job::{Budget, Job, Progress};
 use crate::model::SwmParams;
-use crate::synthesis::sliced_fit::PolicyFit;
-use crate::synthesis::training::{BasinPoint, BasinScan, ScanGrid};
-use crate::synthesis::{FitReport, FitSettings, TrainingData};
+use crate::synthesis::training::BasinPoint;
+use crate::synthesis::{FitReport, TrainingData};
 
-/// [`FitJob::progress`] counts to this (per mille of the whole job).
-pub const PROGRESS_TOTAL: usize = 1000;
-
-/// The scan's share of [`PROGRESS_TOTAL`] when the job scans: its 54 frames
-/// against the fit's ~150.
-const SCAN_SHARE: usize = 250;
+/// What a fit reads each step.
+#[derive(Clone, Copy)]
+pub struct FitInput<'a> {
+    /// The page's training data, if any (maybe without samples: see the module doc).
+    pub data: Option<&'a TrainingData>,
+    /// The page's web workers, if it has them.
+    pub workers: Option<&'a Rc<dyn WorkerLink>>,
+    /// The page's millisecond clock.
+    pub clock: fn() -> f64,
+}
 
 /// A fit in progress.
 #[derive(Debug)]
 pub struct FitJob {
     target: SwmParams,
-    param: PolicyForm,
-    scan: Option<(BasinScan, Vec<[f64; 2]>)>,
-    /// The data this job scanned, handed over with the result.
-    data: Option<TrainingData>,
-    /// Started on the first frame after the scan (or the first frame).
-    fit: Option<PolicyFit>,
-    /// Where the fit's part of the progress starts.
-    fit_from: usize,
-    progress: (usize, usize),
+    form: PolicyForm,
+    place: Place,
+    /// Why the worker stopped, once it did.
+    note: Option<String>,
+}
+
+#[derive(Debug)]
+enum Place {
+    /// Not stepped yet: where it runs is chosen at the first step.
+    New,
+    /// In the page's frames.
+    Page(LocalFit),
+    /// In worker 0; `show_scan`: the page had no start states to draw.
+    Worker { fit: RemoteFit, show_scan: bool },
+}
+
+/// True if `data` holds the samples the page's own fit needs.
+fn has_samples(data: Option<&TrainingData>) -> bool {
+    data.is_some_and(|d| !d.samples.is_empty())
 }
 
 impl FitJob {
-    /// Starts a fit of `param` for `target`; scans unless `have_data`.
-    pub fn start(target: SwmParams, param: PolicyForm, have_data: bool) -> Result<Self, String> {
-        let scan = if have_data {
-            None
-        } else {
-            Some(TrainingData::start().map_err(|e| e.to_string())?)
-        };
-        Ok(Self {
+    /// A fit of `form` for `target`; it starts at its first step.
+    pub fn start(target: SwmParams, form: PolicyForm) -> Self {
+        Self {
             target,
-            param,
-            fit_from: if scan.is_some() { SCAN_SHARE } else { 0 },
-            scan,
-            data: None,
-            fit: None,
-            progress: (0, PROGRESS_TOTAL),
-        })
+            form,
+            place: Place::New,
+            note: None,
+        }
     }
 
     /// The initial conditions this job scanned so far (also while it fits).
     pub fn scanned(&self) -> Option<&[BasinPoint]> {
-        match (&self.scan, &self.data) {
-            (Some((scan, _)), _) => Some(scan.points()),
-            (None, Some(data)) => Some(&data.points),
-            (None, None) => None,
+        match &self.place {
+            Place::New => None,
+            Place::Page(fit) => fit.scanned(),
+            Place::Worker { fit, show_scan } => {
+                (*show_scan && !fit.points().is_empty()).then(|| fit.points())
+            }
         }
     }
 
     /// What the job does now, for the progress bar.
     pub fn stage(&self) -> &'static str {
-        if self.scan.is_some() {
-            "basin scan"
-        } else {
-            "least-squares fit"
+        match &self.place {
+            Place::New => "starting",
+            Place::Page(fit) => fit.stage(),
+            Place::Worker { fit, .. } if fit.is_starting() => "starting the web worker",
+            Place::Worker { fit, .. } if fit.is_scanning() => "basin scan",
+            Place::Worker { .. } => "least-squares fit",
         }
     }
 
     /// Progress of the whole job, scan and fit: (done, [`PROGRESS_TOTAL`]).
     pub fn progress(&self) -> (usize, usize) {
-        self.progress
+        match &self.place {
+            Place::New => (0, PROGRESS_TOTAL),
+            Place::Page(fit) => fit.progress(),
+            Place::Worker { fit, .. } => (fit.progress(), PROGRESS_TOTAL),
+        }
     }
 
-    /// The scan's share of a step: its data once the scan is done.
-    fn scan_step(&mut self, budget: &Budget) -> Progress<()> {
-        let Some((scan, _)) = &mut self.scan else {
-            return Progress::Done(());
-        };
-        let scanned = scan.step((), budget);
-        let (done, total) = (scan.points().len(), ScanGrid::default().len());
-        self.progress.0 = scaled(done, total, 0, self.fit_from);
-        if scanned.is_working() {
-            return Progress::Working;
+    /// Web workers running the fit (0: the page itself).
+    pub fn workers(&self) -> usize {
+        usize::from(matches!(self.place, Place::Worker { .. }))
+    }
+
+    /// Why the web worker stopped, if it did (the page then fitted by itself).
+    pub fn note(&self) -> Option<&str> {
+        self.note.as_deref()
+    }
+
+    /// The first step's choice: worker 0 if the pool has not failed.
+    fn place_for(&self, input: &FitInput<'_>) -> Place {
+        match input.workers.filter(|w| w.failure().is_none()) {
+            Some(pool) => Place::Worker {
+                fit: RemoteFit::new(
+                    pool.clone(),
+                    FitOrder {
+                        model: self.target,
+                        form: self.form,
+                    },
+                ),
+                show_scan: input.data.is_none(),
+            },
+            None => Place::New,
         }
-        if let Some((scan, reference_path)) = self.scan.take() {
-            let (points, samples) = scan.finish();
-            self.data = Some(TrainingData {
+    }
+
+    /// The worker's fit as the page's own would end: the training data the
+    /// page keeps is the worker's scan without samples, if the page had none.
+    fn from_worker(done: RemoteDone, show_scan: bool) -> <Self as Job>::Output {
+        let data = done
+            .scanned
+            .filter(|_| show_scan)
+            .map(|(points, reference_path)| TrainingData {
                 points,
-                samples,
+                samples: Vec::new(),
                 reference_path,
             });
-        }
-        Progress::Done(())
+        (done.report, data)
     }
 }
 
 impl Job for FitJob {
-    /// The kept training data, if any.
-    type Input<'a> = Option<&'a TrainingData>;
+    type Input<'a> = FitInput<'a>;
     /// The fit (or why it failed), and the training data this job scanned, to keep.
     type Output = (Result<FitReport, String>, Option<TrainingData>);
 
-    /// Scans until `budget` runs out (the fit starts at the next step), then fits.
-    fn step(&mut self, data: Option<&TrainingData>, budget: &Budget) -> Progress<Self::Output> {
-        if self.scan.is_some() {
-            // The fit starts at the next step.
-            let _ = self.scan_step(budget);
-            return Progress::Working;
+    /// In the worker: takes its messages. In the page: scans until `budget`
+    /// runs out (the fit starts at the next step), then fits.
+    fn step(&mut self, input: FitInput<'_>, budget: &Budget) -> Progress<Self::Output> {
+        if matches!(self.place, Place::New) {
+            self.place = self.place_for(&input);
         }
-        let Some(data) = self.data.as_ref().or(data) else {
-            return Progress::Done((Err("no training data".into()), None));
-        };
-        let fit = match &mut self.fit {
-            Some(fit) => fit,
-            None => {
-                let settings = FitSettings::default();
-                match PolicyFit::new(data, &self.target, self.param, &settings) {
-                    Ok(fit) => self.fit.insert(fit),
-                    Err(e) => return Progress::Done((Err(e.to_string()), self.data.take())),
+        if let Place::Worker { fit, show_scan } = &mut self.place {
+            match fit.poll((input.clock)()) {
+                Ok(None) => return Progress::Working,
+                Ok(Some(done)) => return Progress::Done(Self::from_worker(done, *show_scan)),
+                Err(why) => {
+                    self.note = Some(format!(
+                        "the web worker stopped ({why}); the page fitted by itself"
+                    ));
+                    self.place = Place::New;
                 }
             }
-        };
-        let result = fit.step(data, budget);
-        let (done, total) = fit.progress();
-        self.progress.0 = scaled(done, total, self.fit_from, PROGRESS_TOTAL);
-        match result {
-            Progress::Done(r) => Progress::Done((r.map_err(|e| e.to_string()), self.data.take())),
-            Progress::Working => Progress::Working,
+        }
+        if matches!(self.place, Place::New) {
+            match LocalFit::start(self.target, self.form, has_samples(input.data)) {
+                Ok(fit) => self.place = Place::Page(fit),
+                Err(e) => return Progress::Done((Err(e), None)),
+            }
+        }
+        match &mut self.place {
+            Place::Page(fit) => fit.step(input.data, budget),
+            _ => Progress::Working,
         }
     }
-}
-
-/// `done` of `total` mapped onto `from..to`.
-fn scaled(done: usize, total: usize, from: usize, to: usize) -> usize {
-    if total == 0 {
-        return from;
-    }
-    let f = (done as f64 / total as f64).clamp(0.0, 1.0);
-    from + (f * (to - from) as f64) as usize
 }

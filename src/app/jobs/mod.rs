@@ -1,5 +1,5 @@
 //! Work that spans many frames: the basin scan and least-squares fit in slices
-//! ([`FitJob`]), PoWER learning in slices or in web workers ([`LearnJob`]),
+//! or in a web worker ([`FitJob`]), PoWER learning in slices or in web workers ([`LearnJob`]),
 //! how much of a frame learning may take ([`FrameBudget`]), the passive gait
 //! analysis with its bifurcation diagram ([`GaitJob`]), and the policy's
 //! overlay for the plots ([`OverlayBuild`], cached by [`OverlayCache`]).
@@ -10,14 +10,18 @@ mod attractor_search;
 mod control;
 mod cycle;
 mod fit_job;
+mod fit_message;
+mod fit_worker;
 mod frame_budget;
 mod gait_job;
 mod learn_job;
+mod local_fit;
 mod overlay;
 mod overlay_cache;
 mod period_one;
 mod refresh;
 mod remote;
+mod remote_fit;
 mod scan_job;
 mod sliced_cache;
 mod trial;
@@ -30,12 +34,15 @@ pub use attractor_cache::AttractorCache;
 pub use attractor_search::AttractorSearch;
 pub use control::{Control, ControlRef};
 pub use cycle::{Cycle, CycleCache, CycleJob, ORBIT_SAMPLE_DT};
-pub use fit_job::{FitJob, PROGRESS_TOTAL};
+pub use fit_job::{FitInput, FitJob};
+pub use fit_message::{FitDone, FitMessage, FitOrder, FitRequest, FittedPolicy, ScanSummary};
+pub use fit_worker::{FIT_SLICE_MS, FitWorker};
 pub use frame_budget::{FAST_BUDGET_MS, FAST_MAX_BUDGET_MS, FRAME_BUDGET_MS, FrameBudget};
 pub use gait_job::{
     BIFURCATION_RECORDED, BIFURCATION_TRANSIENT, Bifurcation, GaitAnalysis, GaitJob, slope_count,
 };
 pub use learn_job::LearnJob;
+pub use local_fit::{LocalFit, PROGRESS_TOTAL};
 pub use overlay::{ARROW_NODES, CONTOUR_LEVELS, CONTOUR_NODES, Overlay, OverlayBuild, overlay_box};
 pub use overlay_cache::{OverlayCache, PfBudget};
 pub use period_one::{PeriodOneSearch, period_one};

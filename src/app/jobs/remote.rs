@@ -18,7 +18,7 @@ const ADOPT_FAST_MS: f64 = 40.0;
 /// Iteration intervals kept for the median.
 const TIMED: usize = 20;
 /// How long the workers may take to load before the page learns by itself, ms.
-const START_LIMIT_MS: f64 = 15_000.0;
+pub(super) const START_LIMIT_MS: f64 = 15_000.0;
 
 /// A learning run carried out by the page's workers.
 pub struct Remote {

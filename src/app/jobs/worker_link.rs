@@ -1,7 +1,8 @@
-//! What learning needs from the page's web workers, as a trait the web glue
-//! implements (`web::worker_pool`), so the learning job runs and is tested
-//! natively without a browser. Each worker runs a share of every PoWER batch
-//! ([`crate::learn::split`]) and sends it to the page and to its peers.
+//! What learning and the fit need from the page's web workers, as a trait
+//! the web glue implements (`web::worker_pool`), so the learning and fit jobs
+//! run and are tested natively without a browser. Each worker runs a share of
+//! every PoWER batch ([`crate::learn::split`]) and sends it to the page and to
+//! its peers; worker 0 also runs the page's fits ([`super::FitWorker`]).
 
 use serde::{Deserialize, Serialize};
 
@@ -41,7 +42,7 @@ pub struct WorkerMessage {
     pub error: Option<String>,
 }
 
-/// The page's pool of learning workers.
+/// The page's pool of learning and fit workers.
 pub trait WorkerLink {
     /// Workers in the pool.
     fn count(&self) -> usize;
@@ -55,6 +56,10 @@ pub trait WorkerLink {
     fn setup(&self, setups: &[String]) -> Result<(), String>;
     /// Lets the workers run shares of run `generation` up to `iteration` (0 pauses).
     fn set_target(&self, generation: u32, iteration: usize);
-    /// The messages received since the last call.
+    /// The learning messages received since the last call.
     fn drain(&self) -> Vec<Incoming>;
+    /// Sends worker 0 a fit request (a [`super::FitRequest`] as JSON).
+    fn fit(&self, request: &str) -> Result<(), String>;
+    /// The fit messages ([`super::FitMessage`] JSON) received since the last call, oldest first.
+    fn drain_fit(&self) -> Vec<String>;
 }

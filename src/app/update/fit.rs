@@ -1,8 +1,9 @@
-//! Fitting the initial policy (thesis Section 2 and 4.2) in slices: starting
-//! a fit, advancing it each frame, and handing the fitted policy to the walker.
+//! Fitting the initial policy (thesis Section 2 and 4.2), in a web worker or
+//! in slices of the page's frames: starting a fit, advancing it each frame,
+//! and handing the fitted policy to the walker.
 
 use super::runs::retire_learning;
-use crate::app::jobs::FitJob;
+use crate::app::jobs::{FitInput, FitJob};
 use crate::app::state::{AppState, Resources, case_of};
 use crate::job::{Budget, Job, Progress};
 use crate::synthesis::FitSettings;
@@ -22,17 +23,14 @@ pub fn refit(s: &mut AppState, res: &Resources) {
     start_fit(s, res);
 }
 
-/// Starts a fit of the selected form on the walker's model (the notice closes).
-pub fn start_fit(s: &mut AppState, res: &Resources) {
+/// Starts a fit of the selected form on the walker's model (the notice
+/// closes). Where it runs is chosen at its first frame, when the page's web
+/// workers are known (a link's `autostart` fits before they start).
+pub fn start_fit(s: &mut AppState, _res: &Resources) {
     retire_learning(s);
     s.notes.model_change = None;
-    match FitJob::start(*s.walker.params(), s.policy.form, res.training.is_some()) {
-        Ok(job) => {
-            s.policy.fit = Some(job);
-            s.policy.fit_note = None;
-        }
-        Err(e) => s.notes.error = Some(format!("fit: {e}")),
-    }
+    s.policy.fit = Some(FitJob::start(*s.walker.params(), s.policy.form));
+    s.policy.fit_note = None;
 }
 
 /// The fit's step within `budget`: the fitted policy goes on the walker,
@@ -41,9 +39,15 @@ pub fn fit_frame(s: &mut AppState, res: &mut Resources, budget: &Budget) {
     let Some(job) = &mut s.policy.fit else {
         return;
     };
-    let Progress::Done((result, data)) = job.step(res.training.as_ref(), budget) else {
+    let input = FitInput {
+        data: res.training.as_ref(),
+        workers: res.workers.as_ref(),
+        clock: res.clock,
+    };
+    let Progress::Done((result, data)) = job.step(input, budget) else {
         return;
     };
+    let worker_note = job.note().map(|n| format!("; {n}")).unwrap_or_default();
     if data.is_some() {
         res.training = data;
     }
@@ -51,7 +55,7 @@ pub fn fit_frame(s: &mut AppState, res: &mut Resources, budget: &Budget) {
     match result {
         Ok(report) => {
             s.policy.fit_note = Some(format!(
-                "fitted {} on {} samples, rms error {:.2e} / {:.2e} N·m",
+                "fitted {} on {} samples, rms error {:.2e} / {:.2e} N·m{worker_note}",
                 report.policy.form().as_str(),
                 report.n_samples,
                 report.rms_error[0],
@@ -65,7 +69,7 @@ pub fn fit_frame(s: &mut AppState, res: &mut Resources, budget: &Budget) {
             }
             keep_base_policy(s);
         }
-        Err(e) => s.notes.error = Some(format!("fit: {e}")),
+        Err(e) => s.notes.error = Some(format!("fit: {e}{worker_note}")),
     }
 }
 

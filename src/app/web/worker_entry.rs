@@ -1,12 +1,15 @@
-//! The web worker's side of a split learning run: `web/learn_worker.js` loads
-//! this same wasm module in a worker and calls these exports. Each worker
-//! instance holds one [`SplitRun`]; the page's side is [`super::worker_pool`].
+//! The web worker's side of a split learning run and of a fit:
+//! `web/learn_worker.js` loads this same wasm module in a worker and calls
+//! these exports. Each worker instance holds one [`SplitRun`] and one
+//! [`FitWorker`]; the page's side is [`super::worker_pool`].
 
 use std::cell::RefCell;
 
+use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
 
-use crate::app::jobs::WorkerMessage;
+use crate::app::jobs::{FIT_SLICE_MS, FitWorker, WorkerMessage};
+use crate::job::Budget;
 use crate::learn::split::Share;
 use crate::learn::split_run::SplitRun;
 use crate::learn::split_setup::SplitSetup;
@@ -15,6 +18,41 @@ thread_local! {
     static RUN: RefCell<Option<(u32, SplitRun)>> = const { RefCell::new(None) };
     /// Why this worker's run cannot go on, for the page (the peers ignore errors).
     static FAILED: RefCell<Option<String>> = const { RefCell::new(None) };
+    static FIT: RefCell<FitWorker> = RefCell::new(FitWorker::default());
+    /// The worker's `performance` (a worker has no `window`).
+    static PERFORMANCE: Option<web_sys::Performance> =
+        js_sys::Reflect::get(&js_sys::global(), &JsValue::from_str("performance"))
+            .ok()
+            .and_then(|p| p.dyn_into().ok());
+}
+
+/// The worker's millisecond clock (`performance.now()`, else `Date.now()`).
+fn worker_now_ms() -> f64 {
+    PERFORMANCE.with(|p| p.as_ref().map_or_else(js_sys::Date::now, web_sys::Performance::now))
+}
+
+/// Takes the page's fit request (a `FitRequest` JSON): "" or why it is none.
+#[wasm_bindgen]
+pub fn lcl_worker_fit(json: &str) -> String {
+    FIT.with(|f| f.borrow_mut().request(json).err().unwrap_or_default())
+}
+
+/// Runs the fit for one slice: its `FitMessage` JSON for the page, or ""
+/// when no fit runs.
+#[wasm_bindgen]
+pub fn lcl_worker_fit_step() -> String {
+    let budget = Budget::from_now(worker_now_ms, FIT_SLICE_MS);
+    FIT.with(|f| {
+        (f.borrow_mut().step(&budget))
+            .and_then(|m| serde_json::to_string(&m).ok())
+            .unwrap_or_default()
+    })
+}
+
+/// True while a fit runs (the worker steps it again).
+#[wasm_bindgen]
+pub fn lcl_worker_fit_busy() -> bool {
+    FIT.with(|f| f.borrow().is_working())
 }
 
 fn reply(generation: u32, share: Option<Share>, error: Option<String>) -> String {

@@ -1,10 +1,12 @@
-//! Web workers that run the page's learning beside the drawing. Each worker loads this same wasm
-//! module (the compiled `WebAssembly.Module`, through the page's JS glue) in
-//! `web/learn_worker.js` and runs a share of every PoWER batch
-//! ([`crate::learn::split`]); the workers send their shares to each other over
-//! `MessageChannel`s, so no batch waits for the page's frames. The page gets
-//! the shares too and completes the same iterations itself
-//! (`jobs::LearnJob`). Nothing here touches the physics.
+//! Web workers that run the page's learning and fits beside the drawing. Each
+//! worker loads this same wasm module (the compiled `WebAssembly.Module`,
+//! through the page's JS glue) in `web/learn_worker.js` and runs a share of
+//! every PoWER batch ([`crate::learn::split`]); the workers send their shares
+//! to each other over `MessageChannel`s, so no batch waits for the page's
+//! frames. Worker 0 sends the page the iterations it completed
+//! (`jobs::LearnJob` adopts them), and runs the page's fits
+//! (`jobs::FitWorker`; the page's side is `jobs::FitJob`). Nothing here
+//! touches the physics.
 
 use std::cell::{Cell, RefCell};
 use std::rc::Rc;
@@ -23,6 +25,8 @@ struct Inbox {
     ready: usize,
     failure: Option<String>,
     messages: Vec<Incoming>,
+    /// Worker 0's fit messages.
+    fits: Vec<String>,
 }
 
 /// The page's workers.
@@ -190,9 +194,24 @@ impl WorkerLink for WorkerPool {
         }
     }
 
-    /// The messages received since the last call.
+    /// The learning messages received since the last call.
     fn drain(&self) -> Vec<Incoming> {
         std::mem::take(&mut self.inbox.borrow_mut().messages)
+    }
+
+    /// Sends worker 0 a fit request.
+    fn fit(&self, request: &str) -> Result<(), String> {
+        let worker = self.workers.first().ok_or("the pool has no worker")?;
+        let msg = js_sys::Object::new();
+        set(&msg, "fit", &JsValue::from_str(request));
+        worker
+            .post_message(&msg)
+            .map_err(|e| format!("web worker fit: {}", js_error(&e)))
+    }
+
+    /// Worker 0's fit messages since the last call.
+    fn drain_fit(&self) -> Vec<String> {
+        std::mem::take(&mut self.inbox.borrow_mut().fits)
     }
 }
 
@@ -209,6 +228,7 @@ impl Drop for WorkerPool {
 }
 
 /// Sorts one worker message into the inbox; true if it was a share (or a run's error).
+/// A fit's progress wakes the page, whose bar shows it.
 fn receive(inbox: &RefCell<Inbox>, worker: usize, data: &JsValue) -> bool {
     let mut inbox = inbox.borrow_mut();
     if get(data, "ready").is_truthy() {
@@ -223,6 +243,8 @@ fn receive(inbox: &RefCell<Inbox>, worker: usize, data: &JsValue) -> bool {
                 .failure
                 .get_or_insert_with(|| format!("web worker {worker} setup: {err}"));
         }
+    } else if let Some(json) = get(data, "fit").as_string() {
+        inbox.fits.push(json);
     } else if let Some(json) = get(data, "msg").as_string() {
         let interval = get(data, "interval").as_f64().filter(|v| *v >= 0.0);
         inbox.messages.push(Incoming {
