@@ -10,6 +10,7 @@ mod common;
 
 mod controllers;
 mod cycle_slices;
+mod fit_worker;
 mod frame_budget;
 mod fuzz;
 mod layout;

@@ -47,7 +47,7 @@ enum Place {
     /// Not stepped yet: where it runs is chosen at the first step.
     New,
     /// In the page's frames.
-    Page(LocalFit),
+    Page(Box<LocalFit>),
     /// In worker 0; `show_scan`: the page had no start states to draw.
     Worker { fit: RemoteFit, show_scan: bool },
 }
@@ -166,7 +166,7 @@ impl Job for FitJob {
         }
         if matches!(self.place, Place::New) {
             match LocalFit::start(self.target, self.form, has_samples(input.data)) {
-                Ok(fit) => self.place = Place::Page(fit),
+                Ok(fit) => self.place = Place::Page(Box::new(fit)),
                 Err(e) => return Progress::Done((Err(e), None)),
             }
         }

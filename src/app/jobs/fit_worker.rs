@@ -101,7 +101,12 @@ impl FitWorker {
                 self.running = None;
                 let (points, scanned) = match &data {
                     Some(d) => (
-                        d.points.get(sent..).unwrap_or(&[]).iter().map(WirePoint::from).collect(),
+                        d.points
+                            .get(sent..)
+                            .unwrap_or(&[])
+                            .iter()
+                            .map(WirePoint::from)
+                            .collect(),
                         Some(ScanSummary {
                             points: d.points.len(),
                             reference_path: d.reference_path.clone(),

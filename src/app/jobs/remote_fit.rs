@@ -102,7 +102,8 @@ impl RemoteFit {
             }
             self.progress = msg.progress.min(PROGRESS_TOTAL);
             self.scanning = msg.scanning;
-            self.points.extend(msg.points.into_iter().map(BasinPoint::from));
+            self.points
+                .extend(msg.points.into_iter().map(BasinPoint::from));
             if let Some(done) = msg.done {
                 self.answered = true;
                 return self.finish(done).map(Some);

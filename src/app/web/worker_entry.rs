@@ -28,7 +28,10 @@ thread_local! {
 
 /// The worker's millisecond clock (`performance.now()`, else `Date.now()`).
 fn worker_now_ms() -> f64 {
-    PERFORMANCE.with(|p| p.as_ref().map_or_else(js_sys::Date::now, web_sys::Performance::now))
+    PERFORMANCE.with(|p| {
+        p.as_ref()
+            .map_or_else(js_sys::Date::now, web_sys::Performance::now)
+    })
 }
 
 /// Takes the page's fit request (a `FitRequest` JSON): "" or why it is none.
