@@ -9,6 +9,7 @@
 //! [`views`](crate::app), and `web` connects to the page. The app holds no
 //! physics: every number comes from the core.
 
+pub mod a11y;
 pub mod frame_stats;
 pub mod jobs;
 pub mod lab;

@@ -127,6 +127,34 @@ async function pixelStats(browser, png) {
   return stats;
 }
 
+// How many pixels differ between two PNGs of the same size (decoded by the
+// browser in a blank page); -1 when the sizes differ.
+async function pixelDiff(browser, pngA, pngB) {
+  const p = await browser.newPage();
+  const n = await p.evaluate(async ([a64, b64]) => {
+    const decode = async (b) => {
+      const img = new Image();
+      img.src = 'data:image/png;base64,' + b;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width;
+      c.height = img.height;
+      const g = c.getContext('2d');
+      g.drawImage(img, 0, 0);
+      return g.getImageData(0, 0, c.width, c.height);
+    };
+    const [a, b] = [await decode(a64), await decode(b64)];
+    if (a.width !== b.width || a.height !== b.height) return -1;
+    let differ = 0;
+    for (let i = 0; i < a.data.length; i += 4) {
+      if (a.data[i] !== b.data[i] || a.data[i + 1] !== b.data[i + 1] || a.data[i + 2] !== b.data[i + 2]) differ += 1;
+    }
+    return differ;
+  }, [pngA.toString('base64'), pngB.toString('base64')]);
+  await p.close();
+  return n;
+}
+
 async function shot(browser, page, check, outDir, name, rect) {
   const clip = rect ? { x: rect[0], y: rect[1], width: Math.max(1, rect[2]), height: Math.max(1, rect[3]) } : undefined;
   const file = path.join(outDir, `${name}.png`);
@@ -187,5 +215,5 @@ function writeFigures(outDir, name, figures) {
 
 module.exports = {
   SCREENS, makeChecker, launch, status, command, waitStatus, waitFrames, clickLayout, clickData, shot,
-  newPage, layoutProblems, writeFigures, pixelStats,
+  newPage, layoutProblems, writeFigures, pixelStats, pixelDiff,
 };

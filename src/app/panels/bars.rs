@@ -27,7 +27,8 @@ impl TopBar {
         let narrow = sheet.is_some() || ui.available_width() < 700.0;
         ui.horizontal_centered(|ui| {
             if !narrow {
-                ui.label(RichText::new(crate::app::TITLE).strong().size(17.0));
+                let title = ui.label(RichText::new(crate::app::TITLE).strong().size(17.0));
+                crate::app::a11y::semantics::heading(&title, 1);
                 ui.separator();
             }
             mode_switch_ui(ui, lab.lessons.mode, out);

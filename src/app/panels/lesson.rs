@@ -46,7 +46,8 @@ pub fn lesson_ui(
             .small()
             .weak(),
     );
-    ui.heading(lesson.title);
+    let title = ui.heading(lesson.title);
+    crate::app::a11y::semantics::heading(&title, 2);
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
         .max_height(ui.available_height() - 44.0)

@@ -46,6 +46,8 @@ pub struct FrameEnd {
     pub repaint: Repaint,
     /// Web workers learn while the page draws less: they need not wake it for each share.
     pub draw_less: bool,
+    /// What a screen reader should say (the page's polite live region).
+    pub announcements: Vec<String>,
 }
 
 /// The page's UI.
@@ -66,6 +68,8 @@ pub struct Shell {
     last_drawn: Drawn,
     /// This frame's requests and records.
     out: UiOut,
+    /// Said at the end of the next frame ([`FrameEnd::announcements`]).
+    announcements: Vec<String>,
 }
 
 impl Shell {
@@ -82,7 +86,13 @@ impl Shell {
             plots_told: Vec::new(),
             last_drawn: Drawn::default(),
             out: UiOut::default(),
+            announcements: Vec::new(),
         }
+    }
+
+    /// Has `text` said by a screen reader at the end of this frame (or the next).
+    pub fn announce(&mut self, text: impl Into<String>) {
+        self.announcements.push(text.into());
     }
 
     /// The lab.
@@ -133,6 +143,7 @@ impl Shell {
             effects,
             repaint,
             draw_less,
+            announcements: std::mem::take(&mut self.announcements),
         }
     }
 

@@ -32,6 +32,7 @@ impl App {
     /// the URL's, then the web workers.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         cc.egui_ctx.set_theme(egui::Theme::Dark);
+        cc.egui_ctx.add_plugin(super::a11y_plugin::A11yPlugin);
         commands::set_context(cc.egui_ctx.clone());
         let (mut res, error) = Resources::new(now_ms);
         res.base_url = location_base();
@@ -134,6 +135,7 @@ impl eframe::App for App {
         arrived.extend(files::take_picked());
         arrived.append(&mut self.failed);
         let end = self.shell.frame_ui(ui, arrived);
+        super::a11y_plugin::announce(&end.announcements);
         for effect in end.effects.iter().cloned() {
             self.carry_out(effect);
         }

@@ -2,6 +2,9 @@
 //! shows any panic in the page), the exported `lcl_status()`/`lcl_command()`
 //! hooks, the clock and the URL. Element ids match `web/index.html`.
 
+mod a11y_dom;
+mod a11y_events;
+mod a11y_plugin;
 mod app;
 pub mod commands;
 pub mod files;

@@ -34,3 +34,9 @@ pub fn to_json() -> String {
         })
     })
 }
+
+/// Adds a time to the published records (work done after the frame's
+/// records were published: the screen-reader mirror's), ms.
+pub fn add_time(name: &'static str, ms: f64) {
+    STATUS.with(|s| s.borrow_mut().1.time(name, ms));
+}
