@@ -17,7 +17,7 @@
 //! // its start state x0, at the thesis' tolerances (Section 5.1).
 //! let model = Swm::reference();
 //! let options = StepOptions::default();
-//! let w = walk(&model, &Passive, State::THESIS_X0, 10, 0.0, &options)?;
+//! let w = walk(&model, &Passive, WalkSpec::new(State::THESIS_X0, 10), &options)?;
 //! assert!(w.walked() && w.steps.len() == 10);
 //!
 //! // It walks into the period-one gait, a stable limit cycle: all |λ| < 1.
@@ -34,12 +34,13 @@
 
 // The core's layers, lowest first: a module imports only the layers listed in
 // this list before its own (tests/architecture.rs checks it; ARCHITECTURE.md):
-// math, linalg, model, integrate, sim, gait, control, synthesis, benchmark,
-// learn, prelude.
+// job, math, linalg, model, integrate, sim, gait, control, synthesis,
+// benchmark, learn, prelude.
 pub mod benchmark;
 pub mod control;
 pub mod gait;
 pub mod integrate;
+pub mod job;
 pub mod learn;
 pub mod linalg;
 pub mod math;

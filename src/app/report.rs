@@ -4,7 +4,9 @@
 use crate::app::jobs::{ControlRef, FitJob, LearnJob};
 use crate::app::lab::Lab;
 use crate::app::lessons::{LESSON_COUNT, Mode};
-use crate::app::state::{Drawn, LessonStatus, Status, WalkerStatus, case_of};
+use crate::app::state::{
+    AppState, CycleStatus, Drawn, LessonStatus, Status, WalkerStatus, case_of,
+};
 
 /// The "drawn" line of the diagnostics.
 pub fn drawn_line(d: &Drawn) -> String {
@@ -53,6 +55,7 @@ pub fn status(lab: &Lab) -> Status {
             id: l.id.to_owned(),
             title: l.title.to_owned(),
             task_done: lab.lessons.is_done(lab.lessons.index),
+            prediction: lab.lessons.prediction(),
         }
     });
     Status {
@@ -88,7 +91,7 @@ pub fn status(lab: &Lab) -> Status {
         frame_ms_p95: lab.res.frames.p95(),
         work_ms_p95: lab.res.frames.work_p95(),
         work_ms_max: lab.res.frames.work_max(),
-        wasm_memory_bytes: wasm_memory_bytes(),
+        wasm_memory_bytes: 0,
         work_parts_ms: Default::default(),
         drawn: Default::default(),
         notice: s.notes.notice.clone(),
@@ -106,17 +109,22 @@ pub fn status(lab: &Lab) -> Status {
         episodes_last_frame: learn.map(|l| l.load().0),
         layout: Default::default(),
         plot_bounds: Default::default(),
+        cycle: cycle_status(s),
     }
 }
 
-/// The wasm module's linear memory, bytes (0 natively).
-fn wasm_memory_bytes() -> usize {
-    #[cfg(target_arch = "wasm32")]
+/// The cycle's verdict, once both the cycle and the attractor are current.
+pub fn cycle_status(s: &AppState) -> Option<CycleStatus> {
+    let current = |working: bool, current: bool| !working && current;
+    if !current(s.cycle.is_working(), s.cycle.is_current())
+        || !current(s.attractor.is_working(), s.attractor.is_current())
     {
-        core::arch::wasm32::memory_size(0) * 65536
+        return None;
     }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        0
-    }
+    let fp = &s.cycle.last()?.fixed_point;
+    Some(CycleStatus {
+        period: s.attractor.last()?.period,
+        stable: fp.stable(),
+        max_abs_eigenvalue: fp.spectral_radius,
+    })
 }

@@ -1,10 +1,15 @@
 //! The potential field's energy budget (thesis Section 2.2): max ψ − min ψ
-//! over the region the RBF supports cover, the most work the field can do
-//! along any path. Sampled on a grid of spacing radius/`resolution` (coarser
-//! where that grid would pass [`MAX_BUDGET_NODES`] nodes) plus the centres,
-//! as a scan that can run in slices ([`PfBudgetScan::advance`]).
+//! over the region the RBF supports cover. Within one stance phase the
+//! field's work from q₀ is ψ(q₀) − ψ(q) ≤ ψ(q₀) − min ψ ≤ max ψ − min ψ, so
+//! E ≤ E(step start) + ψ(q₀) − min ψ. The bound is per step, not per walk:
+//! the leg swap at heel strike relabels q, so every step starts again from
+//! the same place in ψ and the field can pay again. Sampled on a grid of
+//! spacing radius/`resolution` (coarser where that grid would pass
+//! [`MAX_BUDGET_NODES`] nodes) plus the centres, as a scan that can run in
+//! slices ([`PfBudgetScan::advance`]).
 
 use crate::control::policy::{Policy, PolicyForm};
+use crate::job::{Budget, Job, Progress, step_units};
 
 /// Most grid nodes the budget samples (512²). The thesis' 50-centre bases at
 /// resolution 40 need about 52 000 (10° support) and 140 000 (5°), so their
@@ -84,7 +89,8 @@ impl PfBudgetScan {
         end == total
     }
 
-    /// Once done: max ψ − min ψ in J, and ψ(q_start) − min ψ.
+    /// Once done: max ψ − min ψ in J, and ψ(q_start) − min ψ, the most
+    /// work the field can do in a stance phase that starts at q_start.
     pub fn result(&self, policy: &Policy, q_start: [f64; 2]) -> Option<(f64, f64)> {
         if self.next < self.total(policy) {
             return None;
@@ -95,10 +101,26 @@ impl PfBudgetScan {
 }
 
 /// PF energy budget of `policy`: max ψ − min ψ over the region the supports
-/// cover, in J, and ψ(q_start) − min ψ; the scan run in one go. `None` for
-/// the unconstrained form.
+/// cover, in J, and ψ(q_start) − min ψ (the bound of a stance phase from
+/// q_start); the scan run in one go. `None` for the unconstrained form.
 pub fn pf_budget(policy: &Policy, q_start: [f64; 2], resolution: usize) -> Option<(f64, f64)> {
     let mut scan = PfBudgetScan::new(policy, resolution)?;
     scan.advance(policy, usize::MAX);
     scan.result(policy, q_start)
+}
+
+/// Points (ψ evaluations) a budget scan's [`Job::step`] visits between looks at its budget: a few µs.
+pub const POINTS_PER_CHECK: usize = 16;
+
+impl Job for PfBudgetScan {
+    type Input<'a> = &'a Policy;
+    /// The budget is read with [`PfBudgetScan::result`].
+    type Output = ();
+
+    /// Points of the scan until done or `budget` runs out.
+    fn step(&mut self, policy: &Policy, budget: &Budget) -> Progress<()> {
+        step_units(budget, || {
+            self.advance(policy, POINTS_PER_CHECK).then_some(())
+        })
+    }
 }

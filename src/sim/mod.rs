@@ -1,6 +1,6 @@
 //! Simulation of single steps and walks of the SWM: stance phase by the
 //! Dormand–Prince integrator, heel-strike detection, impact and leg swap, and
-//! the fall conditions of NOTES.md.
+//! the fall conditions of docs/conventions.md.
 
 mod controller;
 mod energy_range;
@@ -15,6 +15,6 @@ pub use options::StepOptions;
 pub use outcome::{Fall, FallReason, HeelStrike, Sample, SimError, StepOutcome};
 pub use step::step;
 pub use walk::{
-    DisturbanceKind, UnknownDisturbance, Walk, apply_disturbance, apply_disturbance_to, walk,
-    walk_disturbed,
+    DisturbanceKind, Push, UnknownDisturbance, Walk, WalkSpec, apply_disturbance,
+    apply_disturbance_to, walk,
 };

@@ -8,8 +8,8 @@
 use super::control::ControlRef;
 use super::period_one::{PeriodOneSearch, period_one};
 use super::sliced_cache::{CacheJob, SlicedCache};
-use super::work_budget::WorkBudget;
 use crate::gait::FixedPoint;
+use crate::job::{Budget, Job, Progress};
 use crate::model::{State, Swm};
 use crate::sim::{self, Sample, StepOptions, StepOutcome};
 
@@ -33,19 +33,20 @@ pub struct Cycle {
 
 impl Cycle {
     /// The period-one gait of `model` under `policy` (passive for `None`),
-    /// with the tight-tolerance retry for a policy (see the module doc).
+    /// at tight tolerances under a controller (see [`super::PeriodOneSearch`]).
     pub fn compute<'a>(model: &Swm, policy: impl Into<ControlRef<'a>>) -> Result<Self, String> {
         Self::compute_with(model, policy, true)
     }
 
-    /// As [`Self::compute`]; `retry_tight` false skips the tight retry.
+    /// As [`Self::compute`]; under a controller, `settled` false gives no
+    /// cycle ([`super::period_one::UNSETTLED`]).
     pub fn compute_with<'a>(
         model: &Swm,
         policy: impl Into<ControlRef<'a>>,
-        retry_tight: bool,
+        settled: bool,
     ) -> Result<Self, String> {
         let policy = policy.into();
-        let (fixed_point, options) = period_one(model, policy, retry_tight)?;
+        let (fixed_point, options) = period_one(model, policy, settled)?;
         Self::from_fixed_point(model, policy, fixed_point, options)
     }
 
@@ -86,17 +87,27 @@ impl Cycle {
 #[derive(Debug)]
 pub struct CycleJob(PeriodOneSearch);
 
+impl Job for CycleJob {
+    type Input<'a> = ();
+    type Output = Result<Cycle, String>;
+
+    /// The search's strides until `budget` runs out, then the step from x*.
+    fn step(&mut self, (): (), budget: &Budget) -> Progress<Self::Output> {
+        let Progress::Done(found) = self.0.step((), budget) else {
+            return Progress::Working;
+        };
+        let (model, control) = (self.0.model(), self.0.control());
+        Progress::Done(
+            found.and_then(|(fp, options)| Cycle::from_fixed_point(model, control, fp, options)),
+        )
+    }
+}
+
 impl CacheJob for CycleJob {
-    type Output = Cycle;
+    type Value = Cycle;
 
     fn start(model: &Swm, control: ControlRef<'_>, settled: bool) -> Self {
         Self(PeriodOneSearch::new(model, control, settled))
-    }
-
-    fn run(&mut self, budget: &WorkBudget) -> Option<Result<Cycle, String>> {
-        let found = self.0.run(budget)?;
-        let (model, control) = (self.0.model(), self.0.control());
-        Some(found.and_then(|(fp, options)| Cycle::from_fixed_point(model, control, fp, options)))
     }
 
     fn control(&self) -> ControlRef<'_> {

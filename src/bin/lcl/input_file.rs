@@ -16,7 +16,7 @@ pub fn read_text(path: &Path) -> Result<String, String> {
     // Refused from the metadata alone: opening a FIFO would block, and a
     // device may never end.
     if !meta.is_file() {
-        return Err(fail(format!("not a regular file ({})", kind(&meta))));
+        return Err(fail(format!("not a regular file ({})", file_kind(&meta))));
     }
     check_len(meta.len()).map_err(|e| fail(e.to_string()))?;
     let file = File::open(path).map_err(|e| fail(e.to_string()))?;
@@ -26,13 +26,15 @@ pub fn read_text(path: &Path) -> Result<String, String> {
     file.take(MAX_FILE_BYTES as u64 + 1)
         .read_to_end(&mut bytes)
         .map_err(|e| fail(e.to_string()))?;
-    decode(&bytes)
-        .map(str::to_owned)
-        .map_err(|e| fail(e.to_string()))
+    // Checked in place, then the bytes become the text without a copy
+    // (less a byte-order mark), so the read costs the file's size once.
+    let mark = bytes.len() - decode(&bytes).map_err(|e| fail(e.to_string()))?.len();
+    bytes.drain(..mark);
+    String::from_utf8(bytes).map_err(|e| fail(e.to_string()))
 }
 
 /// What a file that is not a regular file is, in words.
-fn kind(meta: &std::fs::Metadata) -> &'static str {
+pub fn file_kind(meta: &std::fs::Metadata) -> &'static str {
     let t = meta.file_type();
     if t.is_dir() {
         return "a directory";

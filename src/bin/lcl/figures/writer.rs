@@ -1,9 +1,10 @@
 //! The settings of one `lcl figures` run, and the writer that draws each
-//! figure into the directory and records it for index.json.
+//! figure (in memory, written as one folder at the end) and records it for
+//! index.json.
 
 use serde_json::{Value, json};
 
-use super::plot::{self, Chart, Series};
+use super::plot::{self, Chart, Panel, Series};
 
 /// The work of one run.
 #[derive(Clone, Copy, Debug)]
@@ -18,27 +19,20 @@ pub struct Settings {
     pub slope_step: f64,
 }
 
-/// The figures written so far and where.
+/// The figures drawn so far: each file's SVG text, and the index entries.
+#[derive(Default)]
 pub struct Writer {
-    dir: std::path::PathBuf,
+    files: Vec<(String, String)>,
     index: Vec<Value>,
 }
 
 impl Writer {
-    /// A writer into `dir`.
-    pub fn new(dir: std::path::PathBuf) -> Self {
-        Self {
-            dir,
-            index: Vec::new(),
-        }
+    /// The files (name, SVG text) and the index entries, in drawing order.
+    pub fn finish(self) -> (Vec<(String, String)>, Vec<Value>) {
+        (self.files, self.index)
     }
 
-    /// The index entries, in drawing order.
-    pub fn into_index(self) -> Vec<Value> {
-        self.index
-    }
-
-    /// Draws `series` as `file` in the directory and records it in the index.
+    /// Draws `series` as `file` in one panel and records it in the index.
     pub fn figure(
         &mut self,
         file: &str,
@@ -50,12 +44,17 @@ impl Writer {
         let chart = Chart {
             title: title.into(),
             x: axes[0].into(),
-            y: axes[1].into(),
-            series,
+            panels: vec![Panel::new(axes[1], series)],
+            equal_scale: false,
         };
-        plot::draw(&self.dir.join(file), &chart)?;
+        self.chart(file, thesis, &chart)
+    }
+
+    /// Draws `chart` as `file` and records it in the index.
+    pub fn chart(&mut self, file: &str, thesis: &str, chart: &Chart) -> Result<(), String> {
+        self.files.push((file.to_owned(), plot::draw(chart)?));
         self.index
-            .push(json!({"file": file, "thesis_figure": thesis, "title": title}));
+            .push(json!({"file": file, "thesis_figure": thesis, "title": chart.title}));
         Ok(())
     }
 }

@@ -7,11 +7,13 @@ use limit_cycle_lab::model::Case;
 use serde_json::{Map, Value, json};
 
 use super::over_trials::over_trials;
+use super::run::ReproduceRun;
 use super::units::{FORMS, Unit, layout};
 use crate::part::Units;
 
 /// A row's JSON: the criteria (the old fields keep their meaning: `walks`,
-/// `energy_bound` and `work` are from x0), `walks_10`, and the thesis' row.
+/// `energy_bound` and `work` are from x0), `walks_10`, the cycle's
+/// `retraction`, and the thesis' row.
 fn row(case: Case, param: &str, policy: &str, unit: &Value, thesis: Value) -> Map<String, Value> {
     let c = &unit["criteria"];
     let mut m = Map::new();
@@ -31,8 +33,23 @@ fn row(case: Case, param: &str, policy: &str, unit: &Value, thesis: Value) -> Ma
         m.insert(key.into(), c[key].clone());
     }
     m.insert("walks_10".into(), c["walks"].clone());
+    // Swing-leg retraction at the cycle's heel strike (null without a cycle).
+    m.insert("retraction".into(), c["lc"]["retraction"].clone());
     m.insert("thesis".into(), thesis);
     m
+}
+
+/// Each trial's return, chosen iteration, limit cycle and the cycle's
+/// retraction (null without a cycle), in trial order.
+fn per_trial(units: &[&Value]) -> Value {
+    units
+        .iter()
+        .map(|u| {
+            let c = &u["criteria"];
+            json!({"trial": u["trial"], "return": u["return"], "iteration": u["iteration"],
+                "limit_cycle": c["limit_cycle"], "retraction": c["lc"]["retraction"]})
+        })
+        .collect()
 }
 
 /// Table 1's printed row as JSON, or null.
@@ -44,12 +61,21 @@ fn thesis(case: Case, param: limit_cycle_lab::control::PolicyForm, learned: bool
 }
 
 /// The rows, in Table 1's order.
-pub fn rows(all: &Units) -> Vec<Value> {
-    let trials = all.config["trials"].as_u64().unwrap_or(0) as usize;
+pub fn rows(all: &Units<ReproduceRun>) -> Vec<Value> {
+    let trials = all.config.trials;
     let layout = layout(trials);
+    // The rows read the (checked) unit results as JSON.
+    let units: Vec<Value> = (0..layout.len())
+        .map(|u| {
+            all.units
+                .get(&u)
+                .and_then(|r| serde_json::to_value(r).ok())
+                .unwrap_or(Value::Null)
+        })
+        .collect();
     let at = |unit: Unit| {
         let u = layout.iter().position(|x| *x == unit).unwrap_or(usize::MAX);
-        all.units.get(&u).unwrap_or(&Value::Null)
+        units.get(u).unwrap_or(&Value::Null)
     };
     let mut rows = Vec::new();
     for case in Case::THESIS {
@@ -85,14 +111,12 @@ pub fn rows(all: &Units) -> Vec<Value> {
                 m.insert(key.into(), best[key].clone());
             }
             m.insert("over_trials".into(), over_trials(&units));
+            m.insert("per_trial".into(), per_trial(&units));
             rows.push(Value::Object(m));
         }
         let vg = at(Unit::VirtualGravity(case));
         let mut m = row(case, "virtual-gravity", "virtual-gravity", vg, Value::Null);
-        m.insert(
-            "virtual_slope".into(),
-            all.config["virtual_gravity"].clone(),
-        );
+        m.insert("virtual_slope".into(), json!(all.config.virtual_gravity));
         rows.push(Value::Object(m));
     }
     rows
