@@ -13,7 +13,7 @@
 
 const fs = require('fs');
 const {
-  makeChecker, launch, status, waitStatus, clickLayout, shot, newPage, writeFigures, pixelDiff,
+  makeChecker, launch, status, command, waitStatus, clickLayout, shot, newPage, writeFigures, pixelDiff,
 } = require('./lib.cjs');
 
 const [base, outDir] = process.argv.slice(2);
@@ -99,12 +99,20 @@ async function lesson(browser, errors) {
   // Tab moves through the controls in page order.
   await tabOrder(page, 'lesson 1');
 
-  // Escape gives the keys back to the canvas, where S takes a stride.
+  // Back to the lesson's slope (at -0.01 rad the walker falls), reset and paused, so
+  // only the key can take the stride.
+  check((await command(page, { set: { slope: 0.004 } })) === 'ok', 'the slope set back by command');
+  check((await command(page, { action: 'reset' })) === 'ok', 'the walker reset by command');
+  if ((await status(page)).playing) await clickLayout(page, check, 'play_button');
+  await page.waitForTimeout(300);
+  const beforeS = await status(page);
+  check(!beforeS.playing && !beforeS.walker.fallen, 'paused, standing', JSON.stringify(beforeS.walker));
+  // Escape in the mirror gives the keys back to the canvas, where S takes a stride.
+  await step.focus();
   await page.keyboard.press('Escape');
   await page.waitForTimeout(300);
   const onCanvas = await page.evaluate(() => document.activeElement && document.activeElement.id);
   check(onCanvas === 'the_canvas_id', 'Escape in the mirror focuses the canvas', onCanvas);
-  const beforeS = await status(page);
   await page.keyboard.press('s');
   await waitStatus(page, check, 'then the key S takes a stride', 5000, (x) => x.walker.steps > beforeS.walker.steps);
   // Tab on the canvas moves egui's focus, and the page's follows it into the mirror.

@@ -55,6 +55,8 @@ pub fn listen(
 
 fn on_focus(event: &web_sys::Event, arrived: &mut Arrived) {
     if let Some((id, _)) = node_of_target(event.target()) {
+        // Back in the mirror after an Escape of this frame: the focus counts.
+        arrived.escaped = false;
         arrived.inputs.push(DomInput::Focus(id));
     }
 }
@@ -77,8 +79,10 @@ fn on_key(event: &web_sys::Event, arrived: &mut Arrived) {
         return;
     };
     if key.key() == "Escape" {
+        // A focus that arrived in the same frame would give egui its focus back.
         event.prevent_default();
         arrived.escaped = true;
+        (arrived.inputs).retain(|i| !matches!(i, DomInput::Focus(_)));
         return;
     }
     if is_stepped(&el)
