@@ -15,14 +15,22 @@ pub fn unit_of(label: &str) -> Option<&str> {
 }
 
 /// `number` (the field's text, or `value` written out) with the unit of
-/// `label` after it, unless the text already ends with that unit.
+/// `label` after it, unless the text already ends with that unit or its
+/// first word ("1.0×" for "(× real time)").
 pub fn value_text(number: Option<&str>, value: f64, label: Option<&str>) -> String {
     let number = match number {
         Some(t) if !t.trim().is_empty() => t.trim().to_owned(),
         _ => short_number(value),
     };
+    let has_unit = |unit: &str| {
+        number.ends_with(unit)
+            || unit
+                .split_whitespace()
+                .next()
+                .is_some_and(|w| number.ends_with(w))
+    };
     match label.and_then(unit_of) {
-        Some(unit) if !number.ends_with(unit) => format!("{number} {unit}"),
+        Some(unit) if !has_unit(unit) => format!("{number} {unit}"),
         _ => number,
     }
 }

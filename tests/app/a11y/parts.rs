@@ -25,6 +25,10 @@ fn units_come_from_the_label_or_the_number_field() {
         "0.0040 rad"
     );
     assert_eq!(value_text(Some("1.0×"), 1.0, Some("speed (×)")), "1.0×");
+    assert_eq!(
+        value_text(Some("1.0×"), 1.0, Some("playback speed (× real time)")),
+        "1.0×"
+    );
     assert_eq!(value_text(None, 0.004, Some("γ_v (rad)")), "0.004 rad");
     assert_eq!(value_text(Some(" "), 1e-8, None), "1e-8");
 }
