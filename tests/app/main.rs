@@ -8,6 +8,7 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod a11y;
 mod controllers;
 mod cycle_slices;
 mod fit_worker;

@@ -133,7 +133,8 @@ fn header_ui(ui: &mut Ui, i: usize, title: &str) {
             .small()
             .weak(),
     );
-    ui.heading(title);
+    let heading = ui.heading(title);
+    crate::app::a11y::semantics::heading(&heading, 2);
 }
 
 /// Back and Next, at the bottom of the lesson.
