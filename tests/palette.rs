@@ -378,3 +378,86 @@ fn patterns_tell_the_entries_apart_too() {
     let n = palette::trials::PALETTE.swatches.len();
     assert_eq!(palette::trials::nth(n + 1), palette::trials::nth(1));
 }
+
+/// The neutral inks (walker background, ground, captions) keep their
+/// contrast against what they are drawn on, in both themes.
+#[test]
+fn the_inks_stand_out_from_what_they_are_drawn_on() {
+    let mut low = Vec::new();
+    for (fg, bg, used) in palette::ink::READABLE {
+        for variant in [Variant::Dark, Variant::Light] {
+            let c = contrast(fg.on(variant), bg.on(variant));
+            println!("{:22} on {:18} {variant:?}: {c:.2}", fg.name, bg.name);
+            if c < used.min_contrast() {
+                low.push(format!("{} on {} {variant:?}: {c:.2}", fg.name, bg.name));
+            }
+        }
+    }
+    assert!(low.is_empty(), "{}", low.join("\n"));
+}
+
+/// An egui colour (premultiplied, maybe translucent) over an opaque `bg`.
+fn over(c: egui::Color32, bg: egui::Color32) -> Srgb {
+    let a = f64::from(c.a()) / 255.0;
+    let mix = |fg: u8, bg: u8| (f64::from(fg) + f64::from(bg) * (1.0 - a)).round().min(255.0) as u8;
+    [mix(c.r(), bg.r()), mix(c.g(), bg.g()), mix(c.b(), bg.b())]
+}
+
+/// The text colours of `v` too faint on its backgrounds (panels, windows,
+/// plots, striped rows), with the least contrast found.
+fn faint_text(v: &egui::Visuals) -> (Vec<String>, f64) {
+    let panel = v.panel_fill;
+    let backgrounds = [
+        ("panel", panel),
+        ("window", v.window_fill),
+        ("plot", v.extreme_bg_color),
+        ("striped row", over(v.faint_bg_color, panel).map_color()),
+    ];
+    let texts = [
+        ("text", v.text_color()),
+        ("weak text", v.weak_text_color()),
+        ("warning", v.warn_fg_color),
+        ("error", v.error_fg_color),
+        ("link", v.hyperlink_color),
+    ];
+    let (mut out, mut least) = (Vec::new(), f64::INFINITY);
+    for (bg_name, bg) in backgrounds {
+        for (name, fg) in texts {
+            let c = contrast(over(fg, bg), over(bg, egui::Color32::BLACK));
+            least = least.min(c);
+            if c < Use::Text.min_contrast() {
+                out.push(format!("{name} on {bg_name}: {c:.2}"));
+            }
+        }
+    }
+    (out, least)
+}
+
+trait MapColor {
+    fn map_color(self) -> egui::Color32;
+}
+
+impl MapColor for Srgb {
+    fn map_color(self) -> egui::Color32 {
+        egui::Color32::from_rgb(self[0], self[1], self[2])
+    }
+}
+
+/// The page's visuals (`views::theme::visuals`) give every text 4.5 : 1 in
+/// both themes; egui's own do not (its weak text and its light theme's
+/// warnings and links), so the check can fail.
+#[test]
+fn the_page_s_text_is_readable_in_both_themes_and_egui_s_defaults_are_not() {
+    use limit_cycle_lab::app::state::Theme;
+    use limit_cycle_lab::app::views::theme::visuals;
+    for theme in [Theme::Dark, Theme::Light] {
+        let (faint, least) = faint_text(&visuals(theme));
+        println!("{theme:?}: least text contrast {least:.2}");
+        assert!(faint.is_empty(), "{theme:?}: {}", faint.join("; "));
+    }
+    let (dark, _) = faint_text(&egui::Visuals::dark());
+    assert!(dark.iter().any(|f| f.starts_with("weak text")), "{dark:?}");
+    let (light, _) = faint_text(&egui::Visuals::light());
+    assert!(light.iter().any(|f| f.starts_with("warning on panel")), "{light:?}");
+    assert!(light.iter().any(|f| f.starts_with("link")), "{light:?}");
+}

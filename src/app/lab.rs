@@ -4,7 +4,8 @@
 //! browser shell draws it and turns clicks, keys, commands and files into actions.
 
 use crate::app::jobs::ControlRef;
-use crate::app::lessons::{LESSON_COUNT, LessonState, Mode};
+use crate::app::lessons::{LESSON_COUNT, LessonState, Mode, Plot};
+use crate::app::describe::tables;
 use crate::app::state::{self, Action, AppState, Effect, Resources, share};
 use crate::app::update::{files, fit, learning, lessons, model, resets, schedule};
 use crate::model::State;
@@ -103,6 +104,9 @@ impl Lab {
             Action::SetPortraitSwing(swing) => s.portrait_swing = swing,
             Action::PlotsShown(plots) => self.res.plots_shown = plots,
             Action::ResetAll => self.reset_all(),
+            Action::SetTheme(theme) => self.res.prefs.theme = theme,
+            Action::SetReducedMotion(reduced) => self.set_reduced_motion(reduced),
+            Action::ExportPlotData(plot) => effects.extend(self.export_plot_data(plot)),
         }
         effects
     }
@@ -115,13 +119,17 @@ impl Lab {
         }
     }
 
-    /// Opens lesson `i` with its scenario (in lessons mode).
+    /// Opens lesson `i` with its scenario (in lessons mode); with reduced
+    /// motion the walker keeps still until Play.
     fn set_lesson(&mut self, i: usize) {
         self.lessons.index = i;
         self.lessons.progress = Default::default();
         if self.lessons.mode == Mode::Lessons {
             let lesson = self.lessons.lesson();
-            let setup = lessons::scenario(lesson, &self.state);
+            let mut setup = lessons::scenario(lesson, &self.state);
+            if self.res.prefs.reduced_motion {
+                setup.retain(|a| *a != Action::TogglePlay);
+            }
             self.apply_all(setup);
             let extras = lessons::lesson_extras(lesson, &self.state, &self.res);
             self.apply_all(extras);
@@ -148,8 +156,40 @@ impl Lab {
     /// (the tasks done are kept).
     fn reset_all(&mut self) {
         self.state = AppState::default();
+        self.set_reduced_motion(self.res.prefs.reduced_motion);
         if self.lessons.mode == Mode::Lessons {
             self.apply(Action::SetLesson(self.lessons.index));
+        }
+    }
+
+    /// Reduced motion on or off; on, the walker stops until Play.
+    fn set_reduced_motion(&mut self, reduced: bool) {
+        self.res.prefs.reduced_motion = reduced;
+        if reduced {
+            self.state.playback.playing = false;
+        }
+    }
+
+    /// The data `plot` draws as a CSV download (the learning curve's own
+    /// file for the learning plot); the file note says what was saved or why not.
+    fn export_plot_data(&mut self, plot: Plot) -> Option<Effect> {
+        if plot == Plot::Learning {
+            return files::export_curve(&mut self.state, true);
+        }
+        match tables::table(plot, &self.state, &self.res, &self.lessons) {
+            Ok(t) => {
+                let note = format!("saved {} ({} bytes)", t.file_name, t.text.len());
+                self.state.notes.file_note = Some(note);
+                Some(Effect::Download {
+                    file_name: t.file_name,
+                    mime: "text/csv",
+                    text: t.text,
+                })
+            }
+            Err(why) => {
+                self.state.notes.file_note = Some(why);
+                None
+            }
         }
     }
 

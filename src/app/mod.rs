@@ -9,6 +9,7 @@
 //! [`views`](crate::app), and `web` connects to the page. The app holds no
 //! physics: every number comes from the core.
 
+pub mod describe;
 pub mod frame_stats;
 pub mod jobs;
 pub mod lab;

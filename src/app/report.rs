@@ -110,6 +110,9 @@ pub fn status(lab: &Lab) -> Status {
         layout: Default::default(),
         plot_bounds: Default::default(),
         cycle: cycle_status(s),
+        theme: lab.res.prefs.theme.as_str().to_owned(),
+        reduced_motion: lab.res.prefs.reduced_motion,
+        zoom_factor: 1.0,
     }
 }
 

@@ -1,15 +1,42 @@
-//! Opening the page: stored settings and progress, then the URL's query,
-//! all through the same actions and checks as the panel.
+//! Opening the page: the student's preferences (theme, reduced motion),
+//! stored settings and progress, then the URL's query, all through the same
+//! actions and checks as the panel.
 
 use crate::app::lab::Lab;
 use crate::app::lessons::{LESSON_COUNT, LessonState, Mode};
-use crate::app::state::{self, Action, LearnPatch, persist::Saved, settings, share};
+use crate::app::state::persist::{Saved, SavedPrefs};
+use crate::app::state::{self, Action, LearnPatch, Theme, settings, share};
 
 /// What the page URL asked for besides state changes.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Startup {
     /// `workers=N`: web workers for learning (`None`: the page's default).
     pub workers: Option<usize>,
+}
+
+/// What the browser says about the student (CSS media queries).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct BrowserPrefs {
+    /// `prefers-color-scheme: light`.
+    pub light: bool,
+    /// `prefers-reduced-motion: reduce`.
+    pub reduced_motion: bool,
+}
+
+/// Applies the student's preferences, before [`restore`] and [`start`] (so
+/// that the lesson they open keeps still with reduced motion): the stored
+/// theme, else the browser's colour scheme (a first visit); reduced motion
+/// as the browser says.
+pub fn prefer(lab: &mut Lab, stored: Option<SavedPrefs>, browser: BrowserPrefs) {
+    let first_visit = SavedPrefs {
+        theme: if browser.light {
+            Theme::Light
+        } else {
+            Theme::Dark
+        },
+    };
+    lab.apply_all(stored.unwrap_or(first_visit).actions());
+    lab.apply(Action::SetReducedMotion(browser.reduced_motion));
 }
 
 /// Restores stored settings into `lab`; a value that fails its check is skipped quietly.

@@ -252,8 +252,21 @@ async function cachedUrls(page) {
   });
 }
 
+/// A page in a new context with `options` (e.g. `colorScheme`,
+/// `reducedMotion`, `hasTouch`; 1280 × 720 unless a viewport is given),
+/// opened at `url` and ready; its context and page.
+async function newPageWith(browser, url, errors, options) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, acceptDownloads: true,
+    ...options });
+  const page = await context.newPage();
+  attachErrors(page, errors);
+  await page.goto(url);
+  await waitReady(page, 60000);
+  return { page, context };
+}
+
 module.exports = {
   SCREENS, makeChecker, launch, status, command, waitStatus, waitFrames, clickLayout, clickData, shot,
   newPage, layoutProblems, writeFigures, pixelStats, bound, attachErrors, waitReady, waitServiceWorker,
-  cachedUrls, launchPersistent, launchWithArgs,
+  cachedUrls, launchPersistent, launchWithArgs, newPageWith,
 };

@@ -1,6 +1,7 @@
 //! The two bars every screen has (PhET's fixed layout): the top bar with the
-//! mode switch, the lessons and help, and the playback bar at the bottom
-//! centre, with "reset all" set apart at its right end.
+//! mode switch, the lessons, help and the light/dark switch, and the
+//! playback bar at the bottom centre, with "reset all" set apart at its
+//! right end.
 
 use egui::{RichText, Ui};
 
@@ -9,7 +10,7 @@ use super::reset_all::ResetAllButton;
 use crate::app::lab::Lab;
 use crate::app::lessons::{LESSON_COUNT, LESSONS, Mode};
 use crate::app::record::{RectName, UiOut};
-use crate::app::state::{Action, settings};
+use crate::app::state::{Action, Theme, settings};
 
 /// What the top bar toggles besides actions: overlays and the controls sheet.
 #[derive(Debug, Default)]
@@ -44,6 +45,7 @@ impl TopBar {
                 if help.clicked() {
                     self.help_open = !self.help_open;
                 }
+                theme_toggle_ui(ui, lab.res.prefs.theme, out);
                 if !narrow && ui.button("teacher notes").clicked() {
                     self.notes_open = true;
                 }
@@ -61,6 +63,20 @@ impl TopBar {
                 }
             });
         });
+    }
+}
+
+/// The light theme on or off: one toggle, named "light theme", pressed while light.
+fn theme_toggle_ui(ui: &mut Ui, theme: Theme, out: &mut UiOut) {
+    let light = theme == Theme::Light;
+    let icon = if light { " ☀ " } else { " ☾ " };
+    let b = ui
+        .add(egui::Button::new(RichText::new(icon).strong()).selected(light))
+        .on_hover_text("Light or dark theme (key D)")
+        .accessible_name("light theme");
+    out.rec.rect("theme_button", b.rect);
+    if b.clicked() {
+        out.send(Action::SetTheme(theme.toggled()));
     }
 }
 

@@ -43,7 +43,7 @@ pub fn controls_ui(
     learn_ui(ui, lab, shown, out);
     if let Some(err) = s.notes.error.as_deref().or_else(|| s.walker.error()) {
         ui.separator();
-        ui.colored_label(egui::Color32::from_rgb(255, 110, 110), err);
+        ui.colored_label(ui.visuals().error_fg_color, format!("⚠ {err}"));
     }
 }
 

@@ -9,7 +9,9 @@ use crate::app::jobs::{Bifurcation, GaitAnalysis, GaitJob};
 use crate::app::record::UiOut;
 use crate::app::state::Action;
 use crate::app::views::bifurcation_plot_ui;
-use crate::app::views::plots::{BLUE, KeyEntry, Mark, RED, key_row_ui, small_plot};
+use crate::app::palette::eigenvalues as ink;
+use crate::app::views::plots::{KeyEntry, key_row_ui, small_plot};
+use crate::app::views::theme::color;
 
 /// Height of the bifurcation diagram, px.
 const BIFURCATION_HEIGHT: f32 = 260.0;
@@ -54,7 +56,7 @@ pub fn gait_section_ui(ui: &mut Ui, gait: &GaitJob, slope: f64, out: &mut UiOut)
 fn analysis_ui(ui: &mut Ui, a: &GaitAnalysis) {
     match &a.result {
         Err(e) => {
-            ui.colored_label(egui::Color32::from_rgb(240, 120, 100), e);
+            ui.colored_label(ui.visuals().error_fg_color, e);
         }
         Ok((fp, rob)) => {
             let s = fp.state;
@@ -80,18 +82,19 @@ fn analysis_ui(ui: &mut Ui, a: &GaitAnalysis) {
                 ui,
                 |_| {},
                 &[
-                    KeyEntry::new(Mark::Dot, BLUE, "eigenvalues (Re, Im)"),
-                    KeyEntry::new(Mark::Line, RED, "unit circle: stable inside"),
+                    KeyEntry::of(ui, &ink::EIGENVALUES, "eigenvalues (Re, Im)"),
+                    KeyEntry::of(ui, &ink::UNIT_CIRCLE, "unit circle: stable inside"),
                 ],
             );
+            let (dots, unit) = (color(ui, &ink::EIGENVALUES), color(ui, &ink::UNIT_CIRCLE));
             small_plot("eigenvalues", 140.0)
                 .data_aspect(1.0)
                 .show(ui, move |plot| {
-                    plot.line(Line::new("unit circle", PlotPoints::from(circle)).color(RED));
+                    plot.line(Line::new("unit circle", PlotPoints::from(circle)).color(unit));
                     plot.points(
                         Points::new("eigenvalues", PlotPoints::from(eig))
                             .radius(4.0)
-                            .color(BLUE),
+                            .color(dots),
                     );
                 });
         }

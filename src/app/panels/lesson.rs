@@ -7,13 +7,13 @@ use super::lesson_controls::lesson_controls_ui;
 use super::run_figures::LearnFigures;
 use crate::app::lab::Lab;
 use crate::app::lessons::cues::cues;
+use crate::app::palette::status_text::{DONE, TO_DO};
+use crate::app::views::theme::color;
 use crate::app::lessons::{LESSON_COUNT, next_label};
 use crate::app::record::UiOut;
 use crate::app::shown::Shown;
 use crate::app::state::Action;
 
-const DONE: egui::Color32 = egui::Color32::from_rgb(120, 210, 120);
-const TODO: egui::Color32 = egui::Color32::from_rgb(230, 190, 90);
 
 /// Draws the lesson, with the speed slider `with_speed` (when the playback
 /// bar has no room for it) and the run's figures as `shown`; requests go to `out`.
@@ -94,25 +94,26 @@ fn task_ui(
     let done = lessons.is_done(lessons.index);
     let card = egui::Frame::group(ui.style()).show(ui, |ui| {
         ui.horizontal_wrapped(|ui| {
-            let (mark, color, said) = if done {
-                ("✔", DONE, "task done")
+            let (mark, ink, said) = if done {
+                ("✔", color(ui, &DONE), "task done")
             } else {
-                ("☐", TODO, "task to do")
+                ("☐", color(ui, &TO_DO), "task to do")
             };
-            ui.label(RichText::new(mark).color(color).size(20.0))
+            ui.label(RichText::new(mark).color(ink).size(20.0))
                 .accessible_name(said);
             ui.label(RichText::new(format!("Try this: {}", lessons.lesson().task)).strong());
         });
         for (seen, text) in cues(lessons.index, &lessons.progress) {
-            let (mark, color) = if seen {
-                ("✔", DONE)
+            let (mark, ink) = if seen {
+                ("✔", color(ui, &DONE))
             } else {
                 ("·", ui.visuals().weak_text_color())
             };
-            ui.label(RichText::new(format!("{mark} {text}")).color(color).small());
+            ui.label(RichText::new(format!("{mark} {text}")).color(ink).small());
         }
         if done {
-            ui.label(RichText::new("Done! Go on with Next, or keep exploring.").color(DONE));
+            let done = RichText::new("✔ Done! Go on with Next, or keep exploring.");
+            ui.label(done.color(color(ui, &DONE)));
         }
         ui.add_space(4.0);
         lesson_controls_ui(ui, lab, with_speed, shown, out);

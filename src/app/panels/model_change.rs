@@ -3,8 +3,10 @@
 
 use egui::{RichText, Ui};
 
+use crate::app::palette::status_text;
 use crate::app::record::UiOut;
 use crate::app::state::{Action, CHECK_STEPS, ModelChange, Verdict};
+use crate::app::views::theme::color;
 
 /// The notice; the user's choice goes to `out`.
 pub fn model_change_ui(ui: &mut Ui, change: &ModelChange, out: &mut UiOut) {
@@ -29,12 +31,12 @@ pub fn model_change_ui(ui: &mut Ui, change: &ModelChange, out: &mut UiOut) {
         ),
         Verdict::Error(e) => (format!("The walk could not be simulated: {e}"), Some(false)),
     };
-    let color = match walks {
-        Some(true) => egui::Color32::from_rgb(120, 200, 120),
-        Some(false) => egui::Color32::from_rgb(230, 140, 90),
-        None => ui.visuals().text_color(),
+    let (glyph, ink) = match walks {
+        Some(true) => ("✔ ", color(ui, &status_text::DONE)),
+        Some(false) => ("⚠ ", color(ui, &status_text::PROBLEM)),
+        None => ("", ui.visuals().text_color()),
     };
-    ui.label(RichText::new(text).color(color));
+    ui.label(RichText::new(format!("{glyph}{text}")).color(ink));
     ui.horizontal_wrapped(|ui| {
         if ui
             .button("re-fit for this model")

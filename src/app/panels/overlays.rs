@@ -3,8 +3,15 @@
 
 use egui::{RichText, Ui};
 
-/// Every key of the page: (key, what it does).
-pub const KEYS: [(&str, &str); 13] = [
+/// Every key of the page: (key, what it does). The first group moves
+/// through and works the controls (egui's own keys); the rest are the
+/// page's shortcuts while no control has the keyboard (`shell/keys.rs`).
+pub const KEYS: [(&str, &str); 19] = [
+    ("Tab  Shift+Tab", "next / previous control (lesson text, task, controls, plots)"),
+    ("Enter  Space", "press the focused button or tab, tick the focused box"),
+    ("←  →", "move the focused slider one small step"),
+    ("Esc", "leave the focused control (the shortcuts below work again)"),
+    ("arrows  Enter", "basin map: move its cursor cell, start the walker there"),
     ("space", "play / pause"),
     ("S", "one stride"),
     ("R", "walker back to x0"),
@@ -16,6 +23,7 @@ pub const KEYS: [(&str, &str); 13] = [
     ("B  ←", "previous lesson"),
     ("M", "switch between lessons and the lab"),
     ("T", "next plot tab"),
+    ("D", "light or dark theme (also the ☀/☾ button, top right)"),
     ("?", "show or hide these keys"),
     ("Esc", "close this window"),
 ];

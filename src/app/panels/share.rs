@@ -30,8 +30,8 @@ pub fn share_ui(ui: &mut egui::Ui, shown: Option<&str>, out: &mut UiOut) {
 pub fn notice_ui(ui: &mut egui::Ui, notice: &str, out: &mut UiOut) {
     ui.horizontal_wrapped(|ui| {
         ui.colored_label(
-            egui::Color32::from_rgb(255, 200, 90),
-            format!("Some link settings were ignored, defaults used instead: {notice}"),
+            ui.visuals().warn_fg_color,
+            format!("⚠ Some link settings were ignored, defaults used instead: {notice}"),
         );
         if ui
             .small_button("dismiss")

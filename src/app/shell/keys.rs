@@ -53,6 +53,7 @@ pub fn key_actions(
             Key::N | Key::ArrowRight => Action::LessonNext,
             Key::B | Key::ArrowLeft => Action::LessonPrev,
             Key::M => Action::SetMode(mode),
+            Key::D => Action::SetTheme(lab.res.prefs.theme.toggled()),
             Key::OpenBracket => nudge(-0.0005),
             Key::CloseBracket => nudge(0.0005),
             Key::Questionmark | Key::Slash => {

@@ -7,6 +7,7 @@
 
 mod keys;
 mod regions;
+pub mod zoom;
 
 use regions::{egui_rect, region_ui, touch_sized};
 
@@ -21,7 +22,7 @@ use crate::app::record::{Recorder, UiOut};
 use crate::app::report;
 use crate::app::shown::Shown;
 use crate::app::state::{Action, Drawn, Effect};
-use crate::app::views::{PlotArea, WalkerViewOptions, walker_ui};
+use crate::app::views::{PlotArea, WalkerViewOptions, theme, walker_ui};
 
 /// Frame interval of "learn fast, draw less" while web workers learn.
 pub const FAST_FRAME_INTERVAL: std::time::Duration = std::time::Duration::from_millis(100);
@@ -62,6 +63,10 @@ pub struct Shell {
     plots_told: Vec<Plot>,
     /// What the last frame drew (the diagnostics show it).
     last_drawn: Drawn,
+    /// Our visuals are on the egui context.
+    theme_installed: bool,
+    /// A touch screen's pinch.
+    pinch: zoom::PinchZoom,
     /// This frame's requests and records.
     out: UiOut,
 }
@@ -78,6 +83,8 @@ impl Shell {
             sheet_open: false,
             plots_told: Vec::new(),
             last_drawn: Drawn::default(),
+            theme_installed: false,
+            pinch: zoom::PinchZoom::default(),
             out: UiOut::default(),
         }
     }
@@ -115,6 +122,8 @@ impl Shell {
         let t = clock();
         let mut effects = self.lab.apply_all(arrived);
         self.out.rec.time("apply", clock() - t);
+        self.show_theme(ui);
+        self.pinch.frame(&ctx);
         let t = clock();
         self.lab.frame(f64::from(ctx.input(|i| i.stable_dt)));
         self.out.rec.time("lab_frame", clock() - t);
@@ -124,12 +133,25 @@ impl Shell {
         self.last_drawn = self.out.rec.drawn;
         let asked = std::mem::take(&mut self.out.actions);
         effects.extend(self.lab.apply_all(asked));
+        if theme::egui_theme(self.lab.res.prefs.theme) != ctx.theme() {
+            // A theme asked for in this frame shows from the next one.
+            ctx.request_repaint();
+        }
         self.lab.frame_done(frame_start, clock());
         let (repaint, draw_less) = self.schedule();
         FrameEnd {
             effects,
             repaint,
             draw_less,
+        }
+    }
+
+    /// The lab's theme on egui, from this frame on (a change asks for the next frame).
+    fn show_theme(&mut self, ui: &mut egui::Ui) {
+        let ctx = ui.ctx().clone();
+        if theme::apply(&ctx, self.lab.res.prefs.theme, &mut self.theme_installed) {
+            ui.set_style(ctx.global_style());
+            ctx.request_repaint();
         }
     }
 

@@ -6,7 +6,7 @@
 //! clipboard) comes back as an [`Effect`] for the web glue.
 
 use super::learn_settings::LearnSettings;
-use super::view::{PhaseLayers, WalkerView};
+use super::view::{PhaseLayers, Theme, WalkerView};
 use crate::app::lessons::{Mode, Plot};
 use crate::control::PolicyForm;
 use crate::model::{Case, State};
@@ -152,6 +152,15 @@ pub enum Action {
     PlotsShown(Vec<Plot>),
     /// A note about a file: what the browser could not do with it.
     FileNote(String),
+    /// Dark or light (the top bar's toggle, `{"set":{"theme":…}}`, stored
+    /// settings, the browser's `prefers-color-scheme` on a first visit).
+    SetTheme(Theme),
+    /// The browser's `prefers-reduced-motion`: with it the walker stops and
+    /// starts only on Play.
+    SetReducedMotion(bool),
+    /// Save the data a plot draws as a CSV table (its text alternative's
+    /// table; the learning curve's is [`Action::ExportCurve`]).
+    ExportPlotData(Plot),
 }
 
 /// What `Lab::apply` asks the browser to do.

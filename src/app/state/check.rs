@@ -76,7 +76,10 @@ pub fn check(a: &Action) -> Result<(), String> {
         | Action::ScanBasin
         | Action::SetWalkerView(_)
         | Action::SetPortraitSwing(_)
-        | Action::PlotsShown(_) => Ok(()),
+        | Action::PlotsShown(_)
+        | Action::SetTheme(_)
+        | Action::SetReducedMotion(_)
+        | Action::ExportPlotData(_) => Ok(()),
     }
 }
 

@@ -6,6 +6,7 @@ use serde_json::{Map, Value};
 
 use super::action::Action;
 use super::settings;
+use super::view::Theme;
 use crate::app::lessons::{LessonState, Mode};
 use crate::control::PolicyForm;
 use crate::model::{Case, State};
@@ -47,6 +48,8 @@ pub struct SetRequest {
     pub virtual_slope: Option<f64>,
     /// Which velocity a push scales.
     pub push_kind: Option<DisturbanceKind>,
+    /// Dark or light.
+    pub theme: Option<Theme>,
 }
 
 /// Longest command accepted, bytes.
@@ -190,7 +193,7 @@ fn parse_predict(obj: &Map<String, Value>) -> Result<Vec<Action>, String> {
 }
 
 fn parse_set(set: &Map<String, Value>) -> Result<SetRequest, String> {
-    const KEYS: [&str; 10] = [
+    const KEYS: [&str; 11] = [
         "slope",
         "foot_mass",
         "variance",
@@ -201,11 +204,12 @@ fn parse_set(set: &Map<String, Value>) -> Result<SetRequest, String> {
         "mode",
         "virtual_slope",
         "push_kind",
+        "theme",
     ];
     if let Some(k) = set.keys().find(|k| !KEYS.contains(&k.as_str())) {
         return Err(format!(
             "unknown setting {:?}: expected slope, foot_mass, variance, param, case, fast, \
-             lesson, mode, virtual_slope or push_kind",
+             lesson, mode, virtual_slope, push_kind or theme",
             settings::short(k)
         ));
     }
@@ -236,6 +240,7 @@ fn parse_set(set: &Map<String, Value>) -> Result<SetRequest, String> {
         push_kind: text(set, "push_kind")?
             .map(settings::push_kind)
             .transpose()?,
+        theme: text(set, "theme")?.map(Theme::parse).transpose()?,
     })
 }
 
@@ -270,6 +275,9 @@ impl SetRequest {
         }
         if let Some(kind) = self.push_kind {
             out.push(Action::SetPushKind(kind));
+        }
+        if let Some(theme) = self.theme {
+            out.push(Action::SetTheme(theme));
         }
         if let Some(i) = self.lesson {
             out.push(Action::SetMode(Mode::Lessons));

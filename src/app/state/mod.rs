@@ -25,12 +25,12 @@ pub use app_state::{AppState, LearningState, Notes, PolicyState, Provenance};
 pub use check::check;
 pub use learn_settings::LearnSettings;
 pub use model_change::{CHECK_STEPS, ModelChange, Verdict, check_policy};
-pub use resources::Resources;
+pub use resources::{Preferences, Resources};
 pub use runs::{MAX_RUNS, Run, Runs, label};
 pub use share_learn::LearnPatch;
 pub use status::{CycleStatus, Drawn, LessonStatus, Status, WalkerStatus};
 pub use table::{Measured, Row, RowKey, TableRows};
-pub use view::{PhaseLayers, WalkerView};
+pub use view::{PhaseLayers, Theme, WalkerView};
 
 use crate::model::{Case, SwmParams};
 

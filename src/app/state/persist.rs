@@ -8,6 +8,8 @@ use serde::{Deserialize, Serialize};
 use super::action::Action;
 use super::app_state::AppState;
 use super::learn_settings::LearnSettings;
+use super::resources::Preferences;
+use super::view::Theme;
 use crate::control::PolicyForm;
 use crate::learn::PowerSettings;
 use crate::sim::DisturbanceKind;
@@ -16,6 +18,29 @@ use crate::sim::DisturbanceKind;
 pub const KEY: &str = "limit-cycle-lab/settings/v1";
 /// Storage key of the lessons' progress (mode, open lesson, tasks done).
 pub const LESSONS_KEY: &str = "limit-cycle-lab/lessons/v1";
+/// Storage key of the student's preferences (the theme).
+pub const PREFS_KEY: &str = "limit-cycle-lab/prefs/v1";
+
+/// The preferences remembered: the theme a student chose (or had on a first
+/// visit, from the browser). Reduced motion is not stored: the browser says
+/// it on every visit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SavedPrefs {
+    /// Dark or light.
+    pub theme: Theme,
+}
+
+impl SavedPrefs {
+    /// The preferences of `prefs` worth keeping.
+    pub fn of(prefs: &Preferences) -> Self {
+        Self { theme: prefs.theme }
+    }
+
+    /// The actions that restore them.
+    pub fn actions(&self) -> Vec<Action> {
+        vec![Action::SetTheme(self.theme)]
+    }
+}
 
 /// What is remembered.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

@@ -1,6 +1,6 @@
 //! What the app keeps across "reset all": the training data (a cache of the
-//! basin scan), the reference cycle, the web workers, the clock and the
-//! frame timings.
+//! basin scan), the reference cycle, the web workers, the clock, the frame
+//! timings and the student's preferences (theme, reduced motion).
 
 use std::rc::Rc;
 
@@ -8,6 +8,18 @@ use crate::app::frame_stats::FrameStats;
 use crate::app::jobs::WorkerLink;
 use crate::app::lessons::Plot;
 use crate::synthesis::TrainingData;
+
+use super::view::Theme;
+
+/// What the student prefers, kept across "reset all".
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Preferences {
+    /// Dark or light.
+    pub theme: Theme,
+    /// `prefers-reduced-motion: reduce`: the walker waits for Play instead
+    /// of starting on its own (a page load, a lesson, "reset all").
+    pub reduced_motion: bool,
+}
 
 /// The app's resources.
 pub struct Resources {
@@ -28,6 +40,8 @@ pub struct Resources {
     pub plots_shown: Vec<Plot>,
     /// The last frame's walker and fit/learning work, ms (for diagnostics).
     pub frame_ms: [f64; 2],
+    /// Theme and motion.
+    pub prefs: Preferences,
 }
 
 impl Resources {
@@ -47,6 +61,7 @@ impl Resources {
             frames: FrameStats::default(),
             plots_shown: Vec::new(),
             frame_ms: [0.0; 2],
+            prefs: Preferences::default(),
         };
         (res, error)
     }

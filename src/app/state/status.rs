@@ -157,4 +157,11 @@ pub struct Status {
     /// The cycle and its verdict as the page shows them; null while they are
     /// computed (or the walker's model has none).
     pub cycle: Option<CycleStatus>,
+    /// "dark" or "light".
+    pub theme: String,
+    /// The browser asked for reduced motion: the walker moves only after Play.
+    pub reduced_motion: bool,
+    /// egui's zoom factor on top of the browser's (a pinch on a touch
+    /// screen changes it; the browser's own zoom does not), 1 natively.
+    pub zoom_factor: f32,
 }

@@ -5,42 +5,41 @@
 use egui::{Align2, Color32, FontId, Painter, Pos2, Rect, Shape, Stroke, Vec2, vec2};
 use glam::DVec2;
 
+use super::theme::srgb;
+use crate::app::palette::{Variant, angle_marks, ink};
 use crate::math;
 use crate::model::State;
 
-/// θ's colour (also the walker view's slope note).
-pub const THETA: Color32 = Color32::from_rgb(250, 220, 110);
-/// The hip mass's fill (also the walker view's push note); here beside the
-/// angles' colours, so the walker view and its caption share one palette.
-pub const HIP_FILL: Color32 = Color32::from_rgb(255, 190, 80);
-/// φ's colour.
-const PHI: Color32 = Color32::from_rgb(200, 150, 255);
 /// Shorter legs get angle names without values, px.
 const VALUES_PX: f32 = 140.0;
 
 /// θ from the slope normal to the stance leg (at the stance foot) and φ
 /// between the legs (at the hip), as arcs with their values. `legs`: stance
 /// foot, hip and swing foot on screen; `normal`: the slope normal on screen;
-/// `leg`: the leg length, px. Returns the screen rect the marks cover.
+/// `leg`: the leg length, px; colours of `variant`. Returns the screen rect
+/// the marks cover.
 pub fn draw_angle_marks(
     painter: &Painter,
     legs: [Pos2; 3],
     normal: DVec2,
     leg: f32,
     state: &State,
+    variant: Variant,
 ) -> Rect {
     let [foot, hip, swing] = legs;
+    let [normal_ink, theta_ink, phi_ink] =
+        [ink::NORMAL, angle_marks::THETA, angle_marks::PHI].map(|s| srgb(s.on(variant)));
     let dir = |a: Pos2, b: Pos2| DVec2::new(f64::from(b.x - a.x), f64::from(b.y - a.y));
     let normal = normal.normalize_or_zero();
     let tip = foot + vec2(normal.x as f32, normal.y as f32) * 0.62 * leg;
-    let dashed = Shape::dashed_line(&[foot, tip], Stroke::new(1.5, Color32::GRAY), 6.0, 4.0);
+    let dashed = Shape::dashed_line(&[foot, tip], Stroke::new(1.5, normal_ink), 6.0, 4.0);
     painter.extend(dashed);
     let theta = AngleMark {
         centre: foot,
         from: normal,
         to: dir(foot, hip),
         radius: 0.3 * leg,
-        color: THETA,
+        color: theta_ink,
     };
     // A small walker gets the names only.
     let values = leg >= VALUES_PX;
@@ -57,7 +56,7 @@ pub fn draw_angle_marks(
         from: dir(hip, foot),
         to: dir(hip, swing),
         radius: 0.22 * leg,
-        color: PHI,
+        color: phi_ink,
     };
     let b = phi.draw(painter, name("φ", state.phi));
     Rect::from_points(&[foot, tip]).union(a).union(b)

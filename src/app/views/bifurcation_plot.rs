@@ -5,7 +5,9 @@
 use egui::{RichText, Ui};
 use egui_plot::{AxisHints, PlotPoints, Points, VLine};
 
-use super::plots::{RED, small_plot, tick_label};
+use super::plots::{small_plot, tick_label};
+use super::theme::color;
+use crate::app::palette::bifurcation;
 use crate::app::jobs::{BIFURCATION_RECORDED, BIFURCATION_TRANSIENT, Bifurcation, slope_count};
 
 /// The diagram in `height` px, with the walker's slope marked; returns the points drawn.
@@ -15,7 +17,7 @@ pub fn bifurcation_plot_ui(ui: &mut Ui, b: Option<&Bifurcation>, slope: f64, hei
         return 0;
     };
     if let Err(e) = &b.tracker {
-        ui.colored_label(egui::Color32::from_rgb(240, 120, 100), e);
+        ui.colored_label(ui.visuals().error_fg_color, e);
         return 0;
     }
     let n = slope_count();
@@ -27,11 +29,12 @@ pub fn bifurcation_plot_ui(ui: &mut Ui, b: Option<&Bifurcation>, slope: f64, hei
     let hint = format!(
         "Each dot is θ at one of the last {BIFURCATION_RECORDED} heel strikes after \
          {BIFURCATION_TRANSIENT} strides: one row is a period-one gait, two rows a period-two \
-         gait. Drag to pan, Ctrl+scroll to zoom, double-click to reset."
+         gait. Drag to pan, right-drag a box to zoom, double-click to reset."
     );
     ui.label(RichText::new(title)).on_hover_text(hint);
     let pts = b.points.clone();
     let drawn = pts.len();
+    let (dots, line) = (color(ui, &bifurcation::POINTS), color(ui, &bifurcation::SLOPE));
     small_plot("bifurcation", height)
         .allow_drag(true)
         .allow_zoom(true)
@@ -50,9 +53,9 @@ pub fn bifurcation_plot_ui(ui: &mut Ui, b: Option<&Bifurcation>, slope: f64, hei
             plot.points(
                 Points::new("θ at heel strike", PlotPoints::from(pts))
                     .radius(1.0)
-                    .color(RED),
+                    .color(dots),
             );
-            plot.vline(VLine::new("the walker's slope", slope).color(egui::Color32::LIGHT_BLUE));
+            plot.vline(VLine::new("the walker's slope", slope).color(line));
         });
     drawn
 }

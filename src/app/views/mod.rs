@@ -19,6 +19,7 @@ pub mod plots;
 mod portrait;
 mod return_map;
 mod stride_plots;
+pub mod theme;
 mod walker_caption;
 mod walker_view;
 

@@ -12,19 +12,39 @@ use super::help;
 use super::plot_cache::{Drawn, PlotCache, hash_f64s, key_of};
 use super::plot_segments::Segments;
 use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
+use super::theme::color;
 use crate::app::jobs::Overlay;
+use crate::app::palette::phase;
 use crate::app::record::UiOut;
 use crate::app::state::PhaseLayers;
 use crate::app::walker::WalkerSim;
 
-const REFERENCE: Color32 = Color32::from_gray(140);
-const WALKER: Color32 = Color32::from_rgb(120, 180, 255);
 /// The walker's strides' line width, px, drawn by egui_plot or by [`paint_trail`].
 const TRAIL_WIDTH: f32 = 1.5;
-const FIELD: Color32 = Color32::from_rgb(120, 200, 120);
-const CONTOUR: Color32 = Color32::from_rgb(200, 150, 255);
-const BASIS: Color32 = Color32::from_rgba_premultiplied(90, 70, 30, 90);
-const CENTRE: Color32 = Color32::from_rgb(230, 180, 80);
+/// The RBF supports' opacity: the centres' colour, faint.
+const SUPPORT_OPACITY: f32 = 0.35;
+
+/// The plane's colours in one theme.
+#[derive(Clone, Copy)]
+struct Inks {
+    reference: Color32,
+    walker: Color32,
+    field: Color32,
+    contour: Color32,
+    centre: Color32,
+}
+
+impl Inks {
+    fn of(ui: &Ui) -> Self {
+        Self {
+            reference: color(ui, &phase::REFERENCE),
+            walker: color(ui, &phase::WALKER),
+            field: color(ui, &phase::FIELD),
+            contour: color(ui, &phase::CONTOUR),
+            centre: color(ui, &phase::CENTRE),
+        }
+    }
+}
 /// Polygon corners per support circle.
 const CIRCLE_CORNERS: usize = 32;
 
@@ -90,7 +110,12 @@ fn phase_header_ui(
     out: &mut UiOut,
 ) -> f32 {
     let has_psi = input.overlay.is_some_and(|o| o.psi.is_some());
-    let key = phase_key(input.overlay, layers.basis, layers.heatmap && has_psi);
+    let key = phase_key(
+        Inks::of(ui),
+        input.overlay,
+        layers.basis,
+        layers.heatmap && has_psi,
+    );
     let header = |ui: &mut Ui| {
         ui.label("phase (θ, φ)").on_hover_text(help::PHASE);
         ui.add_enabled(
@@ -148,6 +173,7 @@ fn phase_body_ui(
         hash_f64s(h, [f64::from(height)]);
         hash_f64s(h, input.reference.iter().flatten().copied());
     });
+    let inks = Inks::of(ui);
     let plot = |ui: &mut Ui, whole: bool| {
         let reference = input.reference.to_vec();
         let trail: Vec<Vec<[f64; 2]>> = if whole {
@@ -173,34 +199,34 @@ fn phase_body_ui(
                     );
                 }
                 if let Some(o) = overlay {
-                    overlay_items(plot, o, layers.basis);
+                    overlay_items(plot, o, layers.basis, inks);
                 }
                 if !reference.is_empty() {
                     plot.line(
                         Line::new("passive reference", PlotPoints::from(reference))
-                            .color(REFERENCE)
+                            .color(inks.reference)
                             .width(3.0),
                     );
                 }
                 for (i, s) in trail.into_iter().enumerate() {
                     plot.line(
                         Line::new("walker", PlotPoints::from(s))
-                            .color(stride_color(i, n))
+                            .color(stride_color(inks.walker, i, n))
                             .width(TRAIL_WIDTH),
                     );
                 }
             })
     };
     if let Drawn::Still(t) = cache.show_ui(ui, key, plot) {
-        paint_trail(ui, &t, &strides);
+        paint_trail(ui, &t, &strides, inks.walker);
     }
     drawn
 }
 
-/// Stride `i` of `n`, oldest first: the newer, the more opaque.
-fn stride_color(i: usize, n: usize) -> Color32 {
+/// Stride `i` of `n` in `walker`'s colour, oldest first: the newer, the more opaque.
+fn stride_color(walker: Color32, i: usize, n: usize) -> Color32 {
     let alpha = 60 + (195 * (i + 1) / n.max(1)) as u8;
-    Color32::from_rgba_unmultiplied(WALKER.r(), WALKER.g(), WALKER.b(), alpha)
+    Color32::from_rgba_unmultiplied(walker.r(), walker.g(), walker.b(), alpha)
 }
 
 /// The lower-left and upper-right corners of the strides' points.
@@ -216,26 +242,27 @@ fn trail_box(strides: &[&[[f64; 2]]]) -> Option<([f64; 2], [f64; 2])> {
 }
 
 /// The strides as egui_plot's lines draw them ([`TRAIL_WIDTH`], newest on top).
-fn paint_trail(ui: &Ui, t: &egui_plot::PlotTransform, strides: &[&[[f64; 2]]]) {
+fn paint_trail(ui: &Ui, t: &egui_plot::PlotTransform, strides: &[&[[f64; 2]]], walker: Color32) {
     let painter = ui.painter().with_clip_rect(*t.frame());
     for (i, s) in strides.iter().enumerate() {
         let points: Vec<egui::Pos2> = (s.iter())
             .map(|p| t.position_from_point(&PlotPoint::new(p[0], p[1])))
             .collect();
         if points.len() > 1 {
-            let stroke = egui::Stroke::new(TRAIL_WIDTH, stride_color(i, strides.len()));
+            let stroke = egui::Stroke::new(TRAIL_WIDTH, stride_color(walker, i, strides.len()));
             painter.add(egui::Shape::line(points, stroke));
         }
     }
 }
 
 /// The policy's layers: RBF supports and centres, ψ contours, τ(q) arrows.
-fn overlay_items<'a>(plot: &mut egui_plot::PlotUi<'a>, o: &'a Overlay, show_basis: bool) {
+fn overlay_items<'a>(plot: &mut egui_plot::PlotUi<'a>, o: &'a Overlay, show_basis: bool, inks: Inks) {
     if show_basis {
+        let support = inks.centre.gamma_multiply(SUPPORT_OPACITY);
         for c in &o.centers {
             plot.line(
                 Line::new("RBF supports", PlotPoints::from(circle(*c, o.radius)))
-                    .color(BASIS)
+                    .color(support)
                     .width(1.0),
             );
         }
@@ -243,29 +270,29 @@ fn overlay_items<'a>(plot: &mut egui_plot::PlotUi<'a>, o: &'a Overlay, show_basi
             Points::new("RBF centres", PlotPoints::from(o.centers.clone()))
                 .shape(MarkerShape::Cross)
                 .radius(2.5)
-                .color(CENTRE),
+                .color(inks.centre),
         );
     }
     if !o.contours.is_empty() {
-        plot.add(Segments::pairs("ψ contours", &o.contours, CONTOUR));
+        plot.add(Segments::pairs("ψ contours", &o.contours, inks.contour));
     }
-    plot.add(Segments::arrows("τ(q)", &o.origins, &o.tips, FIELD, 4.0));
+    plot.add(Segments::arrows("τ(q)", &o.origins, &o.tips, inks.field, 4.0));
 }
 
 /// The phase plot's key: the layers drawn.
-fn phase_key(overlay: Option<&Overlay>, basis: bool, heat: bool) -> Vec<KeyEntry> {
+fn phase_key(inks: Inks, overlay: Option<&Overlay>, basis: bool, heat: bool) -> Vec<KeyEntry> {
     let mut key = vec![
-        KeyEntry::new(Mark::Line, REFERENCE, "reference"),
-        KeyEntry::new(Mark::Line, WALKER, "walker"),
+        KeyEntry::new(Mark::Thick, inks.reference, "reference"),
+        KeyEntry::new(Mark::Line, inks.walker, "walker"),
     ];
     if let Some(o) = overlay {
-        let tau = format!("τ(q) ≤ {:.1e} N·m", o.max_torque);
-        key.push(KeyEntry::new(Mark::Line, FIELD, tau));
+        let tau = format!("τ(q) arrows ≤ {:.1e} N·m", o.max_torque);
+        key.push(KeyEntry::new(Mark::Arrow, inks.field, tau));
         if !o.contours.is_empty() {
-            key.push(KeyEntry::new(Mark::Line, CONTOUR, "ψ contours"));
+            key.push(KeyEntry::new(Mark::Line, inks.contour, "ψ contours"));
         }
         if basis {
-            key.push(KeyEntry::new(Mark::Cross, CENTRE, "RBF centres, supports"));
+            key.push(KeyEntry::new(Mark::Cross, inks.centre, "RBF centres, supports"));
         }
     }
     if heat {

@@ -1,19 +1,25 @@
 //! The plots the layout placed, each in its own rectangle, and the tab strip
 //! when not every plot fits side by side. It keeps the plots' last drawings,
-//! the heatmap's texture and which tab the strip starts at; the policy's
-//! geometry it draws comes from the lab's overlay job.
+//! the heatmap's texture, which tab the strip starts at and each plot's text
+//! alternative (refreshed at most once a second); the policy's geometry it
+//! draws comes from the lab's overlay job. Each plot also offers its data
+//! as a CSV table.
 
-use egui::Ui;
+use std::collections::BTreeMap;
+
+use egui::{Rect, Role, Sense, Ui, WidgetInfo, vec2};
 
 use super::basin_plot::basin_plot_ui;
 use super::bifurcation_plot::bifurcation_plot_ui;
 use super::heat_image::HeatTexture;
 use super::phase_plot::{PhaseInputs, phase_plot_ui};
 use super::plot_cache::PlotCache;
+use super::plot_key::KEY_ROW_RESERVE;
 use super::plots::{self, CurveExtras};
 use super::portrait::{PortraitInputs, PortraitVar, portrait_ui};
 use super::return_map::{ReturnMapInputs, return_map_ui};
 use super::stride_plots::{energy_plot_ui, torque_plot_ui};
+use crate::app::describe;
 use crate::app::jobs::{LearnJob, overlay_box};
 use crate::app::lab::Lab;
 use crate::app::lessons::Plot;
@@ -28,6 +34,10 @@ struct CachedPlots {
     torque: PlotCache,
 }
 
+/// Seconds between two refreshes of a plot's text alternative: a screen
+/// reader would read a name that changes every frame over and over.
+pub const DESCRIPTION_REFRESH_S: f64 = 1.0;
+
 /// The plots' shared state.
 #[derive(Debug, Default)]
 pub struct PlotArea {
@@ -36,6 +46,8 @@ pub struct PlotArea {
     cached: CachedPlots,
     /// The plot the tab strip starts at.
     pub first: usize,
+    /// Each plot's sentence and when it was made (egui's clock, s).
+    descriptions: BTreeMap<Plot, (f64, String)>,
 }
 
 impl PlotArea {
@@ -54,8 +66,34 @@ impl PlotArea {
         });
     }
 
-    /// Draws `plot` in the whole of `ui`; requests and counts go to `out`.
+    /// Draws `plot` in the whole of `ui`, named in the accessibility tree by
+    /// its text alternative, with its "data (CSV)" button in the top right;
+    /// requests and counts go to `out`.
     pub fn plot_ui(&mut self, ui: &mut Ui, plot: Plot, lab: &Lab, out: &mut UiOut) {
+        let region = ui.max_rect();
+        self.description_ui(ui, region, plot, lab);
+        self.drawing_ui(ui, plot, lab, out);
+        csv_button_ui(ui, region, plot, out);
+    }
+
+    /// `plot`'s text alternative as an image's name over `region` (before
+    /// the plot, which stays on top for the pointer).
+    fn description_ui(&mut self, ui: &mut Ui, region: Rect, plot: Plot, lab: &Lab) {
+        let now = ui.input(|i| i.time);
+        let stale = (self.descriptions.get(&plot))
+            .is_none_or(|(at, _)| now - at >= DESCRIPTION_REFRESH_S || now < *at);
+        if stale {
+            let text = describe::describe(plot, &lab.state, &lab.res, &lab.lessons);
+            self.descriptions.insert(plot, (now, text));
+        }
+        let text = self.descriptions.get(&plot).map_or("", |d| d.1.as_str());
+        let id = ui.scope_id().with(("plot_text", plot.layout_name()));
+        let r = ui.interact(region, id, Sense::hover());
+        r.widget_info(|| WidgetInfo::labeled(Role::Image, true, text));
+    }
+
+    /// Draws `plot` itself.
+    fn drawing_ui(&mut self, ui: &mut Ui, plot: Plot, lab: &Lab, out: &mut UiOut) {
         let s = &lab.state;
         let drawn = &mut out.rec.drawn;
         // Each plot's own height below its title row.
@@ -146,6 +184,24 @@ impl PlotArea {
         drawn.phase_arrows = phase.arrows;
         drawn.contour_lines = phase.contour_segments;
         drawn.trail_points = phase.trail_points;
+    }
+}
+
+/// The "data (CSV)" button in `region`'s top right, where the plot's key
+/// row leaves room ([`KEY_ROW_RESERVE`]).
+fn csv_button_ui(ui: &mut Ui, region: Rect, plot: Plot, out: &mut UiOut) {
+    let size = vec2(KEY_ROW_RESERVE - 4.0, ui.spacing().interact_size.y);
+    let rect = Rect::from_min_size(region.right_top() - vec2(size.x, 0.0), size);
+    let b = ui
+        .put(rect, egui::Button::new("CSV").small())
+        .on_hover_text("Download the data this plot draws as a CSV table.")
+        .accessible_name(format!("data (CSV) of the {} plot", plot.label()));
+    out.rec.rect(
+        crate::app::record::RectName::Joined("csv_", plot.layout_name()),
+        b.rect,
+    );
+    if b.clicked() {
+        out.send(Action::ExportPlotData(plot));
     }
 }
 

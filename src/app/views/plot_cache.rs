@@ -58,7 +58,8 @@ pub fn hash_f64s(h: &mut impl Hasher, xs: impl IntoIterator<Item = f64>) {
 impl PlotCache {
     /// Draws a plot with `show(ui, whole)`: whole (moving parts too) while
     /// the pointer is over it; otherwise without them, from the cache when
-    /// `key` (what it shows), its place and the screen scale are unchanged.
+    /// `key` (what it shows), its place, the screen scale and the theme are
+    /// unchanged.
     pub fn show_ui(
         &mut self,
         ui: &mut Ui,
@@ -74,7 +75,8 @@ impl PlotCache {
         let hovered = (self.rect.zip(ui.ctx().pointer_hover_pos()))
             .is_some_and(|(r, p)| r.expand(2.0).contains(p));
         let key = key_of(|h| {
-            key.hash(h);
+            // The theme too: the shapes keep the colours they were drawn in.
+            (key, ui.visuals().dark_mode).hash(h);
             hash_f64s(
                 h,
                 [

@@ -3,26 +3,23 @@
 //! (θ, φ) plane in [`super::phase_plot`]. Each plot's key is drawn outside it
 //! ([`key_row_ui`]), so no legend covers the data.
 
-use egui::{Color32, Ui};
-use egui_plot::{FilledArea, Line, LineStyle, Plot, PlotPoints};
+use egui::Ui;
+use egui_plot::{FilledArea, Line, Plot, PlotPoints};
 
 use super::help;
 pub use super::plot_key::{KeyEntry, Mark, key_row_ui, tick_label};
+use super::theme::{self, color};
 use crate::app::jobs::CurvePoint;
+use crate::app::palette::{Pattern, Swatch, learning_curve as lc, trials};
 
-pub const RED: Color32 = Color32::from_rgb(230, 110, 100);
-pub const BLUE: Color32 = Color32::from_rgb(110, 160, 240);
-pub const GREEN: Color32 = Color32::from_rgb(160, 210, 90);
-const ORANGE: Color32 = Color32::from_rgb(240, 170, 70);
-const PURPLE: Color32 = Color32::from_rgb(200, 140, 240);
-const BAND: Color32 = Color32::from_rgb(120, 180, 255);
-/// Colours of earlier runs on the learning plot, in turn.
-const EARLIER: [Color32; 4] = [
-    Color32::from_rgb(150, 150, 150),
-    Color32::from_rgb(90, 190, 180),
-    Color32::from_rgb(200, 120, 160),
-    Color32::from_rgb(190, 190, 110),
-];
+/// A line of `points` in palette swatch `s`'s colour (in `ui`'s theme) and dash.
+pub fn swatch_line<'a>(ui: &Ui, name: &str, points: Vec<[f64; 2]>, s: &Swatch) -> Line<'a> {
+    let line = Line::new(name.to_owned(), PlotPoints::from(points)).color(color(ui, s));
+    match s.pattern {
+        Pattern::Line(dash) => line.style(theme::line_style(dash)),
+        _ => line,
+    }
+}
 
 /// A fixed-size plot without legend, zoom or drag; ticks via [`tick_label`].
 pub fn small_plot(id: &str, height: f32) -> Plot<'static> {
@@ -51,20 +48,20 @@ const EARLIER_IN_KEY: usize = 2;
 /// [`EARLIER_IN_KEY`] share one entry that names them on hover.
 fn curve_key_ui(ui: &mut Ui, band: bool, earlier: &[(String, Vec<[f64; 2]>)]) -> f32 {
     let mut entries = vec![
-        KeyEntry::new(Mark::Line, GREEN, "noise-free (trial 0)"),
-        KeyEntry::new(Mark::Line, ORANGE, "batch mean"),
-        KeyEntry::new(Mark::Dashed, PURPLE, "best"),
+        KeyEntry::of(ui, &lc::NOISE_FREE, lc::NOISE_FREE.name),
+        KeyEntry::of(ui, &lc::BATCH_MEAN, lc::BATCH_MEAN.name),
+        KeyEntry::of(ui, &lc::BEST, lc::BEST.name),
     ];
     if band {
-        entries.push(KeyEntry::new(Mark::Band, BAND, "trials mean ± std"));
+        entries.push(KeyEntry::of(ui, &lc::TRIALS_BAND, lc::TRIALS_BAND.name));
     }
     let summed = earlier.len() > EARLIER_IN_KEY;
     if summed {
         let name = format!("{} earlier runs (hover)", earlier.len());
-        entries.push(KeyEntry::new(Mark::Line, earlier_color(0), name));
+        entries.push(KeyEntry::of(ui, &trials::nth(0), name));
     } else {
         for (i, (label, _)) in earlier.iter().enumerate() {
-            entries.push(KeyEntry::new(Mark::Line, earlier_color(i), label.clone()));
+            entries.push(KeyEntry::of(ui, &trials::nth(i), label.clone()));
         }
     }
     let title = |ui: &mut Ui| {
@@ -75,15 +72,15 @@ fn curve_key_ui(ui: &mut Ui, band: bool, earlier: &[(String, Vec<[f64; 2]>)]) ->
     if let (true, Some(r)) = (summed, responses.last()) {
         r.clone().on_hover_ui(|ui| {
             for (i, (label, _)) in earlier.iter().enumerate() {
-                ui.colored_label(earlier_color(i), label);
+                let s = trials::nth(i);
+                ui.horizontal(|ui| {
+                    let key = KeyEntry::of(ui, &s, label.clone());
+                    key_row_ui(ui, |_| {}, &[key]);
+                });
             }
         });
     }
     extra
-}
-
-fn earlier_color(i: usize) -> Color32 {
-    EARLIER[i % EARLIER.len()]
 }
 
 /// The learning curve: the primary trial's noise-free return, batch mean and
@@ -127,40 +124,34 @@ pub fn learning_plot_ui(
         + band.as_ref().map_or(0, |b| 3 * b.0.len())
         + earlier.iter().map(|e| e.1.len()).sum::<usize>();
     let key = curve_key_ui(ui, band.is_some(), &earlier);
+    let earlier: Vec<Line<'_>> = (earlier.into_iter().enumerate())
+        .map(|(i, (label, pts))| swatch_line(ui, &label, pts, &trials::nth(i)).width(1.0))
+        .collect();
+    let band_fill = color(ui, &lc::TRIALS_BAND).gamma_multiply(0.2);
+    let band = band.map(|(xs, lo, hi, m)| {
+        let mean = swatch_line(ui, lc::TRIALS_BAND.name, m, &lc::TRIALS_BAND);
+        (xs, lo, hi, mean)
+    });
+    let nf = swatch_line(ui, lc::NOISE_FREE.name, nf, &lc::NOISE_FREE).width(2.0);
+    let mean = swatch_line(ui, lc::BATCH_MEAN.name, mean, &lc::BATCH_MEAN);
+    let best = swatch_line(ui, lc::BEST.name, best, &lc::BEST);
     // Returns change in the third digit: scale to the data.
     small_plot("learning", height - key)
         .x_axis_label("iteration")
         .include_x(0.0)
         .show(ui, move |plot| {
-            for (i, (label, pts)) in earlier.into_iter().enumerate() {
-                plot.line(
-                    Line::new(label, PlotPoints::from(pts))
-                        .color(earlier_color(i))
-                        .width(1.0),
-                );
+            for line in earlier {
+                plot.line(line);
             }
             if let Some((xs, lo, hi, m)) = band {
                 plot.add(
-                    FilledArea::new("trials mean ± std", &xs, &lo, &hi)
-                        .fill_color(Color32::from_rgba_unmultiplied(120, 180, 255, 50)),
+                    FilledArea::new(lc::TRIALS_BAND.name, &xs, &lo, &hi).fill_color(band_fill),
                 );
-                plot.line(
-                    Line::new("trials mean ± std", PlotPoints::from(m))
-                        .color(BAND)
-                        .style(LineStyle::dashed_loose()),
-                );
+                plot.line(m);
             }
-            plot.line(
-                Line::new("noise-free (trial 0)", PlotPoints::from(nf))
-                    .color(GREEN)
-                    .width(2.0),
-            );
-            plot.line(Line::new("batch mean", PlotPoints::from(mean)).color(ORANGE));
-            plot.line(
-                Line::new("best", PlotPoints::from(best))
-                    .color(PURPLE)
-                    .style(LineStyle::dashed_dense()),
-            );
+            plot.line(nf);
+            plot.line(mean);
+            plot.line(best);
         });
     drawn
 }

@@ -13,7 +13,9 @@ use egui_plot::{
 };
 
 use super::plots::{KeyEntry, Mark, key_row_ui, small_plot};
+use super::theme::color;
 use crate::app::jobs::Cycle;
+use crate::app::palette::portrait as ink;
 use crate::app::walker::WalkerSim;
 use crate::model::State;
 
@@ -58,10 +60,15 @@ pub struct PortraitInputs<'a> {
     pub height: f32,
 }
 
-const WALKER: Color32 = Color32::from_rgb(120, 180, 255);
-const JUMP: Color32 = Color32::from_rgb(255, 150, 90);
-const CYCLE: Color32 = Color32::from_gray(150);
-const NOW: Color32 = Color32::from_rgb(255, 220, 120);
+/// The portrait's colours in one theme: walker, heel strike, cycle, now.
+#[derive(Clone, Copy)]
+struct Inks([Color32; 4]);
+
+impl Inks {
+    fn of(ui: &Ui) -> Self {
+        Self([ink::WALKER, ink::HEEL_STRIKE, ink::CYCLE, ink::NOW].map(|s| color(ui, &s)))
+    }
+}
 
 /// The portrait's hover text.
 const HELP: &str = "The state of one leg, angle against rate. A limit cycle is a closed loop \
@@ -85,10 +92,11 @@ struct Layers {
     cycle: Option<CycleLayer>,
     /// The state now.
     now: [f64; 2],
+    inks: Inks,
 }
 
 impl Layers {
-    fn of(input: &PortraitInputs<'_>) -> Self {
+    fn of(input: &PortraitInputs<'_>, inks: Inks) -> Self {
         let (sim, var) = (input.sim, input.var);
         let n = sim.history().count().max(1);
         let clock = sim.clock();
@@ -121,6 +129,7 @@ impl Layers {
             jumps,
             cycle,
             now,
+            inks,
         }
     }
 
@@ -133,16 +142,17 @@ impl Layers {
 
     fn draw(self, plot: &mut PlotUi<'_>) {
         let faded = |c: Color32, a: u8| Color32::from_rgba_unmultiplied(c.r(), c.g(), c.b(), a);
+        let Inks([walker, jump_ink, cycle_ink, now_ink]) = self.inks;
         if let Some(CycleLayer { orbit, jump }) = self.cycle {
             let x_star = jump[1];
             plot.line(
                 Line::new("limit cycle", PlotPoints::from(orbit))
-                    .color(CYCLE)
+                    .color(cycle_ink)
                     .width(4.0),
             );
             plot.line(
                 Line::new("limit cycle", PlotPoints::from(jump.to_vec()))
-                    .color(CYCLE)
+                    .color(cycle_ink)
                     .width(2.5)
                     .style(LineStyle::dashed_loose()),
             );
@@ -150,17 +160,17 @@ impl Layers {
                 Points::new("x* (fixed point)", PlotPoints::from(x_star))
                     .shape(MarkerShape::Diamond)
                     .radius(5.0)
-                    .color(CYCLE),
+                    .color(cycle_ink),
             );
         }
         for (pts, alpha) in self.strides {
             let line = Line::new("walker", PlotPoints::from(pts));
-            plot.line(line.color(faded(WALKER, alpha)).width(1.5));
+            plot.line(line.color(faded(walker, alpha)).width(1.5));
         }
         for (jump, alpha) in self.jumps {
             let line = Line::new("heel strike", PlotPoints::from(jump.to_vec()));
             plot.line(
-                line.color(faded(JUMP, alpha))
+                line.color(faded(jump_ink, alpha))
                     .width(1.5)
                     .style(LineStyle::dashed_dense()),
             );
@@ -170,7 +180,7 @@ impl Layers {
                 .shape(MarkerShape::Circle)
                 .filled(true)
                 .radius(4.5)
-                .color(NOW),
+                .color(now_ink),
         );
     }
 }
@@ -235,19 +245,21 @@ fn step_label(mark: GridMark, _range: &RangeInclusive<f64>) -> String {
 /// The portrait with its key; returns the points drawn.
 pub fn portrait_ui(ui: &mut Ui, input: PortraitInputs<'_>) -> usize {
     let (title, x_label, y_label) = input.var.labels();
+    let inks = Inks::of(ui);
+    let Inks([walker, jump, cycle, now]) = inks;
     let mut key = vec![
-        KeyEntry::new(Mark::Line, WALKER, "walker"),
-        KeyEntry::new(Mark::Dashed, JUMP, "heel strike"),
+        KeyEntry::new(Mark::Line, walker, "walker"),
+        KeyEntry::new(Mark::DashedDense, jump, "heel strike"),
     ];
     if let Some(c) = input.cycle {
         let name = if c.fixed_point.stable() {
-            "limit cycle"
+            "limit cycle (thick, ◆ x*)"
         } else {
-            "unstable cycle"
+            "unstable cycle (thick, ◆ x*)"
         };
-        key.push(KeyEntry::new(Mark::Line, CYCLE, name));
+        key.push(KeyEntry::new(Mark::Thick, cycle, name));
     }
-    key.push(KeyEntry::new(Mark::Dot, NOW, "now"));
+    key.push(KeyEntry::new(Mark::Dot, now, "now"));
     let (extra, _) = key_row_ui(
         ui,
         |ui| {
@@ -255,7 +267,7 @@ pub fn portrait_ui(ui: &mut Ui, input: PortraitInputs<'_>) -> usize {
         },
         &key,
     );
-    let layers = Layers::of(&input);
+    let layers = Layers::of(&input, inks);
     let drawn = layers.count();
     let id = match input.var {
         PortraitVar::Stance => "portrait_stance",

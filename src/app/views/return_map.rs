@@ -11,7 +11,9 @@ use egui_plot::{Line, LineStyle, MarkerShape, PlotBounds, PlotPoints, PlotUi, Po
 
 use super::plots::{KeyEntry, Mark, key_row_ui};
 use super::portrait::teaching_plot;
+use super::theme::color;
 use crate::app::jobs::{Attractor, Cycle};
+use crate::app::palette::return_map as ink;
 use crate::app::walker::WalkerSim;
 
 /// What the return map shows.
@@ -34,12 +36,29 @@ const MIN_HALF_SPAN: f64 = 0.002;
 /// Margin around the data, as a share of its span.
 const PAD: f64 = 0.15;
 
-const STRIDES: Color32 = Color32::from_rgb(120, 180, 255);
-const STAIRS: Color32 = Color32::from_rgb(255, 150, 90);
-const DIAGONAL: Color32 = Color32::from_gray(130);
-const STABLE: Color32 = Color32::from_rgb(160, 210, 90);
-const UNSTABLE: Color32 = Color32::from_rgb(230, 110, 100);
-const ATTRACTOR: Color32 = Color32::from_rgb(200, 140, 240);
+/// The map's colours in one theme.
+#[derive(Clone, Copy)]
+struct Inks {
+    strides: Color32,
+    stairs: Color32,
+    diagonal: Color32,
+    stable: Color32,
+    unstable: Color32,
+    attractor: Color32,
+}
+
+impl Inks {
+    fn of(ui: &Ui) -> Self {
+        Self {
+            strides: color(ui, &ink::STRIDES),
+            stairs: color(ui, &ink::ORDER),
+            diagonal: color(ui, &ink::DIAGONAL),
+            stable: color(ui, &ink::STABLE),
+            unstable: color(ui, &ink::UNSTABLE),
+            attractor: color(ui, &ink::ATTRACTOR),
+        }
+    }
+}
 
 /// The map's hover text.
 const HELP: &str = "Each dot is one stride: θ_k at its heel strike against θ_k+1 at the next. The \
@@ -58,10 +77,11 @@ struct Layers {
     attractor: Vec<[f64; 2]>,
     /// The shown square: [lo, hi] on both axes.
     range: [f64; 2],
+    inks: Inks,
 }
 
 impl Layers {
-    fn of(input: &ReturnMapInputs<'_>) -> Self {
+    fn of(input: &ReturnMapInputs<'_>, inks: Inks) -> Self {
         let thetas: Vec<f64> = input.sim.heel_strikes().iter().map(|s| s.theta).collect();
         let pairs: Vec<[f64; 2]> = thetas.windows(2).map(|w| [w[0], w[1]]).collect();
         let recent = &thetas[thetas.len().saturating_sub(STAIRCASE_STRIDES + 1)..];
@@ -88,6 +108,7 @@ impl Layers {
             fixed,
             attractor,
             range,
+            inks,
         }
     }
 
@@ -102,10 +123,11 @@ impl Layers {
 
     fn draw(self, plot: &mut PlotUi<'_>) {
         let [lo, hi] = self.range;
+        let inks = self.inks;
         plot.set_plot_bounds(PlotBounds::from_min_max([lo, lo], [hi, hi]));
         plot.line(
             Line::new("slope-one line", PlotPoints::from(vec![[lo, lo], [hi, hi]]))
-                .color(DIAGONAL)
+                .color(inks.diagonal)
                 .style(LineStyle::dashed_loose()),
         );
         if !self.attractor.is_empty() {
@@ -114,24 +136,28 @@ impl Layers {
                     .shape(MarkerShape::Circle)
                     .radius(7.0)
                     .filled(false)
-                    .color(ATTRACTOR),
+                    .color(inks.attractor),
             );
         }
         plot.line(
             Line::new("stride order", PlotPoints::from(self.staircase))
-                .color(STAIRS)
+                .color(inks.stairs)
                 .width(1.5),
         );
         plot.points(
             Points::new("strides", PlotPoints::from(self.pairs))
                 .radius(2.5)
-                .color(STRIDES),
+                .color(inks.strides),
         );
         if let Some((p, stable)) = self.fixed {
-            let color = if stable { STABLE } else { UNSTABLE };
+            let (color, shape) = if stable {
+                (inks.stable, MarkerShape::Diamond)
+            } else {
+                (inks.unstable, MarkerShape::Cross)
+            };
             plot.points(
                 Points::new("θ*", PlotPoints::from(p))
-                    .shape(MarkerShape::Diamond)
+                    .shape(shape)
                     .radius(6.0)
                     .color(color),
             );
@@ -186,24 +212,24 @@ fn facts(cycle: Option<&Cycle>, attractor: Option<&Attractor>) -> String {
 
 /// The return map with its key and a fact line; returns the points drawn.
 pub fn return_map_ui(ui: &mut Ui, input: ReturnMapInputs<'_>) -> usize {
+    let inks = Inks::of(ui);
     let mut key = vec![
-        KeyEntry::new(Mark::Dot, STRIDES, "strides"),
-        KeyEntry::new(Mark::Line, STAIRS, "stride order"),
-        KeyEntry::new(Mark::Dashed, DIAGONAL, "θ_k+1 = θ_k"),
+        KeyEntry::new(Mark::Dot, inks.strides, "strides"),
+        KeyEntry::new(Mark::Line, inks.stairs, "stride order"),
+        KeyEntry::new(Mark::Dashed, inks.diagonal, "θ_k+1 = θ_k"),
     ];
     if let Some(c) = input.cycle {
-        let color = if c.fixed_point.stable() {
-            STABLE
+        key.push(if c.fixed_point.stable() {
+            KeyEntry::new(Mark::Diamond, inks.stable, "θ* (stable)")
         } else {
-            UNSTABLE
-        };
-        key.push(KeyEntry::new(Mark::Dot, color, "θ*"));
+            KeyEntry::new(Mark::Cross, inks.unstable, "θ* (unstable)")
+        });
     }
     if let Some(a) = input.attractor.filter(|a| !a.thetas.is_empty()) {
         let name = a.period.map_or("attractor".to_owned(), |p| {
             format!("attractor (period {p})")
         });
-        key.push(KeyEntry::new(Mark::Dot, ATTRACTOR, name));
+        key.push(KeyEntry::new(Mark::Ring, inks.attractor, name));
     }
     let (extra, _) = key_row_ui(
         ui,
@@ -212,7 +238,7 @@ pub fn return_map_ui(ui: &mut Ui, input: ReturnMapInputs<'_>) -> usize {
         },
         &key,
     );
-    let layers = Layers::of(&input);
+    let layers = Layers::of(&input, inks);
     let drawn = layers.count();
     let fact = ui.text_style_height(&TextStyle::Small) + ui.spacing().item_spacing.y;
     teaching_plot(

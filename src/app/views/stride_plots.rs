@@ -3,19 +3,21 @@
 //! so each plot is drawn once a stride ([`PlotCache`]) and only the cursor
 //! moves between.
 
-use egui::{Color32, RichText, Stroke, TextStyle, Ui};
-use egui_plot::{Line, LineStyle, PlotPoint, PlotPoints, PlotResponse, PlotTransform, VLine};
+use egui::{Color32, RichText, TextStyle, Ui};
+use egui_plot::{LineStyle, PlotPoint, PlotResponse, PlotTransform, VLine};
 
 use super::help;
 use super::plot_cache::{Drawn, PlotCache, hash_f64s, key_of};
-use super::plots::{BLUE, GREEN, KeyEntry, Mark, RED, key_row_ui, small_plot};
+use super::plots::{KeyEntry, key_row_ui, small_plot, swatch_line};
+use super::theme::color;
 use crate::app::jobs::PfBudget;
+use crate::app::palette::{energy, torques};
 use crate::app::walker::WalkerSim;
 use crate::sim::Sample;
 
-const CURSOR: Color32 = Color32::from_rgb(255, 190, 80);
-/// The cursor's dashes as egui_plot's `LineStyle::dashed_loose` draws them, px.
-const DASH: f32 = 10.0;
+/// The cursor's dots as egui_plot's `LineStyle::dotted_dense` draws them:
+/// their spacing and radius, px.
+const DOTS: (f32, f32) = (5.0, 1.0);
 
 /// The stride's samples (none before the first stride).
 fn samples(sim: &WalkerSim) -> &[Sample] {
@@ -60,34 +62,29 @@ fn stride_plot_ui(
         hash_f64s(h, outside);
     });
     let now = sim.clock();
+    let cursor = color(ui, &energy::CURSOR);
     match cache.show_ui(ui, key, |ui, whole| plot(ui, whole.then_some(now))) {
         Drawn::Whole => {}
-        Drawn::Still(t) => paint_cursor(ui, &t, now),
+        Drawn::Still(t) => paint_cursor(ui, &t, now, cursor),
     }
 }
 
-/// The cursor as egui_plot's dashed `VLine` draws it, over the plot area.
-fn paint_cursor(ui: &Ui, t: &PlotTransform, now: f64) {
+/// The cursor as egui_plot's dotted `VLine` draws it, over the plot area.
+fn paint_cursor(ui: &Ui, t: &PlotTransform, now: f64, color: Color32) {
     let b = t.bounds();
     let ends = [
         t.position_from_point(&PlotPoint::new(now, b.min()[1])),
         t.position_from_point(&PlotPoint::new(now, b.max()[1])),
     ];
-    let golden = std::f32::consts::GOLDEN_RATIO - 1.0;
     let painter = ui.painter().with_clip_rect(*t.frame());
-    painter.extend(egui::Shape::dashed_line(
-        &ends,
-        Stroke::new(1.0, CURSOR),
-        DASH,
-        DASH * golden,
-    ));
+    painter.extend(egui::Shape::dotted_line(&ends, color, DOTS.0, DOTS.1));
 }
 
 /// The cursor as a plot item (when the plot is drawn whole).
-fn cursor_line(now: f64) -> VLine {
+fn cursor_line(ui: &Ui, now: f64) -> VLine {
     VLine::new("", now)
-        .color(CURSOR)
-        .style(LineStyle::dashed_loose())
+        .color(color(ui, &energy::CURSOR))
+        .style(LineStyle::dotted_dense())
 }
 
 /// A plot's title (with its tooltip) and key above it; the key's extra height.
@@ -121,9 +118,10 @@ pub fn energy_plot_ui(
         ui,
         ("energy (J)", help::ENERGY),
         &[
-            KeyEntry::new(Mark::Line, RED, "V − E₀"),
-            KeyEntry::new(Mark::Line, BLUE, "T"),
-            KeyEntry::new(Mark::Line, GREEN, "E − E₀"),
+            KeyEntry::of(ui, &energy::POTENTIAL, "V − E₀"),
+            KeyEntry::of(ui, &energy::KINETIC, "T"),
+            KeyEntry::of(ui, &energy::TOTAL_CHANGE, "E − E₀"),
+            KeyEntry::of(ui, &energy::CURSOR, "now"),
         ],
     );
     let facts = 3.0 * (ui.text_style_height(&TextStyle::Small) + ui.spacing().item_spacing.y);
@@ -138,22 +136,20 @@ pub fn energy_plot_ui(
         );
     });
     stride_plot_ui(ui, cache, curves, sim, |ui, cursor| {
-        let v = series(sim, |p| p.potential - e0);
-        let t = series(sim, |p| p.kinetic);
+        let v = swatch_line(ui, "V − E₀", series(sim, |p| p.potential - e0), &energy::POTENTIAL);
+        let t = swatch_line(ui, "T", series(sim, |p| p.kinetic), &energy::KINETIC);
         let e = series(sim, |p| p.potential + p.kinetic - e0);
+        let e = swatch_line(ui, "E − E₀", e, &energy::TOTAL_CHANGE).width(2.0);
+        let cursor = cursor.map(|now| cursor_line(ui, now));
         small_plot("energy", height)
             .x_axis_label("t (s)")
             .include_x(x_included(sim))
             .show(ui, move |plot| {
-                plot.line(Line::new("V − E₀", PlotPoints::from(v)).color(RED));
-                plot.line(Line::new("T", PlotPoints::from(t)).color(BLUE));
-                plot.line(
-                    Line::new("E − E₀", PlotPoints::from(e))
-                        .color(GREEN)
-                        .width(2.0),
-                );
-                if let Some(now) = cursor {
-                    plot.vline(cursor_line(now));
+                plot.line(v);
+                plot.line(t);
+                plot.line(e);
+                if let Some(c) = cursor {
+                    plot.vline(c);
                 }
             })
     });
@@ -207,8 +203,9 @@ pub fn torque_plot_ui(ui: &mut Ui, cache: &mut PlotCache, sim: &WalkerSim, heigh
         ui,
         ("torques (N·m)", help::TORQUE),
         &[
-            KeyEntry::new(Mark::Line, RED, "τ_θ (ankle)"),
-            KeyEntry::new(Mark::Line, BLUE, "τ_φ (hip)"),
+            KeyEntry::of(ui, &torques::ANKLE, torques::ANKLE.name),
+            KeyEntry::of(ui, &torques::HIP, torques::HIP.name),
+            KeyEntry::of(ui, &energy::CURSOR, "now"),
         ],
     );
     let height = height - key;
@@ -223,16 +220,18 @@ pub fn torque_plot_ui(ui: &mut Ui, cache: &mut PlotCache, sim: &WalkerSim, heigh
     });
     stride_plot_ui(ui, cache, curves, sim, |ui, cursor| {
         let ankle = series(sim, |p| p.torque[0]);
-        let hip = series(sim, |p| p.torque[1]);
+        let ankle = swatch_line(ui, torques::ANKLE.name, ankle, &torques::ANKLE);
+        let hip = swatch_line(ui, torques::HIP.name, series(sim, |p| p.torque[1]), &torques::HIP);
+        let cursor = cursor.map(|now| cursor_line(ui, now));
         small_plot("torque", height)
             .x_axis_label("t (s)")
             .include_x(x_included(sim))
             .include_y(0.0)
             .show(ui, move |plot| {
-                plot.line(Line::new("τ_θ (ankle)", PlotPoints::from(ankle)).color(RED));
-                plot.line(Line::new("τ_φ (hip)", PlotPoints::from(hip)).color(BLUE));
-                if let Some(now) = cursor {
-                    plot.vline(cursor_line(now));
+                plot.line(ankle);
+                plot.line(hip);
+                if let Some(c) = cursor {
+                    plot.vline(c);
                 }
             })
     });

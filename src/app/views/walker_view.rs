@@ -11,8 +11,10 @@ use egui::{Color32, FontId, Galley, Painter, Pos2, Rect, Sense, Shape, Stroke, U
 use glam::{DAffine2, DVec2};
 use std::sync::Arc;
 
-use super::angle_marks::{HIP_FILL, draw_angle_marks};
+use super::angle_marks::draw_angle_marks;
+use super::theme::{srgb, variant};
 use super::walker_caption::draw_caption;
+use crate::app::palette::{Variant, ink, status_text, walker as figure};
 use crate::app::walker::{WalkerSim, fall_words};
 use crate::math;
 use crate::model::kinematics::{self, HIP, STANCE_FOOT, SWING_FOOT};
@@ -43,14 +45,39 @@ const MIN_FOOT_PX: f32 = 3.0;
 /// Ground drawn this many leg lengths either side of the hip.
 const GROUND_HALF_WIDTH: f64 = 8.0;
 
-const BACKGROUND: Color32 = Color32::from_rgb(24, 26, 30);
-const EARTH: Color32 = Color32::from_rgb(52, 46, 38);
-const GROUND: Color32 = Color32::from_rgb(150, 135, 105);
-const STANCE: Color32 = Color32::from_rgb(230, 230, 230);
-const SWING: Color32 = Color32::from_rgb(120, 180, 255);
-const FOOTPRINT: Color32 = Color32::from_rgb(190, 170, 125);
-const FELL: Color32 = Color32::from_rgb(255, 80, 80);
-const FLASH: Color32 = Color32::from_rgb(255, 240, 200);
+/// The view's colours in one theme (palettes [`figure`] and [`ink`]).
+#[derive(Clone, Copy)]
+struct Inks {
+    background: Color32,
+    earth: Color32,
+    ground: Color32,
+    stance: Color32,
+    swing: Color32,
+    hip: Color32,
+    footprint: Color32,
+    fell: Color32,
+    flash: Color32,
+    /// The hint under a fall.
+    caption: Color32,
+}
+
+impl Inks {
+    fn of(v: Variant) -> Self {
+        let c = |s: crate::app::palette::Swatch| srgb(s.on(v));
+        Self {
+            background: c(ink::WALKER_BACKGROUND),
+            earth: c(ink::EARTH),
+            ground: c(ink::GROUND),
+            stance: c(figure::STANCE),
+            swing: c(figure::SWING),
+            hip: c(figure::HIP),
+            footprint: c(ink::FOOTPRINT),
+            fell: c(status_text::PROBLEM),
+            flash: c(ink::FLASH),
+            caption: c(ink::CAPTION),
+        }
+    }
+}
 
 /// One frame's geometry in pixels.
 struct Scene {
@@ -127,32 +154,34 @@ pub fn walker_ui(ui: &mut Ui, sim: &WalkerSim, controller: &str, options: Walker
     let size = ui.available_size().max(vec2(200.0, 160.0));
     let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
     let painter = ui.painter_at(rect);
-    painter.rect_filled(rect, 0.0, BACKGROUND);
+    let v = variant(ui);
+    let inks = Inks::of(v);
+    painter.rect_filled(rect, 0.0, inks.background);
     let p = sim.params();
     let factor = (options.exaggerate_slope && p.slope != 0.0)
         .then(|| drawn_slope(p.slope, options) / p.slope);
-    let text_bottom = draw_caption(&painter, rect, sim, controller, factor);
+    let text_bottom = draw_caption(&painter, rect, sim, controller, factor, v);
     let s = scene(rect, text_bottom, sim, options);
-    draw_ground(&painter, &s, sim);
+    draw_ground(&painter, &s, sim, &inks);
     let marks = options.mark_angles.then(|| {
         let normal = s.screen_from_slope.transform_vector2(DVec2::Y);
         let leg_px = (s.scale * sim.params().leg_length) as f32;
         let legs = [s.foot, s.hip, s.swing];
-        draw_angle_marks(&painter, legs, normal, leg_px, &sim.current_state())
+        draw_angle_marks(&painter, legs, normal, leg_px, &sim.current_state(), v)
     });
-    draw_body(&painter, &s);
+    draw_body(&painter, &s, &inks);
     if let Some(t) = sim.time_since_heel_strike().filter(|t| *t < FLASH_S) {
         let f = (t / FLASH_S) as f32;
-        let stroke = Stroke::new(3.0, FLASH.gamma_multiply(1.0 - f));
+        let stroke = Stroke::new(3.0, inks.flash.gamma_multiply(1.0 - f));
         painter.circle_stroke(s.foot, s.foot_r + 6.0 + 26.0 * f, stroke);
     }
     let legs = Rect::from_points(&[s.foot, s.hip, s.swing]).expand(s.hip_r.max(s.foot_r) + 4.0);
     let body = marks.map_or(legs, |m| legs.union(m));
-    banner(&painter, rect, sim, body, s.ground_y, text_bottom);
+    banner(&painter, rect, sim, (body, s.ground_y, text_bottom), &inks);
 }
 
 /// The slope, the earth under it and the footprints.
-fn draw_ground(painter: &Painter, s: &Scene, sim: &WalkerSim) {
+fn draw_ground(painter: &Painter, s: &Scene, sim: &WalkerSim, inks: &Inks) {
     let p = sim.params();
     let half = GROUND_HALF_WIDTH * p.leg_length;
     let at = |x: f64, y: f64| pos(s.screen_from_slope.transform_point2(DVec2::new(x, y)));
@@ -160,26 +189,26 @@ fn draw_ground(painter: &Painter, s: &Scene, sim: &WalkerSim) {
     let deep = vec2(0.0, 4000.0);
     painter.add(Shape::convex_polygon(
         vec![left, right, right + deep, left + deep],
-        EARTH,
+        inks.earth,
         Stroke::NONE,
     ));
-    painter.line_segment([left, right], Stroke::new(2.0, GROUND));
+    painter.line_segment([left, right], Stroke::new(2.0, inks.ground));
     let mark = 0.03 * p.leg_length;
     let below = -3.0 / s.scale;
     for fx in sim.footprints() {
         let seg = [at(fx - mark, below), at(fx + mark, below)];
-        painter.line_segment(seg, Stroke::new(3.0, FOOTPRINT));
+        painter.line_segment(seg, Stroke::new(3.0, inks.footprint));
     }
 }
 
 /// Legs and point masses (hip mass to scale, feet by the cube root of m_f/m_h).
-fn draw_body(painter: &Painter, s: &Scene) {
+fn draw_body(painter: &Painter, s: &Scene, inks: &Inks) {
     let leg_px = (s.scale as f32 * 0.015).clamp(2.5, 7.0);
-    painter.line_segment([s.foot, s.hip], Stroke::new(leg_px, STANCE));
-    painter.line_segment([s.hip, s.swing], Stroke::new(leg_px, SWING));
-    painter.circle_filled(s.hip, s.hip_r, HIP_FILL);
-    painter.circle_filled(s.foot, s.foot_r, STANCE);
-    painter.circle_filled(s.swing, s.foot_r, SWING);
+    painter.line_segment([s.foot, s.hip], Stroke::new(leg_px, inks.stance));
+    painter.line_segment([s.hip, s.swing], Stroke::new(leg_px, inks.swing));
+    painter.circle_filled(s.hip, s.hip_r, inks.hip);
+    painter.circle_filled(s.foot, s.foot_r, inks.stance);
+    painter.circle_filled(s.swing, s.foot_r, inks.swing);
 }
 
 /// The fall or error banner, wrapped to fit, where it covers neither the
@@ -189,9 +218,8 @@ fn banner(
     painter: &Painter,
     rect: Rect,
     sim: &WalkerSim,
-    body: Rect,
-    ground_y: f32,
-    text_bottom: f32,
+    (body, ground_y, text_bottom): (Rect, f32, f32),
+    inks: &Inks,
 ) {
     let text = match (sim.error(), sim.fallen()) {
         (Some(e), _) => format!("error: {e}"),
@@ -207,8 +235,8 @@ fn banner(
         let wrap = wrap.max(60.0);
         let hint = "press “reset” (R) to start again".to_owned();
         (
-            painter.layout(text.clone(), FontId::proportional(size), FELL, wrap),
-            painter.layout(hint, FontId::proportional(small), Color32::LIGHT_GRAY, wrap),
+            painter.layout(text.clone(), FontId::proportional(size), inks.fell, wrap),
+            painter.layout(hint, FontId::proportional(small), inks.caption, wrap),
         )
     };
     let full = rect.width() - 40.0;
@@ -245,17 +273,23 @@ fn banner(
         }
     }
     if let Some((_, galley, hint, frame)) = best {
-        draw_banner(painter, galley, hint, frame);
+        draw_banner(painter, (galley, hint), frame, inks);
     }
 }
 
 /// The banner in its `frame`: the reason, and the hint under it.
-fn draw_banner(painter: &Painter, galley: Arc<Galley>, hint: Arc<Galley>, frame: Rect) {
-    painter.rect_filled(frame, 4.0, BACKGROUND.gamma_multiply(0.9));
-    painter.rect_stroke(frame, 4.0, Stroke::new(2.0, FELL), egui::StrokeKind::Inside);
+fn draw_banner(
+    painter: &Painter,
+    (galley, hint): (Arc<Galley>, Arc<Galley>),
+    frame: Rect,
+    inks: &Inks,
+) {
+    painter.rect_filled(frame, 4.0, inks.background.gamma_multiply(0.9));
+    let border = Stroke::new(2.0, inks.fell);
+    painter.rect_stroke(frame, 4.0, border, egui::StrokeKind::Inside);
     let inner = frame.shrink(8.0);
     let x = |g: &Galley| inner.center().x - 0.5 * g.size().x;
     let hint_top = inner.top() + galley.size().y + 12.0;
-    painter.galley(egui::pos2(x(&galley), inner.top()), galley, FELL);
-    painter.galley(egui::pos2(x(&hint), hint_top), hint, Color32::LIGHT_GRAY);
+    painter.galley(egui::pos2(x(&galley), inner.top()), galley, inks.fell);
+    painter.galley(egui::pos2(x(&hint), hint_top), hint, inks.caption);
 }

@@ -7,13 +7,13 @@
 use std::rc::Rc;
 
 use super::page::{location_base, location_search, now_ms};
-use super::{commands, files, status, worker_pool};
+use super::{commands, files, media, status, worker_pool, zoom};
 use crate::app::jobs::WorkerLink;
 use crate::app::lab::Lab;
 use crate::app::lessons::LessonState;
 use crate::app::shell::{FrameEnd, Repaint, Shell};
 use crate::app::startup;
-use crate::app::state::persist::{KEY, LESSONS_KEY, Saved};
+use crate::app::state::persist::{KEY, LESSONS_KEY, PREFS_KEY, Saved, SavedPrefs};
 use crate::app::state::{Action, Effect, Resources};
 
 /// The app in the page.
@@ -28,14 +28,18 @@ pub struct App {
 }
 
 impl App {
-    /// Called once by eframe before the first frame: stored settings, then
-    /// the URL's, then the web workers.
+    /// Called once by eframe before the first frame: the student's
+    /// preferences (stored, else the browser's), stored settings, then the
+    /// URL's, then the web workers.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
-        cc.egui_ctx.set_theme(egui::Theme::Dark);
         commands::set_context(cc.egui_ctx.clone());
         let (mut res, error) = Resources::new(now_ms);
         res.base_url = location_base();
         let mut lab = Lab::new(res, error);
+        let prefs = cc
+            .storage
+            .and_then(|s| eframe::get_value::<SavedPrefs>(s, PREFS_KEY));
+        startup::prefer(&mut lab, prefs, media::browser_prefs());
         if let Some(saved) = cc.storage.and_then(|s| eframe::get_value::<Saved>(s, KEY)) {
             startup::restore(&mut lab, &saved);
         }
@@ -120,6 +124,12 @@ impl eframe::App for App {
         let lab = self.shell.lab();
         eframe::set_value(storage, KEY, &Saved::of(&lab.state));
         eframe::set_value(storage, LESSONS_KEY, &lab.lessons);
+        eframe::set_value(storage, PREFS_KEY, &SavedPrefs::of(&lab.res.prefs));
+    }
+
+    /// The browser zooms for Ctrl+wheel and a trackpad's pinch; egui must not too.
+    fn raw_input_hook(&mut self, _ctx: &egui::Context, raw_input: &mut egui::RawInput) {
+        zoom::keep_from_egui(raw_input);
     }
 
     /// The panels' colour: the regions paint no background of their own, so
@@ -137,7 +147,9 @@ impl eframe::App for App {
         for effect in end.effects.iter().cloned() {
             self.carry_out(effect);
         }
-        status::publish(self.shell.status(), &mut self.shell);
+        let mut now = self.shell.status();
+        now.zoom_factor = self.ctx.zoom_factor();
+        status::publish(now, &mut self.shell);
         self.schedule(&end);
     }
 

@@ -5,10 +5,12 @@
 mod app;
 pub mod commands;
 pub mod files;
+mod media;
 pub mod page;
 pub mod status;
 mod worker_entry;
 pub mod worker_pool;
+mod zoom;
 
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
@@ -52,6 +54,8 @@ pub fn start() {
                 eframe::WebOptions {
                     // Dithering adds shader work per pixel; our flat colours do not band.
                     dithering: false,
+                    // Ctrl+wheel and a trackpad's pinch zoom the page (WCAG 1.4.4).
+                    should_prevent_default: Box::new(zoom::should_prevent_default),
                     ..eframe::WebOptions::default()
                 },
                 Box::new(|cc| Ok(Box::new(App::new(cc)))),
@@ -140,7 +144,12 @@ fn prepare_webgl_context(canvas: &web_sys::HtmlCanvasElement) {
     if let Ok(Some(gl)) = context
         && let Ok(gl) = gl.dyn_into::<web_sys::WebGl2RenderingContext>()
     {
-        let [r, g, b, _] = egui::Visuals::dark().panel_fill.to_normalized_gamma_f32();
+        let visuals = if media::browser_prefs().light {
+            egui::Visuals::light()
+        } else {
+            egui::Visuals::dark()
+        };
+        let [r, g, b, _] = visuals.panel_fill.to_normalized_gamma_f32();
         gl.clear_color(r, g, b, 1.0);
         gl.clear(web_sys::WebGl2RenderingContext::COLOR_BUFFER_BIT);
     }
