@@ -3,9 +3,9 @@
 //! [`Lab::frame`] (the work of one frame). Plain Rust, tested natively; the
 //! browser shell draws it and turns clicks, keys, commands and files into actions.
 
+use crate::app::describe::tables;
 use crate::app::jobs::ControlRef;
 use crate::app::lessons::{LESSON_COUNT, LessonState, Mode, Plot};
-use crate::app::describe::tables;
 use crate::app::state::{self, Action, AppState, Effect, Resources, share};
 use crate::app::update::{files, fit, learning, lessons, model, resets, schedule};
 use crate::model::State;

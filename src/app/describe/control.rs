@@ -67,10 +67,7 @@ pub fn energy(sim: &WalkerSim, budget: PfBudget) -> String {
         return "Energy: no stride yet.".to_owned();
     };
     let e0 = first.potential + first.kinetic;
-    let (lo, hi) = range_words(
-        samples(sim).iter().map(|p| p.potential + p.kinetic - e0),
-        4,
-    );
+    let (lo, hi) = range_words(samples(sim).iter().map(|p| p.potential + p.kinetic - e0), 4);
     format!(
         "Energy over the current stride: E₀ = {} J at its start; E − E₀ runs from {lo} to {hi} J \
          and ends at {} J; the actuators did {} J of work{}.",
@@ -103,7 +100,10 @@ pub fn learning(job: Option<&LearnJob>, earlier: usize) -> String {
     let runs = if earlier == 0 {
         String::new()
     } else {
-        format!("; {} shown too", count(earlier, "earlier run", "earlier runs"))
+        format!(
+            "; {} shown too",
+            count(earlier, "earlier run", "earlier runs")
+        )
     };
     let Some(job) = job else {
         return format!("Learning curve: no learning run yet{runs}.");
@@ -136,7 +136,10 @@ pub fn step_work(log: &StepWorkLog) -> String {
     if log.count() == 0 {
         return "Work per step: no step logged yet.".to_owned();
     }
-    let most = log.steps().map(|s| s.work).fold(f64::NEG_INFINITY, f64::max);
+    let most = log
+        .steps()
+        .map(|s| s.work)
+        .fold(f64::NEG_INFINITY, f64::max);
     let bounds = if log.steps().any(|s| s.bound.is_none()) {
         "its bounds ψ(q₀) − min ψ are being computed"
     } else if log.all_within_bounds() {

@@ -62,8 +62,15 @@ fn sci(x: f64) -> String {
 
 /// The phase portrait: of the stance leg, or of the swing leg (`swing`).
 pub fn portrait(sim: &WalkerSim, cycle: Option<&Cycle>, swing: bool) -> String {
-    let axes = if swing { "(φ, dφ/dt)" } else { "(θ, dθ/dt)" };
-    let strikes = sim.history().filter(|r| r.end.is_some() && r.next.is_some()).count();
+    let axes = if swing {
+        "(φ, dφ/dt)"
+    } else {
+        "(θ, dθ/dt)"
+    };
+    let strikes = sim
+        .history()
+        .filter(|r| r.end.is_some() && r.next.is_some())
+        .count();
     format!(
         "Phase portrait {axes}: {}; {} shown.",
         orbit_words(sim, cycle),
@@ -75,7 +82,10 @@ pub fn portrait(sim: &WalkerSim, cycle: Option<&Cycle>, swing: bool) -> String {
 pub fn return_map(sim: &WalkerSim, cycle: Option<&Cycle>, attractor: Option<&Attractor>) -> String {
     let thetas: Vec<f64> = sim.heel_strikes().iter().map(|s| s.theta).collect();
     let pairs = thetas.len().saturating_sub(1);
-    let mut out = format!("Return map θ_k → θ_k+1: {}", count(pairs, "stride", "strides"));
+    let mut out = format!(
+        "Return map θ_k → θ_k+1: {}",
+        count(pairs, "stride", "strides")
+    );
     if let Some(c) = cycle {
         let fp = &c.fixed_point;
         let verdict = if fp.stable() { "stable" } else { "unstable" };
@@ -85,7 +95,10 @@ pub fn return_map(sim: &WalkerSim, cycle: Option<&Cycle>, attractor: Option<&Att
             num(fp.spectral_radius, 2)
         );
         if let Some(last) = thetas.last().filter(|_| pairs > 0) {
-            out += &format!("; the last is {} rad from θ*", sci((last - fp.state.theta).abs()));
+            out += &format!(
+                "; the last is {} rad from θ*",
+                sci((last - fp.state.theta).abs())
+            );
         }
     } else {
         out += "; no period-one gait";
@@ -138,7 +151,11 @@ pub fn eigenvalues(cycle: Option<&Cycle>) -> String {
     format!(
         "Eigenvalues of the stride map: |λ| = {}{}; {verdict}.",
         moduli.join(", "),
-        if complex { ", a complex pair among them" } else { "" }
+        if complex {
+            ", a complex pair among them"
+        } else {
+            ""
+        }
     )
 }
 

@@ -31,7 +31,11 @@ pub fn describe(plot: Plot, s: &AppState, res: &Resources, lessons: &LessonState
             let scan = s.scan.as_ref();
             let points = scan.map(|j| j.scanned());
             let points = points.or(res.training.as_ref().map(|t| t.points.as_slice()));
-            basin(points.unwrap_or(&[]), scan.map(|j| j.progress()), sim.start())
+            basin(
+                points.unwrap_or(&[]),
+                scan.map(|j| j.progress()),
+                sim.start(),
+            )
         }
         Plot::Field => field(sim, s.overlay.shown(sim.policy())),
         Plot::Energy => energy(sim, s.overlay.budget(sim.policy())),

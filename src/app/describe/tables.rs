@@ -29,7 +29,13 @@ fn csv<R: AsRef<[String]>>(header: &[&str], rows: impl IntoIterator<Item = R>) -
 /// Numbers as CSV fields (an unknown one, NaN, empty).
 fn fields<const N: usize>(xs: [f64; N]) -> Vec<String> {
     xs.iter()
-        .map(|x| if x.is_nan() { String::new() } else { x.to_string() })
+        .map(|x| {
+            if x.is_nan() {
+                String::new()
+            } else {
+                x.to_string()
+            }
+        })
         .collect()
 }
 
@@ -65,7 +71,14 @@ fn gait_rows(plot: Plot, s: &AppState) -> Rows {
     let cycle = s.cycle.last();
     Ok(match plot {
         Plot::Portrait => (
-            vec!["stride", "t_s", "theta_rad", "phi_rad", "theta_dot_rad_s", "phi_dot_rad_s"],
+            vec![
+                "stride",
+                "t_s",
+                "theta_rad",
+                "phi_rad",
+                "theta_dot_rad_s",
+                "phi_dot_rad_s",
+            ],
             (sim.history())
                 .flat_map(|r| r.samples.iter().map(move |p| (r.index, p)))
                 .map(|(k, p)| {

@@ -8,11 +8,17 @@
 /// The phase portrait (θ, dθ/dt): the walker's strides, its heel-strike
 /// jumps, the period-one cycle with x*, and the state now.
 pub mod portrait {
-    use crate::app::palette::{Dash::*, Marker::*, Palette, Pattern, Swatch, Use, line, rgb, swatch};
+    use crate::app::palette::{
+        Dash::*, Marker::*, Palette, Pattern, Swatch, Use, line, rgb, swatch,
+    };
 
     pub const WALKER: Swatch = swatch("walker", rgb(0x6eaaff), rgb(0x1e64c8), line(Solid));
-    pub const HEEL_STRIKE: Swatch =
-        swatch("heel strike", rgb(0xd2875a), rgb(0x782d0f), line(DashedDense));
+    pub const HEEL_STRIKE: Swatch = swatch(
+        "heel strike",
+        rgb(0xd2875a),
+        rgb(0x782d0f),
+        line(DashedDense),
+    );
     pub const CYCLE: Swatch = swatch(
         "limit cycle",
         rgb(0x969696),
@@ -35,7 +41,9 @@ pub mod portrait {
 /// The return map: strides, their order, the slope-one line, θ* (stable or
 /// not) and the attractor's points.
 pub mod return_map {
-    use crate::app::palette::{Dash::*, Marker::*, Palette, Pattern, Swatch, Use, line, rgb, swatch};
+    use crate::app::palette::{
+        Dash::*, Marker::*, Palette, Pattern, Swatch, Use, line, rgb, swatch,
+    };
 
     pub const STRIDES: Swatch = swatch(
         "strides",
@@ -44,8 +52,12 @@ pub mod return_map {
         Pattern::Marker(FilledCircle),
     );
     pub const ORDER: Swatch = swatch("stride order", rgb(0xfff0d2), rgb(0xd2780f), line(Solid));
-    pub const DIAGONAL: Swatch =
-        swatch("θ_k+1 = θ_k", rgb(0x875a96), rgb(0x6e6e6e), line(DashedLoose));
+    pub const DIAGONAL: Swatch = swatch(
+        "θ_k+1 = θ_k",
+        rgb(0x875a96),
+        rgb(0x6e6e6e),
+        line(DashedLoose),
+    );
     pub const STABLE: Swatch = swatch(
         "θ* (stable)",
         rgb(0xa0d25a),
@@ -74,7 +86,9 @@ pub mod return_map {
 /// The (θ, φ) plane: the passive reference, the walker's strides, the
 /// policy's τ(q) arrows, ψ contours and RBF centres.
 pub mod phase {
-    use crate::app::palette::{Dash::*, Marker::*, Palette, Pattern, Swatch, Use, line, rgb, swatch};
+    use crate::app::palette::{
+        Dash::*, Marker::*, Palette, Pattern, Swatch, Use, line, rgb, swatch,
+    };
 
     pub const REFERENCE: Swatch = swatch(
         "passive reference",
@@ -152,7 +166,9 @@ pub mod angle_marks {
 
 /// The bifurcation diagram: θ at the heel strikes and the walker's slope.
 pub mod bifurcation {
-    use crate::app::palette::{Dash::*, Marker::*, Palette, Pattern, Swatch, Use, line, rgb, swatch};
+    use crate::app::palette::{
+        Dash::*, Marker::*, Palette, Pattern, Swatch, Use, line, rgb, swatch,
+    };
 
     pub const POINTS: Swatch = swatch(
         "θ at heel strike",
@@ -160,7 +176,12 @@ pub mod bifurcation {
         rgb(0xb41e1e),
         Pattern::Marker(FilledCircle),
     );
-    pub const SLOPE: Swatch = swatch("the walker's slope", rgb(0x78b4ff), rgb(0x1e64c8), line(Solid));
+    pub const SLOPE: Swatch = swatch(
+        "the walker's slope",
+        rgb(0x78b4ff),
+        rgb(0x1e64c8),
+        line(Solid),
+    );
     pub const PALETTE: Palette = Palette {
         name: "bifurcation",
         used_for: Use::Plot,
@@ -170,7 +191,9 @@ pub mod bifurcation {
 
 /// The stride map's eigenvalues in the complex plane, with the unit circle.
 pub mod eigenvalues {
-    use crate::app::palette::{Dash::*, Marker::*, Palette, Pattern, Swatch, Use, line, rgb, swatch};
+    use crate::app::palette::{
+        Dash::*, Marker::*, Palette, Pattern, Swatch, Use, line, rgb, swatch,
+    };
 
     pub const EIGENVALUES: Swatch = swatch(
         "eigenvalues",
@@ -178,7 +201,8 @@ pub mod eigenvalues {
         rgb(0x1e64c8),
         Pattern::Marker(FilledCircle),
     );
-    pub const UNIT_CIRCLE: Swatch = swatch("unit circle", rgb(0xe66e64), rgb(0xb41e1e), line(Solid));
+    pub const UNIT_CIRCLE: Swatch =
+        swatch("unit circle", rgb(0xe66e64), rgb(0xb41e1e), line(Solid));
     pub const PALETTE: Palette = Palette {
         name: "eigenvalues",
         used_for: Use::Plot,
@@ -192,20 +216,38 @@ pub mod ink {
     use crate::app::palette::{Pattern::Shape, Swatch, Use, rgb, swatch};
 
     /// The walker view's background (the light one equals egui's light panel).
-    pub const WALKER_BACKGROUND: Swatch =
-        swatch("walker background", rgb(0x181a1e), rgb(0xf8f8f8), Shape("fill"));
+    pub const WALKER_BACKGROUND: Swatch = swatch(
+        "walker background",
+        rgb(0x181a1e),
+        rgb(0xf8f8f8),
+        Shape("fill"),
+    );
     pub const EARTH: Swatch = swatch("earth", rgb(0x342e26), rgb(0xe2d6be), Shape("fill"));
     pub const GROUND: Swatch = swatch("ground line", rgb(0x96876a), rgb(0x786446), Shape("line"));
     pub const FOOTPRINT: Swatch =
         swatch("footprints", rgb(0xbeaa7d), rgb(0x5a462a), Shape("marks"));
-    pub const FLASH: Swatch = swatch("heel-strike ring", rgb(0xfff0c8), rgb(0x966400), Shape("ring"));
+    pub const FLASH: Swatch = swatch(
+        "heel-strike ring",
+        rgb(0xfff0c8),
+        rgb(0x966400),
+        Shape("ring"),
+    );
     /// The walker view's status lines.
     pub const CAPTION: Swatch = swatch("caption", rgb(0xdcdcdc), rgb(0x282828), Shape("text"));
     /// Its second line and the gravity arrow.
-    pub const CAPTION_WEAK: Swatch =
-        swatch("caption, second line", rgb(0xa0a0a0), rgb(0x5a5a5a), Shape("text"));
+    pub const CAPTION_WEAK: Swatch = swatch(
+        "caption, second line",
+        rgb(0xa0a0a0),
+        rgb(0x5a5a5a),
+        Shape("text"),
+    );
     /// The dashed slope normal θ is measured from.
-    pub const NORMAL: Swatch = swatch("slope normal", rgb(0xa0a0a0), rgb(0x6e6e6e), Shape("dashes"));
+    pub const NORMAL: Swatch = swatch(
+        "slope normal",
+        rgb(0xa0a0a0),
+        rgb(0x6e6e6e),
+        Shape("dashes"),
+    );
 
     /// Foreground, background and the contrast the pair needs.
     pub const READABLE: [(Swatch, Swatch, Use); 7] = [

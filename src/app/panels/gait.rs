@@ -6,10 +6,10 @@ use egui::Ui;
 use egui_plot::{Line, PlotPoints, Points};
 
 use crate::app::jobs::{Bifurcation, GaitAnalysis, GaitJob};
+use crate::app::palette::eigenvalues as ink;
 use crate::app::record::UiOut;
 use crate::app::state::Action;
 use crate::app::views::bifurcation_plot_ui;
-use crate::app::palette::eigenvalues as ink;
 use crate::app::views::plots::{KeyEntry, key_row_ui, small_plot};
 use crate::app::views::theme::color;
 

@@ -7,13 +7,12 @@ use super::lesson_controls::lesson_controls_ui;
 use super::run_figures::LearnFigures;
 use crate::app::lab::Lab;
 use crate::app::lessons::cues::cues;
-use crate::app::palette::status_text::{DONE, TO_DO};
-use crate::app::views::theme::color;
 use crate::app::lessons::{LESSON_COUNT, next_label};
+use crate::app::palette::status_text::{DONE, TO_DO};
 use crate::app::record::UiOut;
 use crate::app::shown::Shown;
 use crate::app::state::Action;
-
+use crate::app::views::theme::color;
 
 /// Draws the lesson, with the speed slider `with_speed` (when the playback
 /// bar has no room for it) and the run's figures as `shown`; requests go to `out`.

@@ -7,11 +7,23 @@ use egui::{RichText, Ui};
 /// through and works the controls (egui's own keys); the rest are the
 /// page's shortcuts while no control has the keyboard (`shell/keys.rs`).
 pub const KEYS: [(&str, &str); 19] = [
-    ("Tab  Shift+Tab", "next / previous control (lesson text, task, controls, plots)"),
-    ("Enter  Space", "press the focused button or tab, tick the focused box"),
+    (
+        "Tab  Shift+Tab",
+        "next / previous control (lesson text, task, controls, plots)",
+    ),
+    (
+        "Enter  Space",
+        "press the focused button or tab, tick the focused box",
+    ),
     ("←  →", "move the focused slider one small step"),
-    ("Esc", "leave the focused control (the shortcuts below work again)"),
-    ("arrows  Enter", "basin map: move its cursor cell, start the walker there"),
+    (
+        "Esc",
+        "leave the focused control (the shortcuts below work again)",
+    ),
+    (
+        "arrows  Enter",
+        "basin map: move its cursor cell, start the walker there",
+    ),
     ("space", "play / pause"),
     ("S", "one stride"),
     ("R", "walker back to x0"),

@@ -71,7 +71,13 @@ pub fn basin_plot_ui(
     let fell = marked(ui, "fall", fell, &basin::FELL, 2.5);
     let walked = marked(ui, "walk", walked, &basin::WALKED, 2.0);
     let conv = marked(ui, "converge", conv, &basin::CONVERGED, 2.0);
-    let start = marked(ui, "start", vec![[start.theta, start.theta_dot]], &basin::START, 6.0);
+    let start = marked(
+        ui,
+        "start",
+        vec![[start.theta, start.theta_dot]],
+        &basin::START,
+        6.0,
+    );
     let shown = small_plot("basin", height - key)
         .x_axis_label("θ₀ (rad)")
         .y_axis_label("dθ₀/dt (rad/s)")

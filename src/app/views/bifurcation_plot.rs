@@ -7,8 +7,8 @@ use egui_plot::{AxisHints, PlotPoints, Points, VLine};
 
 use super::plots::{small_plot, tick_label};
 use super::theme::color;
-use crate::app::palette::bifurcation;
 use crate::app::jobs::{BIFURCATION_RECORDED, BIFURCATION_TRANSIENT, Bifurcation, slope_count};
+use crate::app::palette::bifurcation;
 
 /// The diagram in `height` px, with the walker's slope marked; returns the points drawn.
 pub fn bifurcation_plot_ui(ui: &mut Ui, b: Option<&Bifurcation>, slope: f64, height: f32) -> usize {
@@ -34,7 +34,10 @@ pub fn bifurcation_plot_ui(ui: &mut Ui, b: Option<&Bifurcation>, slope: f64, hei
     ui.label(RichText::new(title)).on_hover_text(hint);
     let pts = b.points.clone();
     let drawn = pts.len();
-    let (dots, line) = (color(ui, &bifurcation::POINTS), color(ui, &bifurcation::SLOPE));
+    let (dots, line) = (
+        color(ui, &bifurcation::POINTS),
+        color(ui, &bifurcation::SLOPE),
+    );
     small_plot("bifurcation", height)
         .allow_drag(true)
         .allow_zoom(true)

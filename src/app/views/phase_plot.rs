@@ -256,7 +256,12 @@ fn paint_trail(ui: &Ui, t: &egui_plot::PlotTransform, strides: &[&[[f64; 2]]], w
 }
 
 /// The policy's layers: RBF supports and centres, ψ contours, τ(q) arrows.
-fn overlay_items<'a>(plot: &mut egui_plot::PlotUi<'a>, o: &'a Overlay, show_basis: bool, inks: Inks) {
+fn overlay_items<'a>(
+    plot: &mut egui_plot::PlotUi<'a>,
+    o: &'a Overlay,
+    show_basis: bool,
+    inks: Inks,
+) {
     if show_basis {
         let support = inks.centre.gamma_multiply(SUPPORT_OPACITY);
         for c in &o.centers {
@@ -276,7 +281,9 @@ fn overlay_items<'a>(plot: &mut egui_plot::PlotUi<'a>, o: &'a Overlay, show_basi
     if !o.contours.is_empty() {
         plot.add(Segments::pairs("ψ contours", &o.contours, inks.contour));
     }
-    plot.add(Segments::arrows("τ(q)", &o.origins, &o.tips, inks.field, 4.0));
+    plot.add(Segments::arrows(
+        "τ(q)", &o.origins, &o.tips, inks.field, 4.0,
+    ));
 }
 
 /// The phase plot's key: the layers drawn.
@@ -292,7 +299,11 @@ fn phase_key(inks: Inks, overlay: Option<&Overlay>, basis: bool, heat: bool) -> 
             key.push(KeyEntry::new(Mark::Line, inks.contour, "ψ contours"));
         }
         if basis {
-            key.push(KeyEntry::new(Mark::Cross, inks.centre, "RBF centres, supports"));
+            key.push(KeyEntry::new(
+                Mark::Cross,
+                inks.centre,
+                "RBF centres, supports",
+            ));
         }
     }
     if heat {

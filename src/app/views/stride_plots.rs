@@ -136,7 +136,12 @@ pub fn energy_plot_ui(
         );
     });
     stride_plot_ui(ui, cache, curves, sim, |ui, cursor| {
-        let v = swatch_line(ui, "V − E₀", series(sim, |p| p.potential - e0), &energy::POTENTIAL);
+        let v = swatch_line(
+            ui,
+            "V − E₀",
+            series(sim, |p| p.potential - e0),
+            &energy::POTENTIAL,
+        );
         let t = swatch_line(ui, "T", series(sim, |p| p.kinetic), &energy::KINETIC);
         let e = series(sim, |p| p.potential + p.kinetic - e0);
         let e = swatch_line(ui, "E − E₀", e, &energy::TOTAL_CHANGE).width(2.0);
@@ -221,7 +226,12 @@ pub fn torque_plot_ui(ui: &mut Ui, cache: &mut PlotCache, sim: &WalkerSim, heigh
     stride_plot_ui(ui, cache, curves, sim, |ui, cursor| {
         let ankle = series(sim, |p| p.torque[0]);
         let ankle = swatch_line(ui, torques::ANKLE.name, ankle, &torques::ANKLE);
-        let hip = swatch_line(ui, torques::HIP.name, series(sim, |p| p.torque[1]), &torques::HIP);
+        let hip = swatch_line(
+            ui,
+            torques::HIP.name,
+            series(sim, |p| p.torque[1]),
+            &torques::HIP,
+        );
         let cursor = cursor.map(|now| cursor_line(ui, now));
         small_plot("torque", height)
             .x_axis_label("t (s)")

@@ -5,7 +5,6 @@
 //! (capped at a 320-point-wide page), each plot's text alternative in the
 //! accessibility tree (refreshed at most once a second) with its "data
 //! (CSV)" button, and the keys overlay.
-#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 use egui::Role;
 use egui_kittest::Harness;
@@ -21,7 +20,7 @@ thread_local! {
     static NOW_MS: std::cell::Cell<f64> = const { std::cell::Cell::new(0.0) };
 }
 
-/// A clock 0.05 ms later at every look (as in `tests/app_ui.rs`).
+/// A clock 0.05 ms later at every look (as in `tests/app/ui.rs`).
 fn clock() -> f64 {
     NOW_MS.with(|t| {
         t.set(t.get() + 0.05);
@@ -117,7 +116,10 @@ fn a_first_visit_follows_the_browser_and_a_stored_choice_wins() {
         reduced_motion: false,
     };
     assert_eq!(lab("", None, light).res.prefs.theme, Theme::Light);
-    assert_eq!(lab("", None, BrowserPrefs::default()).res.prefs.theme, Theme::Dark);
+    assert_eq!(
+        lab("", None, BrowserPrefs::default()).res.prefs.theme,
+        Theme::Dark
+    );
     let dark = SavedPrefs { theme: Theme::Dark };
     assert_eq!(lab("", Some(dark), light).res.prefs.theme, Theme::Dark);
     // What is stored is what the student has now.
@@ -138,7 +140,10 @@ fn with_reduced_motion_the_walker_waits_for_play() {
     let mut h = page_of(lab("?lesson=0", None, reduced), 1280.0, 900.0);
     h.run_steps(8);
     let s = status(&h);
-    assert!(!s.playing && s.reduced_motion, "the walker starts on its own");
+    assert!(
+        !s.playing && s.reduced_motion,
+        "the walker starts on its own"
+    );
     assert_eq!(s.walker.time, 0.0, "and it has not moved");
     h.get_by_label("▶ play").click();
     h.run_steps(4);
@@ -174,6 +179,9 @@ fn a_pinch_zooms_up_to_a_320_point_page_and_never_below_the_browser_s_zoom() {
         pos: egui::pos2(x, 400.0),
         force: None,
     };
+    // As eframe's web runner does, the first finger moves the pointer too
+    // (egui starts a gesture only where the pointer is).
+    h.event(egui::Event::PointerMoved(egui::pos2(600.0, 400.0)));
     h.event(touch(1, egui::TouchPhase::Start, 600.0));
     h.event(touch(2, egui::TouchPhase::Start, 700.0));
     h.run_steps(1);
@@ -187,14 +195,21 @@ fn a_pinch_zooms_up_to_a_320_point_page_and_never_below_the_browser_s_zoom() {
     h.event(touch(2, egui::TouchPhase::End, 800.0));
     h.run_steps(2);
     let zoom = h.ctx.zoom_factor();
-    assert!(zoom > 1.5 && zoom <= 1280.0 / MIN_WIDTH_POINTS, "zoom {zoom}");
+    assert!(
+        zoom > 1.5 && zoom <= 1280.0 / MIN_WIDTH_POINTS,
+        "zoom {zoom}"
+    );
 }
 
 /// The accessible name of the image node whose name starts with `start`.
 fn plot_text(h: &Harness<'static, Page>, start: &str) -> String {
     let node = h
         .query_all_by_role(Role::Image)
-        .find(|n| n.accesskit_node().label().is_some_and(|l| l.starts_with(start)))
+        .find(|n| {
+            n.accesskit_node()
+                .label()
+                .is_some_and(|l| l.starts_with(start))
+        })
         .unwrap_or_else(|| panic!("no image named {start}…"));
     node.accesskit_node().label().unwrap_or_default()
 }
@@ -209,7 +224,11 @@ fn each_plot_is_named_by_its_sentence_refreshed_at_most_once_a_second() {
     // The walker strides on; within the second the name stays.
     let steps = h.state().shell.lab().state.walker.steps();
     h.run_steps(3);
-    assert_eq!(plot_text(&h, "Phase portrait"), first, "changed within 0.75 s");
+    assert_eq!(
+        plot_text(&h, "Phase portrait"),
+        first,
+        "changed within 0.75 s"
+    );
     let mut later = first.clone();
     for _ in 0..40 {
         h.run_steps(1);
@@ -238,7 +257,11 @@ fn each_plot_s_csv_button_downloads_its_table() {
     });
     let (name, mime, text) = download.expect("a download");
     assert_eq!((name.as_str(), mime), ("energy.csv", "text/csv"));
-    assert!(text.starts_with("t_s,V_J,T_J,E_J\n"), "{}", &text[..40.min(text.len())]);
+    assert!(
+        text.starts_with("t_s,V_J,T_J,E_J\n"),
+        "{}",
+        &text[..40.min(text.len())]
+    );
     assert!(text.lines().count() > 10, "one row per sample");
 }
 
@@ -247,7 +270,17 @@ fn the_keys_overlay_lists_the_keyboard_and_the_theme_key() {
     let mut h = page("?mode=lab");
     h.get_by_label("keyboard help").click();
     h.run_steps(2);
-    for key in ["Tab  Shift+Tab", "Enter  Space", "arrows  Enter", "T", "M", "D"] {
-        assert!(h.query_all_by_label(key).next().is_some(), "{key} is not listed");
+    for key in [
+        "Tab  Shift+Tab",
+        "Enter  Space",
+        "arrows  Enter",
+        "T",
+        "M",
+        "D",
+    ] {
+        assert!(
+            h.query_all_by_label(key).next().is_some(),
+            "{key} is not listed"
+        );
     }
 }

@@ -6,7 +6,6 @@
 //! 3 : 1 (plots) or 4.5 : 1 (text) against each background of its variant.
 //! The measuring tools are checked against published values first, and the
 //! basin's colours before issue 29 (green / yellow / red) must fail.
-#![cfg(all(feature = "app", not(target_arch = "wasm32")))]
 
 #[path = "palette/colour_science.rs"]
 mod colour_science;
@@ -399,7 +398,11 @@ fn the_inks_stand_out_from_what_they_are_drawn_on() {
 /// An egui colour (premultiplied, maybe translucent) over an opaque `bg`.
 fn over(c: egui::Color32, bg: egui::Color32) -> Srgb {
     let a = f64::from(c.a()) / 255.0;
-    let mix = |fg: u8, bg: u8| (f64::from(fg) + f64::from(bg) * (1.0 - a)).round().min(255.0) as u8;
+    let mix = |fg: u8, bg: u8| {
+        (f64::from(fg) + f64::from(bg) * (1.0 - a))
+            .round()
+            .min(255.0) as u8
+    };
     [mix(c.r(), bg.r()), mix(c.g(), bg.g()), mix(c.b(), bg.b())]
 }
 
@@ -458,6 +461,9 @@ fn the_page_s_text_is_readable_in_both_themes_and_egui_s_defaults_are_not() {
     let (dark, _) = faint_text(&egui::Visuals::dark());
     assert!(dark.iter().any(|f| f.starts_with("weak text")), "{dark:?}");
     let (light, _) = faint_text(&egui::Visuals::light());
-    assert!(light.iter().any(|f| f.starts_with("warning on panel")), "{light:?}");
+    assert!(
+        light.iter().any(|f| f.starts_with("warning on panel")),
+        "{light:?}"
+    );
     assert!(light.iter().any(|f| f.starts_with("link")), "{light:?}");
 }
