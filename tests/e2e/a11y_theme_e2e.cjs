@@ -10,9 +10,7 @@
 'use strict';
 
 const fs = require('fs');
-const {
-  makeChecker, launch, status, command, waitStatus, waitFrames, shot, writeFigures, newPageWith, clickLayout,
-} = require('./lib.cjs');
+const lib = require('./lib.cjs');
 
 const [base, outDir] = process.argv.slice(2);
 if (!base || !outDir) {
@@ -20,8 +18,10 @@ if (!base || !outDir) {
   process.exit(2);
 }
 fs.mkdirSync(outDir, { recursive: true });
-const counts = makeChecker();
+const counts = lib.makeChecker();
 const { check } = counts;
+const { launch, writeFigures, newPageWith } = lib;
+const { status, command, waitStatus, waitFrames, clickLayout, shot } = lib.bound(check, outDir);
 const figures = {};
 const LESSONS = 7;
 
@@ -34,7 +34,7 @@ async function themes(browser, errors) {
   let s = await status(page);
   check(s.theme === 'light', 'a browser that prefers light opens the page light', s.theme);
   await waitFrames(page, 'frames drawn', s.frames + 10, 30000);
-  const light = await shot(browser, page, check, outDir, 'theme-light-lab');
+  const light = await shot(browser, page, 'theme-light-lab');
   figures.light_lab_mean_grey = Math.round(light.mean);
   check(light.mean > LIGHT_MEAN, 'the light page is light', light.mean.toFixed(0));
   for (let i = 0; i < LESSONS; i += 1) {
@@ -42,13 +42,13 @@ async function themes(browser, errors) {
     await waitStatus(page, `lesson ${i + 1} shown`, 20000, (t) => t.lesson && t.lesson.index === i);
     s = await status(page);
     await waitFrames(page, `lesson ${i + 1} drawn`, s.frames + 20, 30000);
-    await shot(browser, page, check, outDir, `theme-light-lesson-${i}`);
+    await shot(browser, page, `theme-light-lesson-${i}`);
   }
   check(await command(page, { set: { theme: 'dark' } }) === 'ok', '{"set":{"theme":"dark"}} is accepted');
   await waitStatus(page, 'the theme is dark', 10000, (t) => t.theme === 'dark');
   s = await status(page);
   await waitFrames(page, 'dark frames drawn', s.frames + 10, 30000);
-  const dark = await shot(browser, page, check, outDir, 'theme-dark-lesson-6');
+  const dark = await shot(browser, page, 'theme-dark-lesson-6');
   figures.dark_lesson_mean_grey = Math.round(dark.mean);
   check(dark.mean < DARK_MEAN, 'the dark page is dark', dark.mean.toFixed(0));
   check(await command(page, { set: { theme: 'blue' } }) !== 'ok', 'an unknown theme is refused');
@@ -67,14 +67,14 @@ async function themes(browser, errors) {
 
 async function reducedMotion(browser, errors) {
   const { page, context } = await newPageWith(browser, `${base}?lesson=0`, errors, { reducedMotion: 'reduce' });
+  // A paused page draws only on demand, so this waits on time, not frames.
+  await page.waitForTimeout(2000);
   let s = await status(page);
-  await waitFrames(page, 'frames drawn', s.frames + 30, 30000);
-  s = await status(page);
   figures.reduced_motion_walker_time = s.walker.time;
   check(s.reduced_motion && !s.playing && s.walker.time === 0,
     'with prefers-reduced-motion the walker does not start on its own',
     `playing ${s.playing}, t = ${s.walker.time} s`);
-  await clickLayout(page, check, 'play_button');
+  await clickLayout(page, 'play_button');
   const played = await waitStatus(page, 'Play starts the walker', 10000, (t) => t.playing && t.walker.time > 0);
   check(played.ok, 'after Play the walker walks', played.s && `t = ${played.s.walker.time} s`);
   await context.close();
@@ -111,7 +111,7 @@ async function wheels(browser, errors) {
   check(after.zoom_factor === 1, 'egui does not zoom as well', after.zoom_factor);
   // The energy plot's table.
   const download = page.waitForEvent('download', { timeout: 15000 }).catch(() => null);
-  await clickLayout(page, check, 'csv_energy_plot');
+  await clickLayout(page, 'csv_energy_plot');
   const d = await download;
   check(d && d.suggestedFilename() === 'energy.csv', 'the energy plot\'s CSV button downloads energy.csv',
     d && d.suggestedFilename());
@@ -142,7 +142,7 @@ async function pinch(browser, errors) {
   figures.pinch_zoom_factor = zoomed.s && zoomed.s.zoom_factor;
   check(zoomed.ok && zoomed.s.zoom_factor <= 1024 / 320 + 1e-3, 'a pinch zooms the page, at most to a 320 px page',
     zoomed.s && zoomed.s.zoom_factor);
-  await shot(browser, page, check, outDir, 'pinch-zoomed-lesson-0');
+  await shot(browser, page, 'pinch-zoomed-lesson-0');
   await context.close();
 }
 

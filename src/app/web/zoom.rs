@@ -9,8 +9,14 @@
 /// Whether eframe should cancel the browser's default for `event`: not for
 /// the wheel with Ctrl (or Cmd) held, nor a trackpad's pinch (which the
 /// browser reports as a Ctrl+wheel and eframe turns into `Event::Zoom`).
+/// Nor for a pointer move: eframe listens for `touchmove` and `mousemove`
+/// on the document, whose touch listeners Chromium makes passive, so
+/// cancelling a touch move only logs "Unable to preventDefault inside
+/// passive event listener" as a console error (and a mouse move has no
+/// default to cancel); the touch start, cancelled on the canvas, already
+/// keeps the browser from panning.
 pub fn should_prevent_default(event: &egui::Event) -> bool {
-    !is_browser_zoom(event)
+    !is_browser_zoom(event) && !matches!(event, egui::Event::PointerMoved(_))
 }
 
 /// A wheel event the browser zooms the page for.
