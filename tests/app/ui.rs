@@ -5,72 +5,15 @@
 use egui::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use limit_cycle_lab::app::lab::Lab;
 use limit_cycle_lab::app::lessons::Mode;
-use limit_cycle_lab::app::shell::Shell;
-use limit_cycle_lab::app::startup;
-use limit_cycle_lab::app::state::{Effect, Resources};
+use limit_cycle_lab::app::state::Effect;
 use limit_cycle_lab::model::Case;
 
-thread_local! {
-    static NOW_MS: std::cell::Cell<f64> = const { std::cell::Cell::new(0.0) };
-}
-
-/// A clock 0.05 ms later at every look, so each frame's jobs stop at their
-/// budgets as in the page (the work a frame does depends only on the looks).
-fn clock() -> f64 {
-    NOW_MS.with(|t| {
-        t.set(t.get() + 0.05);
-        t.get()
-    })
-}
-
-/// The shell and the effects its frames handed to the host.
-struct Page {
-    shell: Shell,
-    effects: Vec<Effect>,
-}
-
-impl Page {
-    fn lab(&self) -> &Lab {
-        self.shell.lab()
-    }
-}
-
-/// The page opened at `query`, `w` × `h` points.
-fn page(query: &str, w: f32, h: f32) -> Harness<'static, Page> {
-    let (res, error) = Resources::new(clock);
-    assert_eq!(error, None);
-    let mut lab = Lab::new(res, error);
-    startup::start(&mut lab, None, query);
-    let page = Page {
-        shell: Shell::new(lab),
-        effects: Vec::new(),
-    };
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(w, h))
-        // The page draws what egui's fonts lack (⟲, ∇, ▶ …) with the browser's fonts.
-        .allow_missing_glyphs()
-        .build_ui_state(
-            |ui, p: &mut Page| {
-                let end = p.shell.frame_ui(ui, Vec::new());
-                p.effects.extend(end.effects);
-            },
-            page,
-        );
-    h.run_steps(2);
-    h
-}
+use super::page::{Page, page, press};
 
 /// The lab on a tall laptop screen: every section of the side panel visible.
 fn lab_page() -> Harness<'static, Page> {
     page("?mode=lab", 1280.0, 1600.0)
-}
-
-/// Clicks the widget named `name` and draws two frames (the click's, and the one that applies it).
-fn press(h: &mut Harness<'static, Page>, name: &str) {
-    h.get_by_label(name).click();
-    h.run_steps(2);
 }
 
 /// Opens the collapsible section `name`.

@@ -4,10 +4,12 @@
 //! ([`key_row_ui`]), so no legend covers the data.
 
 use egui::Ui;
-use egui_plot::{FilledArea, Line, Plot, PlotPoints};
+use egui_plot::{FilledArea, Line, PlotPoints};
 
 use super::help;
 pub use super::plot_key::{KeyEntry, Mark, key_row_ui, tick_label};
+pub use super::teaching_plot::small_plot;
+use super::teaching_plot::teaching_plot;
 use super::theme::{self, color};
 use crate::app::jobs::CurvePoint;
 use crate::app::palette::{Pattern, Swatch, learning_curve as lc, trials};
@@ -19,18 +21,6 @@ pub fn swatch_line<'a>(ui: &Ui, name: &str, points: Vec<[f64; 2]>, s: &Swatch) -
         Pattern::Line(dash) => line.style(theme::line_style(dash)),
         _ => line,
     }
-}
-
-/// A fixed-size plot without legend, zoom or drag; ticks via [`tick_label`].
-pub fn small_plot(id: &str, height: f32) -> Plot<'static> {
-    Plot::new(id.to_owned())
-        .height(height.max(40.0))
-        .allow_scroll(false)
-        .allow_zoom(false)
-        .allow_drag(false)
-        .allow_boxed_zoom(false)
-        .x_axis_formatter(tick_label)
-        .y_axis_formatter(tick_label)
 }
 
 /// What the learning plot shows besides the primary trial.
@@ -136,8 +126,7 @@ pub fn learning_plot_ui(
     let mean = swatch_line(ui, lc::BATCH_MEAN.name, mean, &lc::BATCH_MEAN);
     let best = swatch_line(ui, lc::BEST.name, best, &lc::BEST);
     // Returns change in the third digit: scale to the data.
-    small_plot("learning", height - key)
-        .x_axis_label("iteration")
+    teaching_plot("learning", height - key, "iteration", "return")
         .include_x(0.0)
         .show(ui, move |plot| {
             for line in earlier {

@@ -14,6 +14,16 @@ use crate::app::walker::WalkerSim;
 /// Narrower views get smaller text and no gravity arrow, px.
 pub const NARROW_PX: f32 = 600.0;
 
+/// The controller's name in words (the status' short names are jargon).
+fn controller_words(name: &str) -> &str {
+    match name {
+        "pf" => "potential-field controller",
+        "unconstrained" => "unconstrained controller",
+        "virtual-gravity" => "virtual gravity",
+        other => other,
+    }
+}
+
 /// Draws the lines for `sim` under `controller` in `variant`'s colours,
 /// noting how much steeper the slope is drawn when it is exaggerated (in
 /// θ's colour, as it is the slope's angle) and a push to come (as a task to
@@ -45,7 +55,11 @@ pub fn draw_caption(
     let left = rect.left() + 10.0;
     let mut y = rect.top() + 8.0;
     let clock = format!("t = {:.2} s", sim.time());
-    let rest = format!("{gap}steps: {}{gap}{controller}", sim.steps());
+    let rest = format!(
+        "{gap}steps: {}{gap}{}",
+        sim.steps(),
+        controller_words(controller)
+    );
     let at = egui::pos2(left, y);
     y += draw_clock_line(painter, (at, wrap), &clock, rest, (big, caption)) + 2.0;
     let mut lines = vec![(
