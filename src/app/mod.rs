@@ -10,6 +10,7 @@
 //! physics: every number comes from the core.
 
 pub mod a11y;
+pub mod describe;
 pub mod frame_stats;
 pub mod jobs;
 pub mod lab;

@@ -164,6 +164,7 @@ fn the_key_table_is_what_the_parsers_know() {
         ("mode", "\"lab\""),
         ("virtual_slope", "0.004"),
         ("push_kind", "\"phi-dot\""),
+        ("theme", "\"light\""),
     ];
     let named: Vec<&str> = set_values.iter().map(|(k, _)| *k).collect();
     assert_eq!(named, keys::SET_KEYS, "a sample value for every set key");

@@ -7,6 +7,7 @@ use serde_json::{Map, Value};
 use super::action::Action;
 use super::keys;
 use super::settings;
+use super::view::Theme;
 use crate::app::lessons::{LessonState, Mode};
 use crate::control::PolicyForm;
 use crate::model::{Case, State};
@@ -48,6 +49,8 @@ pub struct SetRequest {
     pub virtual_slope: Option<f64>,
     /// Which velocity a push scales.
     pub push_kind: Option<DisturbanceKind>,
+    /// Dark or light.
+    pub theme: Option<Theme>,
 }
 
 /// Longest command accepted, bytes.
@@ -209,6 +212,7 @@ fn parse_set(set: &Map<String, Value>) -> Result<SetRequest, String> {
         push_kind: text(set, "push_kind")?
             .map(settings::push_kind)
             .transpose()?,
+        theme: text(set, "theme")?.map(Theme::parse).transpose()?,
     })
 }
 
@@ -243,6 +247,9 @@ impl SetRequest {
         }
         if let Some(kind) = self.push_kind {
             out.push(Action::SetPushKind(kind));
+        }
+        if let Some(theme) = self.theme {
+            out.push(Action::SetTheme(theme));
         }
         if let Some(i) = self.lesson {
             out.push(Action::SetMode(Mode::Lessons));

@@ -30,7 +30,7 @@ pub const PREDICT: (&str, &str) = ("predict", "choice");
 pub const COMMAND_ACTIONS_WITH_ARGUMENT: [(&str, &str); 2] = [START_FROM, PREDICT];
 
 /// The keys of `{"set": {…}}`.
-pub const SET_KEYS: [&str; 10] = [
+pub const SET_KEYS: [&str; 11] = [
     "slope",
     "foot_mass",
     "variance",
@@ -41,6 +41,7 @@ pub const SET_KEYS: [&str; 10] = [
     "mode",
     "virtual_slope",
     "push_kind",
+    "theme",
 ];
 
 /// The share link's keys for the screen and the page (not lab settings).

@@ -24,6 +24,7 @@ mod return_map;
 mod stride_plots;
 pub mod swatch;
 mod teaching_plot;
+pub mod theme;
 mod walker_caption;
 mod walker_view;
 mod work_plot;

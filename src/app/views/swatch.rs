@@ -30,7 +30,9 @@ pub fn line_style(s: &Swatch) -> LineStyle {
         Pattern::Line(Dash::DashedDense) => LineStyle::dashed_dense(),
         Pattern::Line(Dash::DottedLoose) => LineStyle::dotted_loose(),
         Pattern::Line(Dash::DottedDense) => LineStyle::dotted_dense(),
-        Pattern::Line(Dash::Solid) | Pattern::Marker(_) | Pattern::Glyph(_) => LineStyle::Solid,
+        Pattern::Line(Dash::Solid) | Pattern::Marker(_) | Pattern::Glyph(_) | Pattern::Shape(_) => {
+            LineStyle::Solid
+        }
     }
 }
 
@@ -42,9 +44,10 @@ pub fn marker(s: &Swatch) -> (MarkerShape, bool) {
         Pattern::Marker(Marker::Cross) => (MarkerShape::Cross, true),
         Pattern::Marker(Marker::Plus) => (MarkerShape::Plus, true),
         Pattern::Marker(Marker::Ring) => (MarkerShape::Circle, false),
-        Pattern::Marker(Marker::FilledCircle) | Pattern::Line(_) | Pattern::Glyph(_) => {
-            (MarkerShape::Circle, true)
-        }
+        Pattern::Marker(Marker::FilledCircle)
+        | Pattern::Line(_)
+        | Pattern::Glyph(_)
+        | Pattern::Shape(_) => (MarkerShape::Circle, true),
     }
 }
 
@@ -55,7 +58,7 @@ pub fn key(ui: &Ui, s: &Swatch, name: impl Into<String>) -> KeyEntry {
         Pattern::Line(_) => Mark::Dashed,
         Pattern::Marker(Marker::Cross | Marker::Plus) => Mark::Cross,
         Pattern::Marker(Marker::FilledSquare) => Mark::Band,
-        Pattern::Marker(_) | Pattern::Glyph(_) => Mark::Dot,
+        Pattern::Marker(_) | Pattern::Glyph(_) | Pattern::Shape(_) => Mark::Dot,
     };
     KeyEntry::new(mark, color(ui, s), name)
 }
