@@ -107,7 +107,9 @@ fn the_passive_walker_s_orbit_closes_into_its_limit_cycle() {
     // A push sends it off the cycle: on its way back, it is approaching.
     lab.apply(Action::Push);
     strides(&mut lab, 1);
-    assert!(near(&lab) > 1e-2, "{}", near(&lab));
+    // Off the cycle by more than the "closed" tolerance on θ (the distance
+    // is in rad, its rates scaled by √(L/g)).
+    assert!(near(&lab) > 1e-3, "{}", near(&lab));
     let early = says(&lab, Plot::Portrait);
     assert!(early.contains("approaching the limit cycle"), "{early}");
     let map = says(&lab, Plot::ReturnMap);
