@@ -304,7 +304,9 @@ fn reference_torques_say_there_is_none() {
 fn the_basin_tells_its_categories_apart_by_colour_and_shape() {
     let text = svg_text("fig02_basin.svg");
     let doc = Document::parse(&text).expect("basin");
-    // Converged: circles in a green; not converged: triangles; fell: crosses in vermillion (#D55E00, a red-orange).
+    // The page's basin colours (its light theme, `app::palette::basin`):
+    // converged circles in blue #1C7ABA, not converged triangles in ochre
+    // #BD8000, fell crosses in red-orange #B02C00.
     let fills: BTreeSet<&str> = doc
         .descendants()
         .filter(|n| n.has_tag_name("circle"))
@@ -316,9 +318,10 @@ fn the_basin_tells_its_categories_apart_by_colour_and_shape() {
     };
     assert_eq!(fills.len(), 1, "one colour of circles: {fills:?}");
     let [r, g, b] = rgb(fills.first().expect("circles"));
-    assert!(
-        g > r && g > b,
-        "converged is green, as on the page: {fills:?}"
+    assert_eq!(
+        [r, g, b],
+        [0x1c, 0x7a, 0xba],
+        "converged as on the page: {fills:?}"
     );
     assert!(count(&doc, "polygon") >= 5, "triangles for not converged");
     let crosses: Vec<[u8; 3]> = doc
@@ -328,8 +331,8 @@ fn the_basin_tells_its_categories_apart_by_colour_and_shape() {
         .collect();
     assert!(crosses.len() >= 200, "{} cross strokes", crosses.len());
     assert!(
-        crosses.iter().all(|[r, g, b]| r > g && r > b),
-        "fell is vermillion, red above green and blue"
+        crosses.iter().all(|c| *c == [0xb0, 0x2c, 0x00]),
+        "fell as on the page (#B02C00)"
     );
 }
 

@@ -69,23 +69,22 @@ pub fn thin(color: RGBColor) -> Look {
     }
 }
 
-/// The basin's categories as the page shows them (green converged, yellow
-/// not converged within 10 steps, red fell), here in bluish green, orange
-/// and vermillion, each with its own marker.
+/// The basin's categories in the page's colours (its light theme's, as a
+/// figure is drawn on white: `app::palette::basin`), each with its own marker.
 pub const BASIN_CONVERGED: Look = Look {
-    color: BLUISH_GREEN,
+    color: RGBColor(0x1c, 0x7a, 0xba),
     marker: Marker::Circle,
     size: 4,
 };
 /// Walked 10 steps without converging.
 pub const BASIN_NOT_CONVERGED: Look = Look {
-    color: ORANGE,
+    color: RGBColor(0xbd, 0x80, 0x00),
     marker: Marker::Triangle,
     size: 5,
 };
 /// Fell.
 pub const BASIN_FELL: Look = Look {
-    color: VERMILLION,
+    color: RGBColor(0xb0, 0x2c, 0x00),
     marker: Marker::Cross,
     size: 2,
 };
