@@ -94,7 +94,7 @@ fn the_passive_walker_s_orbit_closes_into_its_limit_cycle() {
     assert!(near(&lab) < 1e-6, "{}", near(&lab));
     let late = says(&lab, Plot::Portrait);
     assert!(
-        late.starts_with("Phase portrait (θ, dθ/dt): the orbit has closed"),
+        late.starts_with("Phase portrait (θ, dθ/dt): the orbit is on the limit cycle"),
         "{late}"
     );
     let shown = (lab.state.walker.history())

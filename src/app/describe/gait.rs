@@ -12,7 +12,7 @@ use crate::model::State;
 use crate::synthesis::training::{BasinOutcome, BasinPoint};
 
 /// Within this of x* (the basin scan's tolerances: 0.001 rad and 0.01
-/// rad/s), a heel strike is on the cycle: the orbit has closed.
+/// rad/s), a heel strike is on the cycle.
 const ON_CYCLE: [f64; 3] = [1e-3, 1e-2, 1e-2];
 
 /// Whether heel strike `x` is on the cycle through `fixed`, by [`ON_CYCLE`].
@@ -42,7 +42,7 @@ fn orbit_words(sim: &WalkerSim, cycle: Option<&Cycle>) -> String {
             num(c.fixed_point.spectral_radius, 2)
         ),
         (Some(c), Some(x)) if on_cycle(x, &c.fixed_point.state) => {
-            "the orbit has closed into the limit cycle".to_owned()
+            "the orbit is on the limit cycle (its last heel strike within 0.001 rad and 0.01 rad/s of x*)".to_owned()
         }
         (Some(c), Some(x)) => format!(
             "the orbit is approaching the limit cycle (the last heel strike is {} from x*)",

@@ -85,7 +85,7 @@ const MISSED: &[f64] = &[
 #[rustfmt::skip]
 pub const WALKING_CLAIMS: &[Claim] = &[
     holds(L1, &["two straight legs of 1 m hinge at a 1 kg hip", "a point mass of 1 g", "gravity is g = 10 m/s²", "0.004 rad here", "legs of 1 m", "1 kg point mass at the hip", "1 g point mass at each foot, with g = 10 m/s²"], P::Model(Case::Reference, [0.004, 0.001, 1.0, 1.0, 10.0])),
-    value(L1, &["the hip's height alone gives about 10 J", "at x0, E = 10.0107 J"], Q::EnergyAtX0(0.004), [10.01065, 10.01075]),
+    value(L1, &["at x0, E = 10.0107 J"], Q::EnergyAtX0(0.004), [10.01065, 10.01075]),
     value(L1, &["of which T is 0.122 J"], Q::KineticAtX0(0.004), [0.1215, 0.1225]),
     value(L1, &["stays level through a step", "less than 1e-5 J a step"], Q::StanceEnergyDrift { slope: 0.004, steps: 40 }, [0.0, 1e-5]),
     value(L1, &["on any slope"], Q::StanceEnergyDrift { slope: 0.0, steps: 40 }, [0.0, 1e-5]),

@@ -39,8 +39,9 @@ pub const REFUTED: &[Refuted] = &[
         ],
         together: &[],
         truth: "Over a walk the potential field's work is not bounded by max ψ − min ψ: the leg \
-                swap at heel strike starts each step again from the same place in ψ, so the path \
-                in q never closes. What holds is a bound per stance phase, E ≤ E(step start) + \
+                swap at heel strike starts each step again from the same place in ψ, and within a \
+                step the motion never returns to q₀: the swap puts it back without the field \
+                doing work. What holds is a bound per stance phase, E ≤ E(step start) + \
                 ψ(q₀) − min ψ; over 30 steps the slope-modified PF does 0.367 J of work against \
                 max ψ − min ψ = 0.0224 J.",
     },

@@ -152,8 +152,14 @@ impl StepWorkLog {
 
     /// Every logged step with a known bound stayed under it.
     pub fn all_within_bounds(&self) -> bool {
+        self.over_bounds() == 0
+    }
+
+    /// How many logged steps did more work than their bound, or have none.
+    pub fn over_bounds(&self) -> usize {
         self.steps
             .iter()
-            .all(|s| s.bound.is_some_and(|b| s.work <= b))
+            .filter(|s| !s.bound.is_some_and(|b| s.work <= b))
+            .count()
     }
 }

@@ -34,7 +34,7 @@ pub const LESSONS: [Lesson; 7] = [
              from the thesis' start state x0.",
             "The energy plot shows the potential energy V, the kinetic energy T and their sum \
              E = V + T, with V and E drawn less E₀, the value of E when the step began. V is \
-             measured from the stance foot, so the hip's height alone gives about 10 J: at x0, \
+             measured from the stance foot, so the hip's height gives almost all of E: at x0, \
              E = 10.0107 J, of which T is 0.122 J. The line E − E₀ stays level through a step: \
              with no friction and no motors, energy is conserved while one foot stands, on any \
              slope.",
@@ -78,9 +78,10 @@ pub const LESSONS: [Lesson; 7] = [
             "During a step the state glides along a curve. At heel strike it jumps: the \
              collision changes the velocities at once, and the legs swap roles, so θ jumps from \
              about −0.15 back to about +0.15 rad.",
-            "After a few steps the curve closes on itself: the walker repeats the same step. \
-             That closed orbit, with its jump, is a limit cycle; this one is stable: motions \
-             near it approach it.",
+            "After a few steps the curve comes back almost onto itself: the walker repeats \
+             nearly the same step, closer each time. The closed orbit it approaches, with its \
+             jump, is a limit cycle: an isolated closed orbit, with no other closed orbit \
+             right beside it. This one is stable: motions near it approach it.",
             "The push changes dθ/dt at the start of the next step: dθ/dt ← dθ/dt × (1 − size). \
              As dθ/dt is negative, a size of −0.05 makes |dθ/dt| 5 % larger (faster), a shove \
              forward that adds 0.0125 J of kinetic energy, about what one heel strike takes; \
@@ -220,7 +221,8 @@ pub const LESSONS: [Lesson; 7] = [
              field work in advance. The unconstrained form has no ψ: its work depends on the \
              path, and it has no bound of this kind.",
             "At heel strike the legs swap roles, and the new stance leg starts again near the \
-             same place in ψ: the path in q never closes. So the field pays ψ(q₀) − ψ(q_end) \
+             same place in ψ: within a step the motion never returns to q₀, and the leg swap \
+             puts it back without the field doing work. So the field pays ψ(q₀) − ψ(q_end) \
              again in every step. On its cycle it acts like a virtual slope: its work in each step \
              equals the impact loss, 0.0122 J. On the page they balance over a walk, not step by \
              step: over 30 steps from x0 a step's work and its impact loss differ by up to \

@@ -17,11 +17,13 @@ pub const PRESETS: &str = "The thesis' three cases (Section 5.2): the passive re
 pub const SPEED: &str = "Playback speed, × real time. The physics does not change: each stride is \
     integrated once by the core and its samples are played back at this rate.";
 /// Play/pause.
-pub const PLAY: &str = "Starts or pauses the animation (key: space). A limit cycle is a closed orbit \
-    the gait returns to stride after stride (thesis Section 1-1-1).";
+pub const PLAY: &str = "Starts or pauses the animation (key: space). A limit cycle is an isolated \
+    closed orbit of the gait; a stable one is what nearby gaits approach stride after stride \
+    (thesis Section 1-1-1).";
 /// One stride.
-pub const ONE_STRIDE: &str = "Skips to the start of the next stride (key: S). The stride map, from one \
-    heel strike to the next, is what makes a gait a limit cycle (Section 1-1-1).";
+pub const ONE_STRIDE: &str = "Skips to the start of the next stride (key: S). The stride map takes one \
+    heel strike's state to the next; a fixed point of it is a period-one limit cycle (Section \
+    1-1-1).";
 /// Reset.
 pub const RESET: &str = "Puts the walker back at the thesis' start state x0 = (0.1534, 0.3068, −0.4942, \
     −0.0231), step 0, whatever start was chosen before, and keeps the model and the controller.";

@@ -19,8 +19,8 @@ use crate::model::State;
 
 /// The plot's hover text.
 const HELP: &str = "Each point is one heel strike since the walker's last reset or push: the \
-    base-10 logarithm of its distance |x_k − x*| from the fixed point (θ, φ, dθ/dt, dφ/dt in rad \
-    and rad/s). Near a stable fixed point the distance falls on average by |λ|max per stride, so \
+    base-10 logarithm of its distance |x_k − x*| from the fixed point, in rad, on the three numbers \
+    the stride map acts on: θ, and dθ/dt and dφ/dt each times √(L/g) = 0.316 s. Near a stable fixed point the distance falls on average by |λ|max per stride, so \
     the points follow the dashed line of slope log₁₀ |λ|max; with complex eigenvalues they wobble \
     about it, and a single stride can move away (thesis Section 5.3).";
 

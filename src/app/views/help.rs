@@ -2,8 +2,8 @@
 
 /// Phase plot.
 pub const PHASE: &str = "The walker's configuration (θ, φ) over the last strides. A limit cycle \
-    traces the same curve every stride (Section 1-1-1); the line named passive reference is the \
-    passive walker's cycle.";
+    traces the same curve every stride (Section 1-1-1); the line named reference is the passive \
+    walker's cycle.";
 /// Energy plot.
 pub const ENERGY: &str = "Potential V, kinetic T and total E = V + T during the current stride, \
     V and E relative to the stride's start energy E₀. Without torques E − E₀ stays level; under a \

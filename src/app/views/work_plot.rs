@@ -66,10 +66,10 @@ fn facts(log: &StepWorkLog, has_pf: bool) -> String {
     let Some(budget) = log.budget() else {
         return format!("{} steps · finding min ψ and max ψ…", log.count());
     };
-    let within = if log.all_within_bounds() {
-        "each under its bound"
-    } else {
-        "one over its bound"
+    let within = match log.over_bounds() {
+        0 => "each under its bound".to_owned(),
+        1 => "one over its bound".to_owned(),
+        n => format!("{n} over their bounds"),
     };
     format!(
         "{} steps, {within} · total {:.4} J = {:.1} × (max ψ − min ψ = {budget:.4} J)",

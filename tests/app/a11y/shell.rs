@@ -108,10 +108,11 @@ fn announcements_reach_the_next_frame_end_once() {
     let ctx = egui::Context::default();
     let mut ends: Vec<Vec<String>> = Vec::new();
     let frame = |shell: &mut Shell, ends: &mut Vec<Vec<String>>| {
-        let out = ctx.run_ui(egui::RawInput::default(), |ui| {
+        let mut out = ctx.run_ui(egui::RawInput::default(), |ui| {
             ends.push(shell.frame_ui(ui, Vec::new()).announcements);
         });
-        drop(out);
+        // No renderer takes the font texture here (epaint checks, with debug assertions).
+        out.textures_delta.clear();
     };
     frame(&mut shell, &mut ends);
     assert!(ends.iter().all(Vec::is_empty), "{ends:?}");
