@@ -97,6 +97,16 @@ fn lesson_1_twenty_steps_then_a_steep_slope_where_the_foot_lifts_off() {
     strides(&mut h, 6);
     assert_eq!(h.state().lab().state.walker.fallen(), Some("liftoff"));
     ticked_and_revealed(&h, 0);
+    // The live region said the fall, the task and the answer, each once.
+    let said = &h.state().said;
+    let once = |start: &str| said.iter().filter(|s| s.starts_with(start)).count() == 1;
+    assert!(once("The walker fell: "), "{said:?}");
+    assert!(once("Lesson 1: task done."), "{said:?}");
+    assert!(once("Answer: "), "{said:?}");
+    assert!(
+        said.iter().any(|s| s.contains("your prediction was right")),
+        "{said:?}"
+    );
 }
 
 #[test]
@@ -279,6 +289,20 @@ fn lesson_7_learning_raises_the_return_and_its_next_opens_the_lab() {
     });
     assert!(learned, "{:?}", h.state().lab().lessons.progress.gain);
     ticked_and_revealed(&h, 6);
+    // The live region says the run's return at the fifth iteration or its end.
+    let noted = |h: &Harness<'static, Page>| {
+        h.state()
+            .said
+            .iter()
+            .any(|s| s.starts_with("Learning: iteration "))
+    };
+    for _ in 0..60_000 {
+        if noted(&h) {
+            break;
+        }
+        h.run_steps(1);
+    }
+    assert!(noted(&h), "{:?}", h.state().said);
     press(&mut h, "Open the Lab");
     assert_eq!(h.state().lab().lessons.mode, Mode::Lab);
 }

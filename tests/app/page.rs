@@ -26,6 +26,8 @@ pub fn clock() -> f64 {
 pub struct Page {
     pub shell: Shell,
     pub effects: Vec<Effect>,
+    /// What the frames gave the live region, in order.
+    pub said: Vec<String>,
 }
 
 impl Page {
@@ -48,6 +50,7 @@ pub fn page(query: &str, w: f32, h: f32) -> Harness<'static, Page> {
     let page = Page {
         shell: Shell::new(lab),
         effects: Vec::new(),
+        said: Vec::new(),
     };
     let mut h = Harness::builder()
         .with_size(egui::vec2(w, h))
@@ -57,6 +60,7 @@ pub fn page(query: &str, w: f32, h: f32) -> Harness<'static, Page> {
             |ui, p: &mut Page| {
                 let end = p.shell.frame_ui(ui, Vec::new());
                 p.effects.extend(end.effects);
+                p.said.extend(end.announcements);
             },
             page,
         );

@@ -5,6 +5,7 @@
 //! the host (the page's `web::App`, or a native test) to carry out. The shell
 //! changes the lab only through [`Action`]s and the lab's frame methods.
 
+pub mod announce;
 mod keys;
 mod regions;
 pub mod zoom;
@@ -73,12 +74,15 @@ pub struct Shell {
     out: UiOut,
     /// Said at the end of the next frame ([`FrameEnd::announcements`]).
     announcements: Vec<String>,
+    /// What the last frame showed of the events the live region says.
+    watch: announce::Watch,
 }
 
 impl Shell {
     /// The UI of `lab`.
     pub fn new(lab: Lab) -> Self {
         Self {
+            watch: announce::Watch::of(&lab),
             lab,
             learn_figures: Shown::default(),
             top: TopBar::default(),
@@ -143,6 +147,8 @@ impl Shell {
         self.last_drawn = self.out.rec.drawn;
         let asked = std::mem::take(&mut self.out.actions);
         effects.extend(self.lab.apply_all(asked));
+        let said = self.watch.changes(&self.lab);
+        self.announcements.extend(said);
         if theme::egui_theme(self.lab.res.prefs.theme) != ctx.theme() {
             // A theme asked for in this frame shows from the next one.
             ctx.request_repaint();
