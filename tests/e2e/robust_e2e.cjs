@@ -124,16 +124,23 @@ async function soak(errors) {
       '--disable-background-networking', '--disable-component-update', '--disable-sync',
       '--enable-precise-memory-info', '--js-flags=--expose-gc'],
   });
-  // The page's largest batch, so its most iterations (500) outlast the soak
-  // (batches of 100 ran about 25 iterations a second here). The page reserves
-  // a trial's learning curve when it starts, so after warm-up any growth of
-  // wasm memory is something kept per iteration.
-  const { page, context } = await newPage(browser, base + '?case=slope-modified&param=pf&batch=1000&iterations=500&autostart=learn', errors);
+  // The page's largest batch and four trials, so its most iterations (500)
+  // outlast the soak (one trial of batches of 1000 ran 8 iterations a second
+  // on an idle machine and finished within the soak). The page reserves a
+  // trial's learning curve when it starts, so after warm-up any growth of
+  // wasm memory is something kept per iteration; only samples taken while
+  // the run still learns are compared (a run's end keeps its curve). On the
+  // phone's screen one plot shows, not the learning curve: drawing a curve
+  // that grows by a point an iteration needs more memory as it grows (seen:
+  // +1.2 MB over 450 iterations at 1400 × 1000, flat from iteration 46 to
+  // 308 at 390 × 844), which is not state kept.
+  const { page, context } = await newPage(browser, base + '?case=slope-modified&param=pf&batch=1000&iterations=500&trials=4&autostart=learn', errors,
+    { width: 390, height: 844 });
   await waitStatus(page, check, 'soak: learning starts', 90000, (x) => x.learning && x.iteration >= 2);
   const sample = async () => {
     const s = await status(page);
     const heap = await page.evaluate(() => { if (window.gc) window.gc(); return performance.memory.usedJSHeapSize; });
-    return { t: Date.now(), wasm: s.wasm_memory_bytes, heap, iteration: s.iteration };
+    return { t: Date.now(), wasm: s.wasm_memory_bytes, heap, iteration: s.iteration, learning: s.learning };
   };
   const samples = [];
   const t0 = Date.now();
@@ -141,7 +148,14 @@ async function soak(errors) {
     await page.waitForTimeout(2000);
     samples.push(await sample());
   }
-  const warm = samples.filter((x) => x.t - t0 >= SOAK_MS / 3);
+  const warm = samples.filter((x) => x.t - t0 >= SOAK_MS / 3 && x.learning);
+  check(warm.length >= 3 && samples[samples.length - 1].learning, 'soak: the run outlasts the soak',
+    `${warm.length} warm samples while learning, of ${samples.length}`);
+  if (warm.length < 3) {
+    await context.close();
+    await browser.close();
+    return;
+  }
   const first = warm[0];
   const last = warm[warm.length - 1];
   const minHeap = (xs) => Math.min(...xs.map((x) => x.heap));

@@ -67,7 +67,7 @@ async function fits(browser, page, name, z) {
   const problems = layoutProblems(s, z.width, z.height);
   figures[`${name}_layout_problems`] = problems;
   check(problems.length === 0, `${name}: the layout fits ${z.width} × ${z.height} CSS px`, problems.join('; '));
-  const plots = Object.entries(s.layout).filter(([k]) => k.endsWith('_plot') && !k.startsWith('tab_'));
+  const plots = Object.entries(s.layout).filter(([k]) => k.endsWith('_plot') && !k.startsWith('tab_') && !k.startsWith('csv_'));
   const low = plots.filter(([, r]) => r[3] < MIN_PLOT_HEIGHT).map(([k, r]) => `${k} ${r[3].toFixed(0)} px`);
   figures[`${name}_plot_heights`] = Object.fromEntries(plots.map(([k, r]) => [k, Math.round(r[3])]));
   figures[`${name}_lesson_height`] = s.layout.lesson ? Math.round(s.layout.lesson[3]) : null;
