@@ -137,7 +137,15 @@ async fn app_starts_on_a_canvas_and_a_learning_iteration_advances() {
         "status {advanced}"
     );
 
-    // The walker animation ran meanwhile.
+    // The walker animation runs meanwhile (a fit that ends resets the walker
+    // to x0, and with web workers the iteration can follow within a frame).
+    wait_for("the walker moves", 10_000.0, |s| {
+        s["walker"]["time"].as_f64().is_some_and(|t| t > 0.0)
+            || s["walker"]["steps"]
+                .as_u64()
+                .is_some_and(|n| n as usize > steps0)
+    })
+    .await;
     let app = runner.app_mut::<App>().expect("the runner holds our App");
     assert!(
         app.lab().state.walker.steps() > steps0 || app.lab().state.walker.time() > 0.0,
