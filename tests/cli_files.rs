@@ -404,17 +404,31 @@ fn an_interrupted_figures_run_leaves_the_old_folder_or_none() {
         (old.clone(), vec!["fig02_basin.svg", "index.json"]),
         (dir.path().join("new"), vec![]),
     ] {
-        let mut child = run::command(&["figures", "--quick", "--out", path_str(&out)])
-            .spawn()
-            .expect("spawn");
-        std::thread::sleep(Duration::from_secs(2));
-        let killed = Command::new("kill")
-            .args(["-INT", &child.id().to_string()])
-            .status()
-            .expect("kill");
-        assert!(killed.success());
-        let status = child.wait().expect("wait");
-        assert!(!status.success(), "figures finished within 2 s");
+        // SIGINT while the figures are computed: a fast machine may finish
+        // `--quick` before a late signal, so the delay shrinks until one lands.
+        let interrupted = [1000, 300, 100, 30, 10].into_iter().any(|ms| {
+            let mut child = run::command(&["figures", "--quick", "--out", path_str(&out)])
+                .spawn()
+                .expect("spawn");
+            std::thread::sleep(Duration::from_millis(ms));
+            let killed = Command::new("kill")
+                .args(["-INT", &child.id().to_string()])
+                .status()
+                .expect("kill");
+            assert!(killed.success());
+            let finished = child.wait().expect("wait").success();
+            if finished && !expected.is_empty() {
+                // It replaced the old folder: put the old one back for the next try.
+                std::fs::remove_dir_all(&out).expect("remove");
+                std::fs::create_dir(&out).expect("dir");
+                std::fs::write(out.join("index.json"), "{\"earlier\": true}").expect("write");
+                std::fs::write(out.join("fig02_basin.svg"), "<svg/>").expect("write");
+            } else if finished {
+                std::fs::remove_dir_all(&out).expect("remove");
+            }
+            !finished
+        });
+        assert!(interrupted, "figures finished before every signal");
         if expected.is_empty() {
             assert!(!out.exists(), "an interrupted run left {}", out.display());
         } else {
