@@ -14,13 +14,14 @@
 //! How much: the angle |φ| has closed from its peak on the step's second
 //! half (where φ has the sign it has at impact) to impact, and for how long.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::model::State;
 use crate::sim::Sample;
 
 /// The swing leg's motion just before heel strike.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Retraction {
     /// φ just before impact, rad.
     pub phi: f64,

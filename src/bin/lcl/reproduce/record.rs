@@ -3,11 +3,11 @@
 //! field) and, for a learning trial, its pick; and the checks a part's
 //! values pass (finite, in physical ranges, consistent with their place).
 
-use limit_cycle_lab::benchmark::{Criteria, CycleMethod, LimitCycle};
+use limit_cycle_lab::benchmark::{Criteria, CycleMethod, LimitCycle, Retraction};
 use limit_cycle_lab::synthesis::file_error::FileError;
 use serde::{Deserialize, Serialize};
 
-use super::retraction_record::RetractionRecord;
+use super::retraction_record::RetractionCheck;
 use crate::part::{PartError, PartProblem};
 
 /// One unit's result: the criteria, and for a learning trial its pick.
@@ -58,7 +58,7 @@ pub struct CycleRecord {
     /// "newton" or "iteration".
     pub method: String,
     /// The swing leg at the cycle's heel strike.
-    pub retraction: RetractionRecord,
+    pub retraction: Retraction,
 }
 
 impl From<&Criteria> for CriteriaRecord {
@@ -100,7 +100,7 @@ impl From<&LimitCycle> for CycleRecord {
                 CycleMethod::Iteration => "iteration",
             }
             .into(),
-            retraction: RetractionRecord::from(&c.retraction),
+            retraction: c.retraction,
         }
     }
 }
