@@ -109,15 +109,16 @@ fn lesson_1_twenty_steps_then_a_steep_slope_where_the_foot_lifts_off() {
     );
 }
 
+/// Runs frames until the page knows its period-one cycle.
+fn wait_for_cycle(h: &mut Harness<'static, Page>) {
+    assert!(frames_until(h, 400, |l| l.state.cycle.last().is_some()));
+}
+
 #[test]
 fn lesson_2_a_push_and_the_return_to_the_cycle() {
     let mut h = lesson_page(1);
     predict(&mut h, 1);
-    assert!(frames_until(&mut h, 400, |l| l
-        .state
-        .cycle
-        .last()
-        .is_some()));
+    wait_for_cycle(&mut h);
     strides(&mut h, 3);
     press(&mut h, "push");
     assert!(h.state().lab().state.walker.push_pending());
@@ -134,11 +135,7 @@ fn lesson_2_a_push_and_the_return_to_the_cycle() {
 fn lesson_3_the_error_wobbles_down_then_period_one_is_lost() {
     let mut h = lesson_page(2);
     predict(&mut h, 1);
-    assert!(frames_until(&mut h, 400, |l| l
-        .state
-        .cycle
-        .last()
-        .is_some()));
+    wait_for_cycle(&mut h);
     strides(&mut h, 8);
     assert!(h.state().lab().lessons.prediction().revealed);
     let drawn = h.state().drawn();
