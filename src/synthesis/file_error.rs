@@ -16,8 +16,9 @@ pub enum FileError<P: std::error::Error + 'static> {
     #[error(transparent)]
     Text(#[from] FileTextError),
     /// Not JSON; a missing, unknown or repeated key; or a value of the wrong
-    /// type (serde's message names the key and the line).
-    #[error("not a valid {kind} file: {source}")]
+    /// type (serde's message names the key and the line; control characters
+    /// from the file are escaped, so the message stays one line).
+    #[error("not a valid {kind} file: {}", one_line(&source.to_string()))]
     Syntax {
         /// "policy", "learning-curve" or "part".
         kind: &'static str,
@@ -90,6 +91,21 @@ impl<P: std::error::Error + 'static> FileError<P> {
     }
 }
 
+/// `message` with its control characters escaped (`\n` for a newline), since
+/// serde quotes a file's own keys verbatim.
+fn one_line(message: &str) -> String {
+    message
+        .chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_debug().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
+}
+
 /// Parses `text` as JSON into `T` (typed, straight from the text), with
 /// serde's error as a syntax error of a `kind` file.
 pub fn parse<T: serde::de::DeserializeOwned, P: std::error::Error + 'static>(
@@ -97,4 +113,24 @@ pub fn parse<T: serde::de::DeserializeOwned, P: std::error::Error + 'static>(
     kind: &'static str,
 ) -> Result<T, FileError<P>> {
     serde_json::from_str(text).map_err(|e| FileError::syntax(kind, e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A key with a newline in it (JSON `\n`) is named on one line.
+    #[test]
+    fn a_key_with_a_newline_is_reported_on_one_line() {
+        #[derive(Debug, serde::Deserialize)]
+        #[serde(deny_unknown_fields)]
+        #[allow(dead_code)]
+        struct Part {
+            best: f64,
+        }
+        let e = parse::<Part, std::fmt::Error>(r#"{"be\nst": 1}"#, "part").unwrap_err();
+        let m = e.to_string();
+        assert!(!m.contains('\n'), "{m}");
+        assert!(m.contains(r"unknown field `be\nst`"), "{m}");
+    }
 }
