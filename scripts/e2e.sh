@@ -32,7 +32,7 @@ lcl_log "wasm size: $raw bytes raw, $gz bytes gzip -9"
 rm -rf "$out/shots"
 # Every part runs, and the step fails if any part failed.
 status=0
-for part in app_e2e lessons_e2e robust_e2e offline_e2e zoom_e2e a11y_e2e a11y_theme_e2e; do
+for part in app_e2e lessons_e2e robust_e2e offline_e2e zoom_e2e a11y_e2e a11y_lessons_e2e a11y_theme_e2e; do
     lcl_log "e2e: $part"
     if ! node "tests/e2e/$part.cjs" "http://127.0.0.1:$port/" "$out/shots"; then
         lcl_log "e2e: $part FAILED"

@@ -40,8 +40,9 @@ cargo clippy --target wasm32-unknown-unknown --all-targets -- -D warnings
 step "core builds and tests without the app (cargo test --no-default-features)"
 cargo test --no-default-features
 
-step "the app natively: its logic and its UI through egui_kittest (tests/app/, one harness)"
+step "the app natively: its logic and its UI through egui_kittest (tests/app/, one harness), and its unit tests"
 cargo test --test app
+cargo test --lib app::
 
 step "examples (${EXAMPLES[*]})"
 for example in "${EXAMPLES[@]}"; do

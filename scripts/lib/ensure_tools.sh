@@ -96,14 +96,17 @@ ensure_wasm_pack() {
 }
 
 # wasm-opt from npm binaryen, into the project's node_modules (see package.json,
-# which also brings playwright-core for browser tests).
+# which also brings playwright-core for browser tests and axe-core for the
+# accessibility checks).
 ensure_binaryen() {
     lcl_web_path
     local wasm_opt="$LCL_ROOT/node_modules/.bin/wasm-opt"
-    if [ -x "$wasm_opt" ] && "$wasm_opt" --version 2>/dev/null | grep -q "version $LCL_BINARYEN_VERSION\b"; then
-        lcl_log "wasm-opt $LCL_BINARYEN_VERSION (npm binaryen): present"
+    if [ -x "$wasm_opt" ] && "$wasm_opt" --version 2>/dev/null | grep -q "version $LCL_BINARYEN_VERSION\b" \
+        && [ -f "$LCL_ROOT/node_modules/playwright-core/package.json" ] \
+        && [ -f "$LCL_ROOT/node_modules/@axe-core/playwright/package.json" ]; then
+        lcl_log "wasm-opt $LCL_BINARYEN_VERSION (npm binaryen), playwright-core and axe-core: present"
     else
-        lcl_log "installing npm binaryen and playwright-core into node_modules"
+        lcl_log "installing npm binaryen, playwright-core and axe-core into node_modules"
         (cd "$LCL_ROOT" && npm install --no-package-lock --no-audit --no-fund)
     fi
 }

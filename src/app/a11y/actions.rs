@@ -51,6 +51,9 @@ pub enum DomInput {
     SetNumber(NodeId, f64),
     /// A text field's text changed.
     SetText(NodeId, String),
+    /// A key on a widget that takes its own keys; it goes to egui as a key
+    /// press while the widget has egui's focus (no action request).
+    Key(NodeId, egui::Key),
 }
 
 impl Step {
@@ -77,7 +80,7 @@ impl Mirror {
     pub fn requests(&self, input: &DomInput) -> Vec<ActionRequest> {
         let id = match input {
             DomInput::Focus(id) | DomInput::Click(id) | DomInput::SetNumber(id, _) => *id,
-            DomInput::SetText(id, _) | DomInput::Step { id, .. } => *id,
+            DomInput::SetText(id, _) | DomInput::Step { id, .. } | DomInput::Key(id, _) => *id,
         };
         let Some((node, described)) = self.mirrored(id) else {
             return Vec::new();

@@ -169,6 +169,9 @@ fn set_states(element: &mut Element, node: &Node, kind: Kind) {
             }
         }
         Kind::Link => element.set(Attr::Href, node.url().unwrap_or("#")),
+        Kind::Keys if node.supports_action(Action::Focus) && !node.is_disabled() => {
+            element.set(Attr::TabIndex, "0");
+        }
         _ => {}
     }
     if let Some(expanded) = node.is_expanded() {

@@ -29,6 +29,9 @@ pub enum Kind {
     TextField,
     /// A link: `href`.
     Link,
+    /// A widget that takes its own keys (a map with a cursor): focusable,
+    /// and its arrow keys, Enter and Space go to egui.
+    Keys,
     /// Not mirrored (a text run repeats its label's text; egui's scroll bar
     /// is scrolled by the ScrollIntoView action instead).
     Skipped,
@@ -64,6 +67,7 @@ pub fn html_of(
         Role::MenuItem => (Tag::Button, Some("menuitem"), Button),
         Role::ComboBox => (Tag::Button, Some("combobox"), Button),
         Role::Link => (Tag::Link, None, Kind::Link),
+        Role::Canvas => (Tag::Div, Some("application"), Kind::Keys),
         Role::Slider => (Tag::Range, None, Kind::Slider),
         Role::SpinButton => (Tag::Div, Some("spinbutton"), Numeric),
         Role::ProgressIndicator => (Tag::Div, Some("progressbar"), Numeric),

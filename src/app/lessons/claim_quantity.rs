@@ -140,8 +140,18 @@ pub enum Quantity {
         /// 0 ankle, 1 hip.
         joint: usize,
     },
-    /// The largest |τ| of the slope-modified inverse-dynamics torques, N·m.
-    TargetTorqueMax,
+    /// The largest |τ| at a joint (0 ankle, 1 hip) of the slope-modified
+    /// inverse-dynamics torques, N·m.
+    TargetTorqueMax {
+        /// 0 ankle, 1 hip.
+        joint: usize,
+    },
+    /// The slope-modified PF fit's RMS error at a joint over the largest
+    /// |τ| of its target there ([`Self::FitRms`] over [`Self::TargetTorqueMax`]).
+    FitRmsOverTargetMax {
+        /// 0 ankle, 1 hip.
+        joint: usize,
+    },
     /// The largest |τ_ankle| / N over the slope-modified training samples
     /// (N: the stance foot's normal force there): how far a foot's centre
     /// of pressure would have to move to give that torque, m.

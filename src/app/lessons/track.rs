@@ -186,8 +186,11 @@ pub const LESSONS: [Lesson; 7] = [
              a 0.004 rad slope, the slope the walker is missing (virtual gravity). They depend \
              on q alone, and reach 0.04 N·m.",
             "A sum of 50 radial basis functions is fitted to those torques by least squares, \
-             with an RMS error below 3e-4 N·m. This lesson fits the potential-field form: its \
-             torques run downhill on a landscape ψ(q), drawn as the ψ contours (next lesson). \
+             with an RMS error below 3e-4 N·m. At the ankle that is under 1 % of its 0.04 N·m. \
+             The hip's torque only swings the 1 g foot and reaches 4e-5 N·m, less than the \
+             fit's error there (1.4e-4 N·m): most of the fitted hip torque is fit error. This \
+             lesson fits the potential-field form: its torques run downhill on a landscape \
+             ψ(q), drawn as the ψ contours (next lesson). \
              The arrows show τ(q) over the (θ, φ) plane, with the walker's path on top.",
         ],
         equation: Some(

@@ -170,10 +170,7 @@ pub fn playback_bar_ui(
             .logarithmic(true)
             .fixed_decimals(1)
             .suffix("×");
-        let slider = |ui: &mut Ui| {
-            ui.add(slider)
-                .accessible_name("playback speed (× real time)")
-        };
+        let slider = |ui: &mut Ui| ui.add(slider).accessible_name("playback speed (×)");
         if with_speed && slider(ui).on_hover_text(help::SPEED).changed() {
             out.send(Action::SetSpeed(speed));
         }

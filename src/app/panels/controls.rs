@@ -87,7 +87,7 @@ pub(super) fn speed_ui(ui: &mut Ui, s: &AppState, out: &mut UiOut) {
     let (r, speed) = swipe_safe_slider(ui, s.playback.speed, |v| {
         Slider::new(v, settings::SPEED_RANGE)
             .logarithmic(true)
-            .text("speed (×)")
+            .text("playback speed (×)")
             .fixed_decimals(2)
     });
     r.on_hover_text(help::SPEED);

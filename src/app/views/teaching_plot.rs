@@ -11,10 +11,19 @@ use egui_plot::{AxisHints, GridInput, GridMark, Plot, uniform_grid_spacer};
 
 use super::plot_key::tick_label;
 
-/// Least distance between labelled ticks on the x axis, px (a label like "0.1535").
-const X_LABEL_PX: f64 = 56.0;
-/// Least distance between labelled ticks on the y axis, px.
+/// Width of a digit or letter of a tick label, px (egui's body text, with room).
+const LABEL_DIGIT_PX: f64 = 7.5;
+/// Width of a sign or decimal point of a tick label, px.
+const LABEL_MARK_PX: f64 = 4.5;
+/// Space between two x-axis tick labels, px.
+const X_LABEL_GAP_PX: f64 = 10.0;
+/// Tick spacing below which egui_plot hides an x label, and above which it
+/// shows it in full (not faded), px; labelled ticks are at least the end apart.
+const X_LABEL_FADE_PX: std::ops::RangeInclusive<f32> = 30.0..=32.0;
+/// Least distance between labelled ticks on the y axis, px (a line of text and a gap).
 const Y_LABEL_PX: f64 = 30.0;
+/// Most labelled ticks an axis gets (the first step tried is the span over this).
+const MOST_TICKS: f64 = 6.0;
 /// egui_plot's `base_step_size` is this many px in data units (its grid spacing's minimum).
 const BASE_STEP_PX: f64 = 8.0;
 /// Share of an axis at each end where no tick is labelled (a label there is half outside).
@@ -34,11 +43,13 @@ pub fn small_plot(id: &str, height: f32) -> Plot<'static> {
 
 /// A [`small_plot`] with readable ticks on both axes, titled `x` and `y` (with units).
 pub fn teaching_plot(id: &str, height: f32, x: &str, y: &str) -> Plot<'static> {
-    let grid = |label_px: f64| {
+    let grid = |axis: usize| {
         uniform_grid_spacer(move |input: GridInput| {
-            let span = (input.bounds.1 - input.bounds.0).abs();
             let per_px = input.base_step_size / BASE_STEP_PX;
-            let step = nice_step((span / 4.0).max(label_px * per_px));
+            let step = tick_step(input.bounds, per_px, |step| match axis {
+                0 => x_label_px(input.bounds, step),
+                _ => Y_LABEL_PX,
+            });
             // Minor lines a fifth of a step: too close to be labelled.
             [0.2 * step, step, 10.0 * step]
         })
@@ -48,7 +59,7 @@ pub fn teaching_plot(id: &str, height: f32, x: &str, y: &str) -> Plot<'static> {
             AxisHints::new_x()
                 .label(x.to_owned())
                 .formatter(|m, r| end_trimmed(m, r, END_SHARE[0]))
-                .label_spacing(40.0..=56.0),
+                .label_spacing(X_LABEL_FADE_PX),
         ])
         .custom_y_axes(vec![
             AxisHints::new_y()
@@ -56,8 +67,42 @@ pub fn teaching_plot(id: &str, height: f32, x: &str, y: &str) -> Plot<'static> {
                 .formatter(|m, r| end_trimmed(m, r, END_SHARE[1]))
                 .label_spacing(24.0..=30.0),
         ])
-        .x_grid_spacer(grid(X_LABEL_PX))
-        .y_grid_spacer(grid(Y_LABEL_PX))
+        .x_grid_spacer(grid(0))
+        .y_grid_spacer(grid(1))
+}
+
+/// The least 1-2-5 step on `bounds` (data units, `per_px` of them a pixel)
+/// that gives at most [`MOST_TICKS`] ticks and leaves `label_px(step)` px
+/// between two of them.
+fn tick_step(bounds: (f64, f64), per_px: f64, label_px: impl Fn(f64) -> f64) -> f64 {
+    let mut step = nice_step((bounds.1 - bounds.0).abs() / MOST_TICKS);
+    // 1-2-5 steps grow by at least twice: 60 tries span 18 decades.
+    for _ in 0..60 {
+        if per_px.is_nan() || per_px <= 0.0 || step >= label_px(step) * per_px {
+            break;
+        }
+        step = nice_step(step * 1.5);
+    }
+    step
+}
+
+/// Room an x-axis label at `step` needs, px: the widest of the labels at the
+/// axis' ends and a gap, and no less than egui_plot shows unfaded.
+fn x_label_px(bounds: (f64, f64), step: f64) -> f64 {
+    let width = |v: f64| {
+        let value = (v / step).round() * step;
+        let label = step_label(GridMark {
+            value,
+            step_size: step,
+        });
+        let px = |c: char| match c {
+            '-' | '.' | '+' => LABEL_MARK_PX,
+            _ => LABEL_DIGIT_PX,
+        };
+        label.chars().map(px).sum::<f64>()
+    };
+    let room = width(bounds.0).max(width(bounds.1)) + X_LABEL_GAP_PX;
+    room.max(f64::from(*X_LABEL_FADE_PX.end()))
 }
 
 /// The 1, 2 or 5 × 10ᵏ at or above `raw` (1 for a degenerate input).
@@ -119,6 +164,32 @@ mod tests {
         assert_eq!(nice_step(0.15), 0.2);
         assert_eq!(nice_step(0.00085), 0.001);
         assert_eq!(nice_step(3.0), 5.0);
+    }
+
+    /// The (θ, φ) plane with equal axis scales: θ over −0.6..0.6 rad on
+    /// 230 px. A step of span / 4 rounded up (0.5) labelled only 0.
+    #[test]
+    fn an_equal_aspect_phase_plane_gets_several_labels() {
+        let bounds = (-0.6, 0.6);
+        let per_px = 1.2 / 230.0;
+        let x = tick_step(bounds, per_px, |s| x_label_px(bounds, s));
+        assert_eq!(x, 0.2);
+        let y = tick_step((-0.5, 0.5), 1.0 / 200.0, |_| Y_LABEL_PX);
+        assert!(x / per_px >= f64::from(*X_LABEL_FADE_PX.end()));
+        assert_eq!(y, 0.2);
+        let inside = |step: f64| {
+            let r = bounds.0..=bounds.1;
+            (-10..=10)
+                .map(|k| f64::from(k) * step)
+                .filter(|&v| !end_trimmed(mark(v, step), &r, END_SHARE[0]).is_empty())
+                .count()
+        };
+        assert!(inside(x) >= 3, "{} labels", inside(x));
+        // A label of "0.1535" width needs a coarser step on a narrow plot.
+        let narrow = tick_step((0.1505, 0.1565), 0.006 / 120.0, |s| {
+            x_label_px((0.1505, 0.1565), s)
+        });
+        assert!(narrow / (0.006 / 120.0) >= x_label_px((0.1505, 0.1565), narrow));
     }
 
     #[test]

@@ -85,6 +85,14 @@ fn on_key(event: &web_sys::Event, arrived: &mut Arrived) {
         (arrived.inputs).retain(|i| !matches!(i, DomInput::Focus(_)));
         return;
     }
+    if el.get_attribute("role").as_deref() == Some("application")
+        && let Some(k) = own_key(&key.key())
+    {
+        // The widget moves its own cursor; the page must not scroll.
+        event.prevent_default();
+        arrived.inputs.push(DomInput::Key(id, k));
+        return;
+    }
     if is_stepped(&el)
         && let Some(step) = step_of(key)
     {
@@ -127,6 +135,19 @@ pub fn is_stepped(el: &web_sys::Element) -> bool {
     let range = el.tag_name().eq_ignore_ascii_case(Tag::Range.name())
         && el.get_attribute("type").as_deref() == Some("range");
     range || el.get_attribute("role").as_deref() == Some("spinbutton")
+}
+
+/// The egui key of a `KeyboardEvent.key` that a widget with its own keys
+/// takes: the arrows and Enter.
+fn own_key(key: &str) -> Option<egui::Key> {
+    Some(match key {
+        "ArrowUp" => egui::Key::ArrowUp,
+        "ArrowDown" => egui::Key::ArrowDown,
+        "ArrowLeft" => egui::Key::ArrowLeft,
+        "ArrowRight" => egui::Key::ArrowRight,
+        "Enter" => egui::Key::Enter,
+        _ => return None,
+    })
 }
 
 /// The [`Step`] of a key event, if it moves sliders.

@@ -8,6 +8,7 @@ use std::cell::RefCell;
 
 use super::a11y_dom::{DomMirror, focus_without_scroll};
 use super::page::now_ms;
+use crate::app::a11y::DomInput;
 
 thread_local! {
     static DOM: RefCell<Option<DomMirror>> = const { RefCell::new(None) };
@@ -106,10 +107,23 @@ fn fill_input(dom: &mut DomMirror, input: &mut egui::RawInput) {
             .events
             .retain(|e| !matches!(e, egui::Event::WindowFocused(false)));
     }
-    for request in arrived.inputs.iter().flat_map(|i| dom.mirror.requests(i)) {
-        input
-            .events
-            .push(egui::Event::AccessKitActionRequest(request));
+    for i in &arrived.inputs {
+        if let DomInput::Key(_, key) = i {
+            for pressed in [true, false] {
+                input.events.push(egui::Event::Key {
+                    key: *key,
+                    physical_key: None,
+                    pressed,
+                    repeat: false,
+                    modifiers: egui::Modifiers::NONE,
+                });
+            }
+        }
+        for request in dom.mirror.requests(i) {
+            input
+                .events
+                .push(egui::Event::AccessKitActionRequest(request));
+        }
     }
 }
 

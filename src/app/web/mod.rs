@@ -65,7 +65,10 @@ pub fn start() {
             )
             .await;
         match started {
-            Ok(()) => remove_element(LOADING_ID),
+            Ok(()) => {
+                remove_element(LOADING_ID);
+                name_text_agent();
+            }
             Err(err) => {
                 let msg = files::js_error(&err);
                 log::error!("the app failed to start: {msg}");
@@ -163,6 +166,18 @@ fn find_canvas() -> Option<web_sys::HtmlCanvasElement> {
         .get_element_by_id(CANVAS_ID)?
         .dyn_into::<web_sys::HtmlCanvasElement>()
         .ok()
+}
+
+/// Names eframe's hidden text input beside the canvas (it takes the typed
+/// characters for egui's text fields), which eframe leaves without a name
+/// (WCAG 4.1.2; axe's rule `label`).
+fn name_text_agent() {
+    let Some(doc) = document() else { return };
+    let Ok(Some(input)) = doc.query_selector(&format!("#{CANVAS_ID} ~ input[type=\"text\"]"))
+    else {
+        return;
+    };
+    let _ = input.set_attribute("aria-label", "text entry for the page's focused field");
 }
 
 fn remove_element(id: &str) {

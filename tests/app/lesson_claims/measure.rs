@@ -233,6 +233,14 @@ fn yellow_converged(steps: usize) -> Res<f64> {
     Ok(n as f64)
 }
 
+/// The largest |τ| at `joint` of the inverse-dynamics torques of the
+/// training samples on `model`, N·m.
+fn target_torque_max(model: &Swm, joint: usize) -> Res<f64> {
+    let tau = inverse_dynamics_torques(model, &training().samples);
+    let most = tau.iter().map(|t| t[joint].abs()).fold(0.0, f64::max);
+    Ok(most)
+}
+
 /// The quantities of lessons 5 to 7.
 fn measure_control(q: &Quantity) -> Res<f64> {
     let flat = case_model(Case::SlopeModified);
@@ -241,9 +249,10 @@ fn measure_control(q: &Quantity) -> Res<f64> {
     match *q {
         Quantity::FitRms { case, form, joint } => Ok(fit(case, form).rms_error[joint]),
         Quantity::CentreOfPressureOffset => centre_of_pressure_offset(&flat),
-        Quantity::TargetTorqueMax => {
-            let tau = inverse_dynamics_torques(&flat, &training().samples);
-            Ok(tau.iter().flatten().fold(0.0, |m: f64, t| m.max(t.abs())))
+        Quantity::TargetTorqueMax { joint } => target_torque_max(&flat, joint),
+        Quantity::FitRmsOverTargetMax { joint } => {
+            let rms = fit(Case::SlopeModified, PolicyForm::Pf).rms_error[joint];
+            Ok(rms / target_torque_max(&flat, joint)?)
         }
         Quantity::VirtualGravityMismatch => {
             let vg = VirtualGravity::new(&flat, 0.004).map_err(|e| e.to_string())?;
