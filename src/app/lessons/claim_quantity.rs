@@ -146,6 +146,18 @@ pub enum Quantity {
         /// 0 ankle, 1 hip.
         joint: usize,
     },
+    /// The least |τ| at a joint (0 ankle, 1 hip) of the slope-modified
+    /// inverse-dynamics torques, N·m.
+    TargetTorqueMin {
+        /// 0 ankle, 1 hip.
+        joint: usize,
+    },
+    /// The weight's torque about a joint at a leg's length, slope-modified
+    /// model: m_f g L about the hip, M g L (the hip mass) about the stance foot, N·m.
+    WeightTorque {
+        /// About the hip (else the stance foot).
+        hip: bool,
+    },
     /// The slope-modified PF fit's RMS error at a joint over the largest
     /// |τ| of its target there ([`Self::FitRms`] over [`Self::TargetTorqueMax`]).
     FitRmsOverTargetMax {

@@ -186,9 +186,13 @@ pub const LESSONS: [Lesson; 7] = [
              a 0.004 rad slope, the slope the walker is missing (virtual gravity). They depend \
              on q alone, and reach 0.04 N·m.",
             "A sum of 50 radial basis functions is fitted to those torques by least squares, \
-             with an RMS error below 3e-4 N·m. At the ankle that is under 1 % of its 0.04 N·m. \
-             The hip's torque only swings the 1 g foot and reaches 4e-5 N·m, less than the \
-             fit's error there (1.4e-4 N·m): most of the fitted hip torque is fit error. This \
+             with an RMS error below 3e-4 N·m. At the ankle that is under 1 % of its nearly \
+             constant 0.04 N·m. The hip's torque only tilts the gravity on the 1 g foot and is \
+             about 4e-5 N·m, less than the fit's error there (1.4e-4 N·m): one ψ serves both \
+             joints, and the unconstrained form, one fit per joint, matches the hip to 1e-7 N·m. \
+             Small is relative: the foot's weight gives only m_f g L = 0.01 N·m about the hip, \
+             so the hip's 4e-5 N·m is the same share of it as the ankle's 0.04 N·m is of the \
+             hip mass's M g L = 10 N·m. This \
              lesson fits the potential-field form: its torques run downhill on a landscape \
              ψ(q), drawn as the ψ contours (next lesson). \
              The arrows show τ(q) over the (θ, φ) plane, with the walker's path on top.",

@@ -19,6 +19,43 @@ use crate::app::views::theme::color;
 
 /// Below this height, px, the lesson's title scrolls with its text.
 const SHORT_BELOW: f32 = 480.0;
+/// From this height below the title, px, the question and the task stay in
+/// view under the scrolling text (a laptop's 720 px screen has about 590).
+const PIN_FROM: f32 = 500.0;
+/// Their height before it is known, px.
+const PINNED_GUESS: f32 = 280.0;
+/// Height of Back and Next with their separator, px.
+const BACK_NEXT_H: f32 = 44.0;
+/// Least height left for the scrolling text when the task is pinned, px.
+const TEXT_MIN_H: f32 = 160.0;
+/// Margin before an unpinned task is pinned again, px (no flicker between
+/// the two near the limit, where the text's width changes the task's height).
+const PIN_HYSTERESIS: f32 = 24.0;
+
+/// Whether the question and the task were pinned last frame, and their height.
+#[derive(Clone, Copy, Debug)]
+struct Pin {
+    /// px.
+    height: f32,
+    pinned: bool,
+}
+
+impl Default for Pin {
+    fn default() -> Self {
+        Self {
+            height: PINNED_GUESS,
+            pinned: true,
+        }
+    }
+}
+
+impl Pin {
+    /// Whether they are pinned in a region `room` px tall below the title.
+    fn fits(self, room: f32) -> bool {
+        let margin = if self.pinned { 0.0 } else { PIN_HYSTERESIS };
+        room >= PIN_FROM && self.height + margin <= room - BACK_NEXT_H - TEXT_MIN_H
+    }
+}
 
 /// Draws the lesson, with the speed slider `with_speed` (when the playback
 /// bar has no room for it) and the run's figures as `shown`; requests go to `out`.
@@ -51,9 +88,17 @@ pub fn lesson_ui(
     if !short {
         header_ui(ui, i, lesson.title);
     }
+    // Tall enough: the question and the task stay in view below the text,
+    // which scrolls; the height they took last frame is kept for them.
+    let pin_id = egui::Id::unique("lesson_pin");
+    let last = ui.data(|d| d.get_temp::<Pin>(pin_id)).unwrap_or_default();
+    let pinned = !short && last.fits(ui.available_height());
+    let pinned_h = if pinned { last.height } else { 0.0 };
+    let mut measured = last.height;
     egui::ScrollArea::vertical()
-        .auto_shrink([false, false])
-        .max_height(ui.available_height() - 44.0)
+        // Pinned, a short text leaves the task right below it.
+        .auto_shrink([false, pinned])
+        .max_height(ui.available_height() - BACK_NEXT_H - pinned_h)
         .show(ui, |ui| {
             // Only what the scroll area shows counts as on screen.
             out.rec.set_clip(ui.clip_rect());
@@ -61,29 +106,65 @@ pub fn lesson_ui(
                 header_ui(ui, i, lesson.title);
             }
             // Read, predict, then try: the text first, the question, the task.
-            for p in lesson.paragraphs {
-                ui.label(*p);
-                ui.add_space(4.0);
+            text_ui(ui, lesson);
+            if !pinned {
+                let top = ui.cursor().top();
+                try_ui(ui, lab, with_speed, shown, out);
+                measured = ui.cursor().top() - top;
             }
-            if let Some(eq) = lesson.equation {
-                egui::Frame::group(ui.style()).show(ui, |ui| {
-                    ui.label(RichText::new(eq).monospace());
-                });
-            }
-            ui.label(
-                RichText::new(format!("From the {}.", lesson.section))
-                    .small()
-                    .weak(),
-            );
-            ui.add_space(6.0);
-            question_ui(ui, lab, out);
-            ui.add_space(6.0);
-            task_ui(ui, lab, with_speed, shown, out);
-            ui.add_space(6.0);
             teacher_note_ui(ui, lesson, out);
         });
     out.rec.set_clip(ui.clip_rect());
+    if pinned {
+        let top = ui.cursor().top();
+        try_ui(ui, lab, with_speed, shown, out);
+        measured = ui.cursor().top() - top;
+    }
+    let pin = Pin {
+        height: measured,
+        pinned,
+    };
+    ui.data_mut(|d| d.insert_temp(pin_id, pin));
+    if pinned && (measured - last.height).abs() > 0.5 {
+        ui.ctx()
+            .request_discard("the lesson's task changed its height");
+    }
+    // Back and Next stay at the bottom of the region.
+    ui.add_space((ui.available_height() - BACK_NEXT_H).max(0.0));
     back_next_ui(ui, i, out);
+}
+
+/// The lesson's paragraphs, its equation and its source.
+fn text_ui(ui: &mut Ui, lesson: &crate::app::lessons::Lesson) {
+    for p in lesson.paragraphs {
+        ui.label(*p);
+        ui.add_space(4.0);
+    }
+    if let Some(eq) = lesson.equation {
+        egui::Frame::group(ui.style()).show(ui, |ui| {
+            ui.label(RichText::new(eq).monospace());
+        });
+    }
+    ui.label(
+        RichText::new(format!("From the {}.", lesson.section))
+            .small()
+            .weak(),
+    );
+}
+
+/// The question, then the task card.
+fn try_ui(
+    ui: &mut Ui,
+    lab: &Lab,
+    with_speed: bool,
+    shown: &mut Shown<LearnFigures>,
+    out: &mut UiOut,
+) {
+    ui.add_space(6.0);
+    question_ui(ui, lab, out);
+    ui.add_space(6.0);
+    task_ui(ui, lab, with_speed, shown, out);
+    ui.add_space(6.0);
 }
 
 /// The task card: the task, its tick, what the page saw so far, the controls.

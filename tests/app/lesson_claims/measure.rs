@@ -233,12 +233,13 @@ fn yellow_converged(steps: usize) -> Res<f64> {
     Ok(n as f64)
 }
 
-/// The largest |τ| at `joint` of the inverse-dynamics torques of the
-/// training samples on `model`, N·m.
-fn target_torque_max(model: &Swm, joint: usize) -> Res<f64> {
+/// The least and largest |τ| at `joint` of the inverse-dynamics torques of
+/// the training samples on `model`, N·m.
+fn target_torque_range(model: &Swm, joint: usize) -> Res<[f64; 2]> {
     let tau = inverse_dynamics_torques(model, &training().samples);
-    let most = tau.iter().map(|t| t[joint].abs()).fold(0.0, f64::max);
-    Ok(most)
+    let sizes = tau.iter().map(|t| t[joint].abs());
+    let range = sizes.fold([f64::INFINITY, 0.0], |[lo, hi], x| [lo.min(x), hi.max(x)]);
+    Ok(range)
 }
 
 /// The quantities of lessons 5 to 7.
@@ -249,10 +250,16 @@ fn measure_control(q: &Quantity) -> Res<f64> {
     match *q {
         Quantity::FitRms { case, form, joint } => Ok(fit(case, form).rms_error[joint]),
         Quantity::CentreOfPressureOffset => centre_of_pressure_offset(&flat),
-        Quantity::TargetTorqueMax { joint } => target_torque_max(&flat, joint),
+        Quantity::TargetTorqueMax { joint } => target_torque_range(&flat, joint).map(|r| r[1]),
+        Quantity::TargetTorqueMin { joint } => target_torque_range(&flat, joint).map(|r| r[0]),
+        Quantity::WeightTorque { hip } => {
+            let p = flat.params();
+            let mass = if hip { p.foot_mass } else { p.hip_mass };
+            Ok(mass * p.gravity * p.leg_length)
+        }
         Quantity::FitRmsOverTargetMax { joint } => {
             let rms = fit(Case::SlopeModified, PolicyForm::Pf).rms_error[joint];
-            Ok(rms / target_torque_max(&flat, joint)?)
+            Ok(rms / target_torque_range(&flat, joint)?[1])
         }
         Quantity::VirtualGravityMismatch => {
             let vg = VirtualGravity::new(&flat, 0.004).map_err(|e| e.to_string())?;
