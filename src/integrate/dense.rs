@@ -35,6 +35,23 @@ impl<const N: usize> DenseStep<N> {
         self.y0[i] + s * (r2[i] + s1 * (r3[i] + s * (r4[i] + s1 * r5[i])))
     }
 
+    /// The Bernstein coefficients of component `i`'s dense output on the
+    /// step, in s = (t − t0)/h: the first is y0, the last y1, and the
+    /// polynomial lies in their convex hull ([`crate::integrate::crossing`]).
+    #[inline]
+    pub fn bernstein(&self, i: usize) -> [f64; 5] {
+        let [c1, c2, c3, c4] = [0, 1, 2, 3].map(|k| self.rcont[k][i]);
+        // The power form y0 + a1 s + a2 s² + a3 s³ + a4 s⁴ of `component`.
+        let (a0, a1, a2, a3) = (self.y0[i], c1 + c2, c3 + c4 - c2, -(c3 + 2.0 * c4));
+        [
+            a0,
+            a0 + 0.25 * a1,
+            a0 + 0.5 * a1 + a2 / 6.0,
+            a0 + 0.75 * a1 + 0.5 * a2 + 0.25 * a3,
+            self.y1[i],
+        ]
+    }
+
     /// The dense output at `t` in [t0, t0 + h] (4th order).
     #[inline]
     pub fn eval(&self, t: f64) -> [f64; N] {

@@ -8,6 +8,7 @@
 //! the thesis' results come from `ode45`, and locates events with the Illinois
 //! method on the 4th-order dense output of Hairer, Nørsett & Wanner.
 
+pub mod crossing;
 mod dense;
 mod dopri5;
 pub mod events;

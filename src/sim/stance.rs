@@ -6,7 +6,7 @@
 use std::cell::Cell;
 use std::ops::ControlFlow;
 
-use crate::integrate::{DenseStep, events};
+use crate::integrate::{DenseStep, crossing, events};
 use crate::model::{State, Swm, dynamics, energy};
 use crate::sim::energy_range::EnergyRange;
 use crate::sim::{Controller, FallReason, Sample, StepOptions};
@@ -198,22 +198,41 @@ fn power_at<C: Controller + ?Sized>(controller: &C, x: [f64; 4]) -> f64 {
 /// A valid heel strike inside the accepted step `d`, if any: the guard θ − φ/2
 /// crosses from + to − with θ < 0 and θ̇ < 0 (docs/conventions.md). Crossings at double
 /// support (θ > 0) and mid-stance scuffing fail these conditions and are skipped.
+///
+/// Where the step's ends do not bracket a crossing, the step's first
+/// downward crossing on the dense output is searched
+/// ([`crossing::first_downward`]; polynomial only, no right-hand side): at
+/// the thesis' tolerances one step can hold both the swing foot's rise in
+/// front and its strike (guard − + −), or a dip below ground and back (+ − +).
+/// Where they bracket one, that is located on the whole step as before (with
+/// three crossings in one step it may not be the first).
 #[inline(always)]
 fn heel_strike_in<const N: usize>(d: &DenseStep<N>) -> Option<(f64, [f64; N])> {
     let guard = |y: &[f64; N]| y[0] - 0.5 * y[1];
+    let guard_at = |t: f64| d.component(0, t) - 0.5 * d.component(1, t);
     let (g0, g1) = (guard(&d.y0), guard(&d.y1));
-    if !(g0 > 0.0 && g1 <= 0.0) {
+    let ((a, ga), (b, gb)) = if g0 > 0.0 && g1 <= 0.0 {
+        ((d.t0, g0), (d.t1(), g1))
+    } else {
+        let (b_theta, b_phi) = (d.bernstein(0), d.bernstein(1));
+        let (lo, hi) =
+            crossing::first_downward(std::array::from_fn(|k| b_theta[k] - 0.5 * b_phi[k]))?;
+        let at = |s: f64, end: (f64, f64)| {
+            let t = d.t0 + s * d.h;
+            if s == 0.0 || s == 1.0 {
+                end
+            } else {
+                (t, guard_at(t))
+            }
+        };
+        (at(lo, (d.t0, g0)), at(hi, (d.t1(), g1)))
+    };
+    // Signs that rounding turned (a graze within ~1e-16 of the ground).
+    if !(ga > 0.0 && gb <= 0.0) {
         return None;
     }
     let tol = 4.0 * f64::EPSILON * d.t1().abs().max(1.0);
-    let t = events::locate(
-        |t| d.component(0, t) - 0.5 * d.component(1, t),
-        d.t0,
-        d.t1(),
-        g0,
-        g1,
-        tol,
-    );
+    let t = events::locate(guard_at, a, b, ga, gb, tol);
     let y = if t >= d.t1() { d.y1 } else { d.eval(t) };
     (y[0] < 0.0 && y[2] < 0.0).then_some((t, y))
 }

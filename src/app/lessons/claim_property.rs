@@ -35,17 +35,15 @@ pub enum Property {
         /// Steps, the falling one included.
         within: usize,
     },
-    /// Of the slopes `[lo, hi, step]` (rad), exactly those in `missed`: at
-    /// the page's tolerances, in the step that falls from x0, the swing foot
-    /// comes above ground in front after mid-stance and goes back below with
-    /// no heel strike found (both crossings inside one integrator step); at
-    /// tight tolerances the same walk finds that heel strike and falls one
-    /// step later.
-    MissedHeelStrikes {
+    /// On every slope of `[lo, hi, step]` (rad), the passive walker from
+    /// x0 takes as many steps at the page's tolerances as at tight ones
+    /// (rtol 1e-10) before it falls, within `within` steps: no heel strike
+    /// is missed or added, grazing ones included.
+    SameStepsAsTight {
         /// `[lo, hi, step]`, rad.
         slopes: [f64; 3],
-        /// The slopes where the page misses it, rad.
-        missed: &'static [f64],
+        /// Most steps walked.
+        within: usize,
     },
     /// On every slope of `[lo, hi, step]` (rad, uphill), the passive walker
     /// from x0 falls back within `within` steps: in the step that falls θ
@@ -62,6 +60,8 @@ pub enum Property {
     StartState([f64; 4]),
     /// The page's step time limit: a step without a heel strike within it is a fall, s.
     StepTimeLimit(f64),
+    /// The page's largest integrator step (its tolerances' `max_step`), s.
+    LargestIntegratorStep(f64),
     /// The passive walker from x0 at `slope` walks `steps` steps.
     WalksFromX0 {
         /// Slope γ, rad.

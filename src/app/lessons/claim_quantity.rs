@@ -33,6 +33,10 @@ pub enum Quantity {
     CentripetalOverGravity(f64),
     /// From x0 at `slope`: θ of the state the page records the fall at, rad.
     RecordedFallTheta(f64),
+    /// From x0 at `slope`, in the last step before the fall (tight
+    /// tolerances, sampled every 1 ms): the time from the swing foot's last
+    /// coming above ground in front (θ < 0) to the heel strike, s.
+    RiseToHeelStrike(f64),
     /// The largest E max − E min within one step over `steps` steps from x0 at `slope`, J.
     StanceEnergyDrift {
         /// Slope γ, rad.

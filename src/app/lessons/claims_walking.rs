@@ -75,12 +75,6 @@ const FALLS: P = P::FallsFromX0 {
     within: 5,
 };
 
-/// The slopes where the page's walker misses a grazing heel strike, rad.
-const MISSED: &[f64] = &[
-    0.0082, 0.0101, 0.0102, 0.0178, 0.0179, 0.018, 0.0181, 0.0182, 0.0183, 0.0184, 0.0185, 0.0186,
-    0.0187, 0.0188, 0.0189,
-];
-
 /// The claims of lessons 1 to 4, one a line.
 #[rustfmt::skip]
 pub const WALKING_CLAIMS: &[Claim] = &[
@@ -100,7 +94,9 @@ pub const WALKING_CLAIMS: &[Claim] = &[
     holds(L1, &["steeper than 0.0080 rad"], P::WalksFromX0 { slope: 0.008, steps: 200 }),
     holds(L1, &["steeper than 0.0080 rad, started from x0, it falls within five steps", "its swing foot never gets back in front (in this model it passes through the ground), so no heel strike comes and the walker topples forward until its stance foot leaves the ground", "on a grid of 0.0001 rad"], TOPPLES),
     holds(L1, &["steeper than 0.0080 rad, started from x0, it falls within five steps", "on a grid of 0.0001 rad"], FALLS),
-    holds(L1, &["of the slopes from 0.0081 to 0.0200 rad, on 15 (0.0082, 0.0101, 0.0102 and 0.0178 to 0.0189 rad)", "misses a heel strike", "the walker falls one step later, still within five steps"], P::MissedHeelStrikes { slopes: STEEP, missed: MISSED }),
+    holds(L1, &["at the thesis' tolerances the walker from x0 takes as many steps as at tight tolerances on every slope from 0.0081 to 0.0200 rad (grid 0.0001 rad)"], P::SameStepsAsTight { slopes: STEEP, within: 5 }),
+    value(L1, &["on some its swing foot comes above ground in front only briefly before the heel strike", "on 0.0185 rad 0.09 s before it"], Q::RiseToHeelStrike(0.0185), [0.085, 0.095]),
+    holds(L1, &["less than the page's largest integrator step (0.16 s)"], P::LargestIntegratorStep(0.16)),
     holds(L1, &["from x0 on 0.010 rad it falls in its third step", "its swing foot never gets back in front (in this model it passes through the ground), so no heel strike comes and it topples forward"], P::TopplesFromX0 { slopes: [0.01, 0.01, 0.0001], within: 3, tight: false }),
     holds(L1, &["from x0 on 0.010 rad it falls in its third step"], P::TopplesFromX0 { slopes: [0.01, 0.01, 0.0001], within: 3, tight: true }),
     holds(L1, &["from x0 on 0.010 rad it falls in its third step"], P::WalksFromX0 { slope: 0.01, steps: 2 }),

@@ -41,11 +41,11 @@ pub const PASSIVE_WALKER: TeacherNote = TeacherNote {
          hip needs more centripetal force than gravity gives along the leg); the page checks \
          the force at the integrator's steps, so it records the lift-off later, near \
          θ = −1.16 rad.",
-        "Of the slopes from 0.0081 to 0.0200 rad, on 15 (0.0082, 0.0101, 0.0102 and 0.0178 to \
-         0.0189 rad) the page, at the thesis' tolerances, misses a heel strike: in the last \
-         step the swing foot comes above ground in front for a moment and goes back below \
-         within one integrator step. At tight tolerances that heel strike is found, and the \
-         walker falls one step later, still within five steps.",
+        "At the thesis' tolerances the walker from x0 takes as many steps as at tight \
+         tolerances on every slope from 0.0081 to 0.0200 rad (grid 0.0001 rad), though on \
+         some its swing foot comes above ground in front only briefly before the heel strike: \
+         on 0.0185 rad 0.09 s before it, less than the page's largest integrator step \
+         (0.16 s).",
     ],
 };
 

@@ -53,6 +53,7 @@ pub fn measure(q: &Quantity) -> Res<f64> {
             let w = walk_x0(slope, 20)?;
             Ok(w.fall.ok_or("does not fall")?.state.theta)
         }
+        Quantity::RiseToHeelStrike(slope) => rise_to_heel_strike(slope),
         Quantity::FirstStartEnergyChange(slope) => {
             let w = walked_x0(slope, 2)?;
             Ok((w.steps[1].energy_start - w.steps[0].energy_start).abs())
@@ -141,6 +142,27 @@ fn distances_x0(slope: f64, strides: usize, tight_tol: bool) -> Res<Vec<f64>> {
         .iter()
         .map(|x| convergence::distance(*x, fp.state))
         .collect())
+}
+
+/// From x0 at `slope` (tight tolerances, samples every 1 ms), in the last
+/// step before the fall: the heel strike's time less that of the last
+/// sample where the swing foot has come above ground in front (θ < 0), s.
+fn rise_to_heel_strike(slope: f64) -> Res<f64> {
+    let m = model(slope);
+    let options = StepOptions {
+        sample_dt: Some(1e-3),
+        ..tight()
+    };
+    let w = walk_x0_with(slope, 20, &options)?;
+    let last = w.steps.last().ok_or("no heel strike")?;
+    let below = |x: &State| kinematics::positions(m.params(), x.theta, x.phi)[2].y < 0.0;
+    let samples = last.trajectory.as_deref().ok_or("no samples")?;
+    let rise = samples
+        .windows(2)
+        .rev()
+        .find(|p| p[1].state.theta < 0.0 && below(&p[0].state) && !below(&p[1].state))
+        .ok_or("the swing foot never comes above ground in front")?;
+    Ok(last.step_time - rise[1].t)
 }
 
 /// From x0 at `slope`, in the step that falls: the first state sampled

@@ -56,16 +56,8 @@ pub fn check(p: &Property) -> Res<()> {
         Property::FallsFromX0 { slopes, within } => {
             grid(slopes).try_for_each(|g| falling_step(g, within, false).map(drop))
         }
-        Property::MissedHeelStrikes { slopes, missed } => {
-            let mut found = Vec::new();
-            for g in grid(slopes) {
-                if misses_heel_strike(g)? {
-                    found.push(g);
-                }
-            }
-            let same = found.len() == missed.len()
-                && found.iter().zip(missed).all(|(a, b)| (a - b).abs() < 1e-9);
-            ensure(same, || format!("missed on {found:?}"))
+        Property::SameStepsAsTight { slopes, within } => {
+            grid(slopes).try_for_each(|g| same_steps_as_tight(g, within))
         }
         Property::FallsBackFromX0 { slopes, within } => {
             grid(slopes).try_for_each(|g| falls_back_from_x0(g, within))
@@ -78,6 +70,10 @@ pub fn check(p: &Property) -> Res<()> {
         Property::StepTimeLimit(t) => {
             let limit = thesis().max_step_time;
             ensure(limit == t, || format!("{limit} s"))
+        }
+        Property::LargestIntegratorStep(h) => {
+            let largest = thesis().tolerances.max_step;
+            ensure(largest == h, || format!("{largest} s"))
         }
         Property::WalksFromX0 { slope, steps } => walked_x0(slope, steps).map(drop),
         Property::WalksNearCycle { slope, strides } => {
@@ -257,36 +253,20 @@ fn topples_from_x0(slope: f64, within: usize, tight: bool) -> Res<()> {
 /// its falling step: after the mid-stance dip the swing foot comes above
 /// ground in front and goes back below, and at tight tolerances the walk
 /// falls one step later.
-fn misses_heel_strike(slope: f64) -> Res<bool> {
-    let m = model(slope);
-    let fall = falling_step(slope, 5, false)?;
-    let samples: Vec<State> = fall.trajectory.iter().flatten().map(|s| s.state).collect();
-    let Some(dip) = samples
-        .iter()
-        .position(|x| x.theta < 0.0 && foot_below(&m, x))
-    else {
-        return Ok(false);
+/// From x0 on `slope`, the page's walk and the tight one take the same
+/// number of steps (at most `within`) before they fall.
+fn same_steps_as_tight(slope: f64, within: usize) -> Res<()> {
+    let steps = |options: &StepOptions| -> Res<usize> {
+        let w = walk_x0_with(slope, within, options)?;
+        ensure(w.fall.is_some(), || {
+            format!("γ = {slope}: walks {within} steps")
+        })?;
+        Ok(w.steps.len())
     };
-    let in_front = |x: &State| x.theta < 0.0 && x.theta_dot < 0.0 && x.phi < 2.0 * x.theta;
-    let Some(up) = samples[dip..].iter().position(in_front) else {
-        return Ok(false);
-    };
-    if !samples[dip + up..].iter().any(|x| foot_below(&m, x)) {
-        return Ok(false);
-    }
-    let steps = |tight: bool| -> Res<usize> {
-        let base = if tight {
-            super::fixtures::tight()
-        } else {
-            thesis()
-        };
-        Ok(walk_x0_with(slope, 5, &base)?.steps.len())
-    };
-    let (page, exact) = (steps(false)?, steps(true)?);
-    ensure(exact == page + 1 && exact < 5, || {
+    let (page, exact) = (steps(&thesis())?, steps(&super::fixtures::tight())?);
+    ensure(page == exact, || {
         format!("γ = {slope}: {page} steps on the page, {exact} at tight tolerances")
-    })?;
-    Ok(true)
+    })
 }
 
 fn falls_back_from_x0(slope: f64, within: usize) -> Res<()> {
