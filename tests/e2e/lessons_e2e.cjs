@@ -12,6 +12,7 @@
 'use strict';
 
 const fs = require('fs');
+const path = require('path');
 const {
   SCREENS, makeChecker, launch, status, command, waitStatus, clickLayout, clickData, shot, newPage,
   layoutProblems, writeFigures,
@@ -186,6 +187,33 @@ async function lessonsAsAStudent(browser, errors) {
 }
 
 // Every screen in both modes.
+// Each plot, paused, looks the same from its cache as drawn whole (the
+// pointer over its axis labels draws it whole): a cached drawing with stale
+// axes (egui_plot sizes them from the drawing before) would differ.
+async function cachedPlots(page, where) {
+  if ((await status(page)).playing) await clickLayout(page, check, 'play_button');
+  await page.waitForTimeout(600);
+  const s = await status(page);
+  for (const name of Object.keys(s.layout).filter((n) => n.endsWith('_plot') && !/^(csv|tab)_/.test(n))) {
+    const r = s.layout[name];
+    const clip = { x: r[0], y: r[1], width: r[2], height: r[3] };
+    await page.mouse.move(2, 2);
+    await page.waitForTimeout(400);
+    const cached = await page.screenshot({ clip });
+    await page.mouse.move(r[0] + 3, r[1] + 0.5 * r[3]);
+    await page.waitForTimeout(400);
+    const whole = await page.screenshot({ clip });
+    await page.mouse.move(2, 2);
+    const same = whole.equals(cached);
+    check(same, `${where}: the ${name} from its cache is the one drawn whole`);
+    if (!same) {
+      const file = `cached-${where.replace(/[^a-z0-9]+/gi, '-')}-${name}`;
+      fs.writeFileSync(path.join(outDir, `${file}.png`), cached);
+      fs.writeFileSync(path.join(outDir, `${file}-whole.png`), whole);
+    }
+  }
+}
+
 async function screens(browser, errors) {
   for (const sc of SCREENS) {
     const viewport = { width: sc.width, height: sc.height };
@@ -201,6 +229,7 @@ async function screens(browser, errors) {
           'lesson_next', 'lesson_back'].filter((n) => s.layout[n] && s.layout[n][3] < 31.5);
         check(small.length === 0, `${sc.name} ${q}: touch targets at least 32 px`, small.join(', '));
       }
+      if (sc.width >= 900 && q.startsWith('?lesson')) await cachedPlots(page, `${sc.name} ${q}`);
       if (q === '?mode=lab' && sc.width < 900) {
         check(s.layout.controls === undefined, `${sc.name}: the controls sheet starts closed`);
         await clickLayout(page, check, 'controls_toggle');

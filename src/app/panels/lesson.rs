@@ -126,8 +126,9 @@ pub fn lesson_ui(
     };
     ui.data_mut(|d| d.insert_temp(pin_id, pin));
     if pinned && (measured - last.height).abs() > 0.5 {
-        ui.ctx()
-            .request_discard("the lesson's task changed its height");
+        // The next frame gives them their new height. (A discarded pass
+        // would leave the plots' caches a drawing with stale axes.)
+        ui.ctx().request_repaint();
     }
     // Back and Next stay at the bottom of the region.
     ui.add_space((ui.available_height() - BACK_NEXT_H).max(0.0));
