@@ -20,8 +20,12 @@ const X_LABEL_GAP_PX: f64 = 10.0;
 /// Tick spacing below which egui_plot hides an x label, and above which it
 /// shows it in full (not faded), px; labelled ticks are at least the end apart.
 const X_LABEL_FADE_PX: std::ops::RangeInclusive<f32> = 30.0..=32.0;
-/// Least distance between labelled ticks on the y axis, px (a line of text and a gap).
-const Y_LABEL_PX: f64 = 30.0;
+/// Least distance between labelled ticks on the y axis, px (a line of small
+/// text, 12.5 px in the lessons, and a gap).
+const Y_LABEL_PX: f64 = 20.0;
+/// Tick spacing below which egui_plot hides a y label, and above which it
+/// shows it in full, px; labelled ticks are at least the end apart.
+const Y_LABEL_FADE_PX: std::ops::RangeInclusive<f32> = 18.0..=20.0;
 /// Most labelled ticks an axis gets (the first step tried is the span over this).
 const MOST_TICKS: f64 = 6.0;
 /// egui_plot's `base_step_size` is this many px in data units (its grid spacing's minimum).
@@ -65,7 +69,7 @@ pub fn teaching_plot(id: &str, height: f32, x: &str, y: &str) -> Plot<'static> {
             AxisHints::new_y()
                 .label(y.to_owned())
                 .formatter(|m, r| end_trimmed(m, r, END_SHARE[1]))
-                .label_spacing(24.0..=30.0),
+                .label_spacing(Y_LABEL_FADE_PX),
         ])
         .x_grid_spacer(grid(0))
         .y_grid_spacer(grid(1))
@@ -175,6 +179,11 @@ mod tests {
         let x = tick_step(bounds, per_px, |s| x_label_px(bounds, s));
         assert_eq!(x, 0.2);
         let y = tick_step((-0.5, 0.5), 1.0 / 200.0, |_| Y_LABEL_PX);
+        // The phone's field: 1.03 rad on 115 px still gets 0.2 (22 px apart).
+        assert_eq!(
+            tick_step((-0.515, 0.515), 1.03 / 115.0, |_| Y_LABEL_PX),
+            0.2
+        );
         assert!(x / per_px >= f64::from(*X_LABEL_FADE_PX.end()));
         assert_eq!(y, 0.2);
         let inside = |step: f64| {
