@@ -12,9 +12,7 @@ use limit_cycle_lab::gait::passive_gait;
 use limit_cycle_lab::model::{Case, SwmParams};
 use limit_cycle_lab::sim::{DisturbanceKind, StepOptions};
 
-fn clock() -> f64 {
-    0.0
-}
+use super::page::still as clock;
 
 fn tight() -> StepOptions {
     StepOptions::with_tolerances(limit_cycle_lab::integrate::Tolerances::TIGHT)

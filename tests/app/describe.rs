@@ -14,23 +14,9 @@ use limit_cycle_lab::app::state::{Action, Effect, Resources};
 use limit_cycle_lab::model::{Case, State};
 use limit_cycle_lab::synthesis::training::{BasinOutcome, BasinPoint};
 
-thread_local! {
-    static NOW_MS: std::cell::Cell<f64> = const { std::cell::Cell::new(0.0) };
-}
-
-/// A clock 0.05 ms later at every look, so a frame's work budget runs out
-/// (a clock that stands still would let one frame run a whole learning run).
-fn clock() -> f64 {
-    NOW_MS.with(|t| {
-        t.set(t.get() + 0.05);
-        t.get()
-    })
-}
-
-/// A clock that stands still: every frame finishes its jobs' work.
-fn still() -> f64 {
-    0.0
-}
+// The page's clock moves at every look, so a frame's work budget runs out
+// (a clock that stands still would let one frame run a whole learning run).
+use super::page::{clock, still};
 
 /// The lab with the passive walker on `case`, showing `plots`.
 fn lab(case: Case, plots: &[Plot]) -> Lab {

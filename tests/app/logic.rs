@@ -11,9 +11,7 @@ use limit_cycle_lab::app::state::{Action, AppState, Effect, FilePurpose, Resourc
 use limit_cycle_lab::control::PolicyForm;
 use limit_cycle_lab::model::Case;
 
-fn clock() -> f64 {
-    0.0
-}
+use super::page::still as clock;
 
 /// A lab in lab mode (the full dashboard).
 fn lab() -> Lab {

@@ -22,6 +22,11 @@ pub fn clock() -> f64 {
     })
 }
 
+/// A clock that stands still: every frame finishes its jobs' work.
+pub fn still() -> f64 {
+    0.0
+}
+
 /// The shell and the effects its frames handed to the host.
 pub struct Page {
     pub shell: Shell,

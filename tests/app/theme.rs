@@ -16,17 +16,7 @@ use limit_cycle_lab::app::startup::{self, BrowserPrefs};
 use limit_cycle_lab::app::state::persist::SavedPrefs;
 use limit_cycle_lab::app::state::{Action, Effect, Resources, Theme, command};
 
-thread_local! {
-    static NOW_MS: std::cell::Cell<f64> = const { std::cell::Cell::new(0.0) };
-}
-
-/// A clock 0.05 ms later at every look (as in `tests/app/ui.rs`).
-fn clock() -> f64 {
-    NOW_MS.with(|t| {
-        t.set(t.get() + 0.05);
-        t.get()
-    })
-}
+use super::page::clock;
 
 struct Page {
     shell: Shell,

@@ -13,7 +13,7 @@
 
 const fs = require('fs');
 const {
-  makeChecker, launch, status, command, waitStatus, clickLayout, shot, newPage, writeFigures, pixelDiff,
+  makeChecker, launch, status, command, waitStatus, clickLayout, shot, newPage, writeFigures, pixelDiff, focused,
 } = require('./lib.cjs');
 
 const [base, outDir] = process.argv.slice(2);
@@ -33,15 +33,10 @@ async function count(locator, what, want = 1) {
   return n === want;
 }
 
-// The accessible name of the focused element (aria-label, else labelled-by text, else its text).
+// The accessible name of the focused element, or its tag outside the mirror.
 async function focusedName(page) {
-  return page.evaluate(() => {
-    const el = document.activeElement;
-    if (!el || !el.closest('#lcl_a11y')) return el ? `(${el.tagName.toLowerCase()})` : null;
-    const by = el.getAttribute('aria-labelledby');
-    if (by) return by.split(' ').map((i) => document.getElementById(i)?.textContent || '').join(' ');
-    return el.getAttribute('aria-label') || el.textContent;
-  });
+  const f = await focused(page);
+  return f.inMirror ? f.name : `(${f.tag})`;
 }
 
 async function lesson(browser, errors) {

@@ -15,7 +15,7 @@ const fs = require('fs');
 const path = require('path');
 const { AxeBuilder } = require('@axe-core/playwright');
 const {
-  makeChecker, launch, status, command, waitStatus, newPage, writeFigures, shot,
+  makeChecker, launch, status, command, waitStatus, newPage, writeFigures, shot, focused,
 } = require('./lib.cjs');
 
 const [base, outDir] = process.argv.slice(2);
@@ -101,19 +101,6 @@ async function track(browser, errors, screen) {
   await lab.page.getByRole('button', { name: 'Fit', exact: true }).waitFor({ timeout: 10000 }).catch(() => {});
   await axe(lab.page, `${screen.name}, lab`);
   await lab.context.close();
-}
-
-// The accessible name of the focused element, and its role.
-async function focused(page) {
-  return page.evaluate(() => {
-    const el = document.activeElement;
-    if (!el) return { name: null, role: null };
-    const by = el.getAttribute('aria-labelledby');
-    const name = by ? by.split(' ').map((i) => document.getElementById(i)?.textContent || '').join(' ')
-      : el.getAttribute('aria-label') || el.textContent;
-    const role = el.getAttribute('role') || (el.type === 'range' ? 'slider' : el.tagName.toLowerCase());
-    return { name: (name || '').trim(), role };
-  });
 }
 
 // Presses Tab until the focused element is `role` named `name` (a string

@@ -293,8 +293,23 @@ async function newPageWith(browser, url, errors, options) {
   return { page, context };
 }
 
+/// The focused element: its accessible name (aria-labelledby, else
+/// aria-label, else its text), its role, its tag, and whether it is in the
+/// accessibility mirror.
+async function focused(page) {
+  return page.evaluate(() => {
+    const el = document.activeElement;
+    if (!el) return { name: '', role: null, tag: null, inMirror: false };
+    const by = el.getAttribute('aria-labelledby');
+    const name = by ? by.split(' ').map((i) => document.getElementById(i)?.textContent || '').join(' ')
+      : el.getAttribute('aria-label') || el.textContent;
+    const role = el.getAttribute('role') || (el.type === 'range' ? 'slider' : el.tagName.toLowerCase());
+    return { name: (name || '').trim(), role, tag: el.tagName.toLowerCase(), inMirror: !!el.closest('#lcl_a11y') };
+  });
+}
+
 module.exports = {
   SCREENS, makeChecker, launch, status, command, waitStatus, waitFrames, clickLayout, clickData, shot,
   newPage, layoutProblems, writeFigures, pixelStats, bound, attachErrors, waitReady, waitServiceWorker, pixelDiff,
-  cachedUrls, launchPersistent, launchWithArgs, newPageWith,
+  cachedUrls, launchPersistent, launchWithArgs, newPageWith, focused,
 };

@@ -140,14 +140,9 @@ pub fn is_stepped(el: &web_sys::Element) -> bool {
 /// The egui key of a `KeyboardEvent.key` that a widget with its own keys
 /// takes: the arrows and Enter.
 fn own_key(key: &str) -> Option<egui::Key> {
-    Some(match key {
-        "ArrowUp" => egui::Key::ArrowUp,
-        "ArrowDown" => egui::Key::ArrowDown,
-        "ArrowLeft" => egui::Key::ArrowLeft,
-        "ArrowRight" => egui::Key::ArrowRight,
-        "Enter" => egui::Key::Enter,
-        _ => return None,
-    })
+    use egui::Key::{ArrowDown, ArrowLeft, ArrowRight, ArrowUp, Enter};
+    egui::Key::from_name(key)
+        .filter(|k| matches!(k, ArrowUp | ArrowDown | ArrowLeft | ArrowRight | Enter))
 }
 
 /// The [`Step`] of a key event, if it moves sliders.

@@ -92,15 +92,7 @@ fn fill_input(dom: &mut DomMirror, input: &mut egui::RawInput) {
         if let Some(canvas) = super::find_canvas() {
             let _ = focus_without_scroll(&canvas);
         }
-        for pressed in [true, false] {
-            input.events.push(egui::Event::Key {
-                key: egui::Key::Escape,
-                physical_key: None,
-                pressed,
-                repeat: false,
-                modifiers: egui::Modifiers::NONE,
-            });
-        }
+        press(input, egui::Key::Escape);
     } else if dom.has_focus() {
         input.focused = true;
         input
@@ -109,21 +101,26 @@ fn fill_input(dom: &mut DomMirror, input: &mut egui::RawInput) {
     }
     for i in &arrived.inputs {
         if let DomInput::Key(_, key) = i {
-            for pressed in [true, false] {
-                input.events.push(egui::Event::Key {
-                    key: *key,
-                    physical_key: None,
-                    pressed,
-                    repeat: false,
-                    modifiers: egui::Modifiers::NONE,
-                });
-            }
+            press(input, *key);
         }
         for request in dom.mirror.requests(i) {
             input
                 .events
                 .push(egui::Event::AccessKitActionRequest(request));
         }
+    }
+}
+
+/// A press and release of `key` for egui.
+fn press(input: &mut egui::RawInput, key: egui::Key) {
+    for pressed in [true, false] {
+        input.events.push(egui::Event::Key {
+            key,
+            physical_key: None,
+            pressed,
+            repeat: false,
+            modifiers: egui::Modifiers::NONE,
+        });
     }
 }
 

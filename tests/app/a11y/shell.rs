@@ -12,9 +12,7 @@ use limit_cycle_lab::app::shell::Shell;
 use limit_cycle_lab::app::startup;
 use limit_cycle_lab::app::state::Resources;
 
-fn clock() -> f64 {
-    0.0
-}
+use crate::page::still as clock;
 
 fn page(query: &str) -> Probe<'static, Shell> {
     let (res, error) = Resources::new(clock);
@@ -126,4 +124,14 @@ fn announcements_reach_the_next_frame_end_once() {
         said,
         ["Task done.", "The walker fell: it ran out of energy."]
     );
+}
+
+/// The basin map is a focusable application that says where its cursor's
+/// start goes (its arrow keys and Enter are passed to egui in the page).
+#[test]
+fn the_basin_map_is_a_named_focusable_application() {
+    let p = page("?lesson=3");
+    let d = &p.dom;
+    let basin = d.get("application", "basin map, cursor");
+    assert_eq!(d.attr(basin, Attr::TabIndex), Some("0"), "{}", d.outline());
 }
