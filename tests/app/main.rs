@@ -23,6 +23,7 @@ mod logic;
 mod overlay_slices;
 mod page;
 mod palette;
+mod still;
 mod theme;
 mod ui;
 mod walker;

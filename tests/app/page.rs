@@ -33,6 +33,9 @@ pub struct Page {
     pub effects: Vec<Effect>,
     /// What the frames gave the live region, in order.
     pub said: Vec<String>,
+    /// Each frame builds the accessibility tree (as natively; the page's
+    /// plugin builds one only now and then, `app::a11y::TreeCadence`).
+    pub tree_frames: bool,
 }
 
 impl Page {
@@ -56,6 +59,7 @@ pub fn page(query: &str, w: f32, h: f32) -> Harness<'static, Page> {
         shell: Shell::new(lab),
         effects: Vec::new(),
         said: Vec::new(),
+        tree_frames: true,
     };
     let mut h = Harness::builder()
         .with_size(egui::vec2(w, h))
@@ -63,6 +67,7 @@ pub fn page(query: &str, w: f32, h: f32) -> Harness<'static, Page> {
         .allow_missing_glyphs()
         .build_ui_state(
             |ui, p: &mut Page| {
+                limit_cycle_lab::app::a11y::set_tree_frame(ui.ctx(), p.tree_frames);
                 let end = p.shell.frame_ui(ui, Vec::new());
                 p.effects.extend(end.effects);
                 p.said.extend(end.announcements);

@@ -27,6 +27,7 @@
 
 mod actions;
 mod apply;
+mod cadence;
 mod describe;
 mod diff;
 mod element;
@@ -39,6 +40,7 @@ pub mod semantics;
 mod value_text;
 
 pub use actions::{DomInput, PAGE_STEPS, Step};
+pub use cadence::{TREE_EVERY_MS, TreeCadence, is_input, is_tree_frame, set_tree_frame};
 pub use describe::{Control, Described};
 pub use element::{Attr, Element, Tag, dom_id, node_of_dom_id};
 pub use live::{LiveRegion, MAX_CHARS};

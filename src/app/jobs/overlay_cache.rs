@@ -1,6 +1,6 @@
 //! The plots' overlay of the walker's policy, cached: rebuilt in slices when
 //! the policy changes (while it is learned, at most every
-//! [`REBUILD_EVERY_MS`]), with the PF energy budget ([`PfBudgetScan`], up to
+//! [`REBUILD_EVERY_MS`] and [`REBUILD_EVERY_FRAMES`] frames), with the PF energy budget ([`PfBudgetScan`], up to
 //! tens of thousands of ψ evaluations) scanned a slice per frame, quickly
 //! while the policy changes and precisely once it is still.
 
@@ -13,6 +13,11 @@ use crate::model::State;
 /// While the policy keeps changing (learning), the overlay is rebuilt at
 /// most this often, ms; a still policy is drawn as it is at once.
 const REBUILD_EVERY_MS: f64 = 1000.0;
+/// ... and at most once in this many frames, so that on a slow machine
+/// (a few frames a second) few frames carry a new overlay's drawing ...
+const REBUILD_EVERY_FRAMES: u32 = 24;
+/// ... but at least this often, ms.
+const REBUILD_AT_LEAST_MS: f64 = 5000.0;
 /// `pf_budget`'s grid per support radius for a still policy (the Table 1 reading).
 const PRECISE_BUDGET: usize = 40;
 /// Its grid while the policy changes: 16× fewer ψ evaluations.
@@ -76,6 +81,8 @@ pub struct OverlayCache {
     key: Option<Key>,
     overlay: Option<Overlay>,
     built_ms: f64,
+    /// Frames since the overlay was built.
+    frames_since_built: u32,
     scan: Option<(PfBudgetScan, bool)>,
     budget: Option<f64>,
     /// The overlay being built, and whether its policy was changing then.
@@ -106,9 +113,11 @@ impl OverlayCache {
         let now_ms = clock();
         let fresh = self.key.as_ref().is_some_and(|k| k.matches(policy, lo, hi));
         let age = (now_ms - self.built_ms).abs();
+        self.frames_since_built = self.frames_since_built.saturating_add(1);
+        let due = age >= REBUILD_AT_LEAST_MS
+            || (age >= REBUILD_EVERY_MS && self.frames_since_built >= REBUILD_EVERY_FRAMES);
         // The same basis with other weights: a recent overlay stands in for a while.
-        let recent =
-            self.key.as_ref().is_some_and(|k| k.same_basis(policy)) && age < REBUILD_EVERY_MS;
+        let recent = self.key.as_ref().is_some_and(|k| k.same_basis(policy)) && !due;
         let stale_build = self
             .build
             .as_ref()
@@ -167,6 +176,7 @@ impl OverlayCache {
         });
         self.key = Some(Key::of(&policy, lo, hi));
         self.built_ms = now_ms;
+        self.frames_since_built = 0;
         self.scan = PfBudgetScan::new(&policy, resolution).map(|s| (s, !changing));
         self.budget = None;
         self.build = None;

@@ -8,6 +8,7 @@
 pub mod announce;
 mod keys;
 mod regions;
+mod still;
 pub mod zoom;
 
 use regions::{egui_rect, region_ui, touch_sized};
@@ -76,6 +77,10 @@ pub struct Shell {
     announcements: Vec<String>,
     /// What the last frame showed of the events the live region says.
     watch: announce::Watch,
+    /// The regions' last drawings, repainted while nobody uses them.
+    still: still::StillRegions,
+    /// The UI asked for actions in the last frame (applied after it was drawn).
+    asked_before: bool,
 }
 
 impl Shell {
@@ -95,6 +100,8 @@ impl Shell {
             pinch: zoom::PinchZoom::default(),
             out: UiOut::default(),
             announcements: Vec::new(),
+            still: still::StillRegions::default(),
+            asked_before: false,
         }
     }
 
@@ -133,6 +140,8 @@ impl Shell {
             &mut self.top,
             &mut self.plots,
         ));
+        let acted = self.asked_before || !arrived.is_empty();
+        let still = (self.still).frame(&ctx, crate::app::a11y::is_tree_frame(&ctx), acted);
         let t = clock();
         let mut effects = self.lab.apply_all(arrived);
         self.out.rec.time("apply", clock() - t);
@@ -143,9 +152,10 @@ impl Shell {
         self.out.rec.time("lab_frame", clock() - t);
         self.out.rec.time("lab_walker", self.lab.res.frame_ms[0]);
         self.out.rec.time("lab_jobs", self.lab.res.frame_ms[1]);
-        self.draw_ui(ui);
+        self.draw_ui(ui, still);
         self.last_drawn = self.out.rec.drawn;
         let asked = std::mem::take(&mut self.out.actions);
+        self.asked_before = !asked.is_empty();
         effects.extend(self.lab.apply_all(asked));
         let said = self.watch.changes(&self.lab);
         self.announcements.extend(said);
@@ -198,8 +208,9 @@ impl Shell {
         }
     }
 
-    /// Draws every region of the layout into `self.out`.
-    fn draw_ui(&mut self, ui: &mut egui::Ui) {
+    /// Draws every region of the layout into `self.out`; `still` says
+    /// whether the bars, tabs, lesson and controls may repaint their last drawing.
+    fn draw_ui(&mut self, ui: &mut egui::Ui, still: still::StillFrame) {
         let plan = self.plan(ui);
         let plot_list = self.plot_list();
         touch_sized(ui, plan.narrow);
@@ -209,11 +220,13 @@ impl Shell {
             self.plots_told.clone_from(&shown);
         }
         let clock = self.lab.res.clock;
-        let (lab, out) = (&self.lab, &mut self.out);
+        let (lab, out, kept) = (&self.lab, &mut self.out, &mut self.still);
         region_ui(ui, out, clock, plan.top_bar, "top_bar", |ui, out| {
-            let sheet =
-                (plan.narrow && lab.lessons.mode == Mode::Lab).then_some(&mut self.sheet_open);
-            self.top.ui(ui, lab, sheet, out);
+            kept.region_ui(ui, out, still, "top_bar", |ui, out| {
+                let sheet =
+                    (plan.narrow && lab.lessons.mode == Mode::Lab).then_some(&mut self.sheet_open);
+                self.top.ui(ui, lab, sheet, out);
+            });
         });
         region_ui(
             ui,
@@ -222,20 +235,26 @@ impl Shell {
             plan.bottom_bar,
             "playback_bar",
             |ui, out| {
-                playback_bar_ui(ui, lab, &mut self.reset_all, plan.speed_in_bar, out);
+                kept.region_ui(ui, out, still, "playback_bar", |ui, out| {
+                    playback_bar_ui(ui, lab, &mut self.reset_all, plan.speed_in_bar, out);
+                });
             },
         );
         // The speed slider goes with the lesson or the controls where the bar has no room.
         let with_speed = !plan.speed_in_bar;
         if let Some(r) = plan.lesson {
             region_ui(ui, out, clock, r, "lesson", |ui, out| {
-                lesson_ui(ui, lab, with_speed, &mut self.learn_figures, out);
+                kept.region_ui(ui, out, still, "lesson", |ui, out| {
+                    lesson_ui(ui, lab, with_speed, &mut self.learn_figures, out);
+                });
             });
         }
         if let Some(r) = plan.controls {
             let drawn = &self.last_drawn;
             region_ui(ui, out, clock, r, "controls", |ui, out| {
-                side_panel_ui(ui, lab, with_speed, &mut self.learn_figures, drawn, out);
+                kept.region_ui(ui, out, still, "controls", |ui, out| {
+                    side_panel_ui(ui, lab, with_speed, &mut self.learn_figures, drawn, out);
+                });
             });
         }
         region_ui(ui, out, clock, plan.walker, "walker", |ui, out| {
@@ -249,7 +268,9 @@ impl Shell {
         });
         if let Some(r) = plan.tabs {
             region_ui(ui, out, clock, r, "plot_tabs", |ui, out| {
-                self.plots.tabs_ui(ui, plot_list, plan.plots.len(), out);
+                kept.region_ui(ui, out, still, "plot_tabs", |ui, out| {
+                    self.plots.tabs_ui(ui, plot_list, plan.plots.len(), out);
+                });
             });
         }
         let (lab, out) = (&self.lab, &mut self.out);

@@ -21,6 +21,7 @@ mod plot_segments;
 pub mod plots;
 mod portrait;
 mod return_map;
+pub mod still;
 mod stride_plots;
 pub mod swatch;
 mod teaching_plot;

@@ -36,6 +36,7 @@ struct CachedPlots {
     field: PlotCache,
     energy: PlotCache,
     torque: PlotCache,
+    learning: PlotCache,
 }
 
 /// Seconds between two refreshes of a plot's text alternative: a screen
@@ -175,7 +176,8 @@ impl PlotArea {
                 let job = s.learning.job.as_ref();
                 let curve = job.map_or(&[][..], LearnJob::curve);
                 let extras = curve_extras(job, &s.learning.runs);
-                drawn.curve_points = plots::learning_plot_ui(ui, curve, extras, height);
+                let cache = &mut self.cached.learning;
+                drawn.curve_points = plots::learning_plot_ui(ui, cache, curve, extras, height);
             }
         }
     }

@@ -7,6 +7,13 @@
 //!
 //! Only for plots that react to hovering alone: while the pointer is over
 //! one it is drawn whole, as before, so its tooltips and highlights work.
+//!
+//! The plots take turns ([`Turns`]): a frame redraws at most one plot
+//! whose data changed, the one waiting longest; the others repaint their
+//! last drawing until their turn. On a slow machine, where every frame
+//! brings new data to every plot, a frame then lays out one plot instead of
+//! all of them; at 60 frames a second a plot is at most a few frames late.
+//! A plot that moved, resized or changed theme is redrawn at once.
 
 use std::hash::{Hash, Hasher};
 use std::sync::Arc;
@@ -19,6 +26,10 @@ use egui_plot::{PlotResponse, PlotTransform};
 #[derive(Clone, Debug, Default)]
 pub struct PlotCache {
     key: Option<u64>,
+    /// Where and how the cached drawing was drawn (its place, size, scale, theme).
+    place: Option<u64>,
+    /// The pass since which the cached drawing is out of date.
+    waiting_since: Option<u64>,
     rect: Option<Rect>,
     shapes: Vec<ClippedShape>,
     transform: Option<PlotTransform>,
@@ -59,7 +70,8 @@ impl PlotCache {
     /// Draws a plot with `show(ui, whole)`: whole (moving parts too) while
     /// the pointer is over it; otherwise without them, from the cache when
     /// `key` (what it shows), its place, the screen scale and the theme are
-    /// unchanged.
+    /// unchanged, or when only `key` changed and it is not this plot's turn
+    /// to be redrawn ([`Turns`]).
     pub fn show_ui(
         &mut self,
         ui: &mut Ui,
@@ -74,9 +86,9 @@ impl PlotCache {
         self.probe = Some(probe);
         let hovered = (self.rect.zip(ui.ctx().pointer_hover_pos()))
             .is_some_and(|(r, p)| r.expand(2.0).contains(p));
-        let key = key_of(|h| {
+        let place = key_of(|h| {
             // The theme too: the shapes keep the colours they were drawn in.
-            (key, ui.visuals().dark_mode).hash(h);
+            ui.visuals().dark_mode.hash(h);
             hash_f64s(
                 h,
                 [
@@ -88,15 +100,27 @@ impl PlotCache {
                 .map(f64::from),
             );
         });
+        let key = key_of(|h| (key, place).hash(h));
         if hovered {
             self.key = None;
+            self.waiting_since = None;
             self.rect = Some(ui.scope(|ui| show(ui, true)).response.rect);
             return Drawn::Whole;
         }
-        if let (true, Some(k), Some(rect), Some(t)) =
-            (self.settled, self.key, self.rect, self.transform)
-            && k == key
-        {
+        let up_to_date = self.settled && self.key == Some(key);
+        let pass = ui.ctx().cumulative_pass_nr();
+        let replay = match (self.key, self.place == Some(place)) {
+            (Some(_), true) if !up_to_date => {
+                let since = *self.waiting_since.get_or_insert(pass);
+                !Turns::take(ui.ctx(), pass, since)
+            }
+            (Some(_), _) => up_to_date,
+            (None, _) => false,
+        };
+        if let (true, Some(rect), Some(t)) = (replay, self.rect, self.transform) {
+            if !up_to_date {
+                ui.ctx().request_repaint();
+            }
             ui.allocate_rect(rect, Sense::hover());
             let layer = ui.layer_id();
             ui.ctx().graphics_mut(|g| {
@@ -107,6 +131,17 @@ impl PlotCache {
             });
             return Drawn::Still(t);
         }
+        self.redraw_ui(ui, key, place, show)
+    }
+
+    /// Draws the plot anew, without its moving parts, and keeps its shapes.
+    fn redraw_ui(
+        &mut self,
+        ui: &mut Ui,
+        key: u64,
+        place: u64,
+        show: impl FnOnce(&mut Ui, bool) -> PlotResponse<()>,
+    ) -> Drawn {
         let layer = ui.layer_id();
         let start = ui
             .ctx()
@@ -121,9 +156,92 @@ impl PlotCache {
         });
         let frame = *shown.inner.transform.frame();
         self.settled = self.key == Some(key) && self.transform.is_some_and(|t| *t.frame() == frame);
+        if !self.settled {
+            // The next drawing, with these axes, is the settled one.
+            ui.ctx().request_repaint();
+        }
         self.key = Some(key);
+        self.place = Some(place);
+        self.waiting_since = None;
         self.rect = Some(shown.response.rect);
         self.transform = Some(shown.inner.transform);
         Drawn::Still(shown.inner.transform)
+    }
+}
+
+/// Which out-of-date plot may be redrawn in this pass: one a pass, the one
+/// out of date since the earliest pass among those that waited in the pass
+/// before (so none waits for ever), or any that waited [`MOST_PASSES_LATE`].
+#[derive(Clone, Debug, Default)]
+pub struct Turns {
+    pass: u64,
+    taken: bool,
+    /// The earliest pass a plot that waited in this pass has waited since.
+    earliest_now: Option<u64>,
+    /// The same, of the pass before.
+    earliest_before: Option<u64>,
+}
+
+/// A plot is redrawn at the latest this many passes after its data changed.
+pub const MOST_PASSES_LATE: u64 = 8;
+
+impl Turns {
+    /// True if the plot out of date since pass `since` is redrawn in `pass`
+    /// (then no other is, unless it waited [`MOST_PASSES_LATE`]).
+    pub fn next(&mut self, pass: u64, since: u64) -> bool {
+        if pass != self.pass {
+            self.earliest_before = self.earliest_now.take();
+            self.taken = false;
+            self.pass = pass;
+        }
+        let overdue = pass.saturating_sub(since) >= MOST_PASSES_LATE;
+        let first = self.earliest_before.is_none_or(|e| since <= e);
+        let turn = overdue || (!self.taken && first);
+        if turn {
+            self.taken = true;
+        } else {
+            self.earliest_now = Some(self.earliest_now.map_or(since, |e| e.min(since)));
+        }
+        turn
+    }
+
+    /// [`Turns::next`] on `ctx`'s turns.
+    fn take(ctx: &egui::Context, pass: u64, since: u64) -> bool {
+        let id = egui::Id::unique("lcl_plot_turns");
+        ctx.data_mut(|d| d.get_temp_mut_or_default::<Self>(id).next(pass, since))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Which of `waiting` (each plot's first out-of-date pass) are redrawn in `pass`.
+    fn redrawn(t: &mut Turns, pass: u64, waiting: &[u64]) -> Vec<usize> {
+        (waiting.iter().enumerate())
+            .filter(|(_, since)| t.next(pass, **since))
+            .map(|(i, _)| i)
+            .collect()
+    }
+
+    #[test]
+    fn one_plot_a_pass_the_longest_waiting_first() {
+        let mut t = Turns::default();
+        // Four plots out of date since pass 1: the first takes pass 1.
+        assert_eq!(redrawn(&mut t, 1, &[1, 1, 1, 1]), [0]);
+        // Plot 0 changes again at once; the others waited since 1 and go first, in turn.
+        assert_eq!(redrawn(&mut t, 2, &[2, 1, 1, 1]), [1]);
+        assert_eq!(redrawn(&mut t, 3, &[2, 3, 1, 1]), [2]);
+        assert_eq!(redrawn(&mut t, 4, &[2, 3, 4, 1]), [3]);
+        assert_eq!(redrawn(&mut t, 5, &[2, 3, 4, 5]), [0]);
+    }
+
+    #[test]
+    fn a_plot_waits_at_most_most_passes_late() {
+        let mut t = Turns::default();
+        let late = MOST_PASSES_LATE;
+        // Two plots out of date since pass 0: one a pass, until both are overdue.
+        assert_eq!(redrawn(&mut t, late - 1, &[0, 0]), [0]);
+        assert_eq!(redrawn(&mut t, late, &[0, 0]), [0, 1], "both: both overdue");
     }
 }

@@ -3,11 +3,15 @@
 //! (θ, φ) plane in [`super::phase_plot`]. Each plot's key is drawn outside it
 //! ([`key_row_ui`]), so no legend covers the data.
 
+use std::hash::Hash;
+
 use egui::Ui;
-use egui_plot::{FilledArea, Line, PlotPoints};
+use egui_plot::{FilledArea, Line, PlotPoints, PlotResponse};
 
 use super::help;
+use super::plot_cache::{PlotCache, hash_f64s, key_of};
 pub use super::plot_key::{KeyEntry, Mark, key_row_ui, tick_label};
+use super::still;
 pub use super::teaching_plot::small_plot;
 use super::teaching_plot::teaching_plot;
 use super::theme::{self, color};
@@ -36,7 +40,7 @@ const EARLIER_IN_KEY: usize = 2;
 
 /// The learning plot's title and key; earlier runs beyond
 /// [`EARLIER_IN_KEY`] share one entry that names them on hover.
-fn curve_key_ui(ui: &mut Ui, band: bool, earlier: &[(String, Vec<[f64; 2]>)]) -> f32 {
+fn curve_key_ui(ui: &mut Ui, band: bool, earlier: &[&str]) -> f32 {
     let mut entries = vec![
         KeyEntry::of(ui, &lc::NOISE_FREE, lc::NOISE_FREE.name),
         KeyEntry::of(ui, &lc::BATCH_MEAN, lc::BATCH_MEAN.name),
@@ -50,8 +54,8 @@ fn curve_key_ui(ui: &mut Ui, band: bool, earlier: &[(String, Vec<[f64; 2]>)]) ->
         let name = format!("{} earlier runs (hover)", earlier.len());
         entries.push(KeyEntry::of(ui, &trials::nth(0), name));
     } else {
-        for (i, (label, _)) in earlier.iter().enumerate() {
-            entries.push(KeyEntry::of(ui, &trials::nth(i), label.clone()));
+        for (i, label) in earlier.iter().enumerate() {
+            entries.push(KeyEntry::of(ui, &trials::nth(i), (*label).to_owned()));
         }
     }
     let title = |ui: &mut Ui| {
@@ -61,10 +65,10 @@ fn curve_key_ui(ui: &mut Ui, band: bool, earlier: &[(String, Vec<[f64; 2]>)]) ->
     let (extra, responses) = key_row_ui(ui, title, &entries);
     if let (true, Some(r)) = (summed, responses.last()) {
         r.clone().on_hover_ui(|ui| {
-            for (i, (label, _)) in earlier.iter().enumerate() {
+            for (i, label) in earlier.iter().enumerate() {
                 let s = trials::nth(i);
                 ui.horizontal(|ui| {
-                    let key = KeyEntry::of(ui, &s, label.clone());
+                    let key = KeyEntry::of(ui, &s, (*label).to_owned());
                     key_row_ui(ui, |_| {}, &[key]);
                 });
             }
@@ -75,58 +79,78 @@ fn curve_key_ui(ui: &mut Ui, band: bool, earlier: &[(String, Vec<[f64; 2]>)]) ->
 
 /// The learning curve: the primary trial's noise-free return, batch mean and
 /// best; the trials' mean ± std band; earlier runs as thin lines (thesis
-/// Figures 9 and 13 overlay PF and unconstrained). Returns the points drawn.
+/// Figures 9 and 13 overlay PF and unconstrained), drawn from `cache` while
+/// they are unchanged. Returns the points drawn.
 pub fn learning_plot_ui(
     ui: &mut Ui,
+    cache: &mut PlotCache,
     curve: &[CurvePoint],
     extras: CurveExtras<'_>,
     height: f32,
 ) -> usize {
-    let nf: Vec<[f64; 2]> = curve
-        .iter()
-        .map(|c| [c.iteration as f64, c.noise_free_return])
-        .collect();
-    let mean: Vec<[f64; 2]> = curve
-        .iter()
-        .filter_map(|c| c.batch_mean.map(|m| [c.iteration as f64, m]))
-        .collect();
-    let best: Vec<[f64; 2]> = curve
-        .iter()
-        .map(|c| [c.iteration as f64, c.best_return])
-        .collect();
+    let band = extras.band.as_ref();
+    let drawn = 3 * curve.len() - curve.iter().filter(|c| c.batch_mean.is_none()).count()
+        + band.map_or(0, |b| 3 * b.0.len())
+        + extras.earlier.iter().map(|e| e.1.len()).sum::<usize>();
+    let labels: Vec<&str> = extras.earlier.iter().map(|e| e.0).collect();
+    let has_band = band.is_some();
+    let key_height = still::part_ui(ui, "curve_key", |ui| curve_key_ui(ui, has_band, &labels));
+    let height = height - key_height;
+    let key = key_of(|h| {
+        hash_f64s(h, [f64::from(height)]);
+        for c in curve {
+            (c.iteration, c.batch_mean.map(f64::to_bits)).hash(h);
+            hash_f64s(h, [c.noise_free_return, c.best_return]);
+        }
+        if let Some((m, sd)) = band {
+            hash_f64s(h, m.iter().chain(sd).copied());
+        }
+        for (label, ys) in &extras.earlier {
+            label.hash(h);
+            hash_f64s(h, ys.iter().copied());
+        }
+    });
+    cache.show_ui(ui, key, |ui, _| curve_plot_ui(ui, curve, &extras, height));
+    drawn
+}
+
+/// The learning curve's plot itself, `height` px high.
+fn curve_plot_ui(
+    ui: &mut Ui,
+    curve: &[CurvePoint],
+    extras: &CurveExtras<'_>,
+    height: f32,
+) -> PlotResponse<()> {
+    let at = |f: fn(&CurvePoint) -> Option<f64>| -> Vec<[f64; 2]> {
+        (curve.iter())
+            .filter_map(|c| f(c).map(|y| [c.iteration as f64, y]))
+            .collect()
+    };
     let indexed = |ys: &[f64]| -> Vec<[f64; 2]> {
         ys.iter().enumerate().map(|(i, y)| [i as f64, *y]).collect()
     };
-    let band = extras.band.map(|(m, sd)| {
-        let xs: Vec<f64> = (0..m.len()).map(|i| i as f64).collect();
-        let lo: Vec<f64> = m.iter().zip(&sd).map(|(a, b)| a - b).collect();
-        let hi: Vec<f64> = m.iter().zip(&sd).map(|(a, b)| a + b).collect();
-        (xs, lo, hi, indexed(&m))
-    });
-    let earlier: Vec<(String, Vec<[f64; 2]>)> = extras
-        .earlier
-        .iter()
-        .map(|(label, ys)| ((*label).to_owned(), indexed(ys)))
-        .collect();
-    let drawn = nf.len()
-        + mean.len()
-        + best.len()
-        + band.as_ref().map_or(0, |b| 3 * b.0.len())
-        + earlier.iter().map(|e| e.1.len()).sum::<usize>();
-    let key = curve_key_ui(ui, band.is_some(), &earlier);
-    let earlier: Vec<Line<'_>> = (earlier.into_iter().enumerate())
-        .map(|(i, (label, pts))| swatch_line(ui, &label, pts, &trials::nth(i)).width(1.0))
+    let earlier: Vec<Line<'_>> = (extras.earlier.iter().enumerate())
+        .map(|(i, (label, ys))| swatch_line(ui, label, indexed(ys), &trials::nth(i)).width(1.0))
         .collect();
     let band_fill = color(ui, &lc::TRIALS_BAND).gamma_multiply(0.2);
-    let band = band.map(|(xs, lo, hi, m)| {
-        let mean = swatch_line(ui, lc::TRIALS_BAND.name, m, &lc::TRIALS_BAND);
+    let band = extras.band.as_ref().map(|(m, sd)| {
+        let xs: Vec<f64> = (0..m.len()).map(|i| i as f64).collect();
+        let lo: Vec<f64> = m.iter().zip(sd).map(|(a, b)| a - b).collect();
+        let hi: Vec<f64> = m.iter().zip(sd).map(|(a, b)| a + b).collect();
+        let mean = swatch_line(ui, lc::TRIALS_BAND.name, indexed(m), &lc::TRIALS_BAND);
         (xs, lo, hi, mean)
     });
+    let nf = at(|c| Some(c.noise_free_return));
     let nf = swatch_line(ui, lc::NOISE_FREE.name, nf, &lc::NOISE_FREE).width(2.0);
-    let mean = swatch_line(ui, lc::BATCH_MEAN.name, mean, &lc::BATCH_MEAN);
-    let best = swatch_line(ui, lc::BEST.name, best, &lc::BEST);
+    let mean = swatch_line(
+        ui,
+        lc::BATCH_MEAN.name,
+        at(|c| c.batch_mean),
+        &lc::BATCH_MEAN,
+    );
+    let best = swatch_line(ui, lc::BEST.name, at(|c| Some(c.best_return)), &lc::BEST);
     // Returns change in the third digit: scale to the data.
-    teaching_plot("learning", height - key, "iteration", "return")
+    teaching_plot("learning", height, "iteration", "return")
         .include_x(0.0)
         .show(ui, move |plot| {
             for line in earlier {
@@ -141,6 +165,5 @@ pub fn learning_plot_ui(
             plot.line(nf);
             plot.line(mean);
             plot.line(best);
-        });
-    drawn
+        })
 }

@@ -9,6 +9,7 @@ use egui_plot::{LineStyle, PlotPoint, PlotResponse, PlotTransform, VLine};
 use super::help;
 use super::plot_cache::{Drawn, PlotCache, hash_f64s, key_of};
 use super::plots::{KeyEntry, key_row_ui, swatch_line};
+use super::still;
 use super::teaching_plot::teaching_plot;
 use super::theme::color;
 use crate::app::jobs::PfBudget;
@@ -88,12 +89,15 @@ fn cursor_line(ui: &Ui, now: f64) -> VLine {
         .style(LineStyle::dotted_dense())
 }
 
-/// A plot's title (with its tooltip) and key above it; the key's extra height.
+/// A plot's title (with its tooltip) and key above it, repainted while still
+/// ([`still::part_ui`]); the key's extra height.
 fn title_key_ui(ui: &mut Ui, (title, tip): (&str, &str), key: &[KeyEntry]) -> f32 {
-    let title = |ui: &mut Ui| {
-        ui.label(title).on_hover_text(tip);
-    };
-    key_row_ui(ui, title, key).0
+    still::part_ui(ui, ("title_key", title), |ui| {
+        let title = |ui: &mut Ui| {
+            ui.label(title).on_hover_text(tip);
+        };
+        key_row_ui(ui, title, key).0
+    })
 }
 
 /// A one-line small label, cut with "…" if the column is narrow.
@@ -177,7 +181,7 @@ pub fn energy_plot_ui(
                 }
             })
     });
-    energy_facts_ui(ui, sim, e0, facts);
+    still::part_ui(ui, "energy_facts", |ui| energy_facts_ui(ui, sim, e0, facts));
 }
 
 /// The energy plot's lines of figures: E₀ (and the controller's work), the

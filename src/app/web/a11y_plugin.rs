@@ -8,7 +8,7 @@ use std::cell::RefCell;
 
 use super::a11y_dom::{DomMirror, focus_without_scroll};
 use super::page::now_ms;
-use crate::app::a11y::DomInput;
+use crate::app::a11y::{DomInput, TreeCadence, is_input, set_tree_frame};
 
 thread_local! {
     static DOM: RefCell<Option<DomMirror>> = const { RefCell::new(None) };
@@ -16,6 +16,8 @@ thread_local! {
     static TABBED: RefCell<bool> = const { RefCell::new(false) };
     /// The mirror's work of the last frames, ms.
     static TIMES: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
+    /// Which frames build the tree.
+    static CADENCE: RefCell<TreeCadence> = RefCell::new(TreeCadence::default());
 }
 
 /// Frames whose mirror work the p95 is taken over.
@@ -41,7 +43,7 @@ impl egui::Plugin for A11yPlugin {
         }
     }
 
-    fn input_hook(&mut self, _ctx: &egui::Context, input: &mut egui::RawInput) {
+    fn input_hook(&mut self, ctx: &egui::Context, input: &mut egui::RawInput) {
         let tabbed = input.events.iter().any(|e| {
             matches!(
                 e,
@@ -58,6 +60,14 @@ impl egui::Plugin for A11yPlugin {
                 fill_input(dom, input);
             }
         });
+        let acted = input.events.iter().any(is_input);
+        let tree = CADENCE.with_borrow_mut(|c| c.due(now_ms(), acted));
+        if tree {
+            ctx.enable_accesskit();
+        } else {
+            ctx.disable_accesskit();
+        }
+        set_tree_frame(ctx, tree);
     }
 
     fn output_hook(&mut self, ctx: &egui::Context, output: &mut egui::FullOutput) {
@@ -68,6 +78,7 @@ impl egui::Plugin for A11yPlugin {
             return; // egui runs this frame again; the next pass's tree counts.
         }
         let Some(update) = output.platform_output.accesskit_update.take() else {
+            record(0.0); // a frame without a tree (`TreeCadence`)
             return;
         };
         let t0 = now_ms();
@@ -122,6 +133,12 @@ fn press(input: &mut egui::RawInput, key: egui::Key) {
             modifiers: egui::Modifiers::NONE,
         });
     }
+}
+
+/// Has the next frame build the accessibility tree (commands or files
+/// arrived in this one: the mirror shows what they did at once).
+pub fn tree_next_frame() {
+    CADENCE.with_borrow_mut(TreeCadence::arrived);
 }
 
 /// Writes this frame's announcements into the polite live region.

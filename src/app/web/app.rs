@@ -144,6 +144,9 @@ impl eframe::App for App {
         let mut arrived = commands::drain();
         arrived.extend(files::take_picked());
         arrived.append(&mut self.failed);
+        if !arrived.is_empty() {
+            super::a11y_plugin::tree_next_frame();
+        }
         let end = self.shell.frame_ui(ui, arrived);
         super::a11y_plugin::announce(&end.announcements);
         for effect in end.effects.iter().cloned() {

@@ -1,0 +1,103 @@
+//! A frame that may repaint what nobody uses from its last drawing
+//! ([`StillFrame`], decided by the shell once a frame), and parts of a
+//! region drawn that way ([`part_ui`]): a plot's title and key, its lines of
+//! figures. Each part keeps its shapes in egui's memory, as egui keeps a
+//! widget's state, and is drawn anew when the frame does not allow it, when
+//! it moved or resized, or while the pointer is over it.
+
+use egui::epaint::ClippedShape;
+use egui::{Rect, Sense, Ui};
+
+/// Whether this frame may repaint parts from their last drawing.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct StillFrame {
+    /// No input for a while, no focus, popup or button held, no
+    /// accessibility tree built, the fonts unchanged (`app::shell::still`).
+    pub replay: bool,
+}
+
+fn frame_id() -> egui::Id {
+    egui::Id::unique("lcl_still_frame")
+}
+
+/// Notes this frame's [`StillFrame`] on `ctx`.
+pub fn set_frame(ctx: &egui::Context, frame: StillFrame) {
+    ctx.data_mut(|d| d.insert_temp(frame_id(), frame.replay));
+}
+
+/// This frame's [`StillFrame`] (no replay unless the shell allowed it).
+pub fn frame(ctx: &egui::Context) -> StillFrame {
+    StillFrame {
+        replay: ctx
+            .data(|d| d.get_temp::<bool>(frame_id()))
+            .unwrap_or(false),
+    }
+}
+
+/// A part's last drawing, where it was drawn and what `add` returned.
+#[derive(Clone, Debug)]
+struct Part<R> {
+    place: [f32; 5],
+    rect: Rect,
+    shapes: Vec<ClippedShape>,
+    value: R,
+}
+
+/// Draws `add` in `ui` (in a scope), or, in a frame that allows it, repaints
+/// its last drawing and returns what it returned then. For parts that hold
+/// no state and record nothing (`add` may return what the caller needs);
+/// `salt` tells the part from every other in the same `ui`'s id (the
+/// layout's regions are all `Ui`s of one id).
+pub fn part_ui<R: Clone + Send + Sync + 'static>(
+    ui: &mut Ui,
+    salt: impl std::hash::Hash + std::fmt::Debug,
+    add: impl FnOnce(&mut Ui) -> R,
+) -> R {
+    let id = ui.make_persistent_id(salt);
+    let place = [
+        ui.cursor().min.x,
+        ui.cursor().min.y,
+        ui.available_width(),
+        ui.ctx().pixels_per_point(),
+        f32::from(u8::from(ui.visuals().dark_mode)),
+    ];
+    let kept = (ui.ctx().data_mut(|d| d.remove_temp::<Option<Part<R>>>(id))).flatten();
+    let pointer = ui.ctx().pointer_hover_pos();
+    let usable = kept.filter(|p| {
+        frame(ui.ctx()).replay
+            && p.place == place
+            && !pointer.is_some_and(|q| p.rect.expand(4.0).contains(q))
+    });
+    let part = match usable {
+        Some(p) => {
+            ui.allocate_rect(p.rect, Sense::hover());
+            let layer = ui.layer_id();
+            ui.ctx().graphics_mut(|g| {
+                let list = g.entry(layer);
+                for s in &p.shapes {
+                    list.add(s.clip_rect, s.shape.clone());
+                }
+            });
+            p
+        }
+        None => {
+            let layer = ui.layer_id();
+            let start = (ui.ctx()).graphics(|g| g.get(layer).map_or(0, |l| l.next_idx().0));
+            let shown = ui.scope(add);
+            let shapes = ui.ctx().graphics(|g| {
+                (g.get(layer)).map_or(Vec::new(), |l| {
+                    l.all_entries().skip(start).cloned().collect()
+                })
+            });
+            Part {
+                place,
+                rect: shown.response.rect,
+                shapes,
+                value: shown.inner,
+            }
+        }
+    };
+    let value = part.value.clone();
+    ui.ctx().data_mut(|d| d.insert_temp(id, Some(part)));
+    value
+}

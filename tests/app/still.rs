@@ -1,0 +1,78 @@
+//! The still regions and plot parts (`app::shell::still`, `app::views::still`):
+//! a frame that builds no accessibility tree, long after the last input,
+//! repaints the controls from their last drawing, keeps their layout
+//! records, and draws them whole again on input and in every tree frame.
+
+use egui_kittest::kittest::Queryable as _;
+
+use crate::page::{Page, page};
+
+/// Whether the page's widgets are in this frame's accessibility tree
+/// (kittest reads it: a repainted region adds no nodes).
+fn learn_button_in_tree(h: &egui_kittest::Harness<'static, Page>) -> bool {
+    h.query_by_label("learn").is_some()
+}
+
+#[test]
+fn quiet_frames_without_a_tree_repaint_the_controls_and_keep_their_records() {
+    let mut h = page("?mode=lab", 1400.0, 1000.0);
+    h.state_mut().tree_frames = false;
+    h.run_steps(2);
+    assert!(
+        !learn_button_in_tree(&h),
+        "no input yet: repainted, no widgets laid out"
+    );
+    let learn = h.state().shell.records().find("learn_button");
+    assert!(learn.is_some(), "the layout records are kept");
+    // A key: whole, in its frame and for `QUIET_S` after it.
+    h.key_press(egui::Key::Escape);
+    h.run_steps(1);
+    assert!(learn_button_in_tree(&h), "the frame with input");
+    // kittest's frames are 0.25 s apart.
+    h.run_steps(2);
+    assert!(learn_button_in_tree(&h), "half a second after it");
+    h.run_steps(3);
+    assert!(!learn_button_in_tree(&h), "more than a second after it");
+    // A tree frame draws everything whole, so the mirror sees every widget.
+    h.state_mut().tree_frames = true;
+    h.run_steps(1);
+    assert!(learn_button_in_tree(&h));
+}
+
+#[test]
+fn every_frame_that_builds_a_tree_draws_the_controls_whole() {
+    let mut h = page("?mode=lab", 1400.0, 1000.0);
+    for _ in 0..12 {
+        h.run_steps(1);
+        assert!(learn_button_in_tree(&h));
+    }
+}
+
+/// A tap at `at`, as a browser sends it: the pointer there and pressed in
+/// one frame (no move in the frames before), released in the next.
+fn tap(h: &mut egui_kittest::Harness<'static, Page>, at: egui::Pos2) {
+    h.input_mut().events.push(egui::Event::PointerMoved(at));
+    for pressed in [true, false] {
+        h.input_mut().events.push(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run_steps(1);
+    }
+    h.run_steps(1);
+}
+
+#[test]
+fn a_tap_after_a_quiet_while_presses_the_repainted_button() {
+    let mut h = page("?mode=lab", 1400.0, 1000.0);
+    h.state_mut().tree_frames = false;
+    h.run_steps(6);
+    assert!(!learn_button_in_tree(&h), "repainted");
+    let playing = h.state().lab().state.playback.playing;
+    let [x, y, w, bh] = (h.state().shell.records().find("play_button")).expect("recorded");
+    tap(&mut h, egui::pos2(x + 0.5 * w, y + 0.5 * bh));
+    let now = h.state().lab().state.playback.playing;
+    assert_ne!(now, playing, "the tap pressed play/pause");
+}
