@@ -11,7 +11,7 @@ mod regions;
 mod still;
 pub mod zoom;
 
-use regions::{egui_rect, region_ui, still_region_ui, touch_sized};
+use regions::{egui_rect, region_ui, touch_sized};
 
 use crate::app::lab::Lab;
 use crate::app::layout::{self, Plan, Want};
@@ -141,7 +141,7 @@ impl Shell {
             &mut self.plots,
         ));
         let acted = self.asked_before || !arrived.is_empty();
-        (self.still).frame(&ctx, crate::app::a11y::is_tree_frame(&ctx), acted);
+        let still = (self.still).frame(&ctx, crate::app::a11y::is_tree_frame(&ctx), acted);
         let t = clock();
         let mut effects = self.lab.apply_all(arrived);
         self.out.rec.time("apply", clock() - t);
@@ -152,7 +152,7 @@ impl Shell {
         self.out.rec.time("lab_frame", clock() - t);
         self.out.rec.time("lab_walker", self.lab.res.frame_ms[0]);
         self.out.rec.time("lab_jobs", self.lab.res.frame_ms[1]);
-        self.draw_ui(ui);
+        self.draw_ui(ui, still);
         self.last_drawn = self.out.rec.drawn;
         let asked = std::mem::take(&mut self.out.actions);
         self.asked_before = !asked.is_empty();
@@ -208,9 +208,9 @@ impl Shell {
         }
     }
 
-    /// Draws every region of the layout into `self.out`; the bars, tabs,
-    /// lesson and controls repaint their last drawing where the frame allows it.
-    fn draw_ui(&mut self, ui: &mut egui::Ui) {
+    /// Draws every region of the layout into `self.out`; `still` says
+    /// whether the bars, tabs, lesson and controls may repaint their last drawing.
+    fn draw_ui(&mut self, ui: &mut egui::Ui, still: still::StillFrame) {
         let plan = self.plan(ui);
         let plot_list = self.plot_list();
         touch_sized(ui, plan.narrow);
@@ -221,33 +221,40 @@ impl Shell {
         }
         let clock = self.lab.res.clock;
         let (lab, out, kept) = (&self.lab, &mut self.out, &mut self.still);
-        still_region_ui(
-            ui,
-            out,
-            clock,
-            (plan.top_bar, "top_bar"),
-            kept,
-            |ui, out| {
+        region_ui(ui, out, clock, plan.top_bar, "top_bar", |ui, out| {
+            kept.region_ui(ui, out, still, "top_bar", |ui, out| {
                 let sheet =
                     (plan.narrow && lab.lessons.mode == Mode::Lab).then_some(&mut self.sheet_open);
                 self.top.ui(ui, lab, sheet, out);
+            });
+        });
+        region_ui(
+            ui,
+            out,
+            clock,
+            plan.bottom_bar,
+            "playback_bar",
+            |ui, out| {
+                kept.region_ui(ui, out, still, "playback_bar", |ui, out| {
+                    playback_bar_ui(ui, lab, &mut self.reset_all, plan.speed_in_bar, out);
+                });
             },
         );
-        let bar = (plan.bottom_bar, "playback_bar");
-        still_region_ui(ui, out, clock, bar, kept, |ui, out| {
-            playback_bar_ui(ui, lab, &mut self.reset_all, plan.speed_in_bar, out);
-        });
         // The speed slider goes with the lesson or the controls where the bar has no room.
         let with_speed = !plan.speed_in_bar;
         if let Some(r) = plan.lesson {
-            still_region_ui(ui, out, clock, (r, "lesson"), kept, |ui, out| {
-                lesson_ui(ui, lab, with_speed, &mut self.learn_figures, out);
+            region_ui(ui, out, clock, r, "lesson", |ui, out| {
+                kept.region_ui(ui, out, still, "lesson", |ui, out| {
+                    lesson_ui(ui, lab, with_speed, &mut self.learn_figures, out);
+                });
             });
         }
         if let Some(r) = plan.controls {
             let drawn = &self.last_drawn;
-            still_region_ui(ui, out, clock, (r, "controls"), kept, |ui, out| {
-                side_panel_ui(ui, lab, with_speed, &mut self.learn_figures, drawn, out);
+            region_ui(ui, out, clock, r, "controls", |ui, out| {
+                kept.region_ui(ui, out, still, "controls", |ui, out| {
+                    side_panel_ui(ui, lab, with_speed, &mut self.learn_figures, drawn, out);
+                });
             });
         }
         region_ui(ui, out, clock, plan.walker, "walker", |ui, out| {
@@ -260,8 +267,10 @@ impl Shell {
             walker_ui(ui, &lab.state.walker, report::controller_name(lab), options);
         });
         if let Some(r) = plan.tabs {
-            still_region_ui(ui, out, clock, (r, "plot_tabs"), kept, |ui, out| {
-                self.plots.tabs_ui(ui, plot_list, plan.plots.len(), out);
+            region_ui(ui, out, clock, r, "plot_tabs", |ui, out| {
+                kept.region_ui(ui, out, still, "plot_tabs", |ui, out| {
+                    self.plots.tabs_ui(ui, plot_list, plan.plots.len(), out);
+                });
             });
         }
         let (lab, out) = (&self.lab, &mut self.out);

@@ -1,7 +1,6 @@
 //! Drawing a region of the layout: a child `Ui` clipped to its rectangle,
 //! recorded (with its drawing time) for `lcl_status()`.
 
-use super::still::StillRegions;
 use crate::app::layout;
 use crate::app::record::UiOut;
 
@@ -36,21 +35,6 @@ pub fn region_ui<R>(
     out.rec.set_clip(egui::Rect::EVERYTHING);
     out.rec.time(name, clock() - t0);
     result
-}
-
-/// [`region_ui`] for a region that repaints its last drawing while nobody
-/// uses it ([`StillRegions`]).
-pub fn still_region_ui(
-    ui: &mut egui::Ui,
-    out: &mut UiOut,
-    clock: fn() -> f64,
-    (rect, name): (layout::Rect, &'static str),
-    kept: &mut StillRegions,
-    add: impl FnOnce(&mut egui::Ui, &mut UiOut),
-) {
-    region_ui(ui, out, clock, rect, name, |ui, out| {
-        kept.region_ui(ui, out, name, add);
-    });
 }
 
 /// Bigger touch targets on narrow screens (at least 32 px).

@@ -9,50 +9,70 @@
 //! drawing, unless the pointer is over it or it moved. Every tree frame
 //! draws them whole, so their figures are at most a tree's interval old,
 //! and the screen-reader mirror always sees every widget. egui has no
-//! such cache; the plots' `PlotCache` is the same idea.
+//! such cache; [`crate::app::views::PlotCache`] is the same idea for a plot.
 
 use std::collections::BTreeMap;
+use std::sync::Arc;
 
-use egui::{Rect, Sense, Ui};
+use egui::epaint::ClippedShape;
+use egui::{Color32, FontId, Galley, Rect, Sense, Ui};
 
 use crate::app::record::{RectName, UiOut};
-use crate::app::views::still::{self, FontsProbe, Painted, StillFrame};
+use crate::app::views::still;
+pub use crate::app::views::still::StillFrame;
 
 /// After the student's last input (a key, a click, the pointer moving), s,
 /// regions are drawn whole: egui's hover and open/close animations run
 /// about a tenth of a second, a scroll's momentum a little longer.
 pub const QUIET_S: f64 = 1.0;
 
-/// A region's last drawing: where and how, what it painted and laid out,
-/// and the layout records it made.
+/// A region's last drawing: its shapes and the layout records it made.
 #[derive(Debug)]
 struct Drawing {
     rect: Rect,
     scale: f32,
     dark: bool,
-    painted: Painted,
+    shapes: Vec<ClippedShape>,
     layout: Vec<(RectName, [f32; 4])>,
     bounds: Vec<(&'static str, [f64; 4])>,
+    /// Its widgets' ids, interactive rectangles and senses.
+    widgets: Vec<(egui::Id, Rect, Sense)>,
+}
+
+impl Default for Drawing {
+    fn default() -> Self {
+        Self {
+            rect: Rect::NOTHING,
+            scale: 0.0,
+            dark: false,
+            shapes: Vec::new(),
+            layout: Vec::new(),
+            bounds: Vec::new(),
+            widgets: Vec::new(),
+        }
+    }
 }
 
 /// The regions' last drawings, and what decides whether a frame may use them.
 #[derive(Debug, Default)]
 pub struct StillRegions {
     drawings: BTreeMap<&'static str, Drawing>,
-    fonts: FontsProbe,
+    /// A galley egui hands out again until it drops its laid-out text (a
+    /// new font atlas), which makes every kept text shape stale.
+    probe: Option<Arc<Galley>>,
     /// egui's time of the last input, s.
     last_input_s: Option<f64>,
-    /// This frame's decision.
-    frame: StillFrame,
 }
 
 impl StillRegions {
-    /// Decides for this frame (and notes it on `ctx` for [`still::part_ui`]);
-    /// `tree` says whether it builds the accessibility tree, `acted` whether
-    /// actions arrived or were asked for since the last frame (their effect
-    /// shows in this one).
-    pub fn frame(&mut self, ctx: &egui::Context, tree: bool, acted: bool) {
-        let fonts_kept = self.fonts.kept(ctx);
+    /// Decides for this frame; `tree` says whether it builds the
+    /// accessibility tree, `acted` whether actions arrived or were asked for
+    /// since the last frame (their effect shows in this one).
+    pub fn frame(&mut self, ctx: &egui::Context, tree: bool, acted: bool) -> StillFrame {
+        let painter = ctx.layer_painter(egui::LayerId::background());
+        let probe = painter.layout_no_wrap("0".to_owned(), FontId::monospace(8.0), Color32::WHITE);
+        let fonts_kept = self.probe.as_ref().is_some_and(|p| Arc::ptr_eq(p, &probe));
+        self.probe = Some(probe);
         let (now, input, held) =
             ctx.input(|i| (i.time, !i.raw.events.is_empty(), i.pointer.any_down()));
         if input || held {
@@ -64,18 +84,20 @@ impl StillRegions {
         let busy = ctx.memory(|m| m.focused().is_some())
             || ctx.dragged_id().is_some()
             || egui::Popup::is_any_open(ctx);
-        self.frame = StillFrame {
+        let frame = StillFrame {
             replay: fonts_kept && quiet && !tree && !acted && !busy,
         };
-        still::set_frame(ctx, self.frame);
+        still::set_frame(ctx, frame);
+        frame
     }
 
     /// Draws region `name` in `ui` with `add`, or repaints its last drawing
-    /// when this frame allows it and the region is where it was, unhovered.
+    /// when `frame` allows it and the region is where it was, unhovered.
     pub fn region_ui(
         &mut self,
         ui: &mut Ui,
         out: &mut UiOut,
+        frame: StillFrame,
         name: &'static str,
         add: impl FnOnce(&mut Ui, &mut UiOut),
     ) {
@@ -84,23 +106,52 @@ impl StillRegions {
         let hovered = (ui.ctx().pointer_hover_pos()).is_some_and(|p| rect.expand(4.0).contains(p));
         let kept = (self.drawings.get(name))
             .filter(|d| d.rect == rect && d.scale == scale && d.dark == dark);
-        if let (true, false, Some(d)) = (self.frame.replay, hovered, kept) {
+        if let (true, false, Some(d)) = (frame.replay, hovered, kept) {
             ui.allocate_rect(rect, Sense::hover());
-            d.painted.repaint_ui(ui);
+            let layer = ui.layer_id();
+            ui.ctx().graphics_mut(|g| {
+                let list = g.entry(layer);
+                for s in &d.shapes {
+                    list.add(s.clip_rect, s.shape.clone());
+                }
+            });
+            // egui finds what a press lands on among the widgets of the pass
+            // before: they are there, though not drawn (a tap after a quiet
+            // while then presses the button it lands on).
+            for (id, rect, sense) in &d.widgets {
+                ui.interact(*rect, *id, *sense);
+            }
             out.rec.layout.extend_from_slice(&d.layout);
             out.rec.bounds.extend_from_slice(&d.bounds);
             return;
         }
+        let layer = ui.layer_id();
+        let start = (ui.ctx()).graphics(|g| g.get(layer).map_or(0, |l| l.next_idx().0));
+        let widgets_start = widget_count(ui.ctx(), layer);
         let (layout_start, bounds_start) = (out.rec.layout.len(), out.rec.bounds.len());
-        let ((), painted) = Painted::record_ui(ui, |ui| add(ui, out));
-        let drawing = Drawing {
-            rect,
-            scale,
-            dark,
-            painted,
-            layout: out.rec.layout[layout_start..].to_vec(),
-            bounds: out.rec.bounds[bounds_start..].to_vec(),
-        };
-        self.drawings.insert(name, drawing);
+        add(ui, out);
+        let d = self.drawings.entry(name).or_default();
+        (d.rect, d.scale, d.dark) = (rect, scale, dark);
+        d.shapes.clear();
+        ui.ctx().graphics(|g| {
+            if let Some(list) = g.get(layer) {
+                d.shapes.extend(list.all_entries().skip(start).cloned());
+            }
+        });
+        d.layout.clear();
+        d.layout.extend_from_slice(&out.rec.layout[layout_start..]);
+        d.bounds.clear();
+        d.bounds.extend_from_slice(&out.rec.bounds[bounds_start..]);
+        d.widgets = ui.ctx().viewport(|v| {
+            (v.this_pass.widgets.get_layer(layer))
+                .skip(widgets_start)
+                .map(|w| (w.id, w.interact_rect, w.sense))
+                .collect()
+        });
     }
+}
+
+/// How many widgets `layer` holds so far in this pass.
+fn widget_count(ctx: &egui::Context, layer: egui::LayerId) -> usize {
+    ctx.viewport(|v| v.this_pass.widgets.get_layer(layer).count())
 }

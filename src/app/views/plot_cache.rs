@@ -16,11 +16,11 @@
 //! A plot that moved, resized or changed theme is redrawn at once.
 
 use std::hash::{Hash, Hasher};
+use std::sync::Arc;
 
-use egui::{Rect, Sense, Ui};
+use egui::epaint::ClippedShape;
+use egui::{Color32, FontId, Galley, Rect, Sense, Ui};
 use egui_plot::{PlotResponse, PlotTransform};
-
-use super::still::{FontsProbe, Painted};
 
 /// The last drawing of one plot, without its moving parts.
 #[derive(Clone, Debug, Default)]
@@ -31,14 +31,16 @@ pub struct PlotCache {
     /// The pass since which the cached drawing is out of date.
     waiting_since: Option<u64>,
     rect: Option<Rect>,
-    painted: Painted,
+    shapes: Vec<ClippedShape>,
     transform: Option<PlotTransform>,
     /// True once two drawings in a row had the same key and plot frame:
     /// egui_plot sizes its axes by the tick labels of the drawing before, so
     /// only then is the drawing settled enough to repaint.
     settled: bool,
-    /// A new font atlas makes the cached text shapes stale.
-    fonts: FontsProbe,
+    /// A galley laid out every frame: egui hands out the same one until it
+    /// drops its laid-out text (a new font atlas), which makes the cached
+    /// text shapes stale.
+    probe: Option<Arc<Galley>>,
 }
 
 /// How a [`PlotCache`] drew its plot this frame.
@@ -76,9 +78,12 @@ impl PlotCache {
         key: u64,
         show: impl FnOnce(&mut Ui, bool) -> PlotResponse<()>,
     ) -> Drawn {
-        if !self.fonts.kept(ui.ctx()) {
+        let probe =
+            (ui.painter()).layout_no_wrap("0".to_owned(), FontId::monospace(8.0), Color32::WHITE);
+        if !self.probe.as_ref().is_some_and(|p| Arc::ptr_eq(p, &probe)) {
             self.key = None;
         }
+        self.probe = Some(probe);
         let hovered = (self.rect.zip(ui.ctx().pointer_hover_pos()))
             .is_some_and(|(r, p)| r.expand(2.0).contains(p));
         let place = key_of(|h| {
@@ -117,7 +122,13 @@ impl PlotCache {
                 ui.ctx().request_repaint();
             }
             ui.allocate_rect(rect, Sense::hover());
-            self.painted.repaint_ui(ui);
+            let layer = ui.layer_id();
+            ui.ctx().graphics_mut(|g| {
+                let list = g.entry(layer);
+                for s in &self.shapes {
+                    list.add(s.clip_rect, s.shape.clone());
+                }
+            });
             return Drawn::Still(t);
         }
         self.redraw_ui(ui, key, place, show)
@@ -131,9 +142,18 @@ impl PlotCache {
         place: u64,
         show: impl FnOnce(&mut Ui, bool) -> PlotResponse<()>,
     ) -> Drawn {
+        let layer = ui.layer_id();
+        let start = ui
+            .ctx()
+            .graphics(|g| g.get(layer).map_or(0, |l| l.next_idx().0));
         // The scope's rectangle holds the axes too, which the plot's own response does not.
-        let (shown, painted) = Painted::record_ui(ui, |ui| ui.scope(|ui| show(ui, false)));
-        self.painted = painted;
+        let shown = ui.scope(|ui| show(ui, false));
+        self.shapes.clear();
+        ui.ctx().graphics(|g| {
+            if let Some(list) = g.get(layer) {
+                self.shapes.extend(list.all_entries().skip(start).cloned());
+            }
+        });
         let frame = *shown.inner.transform.frame();
         self.settled = self.key == Some(key) && self.transform.is_some_and(|t| *t.frame() == frame);
         if !self.settled {
