@@ -12,12 +12,11 @@
 //! such cache; [`crate::app::views::PlotCache`] is the same idea for a plot.
 
 use std::collections::BTreeMap;
-use std::sync::Arc;
 
-use egui::epaint::ClippedShape;
-use egui::{Color32, FontId, Galley, Rect, Sense, Ui};
+use egui::{Rect, Ui};
 
 use crate::app::record::{RectName, UiOut};
+use crate::app::views::painted::{FontsProbe, Painted};
 use crate::app::views::still;
 pub use crate::app::views::still::StillFrame;
 
@@ -32,11 +31,11 @@ struct Drawing {
     rect: Rect,
     scale: f32,
     dark: bool,
-    shapes: Vec<ClippedShape>,
+    /// Its shapes and widgets (a tap after a quiet while then presses the
+    /// button it lands on).
+    painted: Painted,
     layout: Vec<(RectName, [f32; 4])>,
     bounds: Vec<(&'static str, [f64; 4])>,
-    /// Its widgets' ids, interactive rectangles and senses.
-    widgets: Vec<(egui::Id, Rect, Sense)>,
 }
 
 impl Default for Drawing {
@@ -45,10 +44,9 @@ impl Default for Drawing {
             rect: Rect::NOTHING,
             scale: 0.0,
             dark: false,
-            shapes: Vec::new(),
+            painted: Painted::default(),
             layout: Vec::new(),
             bounds: Vec::new(),
-            widgets: Vec::new(),
         }
     }
 }
@@ -57,9 +55,7 @@ impl Default for Drawing {
 #[derive(Debug, Default)]
 pub struct StillRegions {
     drawings: BTreeMap<&'static str, Drawing>,
-    /// A galley egui hands out again until it drops its laid-out text (a
-    /// new font atlas), which makes every kept text shape stale.
-    probe: Option<Arc<Galley>>,
+    fonts: FontsProbe,
     /// egui's time of the last input, s.
     last_input_s: Option<f64>,
 }
@@ -69,10 +65,7 @@ impl StillRegions {
     /// accessibility tree, `acted` whether actions arrived or were asked for
     /// since the last frame (their effect shows in this one).
     pub fn frame(&mut self, ctx: &egui::Context, tree: bool, acted: bool) -> StillFrame {
-        let painter = ctx.layer_painter(egui::LayerId::background());
-        let probe = painter.layout_no_wrap("0".to_owned(), FontId::monospace(8.0), Color32::WHITE);
-        let fonts_kept = self.probe.as_ref().is_some_and(|p| Arc::ptr_eq(p, &probe));
-        self.probe = Some(probe);
+        let fonts_kept = self.fonts.unchanged(ctx);
         let (now, input, held) =
             ctx.input(|i| (i.time, !i.raw.events.is_empty(), i.pointer.any_down()));
         if input || held {
@@ -84,8 +77,10 @@ impl StillRegions {
         let busy = ctx.memory(|m| m.focused().is_some())
             || ctx.dragged_id().is_some()
             || egui::Popup::is_any_open(ctx);
+        let calm = fonts_kept && quiet && !acted && !busy;
         let frame = StillFrame {
-            replay: fonts_kept && quiet && !tree && !acted && !busy,
+            calm,
+            replay: calm && !tree,
         };
         still::set_frame(ctx, frame);
         frame
@@ -107,51 +102,18 @@ impl StillRegions {
         let kept = (self.drawings.get(name))
             .filter(|d| d.rect == rect && d.scale == scale && d.dark == dark);
         if let (true, false, Some(d)) = (frame.replay, hovered, kept) {
-            ui.allocate_rect(rect, Sense::hover());
-            let layer = ui.layer_id();
-            ui.ctx().graphics_mut(|g| {
-                let list = g.entry(layer);
-                for s in &d.shapes {
-                    list.add(s.clip_rect, s.shape.clone());
-                }
-            });
-            // egui finds what a press lands on among the widgets of the pass
-            // before: they are there, though not drawn (a tap after a quiet
-            // while then presses the button it lands on).
-            for (id, rect, sense) in &d.widgets {
-                ui.interact(*rect, *id, *sense);
-            }
+            d.painted.repaint_ui(ui, rect);
             out.rec.layout.extend_from_slice(&d.layout);
             out.rec.bounds.extend_from_slice(&d.bounds);
             return;
         }
-        let layer = ui.layer_id();
-        let start = (ui.ctx()).graphics(|g| g.get(layer).map_or(0, |l| l.next_idx().0));
-        let widgets_start = widget_count(ui.ctx(), layer);
         let (layout_start, bounds_start) = (out.rec.layout.len(), out.rec.bounds.len());
-        add(ui, out);
+        let (painted, ()) = Painted::record_ui(ui, true, |ui| add(ui, out));
         let d = self.drawings.entry(name).or_default();
-        (d.rect, d.scale, d.dark) = (rect, scale, dark);
-        d.shapes.clear();
-        ui.ctx().graphics(|g| {
-            if let Some(list) = g.get(layer) {
-                d.shapes.extend(list.all_entries().skip(start).cloned());
-            }
-        });
+        (d.rect, d.scale, d.dark, d.painted) = (rect, scale, dark, painted);
         d.layout.clear();
         d.layout.extend_from_slice(&out.rec.layout[layout_start..]);
         d.bounds.clear();
         d.bounds.extend_from_slice(&out.rec.bounds[bounds_start..]);
-        d.widgets = ui.ctx().viewport(|v| {
-            (v.this_pass.widgets.get_layer(layer))
-                .skip(widgets_start)
-                .map(|w| (w.id, w.interact_rect, w.sense))
-                .collect()
-        });
     }
-}
-
-/// How many widgets `layer` holds so far in this pass.
-fn widget_count(ctx: &egui::Context, layer: egui::LayerId) -> usize {
-    ctx.viewport(|v| v.this_pass.widgets.get_layer(layer).count())
 }

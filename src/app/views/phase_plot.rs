@@ -9,9 +9,11 @@ use egui_plot::{Line, MarkerShape, PlotImage, PlotPoint, PlotPoints, Points};
 
 use super::heat_image::{HEAT, HeatImage};
 use super::help;
-use super::plot_cache::{Drawn, PlotCache, hash_f64s, key_of};
+use super::phase_trail::{TRAIL_WIDTH, paint_trail, plot_box, stride_color};
+use super::plot_cache::{Drawn, PlotCache, PlotKey, hash_f64s, key_of};
 use super::plot_segments::Segments;
 use super::plots::{KeyEntry, Mark, key_row_ui};
+use super::still;
 use super::teaching_plot::teaching_plot;
 use super::theme::color;
 use crate::app::jobs::Overlay;
@@ -20,8 +22,6 @@ use crate::app::record::UiOut;
 use crate::app::state::PhaseLayers;
 use crate::app::walker::WalkerSim;
 
-/// The walker's strides' line width, px, drawn by egui_plot or by [`paint_trail`].
-const TRAIL_WIDTH: f32 = 1.5;
 /// The RBF supports' opacity: the centres' colour, faint.
 const SUPPORT_OPACITY: f32 = 0.35;
 
@@ -111,35 +111,58 @@ fn phase_header_ui(
     out: &mut UiOut,
 ) -> f32 {
     let has_psi = input.overlay.is_some_and(|o| o.psi.is_some());
-    let key = phase_key(
-        Inks::of(ui),
-        input.overlay,
-        layers.basis,
-        layers.heatmap && has_psi,
-    );
-    let header = |ui: &mut Ui| {
-        ui.label("phase (θ, φ)").on_hover_text(help::PHASE);
-        ui.add_enabled(
-            input.overlay.is_some(),
-            egui::Checkbox::new(&mut layers.basis, "RBF"),
-        )
-        .on_hover_text(
-            "Show the RBF centres (crosses) and their circular supports (thesis Section 2, \
-                 Fig. 3); the arrows are τ(q), and the ψ contours are level lines of ψ for the PF form.",
-        )
-        .on_disabled_hover_text("The walker is passive: fit or import a policy to see its RBFs.");
-        let heat = ui.add_enabled(has_psi, egui::Checkbox::new(&mut layers.heatmap, "ψ"));
-        out.rec.rect("heatmap_checkbox", heat.rect);
-        heat.on_hover_text(
-            "Show the potential ψ(q) as a heatmap (PF form): the walker's torque −∇ψ pushes \
-                 it downhill, from light to dark (thesis Section 2.2).",
-        )
-        .on_disabled_hover_text(
-            "Only a potential-field (PF) policy has a potential ψ: fit one to see it.",
+    let shows = key_of(|h| {
+        (input.overlay.map(|o| o.id), has_psi).hash(h);
+        (layers.basis, layers.heatmap).hash(h);
+    });
+    let (extra, heat_rect) = still::part_with_widgets_ui(ui, "phase_header", shows, |ui| {
+        let key = phase_key(
+            Inks::of(ui),
+            input.overlay,
+            layers.basis,
+            layers.heatmap && has_psi,
         );
-    };
-    // The key follows the checkboxes, outside the plot.
-    key_row_ui(ui, header, &key).0
+        let mut heat_rect = egui::Rect::NOTHING;
+        let header = |ui: &mut Ui| {
+            ui.label("phase (θ, φ)").on_hover_text(help::PHASE);
+            ui.add_enabled(
+                input.overlay.is_some(),
+                egui::Checkbox::new(&mut layers.basis, "RBF"),
+            )
+            .on_hover_text(
+                "Show the RBF centres (crosses) and their circular supports (thesis Section 2, \
+                     Fig. 3); the arrows are τ(q), and the ψ contours are level lines of ψ for the PF form.",
+            )
+            .on_disabled_hover_text("The walker is passive: fit or import a policy to see its RBFs.");
+            let heat = ui.add_enabled(has_psi, egui::Checkbox::new(&mut layers.heatmap, "ψ"));
+            heat_rect = heat.rect;
+            heat.on_hover_text(
+                "Show the potential ψ(q) as a heatmap (PF form): the walker's torque −∇ψ pushes \
+                     it downhill, from light to dark (thesis Section 2.2).",
+            )
+            .on_disabled_hover_text(
+                "Only a potential-field (PF) policy has a potential ψ: fit one to see it.",
+            );
+        };
+        // The key follows the checkboxes, outside the plot.
+        let extra = key_row_ui(ui, header, &key).0;
+        (extra, heat_rect)
+    });
+    out.rec.rect("heatmap_checkbox", heat_rect);
+    extra
+}
+
+impl PhaseDrawn {
+    /// What the plane draws of `input`, with its `strides` and `heat`.
+    fn of(input: &PhaseInputs<'_>, strides: &[&[[f64; 2]]], heat: Option<HeatImage>) -> Self {
+        Self {
+            trail_points: strides.iter().map(|s| s.len()).sum(),
+            reference_points: input.reference.len(),
+            arrows: input.overlay.map_or(0, |o| o.origins.len()),
+            contour_segments: input.overlay.map_or(0, |o| o.contours.len()),
+            heatmap_tiles: heat.map_or(0, |h| h.tiles),
+        }
+    }
 }
 
 /// The plot itself: the field, contours and reference from `cache` while
@@ -153,26 +176,19 @@ fn phase_body_ui(
 ) -> PhaseDrawn {
     let strides: Vec<&[[f64; 2]]> = input.sim.phase_history().collect();
     let overlay = input.overlay;
-    let mut drawn = PhaseDrawn {
-        trail_points: strides.iter().map(|s| s.len()).sum(),
-        reference_points: input.reference.len(),
-        ..PhaseDrawn::default()
-    };
-    if let Some(o) = overlay {
-        drawn.arrows = o.origins.len();
-        drawn.contour_segments = o.contours.len();
-    }
     let heat = input.heat.filter(|_| layers.heatmap);
-    drawn.heatmap_tiles = heat.map_or(0, |h| h.tiles);
+    let drawn = PhaseDrawn::of(input, &strides, heat);
     // The strides' box is included in both ways of drawing, so the ranges agree.
-    let (lo, hi) = input.range;
-    let (t_lo, t_hi) = trail_box(&strides).unwrap_or((lo, hi));
+    let (lo, hi) = plot_box(input.range, &strides);
     let height = input.height - key_height;
-    let key = key_of(|h| {
-        (overlay.map(|o| o.id), layers.basis, heat.map(|h| h.texture)).hash(h);
-        hash_f64s(h, [lo, hi, t_lo, t_hi].into_iter().flatten());
+    let data = key_of(|h| {
+        (overlay.map(|o| o.id), layers.basis).hash(h);
         hash_f64s(h, [f64::from(height)]);
         hash_f64s(h, input.reference.iter().flatten().copied());
+    });
+    let urgent = key_of(|h| {
+        heat.map(|h| h.texture).hash(h);
+        hash_f64s(h, [lo, hi].into_iter().flatten());
     });
     let inks = Inks::of(ui);
     let plot = |ui: &mut Ui, whole: bool| {
@@ -186,10 +202,10 @@ fn phase_body_ui(
         teaching_plot("phase", height, "θ (rad)", "φ (rad)")
             // Equal scales: −∇ψ looks perpendicular to the contours of ψ.
             .data_aspect(1.0)
-            .include_x(lo[0].min(t_lo[0]))
-            .include_x(hi[0].max(t_hi[0]))
-            .include_y(lo[1].min(t_lo[1]))
-            .include_y(hi[1].max(t_hi[1]))
+            .include_x(lo[0])
+            .include_x(hi[0])
+            .include_y(lo[1])
+            .include_y(hi[1])
             .show(ui, move |plot| {
                 if let Some(h) = heat {
                     let size = egui::vec2(h.size[0] as f32, h.size[1] as f32);
@@ -218,42 +234,10 @@ fn phase_body_ui(
                 }
             })
     };
-    if let Drawn::Still(t) = cache.show_ui(ui, key, plot) {
+    if let Drawn::Still(t) = cache.show_ui(ui, PlotKey { data, urgent }, plot) {
         paint_trail(ui, &t, &strides, inks.walker);
     }
     drawn
-}
-
-/// Stride `i` of `n` in `walker`'s colour, oldest first: the newer, the more opaque.
-fn stride_color(walker: Color32, i: usize, n: usize) -> Color32 {
-    let alpha = 60 + (195 * (i + 1) / n.max(1)) as u8;
-    Color32::from_rgba_unmultiplied(walker.r(), walker.g(), walker.b(), alpha)
-}
-
-/// The lower-left and upper-right corners of the strides' points.
-fn trail_box(strides: &[&[[f64; 2]]]) -> Option<([f64; 2], [f64; 2])> {
-    let mut points = strides.iter().flat_map(|s| s.iter());
-    let first = *points.next()?;
-    Some(points.fold((first, first), |(lo, hi), p| {
-        (
-            [lo[0].min(p[0]), lo[1].min(p[1])],
-            [hi[0].max(p[0]), hi[1].max(p[1])],
-        )
-    }))
-}
-
-/// The strides as egui_plot's lines draw them ([`TRAIL_WIDTH`], newest on top).
-fn paint_trail(ui: &Ui, t: &egui_plot::PlotTransform, strides: &[&[[f64; 2]]], walker: Color32) {
-    let painter = ui.painter().with_clip_rect(*t.frame());
-    for (i, s) in strides.iter().enumerate() {
-        let points: Vec<egui::Pos2> = (s.iter())
-            .map(|p| t.position_from_point(&PlotPoint::new(p[0], p[1])))
-            .collect();
-        if points.len() > 1 {
-            let stroke = egui::Stroke::new(TRAIL_WIDTH, stride_color(walker, i, strides.len()));
-            painter.add(egui::Shape::line(points, stroke));
-        }
-    }
 }
 
 /// The policy's layers: RBF supports and centres, ψ contours, τ(q) arrows.

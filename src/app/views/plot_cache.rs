@@ -14,33 +14,45 @@
 //! brings new data to every plot, a frame then lays out one plot instead of
 //! all of them; at 60 frames a second a plot is at most a few frames late.
 //! A plot that moved, resized or changed theme is redrawn at once.
+//!
+//! In a calm frame (no input for a while, `super::still::StillFrame`) a
+//! plot is redrawn for new data at most every [`CALM_REDRAW_S`]: a learning
+//! curve that gains a point every frame is then redrawn once a second, not
+//! every frame. While the student acts, new data shows as soon as its turn
+//! comes.
 
 use std::hash::{Hash, Hasher};
-use std::sync::Arc;
 
-use egui::epaint::ClippedShape;
-use egui::{Color32, FontId, Galley, Rect, Sense, Ui};
+use egui::{Rect, Ui};
 use egui_plot::{PlotResponse, PlotTransform};
+
+use super::painted::{FontsProbe, Painted};
+use super::plot_turns::{Turn, Turns};
 
 /// The last drawing of one plot, without its moving parts.
 #[derive(Clone, Debug, Default)]
 pub struct PlotCache {
     key: Option<u64>,
+    /// The [`PlotKey::urgent`] of the cached drawing.
+    urgent: u64,
     /// Where and how the cached drawing was drawn (its place, size, scale, theme).
     place: Option<u64>,
     /// The pass since which the cached drawing is out of date.
     waiting_since: Option<u64>,
+    /// egui's time of the last drawing anew, s.
+    drawn_s: f64,
     rect: Option<Rect>,
-    shapes: Vec<ClippedShape>,
+    /// Its shapes only: a touch on a plot repainted this way goes to what is
+    /// under the plot (the page's pinch zoom), as on a plot drawn anew.
+    painted: Painted,
     transform: Option<PlotTransform>,
     /// True once two drawings in a row had the same key and plot frame:
     /// egui_plot sizes its axes by the tick labels of the drawing before, so
-    /// only then is the drawing settled enough to repaint.
+    /// only then is the drawing settled enough to repaint. While new data
+    /// comes in calm frames, each drawing's axes are sized by the one a
+    /// [`CALM_REDRAW_S`] before; the drawing after the data stops settles.
     settled: bool,
-    /// A galley laid out every frame: egui hands out the same one until it
-    /// drops its laid-out text (a new font atlas), which makes the cached
-    /// text shapes stale.
-    probe: Option<Arc<Galley>>,
+    fonts: FontsProbe,
 }
 
 /// How a [`PlotCache`] drew its plot this frame.
@@ -50,6 +62,22 @@ pub enum Drawn {
     /// Without its moving parts, anew or from the cache: paint them with
     /// this transform.
     Still(PlotTransform),
+}
+
+/// What a plot shows, hashed ([`key_of`]): `data` may wait for its turn
+/// (and, in a calm frame, for [`CALM_REDRAW_S`]); a change of `urgent` is
+/// drawn at once: a new texture (the old one is freed) or a new range (the
+/// moving parts are painted, clipped, in the new one).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PlotKey {
+    pub data: u64,
+    pub urgent: u64,
+}
+
+impl From<u64> for PlotKey {
+    fn from(data: u64) -> Self {
+        Self { data, urgent: 0 }
+    }
 }
 
 /// A key for what a plot shows: hash the data into it.
@@ -75,15 +103,13 @@ impl PlotCache {
     pub fn show_ui(
         &mut self,
         ui: &mut Ui,
-        key: u64,
+        key: impl Into<PlotKey>,
         show: impl FnOnce(&mut Ui, bool) -> PlotResponse<()>,
     ) -> Drawn {
-        let probe =
-            (ui.painter()).layout_no_wrap("0".to_owned(), FontId::monospace(8.0), Color32::WHITE);
-        if !self.probe.as_ref().is_some_and(|p| Arc::ptr_eq(p, &probe)) {
+        let key = key.into();
+        if !self.fonts.unchanged(ui.ctx()) {
             self.key = None;
         }
-        self.probe = Some(probe);
         let hovered = (self.rect.zip(ui.ctx().pointer_hover_pos()))
             .is_some_and(|(r, p)| r.expand(2.0).contains(p));
         let place = key_of(|h| {
@@ -100,148 +126,149 @@ impl PlotCache {
                 .map(f64::from),
             );
         });
-        let key = key_of(|h| (key, place).hash(h));
+        let key = PlotKey {
+            data: key_of(|h| (key.data, place).hash(h)),
+            urgent: key.urgent,
+        };
         if hovered {
             self.key = None;
             self.waiting_since = None;
             self.rect = Some(ui.scope(|ui| show(ui, true)).response.rect);
             return Drawn::Whole;
         }
-        let up_to_date = self.settled && self.key == Some(key);
-        let pass = ui.ctx().cumulative_pass_nr();
-        let replay = match (self.key, self.place == Some(place)) {
-            (Some(_), true) if !up_to_date => {
-                let since = *self.waiting_since.get_or_insert(pass);
-                !Turns::take(ui.ctx(), pass, since)
-            }
-            (Some(_), _) => up_to_date,
-            (None, _) => false,
-        };
-        if let (true, Some(rect), Some(t)) = (replay, self.rect, self.transform) {
-            if !up_to_date {
-                ui.ctx().request_repaint();
-            }
-            ui.allocate_rect(rect, Sense::hover());
-            let layer = ui.layer_id();
-            ui.ctx().graphics_mut(|g| {
-                let list = g.entry(layer);
-                for s in &self.shapes {
-                    list.add(s.clip_rect, s.shape.clone());
-                }
-            });
+        if let (true, Some(rect), Some(t)) =
+            (self.replays(ui, key, place), self.rect, self.transform)
+        {
+            self.painted.repaint_ui(ui, rect);
             return Drawn::Still(t);
         }
         self.redraw_ui(ui, key, place, show)
+    }
+
+    /// True if this pass repaints the last drawing of a plot showing `key`
+    /// at `place` (asking for the pass that will draw it anew, if it is out
+    /// of date); false if it draws the plot anew.
+    fn replays(&mut self, ui: &Ui, key: PlotKey, place: u64) -> bool {
+        let ctx = ui.ctx();
+        let up_to_date = self.settled && self.key == Some(key.data);
+        let (pass, now_s) = (ctx.cumulative_pass_nr(), ui.input(|i| i.time));
+        let Some(kept) = self.key.filter(|_| self.place == Some(place)) else {
+            return false;
+        };
+        if up_to_date || self.urgent != key.urgent {
+            self.waiting_since = None;
+            return up_to_date && self.urgent == key.urgent;
+        }
+        let new_data = kept != key.data;
+        let since_drawn_s = now_s - self.drawn_s;
+        if new_data
+            && super::still::frame(ctx).calm
+            && (0.0..CALM_REDRAW_S).contains(&since_drawn_s)
+        {
+            self.waiting_since = None;
+            ctx.request_repaint_after_secs((CALM_REDRAW_S - since_drawn_s) as f32);
+            return true;
+        }
+        let since = *self.waiting_since.get_or_insert(pass);
+        let why = if new_data {
+            Turn::NewData
+        } else {
+            Turn::Settle
+        };
+        let waits = !Turns::take(ctx, pass, since, why);
+        if waits {
+            ctx.request_repaint();
+        }
+        waits
     }
 
     /// Draws the plot anew, without its moving parts, and keeps its shapes.
     fn redraw_ui(
         &mut self,
         ui: &mut Ui,
-        key: u64,
+        key: PlotKey,
         place: u64,
         show: impl FnOnce(&mut Ui, bool) -> PlotResponse<()>,
     ) -> Drawn {
-        let layer = ui.layer_id();
-        let start = ui
-            .ctx()
-            .graphics(|g| g.get(layer).map_or(0, |l| l.next_idx().0));
         // The scope's rectangle holds the axes too, which the plot's own response does not.
-        let shown = ui.scope(|ui| show(ui, false));
-        self.shapes.clear();
-        ui.ctx().graphics(|g| {
-            if let Some(list) = g.get(layer) {
-                self.shapes.extend(list.all_entries().skip(start).cloned());
-            }
-        });
+        let (painted, shown) = Painted::record_ui(ui, false, |ui| ui.scope(|ui| show(ui, false)));
+        self.painted = painted;
         let frame = *shown.inner.transform.frame();
-        self.settled = self.key == Some(key) && self.transform.is_some_and(|t| *t.frame() == frame);
+        self.settled =
+            self.key == Some(key.data) && self.transform.is_some_and(|t| *t.frame() == frame);
         if !self.settled {
             // The next drawing, with these axes, is the settled one.
             ui.ctx().request_repaint();
         }
-        self.key = Some(key);
+        self.key = Some(key.data);
+        self.urgent = key.urgent;
         self.place = Some(place);
         self.waiting_since = None;
+        self.drawn_s = ui.input(|i| i.time);
         self.rect = Some(shown.response.rect);
         self.transform = Some(shown.inner.transform);
         Drawn::Still(shown.inner.transform)
     }
 }
 
-/// Which out-of-date plot may be redrawn in this pass: one a pass, the one
-/// out of date since the earliest pass among those that waited in the pass
-/// before (so none waits for ever), or any that waited [`MOST_PASSES_LATE`].
-#[derive(Clone, Debug, Default)]
-pub struct Turns {
-    pass: u64,
-    taken: bool,
-    /// The earliest pass a plot that waited in this pass has waited since.
-    earliest_now: Option<u64>,
-    /// The same, of the pass before.
-    earliest_before: Option<u64>,
-}
-
-/// A plot is redrawn at the latest this many passes after its data changed.
-pub const MOST_PASSES_LATE: u64 = 8;
-
-impl Turns {
-    /// True if the plot out of date since pass `since` is redrawn in `pass`
-    /// (then no other is, unless it waited [`MOST_PASSES_LATE`]).
-    pub fn next(&mut self, pass: u64, since: u64) -> bool {
-        if pass != self.pass {
-            self.earliest_before = self.earliest_now.take();
-            self.taken = false;
-            self.pass = pass;
-        }
-        let overdue = pass.saturating_sub(since) >= MOST_PASSES_LATE;
-        let first = self.earliest_before.is_none_or(|e| since <= e);
-        let turn = overdue || (!self.taken && first);
-        if turn {
-            self.taken = true;
-        } else {
-            self.earliest_now = Some(self.earliest_now.map_or(since, |e| e.min(since)));
-        }
-        turn
-    }
-
-    /// [`Turns::next`] on `ctx`'s turns.
-    fn take(ctx: &egui::Context, pass: u64, since: u64) -> bool {
-        let id = egui::Id::unique("lcl_plot_turns");
-        ctx.data_mut(|d| d.get_temp_mut_or_default::<Self>(id).next(pass, since))
-    }
-}
+/// In a calm frame, a plot is redrawn for new data at most this often, s.
+pub const CALM_REDRAW_S: f64 = 1.0;
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// Which of `waiting` (each plot's first out-of-date pass) are redrawn in `pass`.
-    fn redrawn(t: &mut Turns, pass: u64, waiting: &[u64]) -> Vec<usize> {
-        (waiting.iter().enumerate())
-            .filter(|(_, since)| t.next(pass, **since))
-            .map(|(i, _)| i)
-            .collect()
+    /// Frames 0.1 s apart for 3 s, calm or not, the plot showing
+    /// `data(frame)`: how many draw it anew, and whether every frame that
+    /// repainted an out-of-date drawing asked for another frame.
+    fn drawings_anew(calm: bool, data: impl Fn(u32) -> PlotKey) -> (usize, bool) {
+        let ctx = egui::Context::default();
+        let mut cache = PlotCache::default();
+        let (mut anew, mut asked, mut drawn) = (0, true, None);
+        for frame in 0..30u32 {
+            let input = egui::RawInput {
+                time: Some(0.1 * f64::from(frame)),
+                ..Default::default()
+            };
+            let mut output = ctx.run_ui(input, |ui| {
+                let still = super::super::still::StillFrame { calm, replay: calm };
+                super::super::still::set_frame(ui.ctx(), still);
+                cache.show_ui(ui, data(frame), |ui, _| {
+                    anew += 1;
+                    drawn = Some(data(frame));
+                    egui_plot::Plot::new("p").height(100.0).show(ui, |_| {})
+                });
+            });
+            output.textures_delta.clear();
+            let out_of_date = drawn != Some(data(frame)) || !cache.settled;
+            let soon = std::time::Duration::from_secs(2);
+            let repaint = output
+                .viewport_output
+                .values()
+                .any(|v| v.repaint_delay < soon);
+            asked &= !out_of_date || repaint;
+        }
+        (anew, asked)
     }
 
     #[test]
-    fn one_plot_a_pass_the_longest_waiting_first() {
-        let mut t = Turns::default();
-        // Four plots out of date since pass 1: the first takes pass 1.
-        assert_eq!(redrawn(&mut t, 1, &[1, 1, 1, 1]), [0]);
-        // Plot 0 changes again at once; the others waited since 1 and go first, in turn.
-        assert_eq!(redrawn(&mut t, 2, &[2, 1, 1, 1]), [1]);
-        assert_eq!(redrawn(&mut t, 3, &[2, 3, 1, 1]), [2]);
-        assert_eq!(redrawn(&mut t, 4, &[2, 3, 4, 1]), [3]);
-        assert_eq!(redrawn(&mut t, 5, &[2, 3, 4, 5]), [0]);
-    }
-
-    #[test]
-    fn a_plot_waits_at_most_most_passes_late() {
-        let mut t = Turns::default();
-        let late = MOST_PASSES_LATE;
-        // Two plots out of date since pass 0: one a pass, until both are overdue.
-        assert_eq!(redrawn(&mut t, late - 1, &[0, 0]), [0]);
-        assert_eq!(redrawn(&mut t, late, &[0, 0]), [0, 1], "both: both overdue");
+    fn in_calm_frames_new_data_is_drawn_at_most_every_calm_redraw_s() {
+        let every_frame = |f: u32| PlotKey::from(u64::from(f));
+        // At 0, 1.0 and 2.0 s.
+        assert_eq!(drawings_anew(true, every_frame), (3, true), "calm frames");
+        assert_eq!(
+            drawings_anew(false, every_frame).0,
+            30,
+            "while the student acts: every frame"
+        );
+        // Data that stops at 0.5 s: drawn at 1.0 s, and settled in the frame after.
+        let stops = |f: u32| PlotKey::from(u64::from(f.min(5)));
+        assert_eq!(drawings_anew(true, stops), (3, true), "it stopped");
+        // A new texture or range does not wait.
+        let urgent = |f: u32| PlotKey {
+            data: 0,
+            urgent: u64::from(f),
+        };
+        assert_eq!(drawings_anew(true, urgent).0, 30, "urgent");
     }
 }

@@ -94,7 +94,10 @@ pub fn learning_plot_ui(
         + extras.earlier.iter().map(|e| e.1.len()).sum::<usize>();
     let labels: Vec<&str> = extras.earlier.iter().map(|e| e.0).collect();
     let has_band = band.is_some();
-    let key_height = still::part_ui(ui, "curve_key", |ui| curve_key_ui(ui, has_band, &labels));
+    let shows = key_of(|h| (has_band, &labels).hash(h));
+    let key_height = still::part_with_widgets_ui(ui, "curve_key", shows, |ui| {
+        curve_key_ui(ui, has_band, &labels)
+    });
     let height = height - key_height;
     let key = key_of(|h| {
         hash_f64s(h, [f64::from(height)]);

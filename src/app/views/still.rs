@@ -5,14 +5,17 @@
 //! widget's state, and is drawn anew when the frame does not allow it, when
 //! it moved or resized, or while the pointer is over it.
 
-use egui::epaint::ClippedShape;
-use egui::{Rect, Sense, Ui};
+use egui::{Rect, Ui};
+
+use super::painted::Painted;
 
 /// Whether this frame may repaint parts from their last drawing.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct StillFrame {
-    /// No input for a while, no focus, popup or button held, no
-    /// accessibility tree built, the fonts unchanged (`app::shell::still`).
+    /// No input for a while, no focus, popup or button held, no actions
+    /// asked or arrived, the fonts unchanged (`app::shell::still`).
+    pub calm: bool,
+    /// Calm, and no accessibility tree built.
     pub replay: bool,
 }
 
@@ -22,24 +25,22 @@ fn frame_id() -> egui::Id {
 
 /// Notes this frame's [`StillFrame`] on `ctx`.
 pub fn set_frame(ctx: &egui::Context, frame: StillFrame) {
-    ctx.data_mut(|d| d.insert_temp(frame_id(), frame.replay));
+    ctx.data_mut(|d| d.insert_temp(frame_id(), frame));
 }
 
 /// This frame's [`StillFrame`] (no replay unless the shell allowed it).
 pub fn frame(ctx: &egui::Context) -> StillFrame {
-    StillFrame {
-        replay: ctx
-            .data(|d| d.get_temp::<bool>(frame_id()))
-            .unwrap_or(false),
-    }
+    ctx.data(|d| d.get_temp::<StillFrame>(frame_id()))
+        .unwrap_or_default()
 }
 
 /// A part's last drawing, where it was drawn and what `add` returned.
 #[derive(Clone, Debug)]
 struct Part<R> {
     place: [f32; 5],
+    shows: u64,
     rect: Rect,
-    shapes: Vec<ClippedShape>,
+    painted: Painted,
     value: R,
 }
 
@@ -51,6 +52,28 @@ struct Part<R> {
 pub fn part_ui<R: Clone + Send + Sync + 'static>(
     ui: &mut Ui,
     salt: impl std::hash::Hash + std::fmt::Debug,
+    add: impl FnOnce(&mut Ui) -> R,
+) -> R {
+    kept_part_ui(ui, salt, (0, false), add)
+}
+
+/// [`part_ui`] for a part with widgets, drawn anew too when `shows` (a hash
+/// of what it shows) changed. Its widgets are registered when it is
+/// repainted, so a press after a quiet while lands on them; a repainting
+/// frame has no input, so `add`'s widgets would have changed nothing.
+pub fn part_with_widgets_ui<R: Clone + Send + Sync + 'static>(
+    ui: &mut Ui,
+    salt: impl std::hash::Hash + std::fmt::Debug,
+    shows: u64,
+    add: impl FnOnce(&mut Ui) -> R,
+) -> R {
+    kept_part_ui(ui, salt, (shows, true), add)
+}
+
+fn kept_part_ui<R: Clone + Send + Sync + 'static>(
+    ui: &mut Ui,
+    salt: impl std::hash::Hash + std::fmt::Debug,
+    (shows, widgets): (u64, bool),
     add: impl FnOnce(&mut Ui) -> R,
 ) -> R {
     let id = ui.make_persistent_id(salt);
@@ -66,33 +89,21 @@ pub fn part_ui<R: Clone + Send + Sync + 'static>(
     let usable = kept.filter(|p| {
         frame(ui.ctx()).replay
             && p.place == place
+            && p.shows == shows
             && !pointer.is_some_and(|q| p.rect.expand(4.0).contains(q))
     });
     let part = match usable {
         Some(p) => {
-            ui.allocate_rect(p.rect, Sense::hover());
-            let layer = ui.layer_id();
-            ui.ctx().graphics_mut(|g| {
-                let list = g.entry(layer);
-                for s in &p.shapes {
-                    list.add(s.clip_rect, s.shape.clone());
-                }
-            });
+            p.painted.repaint_ui(ui, p.rect);
             p
         }
         None => {
-            let layer = ui.layer_id();
-            let start = (ui.ctx()).graphics(|g| g.get(layer).map_or(0, |l| l.next_idx().0));
-            let shown = ui.scope(add);
-            let shapes = ui.ctx().graphics(|g| {
-                (g.get(layer)).map_or(Vec::new(), |l| {
-                    l.all_entries().skip(start).cloned().collect()
-                })
-            });
+            let (painted, shown) = Painted::record_ui(ui, widgets, |ui| ui.scope(add));
             Part {
                 place,
+                shows,
                 rect: shown.response.rect,
-                shapes,
+                painted,
                 value: shown.inner,
             }
         }

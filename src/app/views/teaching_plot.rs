@@ -146,7 +146,26 @@ pub fn step_label(mark: GridMark) -> String {
         return format!("{v:.digits$e}");
     }
     let decimals = (-step.log10() - 1e-9).ceil().clamp(0.0, 12.0) as usize;
-    format!("{v:.decimals$}")
+    fixed_label(v, decimals)
+}
+
+/// `format!("{v:.decimals$}")` for a tick value, a whole number of
+/// 10⁻ᵈᵉᶜⁱᵐᵃˡˢ give or take round-off, through integer formatting, which
+/// is cheaper than std's exact float formatting: egui_plot formats every
+/// grid line's value, minor ones too, several times a drawing.
+fn fixed_label(v: f64, decimals: usize) -> String {
+    let scaled = (v * 10f64.powi(decimals as i32)).round();
+    if !scaled.is_finite() || scaled.abs() >= 1e15 {
+        return format!("{v:.decimals$}");
+    }
+    let digits = (scaled.abs() as u64).to_string();
+    let sign = if scaled < 0.0 { "-" } else { "" };
+    if decimals == 0 {
+        return format!("{sign}{digits}");
+    }
+    let digits = format!("{digits:0>width$}", width = decimals + 1);
+    let (whole, fraction) = digits.split_at(digits.len() - decimals);
+    format!("{sign}{whole}.{fraction}")
 }
 
 #[cfg(test)]
@@ -155,6 +174,29 @@ mod tests {
 
     fn mark(value: f64, step_size: f64) -> GridMark {
         GridMark { value, step_size }
+    }
+
+    /// The integer path writes what std's float formatting writes, for the
+    /// values a 1-2-5 grid puts its lines at, steps 10⁻³ to 10⁴.
+    #[test]
+    fn fixed_labels_match_std_on_grid_values() {
+        for power in -3..=4 {
+            for m in [1.0, 2.0, 5.0] {
+                let step = m * 10f64.powi(power);
+                let decimals = (-step.log10() - 1e-9).ceil().clamp(0.0, 12.0) as usize;
+                for k in -300i32..=300 {
+                    let v = f64::from(k) * step;
+                    assert_eq!(
+                        fixed_label(v, decimals),
+                        format!("{v:.decimals$}"),
+                        "{v} at {step}"
+                    );
+                }
+            }
+        }
+        assert_eq!(fixed_label(-0.35, 2), "-0.35");
+        assert_eq!(fixed_label(0.05, 3), "0.050");
+        assert_eq!(fixed_label(1e300, 2), format!("{:.2}", 1e300));
     }
 
     #[test]
