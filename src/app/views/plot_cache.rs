@@ -26,7 +26,7 @@ use std::hash::{Hash, Hasher};
 use egui::{Rect, Ui};
 use egui_plot::{PlotResponse, PlotTransform};
 
-use super::painted::Painted;
+use super::painted::{FontsProbe, Painted};
 use super::plot_turns::{Turn, Turns};
 
 /// The last drawing of one plot, without its moving parts.
@@ -52,6 +52,7 @@ pub struct PlotCache {
     /// comes in calm frames, each drawing's axes are sized by the one a
     /// [`CALM_REDRAW_S`] before; the drawing after the data stops settles.
     settled: bool,
+    fonts: FontsProbe,
 }
 
 /// How a [`PlotCache`] drew its plot this frame.
@@ -106,7 +107,7 @@ impl PlotCache {
         show: impl FnOnce(&mut Ui, bool) -> PlotResponse<()>,
     ) -> Drawn {
         let key = key.into();
-        if super::still::frame(ui.ctx()).fonts_changed {
+        if !self.fonts.unchanged(ui.ctx()) {
             self.key = None;
         }
         let hovered = (self.rect.zip(ui.ctx().pointer_hover_pos()))
@@ -154,12 +155,9 @@ impl PlotCache {
         let Some(kept) = self.key.filter(|_| self.place == Some(place)) else {
             return false;
         };
-        if self.urgent != key.urgent {
-            return false;
-        }
-        if up_to_date {
+        if up_to_date || self.urgent != key.urgent {
             self.waiting_since = None;
-            return true;
+            return up_to_date && self.urgent == key.urgent;
         }
         let new_data = kept != key.data;
         let since_drawn_s = now_s - self.drawn_s;
@@ -233,11 +231,7 @@ mod tests {
                 ..Default::default()
             };
             let mut output = ctx.run_ui(input, |ui| {
-                let still = super::super::still::StillFrame {
-                    fonts_changed: false,
-                    calm,
-                    replay: calm,
-                };
+                let still = super::super::still::StillFrame { calm, replay: calm };
                 super::super::still::set_frame(ui.ctx(), still);
                 cache.show_ui(ui, data(frame), |ui, _| {
                     anew += 1;
