@@ -160,34 +160,57 @@ fn a_pinch_zooms_up_to_a_320_point_page_and_never_below_the_browser_s_zoom() {
     assert_eq!(pinched(1.0, f32::NAN, 1280.0), 1.0);
     // A phone 390 points wide zooms to 390 / 320.
     assert_eq!(pinched(1.0, 3.0, 390.0), 390.0 / 320.0);
-    // Two fingers moving apart on the page.
+    // Two fingers moving apart on the page, then partly back, given as
+    // eframe's web runner gives them: in points at the zoom of the moment,
+    // only the fingers that moved, with frames between that bring none.
     let mut h = page("?lesson=0");
-    let touch = |id: u64, phase: egui::TouchPhase, x: f32| egui::Event::Touch {
-        device_id: egui::TouchDeviceId(1),
-        id: egui::TouchId(id),
-        phase,
-        pos: egui::pos2(x, 400.0),
-        force: None,
+    let touch = |h: &Harness<'static, Page>, id: u64, phase: egui::TouchPhase, x_px: f32| {
+        let zoom = h.ctx.zoom_factor();
+        egui::Event::Touch {
+            device_id: egui::TouchDeviceId(1),
+            id: egui::TouchId(id),
+            phase,
+            pos: egui::pos2(x_px / zoom, 400.0 / zoom),
+            force: None,
+        }
     };
-    // As eframe's web runner does, the first finger moves the pointer too
-    // (egui starts a gesture only where the pointer is).
+    // As eframe's web runner does, the first finger moves the pointer too.
     h.event(egui::Event::PointerMoved(egui::pos2(600.0, 400.0)));
-    h.event(touch(1, egui::TouchPhase::Start, 600.0));
-    h.event(touch(2, egui::TouchPhase::Start, 700.0));
-    h.run_steps(1);
-    for step in 1..=5 {
-        let d = 20.0 * step as f32;
-        h.event(touch(1, egui::TouchPhase::Move, 600.0 - d));
-        h.event(touch(2, egui::TouchPhase::Move, 700.0 + d));
-        h.run_steps(1);
-    }
-    h.event(touch(1, egui::TouchPhase::End, 500.0));
-    h.event(touch(2, egui::TouchPhase::End, 800.0));
+    let (left, right) = (
+        touch(&h, 1, egui::TouchPhase::Start, 600.0),
+        touch(&h, 2, egui::TouchPhase::Start, 700.0),
+    );
+    h.event(left);
+    h.event(right);
     h.run_steps(2);
-    let zoom = h.ctx.zoom_factor();
+    let mut zooms = Vec::new();
+    // Half-spreads (px) from 50 out to 150, then back to 80.
+    for half in (6..=15).chain((8..=14).rev()).map(|k| 10.0 * k as f32) {
+        let e = touch(&h, 1, egui::TouchPhase::Move, 650.0 - half);
+        h.event(e);
+        h.run_steps(1);
+        let e = touch(&h, 2, egui::TouchPhase::Move, 650.0 + half);
+        h.event(e);
+        h.run_steps(3);
+        zooms.push((half, h.ctx.zoom_factor()));
+    }
+    for &(half, zoom) in &zooms {
+        // The zoom follows the fingers' spread on the screen.
+        assert!(
+            (zoom - half / 50.0).abs() < 1e-3,
+            "at a half-spread of {half} px: zoom {zoom}, {zooms:?}"
+        );
+    }
+    let (a, b) = (
+        touch(&h, 1, egui::TouchPhase::End, 570.0),
+        touch(&h, 2, egui::TouchPhase::End, 730.0),
+    );
+    h.event(a);
+    h.event(b);
+    h.run_steps(2);
     assert!(
-        zoom > 1.5 && zoom <= 1280.0 / MIN_WIDTH_POINTS,
-        "zoom {zoom}"
+        (h.ctx.zoom_factor() - 1.6).abs() < 1e-3,
+        "the zoom stays where the fingers left it"
     );
 }
 

@@ -123,26 +123,42 @@ async function wheels(browser, errors) {
   await context.close();
 }
 
-/// Two fingers spreading over the walker: the page zooms (egui's zoom factor).
-async function pinch(browser, errors) {
-  const { page, context } = await newPageWith(browser, `${base}?lesson=0`, errors,
-    { hasTouch: true, viewport: { width: 1024, height: 768 } });
-  const cdp = await context.newCDPSession(page);
+/// Two fingers spread over the walker, `from` to `to` px from their centre.
+async function spread(page, cdp, from, to) {
   const s = await status(page);
   const r = s.layout.walker;
   const [cx, cy] = [r[0] + r[2] / 2, r[1] + r[3] / 2];
   const points = (d) => [{ x: cx - d, y: cy, id: 1 }, { x: cx + d, y: cy, id: 2 }];
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: points(40) });
-  for (let d = 50; d <= 140; d += 10) {
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: points(d) });
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: points(from) });
+  const step = (to - from) / 10;
+  for (let k = 1; k <= 10; k += 1) {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: points(from + k * step) });
     await page.waitForTimeout(40);
   }
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+}
+
+/// Two fingers spreading over the walker zoom the page as far as they
+/// spread (up to a 320 px page); pinching in zooms back out.
+async function pinch(browser, errors) {
+  const { page, context } = await newPageWith(browser, `${base}?lesson=0`, errors,
+    { hasTouch: true, viewport: { width: 1024, height: 768 } });
+  const cdp = await context.newCDPSession(page);
+  const cap = 1024 / 320;
+  await spread(page, cdp, 40, 140);
   const zoomed = await waitStatus(page, 'the pinch zooms', 10000, (t) => t.zoom_factor > 1.2);
-  figures.pinch_zoom_factor = zoomed.s && zoomed.s.zoom_factor;
-  check(zoomed.ok && zoomed.s.zoom_factor <= 1024 / 320 + 1e-3, 'a pinch zooms the page, at most to a 320 px page',
-    zoomed.s && zoomed.s.zoom_factor);
+  await page.waitForTimeout(500);
+  const out = await status(page);
+  figures.pinch_zoom_factor = out.zoom_factor;
+  check(zoomed.ok && Math.abs(out.zoom_factor - cap) < 0.01,
+    'fingers spread 3.5× zoom the page to its cap, a 320 px page', out.zoom_factor);
   await shot(browser, page, 'pinch-zoomed-lesson-0');
+  await spread(page, cdp, 140, 70);
+  await page.waitForTimeout(500);
+  const back = await status(page);
+  figures.pinch_back_zoom_factor = back.zoom_factor;
+  check(Math.abs(back.zoom_factor - cap / 2) < 0.01, 'fingers brought to half their spread halve the zoom',
+    back.zoom_factor);
   await context.close();
 }
 
