@@ -107,20 +107,20 @@ mod tests {
         assert!(c.due(t - 68.0, false), "after a command");
     }
 
+    /// Which of `frames` frames, `frame_ms` apart and without input, build a
+    /// tree after the first.
+    fn trees(frame_ms: f64, frames: u32) -> Vec<u32> {
+        let mut c = TreeCadence::default();
+        assert!(c.due(0.0, false));
+        (1..=frames)
+            .filter(|i| c.due(f64::from(*i) * frame_ms, false))
+            .collect()
+    }
+
     #[test]
     fn a_slow_machine_builds_one_tree_in_40_frames_and_one_in_5_s() {
-        let mut c = TreeCadence::default();
-        assert!(c.due(0.0, false));
-        let due: Vec<u32> = (1..=90)
-            .filter(|i| c.due(f64::from(*i) * 100.0, false))
-            .collect();
-        assert_eq!(due, [40, 80], "at 100 ms a frame");
-        let mut c = TreeCadence::default();
-        assert!(c.due(0.0, false));
-        let due: Vec<u32> = (1..=12)
-            .filter(|i| c.due(f64::from(*i) * 1000.0, false))
-            .collect();
-        assert_eq!(due, [5, 10], "at 1 s a frame");
+        assert_eq!(trees(100.0, 90), [40, 80], "at 100 ms a frame");
+        assert_eq!(trees(1000.0, 12), [5, 10], "at 1 s a frame");
     }
 
     #[test]

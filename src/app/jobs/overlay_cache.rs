@@ -1,8 +1,9 @@
 //! The plots' overlay of the walker's policy, cached: rebuilt in slices when
 //! the policy changes (while it is learned, at most every
-//! [`REBUILD_EVERY_MS`] and [`REBUILD_EVERY_FRAMES`] frames), with the PF energy budget ([`PfBudgetScan`], up to
-//! tens of thousands of ψ evaluations) scanned a slice per frame, quickly
-//! while the policy changes and precisely once it is still.
+//! [`REBUILD_EVERY_MS`] and [`REBUILD_EVERY_FRAMES`] frames), with the PF
+//! energy budget ([`PfBudgetScan`], up to tens of thousands of ψ
+//! evaluations) scanned a slice per frame, quickly while the policy changes
+//! and precisely once it is still.
 
 use super::overlay::{Overlay, OverlayBuild};
 use crate::control::pf_budget::PfBudgetScan;

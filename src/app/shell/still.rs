@@ -65,7 +65,7 @@ impl StillRegions {
     /// accessibility tree, `acted` whether actions arrived or were asked for
     /// since the last frame (their effect shows in this one).
     pub fn frame(&mut self, ctx: &egui::Context, tree: bool, acted: bool) -> StillFrame {
-        let fonts_kept = self.fonts.unchanged(ctx);
+        let fonts_changed = !self.fonts.unchanged(ctx);
         let (now, input, held) =
             ctx.input(|i| (i.time, !i.raw.events.is_empty(), i.pointer.any_down()));
         if input || held {
@@ -77,8 +77,9 @@ impl StillRegions {
         let busy = ctx.memory(|m| m.focused().is_some())
             || ctx.dragged_id().is_some()
             || egui::Popup::is_any_open(ctx);
-        let calm = fonts_kept && quiet && !acted && !busy;
+        let calm = !fonts_changed && quiet && !acted && !busy;
         let frame = StillFrame {
+            fonts_changed,
             calm,
             replay: calm && !tree,
         };

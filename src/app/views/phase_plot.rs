@@ -115,7 +115,7 @@ fn phase_header_ui(
         (input.overlay.map(|o| o.id), has_psi).hash(h);
         (layers.basis, layers.heatmap).hash(h);
     });
-    let (extra, heat_rect) = still::part_with_widgets_ui(ui, "phase_header", shows, |ui| {
+    let (extra, heat_rect) = still::part_ui(ui, "phase_header", shows, |ui| {
         let key = phase_key(
             Inks::of(ui),
             input.overlay,

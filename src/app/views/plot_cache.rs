@@ -26,7 +26,7 @@ use std::hash::{Hash, Hasher};
 use egui::{Rect, Ui};
 use egui_plot::{PlotResponse, PlotTransform};
 
-use super::painted::{FontsProbe, Painted};
+use super::painted::Painted;
 use super::plot_turns::{Turn, Turns};
 
 /// The last drawing of one plot, without its moving parts.
@@ -52,7 +52,6 @@ pub struct PlotCache {
     /// comes in calm frames, each drawing's axes are sized by the one a
     /// [`CALM_REDRAW_S`] before; the drawing after the data stops settles.
     settled: bool,
-    fonts: FontsProbe,
 }
 
 /// How a [`PlotCache`] drew its plot this frame.
@@ -107,7 +106,7 @@ impl PlotCache {
         show: impl FnOnce(&mut Ui, bool) -> PlotResponse<()>,
     ) -> Drawn {
         let key = key.into();
-        if !self.fonts.unchanged(ui.ctx()) {
+        if super::still::frame(ui.ctx()).fonts_changed {
             self.key = None;
         }
         let hovered = (self.rect.zip(ui.ctx().pointer_hover_pos()))
@@ -155,9 +154,12 @@ impl PlotCache {
         let Some(kept) = self.key.filter(|_| self.place == Some(place)) else {
             return false;
         };
-        if up_to_date || self.urgent != key.urgent {
+        if self.urgent != key.urgent {
+            return false;
+        }
+        if up_to_date {
             self.waiting_since = None;
-            return up_to_date && self.urgent == key.urgent;
+            return true;
         }
         let new_data = kept != key.data;
         let since_drawn_s = now_s - self.drawn_s;
@@ -231,7 +233,11 @@ mod tests {
                 ..Default::default()
             };
             let mut output = ctx.run_ui(input, |ui| {
-                let still = super::super::still::StillFrame { calm, replay: calm };
+                let still = super::super::still::StillFrame {
+                    fonts_changed: false,
+                    calm,
+                    replay: calm,
+                };
                 super::super::still::set_frame(ui.ctx(), still);
                 cache.show_ui(ui, data(frame), |ui, _| {
                     anew += 1;

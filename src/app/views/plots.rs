@@ -95,7 +95,7 @@ pub fn learning_plot_ui(
     let labels: Vec<&str> = extras.earlier.iter().map(|e| e.0).collect();
     let has_band = band.is_some();
     let shows = key_of(|h| (has_band, &labels).hash(h));
-    let key_height = still::part_with_widgets_ui(ui, "curve_key", shows, |ui| {
+    let key_height = still::part_ui(ui, "curve_key", shows, |ui| {
         curve_key_ui(ui, has_band, &labels)
     });
     let height = height - key_height;

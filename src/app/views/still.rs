@@ -12,6 +12,9 @@ use super::painted::Painted;
 /// Whether this frame may repaint parts from their last drawing.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct StillFrame {
+    /// egui dropped its laid-out text (a new font atlas): every kept
+    /// drawing's text shapes are stale.
+    pub fonts_changed: bool,
     /// No input for a while, no focus, popup or button held, no actions
     /// asked or arrived, the fonts unchanged (`app::shell::still`).
     pub calm: bool,
@@ -45,35 +48,17 @@ struct Part<R> {
 }
 
 /// Draws `add` in `ui` (in a scope), or, in a frame that allows it, repaints
-/// its last drawing and returns what it returned then. For parts that hold
-/// no state and record nothing (`add` may return what the caller needs);
-/// `salt` tells the part from every other in the same `ui`'s id (the
-/// layout's regions are all `Ui`s of one id).
+/// its last drawing and returns what it returned then; drawn anew too when
+/// `shows` (a hash of what it shows, 0 for a part that shows the same each
+/// time) changed. Its widgets are registered when it is repainted, so a
+/// press after a quiet while lands on them; a repainting frame has no
+/// input, so `add`'s widgets would have changed nothing. `salt` tells the
+/// part from every other in the same `ui`'s id (the layout's regions are all
+/// `Ui`s of one id).
 pub fn part_ui<R: Clone + Send + Sync + 'static>(
     ui: &mut Ui,
     salt: impl std::hash::Hash + std::fmt::Debug,
-    add: impl FnOnce(&mut Ui) -> R,
-) -> R {
-    kept_part_ui(ui, salt, (0, false), add)
-}
-
-/// [`part_ui`] for a part with widgets, drawn anew too when `shows` (a hash
-/// of what it shows) changed. Its widgets are registered when it is
-/// repainted, so a press after a quiet while lands on them; a repainting
-/// frame has no input, so `add`'s widgets would have changed nothing.
-pub fn part_with_widgets_ui<R: Clone + Send + Sync + 'static>(
-    ui: &mut Ui,
-    salt: impl std::hash::Hash + std::fmt::Debug,
     shows: u64,
-    add: impl FnOnce(&mut Ui) -> R,
-) -> R {
-    kept_part_ui(ui, salt, (shows, true), add)
-}
-
-fn kept_part_ui<R: Clone + Send + Sync + 'static>(
-    ui: &mut Ui,
-    salt: impl std::hash::Hash + std::fmt::Debug,
-    (shows, widgets): (u64, bool),
     add: impl FnOnce(&mut Ui) -> R,
 ) -> R {
     let id = ui.make_persistent_id(salt);
@@ -98,7 +83,7 @@ fn kept_part_ui<R: Clone + Send + Sync + 'static>(
             p
         }
         None => {
-            let (painted, shown) = Painted::record_ui(ui, widgets, |ui| ui.scope(add));
+            let (painted, shown) = Painted::record_ui(ui, true, |ui| ui.scope(add));
             Part {
                 place,
                 shows,

@@ -92,7 +92,7 @@ fn cursor_line(ui: &Ui, now: f64) -> VLine {
 /// A plot's title (with its tooltip) and key above it, repainted while still
 /// ([`still::part_ui`]); the key's extra height.
 fn title_key_ui(ui: &mut Ui, (title, tip): (&str, &str), key: &[KeyEntry]) -> f32 {
-    still::part_ui(ui, ("title_key", title), |ui| {
+    still::part_ui(ui, ("title_key", title), 0, |ui| {
         let title = |ui: &mut Ui| {
             ui.label(title).on_hover_text(tip);
         };
@@ -181,7 +181,9 @@ pub fn energy_plot_ui(
                 }
             })
     });
-    still::part_ui(ui, "energy_facts", |ui| energy_facts_ui(ui, sim, e0, facts));
+    still::part_ui(ui, "energy_facts", 0, |ui| {
+        energy_facts_ui(ui, sim, e0, facts)
+    });
 }
 
 /// The energy plot's lines of figures: E₀ (and the controller's work), the
