@@ -1,15 +1,19 @@
 //! The policy's overlay for the plots (`OverlayBuild`), built one grid node or
 //! one contour level per call, against the overlay built in one go and
-//! against the contours traced here from its own ψ grid.
+//! against the contours traced here from its own ψ grid; and its cache's PF
+//! budget (`OverlayCache`) while a policy is learned and once it is still.
 
 use crate::common;
 
 use limit_cycle_lab::app::jobs::{
-    ARROW_NODES, Budget, CONTOUR_LEVELS, CONTOUR_NODES, Overlay, OverlayBuild,
+    ARROW_NODES, Budget, CONTOUR_LEVELS, CONTOUR_NODES, Overlay, OverlayBuild, OverlayCache,
+    PfBudget,
 };
+use limit_cycle_lab::control::pf_budget::pf_budget;
 use limit_cycle_lab::control::{Policy, PolicyForm};
 use limit_cycle_lab::job::{Job, Progress};
 use limit_cycle_lab::math::contour;
+use limit_cycle_lab::model::State;
 
 use common::sample_policy;
 
@@ -80,4 +84,77 @@ fn unconstrained_overlay_has_arrows_and_no_contours() {
     assert_eq!(calls, ARROW_NODES * ARROW_NODES + 1);
     assert!(sliced.contours.is_empty() && sliced.psi.is_none());
     assert!(sliced.max_torque > 0.0);
+}
+
+/// The test's clock, ms: moves [`LOOK_MS`] each time it is read, so a
+/// frame's 0.1 ms lasts 100 looks (a look is a ψ evaluation or 16 of a
+/// budget scan, about a µs each natively).
+static NOW_MS_BITS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+const LOOK_MS: f64 = 0.001;
+
+fn ticking_ms() -> f64 {
+    use std::sync::atomic::Ordering::Relaxed;
+    let t = f64::from_bits(NOW_MS_BITS.load(Relaxed)) + LOOK_MS;
+    NOW_MS_BITS.store(t.to_bits(), Relaxed);
+    t
+}
+
+fn skip_ms(ms: f64) {
+    use std::sync::atomic::Ordering::Relaxed;
+    let t = f64::from_bits(NOW_MS_BITS.load(Relaxed)) + ms;
+    NOW_MS_BITS.store(t.to_bits(), Relaxed);
+}
+
+/// One frame of the cache at 8 frames a second with 0.1 ms for the overlay
+/// (the scheduler's share); the budget it shows.
+fn frame(cache: &mut OverlayCache, policy: &Policy) -> PfBudget {
+    skip_ms(125.0);
+    let budget = Budget::from_now(ticking_ms, 0.1);
+    cache.advance(Some(policy), LO, HI, ticking_ms, &budget);
+    cache.budget(Some(policy))
+}
+
+#[test]
+fn while_the_policy_is_learned_the_pf_budget_is_found_and_once_still_made_precise() {
+    let base = sample_policy(PolicyForm::Pf);
+    let q0 = [State::THESIS_X0.theta, State::THESIS_X0.phi];
+    let mut cache = OverlayCache::default();
+    // 30 s of learning on a slow machine: new weights every frame.
+    let policies: Vec<Policy> = (0..240)
+        .map(|k| {
+            let w = base.weights().iter().map(|w| w * (1.0 + 0.002 * k as f64));
+            base.with_weights(w.collect()).expect("same length")
+        })
+        .collect();
+    let mut shown = Vec::new();
+    for p in &policies {
+        if let PfBudget::Done(b) = frame(&mut cache, p) {
+            shown.push(b);
+        }
+    }
+    assert!(!shown.is_empty(), "no budget was shown while learning");
+    // The first overlay's policy counts as still: its precise budget (40
+    // nodes a radius), if its scan ended before learning moved on; then
+    // policies' budgets on the quick grid (10).
+    let first = pf_budget(&policies[0], q0, 40).expect("PF").0;
+    let quick: Vec<f64> = (policies.iter())
+        .map(|p| pf_budget(p, q0, 10).expect("PF").0)
+        .collect();
+    assert!(
+        shown.iter().all(|b| *b == first || quick.contains(b)),
+        "{shown:?}"
+    );
+    let distinct = shown.windows(2).filter(|w| w[0] != w[1]).count();
+    assert!(
+        distinct >= 3,
+        "the budget follows the learning: {distinct} changes"
+    );
+    // Learning stops: within 8 s (a rebuild waits 24 frames, then a quick
+    // scan, a second of stillness and the precise scan) the last policy's
+    // precise budget (40 nodes a radius).
+    let last = policies.last().expect("policies");
+    let still: Vec<PfBudget> = (0..64).map(|_| frame(&mut cache, last)).collect();
+    let precise = pf_budget(last, q0, 40).expect("PF").0;
+    assert_eq!(still.last(), Some(&PfBudget::Done(precise)), "{still:?}");
+    assert!(!cache.is_working(), "nothing left to do");
 }

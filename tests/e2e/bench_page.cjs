@@ -2,23 +2,29 @@
 // worker learns, read as app_e2e reads it, but on a fresh browser each run
 // (nothing cached, as on a first visit) and over several windows:
 //
-//   node tests/e2e/bench_page.cjs BASE_URL [--runs N] [--windows W] [--cpu-slowdown R] [--query Q]
+//   node tests/e2e/bench_page.cjs BASE_URL [--runs N] [--windows W] [--cpu-slowdown R] [--query Q] [--own-core]
 //
 // Each run opens the lab default learning (1400 × 1000, `batch=1000`), waits
 // for iteration 5, then reads W consecutive 120-frame windows of
 // lcl_status(). `--cpu-slowdown` has Chromium slow the page's CPU by R
-// (DevTools' CPU throttling), a stand-in for a slower machine. Prints one line
-// a run and, last, a JSON summary line.
+// (DevTools' CPU throttling), a stand-in for a slower machine. `--own-core`
+// (Linux, 2 or more cores) gives the page's main thread core 0 to itself and
+// every other browser thread (the learning worker, the software GPU, the
+// rest) the others, as on a machine whose worker and GPU do not take the main
+// thread's core: it separates the page's own work from the machine's
+// contention. Prints one line a run and, last, a JSON summary line.
 'use strict';
 
+const fs = require('fs');
 const lib = require('./lib.cjs');
 
-const USAGE = 'usage: node tests/e2e/bench_page.cjs BASE_URL [--runs N] [--windows W] [--cpu-slowdown R] [--query Q]';
+const USAGE = 'usage: node tests/e2e/bench_page.cjs BASE_URL [--runs N] [--windows W] [--cpu-slowdown R] [--query Q] '
+  + '[--own-core]';
 const DEFAULT_QUERY = '?mode=lab&autostart=learn&batch=1000&iterations=500';
 
 /// The options, or a message saying what is wrong with them.
 function parseArgs(argv) {
-  const opts = { base: null, runs: 5, windows: 3, slowdown: 1, query: DEFAULT_QUERY };
+  const opts = { base: null, runs: 5, windows: 3, slowdown: 1, query: DEFAULT_QUERY, ownCore: false };
   const numeric = { '--runs': ['runs', 1, 100], '--windows': ['windows', 1, 20], '--cpu-slowdown': ['slowdown', 1, 20] };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i];
@@ -29,6 +35,8 @@ function parseArgs(argv) {
         return { error: `${a} takes ${key === 'slowdown' ? 'a number' : 'a whole number'} from ${lo} to ${hi}, not ${argv[i]}` };
       }
       opts[key] = v;
+    } else if (a === '--own-core') {
+      opts.ownCore = true;
     } else if (a === '--query') {
       opts.query = argv[++i] || '';
     } else if (!a.startsWith('--') && opts.base === null) {
@@ -38,6 +46,31 @@ function parseArgs(argv) {
     }
   }
   return opts.base ? opts : { error: 'BASE_URL is missing' };
+}
+
+/// Pins every thread of every Chromium process: a renderer's main thread
+/// (its thread id is the process id) to core 0, every other thread to the
+/// rest. Threads started later are pinned at the next call.
+function pinMainThread() {
+  const cores = require('os').cpus().length;
+  if (process.platform !== 'linux' || cores < 2) throw new Error('--own-core needs Linux and 2 or more cores');
+  const { execFileSync } = require('child_process');
+  const pids = execFileSync('pgrep', ['-f', 'chromium'], { encoding: 'utf8' }).trim().split('\n').filter(Boolean);
+  let mains = 0;
+  for (const pid of pids) {
+    const renderer = fs.existsSync(`/proc/${pid}/cmdline`)
+      && fs.readFileSync(`/proc/${pid}/cmdline`, 'utf8').includes('--type=renderer');
+    let tids = [];
+    try { tids = fs.readdirSync(`/proc/${pid}/task`); } catch (e) { continue; }
+    for (const tid of tids) {
+      const main = renderer && tid === pid;
+      mains += main ? 1 : 0;
+      try {
+        execFileSync('taskset', ['-p', '-c', main ? '0' : `1-${cores - 1}`, tid], { stdio: 'ignore' });
+      } catch (e) { /* the thread ended */ }
+    }
+  }
+  if (mains === 0) throw new Error('--own-core found no renderer');
 }
 
 /// One fresh browser: the p95 of each window, or null if a window was not all learning.
@@ -56,6 +89,7 @@ async function oneRun(opts, check) {
     let w = await lib.waitStatus(page, check, 'iteration 5', 120000, (s) => s.iteration >= 5);
     const p95s = [];
     for (let i = 0; w.ok && i < opts.windows; i++) {
+      if (opts.ownCore) pinMainThread();
       w = await lib.waitFrames(page, check, `window ${i + 1}`, w.s.frames + 120, 120000);
       const learning = w.ok && w.s.learning && w.s.workers >= 1 && w.s.workers_note === null;
       if (!check(learning, `window ${i + 1} all learning in a worker`, JSON.stringify(w.s).slice(0, 200))) break;

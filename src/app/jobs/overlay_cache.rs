@@ -73,6 +73,51 @@ pub enum PfBudget {
     Done(f64),
 }
 
+/// When the policy last changed, to tell a policy being learned.
+#[derive(Debug)]
+struct Changes {
+    seen: Option<Policy>,
+    /// The last two changes' times, ms (the latest second; −∞ before).
+    at_ms: [f64; 2],
+}
+
+impl Default for Changes {
+    fn default() -> Self {
+        Self {
+            seen: None,
+            at_ms: [f64::NEG_INFINITY; 2],
+        }
+    }
+}
+
+impl Changes {
+    fn note(&mut self, policy: &Policy, now_ms: f64) {
+        let same = (self.seen.as_ref())
+            .is_some_and(|s| same_basis(s, policy) && s.weights() == policy.weights());
+        if !same {
+            self.at_ms = [self.at_ms[1], now_ms];
+            self.seen = Some(policy.clone());
+        }
+    }
+
+    /// Changed twice within 2 [`STILL_MS`], the last time within [`STILL_MS`] of `now_ms`.
+    fn is_learning(&self, now_ms: f64) -> bool {
+        self.at_ms[1] - self.at_ms[0] < 2.0 * STILL_MS && now_ms - self.at_ms[1] < STILL_MS
+    }
+}
+
+/// A scan of the PF budget of one overlay's policy. While the policy is
+/// learned, a scan runs to its end even when newer overlays are built, so
+/// that a budget is shown on a slow machine too; the next starts from the
+/// newest overlay's policy.
+#[derive(Debug)]
+struct BudgetScan {
+    scan: PfBudgetScan,
+    policy: Policy,
+    precise: bool,
+    done: bool,
+}
+
 /// The overlay of the last policy seen: rebuilt when the policy changes,
 /// but while it changes every few milliseconds (learning), at most every
 /// [`REBUILD_EVERY_MS`]; its budget scanned in slices, quickly while the
@@ -84,8 +129,14 @@ pub struct OverlayCache {
     built_ms: f64,
     /// Frames since the overlay was built.
     frames_since_built: u32,
-    scan: Option<(PfBudgetScan, bool)>,
+    /// The budget's scan, of the policy of an overlay built.
+    scan: Option<BudgetScan>,
+    /// The last scan's budget, J: while the policy is learned, that of an
+    /// overlay a scan or two ago (as the overlay drawn is a rebuild old).
     budget: Option<f64>,
+    /// The cached overlay's policy was changing when it was built.
+    key_changing: bool,
+    changes: Changes,
     /// The overlay being built, and whether its policy was changing then.
     build: Option<(OverlayBuild, bool)>,
     /// Overlays built so far (each gets the next number as its id).
@@ -117,8 +168,10 @@ impl OverlayCache {
         self.frames_since_built = self.frames_since_built.saturating_add(1);
         let due = age >= REBUILD_AT_LEAST_MS
             || (age >= REBUILD_EVERY_MS && self.frames_since_built >= REBUILD_EVERY_FRAMES);
-        // The same basis with other weights: a recent overlay stands in for a while.
-        let recent = self.key.as_ref().is_some_and(|k| k.same_basis(policy)) && !due;
+        self.changes.note(policy, now_ms);
+        let learning = self.changes.is_learning(now_ms);
+        // The same basis with other weights, while learned: a recent overlay stands in for a while.
+        let recent = self.key.as_ref().is_some_and(|k| k.same_basis(policy)) && !due && learning;
         let stale_build = self
             .build
             .as_ref()
@@ -127,25 +180,24 @@ impl OverlayCache {
             self.build = None;
         }
         if !fresh && !recent && self.build.is_none() {
-            // A policy that changed twice within 2 STILL_MS is being learned.
-            let changing = self.overlay.is_some() && age < 2.0 * STILL_MS;
+            let changing = learning;
             self.build = Some((OverlayBuild::new(policy, lo, hi), changing));
-        } else if fresh
-            && age >= STILL_MS
-            && self.scan.as_ref().is_some_and(|(_, precise)| !precise)
-        {
-            self.scan = PfBudgetScan::new(policy, PRECISE_BUDGET).map(|s| (s, true));
         }
+        // Half the time each while both run, so that neither waits on the other.
+        let scan_budget = match (&self.build, &self.scan) {
+            (Some(_), Some(s)) if !s.done => budget.capped(0.5 * budget.left_ms()),
+            _ => *budget,
+        };
+        self.advance_budget(fresh && age >= STILL_MS, &scan_budget);
         self.advance_build(lo, hi, now_ms, budget);
-        if self.key.as_ref().is_some_and(|k| k.matches(policy, lo, hi)) {
-            self.advance_budget(policy, budget);
-        }
+        self.advance_budget(fresh && age >= STILL_MS, budget);
     }
 
     /// An overlay is being built or its budget scanned: more frames will
     /// change it, even with nothing else running.
     pub fn is_working(&self) -> bool {
-        self.build.is_some() || self.scan.is_some()
+        // A quick scan's end waits for the precise one.
+        self.build.is_some() || self.scan.as_ref().is_some_and(|s| !s.done || !s.precise)
     }
 
     /// The overlay to draw for `policy`: the last one built on its basis
@@ -165,11 +217,14 @@ impl OverlayCache {
             return;
         };
         let (policy, changing) = (build.policy().clone(), *changing);
-        let resolution = if changing {
-            QUICK_BUDGET
-        } else {
-            PRECISE_BUDGET
-        };
+        let other_basis = (self.scan.as_ref()).is_some_and(|s| !same_basis(&s.policy, &policy));
+        if other_basis {
+            self.scan = None;
+        }
+        if other_basis || !changing {
+            self.budget = None;
+        }
+        self.key_changing = changing;
         self.built += 1;
         self.overlay = Some(Overlay {
             id: self.built,
@@ -178,21 +233,47 @@ impl OverlayCache {
         self.key = Some(Key::of(&policy, lo, hi));
         self.built_ms = now_ms;
         self.frames_since_built = 0;
-        self.scan = PfBudgetScan::new(&policy, resolution).map(|s| (s, !changing));
-        self.budget = None;
         self.build = None;
     }
 
-    fn advance_budget(&mut self, policy: &Policy, budget: &Budget) {
-        let Some((scan, precise)) = &mut self.scan else {
+    /// Scans the budget of the cached overlay's policy within `budget`:
+    /// precisely for a policy that was still when built or is `still` now
+    /// (unchanged for [`STILL_MS`]), else quickly. A running quick scan goes
+    /// on to its end while newer overlays are built; a precise scan of a
+    /// policy since changed gives way, and a still policy's starts at once.
+    fn advance_budget(&mut self, still: bool, budget: &Budget) {
+        let Some(key) = &self.key else {
             return;
         };
-        if let Progress::Done(()) = scan.step(policy, budget) {
-            let q0 = [State::THESIS_X0.theta, State::THESIS_X0.phi];
-            self.budget = scan.result(policy, q0).map(|(b, _)| b);
-            if *precise {
-                self.scan = None;
+        let precise = !self.key_changing || still;
+        let restart = match &self.scan {
+            None => true,
+            Some(s) => {
+                // A precise scan of a policy since learned gives way too.
+                let other = s.policy.weights() != key.policy.weights();
+                (other && (s.done || precise || s.precise)) || (s.done && precise && !s.precise)
             }
+        };
+        if restart {
+            let resolution = if precise {
+                PRECISE_BUDGET
+            } else {
+                QUICK_BUDGET
+            };
+            self.scan = PfBudgetScan::new(&key.policy, resolution).map(|scan| BudgetScan {
+                scan,
+                policy: key.policy.clone(),
+                precise,
+                done: false,
+            });
+        }
+        let Some(s) = self.scan.as_mut().filter(|s| !s.done) else {
+            return;
+        };
+        if let Progress::Done(()) = s.scan.step(&s.policy, budget) {
+            let q0 = [State::THESIS_X0.theta, State::THESIS_X0.phi];
+            self.budget = s.scan.result(&s.policy, q0).map(|(b, _)| b);
+            s.done = true;
         }
     }
 
@@ -202,8 +283,8 @@ impl OverlayCache {
             (None, _, _) => PfBudget::None,
             (Some(p), _, _) if p.form() != PolicyForm::Pf => PfBudget::None,
             (_, _, Some(b)) => PfBudget::Done(b),
-            (Some(p), Some((scan, _)), None) => {
-                let (done, total) = scan.progress(p);
+            (Some(_), Some(s), None) => {
+                let (done, total) = s.scan.progress(&s.policy);
                 PfBudget::Scanning(done as f32 / total.max(1) as f32)
             }
             (Some(_), None, None) => PfBudget::Scanning(0.0),
