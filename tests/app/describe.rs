@@ -197,6 +197,14 @@ fn the_potential_field_s_budget_and_torques_are_said() {
         scanning.ends_with("is being computed (50 %)."),
         "{scanning}"
     );
+    // An earlier policy's budget is said to be that, not the current one's.
+    let earlier = describe::energy(sim, PfBudget::Earlier(0.02261));
+    assert!(
+        earlier.ends_with(
+            "max ψ − min ψ of the current policy is not known yet; an earlier policy's was 0.0226 J."
+        ),
+        "{earlier}"
+    );
 }
 
 #[test]

@@ -126,28 +126,32 @@ fn while_the_policy_is_learned_the_pf_budget_is_found_and_once_still_made_precis
             base.with_weights(w.collect()).expect("same length")
         })
         .collect();
-    let mut shown = Vec::new();
+    let q0_budget = |p: &Policy, resolution| pf_budget(p, q0, resolution).expect("PF").0;
+    let (mut earlier, mut current) = (Vec::new(), 0);
     for p in &policies {
-        if let PfBudget::Done(b) = frame(&mut cache, p) {
-            shown.push(b);
+        match frame(&mut cache, p) {
+            PfBudget::Earlier(b) => earlier.push(b),
+            PfBudget::Done(_) => current += 1,
+            _ => {}
         }
     }
-    assert!(!shown.is_empty(), "no budget was shown while learning");
-    // The first overlay's policy counts as still: its precise budget (40
-    // nodes a radius), if its scan ended before learning moved on; then
-    // policies' budgets on the quick grid (10).
-    let first = pf_budget(&policies[0], q0, 40).expect("PF").0;
-    let quick: Vec<f64> = (policies.iter())
-        .map(|p| pf_budget(p, q0, 10).expect("PF").0)
-        .collect();
+    assert!(!earlier.is_empty(), "no budget was shown while learning");
+    // Each is an earlier policy's budget.
+    let first = q0_budget(&policies[0], 40);
+    let quick: Vec<f64> = policies.iter().map(|p| q0_budget(p, 10)).collect();
     assert!(
-        shown.iter().all(|b| *b == first || quick.contains(b)),
-        "{shown:?}"
+        earlier.iter().all(|b| *b == first || quick.contains(b)),
+        "{earlier:?}"
     );
-    let distinct = shown.windows(2).filter(|w| w[0] != w[1]).count();
+    let distinct = earlier.windows(2).filter(|w| w[0] != w[1]).count();
     assert!(
         distinct >= 3,
         "the budget follows the learning: {distinct} changes"
+    );
+    // New weights every frame: never the policy's own budget ("Done").
+    assert_eq!(
+        current, 0,
+        "a budget shown as the current policy's while it changes"
     );
     // Learning stops: within 8 s (a rebuild waits 24 frames, then a quick
     // scan, a second of stillness and the precise scan) the last policy's
@@ -157,4 +161,8 @@ fn while_the_policy_is_learned_the_pf_budget_is_found_and_once_still_made_precis
     let precise = pf_budget(last, q0, 40).expect("PF").0;
     assert_eq!(still.last(), Some(&PfBudget::Done(precise)), "{still:?}");
     assert!(!cache.is_working(), "nothing left to do");
+    // Another basis (a fit, a file): the old basis' budget is not shown for it.
+    let other = sample_policy(PolicyForm::Pf);
+    let shown = frame(&mut cache, &other);
+    assert!(matches!(shown, PfBudget::Scanning(_)), "{shown:?}");
 }

@@ -56,6 +56,11 @@ fn budget_words(budget: PfBudget) -> String {
             "; the potential field's budget max ψ − min ψ is {} J",
             num(b, 4)
         ),
+        PfBudget::Earlier(b) => format!(
+            "; the potential field's budget max ψ − min ψ of the current policy is not known \
+             yet; an earlier policy's was {} J",
+            num(b, 4)
+        ),
     }
 }
 

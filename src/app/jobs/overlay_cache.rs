@@ -71,6 +71,9 @@ pub enum PfBudget {
     Scanning(f32),
     /// max ψ − min ψ, J.
     Done(f64),
+    /// max ψ − min ψ of an earlier policy on the same basis, J: the current
+    /// policy's is not known yet (it is being learned, or its overlay built).
+    Earlier(f64),
 }
 
 /// When the policy last changed, to tell a policy being learned.
@@ -131,9 +134,10 @@ pub struct OverlayCache {
     frames_since_built: u32,
     /// The budget's scan, of the policy of an overlay built.
     scan: Option<BudgetScan>,
-    /// The last scan's budget, J: while the policy is learned, that of an
-    /// overlay a scan or two ago (as the overlay drawn is a rebuild old).
-    budget: Option<f64>,
+    /// The last scan's budget, J, and the policy it is of: while the
+    /// policy is learned, an overlay a scan or two ago (as the overlay drawn
+    /// is a rebuild old).
+    budget: Option<(f64, Policy)>,
     /// The cached overlay's policy was changing when it was built.
     key_changing: bool,
     changes: Changes,
@@ -272,22 +276,29 @@ impl OverlayCache {
         };
         if let Progress::Done(()) = s.scan.step(&s.policy, budget) {
             let q0 = [State::THESIS_X0.theta, State::THESIS_X0.phi];
-            self.budget = s.scan.result(&s.policy, q0).map(|(b, _)| b);
+            self.budget = (s.scan.result(&s.policy, q0)).map(|(b, _)| (b, s.policy.clone()));
             s.done = true;
         }
     }
 
     /// The cached policy's PF budget.
     pub fn budget(&self, policy: Option<&Policy>) -> PfBudget {
-        match (policy, &self.scan, self.budget) {
+        match (policy, &self.scan, &self.budget) {
             (None, _, _) => PfBudget::None,
             (Some(p), _, _) if p.form() != PolicyForm::Pf => PfBudget::None,
-            (_, _, Some(b)) => PfBudget::Done(b),
-            (Some(_), Some(s), None) => {
+            (Some(p), _, Some((b, of))) if same_basis(p, of) => {
+                if p.weights() == of.weights() {
+                    PfBudget::Done(*b)
+                } else {
+                    PfBudget::Earlier(*b)
+                }
+            }
+            // Another basis' budget says nothing of this one's.
+            (Some(p), Some(s), _) if same_basis(p, &s.policy) => {
                 let (done, total) = s.scan.progress(&s.policy);
                 PfBudget::Scanning(done as f32 / total.max(1) as f32)
             }
-            (Some(_), None, None) => PfBudget::Scanning(0.0),
+            (Some(_), _, _) => PfBudget::Scanning(0.0),
         }
     }
 }

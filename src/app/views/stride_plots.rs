@@ -119,7 +119,7 @@ pub struct EnergyFacts {
 
 impl EnergyFacts {
     fn lines(&self) -> f32 {
-        let budget = matches!(self.budget, Some(PfBudget::Scanning(_) | PfBudget::Done(_)));
+        let budget = !matches!(self.budget, None | Some(PfBudget::None));
         2.0 + f32::from(u8::from(budget))
     }
 }
@@ -219,22 +219,30 @@ fn energy_facts_ui(ui: &mut Ui, sim: &WalkerSim, e0: f64, facts: EnergyFacts) {
         return;
     };
     let name = if facts.names { " (pf_budget)" } else { "" };
+    let line = match budget {
+        PfBudget::None => format!("max ψ − min ψ{name}: –"),
+        PfBudget::Scanning(f) => format!(
+            "max ψ − min ψ{name}: (computing, {:.0} %), a bound for one step, not for a walk",
+            100.0 * f
+        ),
+        PfBudget::Done(b) => {
+            format!("max ψ − min ψ{name}: {b:.4} J, a bound for one step, not for a walk")
+        }
+        // An earlier policy's value bounds none of the steps shown.
+        PfBudget::Earlier(b) => {
+            format!("max ψ − min ψ{name} of an earlier policy: {b:.4} J (updating…)")
+        }
+    };
     fact_ui(
         ui,
-        format!(
-            "max ψ − min ψ{name}: {}, a bound for one step, not for a walk",
-            match budget {
-                PfBudget::None => "–".to_owned(),
-                PfBudget::Scanning(f) => format!("(computing, {:.0} %)", 100.0 * f),
-                PfBudget::Done(b) => format!("{b:.4} J"),
-            }
-        ),
+        line,
         "pf_budget: max ψ − min ψ over the region the RBF supports cover (Section 2.2). \
          Within one step the field's work is ψ(q₀) − ψ(q) ≤ ψ(q₀) − min ψ, so \
          E ≤ E(step start) + ψ(q₀) − min ψ. It bounds a step, not a walk: at each heel \
          strike the legs swap roles and the next step starts again from the same place in ψ, \
-         so over many steps the field's work passes it. None for the unconstrained form, \
-         which has no ψ.",
+         so over many steps the field's work passes it. While the policy changes, the line \
+         shows an earlier policy's value, a few seconds old, which does not bound the step \
+         above. None for the unconstrained form, which has no ψ.",
     );
 }
 
