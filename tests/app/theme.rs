@@ -176,13 +176,14 @@ fn a_pinch_zooms_up_to_a_320_point_page_and_never_below_the_browser_s_zoom() {
     };
     // As eframe's web runner does, the first finger moves the pointer too.
     h.event(egui::Event::PointerMoved(egui::pos2(600.0, 400.0)));
-    let (left, right) = (
-        touch(&h, 1, egui::TouchPhase::Start, 600.0),
-        touch(&h, 2, egui::TouchPhase::Start, 700.0),
-    );
-    h.event(left);
-    h.event(right);
-    h.run_steps(2);
+    // Both fingers down or up at once, at `left_px` and `right_px`.
+    let both = |h: &mut Harness<'static, Page>, phase, left_px, right_px| {
+        let (left, right) = (touch(h, 1, phase, left_px), touch(h, 2, phase, right_px));
+        h.event(left);
+        h.event(right);
+        h.run_steps(2);
+    };
+    both(&mut h, egui::TouchPhase::Start, 600.0, 700.0);
     let mut zooms = Vec::new();
     // Half-spreads (px) from 50 out to 150, then back to 80.
     for half in (6..=15).chain((8..=14).rev()).map(|k| 10.0 * k as f32) {
@@ -201,13 +202,7 @@ fn a_pinch_zooms_up_to_a_320_point_page_and_never_below_the_browser_s_zoom() {
             "at a half-spread of {half} px: zoom {zoom}, {zooms:?}"
         );
     }
-    let (a, b) = (
-        touch(&h, 1, egui::TouchPhase::End, 570.0),
-        touch(&h, 2, egui::TouchPhase::End, 730.0),
-    );
-    h.event(a);
-    h.event(b);
-    h.run_steps(2);
+    both(&mut h, egui::TouchPhase::End, 570.0, 730.0);
     assert!(
         (h.ctx.zoom_factor() - 1.6).abs() < 1e-3,
         "the zoom stays where the fingers left it"

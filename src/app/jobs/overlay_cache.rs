@@ -187,13 +187,14 @@ impl OverlayCache {
             let changing = learning;
             self.build = Some((OverlayBuild::new(policy, lo, hi), changing));
         }
-        // Half the time each while both run, so that neither waits on the other.
-        let scan_budget = match (&self.build, &self.scan) {
-            (Some(_), Some(s)) if !s.done => budget.capped(0.5 * budget.left_ms()),
-            _ => *budget,
+        // Half the time for a build while a scan runs, so that neither waits on the other.
+        let scanning = self.scan.as_ref().is_some_and(|s| !s.done);
+        let build_budget = if scanning {
+            budget.capped(0.5 * budget.left_ms())
+        } else {
+            *budget
         };
-        self.advance_budget(fresh && age >= STILL_MS, &scan_budget);
-        self.advance_build(lo, hi, now_ms, budget);
+        self.advance_build(lo, hi, now_ms, &build_budget);
         self.advance_budget(fresh && age >= STILL_MS, budget);
     }
 
