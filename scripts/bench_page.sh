@@ -3,11 +3,13 @@
 # (tests/e2e/bench_page.cjs): builds the app with `trunk build --release` into
 # target/bench_page/dist unless --no-build and it is there, serves it, and
 # prints a line a run and a JSON summary line (first and later 120-frame
-# windows' work_ms_p95: median, max, how many over 4 ms). With --import it
+# windows' work_ms_p95: median, max, how many over 4 and 8 ms). --own-core
+# gives the page's main thread a core of its own (Linux); --refit reads the
+# frames of a fit after a slope change instead of learning. With --import it
 # runs tests/e2e/bench_import.cjs instead: the import of a 2000-centre policy
 # file (ms to its note, frames spanned, longest frame work, longest status poll).
 #
-#   scripts/bench_page.sh [--no-build] [--runs N] [--windows W] [--cpu-slowdown R]
+#   scripts/bench_page.sh [--no-build] [--runs N] [--windows W] [--cpu-slowdown R] [--own-core] [--refit]
 #   scripts/bench_page.sh [--no-build] --import [--runs N]
 #
 # Run it on an idle machine: anything else running shows in the figures.
@@ -26,7 +28,7 @@ fi
 bench=bench_page
 case "${1:-}" in
     -h | --help)
-        sed -n '2,13p' "${BASH_SOURCE[0]}"
+        sed -n '2,15p' "${BASH_SOURCE[0]}"
         exit 0
         ;;
     --import)

@@ -2,7 +2,7 @@
 // worker learns, read as app_e2e reads it, but on a fresh browser each run
 // (nothing cached, as on a first visit) and over several windows:
 //
-//   node tests/e2e/bench_page.cjs BASE_URL [--runs N] [--windows W] [--cpu-slowdown R] [--query Q] [--own-core]
+//   node tests/e2e/bench_page.cjs BASE_URL [--runs N] [--windows W] [--cpu-slowdown R] [--query Q] [--own-core] [--refit]
 //
 // Each run opens the lab default learning (1400 × 1000, `batch=1000`), waits
 // for iteration 5, then reads W consecutive 120-frame windows of
@@ -12,19 +12,28 @@
 // every other browser thread (the learning worker, the software GPU, the
 // rest) the others, as on a machine whose worker and GPU do not take the main
 // thread's core: it separates the page's own work from the machine's
-// contention. Prints one line a run and, last, a JSON summary line.
+// contention. `--refit` instead opens the lab idle, asks for a fit (which
+// runs in a worker) and reads the 120-frame window that ends 30 frames after
+// the fit is done: it holds the fit, the page taking its result, and the
+// frames before. Prints one line a run and, last, a JSON summary line.
+//
+// DevTools' throttling slows the main thread by a signal every 200 µs whose
+// handler busy-waits (Chromium's `ThreadCPUThrottler`), so a throttled main
+// thread takes most of a core even when the page is idle; on a 2-core
+// machine it then shares the cores with the worker and the software GPU,
+// which stretches its frames. `--own-core` separates the two.
 'use strict';
 
 const fs = require('fs');
 const lib = require('./lib.cjs');
 
 const USAGE = 'usage: node tests/e2e/bench_page.cjs BASE_URL [--runs N] [--windows W] [--cpu-slowdown R] [--query Q] '
-  + '[--own-core]';
+  + '[--own-core] [--refit]';
 const DEFAULT_QUERY = '?mode=lab&autostart=learn&batch=1000&iterations=500';
 
 /// The options, or a message saying what is wrong with them.
 function parseArgs(argv) {
-  const opts = { base: null, runs: 5, windows: 3, slowdown: 1, query: DEFAULT_QUERY, ownCore: false };
+  const opts = { base: null, runs: 5, windows: 3, slowdown: 1, query: DEFAULT_QUERY, ownCore: false, refit: false };
   const numeric = { '--runs': ['runs', 1, 100], '--windows': ['windows', 1, 20], '--cpu-slowdown': ['slowdown', 1, 20] };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i];
@@ -37,6 +46,8 @@ function parseArgs(argv) {
       opts[key] = v;
     } else if (a === '--own-core') {
       opts.ownCore = true;
+    } else if (a === '--refit') {
+      opts.refit = true;
     } else if (a === '--query') {
       opts.query = argv[++i] || '';
     } else if (!a.startsWith('--') && opts.base === null) {
@@ -86,6 +97,7 @@ async function oneRun(opts, check) {
     await page.goto(opts.base + opts.query);
     await page.waitForFunction(() => window.wasmBindings && JSON.parse(window.wasmBindings.lcl_status()).ready === true,
       null, { timeout: 60000 });
+    if (opts.refit) return [await refitWindow(page, opts, check)].filter((x) => x !== null);
     let w = await lib.waitStatus(page, check, 'iteration 5', 120000, (s) => s.iteration >= 5);
     const p95s = [];
     for (let i = 0; w.ok && i < opts.windows; i++) {
@@ -101,6 +113,26 @@ async function oneRun(opts, check) {
   }
 }
 
+/// `--refit`: the p95 of the 120 frames that end 30 frames after a fit in a worker is done.
+async function refitWindow(page, opts, check) {
+  let w = await lib.waitFrames(page, check, 'idle frames', 120, 120000);
+  if (opts.ownCore) pinMainThread();
+  const start = w.ok ? await lib.status(page) : null;
+  // A new slope: the fit scans the new model's basin, then fits.
+  const asked = start && (await lib.command(page, { set: { slope: 0.02 } })) === 'ok'
+    && (await lib.command(page, { action: 'fit' })) === 'ok';
+  if (!check(asked, 'slope and fit commands accepted')) return null;
+  w = await lib.waitStatus(page, check, 'fit started', 30000, (s) => s.fitting !== null, () => 20);
+  if (w.ok) w = await lib.waitStatus(page, check, 'fit done', 120000, (s) => s.fitting === null);
+  if (!w.ok) return null;
+  const done = w.s;
+  w = await lib.waitFrames(page, check, 'after the fit', done.frames + 30, 120000);
+  if (!check(w.ok && done.workers_note === null && done.error === null, 'the fit ran without a worker note or error',
+    JSON.stringify(done).slice(0, 200))) return null;
+  console.log(`  fit: ${done.frames - start.frames} frames, work_ms_max ${w.s.work_ms_max.toFixed(1)}`);
+  return w.s.work_ms_p95;
+}
+
 function summary(values) {
   const v = [...values].sort((a, b) => a - b);
   const round = (x) => Math.round(x * 100) / 100;
@@ -109,6 +141,7 @@ function summary(values) {
     median: v.length ? round(v[Math.floor(v.length / 2)]) : null,
     max: v.length ? round(v[v.length - 1]) : null,
     over_4_ms: v.filter((x) => x > 4).length,
+    over_8_ms: v.filter((x) => x > 8).length,
   };
 }
 
@@ -120,6 +153,10 @@ async function main() {
   }
   const checker = lib.makeChecker();
   const quiet = (ok, what, detail) => (ok ? true : checker.check(ok, what, detail));
+  if (opts.slowdown > 1 && !opts.ownCore && require('os').cpus().length <= 2) {
+    console.error('bench_page: note: on 2 cores the throttled main thread shares them with the worker and GPU; '
+      + 'see --own-core');
+  }
   const first = [], later = [];
   for (let r = 0; r < opts.runs; r++) {
     const p95s = await oneRun(opts, quiet);

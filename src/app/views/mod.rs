@@ -6,6 +6,7 @@
 //! number comes from the lab.
 
 mod angle_marks;
+mod axis_extent;
 mod basin_plot;
 mod bifurcation_plot;
 mod convergence_plot;

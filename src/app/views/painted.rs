@@ -58,25 +58,27 @@ impl Painted {
                 list.add(s.clip_rect, s.shape.clone());
             }
         });
+        // Asking for a galley again marks it used.
         ui.ctx().fonts_mut(|f| {
-            for s in &self.shapes {
-                keep_text(f, &s.shape);
-            }
+            self.for_each_text(|t| {
+                f.layout_job((*t.galley.job).clone());
+            });
         });
         for (id, rect, sense) in &self.widgets {
             ui.interact(*rect, *id, *sense);
         }
     }
-}
 
-/// Asks egui's text cache for `shape`'s galleys again, which marks them used.
-fn keep_text(fonts: &mut egui::epaint::FontsView<'_>, shape: &Shape) {
-    match shape {
-        Shape::Text(t) => {
-            fonts.layout_job((*t.galley.job).clone());
+    /// Calls `f` on every text shape kept, nested ones too.
+    pub fn for_each_text(&self, mut f: impl FnMut(&egui::epaint::TextShape)) {
+        fn visit(shape: &Shape, f: &mut impl FnMut(&egui::epaint::TextShape)) {
+            match shape {
+                Shape::Text(t) => f(t),
+                Shape::Vec(shapes) => shapes.iter().for_each(|s| visit(s, f)),
+                _ => {}
+            }
         }
-        Shape::Vec(shapes) => shapes.iter().for_each(|s| keep_text(fonts, s)),
-        _ => {}
+        self.shapes.iter().for_each(|s| visit(&s.shape, &mut f));
     }
 }
 

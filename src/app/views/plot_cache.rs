@@ -26,6 +26,7 @@ use std::hash::{Hash, Hasher};
 use egui::{Rect, Ui};
 use egui_plot::{PlotResponse, PlotTransform};
 
+use super::axis_extent::LabelExtent;
 use super::painted::Painted;
 use super::plot_turns::{Turn, Turns};
 
@@ -46,12 +47,13 @@ pub struct PlotCache {
     /// under the plot (the page's pinch zoom), as on a plot drawn anew.
     painted: Painted,
     transform: Option<PlotTransform>,
-    /// True once two drawings in a row had the same key and plot frame:
-    /// egui_plot sizes its axes by the tick labels of the drawing before, so
-    /// only then is the drawing settled enough to repaint. While new data
-    /// comes in calm frames, each drawing's axes are sized by the one a
-    /// [`CALM_REDRAW_S`] before; the drawing after the data stops settles.
+    /// True if the last drawing's labels reach as far out of the frame as
+    /// the drawing's before ([`LabelExtent`]): egui_plot sizes its axes by
+    /// the labels of the drawing before, so only then may the drawing be
+    /// repainted as it is; else it is drawn again (a [`Turn::Settle`]).
     settled: bool,
+    /// The labels of the last drawing of this plot, if drawn by this cache.
+    extent: Option<LabelExtent>,
 }
 
 /// How a [`PlotCache`] drew its plot this frame.
@@ -107,7 +109,7 @@ impl PlotCache {
     ) -> Drawn {
         let key = key.into();
         if super::still::frame(ui.ctx()).fonts_changed {
-            self.key = None;
+            (self.key, self.extent) = (None, None);
         }
         let hovered = (self.rect.zip(ui.ctx().pointer_hover_pos()))
             .is_some_and(|(r, p)| r.expand(2.0).contains(p));
@@ -130,7 +132,7 @@ impl PlotCache {
             urgent: key.urgent,
         };
         if hovered {
-            self.key = None;
+            (self.key, self.extent) = (None, None);
             self.waiting_since = None;
             self.rect = Some(ui.scope(|ui| show(ui, true)).response.rect);
             return Drawn::Whole;
@@ -194,12 +196,12 @@ impl PlotCache {
     ) -> Drawn {
         // The scope's rectangle holds the axes too, which the plot's own response does not.
         let (painted, shown) = Painted::record_ui(ui, false, |ui| ui.scope(|ui| show(ui, false)));
+        let extent = LabelExtent::of(&painted, *shown.inner.transform.frame());
+        self.settled = self.extent == Some(extent);
+        self.extent = Some(extent);
         self.painted = painted;
-        let frame = *shown.inner.transform.frame();
-        self.settled =
-            self.key == Some(key.data) && self.transform.is_some_and(|t| *t.frame() == frame);
         if !self.settled {
-            // The next drawing, with these axes, is the settled one.
+            // The next drawing sizes its axes by these labels.
             ui.ctx().request_repaint();
         }
         self.key = Some(key.data);
@@ -210,6 +212,14 @@ impl PlotCache {
         self.rect = Some(shown.response.rect);
         self.transform = Some(shown.inner.transform);
         Drawn::Still(shown.inner.transform)
+    }
+}
+
+#[cfg(test)]
+impl PlotCache {
+    /// The last drawing's plot frame, if it is settled.
+    pub fn settled_frame(&self) -> Option<Rect> {
+        (self.transform.filter(|_| self.settled)).map(|t| *t.frame())
     }
 }
 
@@ -267,9 +277,10 @@ mod tests {
             30,
             "while the student acts: every frame"
         );
-        // Data that stops at 0.5 s: drawn at 1.0 s, and settled in the frame after.
+        // Data that stops at 0.5 s: drawn at 1.0 s, settled at once (its
+        // labels are those of the drawing before).
         let stops = |f: u32| PlotKey::from(u64::from(f.min(5)));
-        assert_eq!(drawings_anew(true, stops), (3, true), "it stopped");
+        assert_eq!(drawings_anew(true, stops), (2, true), "it stopped");
         // A new texture or range does not wait.
         let urgent = |f: u32| PlotKey {
             data: 0,
