@@ -129,7 +129,10 @@ async function refitWindow(page, opts, check) {
   w = await lib.waitFrames(page, check, 'after the fit', done.frames + 30, 120000);
   if (!check(w.ok && done.workers_note === null && done.error === null, 'the fit ran without a worker note or error',
     JSON.stringify(done).slice(0, 200))) return null;
-  console.log(`  fit: ${done.frames - start.frames} frames, work_ms_max ${w.s.work_ms_max.toFixed(1)}`);
+  // The status is polled, so the count is a few frames long.
+  const spans = done.frames - start.frames;
+  if (!check(spans <= 90, 'the fit lies inside the window read', `${spans} frames`)) return null;
+  console.log(`  fit: at most ${spans} frames, work_ms_max ${w.s.work_ms_max.toFixed(1)}`);
   return w.s.work_ms_p95;
 }
 

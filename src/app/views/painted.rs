@@ -60,7 +60,7 @@ impl Painted {
         });
         // Asking for a galley again marks it used.
         ui.ctx().fonts_mut(|f| {
-            self.for_each_text(|t| {
+            self.for_each_text(|_, t| {
                 f.layout_job((*t.galley.job).clone());
             });
         });
@@ -69,16 +69,16 @@ impl Painted {
         }
     }
 
-    /// Calls `f` on every text shape kept, nested ones too.
-    pub fn for_each_text(&self, mut f: impl FnMut(&egui::epaint::TextShape)) {
-        fn visit(shape: &Shape, f: &mut impl FnMut(&egui::epaint::TextShape)) {
+    /// Calls `f` on every text shape kept, nested ones too, with its clip rectangle.
+    pub fn for_each_text(&self, mut f: impl FnMut(Rect, &egui::epaint::TextShape)) {
+        fn visit(clip: Rect, shape: &Shape, f: &mut impl FnMut(Rect, &egui::epaint::TextShape)) {
             match shape {
-                Shape::Text(t) => f(t),
-                Shape::Vec(shapes) => shapes.iter().for_each(|s| visit(s, f)),
+                Shape::Text(t) => f(clip, t),
+                Shape::Vec(shapes) => shapes.iter().for_each(|s| visit(clip, s, f)),
                 _ => {}
             }
         }
-        self.shapes.iter().for_each(|s| visit(&s.shape, &mut f));
+        (self.shapes.iter()).for_each(|s| visit(s.clip_rect, &s.shape, &mut f));
     }
 }
 

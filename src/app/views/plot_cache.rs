@@ -47,10 +47,11 @@ pub struct PlotCache {
     /// under the plot (the page's pinch zoom), as on a plot drawn anew.
     painted: Painted,
     transform: Option<PlotTransform>,
-    /// True if the last drawing's labels reach as far out of the frame as
-    /// the drawing's before ([`LabelExtent`]): egui_plot sizes its axes by
-    /// the labels of the drawing before, so only then may the drawing be
-    /// repainted as it is; else it is drawn again (a [`Turn::Settle`]).
+    /// True if the last drawing's labels ask for the axis thickness the
+    /// drawing before's asked for ([`LabelExtent`]): egui_plot sizes its
+    /// axes by the labels of the drawing before, so only then may the
+    /// drawing be repainted as it is; else it is drawn again (a
+    /// [`Turn::Settle`]).
     settled: bool,
     /// The labels of the last drawing of this plot, if drawn by this cache.
     extent: Option<LabelExtent>,
@@ -196,7 +197,8 @@ impl PlotCache {
     ) -> Drawn {
         // The scope's rectangle holds the axes too, which the plot's own response does not.
         let (painted, shown) = Painted::record_ui(ui, false, |ui| ui.scope(|ui| show(ui, false)));
-        let extent = LabelExtent::of(&painted, *shown.inner.transform.frame());
+        let (frame, outer) = (*shown.inner.transform.frame(), shown.response.rect);
+        let extent = LabelExtent::of(&painted, frame, outer);
         self.settled = self.extent == Some(extent);
         self.extent = Some(extent);
         self.painted = painted;
