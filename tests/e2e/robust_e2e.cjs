@@ -3,10 +3,10 @@
 // strings, link queries of 12,500 unknown keys or one key of 1 MB, a
 // 2000-centre policy file imported in slices while the page keeps answering,
 // three files the CLI refuses refused with the CLI's messages, and a soak of
-// about a minute of learning in which wasm memory and the JS heap do not
-// grow after warm-up. No check asserts a wall-clock time (a loaded machine
-// must not fail them): the import's timings are figures, measured by
-// scripts/bench_page.sh --import.
+// 40 s of learning in which wasm memory and the JS heap do not grow after
+// warm-up (the walker's 64th stride). No check asserts a wall-clock time (a
+// loaded machine must not fail them): the import's timings are figures,
+// measured by scripts/bench_page.sh --import.
 //
 //   node tests/e2e/robust_e2e.cjs http://127.0.0.1:PORT/ OUT_DIR
 'use strict';
@@ -28,7 +28,9 @@ fs.mkdirSync(outDir, { recursive: true });
 const counts = makeChecker();
 const { check } = counts;
 const figures = {};
-const SOAK_MS = Number(process.env.LCL_SOAK_MS || 60000);
+const SOAK_MS = Number(process.env.LCL_SOAK_MS || 40000);
+/// Strides after which the walker's kept footprints and heel strikes are at their caps.
+const WARM_STRIDES = 64;
 
 async function commandsThatAreNotStrings(browser, errors) {
   const { page, context } = await newPage(browser, base + '?mode=lab', errors);
@@ -136,7 +138,14 @@ async function soak(errors) {
   // 308 at 390 × 844), which is not state kept.
   const { page, context } = await newPage(browser, base + '?case=slope-modified&param=pf&batch=1000&iterations=500&trials=4&autostart=learn', errors,
     { width: 390, height: 844 });
+  // Warm-up: the walker's footprints and heel strikes grow by one a stride
+  // up to 64 each (`MAX_FOOTPRINTS`, `MAX_HEEL_STRIKES`), and what a frame
+  // draws with them: the allocator took its last step up (+256 KiB) at
+  // stride 16–17, 16–22 s after learning started, and none through iteration
+  // 269. So the soak measures from the 64th stride since the walker's last start.
   await waitStatus(page, check, 'soak: learning starts', 90000, (x) => x.learning && x.iteration >= 2);
+  await waitStatus(page, check, 'soak: the walker\'s histories are full', 180000,
+    (x) => x.learning && x.walker.steps >= WARM_STRIDES, () => 1000);
   const sample = async () => {
     const s = await status(page);
     const heap = await page.evaluate(() => { if (window.gc) window.gc(); return performance.memory.usedJSHeapSize; });
@@ -148,7 +157,7 @@ async function soak(errors) {
     await page.waitForTimeout(2000);
     samples.push(await sample());
   }
-  const warm = samples.filter((x) => x.t - t0 >= SOAK_MS / 3 && x.learning);
+  const warm = samples.filter((x) => x.learning);
   check(warm.length >= 3 && samples[samples.length - 1].learning, 'soak: the run outlasts the soak',
     `${warm.length} warm samples while learning, of ${samples.length}`);
   if (warm.length < 3) {
