@@ -49,10 +49,7 @@ impl Key {
     }
 
     fn matches(&self, policy: &Policy, lo: [f64; 2], hi: [f64; 2]) -> bool {
-        self.same_basis(policy)
-            && self.lo == lo
-            && self.hi == hi
-            && self.policy.weights() == policy.weights()
+        same_policy(&self.policy, policy) && self.lo == lo && self.hi == hi
     }
 }
 
@@ -60,6 +57,12 @@ impl Key {
 /// policies are alive, so their bases are too).
 fn same_basis(a: &Policy, b: &Policy) -> bool {
     a.form() == b.form() && std::ptr::eq(a.basis(), b.basis())
+}
+
+/// The same basis (as [`same_basis`]) and the same weights: the same policy,
+/// without comparing the bases' centres.
+fn same_policy(a: &Policy, b: &Policy) -> bool {
+    same_basis(a, b) && a.weights() == b.weights()
 }
 
 /// The PF budget of the cached policy: its scan, or the value once done.
@@ -95,9 +98,7 @@ impl Default for Changes {
 
 impl Changes {
     fn note(&mut self, policy: &Policy, now_ms: f64) {
-        let same = (self.seen.as_ref())
-            .is_some_and(|s| same_basis(s, policy) && s.weights() == policy.weights());
-        if !same {
+        if !(self.seen.as_ref()).is_some_and(|s| same_policy(s, policy)) {
             self.at_ms = [self.at_ms[1], now_ms];
             self.seen = Some(policy.clone());
         }
@@ -287,13 +288,8 @@ impl OverlayCache {
         match (policy, &self.scan, &self.budget) {
             (None, _, _) => PfBudget::None,
             (Some(p), _, _) if p.form() != PolicyForm::Pf => PfBudget::None,
-            (Some(p), _, Some((b, of))) if same_basis(p, of) => {
-                if p.weights() == of.weights() {
-                    PfBudget::Done(*b)
-                } else {
-                    PfBudget::Earlier(*b)
-                }
-            }
+            (Some(p), _, Some((b, of))) if same_policy(p, of) => PfBudget::Done(*b),
+            (Some(p), _, Some((b, of))) if same_basis(p, of) => PfBudget::Earlier(*b),
             // Another basis' budget says nothing of this one's.
             (Some(p), Some(s), _) if same_basis(p, &s.policy) => {
                 let (done, total) = s.scan.progress(&s.policy);
