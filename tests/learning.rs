@@ -131,6 +131,25 @@ fn same_seed_same_curve_different_seed_different_curve() {
 }
 
 #[test]
+fn a_runs_returns_are_reserved_when_it_starts() {
+    let s = PowerSettings {
+        batch: 2,
+        elite: 1,
+        iterations: 40,
+        ..PowerSettings::paper()
+    };
+    let mut p = learner(3, s);
+    let first = p.returns().as_ptr();
+    while p.next_iter().is_some() {}
+    assert_eq!(p.returns().len(), 41);
+    assert_eq!(
+        p.returns().as_ptr(),
+        first,
+        "the returns were reallocated while learning"
+    );
+}
+
+#[test]
 fn advancing_in_slices_equals_whole_iterations() {
     let s = PowerSettings {
         batch: 9,

@@ -92,6 +92,7 @@ pub fn status(lab: &Lab) -> Status {
         work_ms_p95: lab.res.frames.work_p95(),
         work_ms_max: lab.res.frames.work_max(),
         wasm_memory_bytes: 0,
+        wasm_heap_bytes: 0,
         work_parts_ms: Default::default(),
         drawn: Default::default(),
         notice: s.notes.notice.clone(),

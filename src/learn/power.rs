@@ -73,6 +73,10 @@ pub struct Power {
     returns: Vec<f64>,
 }
 
+/// Returns reserved when a run starts (its whole run, up to this many
+/// iterations), so a run's record is not reallocated as it learns.
+const RETURNS_RESERVE: usize = 1 << 12;
+
 impl Power {
     /// Starts from `initial` on `model`, with the random stream of `seed`; runs the noise-free initial episode.
     pub fn new(
@@ -83,6 +87,8 @@ impl Power {
     ) -> Result<Self, PowerError> {
         settings.validate()?;
         let j0 = rollout(&model, &initial, &settings.episode).ret;
+        let mut returns = Vec::with_capacity(settings.iterations.min(RETURNS_RESERVE) + 1);
+        returns.push(j0);
         Ok(Self {
             settings,
             model,
@@ -96,7 +102,7 @@ impl Power {
             best_return: j0,
             best_iteration: 0,
             best_updated: None,
-            returns: vec![j0],
+            returns,
         })
     }
 

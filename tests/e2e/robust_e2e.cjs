@@ -128,28 +128,26 @@ async function soak(errors) {
   });
   // The page's largest batch and four trials, so its most iterations (500)
   // outlast the soak (one trial of batches of 1000 ran 8 iterations a second
-  // on an idle machine and finished within the soak). The page reserves a
-  // trial's learning curve when it starts, so after warm-up any growth of
-  // wasm memory is something kept per iteration; only samples taken while
-  // the run still learns are compared (a run's end keeps its curve). On the
-  // phone's screen one plot shows, not the learning curve: drawing a curve
-  // that grows by a point an iteration needs more memory as it grows (seen:
-  // +1.2 MB over 450 iterations at 1400 × 1000, flat from iteration 46 to
-  // 308 at 390 × 844), which is not state kept.
+  // on an idle machine and finished within the soak). A trial reserves its
+  // learning curve and its returns when it starts, so after warm-up any
+  // growth of the heap in use is something kept per iteration; only samples
+  // taken while the run still learns are compared (a run's end keeps its
+  // curve). On the phone's screen one plot shows, not the learning curve:
+  // drawing a curve that grows by a point an iteration needs more memory as
+  // it grows (seen: +1.2 MB over 450 iterations at 1400 × 1000, flat from
+  // iteration 46 to 308 at 390 × 844), which is not state kept.
   const { page, context } = await newPage(browser, base + '?case=slope-modified&param=pf&batch=1000&iterations=500&trials=4&autostart=learn', errors,
     { width: 390, height: 844 });
   // Warm-up: the walker's footprints and heel strikes grow by one a stride
-  // up to 64 each (`MAX_FOOTPRINTS`, `MAX_HEEL_STRIKES`), and what a frame
-  // draws with them: the allocator took its last step up (+256 KiB) at
-  // stride 16–17, 16–22 s after learning started, and none through iteration
-  // 269. So the soak measures from the 64th stride since the walker's last start.
+  // up to 64 each (`MAX_FOOTPRINTS`, `MAX_HEEL_STRIKES`), so the soak
+  // measures from the 64th stride since the walker's last start.
   await waitStatus(page, check, 'soak: learning starts', 90000, (x) => x.learning && x.iteration >= 2);
   await waitStatus(page, check, 'soak: the walker\'s histories are full', 180000,
     (x) => x.learning && x.walker.steps >= WARM_STRIDES, () => 1000);
   const sample = async () => {
     const s = await status(page);
     const heap = await page.evaluate(() => { if (window.gc) window.gc(); return performance.memory.usedJSHeapSize; });
-    return { t: Date.now(), wasm: s.wasm_memory_bytes, heap, iteration: s.iteration, learning: s.learning };
+    return { t: Date.now(), wasm: s.wasm_memory_bytes, inUse: s.wasm_heap_bytes, heap, iteration: s.iteration, learning: s.learning };
   };
   const samples = [];
   const t0 = Date.now();
@@ -170,13 +168,30 @@ async function soak(errors) {
   const minHeap = (xs) => Math.min(...xs.map((x) => x.heap));
   const early = minHeap(warm.slice(0, 3));
   const late = minHeap(warm.slice(-3));
+  // The heap in use, sampled at a frame's end, is the state the page keeps
+  // plus what that frame's drawing still holds: 25–70 KB more in 11 of 75
+  // samples, never less. So each half's floor is compared: it wandered
+  // within 3 KB over 150 s (iterations 17 → 297). The floors lie about half
+  // the soak apart (~40 iterations), so a leak of 200 bytes an iteration
+  // exceeds the 8 KiB allowed: 200 bytes leaked per trial's iteration (four
+  // trials) read +24 KB over 64 iterations.
+  const floor = (xs) => Math.min(...xs.map((x) => x.inUse));
+  const half = Math.floor(warm.length / 2);
+  const inUseEarly = floor(warm.slice(0, half));
+  const inUseLate = floor(warm.slice(half));
+  const iterations = last.iteration - first.iteration;
   figures.soak = {
     seconds: SOAK_MS / 1000, iterations: last.iteration - samples[0].iteration,
+    heap_in_use_after_warmup: inUseEarly, heap_in_use_end: inUseLate,
     wasm_bytes_after_warmup: first.wasm, wasm_bytes_end: last.wasm,
     js_heap_after_warmup: early, js_heap_end: late,
   };
   check(last.iteration > first.iteration, 'soak: learning ran all along', `${first.iteration} → ${last.iteration}`);
-  check(last.wasm === first.wasm, 'soak: wasm memory does not grow after warm-up', `${first.wasm} → ${last.wasm} bytes`);
+  check(inUseEarly > 0 && inUseLate - inUseEarly <= 8 * 1024, 'soak: the wasm heap in use does not grow after warm-up',
+    `floor ${inUseEarly} → ${inUseLate} bytes over iterations ${first.iteration} → ${last.iteration}`);
+  // Linear memory is not checked: it never shrinks, and the allocator takes
+  // a new page when fragmentation leaves no free block for a frame's mesh
+  // (seen once a run, at iteration 81 in one run and 283 in another).
   // After a forced GC the heap's floor may wander by a little; a leak per iteration would not.
   check(late <= early * 1.05 + 512 * 1024, 'soak: the JS heap does not grow after warm-up', `${early} → ${late} bytes`);
   await context.close();

@@ -124,6 +124,9 @@ pub struct Status {
     pub work_ms_max: Option<f64>,
     /// The wasm module's linear memory, bytes (0 natively).
     pub wasm_memory_bytes: usize,
+    /// The wasm heap's bytes in use at the end of the app's frame: allocated
+    /// and not yet freed (0 natively).
+    pub wasm_heap_bytes: usize,
     /// How long each region took to draw in the last frame, ms (what the
     /// app's own work per frame is spent on).
     pub work_parts_ms: BTreeMap<String, f64>,

@@ -8,6 +8,7 @@ mod a11y_plugin;
 mod app;
 pub mod commands;
 pub mod files;
+mod heap;
 mod media;
 pub mod page;
 pub mod status;

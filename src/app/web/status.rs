@@ -18,6 +18,7 @@ thread_local! {
 /// records (swapped: the shell records its next frame into the old storage).
 pub fn publish(mut status: Status, shell: &mut Shell) {
     status.wasm_memory_bytes = core::arch::wasm32::memory_size(0) * 65536;
+    status.wasm_heap_bytes = super::heap::bytes_in_use();
     STATUS.with(|s| {
         let mut published = s.borrow_mut();
         published.0 = status;
