@@ -232,6 +232,10 @@ fn the_worker_exports_run_a_split_batch_like_one_power() {
     let out = lcl_worker_completed();
     let msg: WorkerMessage = serde_json::from_str(&out).expect("completed iterations");
     assert_eq!(msg.completed.len(), settings.iterations);
+    assert!(
+        msg.heap_bytes.is_some_and(|b| b > 0),
+        "with its heap in use"
+    );
     assert_eq!(lcl_worker_completed(), "", "each is sent once");
     let mut trials = vec![Power::new(model, policy.clone(), settings, 21).expect("power")];
     for c in msg.completed {

@@ -140,13 +140,11 @@ fn a_runs_returns_are_reserved_when_it_starts() {
     };
     let mut p = learner(3, s);
     let first = p.returns().as_ptr();
-    while p.next_iter().is_some() {}
+    while p.next_iter().is_some() {
+        let now = p.returns().as_ptr();
+        assert_eq!(now, first, "the returns were reallocated while learning");
+    }
     assert_eq!(p.returns().len(), 41);
-    assert_eq!(
-        p.returns().as_ptr(),
-        first,
-        "the returns were reallocated while learning"
-    );
 }
 
 #[test]

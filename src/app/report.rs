@@ -106,6 +106,7 @@ pub fn status(lab: &Lab) -> Status {
         trials: learn.map_or(0, LearnJob::trial_count),
         power_iteration_ms: learn.and_then(LearnJob::iteration_ms),
         workers: learn.map_or(0, LearnJob::workers),
+        learn_worker_heap_bytes: learn.and_then(LearnJob::worker_heap_bytes),
         workers_note: learn.and_then(|l| l.note().map(str::to_owned)),
         episodes_last_frame: learn.map(|l| l.load().0),
         layout: Default::default(),

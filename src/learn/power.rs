@@ -74,7 +74,8 @@ pub struct Power {
 }
 
 /// Returns reserved when a run starts (its whole run, up to this many
-/// iterations), so a run's record is not reallocated as it learns.
+/// iterations: 32 KiB, as runs of up to a million iterations are allowed),
+/// so a run's record is not reallocated as it learns.
 const RETURNS_RESERVE: usize = 1 << 12;
 
 impl Power {

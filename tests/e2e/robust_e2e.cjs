@@ -3,8 +3,8 @@
 // strings, link queries of 12,500 unknown keys or one key of 1 MB, a
 // 2000-centre policy file imported in slices while the page keeps answering,
 // three files the CLI refuses refused with the CLI's messages, and a soak of
-// 40 s of learning in which wasm memory and the JS heap do not grow after
-// warm-up (the walker's 64th stride). No check asserts a wall-clock time (a
+// 40 s of learning in which the page's and the learning worker's wasm heaps
+// in use and the JS heap do not grow after warm-up (the walker's 64th stride). No check asserts a wall-clock time (a
 // loaded machine must not fail them): the import's timings are figures,
 // measured by scripts/bench_page.sh --import.
 //
@@ -29,6 +29,13 @@ const counts = makeChecker();
 const { check } = counts;
 const figures = {};
 const SOAK_MS = Number(process.env.LCL_SOAK_MS || 40000);
+// Samples (one each 2 s) a soak needs while learning, for its slopes.
+const MIN_SOAK_SAMPLES = 10;
+// The most a wasm heap in use may grow over the soak, at its measured slope.
+// Without a leak the page read −40 to −4 bytes an iteration (40-s windows of
+// iterations 140 → 290) and the worker 0; leaks put in on purpose of 400
+// bytes an iteration in the page and 200 in the worker read 352 and 201.
+const SOAK_HEAP_GROWTH = 8 * 1024;
 /// Strides after which the walker's kept footprints and heel strikes are at their caps.
 const WARM_STRIDES = 64;
 
@@ -119,6 +126,26 @@ async function refusedFilesAsTheCli(browser, errors) {
   await context.close();
 }
 
+// A wasm heap's growth in bytes an iteration (Theil–Sen: the median slope
+// of the sample pairs at least half the soak apart). A page's sample, taken
+// at a frame's end, also holds that frame's drawing: 25–70 KB more in 11 of
+// 75 samples, never less; the median slope ignores them.
+function heapGrowth(xs, key) {
+  const slopes = [];
+  const gap = Math.floor(xs.length / 2);
+  for (let i = 0; i + gap < xs.length; i++) {
+    for (let j = i + gap; j < xs.length; j++) {
+      const di = xs[j].iteration - xs[i].iteration;
+      if (di > 0 && xs[i][key] > 0 && xs[j][key] > 0) slopes.push((xs[j][key] - xs[i][key]) / di);
+    }
+  }
+  slopes.sort((a, b) => a - b);
+  return {
+    perIteration: slopes.length ? slopes[slopes.length >> 1] : null,
+    from: xs[0][key], to: xs[xs.length - 1][key],
+  };
+}
+
 async function soak(errors) {
   const browser = await chromium.launch({
     executablePath: '/usr/bin/chromium',
@@ -129,8 +156,9 @@ async function soak(errors) {
   // The page's largest batch and four trials, so its most iterations (500)
   // outlast the soak (one trial of batches of 1000 ran 8 iterations a second
   // on an idle machine and finished within the soak). A trial reserves its
-  // learning curve and its returns when it starts, so after warm-up any
-  // growth of the heap in use is something kept per iteration; only samples
+  // learning curve and its returns when it starts, in the page and in the
+  // worker, so after warm-up any growth of a wasm heap in use is something
+  // kept per iteration; only samples
   // taken while the run still learns are compared (a run's end keeps its
   // curve). On the phone's screen one plot shows, not the learning curve:
   // drawing a curve that grows by a point an iteration needs more memory as
@@ -147,7 +175,10 @@ async function soak(errors) {
   const sample = async () => {
     const s = await status(page);
     const heap = await page.evaluate(() => { if (window.gc) window.gc(); return performance.memory.usedJSHeapSize; });
-    return { t: Date.now(), wasm: s.wasm_memory_bytes, inUse: s.wasm_heap_bytes, heap, iteration: s.iteration, learning: s.learning };
+    return {
+      t: Date.now(), wasm: s.wasm_memory_bytes, page: s.wasm_heap_bytes, worker: s.learn_worker_heap_bytes,
+      heap, iteration: s.iteration, learning: s.learning,
+    };
   };
   const samples = [];
   const t0 = Date.now();
@@ -156,42 +187,36 @@ async function soak(errors) {
     samples.push(await sample());
   }
   const warm = samples.filter((x) => x.learning);
-  check(warm.length >= 3 && samples[samples.length - 1].learning, 'soak: the run outlasts the soak',
-    `${warm.length} warm samples while learning, of ${samples.length}`);
-  if (warm.length < 3) {
+  check(warm.length >= MIN_SOAK_SAMPLES && samples[samples.length - 1].learning, 'soak: the run outlasts the soak',
+    `${warm.length} samples while learning, of ${samples.length} (at least ${MIN_SOAK_SAMPLES} needed)`);
+  if (warm.length < MIN_SOAK_SAMPLES) {
     await context.close();
     await browser.close();
     return;
   }
   const first = warm[0];
   const last = warm[warm.length - 1];
+  const iterations = last.iteration - first.iteration;
   const minHeap = (xs) => Math.min(...xs.map((x) => x.heap));
   const early = minHeap(warm.slice(0, 3));
   const late = minHeap(warm.slice(-3));
-  // The heap in use, sampled at a frame's end, is the state the page keeps
-  // plus what that frame's drawing still holds: 25–70 KB more in 11 of 75
-  // samples, never less. So each half's floor is compared: it wandered
-  // within 3 KB over 150 s (iterations 17 → 297). The floors lie about half
-  // the soak apart (~40 iterations), so a leak of 200 bytes an iteration
-  // exceeds the 8 KiB allowed: 200 bytes leaked per trial's iteration (four
-  // trials) read +24 KB over 64 iterations.
-  const floor = (xs) => Math.min(...xs.map((x) => x.inUse));
-  const half = Math.floor(warm.length / 2);
-  const inUseEarly = floor(warm.slice(0, half));
-  const inUseLate = floor(warm.slice(half));
-  const iterations = last.iteration - first.iteration;
+  const pageGrowth = heapGrowth(warm, 'page');
+  const workerGrowth = heapGrowth(warm, 'worker');
   figures.soak = {
-    seconds: SOAK_MS / 1000, iterations: last.iteration - samples[0].iteration,
-    heap_in_use_after_warmup: inUseEarly, heap_in_use_end: inUseLate,
-    wasm_bytes_after_warmup: first.wasm, wasm_bytes_end: last.wasm,
-    js_heap_after_warmup: early, js_heap_end: late,
+    seconds: SOAK_MS / 1000, iterations,
+    page_heap_in_use_bytes: [first.page, last.page], page_heap_bytes_per_iteration: pageGrowth.perIteration,
+    worker_heap_in_use_bytes: [first.worker, last.worker], worker_heap_bytes_per_iteration: workerGrowth.perIteration,
+    wasm_bytes: [first.wasm, last.wasm], js_heap_bytes: [early, late],
   };
-  check(last.iteration > first.iteration, 'soak: learning ran all along', `${first.iteration} → ${last.iteration}`);
-  check(inUseEarly > 0 && inUseLate - inUseEarly <= 8 * 1024, 'soak: the wasm heap in use does not grow after warm-up',
-    `floor ${inUseEarly} → ${inUseLate} bytes over iterations ${first.iteration} → ${last.iteration}`);
-  // Linear memory is not checked: it never shrinks, and the allocator takes
-  // a new page when fragmentation leaves no free block for a frame's mesh
-  // (seen once a run, at iteration 81 in one run and 283 in another).
+  check(iterations > 0, 'soak: learning ran all along', `${first.iteration} → ${last.iteration}`);
+  for (const [who, g] of [['page', pageGrowth], ['learning worker', workerGrowth]]) {
+    check(g.perIteration !== null && g.perIteration * iterations <= SOAK_HEAP_GROWTH, `soak: the ${who}'s wasm heap in use does not grow after warm-up`,
+      `${g.perIteration === null ? 'no slope' : g.perIteration.toFixed(1)} bytes an iteration over iterations ${first.iteration} → ${last.iteration} (${g.from} → ${g.to} bytes)`);
+  }
+  // Linear memory never shrinks and also grows with fragmentation: one step
+  // of 256 KiB in most runs (a mesh's buffer, at iteration 81 in one run and
+  // 283 in another). Two are allowed; runaway growth is caught.
+  check(last.wasm - first.wasm <= 2 * 256 * 1024, 'soak: wasm linear memory does not run away', `${first.wasm} → ${last.wasm} bytes`);
   // After a forced GC the heap's floor may wander by a little; a leak per iteration would not.
   check(late <= early * 1.05 + 512 * 1024, 'soak: the JS heap does not grow after warm-up', `${early} → ${late} bytes`);
   await context.close();

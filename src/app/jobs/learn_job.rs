@@ -277,6 +277,11 @@ impl LearnJob {
         }
     }
 
+    /// Worker 0's wasm heap in use when it last sent iterations, bytes.
+    pub fn worker_heap_bytes(&self) -> Option<usize> {
+        self.remote.as_ref().and_then(Remote::worker_heap_bytes)
+    }
+
     /// The number of trials.
     pub fn trial_count(&self) -> usize {
         self.trials.list.len()

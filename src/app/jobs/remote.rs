@@ -37,6 +37,8 @@ pub struct Remote {
     last_episodes: usize,
     /// When the page first waited for the workers to load, ms.
     asked_ms: Option<f64>,
+    /// Worker 0's wasm heap in use when it last sent iterations, bytes.
+    heap_bytes: Option<usize>,
 }
 
 impl Remote {
@@ -57,6 +59,7 @@ impl Remote {
             busy: Vec::new(),
             last_episodes: 0,
             asked_ms: None,
+            heap_bytes: None,
         }
     }
 
@@ -154,6 +157,7 @@ impl Remote {
             if let Some(e) = msg.error {
                 return Err(format!("web worker {}: {e}", m.worker));
             }
+            self.heap_bytes = msg.heap_bytes.or(self.heap_bytes);
             let n = msg.completed.len().max(1) as f64;
             if let Some(dt) = m.interval_ms {
                 push_capped(&mut self.intervals, dt / n);
@@ -198,6 +202,11 @@ impl Remote {
             }
             _ => format!("in {workers}"),
         }
+    }
+
+    /// Worker 0's wasm heap in use when it last sent iterations, bytes.
+    pub fn worker_heap_bytes(&self) -> Option<usize> {
+        self.heap_bytes
     }
 
     /// Episodes the last poll completed.

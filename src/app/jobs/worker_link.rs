@@ -40,6 +40,9 @@ pub struct WorkerMessage {
     /// why the worker stopped.
     #[serde(default)]
     pub error: Option<String>,
+    /// The sender's wasm heap in use with its completed iterations, bytes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heap_bytes: Option<usize>,
 }
 
 /// The page's pool of learning and fit workers.

@@ -127,6 +127,9 @@ pub struct Status {
     /// The wasm heap's bytes in use at the end of the app's frame: allocated
     /// and not yet freed (0 natively).
     pub wasm_heap_bytes: usize,
+    /// The learning web worker 0's wasm heap in use when it last sent
+    /// iterations, bytes (none without workers).
+    pub learn_worker_heap_bytes: Option<usize>,
     /// How long each region took to draw in the last frame, ms (what the
     /// app's own work per frame is spent on).
     pub work_parts_ms: BTreeMap<String, f64>,

@@ -1,8 +1,8 @@
-//! The wasm heap's bytes in use: the global allocator wrapped in
-//! [`cap::Cap`], which counts what is allocated and not yet freed. Linear
-//! memory never shrinks, and the allocator takes new pages whenever
-//! fragmentation leaves no free block for a frame's mesh, so the memory's
-//! size is no measure of what the page keeps; this count is.
+//! The wasm heap's bytes in use, for `lcl_status()` and the learning
+//! workers' messages: the module's global allocator (the page's and each
+//! worker's) wrapped in [`cap::Cap`], which counts the bytes requested and
+//! not yet freed. Linear memory never shrinks and also grows with
+//! fragmentation, so its size is no measure of what the module keeps.
 
 use std::alloc::System;
 

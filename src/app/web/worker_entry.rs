@@ -64,6 +64,7 @@ fn reply(generation: u32, share: Option<Share>, error: Option<String>) -> String
         share,
         completed: Vec::new(),
         error,
+        heap_bytes: None,
     })
 }
 
@@ -171,6 +172,7 @@ pub fn lcl_worker_completed() -> String {
             share: None,
             completed,
             error: None,
+            heap_bytes: Some(super::heap::bytes_in_use()),
         })
     })
 }
