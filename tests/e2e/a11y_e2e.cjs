@@ -134,6 +134,15 @@ async function tabOrder(page, where) {
   const order = await page.evaluate(() => [...document.querySelectorAll('#lcl_a11y button:not([disabled]), #lcl_a11y input:not([disabled]), #lcl_a11y a[href], #lcl_a11y [tabindex="0"]')]
     .filter((e) => !e.closest('[hidden]')).map((e) => e.id));
   check(order.length > 5, `${where}: the mirror has focusable controls`, order.length);
+  // A slider shows its value in a number field, which is no second Tab stop.
+  const doubled = await page.evaluate(() => [...document.querySelectorAll('#lcl_a11y input[type="range"]')]
+    .filter((r) => {
+      const n = r.nextElementSibling;
+      return n && n.getAttribute('role') === 'spinbutton' && n.getAttribute('tabindex') === '0';
+    }).map((r) => r.id));
+  const sliders = await page.evaluate(() => document.querySelectorAll('#lcl_a11y input[type="range"]').length);
+  check(sliders > 0 && doubled.length === 0, `${where}: each slider is one Tab stop (its number field is not another)`,
+    `${sliders} sliders; doubled: ${doubled.join(',')}`);
   await page.evaluate((id) => document.getElementById(id).focus(), order[0]);
   const seen = [];
   for (let i = 0; i < Math.min(8, order.length - 1); i += 1) {
@@ -148,7 +157,9 @@ async function tabOrder(page, where) {
   for (const id of want) {
     figures[`${where} tab names`].push(await page.evaluate((i) => {
       const e = document.getElementById(i);
-      return e.getAttribute('aria-label') || e.textContent;
+      const by = e.getAttribute('aria-labelledby');
+      const label = by && document.getElementById(by);
+      return e.getAttribute('aria-label') || (label && label.textContent) || e.textContent;
     }, id));
   }
 }

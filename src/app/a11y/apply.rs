@@ -27,7 +27,7 @@ impl Mirror {
             let Some(m) = self.nodes.get_mut(&p.id) else {
                 continue;
             };
-            m.next = p.next;
+            m.neighbours = p.neighbours;
             let new_children = p.children.take();
             let target = new_children.as_ref().unwrap_or(&m.children);
             let any_made = !made.is_empty() && target.iter().any(|c| made.contains(c));
@@ -91,7 +91,7 @@ impl Mirror {
             described: new,
             parent_origin: p.parent_origin,
             children: children.unwrap_or_default(),
-            next: p.next,
+            neighbours: p.neighbours,
         };
         self.nodes.insert(p.id, m);
         Some(fresh)

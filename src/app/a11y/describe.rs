@@ -49,7 +49,8 @@ pub struct Described {
     pub origin: [f64; 2],
     /// What the keyboard can set, for sliders and number fields.
     pub control: Option<Control>,
-    /// Other nodes its element reads (a slider's number field and label).
+    /// Other nodes its element reads (a slider's number field and label, a
+    /// number field's slider).
     pub reads: [Option<NodeId>; 2],
 }
 
@@ -90,7 +91,13 @@ pub fn describe(node: &Node, place: &Place<'_>) -> Described {
     set_states(&mut element, node, kind);
     let (control, reads) = match kind {
         Kind::Slider => slider(&mut element, node, place),
-        Kind::Numeric => (numeric(&mut element, node), [None, None]),
+        Kind::Numeric => {
+            let slider = slider_before(node, place);
+            (
+                numeric(&mut element, node, slider.is_none()),
+                [slider, None],
+            )
+        }
         _ => (None, [None, None]),
     };
     let origin = place_element(&mut element, node, place);
@@ -228,14 +235,24 @@ fn number_field<'a>(node: &Node, place: &Place<'a>) -> Option<(NodeId, &'a Node)
     (field.role() == Role::SpinButton && same).then_some((id, field))
 }
 
+/// The slider right before a number field that shows its value: the
+/// slider is the one Tab stop of the two.
+fn slider_before(node: &Node, place: &Place<'_>) -> Option<NodeId> {
+    let id = *place.siblings.get(place.position.checked_sub(1)?)?;
+    let slider = (place.lookup)(id)?;
+    let same = slider.numeric_value() == node.numeric_value();
+    (slider.role() == Role::Slider && same).then_some(id)
+}
+
 fn bounds_of(node: &Node, value: f64) -> (f64, f64) {
     let min = node.min_numeric_value().unwrap_or(value.min(0.0));
     let max = node.max_numeric_value().unwrap_or(value.max(1.0));
     (min, max)
 }
 
-/// A number field or progress bar: `aria-valuenow` and its bounds.
-fn numeric(element: &mut Element, node: &Node) -> Option<Control> {
+/// A number field or progress bar: `aria-valuenow` and its bounds; a Tab
+/// stop if `tabbable`.
+fn numeric(element: &mut Element, node: &Node, tabbable: bool) -> Option<Control> {
     let value = node.numeric_value()?;
     element.set(Attr::ValueNow, number(value));
     if let Some(min) = node.min_numeric_value() {
@@ -250,7 +267,7 @@ fn numeric(element: &mut Element, node: &Node) -> Option<Control> {
     if !node.supports_action(Action::SetValue) {
         return None;
     }
-    if node.supports_action(Action::Focus) && !node.is_disabled() {
+    if tabbable && node.supports_action(Action::Focus) && !node.is_disabled() {
         element.set(Attr::TabIndex, "0");
     }
     let (min, max) = bounds_of(node, value);

@@ -24,8 +24,9 @@ pub(super) struct Mirrored {
     pub(super) parent_origin: [f64; 2],
     /// Its mirrored children, in page order.
     pub(super) children: Vec<NodeId>,
-    /// Its next sibling (a slider reads its number field there).
-    pub(super) next: Option<NodeId>,
+    /// Its previous and next siblings (a slider and its number field read
+    /// each other there).
+    pub(super) neighbours: [Option<NodeId>; 2],
 }
 
 /// What this update changes at one reached node (tree order).
@@ -33,7 +34,7 @@ pub(super) struct Planned {
     pub(super) id: NodeId,
     pub(super) parent: Option<NodeId>,
     pub(super) parent_origin: [f64; 2],
-    pub(super) next: Option<NodeId>,
+    pub(super) neighbours: [Option<NodeId>; 2],
     /// Its new description, if it changed.
     pub(super) described: Option<Described>,
     /// Its new mirrored children, if they changed.
@@ -132,13 +133,16 @@ impl Mirror {
             return false; // A node listed twice (or a cycle) is mirrored once.
         }
         reached.insert(id, visit.parent);
-        let next = visit.siblings.get(visit.position + 1).copied();
+        let before = visit.position.checked_sub(1);
+        let neighbours = [before, Some(visit.position + 1)]
+            .map(|i| i.and_then(|i| visit.siblings.get(i)).copied());
         let old = self.nodes.get(&id);
         let rebuild = visit.forced
             || old.is_none_or(|m| {
                 changed.contains(&id)
                     || m.parent_origin != visit.parent_origin
-                    || (m.described.kind == Kind::Slider && m.next != next)
+                    || (matches!(m.described.kind, Kind::Slider | Kind::Numeric)
+                        && m.neighbours != neighbours)
                     || m.described
                         .reads
                         .iter()
@@ -165,7 +169,7 @@ impl Mirror {
             id,
             parent: visit.parent,
             parent_origin: visit.parent_origin,
-            next,
+            neighbours,
             described,
             children: None,
         });

@@ -53,6 +53,9 @@ fn a_lesson_reads_as_heading_text_task_and_controls() {
         "{}",
         d.outline()
     );
+    // The slider's number field reads its value but is no second Tab stop.
+    let field = d.get("spinbutton", "slope γ (rad)");
+    assert_eq!(d.attr(field, Attr::TabIndex), None, "{}", d.outline());
     let back = d.get("button", "Back");
     assert_eq!(d.attr(back, Attr::Disabled), Some(""));
     let next = d.get("button", "Next");
@@ -82,6 +85,8 @@ fn the_lab_reads_as_its_controls_with_values_and_states() {
     assert_eq!(d.attr(pf, Attr::Checked), Some("true"));
     let lab = d.get("button", "Lab");
     assert_eq!(d.attr(lab, Attr::Pressed), Some("true"));
+    let field = d.get("spinbutton", "foot mass m_f (kg)");
+    assert_eq!(d.attr(field, Attr::TabIndex), None, "{}", d.outline());
     let advanced = d.get("button", "advanced");
     assert!(d.attr(advanced, Attr::Description).is_some());
     d.get("button", "Fit");
@@ -95,6 +100,17 @@ fn the_lab_reads_as_its_controls_with_values_and_states() {
     p.steps(2);
     let s = &p.harness.state().lab().state;
     assert!(s.policy.fit.is_some() || s.walker.policy().is_some());
+    // A number field on its own (no slider before it) stays a Tab stop.
+    let advanced = p.dom.get("button", "advanced");
+    p.act(DomInput::Click(advanced));
+    p.steps(2);
+    let batch = p.dom.get("spinbutton", "batch");
+    assert_eq!(
+        p.dom.attr(batch, Attr::TabIndex),
+        Some("0"),
+        "{}",
+        p.dom.outline()
+    );
 }
 
 #[test]
