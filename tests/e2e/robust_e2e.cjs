@@ -3,10 +3,11 @@
 // strings, link queries of 12,500 unknown keys or one key of 1 MB, a
 // 2000-centre policy file imported in slices while the page keeps answering,
 // three files the CLI refuses refused with the CLI's messages, and a soak of
-// 40 s of learning in which the page's and the learning worker's wasm heaps
-// in use and the JS heap do not grow after warm-up (the walker's 64th stride). No check asserts a wall-clock time (a
-// loaded machine must not fail them): the import's timings are figures,
-// measured by scripts/bench_page.sh --import.
+// learning (40 s and 60 iterations) in which the page's and learning worker
+// 0's wasm heaps in use and the JS heap do not grow after warm-up (the
+// walker's 64th stride). No check asserts a wall-clock time (a loaded
+// machine must not fail them): the import's timings are figures, measured
+// by scripts/bench_page.sh --import.
 //
 //   node tests/e2e/robust_e2e.cjs http://127.0.0.1:PORT/ OUT_DIR
 'use strict';
@@ -31,10 +32,11 @@ const figures = {};
 const SOAK_MS = Number(process.env.LCL_SOAK_MS || 40000);
 // Samples (one each 2 s) a soak needs while learning, for its slopes.
 const MIN_SOAK_SAMPLES = 10;
-// The most a wasm heap in use may grow over the soak, at its measured slope.
-// Without a leak the page read −40 to −4 bytes an iteration (40-s windows of
-// iterations 140 → 290) and the worker 0; leaks put in on purpose of 400
-// bytes an iteration in the page and 200 in the worker read 352 and 201.
+// Iterations a soak lasts at least, unless it reaches SOAK_MAX_MS.
+const SOAK_ITERATIONS = 60;
+const SOAK_MAX_MS = 180000;
+// The most a wasm heap in use may grow over the soak, at its measured slope:
+// a leak of 137 bytes an iteration over 60 iterations.
 const SOAK_HEAP_GROWTH = 8 * 1024;
 /// Strides after which the walker's kept footprints and heel strikes are at their caps.
 const WARM_STRIDES = 64;
@@ -126,20 +128,26 @@ async function refusedFilesAsTheCli(browser, errors) {
   await context.close();
 }
 
-// A wasm heap's growth in bytes an iteration (Theil–Sen: the median slope
-// of the sample pairs at least half the soak apart). A page's sample, taken
-// at a frame's end, also holds that frame's drawing: 25–70 KB more in 11 of
-// 75 samples, never less; the median slope ignores them.
+// A wasm heap's growth in bytes an iteration: the floor of each three
+// samples in a row, then the median slope of the floors' pairs at least half
+// the soak apart (Theil–Sen). A page's sample, taken at a frame's end, may
+// also hold that frame's drawing: 25–70 KB more in 11 of 75 samples, never
+// less; the floors drop them unless three come in a row.
 function heapGrowth(xs, key) {
+  const floors = [];
+  for (let i = 0; i + 3 <= xs.length; i++) {
+    const w = xs.slice(i, i + 3).filter((x) => x[key] > 0);
+    if (w.length === 3) floors.push(w.reduce((m, x) => (x[key] < m[key] ? x : m)));
+  }
   const slopes = [];
-  const gap = Math.floor(xs.length / 2);
-  for (let i = 0; i + gap < xs.length; i++) {
-    for (let j = i + gap; j < xs.length; j++) {
-      const di = xs[j].iteration - xs[i].iteration;
-      if (di > 0 && xs[i][key] > 0 && xs[j][key] > 0) slopes.push((xs[j][key] - xs[i][key]) / di);
+  const gap = Math.floor(floors.length / 2);
+  for (let i = 0; i + gap < floors.length; i++) {
+    for (let j = i + gap; j < floors.length; j++) {
+      const di = floors[j].iteration - floors[i].iteration;
+      if (gap > 0 && di > 0) slopes.push((floors[j][key] - floors[i][key]) / di);
     }
   }
-  slopes.sort((a, b) => a - b);
+  slopes.sort((p, q) => p - q);
   return {
     perIteration: slopes.length ? slopes[slopes.length >> 1] : null,
     from: xs[0][key], to: xs[xs.length - 1][key],
@@ -156,11 +164,10 @@ async function soak(errors) {
   // The page's largest batch and four trials, so its most iterations (500)
   // outlast the soak (one trial of batches of 1000 ran 8 iterations a second
   // on an idle machine and finished within the soak). A trial reserves its
-  // learning curve and its returns when it starts, in the page and in the
-  // worker, so after warm-up any growth of a wasm heap in use is something
-  // kept per iteration; only samples
-  // taken while the run still learns are compared (a run's end keeps its
-  // curve). On the phone's screen one plot shows, not the learning curve:
+  // returns when it starts (and in the page its learning curve), so after
+  // warm-up any growth of a wasm heap in use is something kept per
+  // iteration; only samples taken while the run still learns are compared
+  // (a run's end keeps its curve). On the phone's screen one plot shows, not the learning curve:
   // drawing a curve that grows by a point an iteration needs more memory as
   // it grows (seen: +1.2 MB over 450 iterations at 1400 × 1000, flat from
   // iteration 46 to 308 at 390 × 844), which is not state kept.
@@ -177,14 +184,18 @@ async function soak(errors) {
     const heap = await page.evaluate(() => { if (window.gc) window.gc(); return performance.memory.usedJSHeapSize; });
     return {
       t: Date.now(), wasm: s.wasm_memory_bytes, page: s.wasm_heap_bytes, worker: s.learn_worker_heap_bytes,
-      heap, iteration: s.iteration, learning: s.learning,
+      heap, iteration: s.iteration, learning: s.learning, workers: s.workers, note: s.workers_note,
     };
   };
   const samples = [];
   const t0 = Date.now();
-  while (Date.now() - t0 < SOAK_MS) {
+  // 40 s, and on a slow machine until 60 iterations (at most 180 s), so a
+  // leak's bytes an iteration are caught the same.
+  const enough = () => samples.length > 0 && samples[samples.length - 1].iteration - samples[0].iteration >= SOAK_ITERATIONS;
+  while (Date.now() - t0 < SOAK_MS || (!enough() && Date.now() - t0 < SOAK_MAX_MS)) {
     await page.waitForTimeout(2000);
     samples.push(await sample());
+    if (!samples[samples.length - 1].learning) break;
   }
   const warm = samples.filter((x) => x.learning);
   check(warm.length >= MIN_SOAK_SAMPLES && samples[samples.length - 1].learning, 'soak: the run outlasts the soak',
@@ -203,19 +214,23 @@ async function soak(errors) {
   const pageGrowth = heapGrowth(warm, 'page');
   const workerGrowth = heapGrowth(warm, 'worker');
   figures.soak = {
-    seconds: SOAK_MS / 1000, iterations,
+    seconds: Math.round((last.t - t0) / 1000), iterations,
     page_heap_in_use_bytes: [first.page, last.page], page_heap_bytes_per_iteration: pageGrowth.perIteration,
     worker_heap_in_use_bytes: [first.worker, last.worker], worker_heap_bytes_per_iteration: workerGrowth.perIteration,
     wasm_bytes: [first.wasm, last.wasm], js_heap_bytes: [early, late],
   };
   check(iterations > 0, 'soak: learning ran all along', `${first.iteration} → ${last.iteration}`);
-  for (const [who, g] of [['page', pageGrowth], ['learning worker', workerGrowth]]) {
-    check(g.perIteration !== null && g.perIteration * iterations <= SOAK_HEAP_GROWTH, `soak: the ${who}'s wasm heap in use does not grow after warm-up`,
-      `${g.perIteration === null ? 'no slope' : g.perIteration.toFixed(1)} bytes an iteration over iterations ${first.iteration} → ${last.iteration} (${g.from} → ${g.to} bytes)`);
+  const floor = iterations > 0 ? Math.ceil(SOAK_HEAP_GROWTH / iterations) : null;
+  for (const [who, g] of [['page', pageGrowth], ['learning worker 0', workerGrowth]]) {
+    const slope = g.perIteration === null
+      ? `no slope (${last.workers} workers${last.note ? `: ${last.note}` : ''})`
+      : `${g.perIteration.toFixed(1)} bytes an iteration`;
+    check(g.perIteration !== null && g.perIteration * iterations <= SOAK_HEAP_GROWTH, `soak: ${who}'s wasm heap in use does not grow after warm-up`,
+      `${slope} over iterations ${first.iteration} → ${last.iteration} (${g.from} → ${g.to} bytes; a leak of ${floor} bytes an iteration fails)`);
   }
-  // Linear memory never shrinks and also grows with fragmentation: one step
-  // of 256 KiB in most runs (a mesh's buffer, at iteration 81 in one run and
-  // 283 in another). Two are allowed; runaway growth is caught.
+  // Linear memory never shrinks and also grows with fragmentation: at most
+  // one step of 256 KiB seen in a soak (a mesh's buffer). Two are allowed;
+  // runaway growth is caught.
   check(last.wasm - first.wasm <= 2 * 256 * 1024, 'soak: wasm linear memory does not run away', `${first.wasm} → ${last.wasm} bytes`);
   // After a forced GC the heap's floor may wander by a little; a leak per iteration would not.
   check(late <= early * 1.05 + 512 * 1024, 'soak: the JS heap does not grow after warm-up', `${early} → ${late} bytes`);
