@@ -157,9 +157,9 @@ async function tabOrder(page, where) {
   for (const id of want) {
     figures[`${where} tab names`].push(await page.evaluate((i) => {
       const e = document.getElementById(i);
-      const by = e.getAttribute('aria-labelledby');
-      const label = by && document.getElementById(by);
-      return e.getAttribute('aria-label') || (label && label.textContent) || e.textContent;
+      const by = (e.getAttribute('aria-labelledby') || '').split(/\s+/).map((x) => document.getElementById(x));
+      const label = by.filter(Boolean).map((x) => x.textContent).join(' ');
+      return e.getAttribute('aria-label') || label || e.textContent;
     }, id));
   }
 }

@@ -92,11 +92,11 @@ pub fn describe(node: &Node, place: &Place<'_>) -> Described {
     let (control, reads) = match kind {
         Kind::Slider => slider(&mut element, node, place),
         Kind::Numeric => {
-            let slider = slider_before(node, place);
-            (
-                numeric(&mut element, node, slider.is_none()),
-                [slider, None],
-            )
+            // The field of a slider that shows its value is no second Tab stop.
+            let slider = paired(node, place, -1, Role::Slider);
+            let tabbable = !slider.is_some_and(|(_, _, same)| same);
+            let reads = [slider.map(|(id, _, _)| id), None];
+            (numeric(&mut element, node, tabbable), reads)
         }
         _ => (None, [None, None]),
     };
@@ -198,7 +198,8 @@ fn slider(
     element.set(Attr::Min, number(min));
     element.set(Attr::Max, number(max));
     element.set(Attr::Value, number(value));
-    let field = number_field(node, place);
+    let next = paired(node, place, 1, Role::SpinButton);
+    let field = next.filter(|(_, _, same)| *same).map(|(id, f, _)| (id, f));
     let label_id = node.labelled_by().first().copied();
     let label = node
         .label()
@@ -224,24 +225,24 @@ fn slider(
         max,
         fine,
     };
-    (Some(control), [field.map(|(id, _)| id), label_id])
+    (Some(control), [next.map(|(id, _, _)| id), label_id])
 }
 
-/// The number field right after a slider that shows its value.
-fn number_field<'a>(node: &Node, place: &Place<'a>) -> Option<(NodeId, &'a Node)> {
-    let id = *place.siblings.get(place.position + 1)?;
-    let field = (place.lookup)(id)?;
-    let same = field.numeric_value() == node.numeric_value();
-    (field.role() == Role::SpinButton && same).then_some((id, field))
-}
-
-/// The slider right before a number field that shows its value: the
-/// slider is the one Tab stop of the two.
-fn slider_before(node: &Node, place: &Place<'_>) -> Option<NodeId> {
-    let id = *place.siblings.get(place.position.checked_sub(1)?)?;
-    let slider = (place.lookup)(id)?;
-    let same = slider.numeric_value() == node.numeric_value();
-    (slider.role() == Role::Slider && same).then_some(id)
+/// The sibling `offset` (−1 or +1) from `node` if it has `role`, and whether
+/// it shows the same value: a slider and the number field right after it,
+/// which read each other whether or not their values agree yet.
+fn paired<'a>(
+    node: &Node,
+    place: &Place<'a>,
+    offset: isize,
+    role: Role,
+) -> Option<(NodeId, &'a Node, bool)> {
+    let id = *place
+        .siblings
+        .get(place.position.checked_add_signed(offset)?)?;
+    let other = (place.lookup)(id)?;
+    let same = other.numeric_value() == node.numeric_value();
+    (other.role() == role).then_some((id, other, same))
 }
 
 fn bounds_of(node: &Node, value: f64) -> (f64, f64) {
@@ -251,7 +252,7 @@ fn bounds_of(node: &Node, value: f64) -> (f64, f64) {
 }
 
 /// A number field or progress bar: `aria-valuenow` and its bounds; a Tab
-/// stop if `tabbable`.
+/// stop if `tabbable`, else focusable only as egui's focus moves there.
 fn numeric(element: &mut Element, node: &Node, tabbable: bool) -> Option<Control> {
     let value = node.numeric_value()?;
     element.set(Attr::ValueNow, number(value));
@@ -267,8 +268,8 @@ fn numeric(element: &mut Element, node: &Node, tabbable: bool) -> Option<Control
     if !node.supports_action(Action::SetValue) {
         return None;
     }
-    if tabbable && node.supports_action(Action::Focus) && !node.is_disabled() {
-        element.set(Attr::TabIndex, "0");
+    if node.supports_action(Action::Focus) && !node.is_disabled() {
+        element.set(Attr::TabIndex, if tabbable { "0" } else { "-1" });
     }
     let (min, max) = bounds_of(node, value);
     let step = node.numeric_value_step().unwrap_or((max - min) / 100.0);

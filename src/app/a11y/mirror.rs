@@ -2,10 +2,11 @@
 //! them, and the [`DomOp`]s that carry each new [`TreeUpdate`] over.
 //!
 //! egui sends the whole tree every frame (a node it leaves out is gone), so
-//! the mirror diffs: a node whose
-//! AccessKit data, parent position, number field and label are unchanged is
-//! not described again, a parent whose children kept their order is not
-//! reordered, and an unchanged tree gives no operation (and allocates nothing).
+//! the mirror diffs: a node whose AccessKit data, parent position,
+//! neighbours, and the nodes it reads (a slider's number field and label, a
+//! number field's slider) are unchanged is not described again, a parent
+//! whose children kept their order is not reordered, and an unchanged tree
+//! gives no operation (and allocates nothing).
 
 use std::collections::{HashMap, HashSet};
 

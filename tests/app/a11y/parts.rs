@@ -6,9 +6,9 @@
 
 use super::dom;
 
-use egui::accesskit::{Node, NodeId, Rect, Role, TreeId, TreeInfo, TreeUpdate};
+use egui::accesskit::{Action, Node, NodeId, Rect, Role, TreeId, TreeInfo, TreeUpdate};
 use limit_cycle_lab::app::a11y::{
-    DomOp, LiveRegion, MAX_CHARS, Mirror, fine_step, reorder, short_number, shown_resolution,
+    Attr, DomOp, LiveRegion, MAX_CHARS, Mirror, fine_step, reorder, short_number, shown_resolution,
     unit_of, value_text,
 };
 use proptest::prelude::*;
@@ -117,6 +117,67 @@ proptest! {
         prop_assert_eq!(replay(&old, &new, &ops), new.clone());
         prop_assert!(ops.len() <= new.len());
         if old == new { prop_assert!(ops.is_empty()); }
+    }
+}
+
+/// A slider and the number field after it (whose text the slider says when
+/// they agree), both settable and focusable.
+fn slider_and_field(slider: Option<f64>, field: f64) -> TreeUpdate {
+    let parts = [
+        (1, Role::Slider, slider),
+        (2, Role::SpinButton, Some(field)),
+    ];
+    let parts: Vec<_> = (parts.into_iter())
+        .filter_map(|(id, role, value)| Some((id, role, value?)))
+        .collect();
+    let mut root = Node::new(Role::Window);
+    root.set_children(parts.iter().map(|p| NodeId(p.0)).collect::<Vec<_>>());
+    let mut nodes = vec![(NodeId(0), root)];
+    for (id, role, value) in parts {
+        let mut n = Node::new(role);
+        n.set_numeric_value(value);
+        if role == Role::SpinButton {
+            n.set_value(format!("{value:.1} kg"));
+        }
+        n.add_action(Action::SetValue);
+        n.add_action(Action::Focus);
+        nodes.push((NodeId(id), n));
+    }
+    TreeUpdate {
+        nodes,
+        tree: Some(TreeInfo::new(NodeId(0))),
+        tree_id: TreeId::ROOT,
+        focus: NodeId(0),
+    }
+}
+
+/// A slider's number field is a Tab stop only while it shows another value
+/// than the slider, and the slider says the field's text only then,
+/// whichever of the two changed last.
+#[test]
+fn a_number_field_is_a_tab_stop_only_apart_from_its_slider() {
+    let mut mirror = Mirror::new();
+    let mut page = dom::Dom::default();
+    let frames = [
+        (1.0, 2.0),
+        (2.0, 2.0),
+        (3.0, 2.0),
+        (3.0, 3.0),
+        (3.0, 1.0),
+        (1.0, 1.0),
+    ];
+    // The last frame drops the slider: the field is a Tab stop of its own.
+    let frames = (frames.map(|(s, f)| (Some(s), f)).into_iter()).chain([(None, 1.0)]);
+    for (slider, field) in frames {
+        let update = slider_and_field(slider, field);
+        page.apply(&mirror.update(&update, 1.0));
+        let mut fresh = Mirror::new();
+        let mut fresh_page = dom::Dom::default();
+        fresh_page.apply(&fresh.update(&update, 1.0));
+        let at = format!("slider {slider:?}, field {field}");
+        assert_eq!(page.attached(), fresh_page.attached(), "{at}");
+        let want = if slider == Some(field) { "-1" } else { "0" };
+        assert_eq!(page.attr(NodeId(2), Attr::TabIndex), Some(want), "{at}");
     }
 }
 

@@ -55,7 +55,7 @@ fn a_lesson_reads_as_heading_text_task_and_controls() {
     );
     // The slider's number field reads its value but is no second Tab stop.
     let field = d.get("spinbutton", "slope γ (rad)");
-    assert_eq!(d.attr(field, Attr::TabIndex), None, "{}", d.outline());
+    assert_eq!(d.attr(field, Attr::TabIndex), Some("-1"), "{}", d.outline());
     let back = d.get("button", "Back");
     assert_eq!(d.attr(back, Attr::Disabled), Some(""));
     let next = d.get("button", "Next");
@@ -86,7 +86,7 @@ fn the_lab_reads_as_its_controls_with_values_and_states() {
     let lab = d.get("button", "Lab");
     assert_eq!(d.attr(lab, Attr::Pressed), Some("true"));
     let field = d.get("spinbutton", "foot mass m_f (kg)");
-    assert_eq!(d.attr(field, Attr::TabIndex), None, "{}", d.outline());
+    assert_eq!(d.attr(field, Attr::TabIndex), Some("-1"), "{}", d.outline());
     let advanced = d.get("button", "advanced");
     assert!(d.attr(advanced, Attr::Description).is_some());
     d.get("button", "Fit");
