@@ -3,7 +3,7 @@
 //! repaints the controls from their last drawing, keeps their layout
 //! records, and draws them whole again on input and in every tree frame.
 
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 
 use crate::page::{Page, page};
 
@@ -75,4 +75,47 @@ fn a_tap_after_a_quiet_while_presses_the_repainted_button() {
     tap(&mut h, egui::pos2(x + 0.5 * w, y + 0.5 * bh));
     let now = h.state().lab().state.playback.playing;
     assert_ne!(now, playing, "the tap pressed play/pause");
+}
+
+/// Each widget's id, and whether egui may click, drag or focus it.
+fn live_widgets(h: &egui_kittest::Harness<'static, Page>) -> Vec<(egui::Id, bool, bool)> {
+    let mut live: Vec<_> = h.ctx.viewport(|v| {
+        (v.prev_pass.widgets.layer_ids())
+            .flat_map(|layer| v.prev_pass.widgets.get_layer(layer))
+            .map(|w| {
+                let on = w.enabled && w.sense.interactive();
+                (w.id, on, w.enabled && w.sense.is_focusable())
+            })
+            .collect()
+    });
+    live.sort_by_key(|(id, _, _)| id.value());
+    live.dedup();
+    live
+}
+
+#[test]
+fn a_repainted_disabled_button_stays_disabled() {
+    let mut h = page("?mode=lab", 1400.0, 1000.0);
+    h.run_steps(1);
+    let whole = live_widgets(&h);
+    let reset = h.query_by_label("reset policy").expect("drawn whole");
+    assert!(
+        reset.accesskit_node().is_disabled(),
+        "no policy to reset yet"
+    );
+    h.state_mut().tree_frames = false;
+    h.run_steps(6);
+    assert!(!learn_button_in_tree(&h), "repainted");
+    let repainted = live_widgets(&h);
+    let differ: Vec<_> = (whole.iter())
+        .filter(|w| repainted.iter().any(|r| r.0 == w.0 && r != *w))
+        .collect();
+    assert!(
+        differ.is_empty(),
+        "senses changed on repainting: {differ:?}"
+    );
+    assert!(
+        repainted.len() >= whole.len() / 2,
+        "the repainted widgets are registered"
+    );
 }

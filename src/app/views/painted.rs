@@ -13,7 +13,7 @@ use egui::{Color32, FontId, Galley, Rect, Sense, Ui};
 #[derive(Clone, Debug, Default)]
 pub struct Painted {
     shapes: Vec<ClippedShape>,
-    /// The widgets' ids, interactive rectangles and senses.
+    /// The widgets' ids, interactive rectangles and senses ([`live_sense`]).
     widgets: Vec<(egui::Id, Rect, Sense)>,
 }
 
@@ -35,7 +35,7 @@ impl Painted {
             ctx.viewport(|v| {
                 (v.this_pass.widgets.get_layer(layer))
                     .skip(from)
-                    .map(|w| (w.id, w.interact_rect, w.sense))
+                    .map(|w| (w.id, w.interact_rect, live_sense(w)))
                     .collect()
             })
         });
@@ -80,6 +80,14 @@ impl Painted {
         }
         (self.shapes.iter()).for_each(|s| visit(s.clip_rect, &s.shape, &mut f));
     }
+}
+
+/// What `w` senses as egui hit-tests and focuses it: a disabled widget only
+/// hovers (`hit_test` drops its click and drag, `create_widget` its focus).
+/// `Ui::interact` registers every widget as enabled, so the repainted one
+/// carries that in its sense.
+fn live_sense(w: &egui::WidgetRect) -> Sense {
+    if w.enabled { w.sense } else { Sense::hover() }
 }
 
 /// How many widgets `layer` holds so far in this pass.
