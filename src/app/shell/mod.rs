@@ -6,10 +6,13 @@
 //! changes the lab only through [`Action`]s and the lab's frame methods.
 
 pub mod announce;
+mod frame_end;
 mod keys;
 mod regions;
 mod still;
 pub mod zoom;
+
+pub use frame_end::{FAST_FRAME_INTERVAL, FrameEnd, Repaint};
 
 use regions::{egui_rect, region_ui, touch_sized};
 
@@ -23,35 +26,8 @@ use crate::app::panels::{
 use crate::app::record::{Recorder, UiOut};
 use crate::app::report;
 use crate::app::shown::Shown;
-use crate::app::state::{Action, Drawn, Effect};
+use crate::app::state::{Action, Drawn};
 use crate::app::views::{PlotArea, WalkerViewOptions, theme, walker_ui};
-
-/// Frame interval of "learn fast, draw less" while web workers learn.
-pub const FAST_FRAME_INTERVAL: std::time::Duration = std::time::Duration::from_millis(100);
-
-/// When the host should draw the next frame.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Repaint {
-    /// At once: something runs.
-    Now,
-    /// After this long ("learn fast, draw less" with web workers).
-    After(std::time::Duration),
-    /// Only on input.
-    OnInput,
-}
-
-/// What a frame leaves for the host.
-#[derive(Debug)]
-pub struct FrameEnd {
-    /// What only the host can do (downloads, the file dialog, the clipboard).
-    pub effects: Vec<Effect>,
-    /// When to draw the next frame.
-    pub repaint: Repaint,
-    /// Web workers learn while the page draws less: they need not wake it for each share.
-    pub draw_less: bool,
-    /// What a screen reader should say (the page's polite live region).
-    pub announcements: Vec<String>,
-}
 
 /// The page's UI.
 pub struct Shell {
