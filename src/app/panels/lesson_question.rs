@@ -9,7 +9,7 @@ use crate::app::lab::Lab;
 use crate::app::palette::status_text;
 use crate::app::record::UiOut;
 use crate::app::state::Action;
-use crate::app::views::swatch;
+use crate::app::views::theme;
 
 /// The question card of the open lesson.
 pub fn question_ui(ui: &mut Ui, lab: &Lab, out: &mut UiOut) {
@@ -70,7 +70,7 @@ fn answer_ui(ui: &mut Ui, choices: &[&str], chosen: usize, answer: usize, why: &
             format!("Not quite: you chose “{}”; the run shows", choices[chosen]),
         )
     };
-    let color = swatch::color(ui, entry);
+    let color = theme::color(ui, entry);
     ui.label(
         RichText::new(format!("{mark} {words} “{}”.", choices[answer]))
             .color(color)

@@ -1,16 +1,18 @@
 //! The basin of attraction (thesis Section 4.2, Figure 2): the scanned start
 //! states (θ₀, θ̇₀) with φ = 2θ₀, φ̇ = 0, each drawn as a cell as big as the
 //! scan's grid step, coloured by what the reference walker did in 10 steps,
-//! as the scan fills in. A click on a cell, or the keyboard cursor (arrow
-//! keys, then Enter), asks to start the walker from that state; the lab
-//! snaps it to the scanned cell.
+//! as the scan fills in, with each outcome's word on its region. A click on
+//! a cell, or the keyboard cursor (arrow keys, then Enter), asks to start
+//! the walker from that state; the lab snaps it to the scanned cell.
 
 use egui::{Key, Rect, RichText, Role, Sense, Stroke, StrokeKind, Ui, WidgetInfo};
 use egui_plot::{PlotPoint, PlotTransform};
 
+use super::basin_words::{Cell, OutcomeGrid, paint_words};
+use super::plot_key::KeyEntry;
 use super::plots::key_row_ui;
-use super::swatch;
 use super::teaching_plot::teaching_plot;
+use super::theme;
 use crate::app::palette::{Swatch, basin};
 use crate::app::record::UiOut;
 use crate::model::State;
@@ -18,13 +20,11 @@ use crate::synthesis::training::{BasinOutcome, BasinPoint, ScanGrid};
 
 /// The map's hover text.
 const HELP: &str = "Start states with φ = 2θ₀, dφ/dt = 0, a 2-D slice of the 3-D section of \
-    heel-strike states. The key names the cells: “converge” are within 0.001 rad and 0.01 rad/s \
-    of the limit cycle after 10 steps, “walk” still walk but have not converged within 10 steps, \
-    “fall” fall (thesis Section 4.2, Figure 2). Click a cell, or move the cursor with the arrow \
-    keys and press Enter, to start the walker from that cell's scanned state.";
-
-/// The cursor cell: (θ index, θ̇ index) on the scan's grid.
-type Cell = [usize; 2];
+    heel-strike states. The key, and the words on the map, name the cells: “converge” are \
+    within 0.001 rad and 0.01 rad/s of the limit cycle after 10 steps, “walk” still walk but \
+    have not converged within 10 steps, “fall” fall (thesis Section 4.2, Figure 2). Click a \
+    cell, or move the cursor with the arrow keys and press Enter, to start the walker from \
+    that cell's scanned state.";
 
 fn counts(grid: &ScanGrid) -> Cell {
     let n = |r: [f64; 3]| ((r[1] - r[0]) / r[2]).round() as usize + 1;
@@ -86,9 +86,21 @@ fn paint_cells(
     let painter = ui.painter().with_clip_rect(*t.frame());
     for p in points {
         let r = cell_rect(t, &grid, p.theta, p.theta_dot);
-        painter.rect_filled(r, 0.0, swatch::color(ui, swatch_of(p.outcome)));
+        painter.rect_filled(r, 0.0, theme::color(ui, swatch_of(p.outcome)));
     }
-    let ring = swatch::color(ui, &basin::START);
+    let words = OutcomeGrid::new(
+        counts(&grid),
+        (points.iter()).map(|p| (cell_of(&grid, p.theta, p.theta_dot), p.outcome)),
+    );
+    let [dx, dy] = t.dpos_dvalue().map(f64::abs);
+    let cell_px = [(grid.theta[2] * dx) as f32, (grid.theta_dot[2] * dy) as f32];
+    paint_words(ui, &painter, &words, cell_px, |c| {
+        t.position_from_point(&PlotPoint::new(
+            grid.theta[0] + c[0] * grid.theta[2],
+            grid.theta_dot[0] + c[1] * grid.theta_dot[2],
+        ))
+    });
+    let ring = theme::color(ui, &basin::START);
     let c = t.position_from_point(&PlotPoint::new(start.theta, start.theta_dot));
     painter.circle_stroke(c, 6.0, Stroke::new(2.0, ring));
     let (cell, focused) = cursor;
@@ -129,17 +141,17 @@ pub fn basin_plot_ui(
     let grid = ScanGrid::default();
     let count = |o| points.iter().filter(|p| p.outcome == o).count();
     let key = [
-        swatch::key(
+        KeyEntry::of(
             ui,
             &basin::CONVERGED,
             format!("{} converge", count(BasinOutcome::Converged)),
         ),
-        swatch::key(
+        KeyEntry::of(
             ui,
             &basin::WALKED,
             format!("{} walk", count(BasinOutcome::Walked)),
         ),
-        swatch::key(
+        KeyEntry::of(
             ui,
             &basin::FELL,
             format!("{} fall", count(BasinOutcome::Fell)),

@@ -8,9 +8,10 @@
 use egui::{RichText, TextStyle, Ui};
 use egui_plot::{Line, PlotPoints, Points};
 
+use super::plot_key::KeyEntry;
 use super::plots::key_row_ui;
-use super::swatch;
 use super::teaching_plot::teaching_plot;
+use super::theme;
 use crate::app::jobs::Cycle;
 use crate::app::lessons::convergence::{convergence_points, mean_factor};
 use crate::app::palette_lessons::convergence::{DISTANCE, SLOPE};
@@ -86,8 +87,8 @@ pub fn convergence_plot_ui(ui: &mut Ui, input: ConvergenceInputs<'_>) -> usize {
         format!("slope log₁₀ {r:.2}")
     });
     let key = [
-        swatch::key(ui, &DISTANCE, "one heel strike"),
-        swatch::key(ui, &SLOPE, slope_name),
+        KeyEntry::of(ui, &DISTANCE, "one heel strike"),
+        KeyEntry::of(ui, &SLOPE, slope_name),
     ];
     let (extra, _) = key_row_ui(
         ui,
@@ -99,8 +100,8 @@ pub fn convergence_plot_ui(ui: &mut Ui, input: ConvergenceInputs<'_>) -> usize {
     let fact = ui.text_style_height(&TextStyle::Small) + ui.spacing().item_spacing.y;
     let drawn = points.len();
     let text = facts(&points, input.cycle);
-    let (dot, dash) = (swatch::color(ui, &DISTANCE), swatch::color(ui, &SLOPE));
-    let (shape, filled) = swatch::marker(&DISTANCE);
+    let (dot, dash) = (theme::color(ui, &DISTANCE), theme::color(ui, &SLOPE));
+    let (shape, filled) = theme::swatch_marker(&DISTANCE);
     teaching_plot(
         "convergence",
         input.height - extra - fact,
@@ -114,7 +115,7 @@ pub fn convergence_plot_ui(ui: &mut Ui, input: ConvergenceInputs<'_>) -> usize {
             plot.line(
                 Line::new("slope log₁₀ |λ|max", PlotPoints::from(l))
                     .color(dash)
-                    .style(swatch::line_style(&SLOPE))
+                    .style(theme::swatch_line_style(&SLOPE))
                     .width(1.5),
             );
         }

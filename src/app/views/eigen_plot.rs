@@ -7,9 +7,10 @@
 use egui::{Align2, RichText, TextStyle, Ui};
 use egui_plot::{Line, PlotPoint, PlotPoints, Points, Text};
 
+use super::plot_key::KeyEntry;
 use super::plots::key_row_ui;
-use super::swatch;
 use super::teaching_plot::teaching_plot;
+use super::theme;
 use crate::app::jobs::Cycle;
 use crate::app::palette_lessons::eigenvalues::{EIGENVALUE, UNIT_CIRCLE};
 use crate::linalg::Complex;
@@ -54,8 +55,8 @@ fn facts(cycle: Option<&Cycle>) -> String {
 /// The eigenvalue plot with its key and verdict; returns the eigenvalues drawn.
 pub fn eigen_plot_ui(ui: &mut Ui, cycle: Option<&Cycle>, height: f32) -> usize {
     let key = [
-        swatch::key(ui, &EIGENVALUE, "eigenvalue λ"),
-        swatch::key(ui, &UNIT_CIRCLE, "unit circle |λ| = 1"),
+        KeyEntry::of(ui, &EIGENVALUE, "eigenvalue λ"),
+        KeyEntry::of(ui, &UNIT_CIRCLE, "unit circle |λ| = 1"),
     ];
     let (extra, _) = key_row_ui(
         ui,
@@ -78,10 +79,10 @@ pub fn eigen_plot_ui(ui: &mut Ui, cycle: Option<&Cycle>, height: f32) -> usize {
         })
         .collect();
     let (dot, ring) = (
-        swatch::color(ui, &EIGENVALUE),
-        swatch::color(ui, &UNIT_CIRCLE),
+        theme::color(ui, &EIGENVALUE),
+        theme::color(ui, &UNIT_CIRCLE),
     );
-    let (shape, filled) = swatch::marker(&EIGENVALUE);
+    let (shape, filled) = theme::swatch_marker(&EIGENVALUE);
     let fact = ui.text_style_height(&TextStyle::Small) + ui.spacing().item_spacing.y;
     let drawn = eigenvalues.len();
     let text_color = ui.visuals().text_color();
@@ -95,7 +96,7 @@ pub fn eigen_plot_ui(ui: &mut Ui, cycle: Option<&Cycle>, height: f32) -> usize {
             plot.line(
                 Line::new("unit circle", PlotPoints::from(circle))
                     .color(ring)
-                    .style(swatch::line_style(&UNIT_CIRCLE))
+                    .style(theme::swatch_line_style(&UNIT_CIRCLE))
                     .width(1.5),
             );
             let pts: Vec<[f64; 2]> = eigenvalues.iter().map(|z| [z.re, z.im]).collect();

@@ -8,6 +8,7 @@
 mod angle_marks;
 mod axis_extent;
 mod basin_plot;
+mod basin_words;
 mod bifurcation_plot;
 mod convergence_plot;
 mod eigen_plot;
@@ -27,7 +28,6 @@ mod portrait;
 mod return_map;
 pub mod still;
 mod stride_plots;
-pub mod swatch;
 mod teaching_plot;
 pub mod theme;
 mod walker_caption;

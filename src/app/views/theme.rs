@@ -8,7 +8,7 @@
 use egui::{Color32, Ui, Visuals};
 use egui_plot::{LineStyle, MarkerShape};
 
-use crate::app::palette::{Dash, Marker, Srgb, Swatch, Variant, status_text};
+use crate::app::palette::{Dash, Marker, Pattern, Srgb, Swatch, Variant, status_text};
 use crate::app::state::Theme;
 
 /// Small text (keys, footers, captions), px: egui's 9 px is too small to read.
@@ -58,6 +58,22 @@ pub fn marker_shape(marker: Marker) -> (MarkerShape, bool) {
         Marker::Cross => (MarkerShape::Cross, false),
         Marker::Plus => (MarkerShape::Plus, false),
         Marker::Ring => (MarkerShape::Circle, false),
+    }
+}
+
+/// The line style of swatch `s`: its dash, or solid for a marker or shape.
+pub fn swatch_line_style(s: &Swatch) -> LineStyle {
+    match s.pattern {
+        Pattern::Line(dash) => line_style(dash),
+        Pattern::Marker(_) | Pattern::Glyph(_) | Pattern::Shape(_) => LineStyle::Solid,
+    }
+}
+
+/// The marker of swatch `s` and whether it is filled (a filled circle for a line).
+pub fn swatch_marker(s: &Swatch) -> (MarkerShape, bool) {
+    match s.pattern {
+        Pattern::Marker(m) => marker_shape(m),
+        Pattern::Line(_) | Pattern::Glyph(_) | Pattern::Shape(_) => (MarkerShape::Circle, true),
     }
 }
 

@@ -9,9 +9,10 @@
 use egui::{RichText, TextStyle, Ui};
 use egui_plot::{Bar, BarChart, HLine, Line, PlotPoints, Points};
 
+use super::plot_key::KeyEntry;
 use super::plots::key_row_ui;
-use super::swatch;
 use super::teaching_plot::teaching_plot;
+use super::theme;
 use crate::app::lessons::step_work::StepWorkLog;
 use crate::app::palette_lessons::step_work::{BOUND, BUDGET, TOTAL, WORK};
 
@@ -82,10 +83,10 @@ fn facts(log: &StepWorkLog, has_pf: bool) -> String {
 /// The work plots with their key and fact line; returns the steps drawn.
 pub fn work_plot_ui(ui: &mut Ui, log: &StepWorkLog, has_pf: bool, height: f32) -> usize {
     let key = [
-        swatch::key(ui, &WORK, WORK.name),
-        swatch::key(ui, &BOUND, BOUND.name),
-        swatch::key(ui, &TOTAL, TOTAL.name),
-        swatch::key(ui, &BUDGET, BUDGET.name),
+        KeyEntry::of(ui, &WORK, WORK.name),
+        KeyEntry::of(ui, &BOUND, BOUND.name),
+        KeyEntry::of(ui, &TOTAL, TOTAL.name),
+        KeyEntry::of(ui, &BUDGET, BUDGET.name),
     ];
     let (extra, _) = key_row_ui(
         ui,
@@ -98,9 +99,9 @@ pub fn work_plot_ui(ui: &mut Ui, log: &StepWorkLog, has_pf: bool, height: f32) -
     let plots = height - extra - fact - ui.spacing().item_spacing.y;
     let s = series(log);
     let text = facts(log, has_pf);
-    let (work, bound) = (swatch::color(ui, &WORK), swatch::color(ui, &BOUND));
-    let (total, budget) = (swatch::color(ui, &TOTAL), swatch::color(ui, &BUDGET));
-    let (ring, filled) = swatch::marker(&BOUND);
+    let (work, bound) = (theme::color(ui, &WORK), theme::color(ui, &BOUND));
+    let (total, budget) = (theme::color(ui, &TOTAL), theme::color(ui, &BUDGET));
+    let (ring, filled) = theme::swatch_marker(&BOUND);
     let first = s.total.first().map_or(0.0, |p| p[0]);
     teaching_plot("work_per_step", STEP_SHARE * plots, "stride k", "work (J)")
         .include_y(0.0)
@@ -132,13 +133,13 @@ pub fn work_plot_ui(ui: &mut Ui, log: &StepWorkLog, has_pf: bool, height: f32) -
             plot.hline(
                 HLine::new("max ψ − min ψ", b)
                     .color(budget)
-                    .style(swatch::line_style(&BUDGET)),
+                    .style(theme::swatch_line_style(&BUDGET)),
             );
         }
         plot.line(
             Line::new("running total", PlotPoints::from(s.total))
                 .color(total)
-                .style(swatch::line_style(&TOTAL))
+                .style(theme::swatch_line_style(&TOTAL))
                 .width(2.0),
         );
     });
