@@ -77,18 +77,22 @@ fn a_tap_after_a_quiet_while_presses_the_repainted_button() {
     assert_ne!(now, playing, "the tap pressed play/pause");
 }
 
-/// Each widget's id, and whether egui may click, drag or focus it.
-fn live_widgets(h: &egui_kittest::Harness<'static, Page>) -> Vec<(egui::Id, bool, bool)> {
+/// Each widget's id, whether egui may click or drag it, whether it may
+/// focus it, and whether it was drawn as a disabled control.
+type Live = (egui::Id, bool, bool, bool);
+
+fn live_widgets(h: &egui_kittest::Harness<'static, Page>) -> Vec<Live> {
     let mut live: Vec<_> = h.ctx.viewport(|v| {
         (v.prev_pass.widgets.layer_ids())
             .flat_map(|layer| v.prev_pass.widgets.get_layer(layer))
             .map(|w| {
                 let on = w.enabled && w.sense.interactive();
-                (w.id, on, w.enabled && w.sense.is_focusable())
+                let disabled = !w.enabled && w.sense.interactive();
+                (w.id, on, w.enabled && w.sense.is_focusable(), disabled)
             })
             .collect()
     });
-    live.sort_by_key(|(id, _, _)| id.value());
+    live.sort_by_key(|w| w.0.value());
     live.dedup();
     live
 }
@@ -103,19 +107,21 @@ fn a_repainted_disabled_button_stays_disabled() {
         reset.accesskit_node().is_disabled(),
         "no policy to reset yet"
     );
+    let disabled: Vec<egui::Id> = (whole.iter()).filter(|w| w.3).map(|w| w.0).collect();
+    assert!(!disabled.is_empty(), "the lab has disabled controls");
     h.state_mut().tree_frames = false;
     h.run_steps(6);
     assert!(!learn_button_in_tree(&h), "repainted");
     let repainted = live_widgets(&h);
+    let live = |id: egui::Id| (repainted.iter()).find(|r| r.0 == id).map(|r| (r.1, r.2));
+    for id in disabled {
+        assert_eq!(live(id), Some((false, false)), "{id:?}: registered, inert");
+    }
     let differ: Vec<_> = (whole.iter())
-        .filter(|w| repainted.iter().any(|r| r.0 == w.0 && r != *w))
+        .filter(|w| live(w.0).is_some_and(|r| r != (w.1, w.2)))
         .collect();
     assert!(
         differ.is_empty(),
         "senses changed on repainting: {differ:?}"
-    );
-    assert!(
-        repainted.len() >= whole.len() / 2,
-        "the repainted widgets are registered"
     );
 }

@@ -8,8 +8,8 @@
 use egui::{Key, Rect, RichText, Role, Sense, Stroke, StrokeKind, Ui, WidgetInfo};
 use egui_plot::{PlotPoint, PlotTransform};
 
-use super::basin_words::{Cell, OutcomeGrid, paint_words};
-use super::plot_key::KeyEntry;
+use super::basin_words::{Cell, OutcomeGrid, WORDS, paint_words};
+use super::plot_key::{KeyEntry, Mark};
 use super::plots::key_row_ui;
 use super::teaching_plot::teaching_plot;
 use super::theme;
@@ -140,23 +140,11 @@ pub fn basin_plot_ui(
 ) -> (usize, Option<State>) {
     let grid = ScanGrid::default();
     let count = |o| points.iter().filter(|p| p.outcome == o).count();
-    let key = [
-        KeyEntry::of(
-            ui,
-            &basin::CONVERGED,
-            format!("{} converge", count(BasinOutcome::Converged)),
-        ),
-        KeyEntry::of(
-            ui,
-            &basin::WALKED,
-            format!("{} walk", count(BasinOutcome::Walked)),
-        ),
-        KeyEntry::of(
-            ui,
-            &basin::FELL,
-            format!("{} fall", count(BasinOutcome::Fell)),
-        ),
-    ];
+    // Each cell is a filled rectangle: a band, with the word the map shows.
+    let key = WORDS.map(|(o, word)| {
+        let name = format!("{} {word}", count(o));
+        KeyEntry::new(Mark::Band, theme::color(ui, swatch_of(o)), name)
+    });
     let (key_h, _) = key_row_ui(
         ui,
         |ui| {

@@ -9,7 +9,7 @@
 use egui::{RichText, TextStyle, Ui};
 use egui_plot::{Bar, BarChart, HLine, Line, PlotPoints, Points};
 
-use super::plot_key::KeyEntry;
+use super::plot_key::{KeyEntry, Mark};
 use super::plots::key_row_ui;
 use super::teaching_plot::teaching_plot;
 use super::theme;
@@ -83,7 +83,8 @@ fn facts(log: &StepWorkLog, has_pf: bool) -> String {
 /// The work plots with their key and fact line; returns the steps drawn.
 pub fn work_plot_ui(ui: &mut Ui, log: &StepWorkLog, has_pf: bool, height: f32) -> usize {
     let key = [
-        KeyEntry::of(ui, &WORK, WORK.name),
+        // Bars: a band, not the palette's square marker.
+        KeyEntry::new(Mark::Band, theme::color(ui, &WORK), WORK.name),
         KeyEntry::of(ui, &BOUND, BOUND.name),
         KeyEntry::of(ui, &TOTAL, TOTAL.name),
         KeyEntry::of(ui, &BUDGET, BUDGET.name),
