@@ -94,7 +94,8 @@ fn paint_cells(
     );
     let [dx, dy] = t.dpos_dvalue().map(f64::abs);
     let cell_px = [(grid.theta[2] * dx) as f32, (grid.theta_dot[2] * dy) as f32];
-    paint_words(ui, &painter, &words, cell_px, |c| {
+    let clear = [cell_of(&grid, start.theta, start.theta_dot), cursor.0];
+    paint_words(ui, &painter, &words, cell_px, &clear, |c| {
         t.position_from_point(&PlotPoint::new(
             grid.theta[0] + c[0] * grid.theta[2],
             grid.theta_dot[0] + c[1] * grid.theta_dot[2],
