@@ -239,15 +239,24 @@ impl Lab {
 
     /// True while something runs that needs the next frame soon.
     pub fn is_busy(&self) -> bool {
+        self.busy_parts().iter().any(|b| *b)
+    }
+
+    /// What runs: playback, the fit, learning, the bifurcation diagram, the
+    /// basin scan, the cycle, the attractor, the shown overlay. A change
+    /// shows in the panels (a figure's progress gives way to its result).
+    pub fn busy_parts(&self) -> [bool; 8] {
         let s = &self.state;
-        s.playback.playing
-            || s.policy.fit.is_some()
-            || s.learning.job.as_ref().is_some_and(|l| l.is_busy())
-            || s.gait.bifurcation.as_ref().is_some_and(|b| b.is_running())
-            || s.scan.is_some()
-            || s.cycle.is_working()
-            || s.attractor.is_working()
-            || (s.overlay.is_working() && schedule::overlay_shown(&self.res))
+        [
+            s.playback.playing,
+            s.policy.fit.is_some(),
+            s.learning.job.as_ref().is_some_and(|l| l.is_busy()),
+            s.gait.bifurcation.as_ref().is_some_and(|b| b.is_running()),
+            s.scan.is_some(),
+            s.cycle.is_working(),
+            s.attractor.is_working(),
+            s.overlay.is_working() && schedule::overlay_shown(&self.res),
+        ]
     }
 
     /// The share link of the current settings: the open lesson in lessons

@@ -36,6 +36,10 @@ pub struct Page {
     /// Each frame builds the accessibility tree (as natively; the page's
     /// plugin builds one only now and then, `app::a11y::TreeCadence`).
     pub tree_frames: bool,
+    /// When the last frame asked to be followed.
+    pub repaint: Option<limit_cycle_lab::app::shell::Repaint>,
+    /// Actions the next frame receives, as from `lcl_command`.
+    pub arriving: Vec<limit_cycle_lab::app::state::Action>,
 }
 
 impl Page {
@@ -60,6 +64,8 @@ pub fn page(query: &str, w: f32, h: f32) -> Harness<'static, Page> {
         effects: Vec::new(),
         said: Vec::new(),
         tree_frames: true,
+        repaint: None,
+        arriving: Vec::new(),
     };
     let mut h = Harness::builder()
         .with_size(egui::vec2(w, h))
@@ -68,9 +74,10 @@ pub fn page(query: &str, w: f32, h: f32) -> Harness<'static, Page> {
         .build_ui_state(
             |ui, p: &mut Page| {
                 limit_cycle_lab::app::a11y::set_tree_frame(ui.ctx(), p.tree_frames);
-                let end = p.shell.frame_ui(ui, Vec::new());
+                let end = p.shell.frame_ui(ui, std::mem::take(&mut p.arriving));
                 p.effects.extend(end.effects);
                 p.said.extend(end.announcements);
+                p.repaint = Some(end.repaint);
             },
             page,
         );

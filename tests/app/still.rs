@@ -125,3 +125,44 @@ fn a_repainted_disabled_button_stays_disabled() {
         "senses changed on repainting: {differ:?}"
     );
 }
+
+#[test]
+fn the_frame_after_a_scan_ends_shows_its_end() {
+    use limit_cycle_lab::app::shell::Repaint;
+    use limit_cycle_lab::app::state::Action;
+    let mut h = page("?lesson=2", 1400.0, 1000.0);
+    h.state_mut().tree_frames = false;
+    h.run_steps(6);
+    // Lesson 4 opens with its scan, playing, and is paused: commands, not
+    // input, so the page is calm again from the frame after.
+    (h.state_mut().arriving).extend([Action::SetLesson(3), Action::TogglePlay]);
+    let hint = "Click a cell of the basin map";
+    let mut frames = 0;
+    while h.state().lab().is_busy() || frames == 0 {
+        h.run_steps(1);
+        frames += 1;
+        assert!(
+            frames < 400,
+            "the scan ends: {:?}",
+            h.state().lab().busy_parts()
+        );
+    }
+    // The last job ended in this frame: the host is asked for the one that shows it.
+    assert_eq!(
+        h.state().repaint,
+        Some(Repaint::Now),
+        "after {frames} frames"
+    );
+    h.run_steps(1);
+    assert!(
+        h.query_by_label_contains(hint).is_some(),
+        "the lesson is drawn whole in the frame after the scan's end"
+    );
+    assert_eq!(
+        h.state().repaint,
+        Some(Repaint::OnInput),
+        "then the page idles"
+    );
+    h.run_steps(1);
+    assert!(h.query_by_label_contains(hint).is_none(), "then repainted");
+}

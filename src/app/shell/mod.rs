@@ -57,6 +57,11 @@ pub struct Shell {
     still: still::StillRegions,
     /// The UI asked for actions in the last frame (applied after it was drawn).
     asked_before: bool,
+    /// What ran at the end of the last frame ([`Lab::busy_parts`]).
+    busy_before: [bool; 8],
+    /// What runs changed in the last frame, after its regions were drawn:
+    /// the next frame draws them whole.
+    work_changed: bool,
 }
 
 impl Shell {
@@ -78,6 +83,8 @@ impl Shell {
             announcements: Vec::new(),
             still: still::StillRegions::default(),
             asked_before: false,
+            busy_before: [false; 8],
+            work_changed: false,
         }
     }
 
@@ -116,7 +123,7 @@ impl Shell {
             &mut self.top,
             &mut self.plots,
         ));
-        let acted = self.asked_before || !arrived.is_empty();
+        let acted = self.asked_before || self.work_changed || !arrived.is_empty();
         let still = (self.still).frame(&ctx, crate::app::a11y::is_tree_frame(&ctx), acted);
         let t = clock();
         let mut effects = self.lab.apply_all(arrived);
@@ -140,7 +147,14 @@ impl Shell {
             ctx.request_repaint();
         }
         self.lab.frame_done(frame_start, clock());
-        let (repaint, draw_less) = self.schedule();
+        let busy = self.lab.busy_parts();
+        self.work_changed = busy != std::mem::replace(&mut self.busy_before, busy);
+        let (mut repaint, draw_less) = self.schedule();
+        if self.work_changed && repaint == Repaint::OnInput {
+            // A job ended in this frame, after the regions were drawn: one
+            // more frame shows its result, e.g. a scan's progress bar gone.
+            repaint = Repaint::Now;
+        }
         FrameEnd {
             effects,
             repaint,
